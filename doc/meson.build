@@ -1,0 +1,1 @@
+# doc: nothing yet

@@ -1,0 +1,299 @@
+/*
+ * librsr: optimal grid pathfinding with Rectangular Symmetry Reduction.
+ * SPDX-License-Identifier: MIT
+ *
+ * One header, C99. Every symbol carries the rsr_ prefix, every macro and
+ * enum value RSR_. Handles are opaque; the only public structs are tiny and
+ * frozen (rsr_point). Status numbers never change; new ones get new numbers.
+ *
+ * Ownership: every rsr_*_create has an rsr_*_destroy that accepts NULL. On
+ * any failure an out parameter is set to NULL and nothing leaks.
+ *
+ * Threads: functions taking a `const rsr_map *` may run concurrently on the
+ * same map, each thread with its own rsr_path. Functions taking a mutable
+ * `rsr_map *` (preprocess, updates, options) need exclusive access: the
+ * caller stops every query on that map first.
+ */
+#ifndef RSR_H
+#define RSR_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "rsr-version.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * @defgroup core Status, errors and versions
+ * @{
+ */
+
+/** Result of every fallible call. @since 0.1 */
+typedef enum rsr_status {
+    RSR_OK = 0,
+    RSR_ERR_INVALID_ARGUMENT = -1, /**< NULL pointer, bad size, bad enum value */
+    RSR_ERR_OUT_OF_MEMORY = -2,    /**< an allocation failed; nothing changed */
+    RSR_ERR_OUT_OF_BOUNDS = -3,    /**< a coordinate outside the map */
+    RSR_ERR_BLOCKED = -4,          /**< start or goal is a blocked cell */
+    RSR_ERR_NO_PATH = -5,          /**< start and goal are not connected */
+    RSR_ERR_PARSE = -6,            /**< malformed map text */
+    RSR_ERR_IO = -7,               /**< a file could not be read */
+    RSR_ERR_NOT_PREPROCESSED = -8, /**< RSR asked for on a map without rsr_preprocess */
+    RSR_ERR_INTERNAL = -9          /**< a bug in librsr: please report it */
+} rsr_status;
+
+/**
+ * A short English description of @p status ("out of memory"). Never NULL,
+ * also for values this version does not know. Static storage. @since 0.1
+ */
+const char *rsr_status_string(rsr_status status);
+
+/**
+ * Detail of the most recent failed call on the calling thread, such as
+ * "line 7: row has 511 cells, expected 512". Never NULL: "" when no call has
+ * failed on this thread. Successful calls leave it alone. The string is
+ * thread-local and valid until the next librsr call on the same thread.
+ * @since 0.1
+ */
+const char *rsr_last_error(void);
+
+/** Runtime version as "MAJOR.MINOR.PATCH". Static storage. @since 0.1 */
+const char *rsr_version(void);
+
+/**
+ * Runtime version as RSR_VERSION_NUMBER encodes it (major * 10000 +
+ * minor * 100 + patch); compare with the compile-time RSR_VERSION_NUMBER.
+ * @since 0.1
+ */
+uint32_t rsr_version_number(void);
+
+/** @} */
+
+/**
+ * @defgroup maps Maps
+ * @{
+ */
+
+/** An opaque grid map with its (optional) RSR structures. @since 0.1 */
+typedef struct rsr_map rsr_map;
+
+/** Which moves are legal. @since 0.1 */
+typedef enum rsr_neighborhood {
+    RSR_NEIGHBORHOOD_4 = 4, /**< N E S W, cost 1 */
+    /** plus diagonals at cost sqrt(2); a diagonal needs both orthogonal cells free */
+    RSR_NEIGHBORHOOD_8 = 8
+} rsr_neighborhood;
+
+/** A cell: x is the column, y the row, (0, 0) the top-left cell. @since 0.1 */
+typedef struct rsr_point {
+    int32_t x;
+    int32_t y;
+} rsr_point;
+
+/** Largest accepted width or height. @since 0.1 */
+#define RSR_MAX_SIDE 65536
+/** Largest accepted width * height (2^28 cells). @since 0.1 */
+#define RSR_MAX_CELLS 268435456
+
+/**
+ * Creates a map of @p width x @p height cells. @p blocked holds width*height
+ * bytes, row-major, nonzero = blocked; NULL makes every cell free. The bytes
+ * are copied. Sizes must be positive, at most RSR_MAX_SIDE each and
+ * RSR_MAX_CELLS together. On success *out owns a new map the caller frees
+ * with rsr_map_destroy. @since 0.1
+ */
+rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_t *blocked,
+                          rsr_neighborhood nb, rsr_map **out);
+
+/**
+ * Loads a Moving AI .map file (`type octile`, `height H`, `width W`, `map`,
+ * then H rows of W characters; free: . G S; blocked: @ O T W). Errors:
+ * RSR_ERR_IO when the file cannot be read, RSR_ERR_PARSE with the line in
+ * rsr_last_error(). @since 0.1
+ */
+rsr_status rsr_map_load(const char *path, rsr_neighborhood nb, rsr_map **out);
+
+/** As rsr_map_load, from @p length bytes of text (need not be NUL-terminated). @since 0.1 */
+rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighborhood nb, rsr_map **out);
+
+/**
+ * Creates an independent copy of @p map, RSR structures and options
+ * included. @since 0.1
+ */
+rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out);
+
+/** Frees @p map. NULL is fine. No query may be running on it. @since 0.1 */
+void rsr_map_destroy(rsr_map *map);
+
+/** Width in cells, 0 for NULL. @since 0.1 */
+int32_t rsr_map_width(const rsr_map *map);
+/** Height in cells, 0 for NULL. @since 0.1 */
+int32_t rsr_map_height(const rsr_map *map);
+/** The map's neighbourhood; RSR_NEIGHBORHOOD_8 for NULL. @since 0.1 */
+rsr_neighborhood rsr_map_neighborhood(const rsr_map *map);
+/** 1 when (x, y) is blocked or outside the map (or map is NULL), 0 when free. @since 0.1 */
+int rsr_map_is_blocked(const rsr_map *map, int32_t x, int32_t y);
+
+/** @} */
+
+/**
+ * @defgroup rsr Preprocessing, options and map statistics
+ * @{
+ */
+
+/** Per-map switches, set with rsr_map_set_option. @since 0.1 */
+typedef enum rsr_option {
+    /** 1 (default): keep only perimeter cells with a neighbour in another rectangle. */
+    RSR_OPTION_PERIMETER_REDUCTION = 1,
+    /** 1 (default): inside a rectangle, skip macro edges a neighbour already offers. */
+    RSR_OPTION_ONLINE_PRUNING = 2,
+    /** 1 (default): merge rectangles that share a whole side after the greedy pass. */
+    RSR_OPTION_MERGE_RECTANGLES = 3
+} rsr_option;
+
+/**
+ * Builds the RSR structures (decomposition into empty rectangles and
+ * retained perimeter nodes). After it, rsr_find_path searches the reduced
+ * graph. Idempotent: a second call on an unchanged map does nothing.
+ * Exclusive access. On failure the map stays as it was. @since 0.1
+ */
+rsr_status rsr_preprocess(rsr_map *map);
+
+/** 1 when the map has RSR structures (rsr_preprocess succeeded), else 0. @since 0.1 */
+int rsr_map_is_preprocessed(const rsr_map *map);
+
+/**
+ * Sets option @p key to @p value (0 or 1). Takes effect at once: changing
+ * perimeter reduction or merging on a preprocessed map rebuilds what
+ * depends on it. Exclusive access. @since 0.1
+ */
+rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value);
+
+/** Reads option @p key into *value. @since 0.1 */
+rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
+
+/** Map statistics, read with rsr_map_get_stat. @since 0.1 */
+typedef enum rsr_map_stat {
+    RSR_MAP_STAT_FREE_CELLS = 1,   /**< free cells of the grid */
+    RSR_MAP_STAT_RECTANGLES = 2,   /**< rectangles of the decomposition (0 if not preprocessed) */
+    RSR_MAP_STAT_RETAINED = 3,     /**< retained perimeter nodes (0 if not preprocessed) */
+    RSR_MAP_STAT_MEMORY_BYTES = 4, /**< bytes the map holds, grid and RSR structures */
+    RSR_MAP_STAT_PREPROCESS_NS = 5 /**< wall time of the last full rsr_preprocess, in ns */
+} rsr_map_stat;
+
+/** Reads statistic @p key into *value. @since 0.1 */
+rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *value);
+
+/**
+ * Id of the rectangle holding (x, y), in [0, number of rectangle slots), or
+ * -1 when the cell is blocked, outside, or the map is not preprocessed.
+ * @since 0.1
+ */
+int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);
+
+/**
+ * Bounds of rectangle @p id: top-left cell and size. RSR_ERR_OUT_OF_BOUNDS
+ * for an id that names no rectangle. Ids are stable until the next update
+ * or preprocess; after updates some ids in the range may be unused.
+ * @since 0.1
+ */
+rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y,
+                             int32_t *width, int32_t *height);
+
+/** 1 when (x, y) is a retained node of the reduced graph, else 0. @since 0.1 */
+int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y);
+
+/** @} */
+
+/**
+ * @defgroup updates Dynamic maps
+ * @{
+ */
+
+/**
+ * Blocks (@p blocked nonzero) or frees one cell. On a preprocessed map it
+ * repairs the decomposition locally; later answers stay optimal. A cell
+ * already in the requested state is a no-op. Exclusive access: no query may
+ * run on this map during the call. On failure the map is unchanged.
+ * @since 0.1
+ */
+rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked);
+
+/**
+ * Sets a @p width x @p height block of cells at (x, y) at once from
+ * @p blocked (width*height bytes, row-major, nonzero = blocked); cheaper
+ * than the cells one by one. The whole block must lie inside the map.
+ * Exclusive access. On failure the map is unchanged. @since 0.1
+ */
+rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
+                             int32_t height, const uint8_t *blocked);
+
+/** @} */
+
+/**
+ * @defgroup queries Queries and paths
+ * @{
+ */
+
+/** An opaque path result plus reusable search scratch. @since 0.1 */
+typedef struct rsr_path rsr_path;
+
+/** Which search answers a query. @since 0.1 */
+typedef enum rsr_algorithm {
+    RSR_ALGORITHM_AUTO = 0,  /**< RSR on a preprocessed map, else A* */
+    RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
+    RSR_ALGORITHM_RSR = 2    /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
+} rsr_algorithm;
+
+/**
+ * Creates an empty path object. Reuse one per thread across queries: its
+ * scratch grows to the largest map it served and is then reused. Free with
+ * rsr_path_destroy. @since 0.1
+ */
+rsr_status rsr_path_create(rsr_path **out);
+
+/** Frees @p path. NULL is fine. @since 0.1 */
+void rsr_path_destroy(rsr_path *path);
+
+/**
+ * Finds an optimal path from (sx, sy) to (gx, gy) into @p path (replacing
+ * its previous result): RSR on a preprocessed map, A* otherwise. Errors:
+ * RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_BLOCKED, RSR_ERR_NO_PATH; after any
+ * failure the path is empty. Thread-safe on a shared map with one path per
+ * thread. @since 0.1
+ */
+rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                         rsr_path *path);
+
+/** As rsr_find_path with an explicit algorithm (for benchmarks and checks). @since 0.1 */
+rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                              int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+
+/** Cells on the path, start and goal included; 0 after a failure or for NULL. @since 0.1 */
+size_t rsr_path_size(const rsr_path *path);
+
+/**
+ * The path's cells, rsr_path_size() of them; NULL when empty. Owned by the
+ * path and valid until its next query or destruction. @since 0.1
+ */
+const rsr_point *rsr_path_points(const rsr_path *path);
+
+/** Cost of the path (1 per straight step, sqrt(2) per diagonal); 0 when empty. @since 0.1 */
+double rsr_path_cost(const rsr_path *path);
+
+/** Nodes the last query expanded (taken off the open list). @since 0.1 */
+uint64_t rsr_path_nodes_expanded(const rsr_path *path);
+
+/** Nodes the last query generated (pushed or improved on the open list). @since 0.1 */
+uint64_t rsr_path_nodes_generated(const rsr_path *path);
+
+/** @} */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RSR_H */

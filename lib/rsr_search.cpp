@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// A* over the reduced graph: retained perimeter cells joined by
+// inter-rectangle grid edges and macro edges, with the start and goal
+// inserted for this query only (in the scratch, never in the shared map).
+#include "decomposition.hpp"
+#include "macro_edges.hpp"
+#include "search.hpp"
+
+namespace rsr {
+
+rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
+                      RsrSearchOptions options, uint32_t start, uint32_t goal,
+                      SearchScratch &scratch, SearchResult &result) {
+    const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
+    const int32_t goal_rect = dec.rect_of[goal];
+    if (dec.rect_of[start] == goal_rect) {
+        // An empty rectangle holds a straight-line-optimal walk: no search.
+        result.points.clear();
+        result.points.push_back({grid.x_of(start), grid.y_of(start)});
+        append_walk(grid, eight, start, goal, result.points);
+        result.cost = grid_distance(gx - grid.x_of(start), gy - grid.y_of(start), eight);
+        result.expanded = 0;
+        result.generated = 0;
+        return RSR_OK;
+    }
+
+    scratch.begin(grid.cells());
+    NodeRecord *nodes = scratch.nodes.data();
+    const int32_t *rect_of = dec.rect_of.data();
+    const uint8_t *blocked = grid.blocked.data();
+    const uint32_t stride = uint32_t(grid.stride);
+    const uint32_t open_stamp = scratch.open_stamp, closed_stamp = scratch.closed_stamp;
+    uint64_t expanded = 0, generated = 1;
+
+    auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
+        NodeRecord &rec = nodes[v];
+        if (rec.stamp == closed_stamp) return;
+        if (rec.stamp == open_stamp && rec.g <= g) return;
+        rec.g = g;
+        rec.parent = parent;
+        rec.stamp = open_stamp;
+        scratch.open.push(g + grid_distance(vx - gx, vy - gy, eight), g, v);
+        ++generated;
+    };
+
+    nodes[start] = {0.0, start, open_stamp};
+    scratch.open.push(grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight), 0.0,
+                      start);
+    while (!scratch.open.empty()) {
+        const uint32_t u = scratch.open.pop().cell;
+        if (nodes[u].stamp == closed_stamp) continue;
+        nodes[u].stamp = closed_stamp;
+        ++expanded;
+        if (u == goal) {
+            result.expanded = expanded;
+            result.generated = generated;
+            build_path(grid, eight, start, goal, scratch, result);
+            return RSR_OK;
+        }
+        const double g = nodes[u].g;
+        const int32_t ux = grid.x_of(u), uy = grid.y_of(u);
+        const int32_t id = rect_of[u];
+
+        // Grid moves into other rectangles (only entrances have any).
+        auto cross = [&](uint32_t v) { return rect_of[v] >= 0 && rect_of[v] != id; };
+        if (cross(u - stride)) relax(u - stride, ux, uy - 1, g + 1.0, u);
+        if (cross(u + stride)) relax(u + stride, ux, uy + 1, g + 1.0, u);
+        if (cross(u - 1)) relax(u - 1, ux - 1, uy, g + 1.0, u);
+        if (cross(u + 1)) relax(u + 1, ux + 1, uy, g + 1.0, u);
+        if (eight) {
+            // Diagonals checked against the real grid: no corner cutting.
+            const bool n = !blocked[u - stride], s = !blocked[u + stride];
+            const bool w = !blocked[u - 1], e = !blocked[u + 1];
+            const double gd = g + kSqrt2;
+            if (n && w && cross(u - stride - 1)) relax(u - stride - 1, ux - 1, uy - 1, gd, u);
+            if (n && e && cross(u - stride + 1)) relax(u - stride + 1, ux + 1, uy - 1, gd, u);
+            if (s && w && cross(u + stride - 1)) relax(u + stride - 1, ux - 1, uy + 1, gd, u);
+            if (s && e && cross(u + stride + 1)) relax(u + stride + 1, ux + 1, uy + 1, gd, u);
+        }
+
+        // The goal, from every node of its rectangle; never pruned.
+        if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight), u);
+
+        // Macro edges. Online pruning: a node entered from inside its own
+        // rectangle only follows primary edges.
+        const bool all = u == start || rect_of[nodes[u].parent] != id || !options.online_pruning;
+        for_each_macro_edge(grid, dec, dec.rects[size_t(id)], ux, uy, eight,
+                            [&](int32_t x, int32_t y, bool primary) {
+                                if (!all && !primary) return;
+                                relax(grid.index(x, y), x, y,
+                                      g + grid_distance(x - ux, y - uy, eight), u);
+                            });
+    }
+    result.expanded = expanded;
+    result.generated = generated;
+    return RSR_ERR_NO_PATH;
+}
+
+} // namespace rsr

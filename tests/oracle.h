@@ -1,0 +1,46 @@
+/* SPDX-License-Identifier: MIT
+ * An independent reference for the tests: plain Dijkstra on a raw grid and a
+ * checker that a returned path is a legal walk of its reported cost. Shares
+ * no code with the library on purpose. */
+#ifndef RSR_TEST_ORACLE_H
+#define RSR_TEST_ORACLE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "rsr.h"
+
+#define ORACLE_UNREACHABLE (-1.0)
+
+/* Distances from (sx, sy) to every cell of a width x height grid (blocked:
+ * row-major, nonzero = blocked), under the Moving AI rules. dist receives
+ * width*height values, ORACLE_UNREACHABLE where there is no path. */
+void oracle_dijkstra(const uint8_t *blocked, int width, int height, int eight, int sx, int sy,
+                     double *dist);
+
+/* Checks points[0..n) is a legal walk from (sx, sy) to (gx, gy) whose
+ * step costs sum to cost (within 1e-6). Returns NULL when it is, else a
+ * static description of the first fault. */
+const char *oracle_check_walk(const uint8_t *blocked, int width, int height, int eight, int sx,
+                              int sy, int gx, int gy, const rsr_point *points, size_t n,
+                              double cost);
+
+/* A deterministic generator for the tests (xorshift64*). */
+typedef struct oracle_rng {
+    uint64_t state;
+} oracle_rng;
+uint32_t oracle_next(oracle_rng *rng);
+int oracle_below(oracle_rng *rng, int n); /* uniform in [0, n) */
+
+/* Fills a width x height grid with one of the map kinds below. */
+enum oracle_map_kind {
+    ORACLE_NOISE,    /* random obstacles, random density */
+    ORACLE_ROOMS,    /* walls on a lattice with doors */
+    ORACLE_DIAGONAL, /* diagonal walls with gaps */
+    ORACLE_OPEN,     /* almost empty */
+    ORACLE_MAZE,     /* 1-wide corridors */
+    ORACLE_KINDS
+};
+void oracle_fill(oracle_rng *rng, int kind, int width, int height, uint8_t *blocked);
+
+#endif
