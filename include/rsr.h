@@ -290,6 +290,26 @@ uint64_t rsr_path_nodes_expanded(const rsr_path *path);
 /** Nodes the last query generated (pushed or improved on the open list). @since 0.1 */
 uint64_t rsr_path_nodes_generated(const rsr_path *path);
 
+/** One query of a batch: start and goal cells. Frozen layout. @since 0.1 */
+typedef struct rsr_query {
+    int32_t sx, sy, gx, gy;
+} rsr_query;
+
+/**
+ * Answers @p n queries on @p map, spread over @p threads worker threads (0:
+ * one per hardware thread), each with its own scratch. statuses[i] receives
+ * the status of query i (as rsr_find_path would return it); costs[i], when
+ * @p costs is not NULL, its cost (0 on failure); paths[i], when @p paths is
+ * not NULL and paths[i] is not NULL, its full result. The paths must be
+ * distinct objects. Returns RSR_OK when the batch ran (each query has its
+ * own status), or an error for bad arguments (NULL map, queries or statuses
+ * with n > 0) or when threads could not be started. Thread-safe like
+ * rsr_find_path: the map must not change during the call. @since 0.1
+ */
+rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
+                          rsr_path *const *paths, double *costs, rsr_status *statuses,
+                          unsigned threads);
+
 /** @} */
 
 #ifdef __cplusplus

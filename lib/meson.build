@@ -1,5 +1,6 @@
 rsr_sources = files(
   'api.cpp',
+  'batch.cpp',
   'decomposition.cpp',
   'error.cpp',
   'parse.cpp',
@@ -15,7 +16,9 @@ rsr_cpp_args = cpp.get_supported_arguments('', '-Wshadow', '-Wconversion-null')
 
 # The internals as a static archive: the shared library takes all of it,
 # and white-box tests (tests/test-internal-*.c*) link it directly.
+thread_dep = dependency('threads')
 rsr_core = static_library('rsr-core', rsr_sources, version_h,
+  dependencies : thread_dep,
   include_directories : inc,
   cpp_args : rsr_cpp_args,
   gnu_symbol_visibility : 'hidden',
@@ -23,6 +26,7 @@ rsr_core = static_library('rsr-core', rsr_sources, version_h,
 
 librsr = shared_library('rsr',
   link_whole : rsr_core,
+  dependencies : thread_dep,
   version : rsr_soversion + '.0.0',
   soversion : rsr_soversion,
   gnu_symbol_visibility : 'hidden',

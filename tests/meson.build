@@ -11,3 +11,6 @@ foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
   test(name, exe, timeout : 900, suite : 'unit')
 endforeach
+
+subdir('internal')
+subdir('robust')

@@ -1,0 +1,1 @@
+# White-box tests of lib/ internals (owned by the core developer).

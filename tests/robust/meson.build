@@ -1,0 +1,1 @@
+# Robustness tests: concurrency, allocation failure, fuzz corpus replay.
