@@ -1,0 +1,616 @@
+# SPDX-License-Identifier: MIT
+"""Map and Path: the Python face of rsr_map and rsr_path."""
+import contextlib
+import ctypes
+import enum
+import operator
+import os
+import threading
+
+from . import _errors
+from . import _lib
+from ._errors import ClosedError, InvalidArgumentError, OutOfBoundsError, error_for
+
+try:  # NumPy is optional: arrays are accepted when it is there.
+    import numpy as _np
+except ImportError:  # pragma: no cover - depends on the machine
+    _np = None
+
+_INT32_MIN, _INT32_MAX = -(1 << 31), (1 << 31) - 1
+_UINT_MAX = (1 << 32) - 1
+
+
+class Algorithm(enum.IntEnum):
+    """rsr_algorithm: which search answers a query."""
+    AUTO = 0
+    ASTAR = 1
+    RSR = 2
+
+
+class Option(enum.IntEnum):
+    """rsr_option keys."""
+    PERIMETER_REDUCTION = 1
+    ONLINE_PRUNING = 2
+    MERGE_RECTANGLES = 3
+
+
+class Stat(enum.IntEnum):
+    """rsr_map_stat keys."""
+    FREE_CELLS = 1
+    RECTANGLES = 2
+    RETAINED = 3
+    MEMORY_BYTES = 4
+    PREPROCESS_NS = 5
+
+
+def _check(lib, status):
+    """Raises the exception for a failed status, with rsr_last_error()'s text."""
+    if status == _errors.OK:
+        return
+    detail = lib.rsr_last_error() or lib.rsr_status_string(status)
+    raise error_for(status, detail.decode("utf-8", "replace"))
+
+
+def _integer(value, what):
+    """operator.index, with an error that names the argument."""
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise TypeError("%s must be an integer, not %s" % (what, type(value).__name__)) from None
+
+
+def _int32(value, what, error=InvalidArgumentError):
+    """An integer that fits int32: ctypes would silently wrap a larger one."""
+    v = _integer(value, what)
+    if not _INT32_MIN <= v <= _INT32_MAX:
+        raise error("%s %d does not fit in 32 bits" % (what, v))
+    return v
+
+
+def _coord(value, what):
+    return _int32(value, what, OutOfBoundsError)
+
+
+def _point(value, what):
+    """(x, y) from any 2-sequence of integers."""
+    try:
+        x, y = value
+    except (TypeError, ValueError):
+        raise TypeError("%s must be an (x, y) pair, not %r" % (what, value)) from None
+    return _coord(x, what + " x"), _coord(y, what + " y")
+
+
+def _algorithm(value):
+    if isinstance(value, str):
+        try:
+            return Algorithm[value.upper()]
+        except KeyError:
+            raise InvalidArgumentError(
+                "unknown algorithm %r (use 'auto', 'astar' or 'rsr')" % value) from None
+    v = _integer(value, "algorithm")
+    try:
+        return Algorithm(v)
+    except ValueError:
+        raise InvalidArgumentError("unknown algorithm %d" % v) from None
+
+
+def _row_values(row, what):
+    out = bytearray(len(row))
+    for i, cell in enumerate(row):
+        out[i] = 1 if _integer(cell, what) else 0
+    return out
+
+
+def _grid_bytes(cells, width=None, height=None):
+    """Cells as row-major bytes (nonzero = blocked), with their width and height.
+
+    Accepts bytes-like objects (then width is needed), NumPy arrays (2-D, or
+    1-D with width), and sequences: of rows (each a sequence of cells) or flat.
+    """
+    if isinstance(cells, str):
+        raise TypeError("cells must be bytes, a sequence or an array, not str "
+                        "(use Map.parse for map text)")
+    if isinstance(cells, (bytes, bytearray, memoryview)):
+        data = bytes(memoryview(cells).cast("B")) if isinstance(cells, memoryview) else bytes(cells)
+        rows = None
+    elif _np is not None and isinstance(cells, _np.ndarray):
+        if cells.ndim not in (1, 2):
+            raise InvalidArgumentError("cells array must be 1-D or 2-D, not %d-D" % cells.ndim)
+        if cells.dtype.kind not in "biuf":
+            raise TypeError("cells array must hold numbers, not %s" % cells.dtype)
+        rows = cells.shape[0] if cells.ndim == 2 else None
+        if rows is not None and cells.shape[1] != (width if width is not None else cells.shape[1]):
+            raise InvalidArgumentError("cells array is %dx%d, expected width %d"
+                                       % (cells.shape[1], cells.shape[0], width))
+        if rows is not None:
+            width = cells.shape[1]
+        data = _np.ascontiguousarray(cells != 0, dtype=_np.uint8).tobytes()
+    else:
+        try:
+            seq = list(cells)
+        except TypeError:
+            raise TypeError("cells must be bytes, a sequence or an array, not %s"
+                            % type(cells).__name__) from None
+        nested = bool(seq) and not isinstance(seq[0], int) and hasattr(seq[0], "__len__")
+        if nested:
+            rows = len(seq)
+            widths = {len(r) if hasattr(r, "__len__") else -1 for r in seq}
+            if len(widths) != 1 or -1 in widths:
+                raise InvalidArgumentError("cells rows must all be sequences of the same length")
+            (w,) = widths
+            if width is not None and w != width:
+                raise InvalidArgumentError("cells rows have %d cells, expected %d" % (w, width))
+            width = w
+            data = b"".join(bytes(_row_values(r, "cell")) for r in seq)
+        else:
+            rows = None
+            data = bytes(_row_values(seq, "cell"))
+    if width is None or width <= 0:
+        raise InvalidArgumentError("a flat cells buffer needs a positive width")
+    if height is None:
+        height = rows if rows is not None else len(data) // width
+    if rows is not None and rows != height:
+        raise InvalidArgumentError("cells has %d rows, expected %d" % (rows, height))
+    if len(data) != width * height:
+        raise InvalidArgumentError("cells has %d values, expected %d x %d = %d"
+                                   % (len(data), width, height, width * height))
+    return data, width, height
+
+
+def _u8_pointer(data):
+    """A uint8_t * to the bytes of @data (kept alive by the caller)."""
+    return ctypes.cast(ctypes.c_char_p(data), ctypes.POINTER(ctypes.c_uint8))
+
+
+class Path(list):
+    """An optimal path: a list of (x, y) cells, start and goal included.
+
+    `cost` is its length (1 per straight step, sqrt(2) per diagonal),
+    `nodes_expanded` and `nodes_generated` what the search did. In the
+    results of Map.find_paths a failed query is an empty Path whose `error`
+    is the exception it would have raised (and `cost` is None).
+    """
+
+    def __init__(self, points=(), cost=0.0, nodes_expanded=0, nodes_generated=0, error=None):
+        super().__init__(points)
+        self.cost = cost
+        self.nodes_expanded = nodes_expanded
+        self.nodes_generated = nodes_generated
+        self.error = error
+
+    @property
+    def status(self):
+        """0 for a path, else the rsr_status of the failure."""
+        return self.error.status if self.error is not None else _errors.OK
+
+    def __repr__(self):
+        if self.error is not None:
+            return "Path(error=%r)" % (self.error,)
+        return "Path(%d cells, cost=%.6g)" % (len(self), self.cost)
+
+
+def _read_path(lib, handle, with_points=True):
+    n = lib.rsr_path_size(handle)
+    points = []
+    if with_points and n:
+        raw = lib.rsr_path_points(handle)
+        flat = list(ctypes.cast(raw, ctypes.POINTER(ctypes.c_int32 * (2 * n))).contents)
+        points = list(zip(flat[0::2], flat[1::2]))
+    return Path(points, lib.rsr_path_cost(handle), lib.rsr_path_nodes_expanded(handle),
+                lib.rsr_path_nodes_generated(handle))
+
+
+class _SharedExclusiveLock:
+    """Many readers or one writer: the contract of rsr.h in Python form.
+
+    Queries take a `const rsr_map *` and may run at once (ctypes releases the
+    GIL around each call); preprocess, updates, options and close need the
+    map alone. Not reentrant.
+    """
+
+    def __init__(self):
+        self._cond = threading.Condition(threading.Lock())
+        self._readers = 0
+        self._writer = False
+
+    @contextlib.contextmanager
+    def shared(self):
+        with self._cond:
+            while self._writer:
+                self._cond.wait()
+            self._readers += 1
+        try:
+            yield
+        finally:
+            with self._cond:
+                self._readers -= 1
+                if not self._readers:
+                    self._cond.notify_all()
+
+    @contextlib.contextmanager
+    def exclusive(self):
+        with self._cond:
+            while self._writer or self._readers:
+                self._cond.wait()
+            self._writer = True
+        try:
+            yield
+        finally:
+            with self._cond:
+                self._writer = False
+                self._cond.notify_all()
+
+
+class Map:
+    """A grid map (rsr_map), optionally preprocessed for RSR.
+
+    Map(width, height, cells=None, neighborhood=8): cells nonzero = blocked,
+    as bytes (row-major), a list of rows, a flat list or a NumPy array; None
+    makes every cell free. Also Map.from_file(path) and Map.parse(text).
+
+    The C map is freed by close(), at the end of a `with` block, or (as a
+    fallback) when the object is collected. Any use after close() raises
+    ClosedError. Queries from several threads may run at once; updates wait
+    for them to finish.
+    """
+
+    def __init__(self, width, height, cells=None, neighborhood=8):
+        w = _int32(width, "width")
+        h = _int32(height, "height")
+        nb = _integer(neighborhood, "neighborhood")
+        lib = _lib.lib()
+        data = None
+        if cells is not None:
+            data, _, _ = _grid_bytes(cells, w, h)
+        out = ctypes.c_void_p()
+        _check(lib, lib.rsr_map_create(w, h, _u8_pointer(data) if data else None, nb,
+                                       ctypes.byref(out)))
+        self._adopt(lib, out)
+
+    @classmethod
+    def from_file(cls, path, neighborhood=8):
+        """Loads a Moving AI .map file."""
+        raw = os.fsencode(os.fspath(path))
+        if b"\0" in raw:
+            raise InvalidArgumentError("path contains a NUL byte")
+        nb = _integer(neighborhood, "neighborhood")
+        lib = _lib.lib()
+        out = ctypes.c_void_p()
+        _check(lib, lib.rsr_map_load(raw, nb, ctypes.byref(out)))
+        return cls._wrap(lib, out)
+
+    @classmethod
+    def parse(cls, text, neighborhood=8):
+        """Parses Moving AI map text (str or bytes)."""
+        if isinstance(text, str):
+            text = text.encode("utf-8")
+        elif isinstance(text, (bytearray, memoryview)):
+            text = bytes(text)
+        elif not isinstance(text, bytes):
+            raise TypeError("text must be str or bytes, not %s" % type(text).__name__)
+        nb = _integer(neighborhood, "neighborhood")
+        lib = _lib.lib()
+        out = ctypes.c_void_p()
+        _check(lib, lib.rsr_map_parse(text, len(text), nb, ctypes.byref(out)))
+        return cls._wrap(lib, out)
+
+    @classmethod
+    def _wrap(cls, lib, handle):
+        self = cls.__new__(cls)
+        self._adopt(lib, handle)
+        return self
+
+    def _adopt(self, lib, handle):
+        self._lib = lib
+        self._handle = handle.value
+        self._lock = _SharedExclusiveLock()
+        self._scratch = []  # idle rsr_path handles, reused across queries
+
+    # -- lifetime -----------------------------------------------------------
+
+    def close(self):
+        """Frees the C map now. Idempotent; waits for running queries."""
+        if getattr(self, "_handle", None) is None:
+            return
+        with self._lock.exclusive():
+            self._free()
+
+    def _free(self):
+        handle, self._handle = self._handle, None
+        while self._scratch:
+            self._lib.rsr_path_destroy(self._scratch.pop())
+        if handle is not None:
+            self._lib.rsr_map_destroy(handle)
+
+    def __del__(self):
+        # No lock here: a collected map has no other users left.
+        if getattr(self, "_handle", None) is not None:
+            self._free()
+
+    def __enter__(self):
+        self._live()
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    @property
+    def closed(self):
+        return getattr(self, "_handle", None) is None
+
+    def _live(self):
+        if self._handle is None:
+            raise ClosedError("operation on a closed map")
+        return self._handle
+
+    @contextlib.contextmanager
+    def _reading(self):
+        with self._lock.shared():
+            yield self._live()
+
+    @contextlib.contextmanager
+    def _writing(self):
+        with self._lock.exclusive():
+            yield self._live()
+
+    def copy(self):
+        """An independent copy, RSR structures and options included."""
+        with self._reading() as h:
+            out = ctypes.c_void_p()
+            _check(self._lib, self._lib.rsr_map_copy(h, ctypes.byref(out)))
+        return type(self)._wrap(self._lib, out)
+
+    __copy__ = copy
+
+    def __deepcopy__(self, memo):
+        return self.copy()
+
+    def __repr__(self):
+        if self.closed:
+            return "<librsr.Map closed>"
+        return "<librsr.Map %dx%d, %d-neighbourhood%s>" % (
+            self.width, self.height, self.neighborhood,
+            ", preprocessed" if self.is_preprocessed else "")
+
+    # -- cells --------------------------------------------------------------
+
+    @property
+    def width(self):
+        with self._reading() as h:
+            return self._lib.rsr_map_width(h)
+
+    @property
+    def height(self):
+        with self._reading() as h:
+            return self._lib.rsr_map_height(h)
+
+    @property
+    def neighborhood(self):
+        with self._reading() as h:
+            return self._lib.rsr_map_neighborhood(h)
+
+    def _cell_key(self, key):
+        if not isinstance(key, tuple):
+            raise TypeError("index a map with map[x, y], not %r" % (key,))
+        return _point(key, "cell")
+
+    def _inside(self, h, x, y):
+        if not (0 <= x < self._lib.rsr_map_width(h) and 0 <= y < self._lib.rsr_map_height(h)):
+            raise OutOfBoundsError("(%d, %d) is outside the %dx%d map" % (
+                x, y, self._lib.rsr_map_width(h), self._lib.rsr_map_height(h)))
+
+    def __getitem__(self, key):
+        """map[x, y]: True when the cell is blocked."""
+        x, y = self._cell_key(key)
+        with self._reading() as h:
+            self._inside(h, x, y)
+            return bool(self._lib.rsr_map_is_blocked(h, x, y))
+
+    def __setitem__(self, key, blocked):
+        """map[x, y] = True blocks the cell, False frees it (rsr_update_cell)."""
+        x, y = self._cell_key(key)
+        flag = 1 if blocked else 0
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_update_cell(h, x, y, flag))
+
+    def update_region(self, x, y, cells, width=None):
+        """Sets a block of cells at (x, y) at once (rsr_update_region).
+
+        @cells as in Map(): rows (list of lists, 2-D array) give the size; a
+        flat buffer needs @width.
+        """
+        x, y = _coord(x, "x"), _coord(y, "y")
+        if width is not None:
+            width = _int32(width, "width")
+        data, w, h_ = _grid_bytes(cells, width)
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_update_region(h, x, y, w, h_, _u8_pointer(data)))
+
+    # -- RSR structures, options, statistics ----------------------------------
+
+    def preprocess(self):
+        """Builds the RSR decomposition; later queries search the reduced graph."""
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_preprocess(h))
+        return self
+
+    @property
+    def is_preprocessed(self):
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_is_preprocessed(h))
+
+    def get_option(self, key):
+        key = Option(_integer(key, "option"))
+        value = ctypes.c_int()
+        with self._reading() as h:
+            _check(self._lib, self._lib.rsr_map_get_option(h, key, ctypes.byref(value)))
+        return bool(value.value)
+
+    def set_option(self, key, value):
+        key = Option(_integer(key, "option"))
+        v = _integer(value, "option value")
+        if not -(1 << 31) <= v < (1 << 31):
+            raise InvalidArgumentError("option value %d is not 0 or 1" % v)
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_map_set_option(h, key, v))
+
+    def _option_property(key, doc):
+        return property(lambda self: self.get_option(key),
+                        lambda self, value: self.set_option(key, value), doc=doc)
+
+    perimeter_reduction = _option_property(
+        Option.PERIMETER_REDUCTION, "Keep only perimeter cells next to another rectangle.")
+    online_pruning = _option_property(
+        Option.ONLINE_PRUNING, "Skip macro edges a neighbour already offers.")
+    merge_rectangles = _option_property(
+        Option.MERGE_RECTANGLES, "Merge rectangles sharing a whole side.")
+    del _option_property
+
+    def get_stat(self, key):
+        key = Stat(_integer(key, "stat"))
+        value = ctypes.c_uint64()
+        with self._reading() as h:
+            _check(self._lib, self._lib.rsr_map_get_stat(h, key, ctypes.byref(value)))
+        return value.value
+
+    free_cells = property(lambda self: self.get_stat(Stat.FREE_CELLS), doc="Free cells.")
+    rectangle_count = property(lambda self: self.get_stat(Stat.RECTANGLES),
+                               doc="Rectangles of the decomposition (0 if not preprocessed).")
+    retained_count = property(lambda self: self.get_stat(Stat.RETAINED),
+                              doc="Retained perimeter nodes (0 if not preprocessed).")
+    memory_bytes = property(lambda self: self.get_stat(Stat.MEMORY_BYTES),
+                            doc="Bytes the map holds.")
+    preprocess_ns = property(lambda self: self.get_stat(Stat.PREPROCESS_NS),
+                             doc="Wall time of the last full preprocess, in ns.")
+
+    @property
+    def stats(self):
+        """Every statistic as a dict keyed by lower-case name."""
+        return {s.name.lower(): self.get_stat(s) for s in Stat}
+
+    def rectangle_at(self, x, y):
+        """Id of the rectangle holding (x, y), or None (blocked, outside, not preprocessed)."""
+        x, y = _coord(x, "x"), _coord(y, "y")
+        with self._reading() as h:
+            rid = self._lib.rsr_map_rectangle_at(h, x, y)
+        return None if rid < 0 else rid
+
+    def rectangle(self, rid):
+        """(x, y, width, height) of rectangle @rid."""
+        rid = _coord(rid, "rectangle id")
+        out = [ctypes.c_int32() for _ in range(4)]
+        with self._reading() as h:
+            _check(self._lib, self._lib.rsr_map_rectangle(h, rid, *map(ctypes.byref, out)))
+        return tuple(v.value for v in out)
+
+    def rectangles(self):
+        """{id: (x, y, width, height)} for every rectangle of the decomposition."""
+        with self._reading() as h:
+            return self._all_rectangles(h)
+
+    def _all_rectangles(self, h):
+        # Ids may have gaps after updates, so walk ids until every counted
+        # rectangle is found; a rectangle has at least one cell, which caps ids.
+        count = ctypes.c_uint64()
+        _check(self._lib, self._lib.rsr_map_get_stat(h, Stat.RECTANGLES, ctypes.byref(count)))
+        cap = self._lib.rsr_map_width(h) * self._lib.rsr_map_height(h)
+        out, box = {}, [ctypes.c_int32() for _ in range(4)]
+        rid = 0
+        while len(out) < count.value and rid < cap:
+            if self._lib.rsr_map_rectangle(h, rid, *map(ctypes.byref, box)) == _errors.OK:
+                out[rid] = tuple(v.value for v in box)
+            rid += 1
+        return out
+
+    def is_retained(self, x, y):
+        """True when (x, y) is a retained node of the reduced graph."""
+        x, y = _coord(x, "x"), _coord(y, "y")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_is_retained(h, x, y))
+
+    # -- queries ------------------------------------------------------------
+
+    def _take_scratch(self):
+        try:
+            return self._scratch.pop()  # list.pop is atomic under the GIL
+        except IndexError:
+            out = ctypes.c_void_p()
+            _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
+            return out.value
+
+    def find_path(self, start, goal, algorithm=Algorithm.AUTO):
+        """The optimal Path from @start to @goal, each an (x, y) pair.
+
+        @algorithm: "auto" (RSR when preprocessed, else A*), "astar" or "rsr".
+        Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError.
+        """
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        alg = _algorithm(algorithm)
+        with self._reading() as h:
+            scratch = self._take_scratch()
+            try:
+                _check(self._lib, self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
+                return _read_path(self._lib, scratch)
+            finally:
+                self._scratch.append(scratch)
+
+    def find_paths(self, queries, threads=0, points=False):
+        """Answers many queries at once over @threads C threads (0: one per core).
+
+        @queries: (start, goal) pairs or (sx, sy, gx, gy) tuples. Returns one
+        Path per query, failures included as empty Paths with `.error` set;
+        with points=False (cheaper) the Paths hold only cost and counters.
+        """
+        qs = [self._query(q) for q in queries]
+        threads = _integer(threads, "threads")
+        if not 0 <= threads <= _UINT_MAX:
+            raise InvalidArgumentError("threads must be between 0 and %d" % _UINT_MAX)
+        n = len(qs)
+        qarr = (_lib.Query * n)(*qs)
+        statuses = (ctypes.c_int * n)()
+        costs = (ctypes.c_double * n)()
+        with self._reading() as h:
+            paths = self._batch_paths(n) if points else None
+            try:
+                _check(self._lib, self._lib.rsr_find_paths(h, qarr, n, paths, costs, statuses,
+                                                           threads))
+                return [self._batch_result(paths, i, costs, statuses) for i in range(n)]
+            finally:
+                for p in paths or ():
+                    self._lib.rsr_path_destroy(p)
+
+    @staticmethod
+    def _query(q):
+        try:
+            items = tuple(q)
+        except TypeError:
+            raise TypeError("a query must be (start, goal) or (sx, sy, gx, gy), not %r"
+                            % (q,)) from None
+        if len(items) == 2:
+            items = _point(items[0], "start") + _point(items[1], "goal")
+        elif len(items) != 4:
+            raise TypeError("a query must be (start, goal) or (sx, sy, gx, gy), not %r" % (q,))
+        return _lib.Query(*(_coord(v, "query coordinate") for v in items))
+
+    def _batch_paths(self, n):
+        paths = (ctypes.c_void_p * n)()
+        try:
+            out = ctypes.c_void_p()
+            for i in range(n):
+                _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
+                paths[i] = out.value
+        except BaseException:
+            for p in paths:
+                self._lib.rsr_path_destroy(p)
+            raise
+        return paths
+
+    def _batch_result(self, paths, i, costs, statuses):
+        st = statuses[i]
+        if st != _errors.OK:
+            detail = self._lib.rsr_status_string(st).decode("utf-8", "replace")
+            return Path(cost=None, error=error_for(st, "query %d: %s" % (i, detail)))
+        if paths is not None:
+            return _read_path(self._lib, paths[i])
+        return Path(cost=costs[i])

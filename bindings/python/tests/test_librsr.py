@@ -1,0 +1,519 @@
+# SPDX-License-Identifier: MIT
+"""The Python binding against the real librsr: results, errors, lifetimes."""
+import copy
+import gc
+import math
+import os
+import random
+import subprocess
+import sys
+import threading
+
+import pytest
+
+import librsr
+from conftest import HERE, dijkstra, path_cost, read_grid
+
+try:
+    import numpy
+except ImportError:
+    numpy = None
+
+SMALL = """type octile
+height 4
+width 6
+map
+......
+.@@@@.
+.@....
+...@..
+"""
+
+
+def small_rows():
+    return [[0 if c == "." else 1 for c in line] for line in SMALL.split("\n")[4:8]]
+
+
+def random_rows(rng, w, h, density):
+    return [[1 if rng.random() < density else 0 for _ in range(w)] for _ in range(h)]
+
+
+def free_cells(rows):
+    return [(x, y) for y, row in enumerate(rows) for x, c in enumerate(row) if not c]
+
+
+def check_optimal(m, rows, eight, rng, sources=3, goals=25, algorithms=("auto", "astar")):
+    """Every path is legal and exactly as long as Dijkstra says (or absent)."""
+    cells = free_cells(rows)
+    for start in rng.sample(cells, min(sources, len(cells))):
+        dist = dijkstra(rows, start, eight)
+        for goal in rng.sample(cells, min(goals, len(cells))):
+            for alg in algorithms:
+                if goal not in dist:
+                    with pytest.raises(librsr.NoPathError):
+                        m.find_path(start, goal, algorithm=alg)
+                    continue
+                p = m.find_path(start, goal, algorithm=alg)
+                assert p[0] == start and p[-1] == goal
+                assert p.cost == pytest.approx(dist[goal], abs=1e-6)
+                assert path_cost(rows, p, eight) == pytest.approx(p.cost, abs=1e-6)
+
+
+# -- construction ------------------------------------------------------------
+
+def test_version():
+    assert librsr.version().count(".") == 2
+    major, minor, patch = map(int, librsr.version().split("."))
+    assert librsr.version_number() == major * 10000 + minor * 100 + patch
+    assert librsr.status_string(-5)
+    assert librsr.status_string(12345)  # unknown values still get a string
+
+
+def test_parse_and_load(map_path):
+    m = librsr.Map.parse(SMALL)
+    assert (m.width, m.height, m.neighborhood) == (6, 4, 8)
+    assert m[1, 1] and not m[0, 0]
+    assert librsr.Map.parse(SMALL.encode(), neighborhood=4).neighborhood == 4
+    with librsr.Map.from_file(map_path("den101d.map")) as d:
+        assert (d.width, d.height) == (73, 41)
+    w, h, rows = read_grid(map_path("den101d.map"))
+    with librsr.Map.from_file(os.fsencode(map_path("den101d.map"))) as d:
+        assert all(d[x, y] == bool(rows[y][x]) for y in range(h) for x in range(w))
+
+
+@pytest.mark.parametrize("kind", ["bytes", "bytearray", "memoryview", "rows", "flat",
+                                  "tuples", "numpy", "numpy-bool", "numpy-flat"])
+def test_create_from_cells(kind):
+    rows = small_rows()
+    flat = [c for r in rows for c in r]
+    if kind.startswith("numpy") and numpy is None:
+        pytest.skip("NumPy is not installed")
+    cells = {
+        "bytes": lambda: bytes(flat),
+        "bytearray": lambda: bytearray(flat),
+        "memoryview": lambda: memoryview(bytes(flat)),
+        "rows": lambda: rows,
+        "flat": lambda: flat,
+        "tuples": lambda: tuple(tuple(r) for r in rows),
+        "numpy": lambda: numpy.array(rows, dtype=numpy.int64) * 7,
+        "numpy-bool": lambda: numpy.array(rows, dtype=bool),
+        "numpy-flat": lambda: numpy.array(flat, dtype=numpy.uint8),
+    }[kind]()
+    with librsr.Map(6, 4, cells) as m:
+        assert [[int(m[x, y]) for x in range(6)] for y in range(4)] == rows
+        assert m.free_cells == len(free_cells(rows))
+
+
+def test_create_empty_and_4_neighborhood():
+    with librsr.Map(5, 3, neighborhood=4) as m:
+        assert m.free_cells == 15 and m.neighborhood == 4
+        assert m.find_path((0, 0), (4, 2)).cost == 6
+
+
+@pytest.mark.parametrize("cells, error", [
+    (b"\0" * 5, librsr.InvalidArgumentError),            # too short
+    ([[0] * 6] * 3, librsr.InvalidArgumentError),         # too few rows
+    ([[0] * 5] * 4, librsr.InvalidArgumentError),         # rows too short
+    ([[0] * 6, [0] * 5, [0] * 6, [0] * 6], librsr.InvalidArgumentError),  # ragged
+    ("......" * 4, TypeError),                            # text is not cells
+    ([["a"] * 6] * 4, TypeError),                         # not numbers
+    (42, TypeError),
+    (object(), TypeError),
+])
+def test_create_bad_cells(cells, error):
+    with pytest.raises(error):
+        librsr.Map(6, 4, cells)
+
+
+def test_create_bad_numpy():
+    if numpy is None:
+        pytest.skip("NumPy is not installed")
+    with pytest.raises(librsr.InvalidArgumentError):
+        librsr.Map(6, 4, numpy.zeros((4, 6, 1)))
+    with pytest.raises(librsr.InvalidArgumentError):
+        librsr.Map(6, 4, numpy.zeros((4, 5)))
+    with pytest.raises(TypeError):
+        librsr.Map(2, 1, numpy.array(["a", "b"]))
+
+
+@pytest.mark.parametrize("args, error", [
+    ((0, 4), librsr.InvalidArgumentError),
+    ((-3, 4), librsr.InvalidArgumentError),
+    ((70000, 4), librsr.InvalidArgumentError),        # over RSR_MAX_SIDE
+    ((1 << 40, 4), librsr.InvalidArgumentError),      # would wrap in ctypes
+    ((40000, 40000), librsr.InvalidArgumentError),    # over RSR_MAX_CELLS
+    ((4.0, 4), TypeError),
+    (("4", 4), TypeError),
+    ((None, 4), TypeError),
+])
+def test_create_bad_size(args, error):
+    with pytest.raises(error) as info:
+        librsr.Map(*args)
+    if error is librsr.InvalidArgumentError:
+        assert info.value.status == -1 and str(info.value)
+
+
+def test_bad_neighborhood():
+    with pytest.raises(librsr.InvalidArgumentError) as info:
+        librsr.Map(3, 3, neighborhood=6)
+    assert "6" in str(info.value)
+    with pytest.raises(TypeError):
+        librsr.Map(3, 3, neighborhood="eight")
+
+
+def test_parse_errors(tmp_path):
+    with pytest.raises(librsr.ParseError) as info:
+        librsr.Map.parse(SMALL.replace(".@....", ".@..."))
+    assert info.value.status == -6 and "line" in str(info.value)
+    assert isinstance(info.value, ValueError) and isinstance(info.value, librsr.RsrError)
+    with pytest.raises(librsr.ParseError):
+        librsr.Map.parse("")
+    with pytest.raises(TypeError):
+        librsr.Map.parse(12)
+    with pytest.raises(librsr.RsrIOError) as info:
+        librsr.Map.from_file(tmp_path / "missing.map")
+    assert info.value.status == -7 and isinstance(info.value, OSError)
+    assert "missing.map" in str(info.value)
+    with pytest.raises(librsr.InvalidArgumentError):
+        librsr.Map.from_file("bad\0name.map")
+    with pytest.raises(TypeError):
+        librsr.Map.from_file(3.5)
+
+
+# -- optimality -----------------------------------------------------------------
+
+def test_small_map_exact():
+    with librsr.Map.parse(SMALL) as m:
+        m.preprocess()
+        p = m.find_path((0, 3), (5, 0))
+        assert p[0] == (0, 3) and p[-1] == (5, 0)
+        assert p.cost == pytest.approx(dijkstra(small_rows(), (0, 3))[(5, 0)])
+        assert isinstance(p, list) and all(isinstance(c, tuple) for c in p)
+        assert p.nodes_expanded > 0 and p.nodes_generated >= p.nodes_expanded
+        assert m.find_path((2, 2), (2, 2)).cost == 0
+
+
+@pytest.mark.parametrize("name", ["den101d.map", "arena2.map"])
+def test_sample_maps_optimal(map_path, name):
+    path = map_path(name)
+    _, _, rows = read_grid(path)
+    with librsr.Map.from_file(path) as m:
+        m.preprocess()
+        assert m.is_preprocessed
+        check_optimal(m, rows, True, random.Random(name), sources=2, goals=30,
+                      algorithms=("auto", "rsr", "astar"))
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("eight", [True, False])
+def test_random_maps_optimal(seed, eight):
+    rng = random.Random(seed)
+    rows = random_rows(rng, 40, 30, 0.25 + 0.05 * seed)
+    with librsr.Map(40, 30, rows, neighborhood=8 if eight else 4) as m:
+        check_optimal(m, rows, eight, rng, algorithms=("astar",))
+        m.preprocess()
+        check_optimal(m, rows, eight, rng, algorithms=("auto", "rsr"))
+
+
+def test_options_keep_optimality():
+    rng = random.Random(7)
+    rows = random_rows(rng, 30, 30, 0.2)
+    with librsr.Map(30, 30, rows) as m:
+        m.preprocess()
+        assert m.perimeter_reduction and m.online_pruning and m.merge_rectangles
+        for name in ("perimeter_reduction", "online_pruning", "merge_rectangles"):
+            setattr(m, name, False)
+            assert getattr(m, name) is False
+            assert m.get_option(librsr.Option[name.upper()]) is False
+            check_optimal(m, rows, True, rng, sources=1, goals=15, algorithms=("rsr",))
+            setattr(m, name, True)
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.online_pruning = 2
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.online_pruning = 1 << 40
+        with pytest.raises(TypeError):
+            m.online_pruning = "yes"
+        with pytest.raises(ValueError):
+            m.get_option(99)
+
+
+def test_dynamic_updates_optimal():
+    rng = random.Random(11)
+    rows = random_rows(rng, 32, 24, 0.2)
+    with librsr.Map(32, 24, rows) as m:
+        m.preprocess()
+        for _ in range(20):
+            x, y = rng.randrange(32), rng.randrange(24)
+            rows[y][x] ^= 1
+            m[x, y] = rows[y][x]
+        block = [[1, 1, 1]]
+        m.update_region(5, 7, block)
+        rows[7][5:8] = [1, 1, 1]
+        m.update_region(10, 2, bytes([0, 1, 0, 1]), width=2)
+        rows[2][10:12] = [0, 1]
+        rows[3][10:12] = [0, 1]
+        if numpy is not None:
+            m.update_region(0, 20, numpy.zeros((2, 4)))
+            for yy in (20, 21):
+                rows[yy][0:4] = [0] * 4
+        assert all(m[x, y] == bool(rows[y][x]) for y in range(24) for x in range(32))
+        assert m.is_preprocessed
+        check_optimal(m, rows, True, rng, algorithms=("rsr",))
+
+
+def test_update_errors():
+    with librsr.Map(6, 4) as m:
+        with pytest.raises(librsr.OutOfBoundsError) as info:
+            m[6, 0] = True
+        assert info.value.status == -3 and "outside" in str(info.value)
+        with pytest.raises(IndexError):
+            m[-1, 0]
+        with pytest.raises(IndexError):
+            m[0, 1 << 33]
+        with pytest.raises(TypeError):
+            m[0]
+        with pytest.raises(TypeError):
+            m[0, 1, 2]
+        with pytest.raises(TypeError):
+            m["a", 1]
+        with pytest.raises(librsr.OutOfBoundsError):
+            m.update_region(4, 0, [[1, 1, 1]])
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.update_region(0, 0, b"\1\1\1")  # flat buffer without width
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.update_region(0, 0, b"\1\1\1", width=2)
+        with pytest.raises(TypeError):
+            m.update_region(0.5, 0, [[1]])
+        assert m.free_cells == 24  # nothing changed on failure
+
+
+# -- query errors -----------------------------------------------------------------
+
+def test_query_errors():
+    with librsr.Map.parse(SMALL) as m:
+        with pytest.raises(librsr.OutOfBoundsError) as info:
+            m.find_path((0, 0), (6, 0))
+        assert "goal" in str(info.value)
+        with pytest.raises(librsr.OutOfBoundsError):
+            m.find_path((-(1 << 40), 0), (1, 0))
+        with pytest.raises(librsr.BlockedError) as info:
+            m.find_path((1, 1), (0, 0))
+        assert info.value.status == -4 and "start" in str(info.value)
+        with pytest.raises(librsr.NotPreprocessedError):
+            m.find_path((0, 0), (5, 0), algorithm="rsr")
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_path((0, 0), (5, 0), algorithm="dijkstra")
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_path((0, 0), (5, 0), algorithm=7)
+        for bad in [(0,), (0, 0, 0), 5, None, ("a", 0), (0.5, 1)]:
+            with pytest.raises(TypeError):
+                m.find_path(bad, (0, 0))
+        m[0, 2] = True
+        m[1, 0] = True
+        with pytest.raises(librsr.NoPathError) as info:
+            m.find_path((0, 0), (5, 0))
+        assert info.value.status == -5 and isinstance(info.value, librsr.RsrError)
+
+
+# -- structures -------------------------------------------------------------------
+
+def test_rectangles_cover_free_cells(map_path):
+    _, _, rows = read_grid(map_path("den101d.map"))
+    with librsr.Map.from_file(map_path("den101d.map")) as m:
+        assert m.rectangle_at(20, 5) is None and m.rectangles() == {}
+        assert m.rectangle_count == 0 and m.retained_count == 0
+        m.preprocess()
+        rects = m.rectangles()
+        assert len(rects) == m.rectangle_count > 0
+        covered = {}
+        for rid, (x, y, w, h) in rects.items():
+            assert (x, y, w, h) == m.rectangle(rid)
+            for yy in range(y, y + h):
+                for xx in range(x, x + w):
+                    assert not rows[yy][xx] and (xx, yy) not in covered
+                    covered[(xx, yy)] = rid
+        assert set(covered) == set(free_cells(rows))
+        assert all(m.rectangle_at(x, y) == rid for (x, y), rid in covered.items())
+        retained = [c for c in covered if m.is_retained(*c)]
+        assert len(retained) == m.retained_count > 0
+        assert not m.is_retained(-1, 0) and m.rectangle_at(1 << 20, 0) is None
+        with pytest.raises(librsr.OutOfBoundsError):
+            m.rectangle(10 ** 6)
+        with pytest.raises(librsr.OutOfBoundsError):
+            m.rectangle(-1)
+        stats = m.stats
+        assert stats["free_cells"] == len(covered) and stats["memory_bytes"] > 0
+        assert m.preprocess_ns == stats["preprocess_ns"] > 0
+
+
+def test_copy_is_independent():
+    with librsr.Map.parse(SMALL) as m:
+        m.preprocess()
+        c = copy.copy(m)
+        d = copy.deepcopy(m)
+        with c, d:
+            c[0, 0] = True
+            assert not m[0, 0] and not d[0, 0] and c.is_preprocessed
+            m.close()
+            assert c.find_path((5, 0), (0, 3)).cost > 0
+
+
+# -- batches ----------------------------------------------------------------------
+
+def test_find_paths_matches_find_path(map_path):
+    rng = random.Random(3)
+    with librsr.Map.from_file(map_path("arena2.map")) as m:
+        m.preprocess()
+        cells = [(x, y) for y in range(m.height) for x in range(m.width) if not m[x, y]]
+        queries = [(rng.choice(cells), rng.choice(cells)) for _ in range(60)]
+        queries.append(((0, 0), cells[0]))        # blocked start
+        queries.append((cells[0], (999, 0)))      # outside
+        for threads in (0, 1, 3):
+            costs = m.find_paths(queries, threads=threads)
+            full = m.find_paths([(s[0], s[1], g[0], g[1]) for s, g in queries],
+                                threads=threads, points=True)
+            for (s, g), c, f in zip(queries[:-2], costs, full):
+                one = m.find_path(s, g)
+                assert c.status == 0 and c.cost == pytest.approx(one.cost) and c == []
+                assert f == one and f.cost == pytest.approx(one.cost)
+            assert isinstance(costs[-2].error, librsr.BlockedError) and costs[-2].cost is None
+            assert costs[-1].status == -3 and full[-1] == []
+        assert m.find_paths([]) == []
+        with pytest.raises(TypeError):
+            m.find_paths([(1, 2, 3)])
+        with pytest.raises(TypeError):
+            m.find_paths([5])
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_paths(queries, threads=-1)
+        with pytest.raises(TypeError):
+            m.find_paths(queries, threads=1.5)
+
+
+def test_threads_share_a_map(map_path):
+    """Queries from Python threads run at once while updates wait: no crash, right answers."""
+    with librsr.Map.from_file(map_path("den101d.map")) as m:
+        m.preprocess()
+        expected = m.find_path((10, 26), (60, 20)).cost
+        errors = []
+
+        def query():
+            try:
+                for _ in range(100):
+                    assert m.find_path((10, 26), (60, 20)).cost == pytest.approx(expected)
+            except Exception as e:  # collected for the main thread
+                errors.append(e)
+
+        def toggle():
+            for _ in range(50):
+                m[30, 30] = not m[30, 30]
+
+        workers = [threading.Thread(target=query) for _ in range(4)]
+        workers.append(threading.Thread(target=toggle))
+        for t in workers:
+            t.start()
+        for t in workers:
+            t.join()
+        assert not errors
+
+
+# -- lifetimes ------------------------------------------------------------------
+
+def test_closed_map_raises():
+    m = librsr.Map.parse(SMALL)
+    m.preprocess()
+    m.close()
+    m.close()  # idempotent
+    assert m.closed and "closed" in repr(m)
+    calls = [
+        lambda: m.width, lambda: m.height, lambda: m.neighborhood, lambda: m[0, 0],
+        lambda: m.__setitem__((0, 0), 1), lambda: m.preprocess(), lambda: m.find_path((0, 0), (1, 0)),
+        lambda: m.find_paths([((0, 0), (1, 0))]), lambda: m.update_region(0, 0, [[1]]),
+        lambda: m.copy(), lambda: m.stats, lambda: m.rectangles(), lambda: m.rectangle(0),
+        lambda: m.rectangle_at(0, 0), lambda: m.is_retained(0, 0), lambda: m.online_pruning,
+        lambda: setattr(m, "online_pruning", 0), lambda: m.is_preprocessed, lambda: m.__enter__(),
+    ]
+    for call in calls:
+        with pytest.raises(librsr.ClosedError):
+            call()
+    with pytest.raises(ValueError):
+        m.width
+
+
+def test_context_manager_closes():
+    with librsr.Map(4, 4) as m:
+        assert not m.closed
+    assert m.closed
+    with pytest.raises(librsr.ClosedError):
+        m.find_path((0, 0), (1, 1))
+    try:
+        with librsr.Map(4, 4) as m:
+            raise KeyError("boom")
+    except KeyError:
+        pass
+    assert m.closed
+
+
+def test_collected_maps_are_freed():
+    for _ in range(200):
+        m = librsr.Map(64, 64)
+        m.preprocess()
+        m.find_path((0, 0), (63, 63))
+        del m
+    gc.collect()
+
+
+def test_failed_construction_leaves_no_half_object():
+    with pytest.raises(librsr.ParseError):
+        librsr.Map.parse("type octile\nheight x\n")
+    gc.collect()
+
+
+# -- the library itself --------------------------------------------------------------
+
+def run_python(code, **env):
+    environment = dict(os.environ, PYTHONPATH=os.path.dirname(HERE))
+    environment.update(env)
+    return subprocess.run([sys.executable, "-c", code], env=environment,
+                          capture_output=True, text=True, timeout=60)
+
+
+def test_missing_library_is_a_clear_exception(tmp_path):
+    code = ("import librsr\n"
+            "try:\n"
+            "    librsr.Map(2, 2)\n"
+            "except librsr.LibraryNotFoundError as e:\n"
+            "    print('caught', isinstance(e, ImportError), e)\n")
+    r = run_python(code, RSR_LIBRARY=str(tmp_path / "librsr.so.1"))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("caught True") and "librsr.so.1" in r.stdout
+
+
+def test_load_library_explicit_path_and_wrong_library():
+    lib = os.environ.get("RSR_LIBRARY")
+    if not lib:
+        pytest.skip("RSR_LIBRARY is not set")
+    code = ("import librsr, ctypes.util\n"
+            "librsr.load_library(%r)\n"
+            "print(librsr.Map(3, 3).find_path((0, 0), (2, 2)).cost)\n"
+            "try:\n"
+            "    librsr.load_library(ctypes.util.find_library('m') or 'libm.so.6')\n"
+            "except librsr.LibraryNotFoundError as e:\n"
+            "    print('caught', e)\n") % lib
+    r = run_python(code, RSR_LIBRARY="/nonexistent/librsr.so.1")
+    assert r.returncode == 0, r.stderr
+    first, second = r.stdout.splitlines()
+    assert float(first) == pytest.approx(2 * math.sqrt(2))
+    assert second.startswith("caught") and "rsr_" in second
+
+
+def test_every_header_function_is_declared():
+    """The SIGNATURES table lists exactly the functions of include/rsr.h."""
+    import re
+    from librsr import _lib
+    header = os.environ.get("RSR_HEADER") or os.path.join(HERE, "..", "..", "..", "include", "rsr.h")
+    if not os.path.exists(header):
+        pytest.skip("include/rsr.h not found")
+    with open(header) as f:
+        text = f.read()
+    declared = set(re.findall(r"\b(rsr_\w+)\s*\(", text))
+    assert declared == set(_lib.SIGNATURES)
