@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// rsr path: one query on one map, printed with its statistics and cells.
+#include <cstdio>
+
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace tools {
+
+namespace {
+
+const char kPathHelp[] =
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar] [--no-pr] [--no-op]\n"
+    "\n"
+    "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
+    "(x is the column, y the row, (0, 0) the top-left cell) and prints its cost,\n"
+    "its length in cells, the nodes expanded, then one \"x y\" line per cell.\n"
+    "\n"
+    "  --4      4-connected moves only (default: 8-connected, no corner cutting)\n"
+    "  --astar  plain A* on the grid instead of RSR\n"
+    "  --no-pr  RSR without perimeter reduction\n"
+    "  --no-op  RSR without online pruning\n"
+    "\n"
+    "Exit status: 0 path found, 1 no path, 2 usage or input error.\n";
+
+} // namespace
+
+int cmd_path(int argc, char **argv) {
+    const Args args(argc, argv, {});
+    if (args.has("--help")) {
+        std::fputs(kPathHelp, stdout);
+        return kExitOk;
+    }
+    const std::string bad = args.unknown({"--4", "--astar", "--no-pr", "--no-op"});
+    if (!bad.empty()) return fail("path", "unknown option " + bad + " (see rsr path --help)");
+    const auto &pos = args.positional();
+    if (pos.size() != 5) return fail("path", "expected MAP SX SY GX GY (see rsr path --help)");
+    int32_t c[4];
+    for (int i = 0; i < 4; ++i)
+        if (!parse_int(pos[size_t(i) + 1], c[i]))
+            return fail("path", "'" + pos[size_t(i) + 1] + "' is not a coordinate");
+
+    const bool astar = args.has("--astar");
+    rsr_map *map = nullptr;
+    rsr_path *path = nullptr;
+    int rc = kExitOk;
+    const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
+    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("path", "cannot load map", true);
+    if (!astar && (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
+                   rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, !args.has("--no-op")) ||
+                   rsr_preprocess(map))) {
+        rc = fail("path", "cannot preprocess the map", true);
+    } else if (rsr_path_create(&path) != RSR_OK) {
+        rc = fail("path", "cannot create a path", true);
+    } else {
+        const uint64_t t0 = now_ns();
+        const rsr_status st = rsr_find_path_with(map, c[0], c[1], c[2], c[3],
+                                                 astar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR, path);
+        const double us = double(now_ns() - t0) / 1e3;
+        if (st == RSR_ERR_NO_PATH) {
+            std::printf("no path\nexpanded %llu\n",
+                        (unsigned long long)rsr_path_nodes_expanded(path));
+            rc = kExitMismatch;
+        } else if (st != RSR_OK) {
+            rc = fail("path", "query failed", true);
+        } else {
+            std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\npath\n",
+                        astar ? "A*" : "RSR", rsr_path_cost(path), rsr_path_size(path),
+                        (unsigned long long)rsr_path_nodes_expanded(path), us);
+            const rsr_point *p = rsr_path_points(path);
+            for (size_t i = 0; i < rsr_path_size(path); ++i) std::printf("%d %d\n", p[i].x, p[i].y);
+        }
+    }
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+    return rc;
+}
+
+} // namespace tools

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+// rsr scen: runs Moving AI scenario files, checks every published optimum
+// and prints per-map timings.
+#include <cmath>
+#include <cstdio>
+
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace tools {
+
+namespace {
+
+const char kScenHelp[] =
+    "usage: rsr scen FILE... [--4] [--astar] [--maps DIR] [--every N]\n"
+    "\n"
+    "Runs every row of the Moving AI .scen files FILE... and checks each answer:\n"
+    "8-connected against the published optimum (tolerance 5e-3), 4-connected\n"
+    "(no published optima) against librsr's plain A*. Prints one line per map.\n"
+    "A scenario's map is found by file name: in DIR with --maps, else in\n"
+    "../maps/ beside the scenario file, else beside it.\n"
+    "\n"
+    "  --4        4-connected moves only\n"
+    "  --astar    answer with plain A* instead of RSR\n"
+    "  --maps DIR folder holding the maps\n"
+    "  --every N  run rows 0, N, 2N, ... of each file only (default 1: all)\n"
+    "\n"
+    "Exit status: 0 all correct, 1 any wrong answer, 2 usage or input error.\n";
+
+constexpr double kTolerance = 5e-3;
+
+struct MapRun {
+    int checked = 0;
+    int wrong = 0;
+    double total_us = 0.0;
+    double max_us = 0.0;
+};
+
+// Answers one map's queries; prints each wrong answer to stderr.
+MapRun run_map(const rsr_map *map, const MapQueries &mq, bool astar, bool eight, rsr_path *path,
+               rsr_path *check) {
+    MapRun r;
+    const rsr_algorithm alg = astar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
+    for (const Query &q : mq.queries) {
+        const uint64_t t0 = now_ns();
+        const rsr_status st = rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, alg, path);
+        const double us = double(now_ns() - t0) / 1e3;
+        r.total_us += us;
+        if (us > r.max_us) r.max_us = us;
+        double want = q.optimum;
+        if (!eight && !astar &&
+            rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, RSR_ALGORITHM_ASTAR, check) == RSR_OK)
+            want = rsr_path_cost(check);
+        if (!eight && astar) continue; // nothing to compare with
+        ++r.checked;
+        const double got = st == RSR_OK ? rsr_path_cost(path) : -1.0;
+        if (st != RSR_OK || std::fabs(got - want) > kTolerance) {
+            ++r.wrong;
+            std::fprintf(stderr, "WRONG %s (%d, %d) -> (%d, %d): got %.6f (%s), expected %.6f\n",
+                         mq.map.c_str(), q.sx, q.sy, q.gx, q.gy, got, rsr_status_string(st), want);
+        }
+    }
+    return r;
+}
+
+} // namespace
+
+int cmd_scen(int argc, char **argv) {
+    const Args args(argc, argv, {"--maps", "--every"});
+    if (args.has("--help")) {
+        std::fputs(kScenHelp, stdout);
+        return kExitOk;
+    }
+    const std::string bad = args.unknown({"--4", "--astar", "--maps", "--every"});
+    if (!bad.empty()) return fail("scen", "unknown option " + bad + " (see rsr scen --help)");
+    if (args.positional().empty()) return fail("scen", "no scenario file (see rsr scen --help)");
+    bool ok = true;
+    const long every = args.get_long("--every", 1, ok);
+    if (!ok || every < 1) return fail("scen", "--every needs a positive integer");
+    const bool eight = !args.has("--4"), astar = args.has("--astar");
+    const rsr_neighborhood nb = eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
+
+    rsr_path *path = nullptr, *check = nullptr;
+    if (rsr_path_create(&path) != RSR_OK || rsr_path_create(&check) != RSR_OK) {
+        rsr_path_destroy(path);
+        return fail("scen", "cannot create a path", true);
+    }
+    std::printf("%-28s %7s %10s %10s %10s %7s\n", "map", "queries", "prep_ms", "avg_us", "max_us",
+                "wrong");
+    int rc = kExitOk, total = 0, wrong = 0;
+    for (const std::string &file : args.positional()) {
+        std::vector<MapQueries> maps;
+        std::string error;
+        if (!read_scenarios(file, int(every), maps, error)) {
+            rc = fail("scen", error);
+            break;
+        }
+        for (const MapQueries &mq : maps) {
+            const std::string map_path = resolve_map(file, mq.map, args.get("--maps", ""));
+            rsr_map *map = nullptr;
+            if (rsr_map_load(map_path.c_str(), nb, &map) != RSR_OK) {
+                rc = fail("scen", "cannot load " + map_path, true);
+                break;
+            }
+            const uint64_t t0 = now_ns();
+            if (!astar && rsr_preprocess(map) != RSR_OK) {
+                rsr_map_destroy(map);
+                rc = fail("scen", "cannot preprocess " + map_path, true);
+                break;
+            }
+            const double prep_ms = double(now_ns() - t0) / 1e6;
+            const MapRun r = run_map(map, mq, astar, eight, path, check);
+            rsr_map_destroy(map);
+            std::printf("%-28s %7zu %10.2f %10.1f %10.1f %7d\n", mq.map.c_str(), mq.queries.size(),
+                        prep_ms, mq.queries.empty() ? 0.0 : r.total_us / double(mq.queries.size()),
+                        r.max_us, r.wrong);
+            total += r.checked;
+            wrong += r.wrong;
+        }
+        if (rc != kExitOk) break;
+    }
+    rsr_path_destroy(path);
+    rsr_path_destroy(check);
+    if (rc != kExitOk) return rc;
+    std::printf("%d answers checked, %d wrong\n", total, wrong);
+    return wrong ? kExitMismatch : kExitOk;
+}
+
+} // namespace tools
