@@ -1,0 +1,354 @@
+/* SPDX-License-Identifier: MIT
+ * Fuzzes sequences of API calls on one small map. The input's first bytes
+ * make the map; every later byte group is one operation: preprocess, an
+ * option change, a cell or region update, a query, a batch, a copy, or an
+ * invariant check. A mirror grid tracks what the map must hold; every
+ * status is predicted, and every answer is compared with the test oracle's
+ * Dijkstra and walked cell by cell. Coordinates are drawn mostly near the
+ * map, sometimes far outside it (INT32_MIN and the like). */
+#include <stdint.h>
+#include <string.h>
+
+#include "fuzz-check.h"
+#include "oracle.h"
+#include "rsr.h"
+
+#define MAX_SIDE 16
+#define MAX_BATCH 8
+
+typedef struct input {
+    const uint8_t *p;
+    size_t n;
+} input;
+
+/* Past the end, every byte reads as 0, so short inputs stay meaningful. */
+static uint8_t take(input *in) {
+    if (in->n == 0) return 0;
+    --in->n;
+    return *in->p++;
+}
+
+typedef struct mirror {
+    int32_t w, h;
+    int eight;
+    uint8_t cells[MAX_SIDE * MAX_SIDE];
+    int preprocessed;
+    int options[4]; /* by rsr_option; [0] unused */
+} mirror;
+
+static int inside(const mirror *m, int64_t x, int64_t y) {
+    return x >= 0 && y >= 0 && x < m->w && y < m->h;
+}
+
+/* Mostly a coordinate in [-1, side], else one of the values that break
+ * careless arithmetic. */
+static int32_t coordinate(input *in, int32_t side) {
+    static const int32_t odd[] = {INT32_MIN, INT32_MAX, -2, -65536, 65535, 65536, INT32_MIN + 1,
+                                  INT32_MAX - 1};
+    const uint8_t b = take(in);
+    if (b < 256 - 8 * 4) return (int32_t)(b % (uint8_t)(side + 2)) - 1;
+    return odd[b % 8];
+}
+
+/* ------------------------------------------------------------------ queries */
+
+typedef struct query_case {
+    int32_t sx, sy, gx, gy;
+    int algorithm; /* may be out of the enum */
+} query_case;
+
+/* Statuses the library may answer without searching, as a bit set by -status. */
+static unsigned early_errors(const mirror *m, const query_case *q) {
+    unsigned set = 0;
+    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_RSR)
+        set |= 1u << -RSR_ERR_INVALID_ARGUMENT;
+    for (int end = 0; end < 2; ++end) {
+        const int32_t x = end ? q->gx : q->sx, y = end ? q->gy : q->sy;
+        if (!inside(m, x, y)) set |= 1u << -RSR_ERR_OUT_OF_BOUNDS;
+        else if (m->cells[y * m->w + x]) set |= 1u << -RSR_ERR_BLOCKED;
+    }
+    if (q->algorithm == RSR_ALGORITHM_RSR && !m->preprocessed)
+        set |= 1u << -RSR_ERR_NOT_PREPROCESSED;
+    return set;
+}
+
+/* Checks one answer: status st, and when the caller has them the cost and
+ * the path (NULL to skip). */
+static void check_answer(const mirror *m, const query_case *q, rsr_status st, int have_cost,
+                         double cost, const rsr_path *path) {
+    const unsigned early = early_errors(m, q);
+    if (path && st != RSR_OK) {
+        FUZZ_CHECK(rsr_path_size(path) == 0 && rsr_path_points(path) == NULL &&
+                       rsr_path_cost(path) == 0.0,
+                   "failed query (status %d) left a non-empty path", (int)st);
+    }
+    if (have_cost && st != RSR_OK) FUZZ_CHECK(cost == 0.0, "failed query has cost %g", cost);
+    if (early) {
+        FUZZ_CHECK(st < 0 && (early >> -st & 1u), "(%d,%d)->(%d,%d) alg %d: status %d, expected one of 0x%x",
+                   (int)q->sx, (int)q->sy, (int)q->gx, (int)q->gy, q->algorithm, (int)st, early);
+        return;
+    }
+    double dist[MAX_SIDE * MAX_SIDE];
+    oracle_dijkstra(m->cells, m->w, m->h, m->eight, q->sx, q->sy, dist);
+    const double best = dist[q->gy * m->w + q->gx];
+    if (best < 0) {
+        FUZZ_CHECK(st == RSR_ERR_NO_PATH, "(%d,%d)->(%d,%d) alg %d: status %d, expected no path",
+                   (int)q->sx, (int)q->sy, (int)q->gx, (int)q->gy, q->algorithm, (int)st);
+        return;
+    }
+    FUZZ_CHECK(st == RSR_OK, "(%d,%d)->(%d,%d) alg %d: status %d (%s), optimum %.6f", (int)q->sx,
+               (int)q->sy, (int)q->gx, (int)q->gy, q->algorithm, (int)st, rsr_last_error(), best);
+    if (path) {
+        cost = rsr_path_cost(path);
+        have_cost = 1;
+        const char *fault =
+            oracle_check_walk(m->cells, m->w, m->h, m->eight, q->sx, q->sy, q->gx, q->gy,
+                              rsr_path_points(path), rsr_path_size(path), cost);
+        FUZZ_CHECK(fault == NULL, "(%d,%d)->(%d,%d) alg %d: %s", (int)q->sx, (int)q->sy,
+                   (int)q->gx, (int)q->gy, q->algorithm, fault);
+    }
+    if (have_cost)
+        FUZZ_CHECK(cost > best - 1e-6 && cost < best + 1e-6,
+                   "(%d,%d)->(%d,%d) alg %d: cost %.6f, optimum %.6f", (int)q->sx, (int)q->sy,
+                   (int)q->gx, (int)q->gy, q->algorithm, cost, best);
+}
+
+static query_case read_query(input *in, const mirror *m) {
+    query_case q;
+    q.sx = coordinate(in, m->w);
+    q.sy = coordinate(in, m->h);
+    q.gx = coordinate(in, m->w);
+    q.gy = coordinate(in, m->h);
+    const uint8_t a = take(in) % 8;
+    q.algorithm = a < 6 ? a % 3 : (a == 6 ? 3 : -1);
+    return q;
+}
+
+static void op_query(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
+    const query_case q = read_query(in, m);
+    const rsr_status st = q.algorithm == RSR_ALGORITHM_AUTO && q.sx % 2 == 0
+                              ? rsr_find_path(map, q.sx, q.sy, q.gx, q.gy, path)
+                              : rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy,
+                                                   (rsr_algorithm)q.algorithm, path);
+    if (st != RSR_OK) FUZZ_CHECK(rsr_last_error()[0] != '\0', "status %d without a message", (int)st);
+    check_answer(m, &q, st, 0, 0.0, path);
+}
+
+/* A batch of AUTO queries; some with a path object, costs sometimes NULL. */
+static void op_batch(input *in, const mirror *m, const rsr_map *map) {
+    const uint8_t shape = take(in);
+    const size_t n = 1 + shape % MAX_BATCH;
+    const unsigned threads = (unsigned)(shape >> 3) % 4; /* 0: one per hardware thread */
+    const int want_costs = shape >> 5 & 1;
+    rsr_query queries[MAX_BATCH];
+    query_case cases[MAX_BATCH];
+    rsr_path *paths[MAX_BATCH] = {NULL};
+    double costs[MAX_BATCH];
+    rsr_status statuses[MAX_BATCH];
+    for (size_t i = 0; i < n; ++i) {
+        cases[i] = read_query(in, m);
+        cases[i].algorithm = RSR_ALGORITHM_AUTO;
+        queries[i] = (rsr_query){cases[i].sx, cases[i].sy, cases[i].gx, cases[i].gy};
+        if (take(in) & 1) FUZZ_CHECK(rsr_path_create(&paths[i]) == RSR_OK, "rsr_path_create");
+    }
+    const int with_paths = shape >> 6 & 1;
+    FUZZ_CHECK(rsr_find_paths(map, queries, n, with_paths ? paths : NULL,
+                              want_costs ? costs : NULL, statuses, threads) == RSR_OK,
+               "rsr_find_paths: %s", rsr_last_error());
+    for (size_t i = 0; i < n; ++i) {
+        check_answer(m, &cases[i], statuses[i], want_costs, want_costs ? costs[i] : 0.0,
+                     with_paths ? paths[i] : NULL);
+        rsr_path_destroy(paths[i]);
+    }
+}
+
+/* ------------------------------------------------------------------ changes */
+
+static void op_preprocess(mirror *m, rsr_map *map) {
+    FUZZ_CHECK(rsr_preprocess(map) == RSR_OK, "rsr_preprocess: %s", rsr_last_error());
+    m->preprocessed = 1;
+}
+
+static void op_option(input *in, mirror *m, rsr_map *map) {
+    const int key = take(in) % 5, value = take(in) % 3; /* keys 1..3 and values 0..1 are valid */
+    const rsr_status st = rsr_map_set_option(map, (rsr_option)key, value);
+    const int valid = key >= 1 && key <= 3 && value <= 1;
+    FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "set_option(%d, %d): status %d",
+               key, value, (int)st);
+    if (valid) m->options[key] = value;
+    for (int k = 1; k <= 3; ++k) {
+        int got = -1;
+        FUZZ_CHECK(rsr_map_get_option(map, (rsr_option)k, &got) == RSR_OK && got == m->options[k],
+                   "option %d reads %d, expected %d", k, got, m->options[k]);
+    }
+}
+
+static void op_update_cell(input *in, mirror *m, rsr_map *map) {
+    const int32_t x = coordinate(in, m->w), y = coordinate(in, m->h);
+    const int blocked = take(in) % 3; /* 2: any nonzero blocks */
+    const rsr_status st = rsr_update_cell(map, x, y, blocked);
+    if (!inside(m, x, y)) {
+        FUZZ_CHECK(st == RSR_ERR_OUT_OF_BOUNDS, "update_cell(%d, %d): status %d", (int)x, (int)y,
+                   (int)st);
+        return;
+    }
+    FUZZ_CHECK(st == RSR_OK, "update_cell(%d, %d): %s", (int)x, (int)y, rsr_last_error());
+    m->cells[y * m->w + x] = blocked != 0;
+}
+
+static void op_update_region(input *in, mirror *m, rsr_map *map) {
+    const int32_t x = coordinate(in, m->w), y = coordinate(in, m->h);
+    const int32_t rw = coordinate(in, m->w), rh = coordinate(in, m->h);
+    const int null_bytes = take(in) == 0xff;
+    /* Bytes for the block only when it is small enough to hold. */
+    uint8_t bytes[(MAX_SIDE + 1) * (MAX_SIDE + 1)];
+    const int fits = rw > 0 && rh > 0 && rw <= MAX_SIDE + 1 && rh <= MAX_SIDE + 1;
+    if (fits)
+        for (int32_t i = 0; i < rw * rh; ++i) bytes[i] = take(in) % 3;
+    if (!fits && !null_bytes && rw > 0 && rh > 0) return; /* would need a huge buffer */
+    const rsr_status st = rsr_update_region(map, x, y, rw, rh, null_bytes ? NULL : bytes);
+    rsr_status want = RSR_OK;
+    if (null_bytes || rw <= 0 || rh <= 0) want = RSR_ERR_INVALID_ARGUMENT;
+    else if (!inside(m, x, y) || !inside(m, (int64_t)x + rw - 1, (int64_t)y + rh - 1))
+        want = RSR_ERR_OUT_OF_BOUNDS;
+    FUZZ_CHECK(st == want, "update_region(%d, %d, %d, %d): status %d, expected %d (%s)", (int)x,
+               (int)y, (int)rw, (int)rh, (int)st, (int)want, rsr_last_error());
+    if (st != RSR_OK) return;
+    for (int32_t j = 0; j < rh; ++j)
+        for (int32_t i = 0; i < rw; ++i) m->cells[(y + j) * m->w + x + i] = bytes[j * rw + i] != 0;
+}
+
+/* ------------------------------------------------------------------ checks */
+
+/* The decomposition as the public API shows it: every free cell in exactly
+ * one live rectangle that contains it and holds only free cells; counts
+ * agree with the statistics. */
+static void op_invariants(const mirror *m, const rsr_map *map) {
+    uint64_t free_cells = 0, stat = 0;
+    for (int32_t i = 0; i < m->w * m->h; ++i) {
+        FUZZ_CHECK(rsr_map_is_blocked(map, i % m->w, i / m->w) == m->cells[i],
+                   "cell (%d, %d) blocked %d, mirror %d", (int)(i % m->w), (int)(i / m->w),
+                   rsr_map_is_blocked(map, i % m->w, i / m->w), m->cells[i]);
+        free_cells += !m->cells[i];
+    }
+    FUZZ_CHECK(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, &stat) == RSR_OK && stat == free_cells,
+               "free cells %llu, mirror %llu", (unsigned long long)stat,
+               (unsigned long long)free_cells);
+    FUZZ_CHECK(rsr_map_is_preprocessed(map) == m->preprocessed, "preprocessed flag %d",
+               rsr_map_is_preprocessed(map));
+    if (!m->preprocessed) return;
+    uint64_t retained = 0, rect_cells = 0, rects = 0;
+    for (int32_t y = 0; y < m->h; ++y)
+        for (int32_t x = 0; x < m->w; ++x) {
+            const int32_t id = rsr_map_rectangle_at(map, x, y);
+            retained += (uint64_t)rsr_map_is_retained(map, x, y);
+            if (m->cells[y * m->w + x]) {
+                FUZZ_CHECK(id == -1, "blocked (%d, %d) in rectangle %d", (int)x, (int)y, (int)id);
+                continue;
+            }
+            int32_t rx, ry, rw, rh;
+            FUZZ_CHECK(id >= 0 && rsr_map_rectangle(map, id, &rx, &ry, &rw, &rh) == RSR_OK,
+                       "free (%d, %d) has no live rectangle (id %d)", (int)x, (int)y, (int)id);
+            FUZZ_CHECK(x >= rx && y >= ry && x < rx + rw && y < ry + rh,
+                       "(%d, %d) outside its rectangle %d", (int)x, (int)y, (int)id);
+            if (x == rx && y == ry) { /* first cell: check the whole rectangle once */
+                ++rects;
+                rect_cells += (uint64_t)rw * (uint64_t)rh;
+                for (int32_t j = ry; j < ry + rh; ++j)
+                    for (int32_t i = rx; i < rx + rw; ++i)
+                        FUZZ_CHECK(inside(m, i, j) && rsr_map_rectangle_at(map, i, j) == id,
+                                   "rectangle %d does not own its cell (%d, %d)", (int)id, (int)i,
+                                   (int)j);
+            }
+        }
+    FUZZ_CHECK(rect_cells == free_cells, "rectangles cover %llu cells, %llu are free",
+               (unsigned long long)rect_cells, (unsigned long long)free_cells);
+    FUZZ_CHECK(rsr_map_get_stat(map, RSR_MAP_STAT_RECTANGLES, &stat) == RSR_OK && stat == rects,
+               "rectangle statistic %llu, counted %llu", (unsigned long long)stat,
+               (unsigned long long)rects);
+    FUZZ_CHECK(rsr_map_get_stat(map, RSR_MAP_STAT_RETAINED, &stat) == RSR_OK && stat == retained,
+               "retained statistic %llu, counted %llu", (unsigned long long)stat,
+               (unsigned long long)retained);
+    int32_t x, y, w, h;
+    FUZZ_CHECK(rsr_map_rectangle(map, -1, &x, &y, &w, &h) == RSR_ERR_OUT_OF_BOUNDS &&
+                   rsr_map_rectangle(map, INT32_MAX, &x, &y, &w, &h) == RSR_ERR_OUT_OF_BOUNDS,
+               "rsr_map_rectangle accepts a bad id");
+}
+
+/* A copy answers like the original, and changing it leaves the original alone. */
+static void op_copy(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
+    rsr_map *copy;
+    FUZZ_CHECK(rsr_map_copy(map, &copy) == RSR_OK, "rsr_map_copy: %s", rsr_last_error());
+    mirror changed = *m;
+    op_update_cell(in, &changed, copy);
+    op_invariants(&changed, copy);
+    const query_case q = read_query(in, m);
+    check_answer(&changed, &q,
+                 rsr_find_path_with(copy, q.sx, q.sy, q.gx, q.gy, (rsr_algorithm)q.algorithm, path),
+                 0, 0.0, path);
+    rsr_map_destroy(copy);
+    op_invariants(m, map);
+}
+
+/* Bad sizes must be refused at once, without allocating for them. */
+static void op_bad_create(input *in) {
+    static const int32_t sides[] = {0, -1, INT32_MIN, RSR_MAX_SIDE + 1, INT32_MAX, RSR_MAX_SIDE};
+    const uint8_t b = take(in);
+    const int32_t w = sides[b % 6], h = sides[(b / 6) % 6];
+    const int nb = b & 0x80 ? 6 : RSR_NEIGHBORHOOD_8;
+    const int ok_side_w = w > 0 && w <= RSR_MAX_SIDE, ok_side_h = h > 0 && h <= RSR_MAX_SIDE;
+    /* Only RSR_MAX_SIDE x RSR_MAX_SIDE is valid per side yet too many cells. */
+    FUZZ_CHECK(!(ok_side_w && ok_side_h) || (int64_t)w * h > RSR_MAX_CELLS, "table holds a valid size");
+    rsr_map *map = (rsr_map *)&map;
+    const rsr_status st = rsr_map_create(w, h, NULL, (rsr_neighborhood)nb, &map);
+    FUZZ_CHECK(st == RSR_ERR_INVALID_ARGUMENT && map == NULL, "create(%d, %d, nb %d): status %d",
+               (int)w, (int)h, nb, (int)st);
+}
+
+/* ------------------------------------------------------------------ driver */
+
+static rsr_map *make_map(input *in, mirror *m) {
+    const uint8_t shape = take(in);
+    memset(m, 0, sizeof *m);
+    m->w = 1 + shape % MAX_SIDE;
+    m->h = 1 + take(in) % MAX_SIDE;
+    m->eight = !(shape & 0x80);
+    m->options[1] = m->options[2] = m->options[3] = 1;
+    const int all_free = (shape & 0x70) == 0x70;
+    uint8_t bits = 0;
+    for (int32_t i = 0; i < m->w * m->h; ++i) {
+        if (i % 8 == 0) bits = take(in);
+        m->cells[i] = all_free ? 0 : bits >> (i % 8) & 1;
+    }
+    rsr_map *map = NULL;
+    FUZZ_CHECK(rsr_map_create(m->w, m->h, all_free ? NULL : m->cells,
+                              m->eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map) == RSR_OK,
+               "rsr_map_create: %s", rsr_last_error());
+    return map;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    input in = {data, size};
+    mirror m;
+    rsr_map *map = make_map(&in, &m);
+    rsr_path *path;
+    FUZZ_CHECK(rsr_path_create(&path) == RSR_OK, "rsr_path_create");
+    /* Bounded so that a long input cannot time out the fuzzer. */
+    for (int ops = 0; in.n > 0 && ops < 256; ++ops) {
+        switch (take(&in) % 12) {
+        case 0: op_preprocess(&m, map); break;
+        case 1: op_option(&in, &m, map); break;
+        case 2: op_update_cell(&in, &m, map); break;
+        case 3: op_update_region(&in, &m, map); break;
+        case 4: case 5: case 6: op_query(&in, &m, map, path); break;
+        case 7: op_batch(&in, &m, map); break;
+        case 8: op_copy(&in, &m, map, path); break;
+        case 9: op_bad_create(&in); break;
+        default: op_invariants(&m, map); break;
+        }
+    }
+    op_invariants(&m, map);
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+    return 0;
+}
