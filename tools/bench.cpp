@@ -38,8 +38,9 @@ const char kBenchHelp[] =
     "  --data DIR        benchmark data (default $RSR_DATA, else " RSR_DEFAULT_DATA ")\n"
     "  --sets A,B,...    sets: dao bg512 rooms random mazes (Moving AI),\n"
     "                    adaptive-depth bgmaps rooms256 (the paper's); NAME:xK\n"
-    "                    scales that set by K with fresh instances\n"
-    "                    (default: all eight, plus the paper's three at x3)\n"
+    "                    scales that set by K with fresh instances, NAME/M\n"
+    "                    keeps every Mth map of it (default: all eight, plus\n"
+    "                    the paper's three at x3)\n"
     "  --scale K         scale every set without its own :xK (default 1)\n"
     "  --every N         Moving AI scenario rows: every Nth (default 20)\n"
     "  --instances N     generated instances per map (default 100)\n"
@@ -92,7 +93,7 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     opts.out = args.get("--out", "");
     opts.quick = args.has("--quick");
     if (opts.quick) {
-        opts.every = 400;
+        opts.every = 100;
         opts.scales = {1, 2};
     }
     bool ok = true;
@@ -141,20 +142,32 @@ BenchOptions with_defaults(BenchOptions opts, int instances, int max_maps, int t
 bool find_set(const BenchOptions &opts, const std::string &spec, BenchSet &set,
               std::string &error) {
     set = BenchSet{};
-    set.name = spec;
-    set.base = spec;
     set.scale = opts.scale;
-    const size_t colon = spec.find(":x");
+    set.maps_every = opts.maps_every;
+    std::string name = spec;
+    const size_t slash = name.find('/');
+    if (slash != std::string::npos) {
+        int32_t m = 0;
+        if (!parse_int(name.substr(slash + 1), m) || m < 1) {
+            error = "set '" + spec + "': the map stride after / must be a positive integer";
+            return false;
+        }
+        set.maps_every = m;
+        name = name.substr(0, slash);
+    }
+    set.name = name;
+    set.base = name;
+    const size_t colon = name.find(":x");
     if (colon != std::string::npos) {
-        set.base = spec.substr(0, colon);
+        set.base = name.substr(0, colon);
         int32_t k = 0;
-        if (!parse_int(spec.substr(colon + 2), k) || k < 1 || k > 64) {
+        if (!parse_int(name.substr(colon + 2), k) || k < 1 || k > 64) {
             error = "set '" + spec + "': the scale after :x must be 1 to 64";
             return false;
         }
         set.scale = k;
     } else if (set.scale > 1) {
-        set.name = spec + ":x" + std::to_string(set.scale);
+        set.name = name + ":x" + std::to_string(set.scale);
     }
     const std::string &b = set.base;
     if (b == "dao" || b == "bg512" || b == "rooms" || b == "random" || b == "mazes") {
@@ -197,7 +210,7 @@ bool set_jobs(const BenchOptions &opts, const BenchSet &set, std::vector<MapJob>
                 all.push_back({mq.map, set.maps_dir + "/" + mq.map, std::move(mq.queries)});
         }
     }
-    for (size_t i = 0; i < all.size(); i += size_t(opts.maps_every)) {
+    for (size_t i = 0; i < all.size(); i += size_t(set.maps_every)) {
         if (opts.max_maps > 0 && jobs.size() >= size_t(opts.max_maps)) break;
         jobs.push_back(std::move(all[i]));
     }

@@ -37,6 +37,7 @@ struct BenchSet {
     std::string name;  // as on the command line, e.g. "bgmaps:x3"
     std::string base;  // "bgmaps"
     int scale = 1;
+    int maps_every = 1; // from "NAME/M", else --maps-every
     SetKind kind = SetKind::Generated;
     std::string maps_dir;
     std::string scen_dir;
@@ -52,7 +53,7 @@ struct MapJob {
 // `opts` with the mode's defaults in place of the options left at 0.
 BenchOptions with_defaults(BenchOptions opts, int instances, int max_maps, int toggles = 0);
 
-// Resolves "name" or "name:xK" to a set under opts.data; false with `error`.
+// Resolves "name", "name:xK", "name/M" or "name:xK/M" (every Mth map) to a set under opts.data; false with `error`.
 bool find_set(const BenchOptions &opts, const std::string &spec, BenchSet &set, std::string &error);
 // The maps of a set after --maps-every / --max-maps, with scenario rows
 // after --every; false with `error`.
