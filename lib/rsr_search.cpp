@@ -29,26 +29,17 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
     const int32_t *rect_of = dec.rect_of.data();
     const uint8_t *blocked = grid.blocked.data();
     const uint32_t stride = uint32_t(grid.stride);
-    const uint32_t open_stamp = scratch.open_stamp, closed_stamp = scratch.closed_stamp;
+    const uint32_t closed_stamp = scratch.closed_stamp;
     uint64_t expanded = 0, generated = 1;
 
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
-        NodeRecord &rec = nodes[v];
-        if (rec.stamp == closed_stamp) return;
-        if (rec.stamp == open_stamp && rec.g <= g) return;
-        rec.g = g;
-        rec.parent = parent;
-        rec.stamp = open_stamp;
-        scratch.open.push(g + grid_distance(vx - gx, vy - gy, eight), g, v);
-        ++generated;
+        generated += scratch.relax(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
     };
 
-    nodes[start] = {0.0, start, open_stamp};
-    scratch.open.push(grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight), 0.0,
-                      start);
+    scratch.relax(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
+                  start);
     while (!scratch.open.empty()) {
-        const uint32_t u = scratch.open.pop().cell;
-        if (nodes[u].stamp == closed_stamp) continue;
+        const uint32_t u = scratch.open.pop(nodes);
         nodes[u].stamp = closed_stamp;
         ++expanded;
         if (u == goal) {

@@ -8,40 +8,56 @@
 
 namespace rsr {
 
-void OpenList::push(double f, double g, uint32_t cell) {
-    heap_.push_back({f, g, cell});
-    size_t i = heap_.size() - 1;
-    Entry e = heap_[i];
+void OpenList::sift_up(NodeRecord *nodes, size_t i, Entry e) {
     while (i > 0) {
-        size_t parent = (i - 1) / 2;
+        const size_t parent = (i - 1) / 4;
         if (!before(e, heap_[parent])) break;
         heap_[i] = heap_[parent];
+        nodes[heap_[i].cell].heap_pos = uint32_t(i);
         i = parent;
     }
     heap_[i] = e;
+    nodes[e.cell].heap_pos = uint32_t(i);
 }
 
-OpenList::Entry OpenList::pop() {
-    Entry top = heap_[0];
-    Entry last = heap_.back();
+void OpenList::push(NodeRecord *nodes, uint32_t, bool was_open, double f, double g,
+                    uint32_t cell) {
+    const Entry e{f, float(g), cell};
+    if (was_open) {
+        // A lower g means a lower f (h is fixed): the entry can only rise.
+        sift_up(nodes, nodes[cell].heap_pos, e);
+        return;
+    }
+    heap_.push_back(e);
+    sift_up(nodes, heap_.size() - 1, e);
+}
+
+uint32_t OpenList::pop(NodeRecord *nodes) {
+    const uint32_t top = heap_[0].cell;
+    const Entry last = heap_.back();
     heap_.pop_back();
-    size_t n = heap_.size();
+    const size_t n = heap_.size();
     if (n == 0) return top;
     size_t i = 0;
     for (;;) {
-        size_t child = 2 * i + 1;
-        if (child >= n) break;
-        if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
-        if (!before(heap_[child], last)) break;
-        heap_[i] = heap_[child];
-        i = child;
+        const size_t first = 4 * i + 1;
+        if (first >= n) break;
+        size_t best = first;
+        const size_t end = first + 4 < n ? first + 4 : n;
+        for (size_t c = first + 1; c < end; ++c)
+            if (before(heap_[c], heap_[best])) best = c;
+        if (!before(heap_[best], last)) break;
+        heap_[i] = heap_[best];
+        nodes[heap_[i].cell].heap_pos = uint32_t(i);
+        i = best;
     }
     heap_[i] = last;
+    nodes[last.cell].heap_pos = uint32_t(i);
     return top;
 }
 
 void SearchScratch::begin(size_t cells) {
-    if (nodes.size() < cells) nodes.resize(cells, NodeRecord{0.0, 0, 0});
+    if (nodes.size() < cells) nodes.resize(cells, NodeRecord{0.0, 0, 0, 0});
     // Stamps advance by two per search; on wrap-around, forget everything.
     if (closed_stamp >= UINT32_MAX - 2) {
         for (NodeRecord &n : nodes) n.stamp = 0;
@@ -98,27 +114,17 @@ rsr_status astar_search(const Grid &grid, bool eight, uint32_t start, uint32_t g
     const uint8_t *blocked = grid.blocked.data();
     const int32_t stride = grid.stride;
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    const uint32_t open_stamp = scratch.open_stamp, closed_stamp = scratch.closed_stamp;
+    const uint32_t closed_stamp = scratch.closed_stamp;
     uint64_t expanded = 0, generated = 1;
 
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
-        NodeRecord &r = nodes[v];
-        if (r.stamp == closed_stamp) return;
-        if (r.stamp == open_stamp && r.g <= g) return;
-        r.g = g;
-        r.parent = parent;
-        r.stamp = open_stamp;
-        scratch.open.push(g + grid_distance(vx - gx, vy - gy, eight), g, v);
-        ++generated;
+        generated += scratch.relax(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
     };
 
-    nodes[start] = {0.0, start, open_stamp};
-    scratch.open.push(grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight), 0.0,
-                      start);
+    scratch.relax(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
+                  start);
     while (!scratch.open.empty()) {
-        OpenList::Entry e = scratch.open.pop();
-        const uint32_t u = e.cell;
-        if (nodes[u].stamp == closed_stamp) continue;
+        const uint32_t u = scratch.open.pop(nodes);
         nodes[u].stamp = closed_stamp;
         ++expanded;
         if (u == goal) {

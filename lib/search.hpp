@@ -19,28 +19,34 @@ struct NodeRecord {
     double g;
     uint32_t parent;
     uint32_t stamp;
+    uint32_t heap_pos; // index in the open list while open
 };
 
-// Binary min-heap on f with lazy deletion: an improved node is pushed again
-// and its stale entry is skipped when popped (the node is closed by then).
+// Indexed 4-ary min-heap of open cells on f, with decrease-key: the heap
+// holds each open cell once, so it stays as small as the search frontier.
 // Ties on f go to the larger g, the deeper node, which on grids avoids
-// expanding whole plateaus of equal f.
+// expanding whole plateaus of equal f; g is a float here because it only
+// breaks ties. 16-byte entries: the four children compared at each level
+// share one cache line.
 class OpenList {
 public:
     struct Entry {
         double f;
-        double g;
+        float g;
         uint32_t cell;
     };
     void clear() { heap_.clear(); }
     bool empty() const { return heap_.empty(); }
-    void push(double f, double g, uint32_t cell);
-    Entry pop();
+    // Inserts cell, or lowers its key if it is already in the heap.
+    void push(NodeRecord *nodes, uint32_t open_stamp, bool was_open, double f, double g,
+              uint32_t cell);
+    uint32_t pop(NodeRecord *nodes);
 
 private:
     static bool before(const Entry &a, const Entry &b) {
         return a.f < b.f || (a.f == b.f && a.g > b.g);
     }
+    void sift_up(NodeRecord *nodes, size_t i, Entry e);
     std::vector<Entry> heap_;
 };
 
@@ -53,6 +59,20 @@ struct SearchScratch {
     // Prepares for a search over `cells` cells: grows the array only when a
     // larger map comes along, otherwise just advances the stamps.
     void begin(size_t cells);
+
+    // Records g and parent for cell v and puts it on the open list with
+    // priority g + h, unless it is closed or already has g at most this.
+    // Returns whether it did.
+    bool relax(uint32_t v, double g, double h, uint32_t parent) {
+        NodeRecord &r = nodes[v];
+        const bool was_open = r.stamp == open_stamp;
+        if (r.stamp == closed_stamp || (was_open && r.g <= g)) return false;
+        r.g = g;
+        r.parent = parent;
+        r.stamp = open_stamp;
+        open.push(nodes.data(), open_stamp, was_open, g + h, g, v);
+        return true;
+    }
 };
 
 struct SearchResult {

@@ -1,1 +1,10 @@
-# White-box tests of lib/ internals (owned by the core developer).
+# White-box tests of lib/ internals: they link the static core directly.
+internal_tests = {
+  'macro-edges' : 'test-macro-edges.cpp',
+}
+foreach name, src : internal_tests
+  exe = executable('test-internal-' + name, src,
+                   include_directories : include_directories('..'),
+                   dependencies : [rsr_core_dep, check_dep])
+  test('internal-' + name, exe, timeout : 600, suite : 'unit')
+endforeach
