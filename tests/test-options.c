@@ -1,0 +1,299 @@
+/* SPDX-License-Identifier: MIT
+ * Preprocessing, options and map statistics: the setters and getters with
+ * their error paths, the rectangle and retained-node accessors, and the
+ * invariants of a decomposition read through the public API: every free
+ * cell in exactly one live rectangle, rectangles free and disjoint, retained
+ * cells on their rectangle's perimeter. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check-main.h"
+#include "oracle.h"
+#include "rsr.h"
+
+static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING,
+                                     RSR_OPTION_MERGE_RECTANGLES};
+
+static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb) {
+    rsr_map *map = NULL;
+    ck_assert_int_eq(rsr_map_create(w, h, b, nb, &map), RSR_OK);
+    return map;
+}
+
+static uint64_t map_stat(const rsr_map *map, rsr_map_stat key) {
+    uint64_t v = 12345;
+    ck_assert_int_eq(rsr_map_get_stat(map, key, &v), RSR_OK);
+    return v;
+}
+
+START_TEST(option_defaults_and_round_trip) {
+    rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
+    for (size_t i = 0; i < 3; ++i) {
+        int v = -1;
+        ck_assert_int_eq(rsr_map_get_option(map, options[i], &v), RSR_OK);
+        ck_assert_int_eq(v, 1);
+    }
+    for (int pre = 0; pre < 2; ++pre) {
+        if (pre) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        for (size_t i = 0; i < 3; ++i)
+            for (int value = 0; value < 2; ++value) {
+                ck_assert_int_eq(rsr_map_set_option(map, options[i], value), RSR_OK);
+                ck_assert_int_eq(rsr_map_set_option(map, options[i], value), RSR_OK); /* again */
+                int v = -1;
+                ck_assert_int_eq(rsr_map_get_option(map, options[i], &v), RSR_OK);
+                ck_assert_int_eq(v, value);
+                ck_assert_int_eq(rsr_map_is_preprocessed(map), pre);
+            }
+    }
+    rsr_map_destroy(map);
+}
+END_TEST
+
+START_TEST(option_errors) {
+    rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
+    int v = 7;
+    ck_assert_int_eq(rsr_map_set_option(NULL, RSR_OPTION_ONLINE_PRUNING, 1), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_get_option(map, RSR_OPTION_ONLINE_PRUNING, NULL),
+                     RSR_ERR_INVALID_ARGUMENT);
+    const int bad_keys[] = {0, 4, -1, 1000};
+    for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
+        ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1), RSR_ERR_INVALID_ARGUMENT);
+        ck_assert_int_eq(rsr_map_get_option(map, (rsr_option)bad_keys[i], &v),
+                         RSR_ERR_INVALID_ARGUMENT);
+        ck_assert_int_eq(v, 7);
+    }
+    const int bad_values[] = {2, -1, 100};
+    for (size_t i = 0; i < 3; ++i)
+        for (size_t j = 0; j < sizeof bad_values / sizeof bad_values[0]; ++j) {
+            ck_assert_int_eq(rsr_map_set_option(map, options[i], bad_values[j]),
+                             RSR_ERR_INVALID_ARGUMENT);
+            ck_assert(strlen(rsr_last_error()) > 0);
+            ck_assert_int_eq(rsr_map_get_option(map, options[i], &v), RSR_OK);
+            ck_assert_int_eq(v, 1); /* unchanged */
+        }
+    rsr_map_destroy(map);
+}
+END_TEST
+
+START_TEST(stat_errors) {
+    rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
+    uint64_t v = 99;
+    ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
+    const int bad_keys[] = {0, 6, -1, 1000};
+    for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
+        ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
+        ck_assert_uint_eq(v, 99);
+    }
+    rsr_map_destroy(map);
+}
+END_TEST
+
+START_TEST(stats_before_preprocessing) {
+    const uint8_t b[6] = {1, 0, 0, 0, 1, 1};
+    rsr_map *map = new_map(3, 2, b, RSR_NEIGHBORHOOD_4);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), 3);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
+    ck_assert_uint_ge(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), 6);
+    ck_assert_int_eq(rsr_map_rectangle_at(map, 1, 0), -1);
+    ck_assert_int_eq(rsr_map_is_retained(map, 1, 0), 0);
+    int32_t x, y, w, h;
+    ck_assert_int_eq(rsr_map_rectangle(map, 0, &x, &y, &w, &h), RSR_ERR_NOT_PREPROCESSED);
+    rsr_map_destroy(map);
+}
+END_TEST
+
+START_TEST(rectangle_accessor_errors) {
+    const uint8_t b[6] = {1, 0, 0, 0, 1, 1};
+    rsr_map *map = new_map(3, 2, b, RSR_NEIGHBORHOOD_8);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    int32_t x, y, w, h;
+    ck_assert_int_eq(rsr_map_rectangle(NULL, 0, &x, &y, &w, &h), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_rectangle(map, 0, NULL, &y, &w, &h), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_rectangle(map, 0, &x, NULL, &w, &h), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_rectangle(map, 0, &x, &y, NULL, &h), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_rectangle(map, 0, &x, &y, &w, NULL), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_rectangle(map, -1, &x, &y, &w, &h), RSR_ERR_OUT_OF_BOUNDS);
+    ck_assert_int_eq(rsr_map_rectangle(map, 1000, &x, &y, &w, &h), RSR_ERR_OUT_OF_BOUNDS);
+    ck_assert_int_eq(rsr_map_rectangle(map, INT32_MAX, &x, &y, &w, &h), RSR_ERR_OUT_OF_BOUNDS);
+    /* Blocked, outside, NULL: no rectangle, not retained. */
+    ck_assert_int_eq(rsr_map_rectangle_at(map, 0, 0), -1);
+    ck_assert_int_eq(rsr_map_rectangle_at(map, -1, 0), -1);
+    ck_assert_int_eq(rsr_map_rectangle_at(map, 3, 0), -1);
+    ck_assert_int_eq(rsr_map_rectangle_at(map, 0, 2), -1);
+    ck_assert_int_eq(rsr_map_rectangle_at(NULL, 1, 0), -1);
+    ck_assert_int_eq(rsr_map_is_retained(map, 0, 0), 0);
+    ck_assert_int_eq(rsr_map_is_retained(map, -1, -1), 0);
+    ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
+    ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
+    ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
+    rsr_map_destroy(map);
+    ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
+}
+END_TEST
+
+/* The decomposition invariants, through the public accessors only. */
+static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int h) {
+    ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
+    int32_t max_id = -1;
+    uint64_t free_cells = 0, retained = 0;
+    for (int c = 0; c < w * h; ++c) {
+        int32_t id = rsr_map_rectangle_at(map, c % w, c / w);
+        if (b[c]) {
+            ck_assert_int_eq(id, -1);
+            ck_assert_int_eq(rsr_map_is_retained(map, c % w, c / w), 0);
+            continue;
+        }
+        ++free_cells;
+        ck_assert_int_ge(id, 0);
+        if (id > max_id) max_id = id;
+        int32_t x, y, rw, rh;
+        ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &rw, &rh), RSR_OK);
+        const int cx = c % w, cy = c / w;
+        ck_assert_msg(cx >= x && cx < x + rw && cy >= y && cy < y + rh,
+                      "cell (%d,%d) labelled %d outside it (%d,%d %dx%d)", cx, cy, id, x, y, rw, rh);
+        if (rsr_map_is_retained(map, cx, cy)) {
+            ++retained;
+            ck_assert_msg(cx == x || cx == x + rw - 1 || cy == y || cy == y + rh - 1,
+                          "retained (%d,%d) inside rectangle %d (%d,%d %dx%d)", cx, cy, id, x, y, rw,
+                          rh);
+        }
+    }
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), free_cells);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), retained);
+    /* Every live rectangle: inside the map, all free, every cell labelled
+     * with its id (so no two overlap and no live one is empty of labels). */
+    uint64_t live = 0, area = 0;
+    for (int32_t id = 0; id <= max_id + 1; ++id) {
+        int32_t x, y, rw, rh;
+        rsr_status st = rsr_map_rectangle(map, id, &x, &y, &rw, &rh);
+        if (st == RSR_ERR_OUT_OF_BOUNDS) continue;
+        ck_assert_int_eq(st, RSR_OK);
+        ++live;
+        ck_assert(rw > 0 && rh > 0 && x >= 0 && y >= 0 && x + rw <= w && y + rh <= h);
+        for (int j = y; j < y + rh; ++j)
+            for (int i = x; i < x + rw; ++i) {
+                ck_assert_msg(!b[j * w + i], "rectangle %d covers blocked (%d,%d)", id, i, j);
+                ck_assert_int_eq(rsr_map_rectangle_at(map, i, j), id);
+            }
+        area += (uint64_t)rw * (uint64_t)rh;
+    }
+    ck_assert_uint_eq(live, map_stat(map, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(area, free_cells);
+}
+
+START_TEST(decomposition_invariants) {
+    oracle_rng rng = {0xdecade + (uint64_t)_i};
+    const int n = (int)(30 * test_scale()) + 1;
+    for (int m = 0; m < n; ++m) {
+        const int w = 1 + oracle_below(&rng, 40), h = 1 + oracle_below(&rng, 40);
+        uint8_t *b = malloc((size_t)(w * h));
+        oracle_fill(&rng, m % ORACLE_KINDS, w, h, b);
+        const rsr_neighborhood nb = m % 2 ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
+        rsr_map *map = new_map(w, h, b, nb);
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, _i & 1), RSR_OK);
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (_i >> 1) & 1), RSR_OK);
+        ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        check_decomposition(map, b, w, h);
+        /* Switching options on the preprocessed map rebuilds consistently. */
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, !((_i >> 1) & 1)), RSR_OK);
+        check_decomposition(map, b, w, h);
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !(_i & 1)), RSR_OK);
+        check_decomposition(map, b, w, h);
+        rsr_map_destroy(map);
+        free(b);
+    }
+}
+END_TEST
+
+START_TEST(perimeter_reduction_retains_fewer) {
+    /* Without reduction every perimeter cell is retained, so reduction can
+     * only keep fewer. */
+    oracle_rng rng = {99};
+    uint8_t b[60 * 60];
+    oracle_fill(&rng, ORACLE_ROOMS, 60, 60, b);
+    rsr_map *all = new_map(60, 60, b, RSR_NEIGHBORHOOD_8), *reduced = new_map(60, 60, b, RSR_NEIGHBORHOOD_8);
+    ck_assert_int_eq(rsr_map_set_option(all, RSR_OPTION_PERIMETER_REDUCTION, 0), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(all), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(reduced), RSR_OK);
+    ck_assert_uint_le(map_stat(reduced, RSR_MAP_STAT_RETAINED), map_stat(all, RSR_MAP_STAT_RETAINED));
+    ck_assert_uint_gt(map_stat(reduced, RSR_MAP_STAT_RECTANGLES), 0);
+    rsr_map_destroy(all);
+    rsr_map_destroy(reduced);
+}
+END_TEST
+
+START_TEST(preprocess_is_idempotent) {
+    oracle_rng rng = {5};
+    uint8_t b[50 * 30];
+    oracle_fill(&rng, ORACLE_NOISE, 50, 30, b);
+    rsr_map *map = new_map(50, 30, b, RSR_NEIGHBORHOOD_8);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
+    const uint64_t rects = map_stat(map, RSR_MAP_STAT_RECTANGLES), kept = map_stat(map, RSR_MAP_STAT_RETAINED);
+    const uint64_t mem = map_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    int32_t *ids = malloc(sizeof(int32_t) * 50 * 30);
+    for (int c = 0; c < 50 * 30; ++c) ids[c] = rsr_map_rectangle_at(map, c % 50, c / 50);
+    for (int k = 0; k < 3; ++k) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), rects);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), kept);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem);
+    for (int c = 0; c < 50 * 30; ++c) ck_assert_int_eq(rsr_map_rectangle_at(map, c % 50, c / 50), ids[c]);
+    free(ids);
+    check_decomposition(map, b, 50, 30);
+    rsr_map_destroy(map);
+}
+END_TEST
+
+START_TEST(stats_of_a_preprocessed_map) {
+    rsr_map *map = new_map(64, 48, NULL, RSR_NEIGHBORHOOD_8);
+    const uint64_t mem_before = map_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    /* An empty map is one rectangle with nothing to enter it from. */
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), 64 * 48);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 1);
+    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem_before);
+    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
+    int32_t id = rsr_map_rectangle_at(map, 10, 10), x, y, w, h;
+    ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &w, &h), RSR_OK);
+    ck_assert_int_eq(x, 0);
+    ck_assert_int_eq(y, 0);
+    ck_assert_int_eq(w, 64);
+    ck_assert_int_eq(h, 48);
+    rsr_map_destroy(map);
+
+    /* A fully blocked map has no rectangles at all. */
+    uint8_t b[12];
+    memset(b, 1, sizeof b);
+    map = new_map(4, 3, b, RSR_NEIGHBORHOOD_4);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
+    rsr_map_destroy(map);
+}
+END_TEST
+
+static Suite *options_suite(void) {
+    Suite *s = suite_create("options");
+    TCase *tc = tcase_create("api");
+    tcase_add_test(tc, option_defaults_and_round_trip);
+    tcase_add_test(tc, option_errors);
+    tcase_add_test(tc, stat_errors);
+    tcase_add_test(tc, stats_before_preprocessing);
+    tcase_add_test(tc, rectangle_accessor_errors);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("decomposition");
+    tcase_set_timeout(tc, 120);
+    tcase_add_loop_test(tc, decomposition_invariants, 0, 4);
+    tcase_add_test(tc, perimeter_reduction_retains_fewer);
+    tcase_add_test(tc, preprocess_is_idempotent);
+    tcase_add_test(tc, stats_of_a_preprocessed_map);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+RSR_CHECK_MAIN(options_suite)
