@@ -18,3 +18,11 @@ if py.found() and run_command(py, '-c', 'import pytest', check : false).returnco
 else
   message('Python binding test skipped: no python3 with pytest (apt-get install python3-pytest)')
 endif
+
+luajit = find_program('luajit', required : false)
+if luajit.found()
+  test('luajit', luajit, args : [meson.current_source_dir() / 'lua' / 'test_rsr.lua'],
+       env : binding_env, depends : librsr, suite : 'bindings', timeout : 300)
+else
+  message('LuaJIT binding test skipped: no luajit (apt-get install luajit)')
+endif

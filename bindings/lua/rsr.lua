@@ -1,0 +1,434 @@
+-- SPDX-License-Identifier: MIT
+-- librsr from LuaJIT through the FFI: optimal grid pathfinding with
+-- Rectangular Symmetry Reduction.
+--
+--   local rsr = require("rsr")
+--   local m = rsr.load("data/maps/arena2.map")
+--   m:preprocess()
+--   local path = m:find_path(91, 2, 279, 207)
+--   print(path.cost, #path, path[1].x, path[1].y)
+--   m:close()                      -- or leave it to the garbage collector
+--
+-- The C library is librsr.so.1 (the loader's search), or the file named by
+-- the RSR_LIBRARY environment variable, or rsr.load_library(path); it is
+-- loaded on first use. Failures raise an error object (a table with
+-- `status`, `name` and `message`; tostring gives "rsr: name: message").
+local ffi = require("ffi")
+
+ffi.cdef [[
+typedef enum rsr_status {
+    RSR_OK = 0, RSR_ERR_INVALID_ARGUMENT = -1, RSR_ERR_OUT_OF_MEMORY = -2,
+    RSR_ERR_OUT_OF_BOUNDS = -3, RSR_ERR_BLOCKED = -4, RSR_ERR_NO_PATH = -5,
+    RSR_ERR_PARSE = -6, RSR_ERR_IO = -7, RSR_ERR_NOT_PREPROCESSED = -8,
+    RSR_ERR_INTERNAL = -9
+} rsr_status;
+const char *rsr_status_string(rsr_status status);
+const char *rsr_last_error(void);
+const char *rsr_version(void);
+uint32_t rsr_version_number(void);
+
+typedef struct rsr_map rsr_map;
+typedef enum rsr_neighborhood { RSR_NEIGHBORHOOD_4 = 4, RSR_NEIGHBORHOOD_8 = 8 } rsr_neighborhood;
+typedef struct rsr_point { int32_t x; int32_t y; } rsr_point;
+rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_t *blocked,
+                          rsr_neighborhood nb, rsr_map **out);
+rsr_status rsr_map_load(const char *path, rsr_neighborhood nb, rsr_map **out);
+rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighborhood nb, rsr_map **out);
+rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out);
+void rsr_map_destroy(rsr_map *map);
+int32_t rsr_map_width(const rsr_map *map);
+int32_t rsr_map_height(const rsr_map *map);
+rsr_neighborhood rsr_map_neighborhood(const rsr_map *map);
+int rsr_map_is_blocked(const rsr_map *map, int32_t x, int32_t y);
+
+typedef enum rsr_option {
+    RSR_OPTION_PERIMETER_REDUCTION = 1, RSR_OPTION_ONLINE_PRUNING = 2,
+    RSR_OPTION_MERGE_RECTANGLES = 3
+} rsr_option;
+rsr_status rsr_preprocess(rsr_map *map);
+int rsr_map_is_preprocessed(const rsr_map *map);
+rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value);
+rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
+typedef enum rsr_map_stat {
+    RSR_MAP_STAT_FREE_CELLS = 1, RSR_MAP_STAT_RECTANGLES = 2, RSR_MAP_STAT_RETAINED = 3,
+    RSR_MAP_STAT_MEMORY_BYTES = 4, RSR_MAP_STAT_PREPROCESS_NS = 5
+} rsr_map_stat;
+rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *value);
+int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);
+rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y,
+                             int32_t *width, int32_t *height);
+int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y);
+
+rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked);
+rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
+                             int32_t height, const uint8_t *blocked);
+
+typedef struct rsr_path rsr_path;
+typedef enum rsr_algorithm {
+    RSR_ALGORITHM_AUTO = 0, RSR_ALGORITHM_ASTAR = 1, RSR_ALGORITHM_RSR = 2
+} rsr_algorithm;
+rsr_status rsr_path_create(rsr_path **out);
+void rsr_path_destroy(rsr_path *path);
+rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                         rsr_path *path);
+rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                              int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+size_t rsr_path_size(const rsr_path *path);
+const rsr_point *rsr_path_points(const rsr_path *path);
+double rsr_path_cost(const rsr_path *path);
+uint64_t rsr_path_nodes_expanded(const rsr_path *path);
+uint64_t rsr_path_nodes_generated(const rsr_path *path);
+typedef struct rsr_query { int32_t sx, sy, gx, gy; } rsr_query;
+rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
+                          rsr_path *const *paths, double *costs, rsr_status *statuses,
+                          unsigned threads);
+]]
+
+local M = {}
+
+-- rsr_status numbers and the names errors carry.
+M.status = {
+  OK = 0, INVALID_ARGUMENT = -1, OUT_OF_MEMORY = -2, OUT_OF_BOUNDS = -3, BLOCKED = -4,
+  NO_PATH = -5, PARSE = -6, IO = -7, NOT_PREPROCESSED = -8, INTERNAL = -9,
+}
+local status_name = {}
+for name, number in pairs(M.status) do status_name[number] = name end
+
+local Error = {}
+Error.__index = Error
+Error.__tostring = function(e) return "rsr: " .. e.name .. ": " .. e.message end
+
+local function raise(status, message)
+  error(setmetatable({status = status, name = status and status_name[status] or "LIBRARY",
+                      message = message}, Error), 3)
+end
+
+-- True when `e` (what pcall caught) is an error from this module.
+function M.is_error(e) return getmetatable(e) == Error end
+
+local C -- the loaded library
+
+function M.load_library(path)
+  local where = path or os.getenv("RSR_LIBRARY") or "librsr.so.1"
+  local ok, lib = pcall(ffi.load, where)
+  if not ok then
+    local hint = ""
+    if not path and not os.getenv("RSR_LIBRARY") then
+      hint = " (install librsr, or set RSR_LIBRARY to the path of librsr.so.1)"
+    end
+    raise(nil, "cannot load " .. where .. ": " .. tostring(lib) .. hint)
+  end
+  -- A library without our symbols is the wrong file: say so now, not later.
+  local found, missing = pcall(function() return lib.rsr_find_paths end)
+  if not found then raise(nil, where .. " is not librsr: " .. tostring(missing)) end
+  C = lib
+  return lib
+end
+
+local function lib() return C or M.load_library() end
+
+local function check(status)
+  status = tonumber(status)
+  if status ~= 0 then
+    local detail = ffi.string(C.rsr_last_error())
+    if detail == "" then detail = ffi.string(C.rsr_status_string(status)) end
+    raise(status, detail)
+  end
+end
+
+local function invalid(message) raise(M.status.INVALID_ARGUMENT, message) end
+
+-- A Lua number that is a whole int32; FFI conversion would truncate 1.5 or wrap 2^40.
+local function int32(v, what, status)
+  if type(v) ~= "number" or v ~= math.floor(v) then
+    invalid(what .. " must be an integer, not " .. (type(v) == "number" and tostring(v) or type(v)))
+  end
+  if v < -2147483648 or v > 2147483647 then
+    raise(status or M.status.INVALID_ARGUMENT, what .. " " .. tostring(v) .. " does not fit in 32 bits")
+  end
+  return v
+end
+
+local function coord(v, what) return int32(v, what, M.status.OUT_OF_BOUNDS) end
+
+local function neighborhood(nb)
+  if nb == nil then return 8 end
+  return int32(nb, "neighborhood")
+end
+
+-- string.char(unpack(t)) fails on long tables; build large buffers in chunks.
+local function chars(t)
+  local parts = {}
+  for i = 1, #t, 4096 do parts[#parts + 1] = string.char(unpack(t, i, math.min(i + 4095, #t))) end
+  return table.concat(parts)
+end
+
+-- Cells as a Lua string of width*height bytes: from a string (nonzero bytes
+-- blocked), a flat table or a table of rows (truthy non-zero values blocked).
+local function cell_bytes(cells, width, height)
+  if type(cells) == "string" then
+    if width and height and #cells ~= width * height then
+      invalid(("cells has %d bytes, expected %d x %d"):format(#cells, width, height))
+    end
+    return cells, width, height
+  end
+  if type(cells) ~= "table" then invalid("cells must be a string or a table, not " .. type(cells)) end
+  local out, n = {}, 0
+  local function put(v)
+    n = n + 1
+    out[n] = (v and v ~= 0) and 1 or 0
+  end
+  if type(cells[1]) == "table" then
+    local w = #cells[1]
+    if width and w ~= width then invalid(("cells rows have %d cells, expected %d"):format(w, width)) end
+    if height and #cells ~= height then invalid(("cells has %d rows, expected %d"):format(#cells, height)) end
+    for _, row in ipairs(cells) do
+      if type(row) ~= "table" or #row ~= w then invalid("cells rows must all have the same length") end
+      for i = 1, w do put(row[i]) end
+    end
+    width, height = w, #cells
+  else
+    for i = 1, #cells do put(cells[i]) end
+    if width and height and n ~= width * height then
+      invalid(("cells has %d values, expected %d x %d"):format(n, width, height))
+    end
+  end
+  return chars(out), width, height
+end
+
+local Map = {}
+Map.__index = Map
+M.Map = Map
+
+local function wrap(out)
+  local handle = ffi.gc(out[0], C.rsr_map_destroy)
+  return setmetatable({handle = handle}, Map)
+end
+
+-- rsr.new(width, height [, cells [, neighborhood]]): cells nil for all free.
+function M.new(width, height, cells, nb)
+  width, height, nb = int32(width, "width"), int32(height, "height"), neighborhood(nb)
+  lib()
+  local data
+  if cells ~= nil then data = cell_bytes(cells, width, height) end
+  local out = ffi.new("rsr_map *[1]")
+  check(C.rsr_map_create(width, height, data and ffi.cast("const uint8_t *", data), nb, out))
+  return wrap(out)
+end
+
+-- rsr.load(path [, neighborhood]): a Moving AI .map file.
+function M.load(path, nb)
+  if type(path) ~= "string" then invalid("path must be a string, not " .. type(path)) end
+  if path:find("\0", 1, true) then invalid("path contains a NUL byte") end
+  nb = neighborhood(nb)
+  lib()
+  local out = ffi.new("rsr_map *[1]")
+  check(C.rsr_map_load(path, nb, out))
+  return wrap(out)
+end
+
+-- rsr.parse(text [, neighborhood]): Moving AI map text.
+function M.parse(text, nb)
+  if type(text) ~= "string" then invalid("text must be a string, not " .. type(text)) end
+  nb = neighborhood(nb)
+  lib()
+  local out = ffi.new("rsr_map *[1]")
+  check(C.rsr_map_parse(text, #text, nb, out))
+  return wrap(out)
+end
+
+function M.version() return ffi.string(lib().rsr_version()) end
+function M.version_number() return tonumber(lib().rsr_version_number()) end
+
+local function live(self)
+  if getmetatable(self) ~= Map then invalid("expected a map (call it as map:method(...))") end
+  if self.handle == nil then invalid("operation on a closed map") end
+  return self.handle
+end
+
+-- Frees the C map now; later calls raise. Closing twice is fine.
+function Map:close()
+  if getmetatable(self) ~= Map then invalid("expected a map (call it as map:close())") end
+  if self.handle ~= nil then
+    C.rsr_map_destroy(ffi.gc(self.handle, nil))
+    self.handle = nil
+  end
+  if self.scratch ~= nil then
+    C.rsr_path_destroy(ffi.gc(self.scratch, nil))
+    self.scratch = nil
+  end
+end
+
+function Map:closed() return self.handle == nil end
+
+function Map:copy()
+  local out = ffi.new("rsr_map *[1]")
+  check(C.rsr_map_copy(live(self), out))
+  return wrap(out)
+end
+
+function Map:width() return tonumber(C.rsr_map_width(live(self))) end
+function Map:height() return tonumber(C.rsr_map_height(live(self))) end
+function Map:neighborhood() return tonumber(C.rsr_map_neighborhood(live(self))) end
+
+local function inside(h, x, y)
+  local w, hh = C.rsr_map_width(h), C.rsr_map_height(h)
+  if x < 0 or y < 0 or x >= w or y >= hh then
+    raise(M.status.OUT_OF_BOUNDS, ("(%d, %d) is outside the %dx%d map"):format(x, y, w, hh))
+  end
+end
+
+-- true when (x, y) is blocked; raises for a cell outside the map.
+function Map:blocked(x, y)
+  local h = live(self)
+  x, y = coord(x, "x"), coord(y, "y")
+  inside(h, x, y)
+  return C.rsr_map_is_blocked(h, x, y) ~= 0
+end
+
+-- Blocks (true) or frees (false) one cell: rsr_update_cell.
+function Map:set(x, y, blocked)
+  local h = live(self)
+  x, y = coord(x, "x"), coord(y, "y")
+  if type(blocked) ~= "boolean" then invalid("blocked must be true or false, not " .. type(blocked)) end
+  check(C.rsr_update_cell(h, x, y, blocked and 1 or 0))
+end
+
+-- Sets a block at (x, y) from cells (as rsr.new takes them; a string or a
+-- flat table needs width and height): rsr_update_region.
+function Map:update_region(x, y, cells, width, height)
+  local h = live(self)
+  x, y = coord(x, "x"), coord(y, "y")
+  if width ~= nil then width = int32(width, "width") end
+  if height ~= nil then height = int32(height, "height") end
+  local data, w, hh = cell_bytes(cells, width, height)
+  if not w or not hh then invalid("a flat cells buffer needs width and height") end
+  check(C.rsr_update_region(h, x, y, w, hh, ffi.cast("const uint8_t *", data)))
+end
+
+function Map:preprocess()
+  check(C.rsr_preprocess(live(self)))
+  return self
+end
+
+function Map:is_preprocessed() return C.rsr_map_is_preprocessed(live(self)) ~= 0 end
+
+local options = {perimeter_reduction = 1, online_pruning = 2, merge_rectangles = 3}
+local stats = {free_cells = 1, rectangles = 2, retained = 3, memory_bytes = 4, preprocess_ns = 5}
+
+local function key_of(tab, name, what)
+  local key = tab[name]
+  if not key then invalid("unknown " .. what .. " " .. tostring(name)) end
+  return key
+end
+
+function Map:get_option(name)
+  local h = live(self)
+  local v = ffi.new("int[1]")
+  check(C.rsr_map_get_option(h, key_of(options, name, "option"), v))
+  return v[0] ~= 0
+end
+
+function Map:set_option(name, on)
+  local h = live(self)
+  if type(on) ~= "boolean" then invalid("option value must be true or false, not " .. type(on)) end
+  check(C.rsr_map_set_option(h, key_of(options, name, "option"), on and 1 or 0))
+end
+
+-- One statistic by name (free_cells, rectangles, retained, memory_bytes,
+-- preprocess_ns), as a Lua number.
+function Map:stat(name)
+  local h = live(self)
+  local v = ffi.new("uint64_t[1]")
+  check(C.rsr_map_get_stat(h, key_of(stats, name, "statistic"), v))
+  return tonumber(v[0])
+end
+
+function Map:stats()
+  local out = {}
+  for name in pairs(stats) do out[name] = self:stat(name) end
+  return out
+end
+
+-- Id of the rectangle holding (x, y), or nil.
+function Map:rectangle_at(x, y)
+  local id = C.rsr_map_rectangle_at(live(self), coord(x, "x"), coord(y, "y"))
+  return id >= 0 and tonumber(id) or nil
+end
+
+-- x, y, width, height of rectangle id.
+function Map:rectangle(id)
+  local h = live(self)
+  local box = ffi.new("int32_t[4]")
+  check(C.rsr_map_rectangle(h, coord(id, "rectangle id"), box, box + 1, box + 2, box + 3))
+  return box[0], box[1], box[2], box[3]
+end
+
+function Map:is_retained(x, y)
+  return C.rsr_map_is_retained(live(self), coord(x, "x"), coord(y, "y")) ~= 0
+end
+
+local algorithms = {auto = 0, astar = 1, rsr = 2}
+
+local function read_path(p)
+  local n = tonumber(C.rsr_path_size(p))
+  local pts = C.rsr_path_points(p)
+  local out = {cost = C.rsr_path_cost(p), nodes_expanded = tonumber(C.rsr_path_nodes_expanded(p)),
+               nodes_generated = tonumber(C.rsr_path_nodes_generated(p))}
+  for i = 0, n - 1 do out[i + 1] = {x = pts[i].x, y = pts[i].y} end
+  return out
+end
+
+-- The optimal path from (sx, sy) to (gx, gy): an array of {x =, y =} with
+-- fields cost, nodes_expanded, nodes_generated. algorithm: "auto" (default),
+-- "astar" or "rsr".
+function Map:find_path(sx, sy, gx, gy, algorithm)
+  local h = live(self)
+  sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
+  local alg = key_of(algorithms, algorithm or "auto", "algorithm")
+  if self.scratch == nil then
+    local out = ffi.new("rsr_path *[1]")
+    check(C.rsr_path_create(out))
+    self.scratch = ffi.gc(out[0], C.rsr_path_destroy)
+  end
+  check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, self.scratch))
+  return read_path(self.scratch)
+end
+
+-- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per
+-- core). Returns one result per query: {cost = c}, or {error = e} with e an
+-- error object like those raised (status, name, message).
+function Map:find_paths(queries, threads)
+  local h = live(self)
+  if type(queries) ~= "table" then invalid("queries must be a table, not " .. type(queries)) end
+  threads = int32(threads or 0, "threads")
+  if threads < 0 then invalid("threads must not be negative") end
+  local n = #queries
+  local qs = ffi.new("rsr_query[?]", math.max(n, 1))
+  for i, q in ipairs(queries) do
+    if type(q) ~= "table" or #q ~= 4 then invalid("query " .. i .. " must be {sx, sy, gx, gy}") end
+    qs[i - 1].sx, qs[i - 1].sy = coord(q[1], "sx"), coord(q[2], "sy")
+    qs[i - 1].gx, qs[i - 1].gy = coord(q[3], "gx"), coord(q[4], "gy")
+  end
+  local costs = ffi.new("double[?]", math.max(n, 1))
+  local statuses = ffi.new("rsr_status[?]", math.max(n, 1))
+  check(C.rsr_find_paths(h, qs, n, nil, costs, statuses, threads))
+  local out = {}
+  for i = 0, n - 1 do
+    local st = tonumber(statuses[i])
+    if st == 0 then
+      out[i + 1] = {cost = costs[i]}
+    else
+      out[i + 1] = {error = setmetatable({status = st, name = status_name[st] or "UNKNOWN",
+        message = ffi.string(C.rsr_status_string(st))}, Error)}
+    end
+  end
+  return out
+end
+
+Map.__tostring = function(self)
+  if self.handle == nil then return "rsr.Map(closed)" end
+  return ("rsr.Map(%dx%d)"):format(self:width(), self:height())
+end
+
+return M

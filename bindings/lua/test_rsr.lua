@@ -1,0 +1,361 @@
+-- SPDX-License-Identifier: MIT
+-- The LuaJIT binding against the real librsr: optimal costs (checked by a
+-- Dijkstra written here), every kind of bad input, closed handles.
+-- Run: RSR_LIBRARY=.../librsr.so.1 luajit test_rsr.lua   (from bindings/lua)
+local here = arg[0]:match("^(.*)/[^/]*$") or "."
+package.path = here .. "/?.lua;" .. package.path
+local rsr = require("rsr")
+
+local MAPS = os.getenv("RSR_MAPS_DIR") or (here .. "/../../data/maps")
+local SQRT2 = math.sqrt(2)
+
+local tests, failures = {}, 0
+local function test(name, fn) tests[#tests + 1] = {name, fn} end
+
+local function check(cond, message) if not cond then error(message or "check failed", 2) end end
+local function near(a, b) return math.abs(a - b) < 1e-6 end
+
+-- Calls fn and returns the rsr error it raised, failing if it raised none
+-- or something else (a plain Lua error would mean a bug in the binding).
+local function raises(name, fn, ...)
+  local ok, e = pcall(fn, ...)
+  check(not ok, "expected an error " .. name)
+  check(rsr.is_error(e), "expected an rsr error, got " .. tostring(e))
+  check(e.name == name, "expected " .. name .. ", got " .. tostring(e))
+  check(#e.message > 0, "empty message")
+  return e
+end
+
+-- rows[y][x] (1-based tables, 1 = blocked) from a Moving AI file.
+local function read_grid(path)
+  local f = assert(io.open(path))
+  local lines = {}
+  for line in f:lines() do lines[#lines + 1] = line end
+  f:close()
+  local h, w = tonumber(lines[2]:match("%d+")), tonumber(lines[3]:match("%d+"))
+  local rows = {}
+  for y = 1, h do
+    local row, line = {}, lines[4 + y]
+    for x = 1, w do row[x] = line:sub(x, x):match("[.GS]") and 0 or 1 end
+    rows[y] = row
+  end
+  return rows, w, h
+end
+
+local function free(rows, x, y) -- 0-based coordinates
+  local row = rows[y + 1]
+  return row ~= nil and row[x + 1] == 0
+end
+
+local moves = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}
+
+local function step_cost(rows, eight, x, y, dx, dy)
+  if not free(rows, x + dx, y + dy) then return nil end
+  if dx ~= 0 and dy ~= 0 then
+    if not eight or not free(rows, x + dx, y) or not free(rows, x, y + dy) then return nil end
+    return SQRT2
+  end
+  return 1
+end
+
+-- Distances from (sx, sy) to every reachable cell, keyed y * w + x.
+local function dijkstra(rows, w, eight, sx, sy)
+  local dist, heap, n = {[sy * w + sx] = 0}, {{0, sx, sy}}, 1
+  local function push(item)
+    n = n + 1
+    local i = n
+    while i > 1 and heap[math.floor(i / 2)][1] > item[1] do
+      heap[i] = heap[math.floor(i / 2)]
+      i = math.floor(i / 2)
+    end
+    heap[i] = item
+  end
+  local function pop()
+    local top, last = heap[1], heap[n]
+    heap[n] = nil
+    n = n - 1
+    local i = 1
+    while true do
+      local c = 2 * i
+      if c > n then break end
+      if c + 1 <= n and heap[c + 1][1] < heap[c][1] then c = c + 1 end
+      if heap[c][1] >= last[1] then break end
+      heap[i] = heap[c]
+      i = c
+    end
+    if n > 0 then heap[i] = last end
+    return top
+  end
+  while n > 0 do
+    local d, x, y = unpack(pop())
+    if d <= dist[y * w + x] then
+      for _, m in ipairs(moves) do
+        local c = step_cost(rows, eight, x, y, m[1], m[2])
+        if c then
+          local k = (y + m[2]) * w + x + m[1]
+          if dist[k] == nil or d + c < dist[k] - 1e-12 then
+            dist[k] = d + c
+            push({d + c, x + m[1], y + m[2]})
+          end
+        end
+      end
+    end
+  end
+  return dist
+end
+
+local function walk_cost(rows, eight, path)
+  local total = 0
+  for i = 2, #path do
+    local a, b = path[i - 1], path[i]
+    local c = step_cost(rows, eight, a.x, a.y, b.x - a.x, b.y - a.y)
+    check(c and math.abs(b.x - a.x) <= 1 and math.abs(b.y - a.y) <= 1,
+          ("illegal step (%d, %d) -> (%d, %d)"):format(a.x, a.y, b.x, b.y))
+    total = total + c
+  end
+  return total
+end
+
+local seed = 12345
+local function random(n) -- a small LCG: the same cases on every machine
+  seed = (seed * 1103515245 + 12345) % 2147483648
+  return seed % n
+end
+
+local function free_cells(rows, w, h)
+  local cells = {}
+  for y = 0, h - 1 do for x = 0, w - 1 do
+    if free(rows, x, y) then cells[#cells + 1] = {x, y} end
+  end end
+  return cells
+end
+
+local function check_optimal(m, rows, w, h, eight, algorithms)
+  local cells = free_cells(rows, w, h)
+  for _ = 1, 3 do
+    local s = cells[random(#cells) + 1]
+    local dist = dijkstra(rows, w, eight, s[1], s[2])
+    for _ = 1, 20 do
+      local g = cells[random(#cells) + 1]
+      for _, alg in ipairs(algorithms) do
+        local want = dist[g[2] * w + g[1]]
+        if want == nil then
+          raises("NO_PATH", m.find_path, m, s[1], s[2], g[1], g[2], alg)
+        else
+          local p = m:find_path(s[1], s[2], g[1], g[2], alg)
+          check(p[1].x == s[1] and p[1].y == s[2] and p[#p].x == g[1] and p[#p].y == g[2])
+          check(near(p.cost, want), ("%s cost %.6f, Dijkstra %.6f"):format(alg, p.cost, want))
+          check(near(walk_cost(rows, eight, p), p.cost))
+        end
+      end
+    end
+  end
+end
+
+local function random_rows(w, h, percent)
+  local rows = {}
+  for y = 1, h do
+    rows[y] = {}
+    for x = 1, w do rows[y][x] = random(100) < percent and 1 or 0 end
+  end
+  return rows
+end
+
+test("version", function()
+  check(rsr.version():match("^%d+%.%d+%.%d+$"))
+  local a, b, c = rsr.version():match("(%d+)%.(%d+)%.(%d+)")
+  check(rsr.version_number() == a * 10000 + b * 100 + c)
+end)
+
+test("sample maps are optimal", function()
+  for _, name in ipairs({"den101d.map", "arena2.map"}) do
+    local path = MAPS .. "/" .. name
+    local rows, w, h = read_grid(path)
+    local m = rsr.load(path)
+    check(m:width() == w and m:height() == h and m:neighborhood() == 8)
+    m:preprocess()
+    check(m:is_preprocessed())
+    check_optimal(m, rows, w, h, true, {"auto", "rsr", "astar"})
+    m:close()
+  end
+end)
+
+test("random maps are optimal, 4 and 8 neighbourhoods", function()
+  for _, nb in ipairs({4, 8}) do
+    for percent = 20, 35, 5 do
+      local rows = random_rows(40, 30, percent)
+      local m = rsr.new(40, 30, rows, nb)
+      check_optimal(m, rows, 40, 30, nb == 8, {"astar"})
+      m:preprocess()
+      check_optimal(m, rows, 40, 30, nb == 8, {"auto", "rsr"})
+    end
+  end
+end)
+
+test("cells from strings, flat tables and rows", function()
+  local rows = {{0, 1, 0}, {0, 1, 0}}
+  for _, cells in ipairs({rows, {0, 1, 0, 0, 1, 0}, "\0\1\0\0\1\0", {0, true, false, 0, 1, 0}}) do
+    local m = rsr.new(3, 2, cells)
+    check(m:blocked(1, 0) and m:blocked(1, 1) and not m:blocked(0, 0))
+    check(m:stat("free_cells") == 4)
+  end
+  local m = rsr.parse("type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n", 4)
+  check(m:neighborhood() == 4 and m:blocked(1, 0))
+  check(m:find_path(0, 0, 2, 0).cost == 4)
+end)
+
+test("updates keep answers optimal", function()
+  local rows = random_rows(30, 24, 20)
+  local m = rsr.new(30, 24, rows):preprocess()
+  for _ = 1, 20 do
+    local x, y = random(30), random(24)
+    rows[y + 1][x + 1] = 1 - rows[y + 1][x + 1]
+    m:set(x, y, rows[y + 1][x + 1] == 1)
+  end
+  m:update_region(4, 5, {{1, 1, 1}})
+  for x = 5, 7 do rows[6][x] = 1 end
+  m:update_region(10, 2, "\0\1\0\1", 2, 2)
+  rows[3][11], rows[3][12], rows[4][11], rows[4][12] = 0, 1, 0, 1
+  for y = 0, 23 do for x = 0, 29 do check(m:blocked(x, y) == (rows[y + 1][x + 1] == 1)) end end
+  check_optimal(m, rows, 30, 24, true, {"rsr"})
+end)
+
+test("options, statistics, rectangles", function()
+  local path = MAPS .. "/den101d.map"
+  local rows, w, h = read_grid(path)
+  local m = rsr.load(path)
+  check(m:rectangle_at(20, 5) == nil and m:stat("rectangles") == 0)
+  m:preprocess()
+  local count, covered = m:stat("rectangles"), 0
+  local seen = {}
+  for y = 0, h - 1 do for x = 0, w - 1 do
+    local id = m:rectangle_at(x, y)
+    check((id ~= nil) == free(rows, x, y))
+    if id and not seen[id] then
+      seen[id] = true
+      local rx, ry, rw, rh = m:rectangle(id)
+      check(x >= rx and x < rx + rw and y >= ry and y < ry + rh)
+      covered = covered + rw * rh
+    end
+  end end
+  local n = 0
+  for _ in pairs(seen) do n = n + 1 end
+  check(n == count and covered == m:stat("free_cells"))
+  local retained = 0
+  for y = 0, h - 1 do for x = 0, w - 1 do if m:is_retained(x, y) then retained = retained + 1 end end end
+  check(retained == m:stat("retained") and retained > 0)
+  check(m:stats().memory_bytes > 0)
+  for _, name in ipairs({"perimeter_reduction", "online_pruning", "merge_rectangles"}) do
+    check(m:get_option(name) == true)
+    m:set_option(name, false)
+    check(m:get_option(name) == false)
+    check_optimal(m, rows, w, h, true, {"rsr"})
+    m:set_option(name, true)
+  end
+  raises("INVALID_ARGUMENT", m.set_option, m, "speed", true)
+  raises("INVALID_ARGUMENT", m.set_option, m, "online_pruning", 1)
+  raises("INVALID_ARGUMENT", m.stat, m, "nothing")
+  raises("OUT_OF_BOUNDS", m.rectangle, m, 1000000)
+end)
+
+test("batch queries match single ones", function()
+  local m = rsr.load(MAPS .. "/den101d.map"):preprocess()
+  local qs = {{10, 26, 60, 20}, {60, 20, 10, 26}, {0, 0, 10, 26}, {10, 26, 500, 0}}
+  for _, threads in ipairs({0, 1, 2}) do
+    local r = m:find_paths(qs, threads)
+    check(near(r[1].cost, m:find_path(10, 26, 60, 20).cost) and near(r[1].cost, r[2].cost))
+    check(r[3].error.name == "BLOCKED" and r[4].error.name == "OUT_OF_BOUNDS")
+  end
+  check(#m:find_paths({}) == 0)
+  raises("INVALID_ARGUMENT", m.find_paths, m, {{1, 2, 3}})
+  raises("INVALID_ARGUMENT", m.find_paths, m, "queries")
+  raises("INVALID_ARGUMENT", m.find_paths, m, qs, -1)
+end)
+
+test("bad input raises, never crashes", function()
+  local m = rsr.parse("type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n")
+  raises("OUT_OF_BOUNDS", m.find_path, m, 0, 0, 4, 0)
+  raises("OUT_OF_BOUNDS", m.find_path, m, -1, 0, 1, 0)
+  raises("OUT_OF_BOUNDS", m.find_path, m, 2 ^ 40, 0, 1, 0)
+  raises("INVALID_ARGUMENT", m.find_path, m, 0.5, 0, 1, 0)
+  raises("INVALID_ARGUMENT", m.find_path, m, "0", 0, 1, 0)
+  raises("INVALID_ARGUMENT", m.find_path, m, nil, 0, 1, 0)
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 0, 1, 0, "dijkstra")
+  raises("BLOCKED", m.find_path, m, 1, 1, 0, 0)
+  raises("NOT_PREPROCESSED", m.find_path, m, 0, 0, 3, 2, "rsr")
+  raises("OUT_OF_BOUNDS", m.blocked, m, 4, 0)
+  raises("OUT_OF_BOUNDS", m.set, m, 0, 3, true)
+  raises("INVALID_ARGUMENT", m.set, m, 0, 0, 1)
+  raises("OUT_OF_BOUNDS", m.update_region, m, 2, 0, {{1, 1, 1}})
+  raises("INVALID_ARGUMENT", m.update_region, m, 0, 0, "\1\1")
+  raises("INVALID_ARGUMENT", m.update_region, m, 0, 0, {{1, 1}, {1}})
+  m:set(0, 1, true)
+  m:set(3, 1, true)
+  raises("NO_PATH", m.find_path, m, 0, 0, 0, 2)
+  raises("INVALID_ARGUMENT", m.find_path, {}, 0, 0, 1, 1)
+  raises("INVALID_ARGUMENT", rsr.new, 0, 3)
+  raises("INVALID_ARGUMENT", rsr.new, 70000, 3)
+  raises("INVALID_ARGUMENT", rsr.new, 2 ^ 40, 3)
+  raises("INVALID_ARGUMENT", rsr.new, 3, 3, nil, 6)
+  raises("INVALID_ARGUMENT", rsr.new, "3", 3)
+  raises("INVALID_ARGUMENT", rsr.new, 3, 3, "\0\0")
+  raises("INVALID_ARGUMENT", rsr.new, 3, 3, 17)
+  local e = raises("PARSE", rsr.parse, "type octile\nheight 2\nwidth 3\nmap\n...\n..\n")
+  check(e.status == -6 and e.message:find("line"), e.message)
+  raises("PARSE", rsr.parse, "")
+  raises("INVALID_ARGUMENT", rsr.parse, 42)
+  e = raises("IO", rsr.load, MAPS .. "/missing.map")
+  check(e.message:find("missing.map"), e.message)
+  raises("INVALID_ARGUMENT", rsr.load, "bad\0name")
+  raises("INVALID_ARGUMENT", rsr.load, nil)
+  check(tostring(e):find("^rsr: IO: "))
+end)
+
+test("closed maps raise", function()
+  local m = rsr.new(4, 4):preprocess()
+  local c = m:copy()
+  m:close()
+  m:close()
+  check(m:closed() and tostring(m) == "rsr.Map(closed)")
+  for _, call in ipairs({
+    function() return m:width() end, function() return m:blocked(0, 0) end,
+    function() m:set(0, 0, true) end, function() m:preprocess() end,
+    function() return m:find_path(0, 0, 1, 1) end, function() return m:find_paths({}) end,
+    function() m:update_region(0, 0, {{1}}) end, function() return m:copy() end,
+    function() return m:stat("free_cells") end, function() return m:rectangle_at(0, 0) end,
+    function() return m:is_retained(0, 0) end, function() return m:get_option("online_pruning") end,
+  }) do
+    local err = raises("INVALID_ARGUMENT", call)
+    check(err.message:find("closed"), err.message)
+  end
+  check(c:find_path(0, 0, 3, 3).cost > 0) -- the copy lives on
+end)
+
+test("collected maps are freed", function()
+  for _ = 1, 300 do
+    local m = rsr.new(64, 64):preprocess()
+    m:find_path(0, 0, 63, 63)
+  end
+  collectgarbage()
+  collectgarbage()
+end)
+
+test("missing or wrong library is a clear error", function()
+  local e = raises("LIBRARY", rsr.load_library, "/nonexistent/librsr.so.1")
+  check(e.message:find("/nonexistent/librsr.so.1", 1, true) and e.status == nil)
+  e = raises("LIBRARY", rsr.load_library, "libm.so.6")
+  check(e.message:find("not librsr"), e.message)
+  check(rsr.new(2, 2):find_path(0, 0, 1, 1).cost > 0) -- the loaded library stays
+end)
+
+for _, t in ipairs(tests) do
+  local ok, err = pcall(t[2])
+  if ok then
+    print("ok     " .. t[1])
+  else
+    failures = failures + 1
+    print("FAILED " .. t[1] .. ": " .. tostring(err))
+  end
+end
+print(("%d tests, %d failed"):format(#tests, failures))
+os.exit(failures == 0 and 0 or 1)
