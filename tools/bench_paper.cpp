@@ -55,6 +55,7 @@ struct Tally {
     std::vector<double> time_excl[kNumVariants]; // us, without same-rectangle ones
     double expanded[kNumVariants] = {};
     size_t same_rect = 0;
+    size_t unsolvable = 0; // published unsolvable rows, checked but not timed
     size_t maps = 0;
     double prep_ms = 0, prep_max_ms = 0, rects = 0, retained = 0, retained_nopr = 0;
     double memory = 0, grid_memory = 0, free_cells = 0, cells = 0;
@@ -136,6 +137,10 @@ Answer run_variant(size_t v, const Prepared &p, const Cells &cells, bool eight, 
     return a;
 }
 
+bool unsolvable_row(const Query &q) {
+    return q.optimum == 0.0 && (q.sx != q.gx || q.sy != q.gy);
+}
+
 // Context of one map for the error message of a wrong answer.
 struct Where {
     const BenchSet *set;
@@ -163,7 +168,16 @@ int run_query(const Where &w, size_t qi, const Query &q, const Prepared &p, cons
         ans[v] = run_variant(v, p, cells, w.eight, q, paths[v].get());
     }
     const double want = ans[kAstar].cost;
-    if (want < 0) return wrong_answer(w, q, "librsr A* (no path)", want, q.optimum);
+    if (want < 0) {
+        // A few Moving AI rows (dao brc000d, for one) join disconnected
+        // cells and publish length 0: every variant must then agree there
+        // is no path, and the row is left out of the timings.
+        if (!unsolvable_row(q)) return wrong_answer(w, q, "librsr A* (no path)", want, q.optimum);
+        for (size_t v = 0; v < kNumVariants; ++v)
+            if (ans[v].cost >= 0) return wrong_answer(w, q, variant_label(v, w.eight), ans[v].cost, -1);
+        ++t.unsolvable;
+        return kExitOk;
+    }
     if (w.eight && q.optimum >= 0 && std::fabs(want - q.optimum) > kPublishedTolerance)
         return wrong_answer(w, q, "librsr A* vs the published optimum", want, q.optimum);
     for (size_t v = 0; v < kNumVariants; ++v)
@@ -197,6 +211,9 @@ void print_tally(const BenchSet &set, bool eight, const Tally &t) {
     std::printf("\n== %s, %d-connected: %zu maps, %zu instances (%.1f%% start and goal in one "
                 "rectangle) ==\n",
                 set.name.c_str(), eight ? 8 : 4, t.maps, n, 100.0 * double(t.same_rect) / double(n));
+    if (t.unsolvable)
+        std::printf("(%zu published unsolvable rows: every variant agreed, left out)\n",
+                    t.unsolvable);
     std::printf("%-12s %10s %10s %8s %12s %12s\n", "variant", "avg_us", "median_us", "speedup",
                 "speedup_excl", "expanded");
     const double base = mean(t.time[kAstar]), base_excl = mean(t.time_excl[kAstar]);

@@ -47,14 +47,21 @@ MapRun run_map(const rsr_map *map, const MapQueries &mq, bool astar, bool eight,
         const double us = double(now_ns() - t0) / 1e3;
         r.total_us += us;
         if (us > r.max_us) r.max_us = us;
-        double want = q.optimum;
-        if (!eight && !astar &&
-            rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, RSR_ALGORITHM_ASTAR, check) == RSR_OK)
-            want = rsr_path_cost(check);
-        if (!eight && astar) continue; // nothing to compare with
+        if (!eight && astar) continue; // no 4-connected optimum to compare with
         ++r.checked;
+        // Expected cost, or -1 for "no path": Moving AI publishes length 0
+        // for the odd row whose cells are not connected.
+        double want = q.optimum;
+        if (want == 0.0 && (q.sx != q.gx || q.sy != q.gy)) want = -1.0;
+        if (!eight) {
+            const rsr_status cs =
+                rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, RSR_ALGORITHM_ASTAR, check);
+            want = cs == RSR_OK ? rsr_path_cost(check) : -1.0;
+        }
         const double got = st == RSR_OK ? rsr_path_cost(path) : -1.0;
-        if (st != RSR_OK || std::fabs(got - want) > kTolerance) {
+        const bool right = want < 0 ? st == RSR_ERR_NO_PATH
+                                    : st == RSR_OK && std::fabs(got - want) <= kTolerance;
+        if (!right) {
             ++r.wrong;
             std::fprintf(stderr, "WRONG %s (%d, %d) -> (%d, %d): got %.6f (%s), expected %.6f\n",
                          mq.map.c_str(), q.sx, q.sy, q.gx, q.gy, got, rsr_status_string(st), want);
