@@ -1,16 +1,47 @@
 oracle_lib = static_library('oracle', 'oracle.c', include_directories : inc,
                             dependencies : rsr_dep)
 m_dep = meson.get_compiler('c').find_library('m', required : false)
-test_deps = [rsr_dep, check_dep, m_dep]
+test_deps = [rsr_dep, check_dep, m_dep, dependency('threads')]
+
+# The Moving AI benchmark data; tests that need it skip (exit 77) without it.
+shared_data = get_option('shared_data')
+if shared_data == ''
+  shared_data = meson.project_source_root() / '..' / 'shared' / 'data'
+endif
+test_env = environment()
+test_env.set('RSR_SHARED_DATA', shared_data)
+test_env.set('RSR_SOURCE_ROOT', meson.project_source_root())
 
 # One program per API area.
 test_programs = {
   'oracle' : 'test-oracle.c',
+  'core' : 'test-core.c',
+  'map' : 'test-map.c',
+  'path' : 'test-path.c',
+  'options' : 'test-options.c',
+  'update' : 'test-update.c',
+  'batch' : 'test-batch.c',
+  'movingai' : 'test-movingai.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
-  test(name, exe, timeout : 900, suite : 'unit')
+  test(name, exe, timeout : 900, suite : 'unit', env : test_env)
 endforeach
 
+# `meson test --setup valgrind`: every test under memcheck, Check not
+# forking (so valgrind sees the tests themselves) and the random work cut.
+valgrind = find_program('valgrind', required : false)
+if valgrind.found()
+  add_test_setup('valgrind',
+    exe_wrapper : [valgrind, '--error-exitcode=1', '--leak-check=full',
+                   '--show-leak-kinds=definite,indirect,possible',
+                   '--errors-for-leak-kinds=definite,indirect,possible',
+                   '--track-origins=yes', '--quiet'],
+    env : ['CK_FORK=no', 'RSR_TEST_SCALE=0.02'],
+    timeout_multiplier : 10)
+endif
+
+subdir('abi')
+subdir('install')
 subdir('internal')
 subdir('robust')
