@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"path", tools::cmd_path, "find one optimal path on a map"},
     {"scen", tools::cmd_scen, "run Moving AI scenario files and check the published optima"},
     {"bench", tools::cmd_bench, "benchmark A*, the RSR variants, updates, scaling, threads"},
+    {"render", tools::cmd_render, "draw a map's RSR rectangles, retained nodes and a path (SVG, PNG)"},
 };
 
 void usage(FILE *out) {

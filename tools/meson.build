@@ -13,10 +13,15 @@ rsr_tool_sources = files(
   'cmd_scen.cpp',
   'common.cpp',
   'main.cpp',
+  'render.cpp',
   'textbook_astar.cpp',
 )
 
+# rsr render writes PNG through libpng when it is there, SVG always.
+png_dep = dependency('libpng', required : get_option('png'))
+
 rsr_tool = executable('rsr', rsr_tool_sources,
-  dependencies : rsr_dep,
-  cpp_args : ['-DRSR_DEFAULT_DATA="' + shared_data + '"'],
+  dependencies : [rsr_dep, png_dep],
+  cpp_args : ['-DRSR_DEFAULT_DATA="' + shared_data + '"',
+              '-DRSR_HAVE_PNG=' + (png_dep.found() ? '1' : '0')],
   install : true)
