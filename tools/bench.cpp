@@ -43,12 +43,18 @@ const char kBenchHelp[] =
     "                    the paper's three at x3)\n"
     "  --scale K         scale every set without its own :xK (default 1)\n"
     "  --every N         Moving AI scenario rows: every Nth (default 20)\n"
-    "  --instances N     generated instances per map (default 100)\n"
+    "  --instances N     generated instances per map (default 100; --scaling 20,\n"
+    "                    --updates 200 queries after the churn)\n"
     "  --maps-every N    every Nth map of each set (default 1)\n"
-    "  --max-maps N      at most N maps per set (default: all)\n"
+    "  --max-maps N      at most N maps per set (default: all; --scaling 1,\n"
+    "                    --updates 3 nearest 512x512, --threads 10)\n"
     "  --scales A,B,...  --scaling factors (default 1,2,4,8)\n"
+    "  --toggles N       --updates: random cell toggles per map (default 1000)\n"
     "  --4, --8          one neighbourhood only (default both)\n"
     "  --seed N          instance generator seed (default 2011)\n"
+    "  --clock cpu|wall  time queries, updates and preprocessing by the thread's\n"
+    "                    CPU time (default: robust on a shared machine) or by\n"
+    "                    wall time (--threads always uses wall time)\n"
     "  --quick           a few maps and instances: under a minute, for CI\n"
     "  --out DIR         write CSV results into DIR (for tools/plot/all.sh)\n"
     "\n"
@@ -84,7 +90,7 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     const std::string bad = args.unknown({"--scaling", "--updates", "--threads", "--data", "--sets",
                                           "--scale", "--every", "--instances", "--maps-every",
                                           "--max-maps", "--scales", "--4", "--8", "--seed",
-                                          "--quick", "--out", "--toggles"});
+                                          "--quick", "--out", "--toggles", "--clock"});
     if (!bad.empty()) return "unknown option " + bad + " (see rsr bench --help)";
     if (!args.positional().empty())
         return "unexpected argument '" + args.positional()[0] + "' (see rsr bench --help)";
@@ -118,6 +124,9 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
         }
     }
     if (opts.scales.empty()) opts.scales = {1, 2, 4, 8};
+    const std::string clock = args.get("--clock", "cpu");
+    if (clock != "cpu" && clock != "wall") return "--clock is cpu or wall";
+    use_bench_clock(clock == "wall");
     if (args.has("--sets")) {
         opts.sets = split_list(args.get("--sets", ""));
         opts.sets_given = true;
@@ -267,7 +276,7 @@ void Progress::report(const std::string &what, bool force) {
 int cmd_bench(int argc, char **argv) {
     const Args args(argc, argv,
                     {"--data", "--sets", "--scale", "--every", "--instances", "--maps-every",
-                     "--max-maps", "--scales", "--seed", "--out", "--toggles"});
+                     "--max-maps", "--scales", "--seed", "--out", "--toggles", "--clock"});
     if (args.has("--help")) {
         std::fputs(kBenchHelp, stdout);
         return kExitOk;
@@ -275,6 +284,8 @@ int cmd_bench(int argc, char **argv) {
     BenchOptions opts;
     const std::string error = parse_options(args, opts);
     if (!error.empty()) return fail("bench", error);
+    std::printf("# rsr bench, librsr %s, times by %s\n", rsr_version(),
+                bench_clock_is_wall() ? "wall clock" : "thread CPU time");
     const int modes = args.has("--scaling") + args.has("--updates") + args.has("--threads");
     if (modes > 1) return fail("bench", "pick one of --scaling, --updates, --threads");
     if (args.has("--scaling")) return bench_scaling(opts);

@@ -36,9 +36,9 @@ bool time_queries(const rsr_map *map, const std::vector<Query> &qs, rsr_algorith
     double total = 0, expanded = 0;
     for (size_t i = 0; i < qs.size(); ++i) {
         const Query &q = qs[i];
-        const uint64_t t0 = now_ns();
+        const uint64_t t0 = bench_now();
         const rsr_status st = rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, alg, path);
-        total += double(now_ns() - t0) / 1e3;
+        total += bench_us(t0);
         expanded += double(rsr_path_nodes_expanded(path));
         const double c = st == RSR_OK ? rsr_path_cost(path) : -1.0;
         if (!check) {
@@ -119,12 +119,12 @@ int bench_scaling(const BenchOptions &options) {
                     rsr_map *map = make_map(cells, kNbs[e]);
                     if (!map) return fail("bench", "rsr_map_create", true);
                     const uint64_t grid_mem = stat(map, RSR_MAP_STAT_MEMORY_BYTES);
-                    const uint64_t t0 = now_ns();
+                    const uint64_t t0 = bench_now();
                     if (rsr_preprocess(map) != RSR_OK) {
                         rsr_map_destroy(map);
                         return fail("bench", "rsr_preprocess", true);
                     }
-                    const double prep_ms = double(now_ns() - t0) / 1e6;
+                    const double prep_ms = bench_us(t0) / 1e3;
                     std::vector<double> costs;
                     Timed a, r;
                     const std::string what = sets[si].name + " " + job.name + " x" +
@@ -193,9 +193,9 @@ double fresh_preprocess_ms(const Cells &cells, rsr_neighborhood nb, int reps) {
     for (int i = 0; i < reps; ++i) {
         rsr_map *m = make_map(cells, nb);
         if (!m) return -1;
-        const uint64_t t0 = now_ns();
+        const uint64_t t0 = bench_now();
         const rsr_status st = rsr_preprocess(m);
-        ms.push_back(double(now_ns() - t0) / 1e6);
+        ms.push_back(bench_us(t0) / 1e3);
         rsr_map_destroy(m);
         if (st != RSR_OK) return -1;
     }
@@ -217,9 +217,9 @@ bool churn(rsr_map *map, Cells &cells, int toggles, uint64_t seed, UpdateRow &ro
         const int32_t y = int32_t(rng.below(uint64_t(cells.height)));
         uint8_t &cell = cells.blocked[size_t(y) * size_t(cells.width) + size_t(x)];
         const int want = !cell;
-        const uint64_t t0 = now_ns();
+        const uint64_t t0 = bench_now();
         const rsr_status st = rsr_update_cell(map, x, y, want);
-        const double us = double(now_ns() - t0) / 1e3;
+        const double us = bench_us(t0);
         if (st != RSR_OK) return false;
         cell = uint8_t(want);
         (want ? row.block_us : row.free_us).push_back(us);

@@ -75,12 +75,12 @@ bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std
         return false;
     }
     const uint64_t grid_memory = stat(base.get(), RSR_MAP_STAT_MEMORY_BYTES);
-    const uint64_t t0 = now_ns();
+    const uint64_t t0 = bench_now();
     if (rsr_preprocess(base.get()) != RSR_OK) {
         error = std::string("rsr_preprocess: ") + rsr_last_error();
         return false;
     }
-    p.prep_ms = double(now_ns() - t0) / 1e6;
+    p.prep_ms = bench_us(t0) / 1e3;
     for (size_t v = 2; v < kNumVariants; ++v) {
         if (kVariants[v].pr == 1 && kVariants[v].op == 1) continue;
         rsr_map *copy = nullptr;
@@ -121,17 +121,17 @@ Answer run_variant(size_t v, const Prepared &p, const Cells &cells, bool eight, 
                    rsr_path *path) {
     Answer a;
     if (kVariants[v].textbook) {
-        const uint64_t t0 = now_ns();
+        const uint64_t t0 = bench_now();
         const TextbookResult r = textbook_astar(cells, eight, q.sx, q.sy, q.gx, q.gy);
-        a.us = double(now_ns() - t0) / 1e3;
+        a.us = bench_us(t0);
         a.cost = r.found ? r.cost : -1;
         a.expanded = r.expanded;
         return a;
     }
     const rsr_algorithm alg = v == kAstar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
-    const uint64_t t0 = now_ns();
+    const uint64_t t0 = bench_now();
     const rsr_status st = rsr_find_path_with(variant_map(p, v), q.sx, q.sy, q.gx, q.gy, alg, path);
-    a.us = double(now_ns() - t0) / 1e3;
+    a.us = bench_us(t0);
     a.cost = st == RSR_OK ? rsr_path_cost(path) : -1;
     a.expanded = rsr_path_nodes_expanded(path);
     return a;

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <sstream>
 #include <sys/stat.h>
+#include <time.h>
 
 namespace tools {
 
@@ -83,6 +84,40 @@ bool parse_int(const std::string &text, int32_t &out) {
     if (text.empty() || *end || errno || n < INT32_MIN || n > INT32_MAX) return false;
     out = int32_t(n);
     return true;
+}
+
+namespace {
+
+bool g_wall = false;
+double g_overhead_us = 0.0;
+
+uint64_t read_clock() {
+    if (g_wall) return now_ns();
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return uint64_t(ts.tv_sec) * 1000000000ULL + uint64_t(ts.tv_nsec);
+}
+
+} // namespace
+
+void use_bench_clock(bool wall) {
+    g_wall = wall;
+    g_overhead_us = 0.0;
+    std::vector<double> empty(201);
+    for (double &e : empty) {
+        const uint64_t t0 = read_clock();
+        e = double(read_clock() - t0) / 1e3;
+    }
+    g_overhead_us = median(empty);
+}
+
+bool bench_clock_is_wall() { return g_wall; }
+
+uint64_t bench_now() { return read_clock(); }
+
+double bench_us(uint64_t t0) {
+    const double us = double(read_clock() - t0) / 1e3 - g_overhead_us;
+    return us > 0.0 ? us : 0.0;
 }
 
 Cells read_cells(const rsr_map *map) {

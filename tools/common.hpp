@@ -51,6 +51,16 @@ inline uint64_t now_ns() {
                         .count());
 }
 
+// The benchmark clock. On a shared machine wall time charges a query for
+// every preemption, so by default benchmarks read the thread's CPU time;
+// `wall` selects the steady clock. Either way the clock's own cost,
+// measured once, is subtracted from each reading.
+void use_bench_clock(bool wall);
+bool bench_clock_is_wall();
+uint64_t bench_now();
+// Microseconds from `t0` (a bench_now() value) to now, minus the clock cost.
+double bench_us(uint64_t t0);
+
 // A map's cells as plain bytes (row-major, 1 = blocked), read through the
 // public API so that the tools depend on include/rsr.h only.
 struct Cells {

@@ -51,7 +51,8 @@ def grid(n, width=4.0, height=3.0, cols=4):
     """A figure with n subplots in rows of `cols`, surplus axes hidden."""
     rows = (n + cols - 1) // cols
     cols = min(cols, n)
-    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False,
+                             constrained_layout=True)
     flat = [a for row in axes for a in row]
     for a in flat[n:]:
         a.set_visible(False)

@@ -8,7 +8,7 @@ from common import plt
 def main():
     results, out = common.args()
     rows = common.read_csv(results + "/maps.csv")
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), squeeze=False)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), squeeze=False, constrained_layout=True)
     for ax, nb in zip(axes[0], ("4", "8")):
         mine = [r for r in rows if r["nb"] == nb]
         for name in common.ordered_sets(r["set"] for r in mine):

@@ -8,7 +8,7 @@ from common import plt
 def main():
     results, out = common.args()
     rows = common.read_csv(results + "/scaling.csv")
-    fig, axes = plt.subplots(1, 3, figsize=(16, 4.5))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.5), constrained_layout=True)
     series = sorted({(r["set"], r["map"], r["nb"]) for r in rows})
     for s, m, nb in series:
         sel = sorted((r for r in rows if (r["set"], r["map"], r["nb"]) == (s, m, nb)),
