@@ -1,1 +1,16 @@
-# Robustness tests: concurrency, allocation failure, fuzz corpus replay.
+# Robustness tests: concurrency, allocation failure, limits.
+robust_inc = include_directories('..')
+robust_oracle = files('../oracle.c')
+
+# Many threads on one map. It links the static internals (the same code as
+# librsr.so) so that the clang ThreadSanitizer build in
+# .ci/steps/40-sanitizers.sh can build just this program: clang cannot link
+# librsr.so with a sanitizer (lib/ passes -Wl,--no-undefined and clang's
+# runtimes are static), and its shared TSan runtime crashes at start-up.
+test_threads = executable('test-threads', 'test-threads.c', robust_oracle,
+  include_directories : robust_inc,
+  dependencies : [rsr_core_dep, check_dep, m_dep, dependency('threads')])
+test('threads', test_threads,
+  args : [meson.project_source_root() / 'data' / 'maps' / 'arena2.map'],
+  suite : ['robust', 'unit'],
+  timeout : 600)
