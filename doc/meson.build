@@ -22,6 +22,7 @@ if get_option('docs').enabled()
   html_conf.set('OUTPUT', meson.current_build_dir() / 'api')
   html_conf.set('GENERATE_XML', 'NO')
   html_conf.set('WARN_AS_ERROR', 'NO')
+  html_conf.set('WARN_LOGFILE', '') # the build log shows them; the doc test judges them
   doxyfile = configure_file(input : 'Doxyfile.in', output : 'Doxyfile', configuration : html_conf)
   custom_target('api-html',
     input : [doxyfile, files('../include/rsr.h', 'api/mainpage.md', 'api/reference.md')],
@@ -43,10 +44,11 @@ if doc_python.found()
     check_conf.set('OUTPUT', meson.current_build_dir() / 'doc-check')
     check_conf.set('GENERATE_XML', 'NO')
     check_conf.set('WARN_AS_ERROR', 'NO')
+    check_conf.set('WARN_LOGFILE', meson.current_build_dir() / 'doc-check' / 'doxygen-warnings.txt')
     check_doxyfile = configure_file(input : 'Doxyfile.in', output : 'Doxyfile-check',
                                     configuration : check_conf)
     doc_check_args += [doxygen.full_path(), check_doxyfile,
-                       meson.current_build_dir() / 'doc-check' / 'doxygen-warnings.txt']
+                       check_conf.get('WARN_LOGFILE')]
   endif
   test('documented', doc_python, args : doc_check_args, suite : 'doc')
   test('man-page', doc_python,
