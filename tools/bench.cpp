@@ -139,6 +139,25 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     return "";
 }
 
+// Width * height from a Moving AI map header, 0 if unreadable: only the
+// progress estimate uses it, so a bad map fails later, when loaded.
+double header_cells(const std::string &path) {
+    FILE *f = std::fopen(path.c_str(), "r");
+    if (!f) return 0;
+    char line[256], key[16];
+    long value = 0;
+    double cells = 1;
+    int found = 0;
+    for (int i = 0; i < 4 && std::fgets(line, sizeof line, f); ++i)
+        if (std::sscanf(line, "%15s %ld", key, &value) == 2 &&
+            (!std::strcmp(key, "width") || !std::strcmp(key, "height"))) {
+            cells *= double(value);
+            ++found;
+        }
+    std::fclose(f);
+    return found == 2 ? cells : 0;
+}
+
 } // namespace
 
 BenchOptions with_defaults(BenchOptions opts, int instances, int max_maps, int toggles) {
@@ -221,6 +240,7 @@ bool set_jobs(const BenchOptions &opts, const BenchSet &set, std::vector<MapJob>
     }
     for (size_t i = 0; i < all.size(); i += size_t(set.maps_every)) {
         if (opts.max_maps > 0 && jobs.size() >= size_t(opts.max_maps)) break;
+        all[i].cells = header_cells(all[i].path);
         jobs.push_back(std::move(all[i]));
     }
     if (jobs.empty()) {

@@ -48,6 +48,7 @@ struct MapJob {
     std::string name;
     std::string path;
     std::vector<Query> queries; // empty: generate on the loaded (scaled) map
+    double cells = 0;           // width * height from the map's header (unscaled)
 };
 
 // `opts` with the mode's defaults in place of the options left at 0.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The paper's comparison: on the same instances, the textbook A*, librsr's
 // A* and the four RSR variants, 4- and 8-connected, with every cost checked.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -295,11 +296,11 @@ void write_map_row(FILE *f, const BenchSet &set, const MapJob &job, bool eight, 
                  (unsigned long long)stat(m, RSR_MAP_STAT_MEMORY_BYTES));
 }
 
-// Rough cost of a map's work for the time-left estimate: A* dominates and
-// grows with the cells searched, so instances times cells.
+// Rough cost of a map's work for the time-left estimate: the A* searches
+// dominate and grow with the cells, so instances times cells.
 double job_work(const MapJob &job, const BenchOptions &opts, int scale) {
     const double n = job.queries.empty() || scale > 1 ? opts.instances : double(job.queries.size());
-    return n * double(scale) * double(scale);
+    return n * std::max(job.cells, 1.0) * double(scale) * double(scale);
 }
 
 } // namespace
