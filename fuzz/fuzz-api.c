@@ -119,8 +119,12 @@ static query_case read_query(input *in, const mirror *m) {
     q.sy = coordinate(in, m->h);
     q.gx = coordinate(in, m->w);
     q.gy = coordinate(in, m->h);
-    const uint8_t a = take(in) % 8;
-    q.algorithm = a < 6 ? a % 3 : (a == 6 ? 3 : -1);
+    /* 3 is no algorithm. Values outside 0..3 are as bad, but the C++ side
+     * cannot even read them without undefined behaviour (an enum's range
+     * is its enumerators' bit width): left out until lib/ reads enum
+     * arguments as integers. */
+    const uint8_t a = take(in) % 7;
+    q.algorithm = a < 6 ? a % 3 : 3;
     return q;
 }
 
@@ -170,7 +174,9 @@ static void op_preprocess(mirror *m, rsr_map *map) {
 }
 
 static void op_option(input *in, mirror *m, rsr_map *map) {
-    const int key = take(in) % 5, value = take(in) % 3; /* keys 1..3 and values 0..1 are valid */
+    /* Keys 1..3 and values 0..1 are valid; key 0 is the one invalid key in
+     * the enum's range (see read_query). */
+    const int key = take(in) % 4, value = take(in) % 3;
     const rsr_status st = rsr_map_set_option(map, (rsr_option)key, value);
     const int valid = key >= 1 && key <= 3 && value <= 1;
     FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "set_option(%d, %d): status %d",
