@@ -14,3 +14,11 @@ test('threads', test_threads,
   args : [meson.project_source_root() / 'data' / 'maps' / 'arena2.map'],
   suite : ['robust', 'unit'],
   timeout : 600)
+
+# Allocation failure on the Nth operator new, and size limits. The test
+# replaces the global operator new; linked with the static internals (as
+# test-threads is) so the replacement and the library code are one program.
+test_alloc = executable('test-alloc', 'test-alloc.cpp', robust_oracle,
+  include_directories : robust_inc,
+  dependencies : [rsr_core_dep, check_dep, m_dep, dependency('threads')])
+test('alloc', test_alloc, suite : ['robust', 'unit'], timeout : 600)
