@@ -55,75 +55,79 @@ void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int
     const Box b = clip(grid, ax0, ay0, ax1, ay1);
     if (b.x0 > b.x1 || b.y0 > b.y1) return;
     const int32_t bw = b.x1 - b.x0 + 1, bh = b.y1 - b.y0 + 1;
-    auto avail = [&](int32_t x, int32_t y) {
-        uint32_t c = grid.index(x, y);
-        return !grid.blocked[c] && rect_of[c] < 0;
-    };
-
-    // Run lengths to the right and down, and the largest free square with
-    // its top-left corner at each cell, all within the box.
     const size_t n = size_t(bw) * size_t(bh);
-    std::vector<int32_t> right(n), down(n), square(n);
-    for (int32_t y = b.y1; y >= b.y0; --y) {
-        for (int32_t x = b.x1; x >= b.x0; --x) {
-            size_t i = size_t(y - b.y0) * size_t(bw) + size_t(x - b.x0);
-            if (!avail(x, y)) {
-                right[i] = down[i] = square[i] = 0;
-                continue;
-            }
-            bool has_r = x < b.x1, has_d = y < b.y1;
-            right[i] = 1 + (has_r ? right[i + 1] : 0);
-            down[i] = 1 + (has_d ? down[i + size_t(bw)] : 0);
-            int32_t s = 0;
-            if (has_r && has_d)
-                s = std::min({square[i + 1], square[i + size_t(bw)], square[i + size_t(bw) + 1]});
-            square[i] = 1 + s;
+
+    // Within the box, for each cell still to cover: how many cells to cover
+    // start there going right, and going down (0: nothing to cover). Kept
+    // exact as rectangles are taken, so a seed is evaluated in O(side).
+    std::vector<int32_t> right(n), down(n);
+    for (int32_t y = bh - 1; y >= 0; --y)
+        for (int32_t x = bw - 1; x >= 0; --x) {
+            const size_t i = size_t(y) * size_t(bw) + size_t(x);
+            const uint32_t c = grid.index(b.x0 + x, b.y0 + y);
+            if (grid.blocked[c] || rect_of[c] >= 0) continue;
+            right[i] = 1 + (x + 1 < bw ? right[i + 1] : 0);
+            down[i] = 1 + (y + 1 < bh ? down[i + size_t(bw)] : 0);
         }
-    }
 
-    // Max-heap of seeds keyed by an upper bound of the area their rectangle
-    // can reach (it only shrinks as cells are taken); ties go to the first
-    // cell in row-major order, which keeps the result deterministic.
-    auto key = [](uint64_t area, size_t i) { return (area << 32) | (0xffffffffu - uint32_t(i)); };
-    std::vector<uint64_t> heap;
-    for (size_t i = 0; i < n; ++i)
-        if (square[i] > 0)
-            heap.push_back(key(uint64_t(square[i]) * uint64_t(std::max(right[i], down[i])), i));
-    std::make_heap(heap.begin(), heap.end());
+    // The seed's rectangle: the largest square with its top-left corner
+    // there, extended right or down, whichever gives more area.
+    auto grow = [&](size_t i) {
+        const int32_t x = int32_t(i % size_t(bw)), y = int32_t(i / size_t(bw));
+        int32_t s = 0, min_right = INT32_MAX;
+        while (y + s < bh) {
+            const int32_t m = std::min(min_right, right[i + size_t(s) * size_t(bw)]);
+            if (m < s + 1) break;
+            min_right = m;
+            ++s;
+        }
+        int32_t min_down = INT32_MAX;
+        for (int32_t k = 0; k < s; ++k) min_down = std::min(min_down, down[i + size_t(k)]);
+        return min_right >= min_down ? Rect{x, y, x + min_right - 1, y + s - 1}
+                                     : Rect{x, y, x + s - 1, y + min_down - 1};
+    };
+    auto area = [](const Rect &r) { return uint64_t(r.width()) * uint64_t(r.height()); };
 
-    while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end());
-        const uint64_t top = heap.back();
-        heap.pop_back();
-        const size_t i = 0xffffffffu - uint32_t(top & 0xffffffffu);
-        const int32_t x = b.x0 + int32_t(i % size_t(bw)), y = b.y0 + int32_t(i / size_t(bw));
-        if (!avail(x, y)) continue;
+    // Seeds in a bucket queue by area: one singly linked list per area,
+    // scanned from the largest down. Areas only shrink as cells are taken,
+    // so a popped seed is re-grown: accepted if its area still fills its
+    // bucket (no other seed can beat it), else moved to the smaller bucket.
+    const size_t nil = SIZE_MAX;
+    std::vector<size_t> next(n, nil);
+    std::vector<size_t> bucket(n + 1, nil);
+    auto push = [&](uint64_t a, size_t i) {
+        next[i] = bucket[a];
+        bucket[a] = i;
+    };
+    for (size_t i = n; i-- > 0;)
+        if (right[i] > 0) push(area(grow(i)), i);
 
-        // Re-grow against the cells taken since the seed was keyed.
-        auto row_free = [&](int32_t x0, int32_t yy, int32_t len) {
-            for (int32_t k = 0; k < len; ++k)
-                if (!avail(x0 + k, yy)) return false;
-            return true;
-        };
-        auto column_free = [&](int32_t xx, int32_t y0, int32_t len) {
-            for (int32_t k = 0; k < len; ++k)
-                if (!avail(xx, y0 + k)) return false;
-            return true;
-        };
-        int32_t s = 1;
-        while (s < square[i] && row_free(x, y + s, s + 1) && column_free(x + s, y, s)) ++s;
-        int32_t w = s;
-        while (x + w <= b.x1 && column_free(x + w, y, s)) ++w;
-        int32_t h = s;
-        while (y + h <= b.y1 && row_free(x, y + h, s)) ++h;
-        Rect r = w >= h ? Rect{x, y, x + w - 1, y + s - 1} : Rect{x, y, x + s - 1, y + h - 1};
-        const uint64_t area = uint64_t(r.width()) * uint64_t(r.height());
-        if (!heap.empty() && area < (heap.front() >> 32)) {
-            heap.push_back(key(area, i));
-            std::push_heap(heap.begin(), heap.end());
+    for (uint64_t level = n; level > 0;) {
+        const size_t i = bucket[level];
+        if (i == nil) {
+            --level;
             continue;
         }
-        new_rect(grid, r);
+        bucket[level] = next[i];
+        if (right[i] == 0) continue;
+        const Rect r = grow(i);
+        const uint64_t a = area(r);
+        if (a < level) {
+            push(a, i);
+            continue;
+        }
+        new_rect(grid, Rect{b.x0 + r.x0, b.y0 + r.y0, b.x0 + r.x1, b.y0 + r.y1});
+        // Take its cells, and shorten the runs that reached into it.
+        for (int32_t y = r.y0; y <= r.y1; ++y) {
+            int32_t *row = &right[size_t(y) * size_t(bw)];
+            std::fill(row + r.x0, row + r.x1 + 1, 0);
+            for (int32_t x = r.x0 - 1; x >= 0 && row[x] > 0; --x) row[x] = r.x0 - x;
+        }
+        for (int32_t x = r.x0; x <= r.x1; ++x) {
+            for (int32_t y = r.y0; y <= r.y1; ++y) down[size_t(y) * size_t(bw) + size_t(x)] = 0;
+            for (int32_t y = r.y0 - 1; y >= 0 && down[size_t(y) * size_t(bw) + size_t(x)] > 0; --y)
+                down[size_t(y) * size_t(bw) + size_t(x)] = r.y0 - y;
+        }
     }
 }
 
