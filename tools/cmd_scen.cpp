@@ -14,9 +14,10 @@ namespace {
 const char kScenHelp[] =
     "usage: rsr scen FILE... [--4] [--astar] [--maps DIR] [--every N]\n"
     "\n"
-    "Runs every row of the Moving AI .scen files FILE... and checks each answer:\n"
-    "8-connected against the published optimum (tolerance 5e-3), 4-connected\n"
-    "(no published optima) against librsr's plain A*. Prints one line per map.\n"
+    "Runs every row of the Moving AI .scen files FILE... (or HOG .scenario\n"
+    "files) and checks each answer: 8-connected against the published optimum\n"
+    "(tolerance 5e-3), 4-connected and HOG rows (no usable optima) against\n"
+    "librsr's plain A*. Prints one line per map.\n"
     "A scenario's map is found by file name: in DIR with --maps, else in\n"
     "../maps/ beside the scenario file, else beside it.\n"
     "\n"
@@ -47,13 +48,15 @@ MapRun run_map(const rsr_map *map, const MapQueries &mq, bool astar, bool eight,
         const double us = double(now_ns() - t0) / 1e3;
         r.total_us += us;
         if (us > r.max_us) r.max_us = us;
-        if (!eight && astar) continue; // no 4-connected optimum to compare with
+        // Published optima are 8-connected; HOG .scenario rows carry none.
+        const bool published = eight && q.optimum >= 0;
+        if (!published && astar) continue; // nothing independent to compare with
         ++r.checked;
         // Expected cost, or -1 for "no path": Moving AI publishes length 0
         // for the odd row whose cells are not connected.
         double want = q.optimum;
         if (want == 0.0 && (q.sx != q.gx || q.sy != q.gy)) want = -1.0;
-        if (!eight) {
+        if (!published) {
             const rsr_status cs =
                 rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, RSR_ALGORITHM_ASTAR, check);
             want = cs == RSR_OK ? rsr_path_cost(check) : -1.0;
