@@ -99,7 +99,7 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     opts.out = args.get("--out", "");
     opts.quick = args.has("--quick");
     if (opts.quick) {
-        opts.every = 100;
+        opts.max_queries = 10;
         opts.scales = {1, 2};
     }
     bool ok = true;
@@ -264,7 +264,13 @@ bool load_cells(const MapJob &job, int scale, Cells &cells, std::string &error) 
 
 std::vector<Query> job_queries(const BenchOptions &opts, const BenchSet &set, const MapJob &job,
                                const Cells &cells) {
-    if (set.scale == 1 && !job.queries.empty()) return job.queries;
+    if (set.scale == 1 && !job.queries.empty()) {
+        const size_t n = job.queries.size(), cap = size_t(opts.max_queries);
+        if (cap == 0 || n <= cap) return job.queries;
+        std::vector<Query> evenly; // spread over the file's buckets, short to long
+        for (size_t i = 0; i < cap; ++i) evenly.push_back(job.queries[i * n / cap]);
+        return evenly;
+    }
     const uint64_t seed = opts.seed ^ hash_string(set.base + "/" + job.name) ^
                           (uint64_t(set.scale) * 0x9e3779b97f4a7c15ULL);
     return random_instances(cells, size_t(opts.instances), seed);

@@ -23,6 +23,7 @@ struct BenchOptions {
     int max_maps = 0;        // at most this many maps per set (0 = all)
     int instances = 0;       // generated instances per map
     int toggles = 0;         // --updates: random cell toggles per map
+    int max_queries = 0;     // at most this many scenario rows per map (0 = all; --quick)
     int scale = 1;           // default scale for set names without ":xK"
     std::vector<int> scales; // --scaling factors
     bool nb4 = true, nb8 = true;

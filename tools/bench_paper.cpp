@@ -299,7 +299,8 @@ void write_map_row(FILE *f, const BenchSet &set, const MapJob &job, bool eight, 
 // Rough cost of a map's work for the time-left estimate: the A* searches
 // dominate and grow with the cells, so instances times cells.
 double job_work(const MapJob &job, const BenchOptions &opts, int scale) {
-    const double n = job.queries.empty() || scale > 1 ? opts.instances : double(job.queries.size());
+    double n = job.queries.empty() || scale > 1 ? opts.instances : double(job.queries.size());
+    if (opts.max_queries > 0) n = std::min(n, double(opts.max_queries));
     return n * std::max(job.cells, 1.0) * double(scale) * double(scale);
 }
 
