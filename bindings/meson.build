@@ -26,3 +26,32 @@ if luajit.found()
 else
   message('LuaJIT binding test skipped: no luajit (apt-get install luajit)')
 endif
+
+# The Lua 5.4 C module (optional): the same `rsr` module for interpreters
+# without an FFI, run through the same test script.
+lua54_dep = dependency('lua5.4', 'lua-5.4', required : false)
+lua54 = find_program('lua5.4', required : false)
+if lua54_dep.found()
+  lua54_module = shared_module('rsr', 'lua/rsr54.c', name_prefix : '',
+    dependencies : [lua54_dep, rsr_dep],
+    install : true, install_dir : 'lib' / 'lua' / '5.4')
+  if lua54.found()
+    lua54_env = binding_env
+    lua54_env.set('LUA_CPATH', meson.current_build_dir() / '?.so')
+    test('lua5.4', lua54, args : [meson.current_source_dir() / 'lua' / 'test_rsr.lua'],
+         env : lua54_env, depends : lua54_module, suite : 'bindings', timeout : 300)
+  endif
+else
+  message('Lua 5.4 C module not built: no lua5.4 development files (apt-get install liblua5.4-dev)')
+endif
+
+# Installed where the interpreters look under the prefix: LuaJIT's
+# share/lua/5.1 and Python's site-packages.
+install_data('lua/rsr.lua', install_dir : get_option('datadir') / 'lua' / '5.1')
+pymod = import('python')
+py_install = pymod.find_installation('/usr/bin/python3', required : false)
+if py_install.found()
+  py_install.install_sources(files('python/librsr/__init__.py', 'python/librsr/_errors.py',
+                                   'python/librsr/_lib.py', 'python/librsr/_map.py'),
+                             subdir : 'librsr', pure : true)
+endif

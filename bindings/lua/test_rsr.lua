@@ -1,10 +1,15 @@
 -- SPDX-License-Identifier: MIT
--- The LuaJIT binding against the real librsr: optimal costs (checked by a
+-- The Lua bindings against the real librsr: optimal costs (checked by a
 -- Dijkstra written here), every kind of bad input, closed handles.
--- Run: RSR_LIBRARY=.../librsr.so.1 luajit test_rsr.lua   (from bindings/lua)
+-- Under LuaJIT it tests the FFI module rsr.lua beside this file:
+--   RSR_LIBRARY=.../librsr.so.1 luajit test_rsr.lua
+-- under Lua 5.4 the C module rsr.so (rsr54.c) found through LUA_CPATH:
+--   LUA_CPATH='BUILD/bindings/?.so' lua5.4 test_rsr.lua
 local here = arg[0]:match("^(.*)/[^/]*$") or "."
-package.path = here .. "/?.lua;" .. package.path
+if jit then package.path = here .. "/?.lua;" .. package.path end
 local rsr = require("rsr")
+local unpack = table.unpack or unpack
+print("testing rsr under " .. (jit and jit.version or _VERSION))
 
 local MAPS = os.getenv("RSR_MAPS_DIR") or (here .. "/../../data/maps")
 local SQRT2 = math.sqrt(2)
@@ -340,7 +345,16 @@ test("collected maps are freed", function()
   collectgarbage()
 end)
 
+test("to-be-closed maps free at the end of their scope (Lua 5.4)", function()
+  if jit then return print("  (LuaJIT has no <close>)") end
+  -- load(), since `<close>` would not even parse under LuaJIT.
+  local m = load("local rsr = ...; local keep; do local m <close> = rsr.new(2, 2); keep = m end; return keep")(rsr)
+  check(m:closed())
+  raises("INVALID_ARGUMENT", m.width, m)
+end)
+
 test("missing or wrong library is a clear error", function()
+  if not rsr.load_library then return print("  (the C module links librsr: nothing to load)") end
   local e = raises("LIBRARY", rsr.load_library, "/nonexistent/librsr.so.1")
   check(e.message:find("/nonexistent/librsr.so.1", 1, true) and e.status == nil)
   e = raises("LIBRARY", rsr.load_library, "libm.so.6")

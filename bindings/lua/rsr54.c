@@ -1,0 +1,535 @@
+/*
+ * librsr for Lua 5.4 as a C module: the same `rsr` module as the LuaJIT FFI
+ * binding (bindings/lua/rsr.lua), for interpreters without an FFI. The one
+ * test script, bindings/lua/test_rsr.lua, runs against both.
+ *
+ * Maps are full userdata holding the rsr_map and a reusable rsr_path; __gc
+ * and __close (local m <close> = ...) free them, m:close() frees them now.
+ * Failures raise an error table {status, name, message} whose __tostring
+ * gives "rsr: NAME: message". Scratch buffers are Lua userdata, so an error
+ * raised halfway (a longjmp) leaks nothing. SPDX-License-Identifier: MIT
+ */
+#include <lauxlib.h>
+#include <lua.h>
+#include <math.h>
+#include <rsr.h>
+#include <stdarg.h>
+#include <string.h>
+
+#define MAP_META "rsr.Map"
+#define ERROR_META "rsr.Error"
+
+typedef struct lmap {
+    rsr_map *map;
+    rsr_path *scratch; /* created by the first find_path */
+} lmap;
+
+static const char *const status_names[] = {
+    "OK",      "INVALID_ARGUMENT", "OUT_OF_MEMORY", "OUT_OF_BOUNDS",    "BLOCKED",
+    "NO_PATH", "PARSE",            "IO",            "NOT_PREPROCESSED", "INTERNAL"};
+
+static const char *status_name(int status) {
+    return status <= 0 && status >= -9 ? status_names[-status] : "UNKNOWN";
+}
+
+/* Pushes an error object for @status with @message. */
+static void push_error(lua_State *L, int status, const char *message) {
+    lua_createtable(L, 0, 3);
+    lua_pushinteger(L, status);
+    lua_setfield(L, -2, "status");
+    lua_pushstring(L, status_name(status));
+    lua_setfield(L, -2, "name");
+    lua_pushstring(L, message);
+    lua_setfield(L, -2, "message");
+    luaL_setmetatable(L, ERROR_META);
+}
+
+static int raise(lua_State *L, int status, const char *message) {
+    push_error(L, status, message);
+    return lua_error(L);
+}
+
+static int raisef(lua_State *L, int status, const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    const char *message = lua_pushvfstring(L, fmt, ap);
+    va_end(ap);
+    return raise(L, status, message);
+}
+
+/* Raises for a failed librsr call, with rsr_last_error()'s detail. */
+static void check(lua_State *L, rsr_status st) {
+    if (st == RSR_OK) return;
+    const char *detail = rsr_last_error();
+    raise(L, st, detail[0] ? detail : rsr_status_string(st));
+}
+
+/* A whole number that fits int32, as the Lua value at @idx; a larger one
+ * raises @range_status (out of bounds for coordinates). */
+static int32_t int32_arg(lua_State *L, int idx, const char *what, int range_status) {
+    int exact = 0;
+    if (lua_type(L, idx) != LUA_TNUMBER)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "%s must be an integer, not %s", what, luaL_typename(L, idx));
+    const lua_Number v = lua_tonumber(L, idx);
+    lua_Integer i = lua_tointegerx(L, idx, &exact);
+    if (!exact) {
+        if (v != floor(v)) raisef(L, RSR_ERR_INVALID_ARGUMENT, "%s must be an integer, not %f", what, v);
+        raisef(L, range_status, "%s %f does not fit in 32 bits", what, v);
+    }
+    if (i < INT32_MIN || i > INT32_MAX) raisef(L, range_status, "%s %I does not fit in 32 bits", what, i);
+    return (int32_t)i;
+}
+
+static int32_t coord_arg(lua_State *L, int idx, const char *what) {
+    return int32_arg(L, idx, what, RSR_ERR_OUT_OF_BOUNDS);
+}
+
+static int32_t size_arg(lua_State *L, int idx, const char *what) {
+    return int32_arg(L, idx, what, RSR_ERR_INVALID_ARGUMENT);
+}
+
+static rsr_neighborhood nb_arg(lua_State *L, int idx) {
+    return lua_isnoneornil(L, idx) ? RSR_NEIGHBORHOOD_8
+                                   : (rsr_neighborhood)size_arg(L, idx, "neighborhood");
+}
+
+/* The map userdata at @idx, open. */
+static lmap *check_map(lua_State *L, int idx) {
+    lmap *m = luaL_testudata(L, idx, MAP_META);
+    if (!m) raise(L, RSR_ERR_INVALID_ARGUMENT, "expected a map (call it as map:method(...))");
+    if (!m->map) raise(L, RSR_ERR_INVALID_ARGUMENT, "operation on a closed map");
+    return m;
+}
+
+static lmap *new_map(lua_State *L) {
+    lmap *m = lua_newuserdatauv(L, sizeof *m, 0);
+    m->map = NULL;
+    m->scratch = NULL;
+    luaL_setmetatable(L, MAP_META);
+    return m;
+}
+
+/* ---- cells ------------------------------------------------------------- */
+
+static uint8_t cell_value(lua_State *L, int idx) {
+    if (lua_type(L, idx) == LUA_TNUMBER) return lua_tonumber(L, idx) != 0;
+    return (uint8_t)lua_toboolean(L, idx);
+}
+
+/* Cells at @idx (byte string, flat table, table of rows) as a userdata
+ * buffer left on the stack; *w and *h are checked against, or set from,
+ * the shape (0 means "not known"). */
+static const uint8_t *cells_arg(lua_State *L, int idx, int32_t *w, int32_t *h) {
+    if (lua_type(L, idx) == LUA_TSTRING) {
+        size_t n;
+        const char *s = lua_tolstring(L, idx, &n);
+        if (*w && *h && n != (size_t)*w * (size_t)*h)
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells has %d bytes, expected %d x %d", (int)n,
+                   (int)*w, (int)*h);
+        lua_pushvalue(L, idx);
+        return (const uint8_t *)s;
+    }
+    if (lua_type(L, idx) != LUA_TTABLE)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells must be a string or a table, not %s",
+               luaL_typename(L, idx));
+    const lua_Integer rows = (lua_Integer)lua_rawlen(L, idx);
+    const int nested = lua_rawgeti(L, idx, 1) == LUA_TTABLE;
+    const lua_Integer cols = nested ? (lua_Integer)lua_rawlen(L, -1) : rows;
+    lua_pop(L, 1);
+    if (nested) {
+        if (*w && cols != *w)
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells rows have %d cells, expected %d", (int)cols, (int)*w);
+        if (*h && rows != *h)
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells has %d rows, expected %d", (int)rows, (int)*h);
+        *w = (int32_t)cols, *h = (int32_t)rows;
+    } else if (*w && *h && rows != (lua_Integer)*w * *h) {
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells has %d values, expected %d x %d", (int)rows,
+               (int)*w, (int)*h);
+    }
+    const size_t n = nested ? (size_t)rows * (size_t)cols : (size_t)rows;
+    uint8_t *buf = lua_newuserdatauv(L, n ? n : 1, 0);
+    for (lua_Integer r = 0; r < (nested ? rows : 1); ++r) {
+        if (nested && (lua_rawgeti(L, idx, r + 1) != LUA_TTABLE || (lua_Integer)lua_rawlen(L, -1) != cols))
+            raise(L, RSR_ERR_INVALID_ARGUMENT, "cells rows must all have the same length");
+        const int t = nested ? lua_gettop(L) : idx;
+        for (lua_Integer c = 0; c < cols; ++c) {
+            lua_rawgeti(L, t, c + 1);
+            buf[r * cols + c] = cell_value(L, -1);
+            lua_pop(L, 1);
+        }
+        if (nested) lua_pop(L, 1);
+    }
+    return buf;
+}
+
+/* ---- module functions ----------------------------------------------------- */
+
+static int l_new(lua_State *L) {
+    int32_t w = size_arg(L, 1, "width"), h = size_arg(L, 2, "height");
+    const rsr_neighborhood nb = nb_arg(L, 4);
+    const uint8_t *cells = NULL;
+    if (!lua_isnoneornil(L, 3)) {
+        int32_t cw = w > 0 ? w : 0, ch = h > 0 ? h : 0;
+        cells = cells_arg(L, 3, &cw, &ch);
+    }
+    lmap *m = new_map(L);
+    check(L, rsr_map_create(w, h, cells, nb, &m->map));
+    return 1;
+}
+
+static int l_load(lua_State *L) {
+    size_t n;
+    if (lua_type(L, 1) != LUA_TSTRING)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "path must be a string, not %s", luaL_typename(L, 1));
+    const char *path = lua_tolstring(L, 1, &n);
+    if (strlen(path) != n) raise(L, RSR_ERR_INVALID_ARGUMENT, "path contains a NUL byte");
+    const rsr_neighborhood nb = nb_arg(L, 2);
+    lmap *m = new_map(L);
+    check(L, rsr_map_load(path, nb, &m->map));
+    return 1;
+}
+
+static int l_parse(lua_State *L) {
+    size_t n;
+    if (lua_type(L, 1) != LUA_TSTRING)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "text must be a string, not %s", luaL_typename(L, 1));
+    const char *text = lua_tolstring(L, 1, &n);
+    const rsr_neighborhood nb = nb_arg(L, 2);
+    lmap *m = new_map(L);
+    check(L, rsr_map_parse(text, n, nb, &m->map));
+    return 1;
+}
+
+static int l_version(lua_State *L) {
+    lua_pushstring(L, rsr_version());
+    return 1;
+}
+
+static int l_version_number(lua_State *L) {
+    lua_pushinteger(L, (lua_Integer)rsr_version_number());
+    return 1;
+}
+
+static int l_is_error(lua_State *L) {
+    int is = 0;
+    if (lua_getmetatable(L, 1)) {
+        luaL_getmetatable(L, ERROR_META);
+        is = lua_rawequal(L, -1, -2);
+    }
+    lua_pushboolean(L, is);
+    return 1;
+}
+
+static int error_tostring(lua_State *L) {
+    lua_getfield(L, 1, "name");
+    lua_getfield(L, 1, "message");
+    lua_pushfstring(L, "rsr: %s: %s", lua_tostring(L, -2), lua_tostring(L, -1));
+    return 1;
+}
+
+/* ---- map methods ------------------------------------------------------- */
+
+static int m_close(lua_State *L) {
+    lmap *m = luaL_testudata(L, 1, MAP_META);
+    if (!m) return raise(L, RSR_ERR_INVALID_ARGUMENT, "expected a map (call it as map:close())");
+    rsr_path_destroy(m->scratch);
+    rsr_map_destroy(m->map);
+    m->scratch = NULL;
+    m->map = NULL;
+    return 0;
+}
+
+static int m_closed(lua_State *L) {
+    lmap *m = luaL_testudata(L, 1, MAP_META);
+    lua_pushboolean(L, !m || !m->map);
+    return 1;
+}
+
+static int m_tostring(lua_State *L) {
+    lmap *m = luaL_checkudata(L, 1, MAP_META);
+    if (!m->map) lua_pushliteral(L, "rsr.Map(closed)");
+    else
+        lua_pushfstring(L, "rsr.Map(%dx%d)", (int)rsr_map_width(m->map), (int)rsr_map_height(m->map));
+    return 1;
+}
+
+static int m_copy(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    lmap *c = new_map(L);
+    check(L, rsr_map_copy(m->map, &c->map));
+    return 1;
+}
+
+static int m_width(lua_State *L) {
+    lua_pushinteger(L, rsr_map_width(check_map(L, 1)->map));
+    return 1;
+}
+
+static int m_height(lua_State *L) {
+    lua_pushinteger(L, rsr_map_height(check_map(L, 1)->map));
+    return 1;
+}
+
+static int m_neighborhood(lua_State *L) {
+    lua_pushinteger(L, rsr_map_neighborhood(check_map(L, 1)->map));
+    return 1;
+}
+
+static int m_blocked(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    const int32_t x = coord_arg(L, 2, "x"), y = coord_arg(L, 3, "y");
+    const int32_t w = rsr_map_width(map), h = rsr_map_height(map);
+    if (x < 0 || y < 0 || x >= w || y >= h)
+        raisef(L, RSR_ERR_OUT_OF_BOUNDS, "(%d, %d) is outside the %dx%d map", (int)x, (int)y, (int)w, (int)h);
+    lua_pushboolean(L, rsr_map_is_blocked(map, x, y));
+    return 1;
+}
+
+static int m_set(lua_State *L) {
+    rsr_map *map = check_map(L, 1)->map;
+    const int32_t x = coord_arg(L, 2, "x"), y = coord_arg(L, 3, "y");
+    if (lua_type(L, 4) != LUA_TBOOLEAN)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "blocked must be true or false, not %s", luaL_typename(L, 4));
+    check(L, rsr_update_cell(map, x, y, lua_toboolean(L, 4)));
+    return 0;
+}
+
+static int m_update_region(lua_State *L) {
+    rsr_map *map = check_map(L, 1)->map;
+    const int32_t x = coord_arg(L, 2, "x"), y = coord_arg(L, 3, "y");
+    int32_t w = lua_isnoneornil(L, 5) ? 0 : size_arg(L, 5, "width");
+    int32_t h = lua_isnoneornil(L, 6) ? 0 : size_arg(L, 6, "height");
+    const uint8_t *cells = cells_arg(L, 4, &w, &h);
+    if (!w || !h) raise(L, RSR_ERR_INVALID_ARGUMENT, "a flat cells buffer needs width and height");
+    check(L, rsr_update_region(map, x, y, w, h, cells));
+    return 0;
+}
+
+static int m_preprocess(lua_State *L) {
+    check(L, rsr_preprocess(check_map(L, 1)->map));
+    lua_settop(L, 1);
+    return 1;
+}
+
+static int m_is_preprocessed(lua_State *L) {
+    lua_pushboolean(L, rsr_map_is_preprocessed(check_map(L, 1)->map));
+    return 1;
+}
+
+static const char *const option_names[] = {"perimeter_reduction", "online_pruning",
+                                           "merge_rectangles", NULL};
+static const char *const stat_names[] = {"free_cells", "rectangles", "retained", "memory_bytes",
+                                         "preprocess_ns", NULL};
+static const char *const algorithm_names[] = {"auto", "astar", "rsr", NULL};
+
+/* Index + 1 of the name at @idx in @names, @dflt when absent (not
+ * luaL_checkoption: its errors are plain strings, not error objects). */
+static int name_arg(lua_State *L, int idx, const char *const *names, const char *what, const char *dflt) {
+    const char *name = lua_isnoneornil(L, idx) ? dflt
+                       : lua_type(L, idx) == LUA_TSTRING ? lua_tostring(L, idx) : NULL;
+    for (int i = 0; name && names[i]; ++i)
+        if (!strcmp(names[i], name)) return i + 1;
+    return raisef(L, RSR_ERR_INVALID_ARGUMENT, "unknown %s %s", what,
+                  name ? name : luaL_typename(L, idx));
+}
+
+static int m_get_option(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    int value = 0;
+    check(L, rsr_map_get_option(map, (rsr_option)name_arg(L, 2, option_names, "option", NULL), &value));
+    lua_pushboolean(L, value);
+    return 1;
+}
+
+static int m_set_option(lua_State *L) {
+    rsr_map *map = check_map(L, 1)->map;
+    const rsr_option key = (rsr_option)name_arg(L, 2, option_names, "option", NULL);
+    if (lua_type(L, 3) != LUA_TBOOLEAN)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "option value must be true or false, not %s",
+               luaL_typename(L, 3));
+    check(L, rsr_map_set_option(map, key, lua_toboolean(L, 3)));
+    return 0;
+}
+
+static void push_stat(lua_State *L, const rsr_map *map, int key) {
+    uint64_t value = 0;
+    check(L, rsr_map_get_stat(map, (rsr_map_stat)key, &value));
+    lua_pushinteger(L, (lua_Integer)value);
+}
+
+static int m_stat(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    push_stat(L, map, name_arg(L, 2, stat_names, "statistic", NULL));
+    return 1;
+}
+
+static int m_stats(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    lua_newtable(L);
+    for (int i = 0; stat_names[i]; ++i) {
+        push_stat(L, map, i + 1);
+        lua_setfield(L, -2, stat_names[i]);
+    }
+    return 1;
+}
+
+static int m_rectangle_at(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    const int32_t id = rsr_map_rectangle_at(map, coord_arg(L, 2, "x"), coord_arg(L, 3, "y"));
+    if (id < 0) lua_pushnil(L);
+    else lua_pushinteger(L, id);
+    return 1;
+}
+
+static int m_rectangle(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    int32_t box[4];
+    check(L, rsr_map_rectangle(map, coord_arg(L, 2, "rectangle id"), &box[0], &box[1], &box[2], &box[3]));
+    for (int i = 0; i < 4; ++i) lua_pushinteger(L, box[i]);
+    return 4;
+}
+
+static int m_is_retained(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    lua_pushboolean(L, rsr_map_is_retained(map, coord_arg(L, 2, "x"), coord_arg(L, 3, "y")));
+    return 1;
+}
+
+static void push_path(lua_State *L, const rsr_path *p) {
+    const size_t n = rsr_path_size(p);
+    const rsr_point *pts = rsr_path_points(p);
+    lua_createtable(L, (int)n, 3);
+    for (size_t i = 0; i < n; ++i) {
+        lua_createtable(L, 0, 2);
+        lua_pushinteger(L, pts[i].x);
+        lua_setfield(L, -2, "x");
+        lua_pushinteger(L, pts[i].y);
+        lua_setfield(L, -2, "y");
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    lua_pushnumber(L, rsr_path_cost(p));
+    lua_setfield(L, -2, "cost");
+    lua_pushinteger(L, (lua_Integer)rsr_path_nodes_expanded(p));
+    lua_setfield(L, -2, "nodes_expanded");
+    lua_pushinteger(L, (lua_Integer)rsr_path_nodes_generated(p));
+    lua_setfield(L, -2, "nodes_generated");
+}
+
+static int m_find_path(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
+    const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
+    const rsr_algorithm alg = (rsr_algorithm)(name_arg(L, 6, algorithm_names, "algorithm", "auto") - 1);
+    if (!m->scratch) check(L, rsr_path_create(&m->scratch));
+    check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
+    push_path(L, m->scratch);
+    return 1;
+}
+
+/* Reads query @i (1-based) of the table at stack index 2 into *q. */
+static void query_arg(lua_State *L, lua_Integer i, rsr_query *q) {
+    if (lua_rawgeti(L, 2, i) != LUA_TTABLE || lua_rawlen(L, -1) != 4)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "query %d must be {sx, sy, gx, gy}", (int)i);
+    int32_t v[4];
+    for (int k = 0; k < 4; ++k) {
+        lua_rawgeti(L, -1, k + 1);
+        v[k] = coord_arg(L, -1, "query coordinate");
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    q->sx = v[0], q->sy = v[1], q->gx = v[2], q->gy = v[3];
+}
+
+static int m_find_paths(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    if (lua_type(L, 2) != LUA_TTABLE)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "queries must be a table, not %s", luaL_typename(L, 2));
+    const int32_t threads = lua_isnoneornil(L, 3) ? 0 : size_arg(L, 3, "threads");
+    if (threads < 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "threads must not be negative");
+    const size_t n = lua_rawlen(L, 2);
+    /* One userdata holds the queries, costs and statuses: freed by the GC,
+     * also when an error is raised below. */
+    const size_t bytes = n * (sizeof(rsr_query) + sizeof(double) + sizeof(rsr_status));
+    unsigned char *buf = lua_newuserdatauv(L, bytes ? bytes : 1, 0);
+    rsr_query *qs = (rsr_query *)buf;
+    double *costs = (double *)(buf + n * sizeof(rsr_query));
+    rsr_status *statuses = (rsr_status *)(buf + n * (sizeof(rsr_query) + sizeof(double)));
+    for (size_t i = 0; i < n; ++i) query_arg(L, (lua_Integer)i + 1, &qs[i]);
+    check(L, rsr_find_paths(map, qs, n, NULL, costs, statuses, (unsigned)threads));
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        lua_createtable(L, 0, 1);
+        if (statuses[i] == RSR_OK) {
+            lua_pushnumber(L, costs[i]);
+            lua_setfield(L, -2, "cost");
+        } else {
+            push_error(L, statuses[i], rsr_status_string(statuses[i]));
+            lua_setfield(L, -2, "error");
+        }
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+static const luaL_Reg map_methods[] = {
+    {"close", m_close},
+    {"closed", m_closed},
+    {"copy", m_copy},
+    {"width", m_width},
+    {"height", m_height},
+    {"neighborhood", m_neighborhood},
+    {"blocked", m_blocked},
+    {"set", m_set},
+    {"update_region", m_update_region},
+    {"preprocess", m_preprocess},
+    {"is_preprocessed", m_is_preprocessed},
+    {"get_option", m_get_option},
+    {"set_option", m_set_option},
+    {"stat", m_stat},
+    {"stats", m_stats},
+    {"rectangle_at", m_rectangle_at},
+    {"rectangle", m_rectangle},
+    {"is_retained", m_is_retained},
+    {"find_path", m_find_path},
+    {"find_paths", m_find_paths},
+    {NULL, NULL},
+};
+
+static const luaL_Reg module_functions[] = {
+    {"new", l_new},
+    {"load", l_load},
+    {"parse", l_parse},
+    {"version", l_version},
+    {"version_number", l_version_number},
+    {"is_error", l_is_error},
+    {NULL, NULL},
+};
+
+int luaopen_rsr(lua_State *L) {
+    luaL_newmetatable(L, ERROR_META);
+    lua_pushcfunction(L, error_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pop(L, 1);
+
+    luaL_newmetatable(L, MAP_META);
+    luaL_newlib(L, map_methods);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, -3, "__index");
+    lua_pushcfunction(L, m_close);
+    lua_setfield(L, -3, "__gc");
+    lua_pushcfunction(L, m_close);
+    lua_setfield(L, -3, "__close");
+    lua_pushcfunction(L, m_tostring);
+    lua_setfield(L, -3, "__tostring");
+
+    luaL_newlib(L, module_functions);
+    lua_rotate(L, -2, 1); /* module below the methods table */
+    lua_setfield(L, -2, "Map");
+    lua_createtable(L, 0, 10);
+    for (int s = 0; s >= -9; --s) {
+        lua_pushinteger(L, s);
+        lua_setfield(L, -2, status_names[-s]);
+    }
+    lua_setfield(L, -2, "status");
+    return 1;
+}
