@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates doc/benchmarks.md and its plots from scratch: runs every
 # benchmark of `rsr bench` with the settings doc/benchmarks.md reports, then
-# the plots and the report. Takes about 25 minutes on a 2-core machine.
+# the plots and the report. Takes about 20 minutes on an idle 2-core
+# machine, longer on a shared one.
 # usage: tools/plot/regenerate.sh BUILD_DIR [RESULTS_DIR]
 #   BUILD_DIR: a meson build of librsr (benchmarks want -Dbuildtype=release)
 set -euo pipefail
@@ -12,15 +13,16 @@ results=${2:-$build/bench-results}
 rsr="$build/tools/rsr"
 mkdir -p "$results"
 
-# The paper's comparison. Moving AI sets: every 20th scenario row (as the
-# Warthog figures of issue 2). The paper's sets: 100 generated instances
-# per map; the big ones sampled by map (NAME/M: every Mth map) to keep the
-# whole run within the machine budget.
-sets=dao,bg512,rooms,random,mazes,adaptive-depth,bgmaps,rooms256/3
-sets=$sets,adaptive-depth:x3,bgmaps:x3/3,rooms256:x3/15
+# The paper's comparison, sampled to fit a ~20-minute budget on 2 cores:
+# Moving AI sets every 100th scenario row (a subset of the every-20th rows
+# the Warthog figures of issue 2 use), mazes every 2nd map (one map per
+# corridor width); the paper's sets 100 generated instances per map, the
+# larger ones every Mth map (NAME/M).
+sets=dao,bg512,rooms,random,mazes/2,adaptive-depth,bgmaps/2,rooms256/10
+sets=$sets,adaptive-depth:x3,bgmaps:x3/6,rooms256:x3/30
 commands=(
-    "$rsr bench --sets $sets --every 20 --out $results"
-    "$rsr bench --scaling --sets bg512,rooms,random --out $results"
+    "$rsr bench --sets $sets --every 100 --out $results"
+    "$rsr bench --scaling --sets bg512,rooms,random --instances 10 --out $results"
     "$rsr bench --updates --out $results"
     "$rsr bench --threads --out $results"
 )

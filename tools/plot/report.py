@@ -129,8 +129,9 @@ def t_variants(res):
                     continue
                 if key.startswith("err"):
                     label = str(nb) + label
+                per = float(r["avg_us"]) * 1e3 / max(float(r["expanded"]), 1.0)
                 rows.append([label, f(r["avg_us"]), f(r["median_us"]), f(r["speedup"], 2),
-                             f(r["speedup_excl"], 2), f(r["expanded"], 0)])
+                             f(r["speedup_excl"], 2), f(r["expanded"], 0), f(per, 0)])
             if not rows:
                 continue
             r = res.row(s, nb, "rsr")
@@ -139,7 +140,7 @@ def t_variants(res):
                        (s, nb, r["maps"], r["instances"], r["same_rect"], f(r["retained"], 0),
                         f(r["retained_nopr"], 0)))
             out.append(table(["variant", "avg us", "median us", "speedup", "speedup excl.",
-                              "expanded"], rows))
+                              "expanded", "ns per expansion"], rows))
             out.append("")
     return "\n".join(out)
 
