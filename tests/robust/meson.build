@@ -22,3 +22,12 @@ test_alloc = executable('test-alloc', 'test-alloc.cpp', robust_oracle,
   include_directories : robust_inc,
   dependencies : [rsr_core_dep, check_dep, m_dep, dependency('threads')])
 test('alloc', test_alloc, suite : ['robust', 'unit'], timeout : 600)
+
+# The ABI against tests/abi/baseline.abi (tests/abi/README.md), registered
+# here because tests/abi/meson.build belongs to the other ABI tests.
+if find_program('abidiff', required : false).found() and find_program('abidw', required : false).found()
+  test('abi-baseline', find_program('../abi/abi-check.sh'),
+    args : [librsr],
+    suite : 'abi',
+    timeout : 120)
+endif
