@@ -171,6 +171,9 @@ bool write_svg(const Scene &s, int scale, const std::string &out) {
 
 // ---- raster ------------------------------------------------------------------
 
+// Only PNG output needs a raster.
+#if RSR_HAVE_PNG
+
 struct Canvas {
     int32_t w, h; // pixels
     std::vector<uint8_t> rgb;
@@ -222,7 +225,6 @@ Canvas rasterize(const Scene &s, int scale) {
     return cv;
 }
 
-#if RSR_HAVE_PNG
 // libpng reports errors by longjmp back here; this frame holds nothing with
 // a destructor and changes no local after setjmp, so the jump is safe.
 bool encode_png(png_structp png, png_infop info, FILE *f, const Canvas &cv, png_bytepp rows) {
