@@ -77,7 +77,21 @@ def check_doxygen(doxygen, doxyfile, warnings_file):
     return problems
 
 
+def self_test():
+    """The checker itself must catch a missing comment and a missing @since."""
+    sample = ("/** Documented. @since 0.1 */\nint rsr_a(void);\n"
+              "/* Not a doc comment. */\nint rsr_b(void);\n"
+              "/** No since. */\nvoid rsr_c(int x);\n"
+              "/** A comment naming rsr_d(), then a declaration. @since 0.1 */\n"
+              "rsr_status rsr_e(const rsr_map *map, int32_t x,\n               int32_t y);\n")
+    names = [m.group(1) for m in DECL.finditer(strip_comments_keep_lines(sample))]
+    docs = dict(declarations(sample))
+    assert names == ["rsr_a", "rsr_b", "rsr_c", "rsr_e"], names
+    assert docs["rsr_b"] is None and "@since" not in docs["rsr_c"] and docs["rsr_e"], docs
+
+
 def main(argv):
+    self_test()
     names, problems = check_header(argv[1], argv[2])
     if len(argv) > 5 and argv[3]:
         problems += check_doxygen(argv[3], argv[4], argv[5])
