@@ -84,6 +84,51 @@ bool nb_enabled(const BenchOptions &opts, int e) { return e ? opts.nb8 : opts.nb
 
 // ---------------------------------------------------------------- scaling
 
+namespace {
+
+// One scaled map in one neighbourhood: preprocess, then A* and RSR on the
+// same instances (RSR checked against A*). Prints a table row and a CSV
+// row. Returns kExitOk, kExitMismatch or kExitUsage.
+int scaling_row(const std::string &set, const std::string &map_name, int k, int e,
+                const Cells &cells, const std::vector<Query> &qs, rsr_path *path, FILE *csv) {
+    rsr_map *map = make_map(cells, kNbs[e]);
+    if (!map) return fail("bench", "rsr_map_create", true);
+    const uint64_t grid_mem = stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    const uint64_t t0 = bench_now();
+    if (rsr_preprocess(map) != RSR_OK) {
+        rsr_map_destroy(map);
+        return fail("bench", "rsr_preprocess", true);
+    }
+    const double prep_ms = bench_us(t0) / 1e3;
+    std::vector<double> costs;
+    Timed a, r;
+    const std::string what =
+        set + " " + map_name + " x" + std::to_string(k) + (e ? " 8-conn" : " 4-conn");
+    const bool ok = time_queries(map, qs, RSR_ALGORITHM_ASTAR, path, costs, false, what, a) &&
+                    time_queries(map, qs, RSR_ALGORITHM_RSR, path, costs, true, what, r);
+    const unsigned long long mem = stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    const unsigned long long retained = stat(map, RSR_MAP_STAT_RETAINED);
+    const unsigned long long rects = stat(map, RSR_MAP_STAT_RECTANGLES);
+    const unsigned long long free_cells = stat(map, RSR_MAP_STAT_FREE_CELLS);
+    rsr_map_destroy(map);
+    if (!ok) return kExitMismatch;
+    const double n = double(cells.width) * double(cells.height);
+    const double speedup = r.avg_us > 0 ? a.avg_us / r.avg_us : 0.0;
+    std::printf("%-10s %-22s %2d %5d %10.0f %10.2f %10.2f %10llu %10.1f %10.1f %8.2f\n",
+                set.c_str(), map_name.c_str(), e ? 8 : 4, k, n, prep_ms, double(mem) / 1048576.0,
+                retained, a.avg_us, r.avg_us, speedup);
+    std::fflush(stdout);
+    if (csv)
+        std::fprintf(csv, "%s,%s,%d,%d,%d,%d,%.0f,%llu,%.4f,%llu,%llu,%llu,%llu,%zu,%.3f,%.3f,"
+                          "%.4f,%.1f,%.1f\n",
+                     set.c_str(), map_name.c_str(), e ? 8 : 4, k, cells.width, cells.height, n,
+                     free_cells, prep_ms, rects, retained, mem, (unsigned long long)grid_mem,
+                     qs.size(), a.avg_us, r.avg_us, speedup, a.expanded, r.expanded);
+    return kExitOk;
+}
+
+} // namespace
+
 int bench_scaling(const BenchOptions &options) {
     const BenchOptions opts = with_defaults(options, options.quick ? 3 : 20, 1);
     std::vector<BenchSet> sets;
@@ -105,66 +150,33 @@ int bench_scaling(const BenchOptions &options) {
     std::printf("%-10s %-22s %2s %5s %10s %10s %10s %10s %10s %10s %8s\n", "set", "map", "nb",
                 "scale", "cells", "prep_ms", "memory_MiB", "retained", "astar_us", "rsr_us",
                 "speedup");
-    for (size_t si = 0; si < sets.size(); ++si)
+    int rc = kExitOk;
+    for (size_t si = 0; si < sets.size() && rc == kExitOk; ++si)
         for (const MapJob &job : jobs[si]) {
             Cells base;
-            if (!load_cells(job, 1, base, error)) return fail("bench", error);
-            for (int k : opts.scales) {
+            if (!load_cells(job, 1, base, error)) {
+                rc = fail("bench", error);
+                break;
+            }
+            for (size_t ki = 0; ki < opts.scales.size() && rc == kExitOk; ++ki) {
+                const int k = opts.scales[ki];
                 const Cells cells = k > 1 ? scale_cells(base, k) : base;
                 const std::vector<Query> qs = random_instances(
                     cells, size_t(opts.instances),
                     opts.seed ^ hash_string(job.name) ^ (uint64_t(k) * 0x9e3779b97f4a7c15ULL));
-                for (int e = 0; e < 2; ++e) {
+                for (int e = 0; e < 2 && rc == kExitOk; ++e) {
                     if (!nb_enabled(opts, e)) continue;
-                    rsr_map *map = make_map(cells, kNbs[e]);
-                    if (!map) return fail("bench", "rsr_map_create", true);
-                    const uint64_t grid_mem = stat(map, RSR_MAP_STAT_MEMORY_BYTES);
-                    const uint64_t t0 = bench_now();
-                    if (rsr_preprocess(map) != RSR_OK) {
-                        rsr_map_destroy(map);
-                        return fail("bench", "rsr_preprocess", true);
-                    }
-                    const double prep_ms = bench_us(t0) / 1e3;
-                    std::vector<double> costs;
-                    Timed a, r;
-                    const std::string what = sets[si].name + " " + job.name + " x" +
-                                             std::to_string(k) + (e ? " 8-conn" : " 4-conn");
-                    const bool ok =
-                        time_queries(map, qs, RSR_ALGORITHM_ASTAR, path.p, costs, false, what, a) &&
-                        time_queries(map, qs, RSR_ALGORITHM_RSR, path.p, costs, true, what, r);
-                    const uint64_t mem = stat(map, RSR_MAP_STAT_MEMORY_BYTES);
-                    const uint64_t retained = stat(map, RSR_MAP_STAT_RETAINED);
-                    const double cellsn = double(cells.width) * double(cells.height);
-                    std::printf("%-10s %-22s %2d %5d %10.0f %10.2f %10.2f %10llu %10.1f %10.1f "
-                                "%8.2f\n",
-                                sets[si].name.c_str(), job.name.c_str(), e ? 8 : 4, k, cellsn,
-                                prep_ms, double(mem) / 1048576.0, (unsigned long long)retained,
-                                a.avg_us, r.avg_us, r.avg_us > 0 ? a.avg_us / r.avg_us : 0.0);
-                    std::fflush(stdout);
-                    if (csv)
-                        std::fprintf(csv, "%s,%s,%d,%d,%d,%d,%.0f,%llu,%.4f,%llu,%llu,%llu,%llu,%zu,"
-                                          "%.3f,%.3f,%.4f,%.1f,%.1f\n",
-                                     sets[si].name.c_str(), job.name.c_str(), e ? 8 : 4, k,
-                                     cells.width, cells.height, cellsn,
-                                     (unsigned long long)stat(map, RSR_MAP_STAT_FREE_CELLS), prep_ms,
-                                     (unsigned long long)stat(map, RSR_MAP_STAT_RECTANGLES),
-                                     (unsigned long long)retained, (unsigned long long)mem,
-                                     (unsigned long long)grid_mem, qs.size(), a.avg_us, r.avg_us,
-                                     r.avg_us > 0 ? a.avg_us / r.avg_us : 0.0, a.expanded,
-                                     r.expanded);
-                    rsr_map_destroy(map);
-                    if (!ok) {
-                        if (csv) std::fclose(csv);
-                        return kExitMismatch;
-                    }
+                    rc = scaling_row(sets[si].name, job.name, k, e, cells, qs, path.p, csv);
                     progress.add(double(k) * k);
-                    progress.report("scaling " + what);
+                    progress.report("scaling " + sets[si].name + " " + job.name + " x" +
+                                    std::to_string(k));
                 }
             }
+            if (rc != kExitOk) break;
         }
     if (csv) std::fclose(csv);
-    progress.report("done", true);
-    return kExitOk;
+    if (rc == kExitOk) progress.report("done", true);
+    return rc;
 }
 
 // ---------------------------------------------------------------- updates
@@ -382,6 +394,65 @@ bool same_costs(const std::vector<std::vector<double>> &a, const std::vector<std
     return true;
 }
 
+// Preprocessed and plain copies of every map of a job list, with queries.
+bool batch_maps(const BenchOptions &opts, const BenchSet &set, const std::vector<MapJob> &jobs,
+                rsr_neighborhood nb, std::vector<BatchMap> &maps, size_t &n, std::string &error) {
+    n = 0;
+    for (const MapJob &job : jobs) {
+        Cells cells;
+        if (!load_cells(job, set.scale, cells, error)) return false;
+        BatchMap bm;
+        bm.plain = make_map(cells, nb);
+        if (bm.plain) rsr_map_copy(bm.plain, &bm.rsr);
+        if (!bm.rsr || rsr_preprocess(bm.rsr) != RSR_OK) {
+            error = std::string("map setup: ") + rsr_last_error();
+            rsr_map_destroy(bm.plain);
+            rsr_map_destroy(bm.rsr);
+            return false;
+        }
+        for (const Query &q : job_queries(opts, set, job, cells))
+            bm.queries.push_back({q.sx, q.sy, q.gx, q.gy});
+        n += bm.queries.size();
+        maps.push_back(std::move(bm));
+    }
+    return true;
+}
+
+void free_batch_maps(std::vector<BatchMap> &maps) {
+    for (BatchMap &m : maps) {
+        rsr_map_destroy(m.plain);
+        rsr_map_destroy(m.rsr);
+    }
+    maps.clear();
+}
+
+// A* and RSR throughput on 1 and 2 threads for one set and neighbourhood.
+int threads_rows(const std::string &set, int nb, const std::vector<BatchMap> &maps, size_t n,
+                 FILE *csv) {
+    for (int alg = 0; alg < 2; ++alg) {
+        std::vector<std::vector<double>> one, two;
+        bool ok = true;
+        const double ts[2] = {run_batches(maps, alg == 1, 1, one, ok),
+                              run_batches(maps, alg == 1, 2, two, ok)};
+        if (!ok || !same_costs(one, two)) {
+            std::fprintf(stderr, "rsr bench: %s: batch answers failed or differ between 1 and 2 "
+                                 "threads (a librsr bug)\n",
+                         set.c_str());
+            return kExitMismatch;
+        }
+        const char *name = alg ? "RSR" : "A*";
+        for (int t = 0; t < 2; ++t) {
+            std::printf("%-8s %2d %-6s %7d %8zu %10.3f %12.0f %8.2f\n", set.c_str(), nb, name,
+                        t + 1, n, ts[t], double(n) / ts[t], ts[0] / ts[t]);
+            if (csv)
+                std::fprintf(csv, "%s,%d,%s,%d,%zu,%.4f,%.1f\n", set.c_str(), nb, name, t + 1, n,
+                             ts[t], double(n) / ts[t]);
+        }
+        std::fflush(stdout);
+    }
+    return kExitOk;
+}
+
 } // namespace
 
 int bench_threads(const BenchOptions &options) {
@@ -395,61 +466,18 @@ int bench_threads(const BenchOptions &options) {
     if (!opts.out.empty() && !csv) return fail("bench", error);
     if (csv) std::fprintf(csv, "set,nb,algorithm,threads,queries,seconds,queries_per_s\n");
     std::printf("%-8s %2s %-6s %7s %8s %10s %12s %8s\n", "set", "nb", "alg", "threads", "queries",
-                "seconds", "queries/s", "scaling");
+                "wall_s", "queries/s", "scaling");
     int rc = kExitOk;
     for (size_t si = 0; si < sets.size() && rc == kExitOk; ++si)
         for (int e = 0; e < 2 && rc == kExitOk; ++e) {
             if (!nb_enabled(opts, e)) continue;
             std::vector<BatchMap> maps;
             size_t n = 0;
-            for (const MapJob &job : jobs[si]) {
-                Cells cells;
-                if (!load_cells(job, sets[si].scale, cells, error)) {
-                    rc = fail("bench", error);
-                    break;
-                }
-                BatchMap bm;
-                bm.plain = make_map(cells, kNbs[e]);
-                if (bm.plain) rsr_map_copy(bm.plain, &bm.rsr);
-                if (!bm.rsr || rsr_preprocess(bm.rsr) != RSR_OK) {
-                    rc = fail("bench", "map setup", true);
-                    rsr_map_destroy(bm.plain);
-                    rsr_map_destroy(bm.rsr);
-                    break;
-                }
-                for (const Query &q : job_queries(opts, sets[si], job, cells))
-                    bm.queries.push_back({q.sx, q.sy, q.gx, q.gy});
-                n += bm.queries.size();
-                maps.push_back(std::move(bm));
-            }
-            for (int alg = 0; alg < 2 && rc == kExitOk; ++alg) {
-                std::vector<std::vector<double>> one, two;
-                bool ok = true;
-                const double t1 = run_batches(maps, alg == 1, 1, one, ok);
-                const double t2 = run_batches(maps, alg == 1, 2, two, ok);
-                if (!ok || !same_costs(one, two)) {
-                    std::fprintf(stderr, "rsr bench: %s: batch answers failed or differ between "
-                                         "1 and 2 threads (a librsr bug)\n",
-                                 sets[si].name.c_str());
-                    rc = kExitMismatch;
-                    break;
-                }
-                const char *name = alg ? "RSR" : "A*";
-                const double ts[2] = {t1, t2};
-                for (int t = 0; t < 2; ++t) {
-                    std::printf("%-8s %2d %-6s %7d %8zu %10.3f %12.0f %8.2f\n",
-                                sets[si].name.c_str(), e ? 8 : 4, name, t + 1, n, ts[t],
-                                double(n) / ts[t], t1 / ts[t]);
-                    if (csv)
-                        std::fprintf(csv, "%s,%d,%s,%d,%zu,%.4f,%.1f\n", sets[si].name.c_str(),
-                                     e ? 8 : 4, name, t + 1, n, ts[t], double(n) / ts[t]);
-                }
-                std::fflush(stdout);
-            }
-            for (BatchMap &m : maps) {
-                rsr_map_destroy(m.plain);
-                rsr_map_destroy(m.rsr);
-            }
+            if (!batch_maps(opts, sets[si], jobs[si], kNbs[e], maps, n, error))
+                rc = fail("bench", error);
+            else
+                rc = threads_rows(sets[si].name, e ? 8 : 4, maps, n, csv);
+            free_batch_maps(maps);
         }
     if (csv) std::fclose(csv);
     return rc;
