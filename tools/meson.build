@@ -25,3 +25,14 @@ rsr_tool = executable('rsr', rsr_tool_sources,
   cpp_args : ['-DRSR_DEFAULT_DATA="' + shared_data + '"',
               '-DRSR_HAVE_PNG=' + (png_dep.found() ? '1' : '0')],
   install : true)
+
+# The shipped sample scenarios (data/) must all be answered optimally, by
+# RSR in both neighbourhoods and by A*; bad usage must fail.
+sample_scen = files('../data/scen/16room_000.map.scen', '../data/scen/arena2.map.scen',
+                    '../data/scen/den101d.map.scen')
+test('rsr-scen-samples-8', rsr_tool, args : ['scen', sample_scen], suite : 'tools')
+test('rsr-scen-samples-4', rsr_tool, args : ['scen', '--4', sample_scen], suite : 'tools')
+test('rsr-scen-samples-astar', rsr_tool, args : ['scen', '--astar', sample_scen],
+     suite : 'tools')
+test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : true,
+     suite : 'tools')
