@@ -60,14 +60,20 @@ void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int
     // Within the box, for each cell still to cover: how many cells to cover
     // start there going right, and going down (0: nothing to cover). Kept
     // exact as rectangles are taken, so a seed is evaluated in O(side).
-    std::vector<int32_t> right(n), down(n);
+    // bound[i] starts as the side of the largest square with its top-left
+    // corner at i, and becomes an upper bound of i's area.
+    std::vector<int32_t> right(n), down(n), bound(n);
     for (int32_t y = bh - 1; y >= 0; --y)
         for (int32_t x = bw - 1; x >= 0; --x) {
             const size_t i = size_t(y) * size_t(bw) + size_t(x);
             const uint32_t c = grid.index(b.x0 + x, b.y0 + y);
             if (grid.blocked[c] || rect_of[c] >= 0) continue;
-            right[i] = 1 + (x + 1 < bw ? right[i + 1] : 0);
-            down[i] = 1 + (y + 1 < bh ? down[i + size_t(bw)] : 0);
+            const bool has_r = x + 1 < bw, has_d = y + 1 < bh;
+            right[i] = 1 + (has_r ? right[i + 1] : 0);
+            down[i] = 1 + (has_d ? down[i + size_t(bw)] : 0);
+            bound[i] = 1 + (has_r && has_d ? std::min({bound[i + 1], bound[i + size_t(bw)],
+                                                       bound[i + size_t(bw) + 1]})
+                                           : 0);
         }
 
     // The seed's rectangle: the largest square with its top-left corner
@@ -99,8 +105,11 @@ void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int
         next[i] = bucket[a];
         bucket[a] = i;
     };
+    // Initial keys are cheap upper bounds (square side times the longer
+    // run): most seeds are covered before they are popped, and the rest are
+    // re-grown exactly then.
     for (size_t i = n; i-- > 0;)
-        if (right[i] > 0) push(area(grow(i)), i);
+        if (right[i] > 0) push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
 
     for (uint64_t level = n; level > 0;) {
         const size_t i = bucket[level];

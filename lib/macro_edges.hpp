@@ -20,10 +20,12 @@ enum Side { kTop = 0, kBottom = 1, kLeft = 2, kRight = 3 };
 // emit(x, y, primary) for each candidate n. An edge (m, n) is secondary when
 // n lies on exactly one side, shares no side with m, and that side is
 // opposite to a side of m; online pruning drops secondary edges of a node
-// whose parent is in the same rectangle.
+// whose parent is in the same rectangle. With primary_only, secondary
+// candidates are not generated at all: a side opposite to m then offers
+// only its two corners, emitted whenever retained (a superset again).
 template <class Emit>
 void for_each_macro_edge(const Grid &grid, const Decomposition &dec, const Rect &r, int32_t mx,
-                         int32_t my, bool eight, Emit &&emit) {
+                         int32_t my, bool eight, bool primary_only, Emit &&emit) {
     const uint8_t *retained = dec.retained.data();
     const int32_t w = r.width(), h = r.height();
     if (w == 1 || h == 1) {
@@ -67,6 +69,11 @@ void for_each_macro_edge(const Grid &grid, const Decomposition &dec, const Rect 
                 if (retained[cell(p + dir * j)]) put(p + dir * j);
         };
 
+        if (primary_only && m_opposite) {
+            if (retained[cell(lo)]) put(lo);
+            if (retained[cell(hi)]) put(hi);
+            continue;
+        }
         if (on[s]) {
             // m's own side: the next retained cell each way.
             first_from(+1, 1);

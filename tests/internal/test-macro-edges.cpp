@@ -115,7 +115,7 @@ void check_rectangles(bool eight, int rounds) {
                 std::set<Cell> want = definition(f, m, eight);
                 std::set<Cell> got;
                 rsr::for_each_macro_edge(
-                    f.grid, f.dec, f.r, mx, my, eight, [&](int32_t x, int32_t y, bool primary) {
+                    f.grid, f.dec, f.r, mx, my, eight, false, [&](int32_t x, int32_t y, bool primary) {
                         Cell n{x, y};
                         ck_assert_msg(f.dec.retained[f.grid.index(x, y)],
                                       "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
@@ -127,6 +127,18 @@ void check_rectangles(bool eight, int rounds) {
                         got.insert(n);
                         ++edges;
                     });
+                // primary_only: every primary member of E(m) still comes.
+                std::set<Cell> got_primary;
+                rsr::for_each_macro_edge(f.grid, f.dec, f.r, mx, my, eight, true,
+                                         [&](int32_t x, int32_t y, bool primary) {
+                                             ck_assert_msg(primary, "primary_only emitted a secondary edge");
+                                             got_primary.insert(Cell{x, y});
+                                         });
+                for (Cell n : want)
+                    if (!secondary(f.r, m, n))
+                        ck_assert_msg(got_primary.count(n),
+                                      "%s %dx%d m=(%d,%d): primary_only misses (%d,%d)",
+                                      eight ? "8-conn" : "4-conn", w, h, mx - 1, my - 1, n.x - 1, n.y - 1);
                 needed += long(want.size());
                 for (Cell n : want)
                     ck_assert_msg(got.count(n), "%s %dx%d density %d m=(%d,%d): misses edge to (%d,%d)",
