@@ -34,6 +34,8 @@ bool time_queries(const rsr_map *map, const std::vector<Query> &qs, rsr_algorith
                   rsr_path *path, std::vector<double> &costs, bool check, const std::string &what,
                   Timed &out) {
     double total = 0, expanded = 0;
+    // Untimed: the path's first query on a larger map allocates its scratch.
+    if (!qs.empty()) rsr_find_path_with(map, qs[0].sx, qs[0].sy, qs[0].gx, qs[0].gy, alg, path);
     for (size_t i = 0; i < qs.size(); ++i) {
         const Query &q = qs[i];
         const uint64_t t0 = bench_now();

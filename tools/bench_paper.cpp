@@ -142,6 +142,15 @@ bool unsolvable_row(const Query &q) {
     return q.optimum == 0.0 && (q.sx != q.gx || q.sy != q.gy);
 }
 
+// An rsr_path grows its scratch on its first query on a larger map (an
+// allocation proportional to the map); one untimed query per variant keeps
+// that one-off cost out of the per-query times.
+void warm_up(const Prepared &p, const Cells &cells, bool eight, const std::vector<Query> &qs,
+             PathPtr *paths) {
+    if (qs.empty()) return;
+    for (size_t v = 1; v < kNumVariants; ++v) run_variant(v, p, cells, eight, qs[0], paths[v].get());
+}
+
 // Context of one map for the error message of a wrong answer.
 struct Where {
     const BenchSet *set;
@@ -347,6 +356,7 @@ int bench_paper(const BenchOptions &options) {
                              error))
                     return fail("bench", job.path + ": " + error);
                 write_map_row(out.maps, set, job, eight, cells, p);
+                warm_up(p, cells, eight, queries, paths);
                 const Where where{&set, &job, eight};
                 for (size_t qi = 0; qi < queries.size(); ++qi)
                     if (run_query(where, qi, queries[qi], p, cells, paths, tally[e],

@@ -20,9 +20,10 @@ VARIANTS = [("textbook", "textbook A*"), ("astar", "librsr A*"), ("err", "ERR"),
 
 
 def read_csv(path):
-    """Rows of a CSV file as dicts; numbers stay strings (callers convert)."""
+    """Rows of a CSV file as dicts; numbers stay strings (callers convert).
+    A cut-off last row (an interrupted run) is dropped."""
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        return [r for r in csv.DictReader(f) if None not in r.values() and "" not in r.values()]
 
 
 def ordered_sets(names):
