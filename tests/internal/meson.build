@@ -1,10 +1,12 @@
 # White-box tests of lib/ internals: they link the static core directly.
 internal_tests = {
   'macro-edges' : 'test-macro-edges.cpp',
+  'churn' : 'test-churn.cpp',
 }
 foreach name, src : internal_tests
   exe = executable('test-internal-' + name, src,
                    include_directories : include_directories('..'),
-                   dependencies : [rsr_core_dep, check_dep])
+                   link_with : oracle_lib,
+                   dependencies : [rsr_core_dep, check_dep, m_dep])
   test('internal-' + name, exe, timeout : 600, suite : 'unit')
 endforeach

@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: MIT
+// Dynamic maps: random sequences of rsr_update_cell and rsr_update_region on
+// preprocessed maps, in both neighbourhoods and under every option
+// combination, each batch followed by (a) the decomposition's invariants,
+// checked white-box against a recomputation, and (b) every query between two
+// free cells compared with an independent Dijkstra on a mirrored grid, with
+// every path walked.
+#include <check.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+extern "C" {
+#include "oracle.h"
+}
+#include "check-main.h"
+#include "map.hpp"
+
+namespace {
+
+// Every free cell in exactly one live rectangle, every live rectangle free
+// and labelled, retained flags and counts equal to a fresh recomputation.
+void check_invariants(const rsr_map *map, const char *what) {
+    const rsr::Grid &g = map->grid;
+    const rsr::Decomposition &d = *map->dec;
+    uint64_t live = 0;
+    for (size_t id = 0; id < d.rects.size(); ++id) {
+        const rsr::Rect &r = d.rects[id];
+        if (!r.live()) continue;
+        ++live;
+        for (int32_t y = r.y0; y <= r.y1; ++y)
+            for (int32_t x = r.x0; x <= r.x1; ++x) {
+                ck_assert_msg(g.free_at(x, y), "%s: rectangle %zu covers blocked (%d,%d)", what, id, x, y);
+                ck_assert_msg(d.rect_of[g.index(x, y)] == int32_t(id),
+                              "%s: (%d,%d) in rectangle %zu is labelled %d", what, x, y, id,
+                              d.rect_of[g.index(x, y)]);
+            }
+    }
+    ck_assert_msg(live == d.live_rects, "%s: %llu live rectangles, counted %llu", what,
+                  (unsigned long long)live, (unsigned long long)d.live_rects);
+    for (int32_t y = 0; y < g.height; ++y)
+        for (int32_t x = 0; x < g.width; ++x) {
+            int32_t id = d.rect_of[g.index(x, y)];
+            ck_assert_msg(g.free_at(x, y) == (id >= 0), "%s: (%d,%d) free=%d but rectangle %d", what,
+                          x, y, int(g.free_at(x, y)), id);
+        }
+    rsr::Decomposition fresh = d;
+    fresh.refresh_retained(g, 0, 0, g.width - 1, g.height - 1);
+    ck_assert_msg(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
+                  what, (unsigned long long)d.retained_count, (unsigned long long)fresh.retained_count);
+    for (int32_t y = 0; y < g.height; ++y)
+        for (int32_t x = 0; x < g.width; ++x)
+            ck_assert_msg(fresh.retained[g.index(x, y)] == d.retained[g.index(x, y)],
+                          "%s: stale retained flag at (%d,%d)", what, x, y);
+}
+
+void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight, const char *what) {
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    std::vector<double> dist(size_t(w * h));
+    for (int s = 0; s < w * h; ++s) {
+        if (b[s]) continue;
+        oracle_dijkstra(b, w, h, eight, s % w, s / w, dist.data());
+        for (int t = 0; t < w * h; ++t) {
+            if (b[t]) continue;
+            rsr_status st = rsr_find_path(map, s % w, s / w, t % w, t / w, path);
+            if (dist[size_t(t)] < 0) {
+                ck_assert_msg(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
+                              what, s % w, s / w, t % w, t / w, st);
+                continue;
+            }
+            ck_assert_msg(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
+                          t / w, st);
+            ck_assert_msg(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                          "%s (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what, s % w, s / w, t % w,
+                          t / w, rsr_path_cost(path), dist[size_t(t)]);
+            const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                                  rsr_path_points(path), rsr_path_size(path),
+                                                  rsr_path_cost(path));
+            ck_assert_msg(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
+        }
+    }
+    rsr_path_destroy(path);
+}
+
+// Picks a cell the churn should favour now and then: the map border or a
+// corner of some rectangle.
+void interesting_cell(const rsr_map *map, oracle_rng *rng, int *x, int *y) {
+    const rsr::Grid &g = map->grid;
+    if (oracle_below(rng, 2)) {
+        *x = oracle_below(rng, 2) ? 0 : g.width - 1;
+        *y = oracle_below(rng, g.height);
+        if (oracle_below(rng, 2)) std::swap(*x, *y), *x = *x % g.width, *y = *y % g.height;
+        return;
+    }
+    const auto &rects = map->dec->rects;
+    const rsr::Rect &r = rects[size_t(oracle_below(rng, int(rects.size())))];
+    if (!r.live()) {
+        *x = oracle_below(rng, g.width);
+        *y = oracle_below(rng, g.height);
+        return;
+    }
+    *x = oracle_below(rng, 2) ? r.x0 : r.x1;
+    *y = oracle_below(rng, 2) ? r.y0 : r.y1;
+}
+
+void churn(int seed, int maps) {
+    oracle_rng rng = {0xabcdef1234567ULL + uint64_t(seed) * 0x9e3779b97f4a7c15ULL};
+    for (int m = 0; m < maps; ++m) {
+        const int w = 1 + oracle_below(&rng, 12), h = 1 + oracle_below(&rng, 12);
+        const int eight = oracle_below(&rng, 2);
+        std::vector<uint8_t> b(size_t(w * h));
+        oracle_fill(&rng, oracle_below(&rng, ORACLE_KINDS), w, h, b.data());
+        rsr_map *map;
+        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                         RSR_OK);
+        const int options = oracle_below(&rng, 8);
+        rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, options & 1);
+        rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, (options >> 1) & 1);
+        rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (options >> 2) & 1);
+        ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        for (int batch = 0; batch < 6; ++batch) {
+            const int updates = 1 + oracle_below(&rng, 4);
+            for (int u = 0; u < updates; ++u) {
+                int x = oracle_below(&rng, w), y = oracle_below(&rng, h);
+                switch (oracle_below(&rng, 6)) {
+                case 0: { // a region, sometimes the whole map
+                    int rw = 1 + oracle_below(&rng, w - x), rh = 1 + oracle_below(&rng, h - y);
+                    std::vector<uint8_t> patch(size_t(rw * rh));
+                    int density = oracle_below(&rng, 100);
+                    for (auto &p : patch) p = oracle_below(&rng, 100) < density;
+                    ck_assert_int_eq(rsr_update_region(map, x, y, rw, rh, patch.data()), RSR_OK);
+                    for (int j = 0; j < rh; ++j)
+                        for (int i = 0; i < rw; ++i) b[size_t((y + j) * w + x + i)] = patch[size_t(j * rw + i)];
+                    break;
+                }
+                case 1: // out of range: an error, nothing changes
+                    ck_assert_int_eq(rsr_update_cell(map, oracle_below(&rng, 2) ? -1 : w, y, 1),
+                                     RSR_ERR_OUT_OF_BOUNDS);
+                    ck_assert_int_eq(rsr_update_cell(map, x, oracle_below(&rng, 2) ? -1 : h, 0),
+                                     RSR_ERR_OUT_OF_BOUNDS);
+                    break;
+                case 2: // already in the requested state
+                    ck_assert_int_eq(rsr_update_cell(map, x, y, b[size_t(y * w + x)]), RSR_OK);
+                    break;
+                case 3: // the border or a rectangle corner
+                    interesting_cell(map, &rng, &x, &y);
+                    /* fall through */
+                default: { // toggle one cell
+                    uint8_t v = !b[size_t(y * w + x)];
+                    ck_assert_int_eq(rsr_update_cell(map, x, y, v), RSR_OK);
+                    b[size_t(y * w + x)] = v;
+                    break;
+                }
+                }
+            }
+            char what[96];
+            std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, options %d) batch %d",
+                          seed, m, w, h, eight ? 8 : 4, options, batch);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    ck_assert_msg(rsr_map_is_blocked(map, x, y) == b[size_t(y * w + x)],
+                                  "%s: map and mirror disagree at (%d,%d)", what, x, y);
+            check_invariants(map, what);
+            check_queries(map, b.data(), w, h, eight, what);
+        }
+        rsr_map_destroy(map);
+    }
+}
+
+START_TEST(churn_random) { churn(_i, std::max(1, int(25 * test_scale()))); }
+END_TEST
+
+// Queries interleaved with updates that touch the query's own start and
+// goal: block the goal (an error), free it again, block a start's rectangle.
+START_TEST(churn_start_goal) {
+    const int w = 9, h = 7;
+    std::vector<uint8_t> b(size_t(w * h), 0);
+    for (int eight = 0; eight < 2; ++eight) {
+        rsr_map *map;
+        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                         RSR_OK);
+        ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        rsr_path *path;
+        ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+        ck_assert_int_eq(rsr_update_cell(map, 8, 6, 1), RSR_OK);
+        ck_assert_int_eq(rsr_find_path(map, 0, 0, 8, 6, path), RSR_ERR_BLOCKED);
+        ck_assert_int_eq(rsr_update_cell(map, 8, 6, 0), RSR_OK);
+        ck_assert_int_eq(rsr_find_path(map, 0, 0, 8, 6, path), RSR_OK);
+        // A wall with one door between start and goal; then close the door.
+        uint8_t wall[7] = {1, 1, 1, 0, 1, 1, 1};
+        ck_assert_int_eq(rsr_update_region(map, 4, 0, 1, 7, wall), RSR_OK);
+        ck_assert_int_eq(rsr_find_path(map, 0, 0, 8, 6, path), RSR_OK);
+        ck_assert_int_eq(rsr_update_cell(map, 4, 3, 1), RSR_OK);
+        ck_assert_int_eq(rsr_find_path(map, 0, 0, 8, 6, path), RSR_ERR_NO_PATH);
+        ck_assert_int_eq(rsr_update_cell(map, 4, 3, 0), RSR_OK);
+        ck_assert_int_eq(rsr_find_path(map, 0, 0, 8, 6, path), RSR_OK);
+        rsr_path_destroy(path);
+        rsr_map_destroy(map);
+    }
+}
+END_TEST
+
+Suite *churn_suite() {
+    Suite *s = suite_create("churn");
+    TCase *tc = tcase_create("updates");
+    tcase_set_timeout(tc, 600);
+    tcase_add_loop_test(tc, churn_random, 0, 16);
+    tcase_add_test(tc, churn_start_goal);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+} // namespace
+
+RSR_CHECK_MAIN(churn_suite)
