@@ -253,7 +253,9 @@ bool set_jobs(const BenchOptions &opts, const BenchSet &set, std::vector<MapJob>
 bool load_cells(const MapJob &job, int scale, Cells &cells, std::string &error) {
     rsr_map *map = nullptr;
     if (rsr_map_load(job.path.c_str(), RSR_NEIGHBORHOOD_8, &map) != RSR_OK) {
-        error = std::string("cannot load ") + job.path + ": " + rsr_last_error();
+        const std::string detail = rsr_last_error();
+        // I/O and parse errors usually name the file already.
+        error = detail.find(job.path) == std::string::npos ? job.path + ": " + detail : detail;
         return false;
     }
     cells = read_cells(map);

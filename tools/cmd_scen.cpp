@@ -109,7 +109,7 @@ int cmd_scen(int argc, char **argv) {
             const std::string map_path = resolve_map(file, mq.map, args.get("--maps", ""));
             rsr_map *map = nullptr;
             if (rsr_map_load(map_path.c_str(), nb, &map) != RSR_OK) {
-                rc = fail("scen", "cannot load " + map_path, true);
+                rc = fail("scen", "cannot load map", true); // the error names the file
                 break;
             }
             const uint64_t t0 = now_ns();
