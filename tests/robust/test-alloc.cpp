@@ -707,7 +707,8 @@ START_TEST(coordinates_far_outside) {
     ck_assert_int_eq(rsr_update_region(map, -1, -1, 2, 2, block), RSR_ERR_OUT_OF_BOUNDS);
     ck_assert_int_eq(rsr_update_region(map, 0, 0, 0, 2, block), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_update_region(map, 0, 0, INT32_MIN, 2, block), RSR_ERR_INVALID_ARGUMENT);
-    ck_assert_str_eq(check_answers(map).c_str(), "");
+    const std::string wrong = check_answers(map); // outlives the assertion
+    ck_assert_msg(wrong.empty(), "%s", wrong.c_str());
     rsr_path_destroy(path);
     rsr_map_destroy(map);
 }
