@@ -345,6 +345,24 @@ test("collected maps are freed", function()
   collectgarbage()
 end)
 
+test("the FFI cdef declares every function of rsr.h", function()
+  local header = os.getenv("RSR_HEADER") or (here .. "/../../include/rsr.h")
+  local hf, lf = io.open(header), io.open(here .. "/rsr.lua")
+  if not jit or not hf or not lf then return print("  (LuaJIT, rsr.h and rsr.lua needed)") end
+  local function names(text)
+    local out = {}
+    text = text:gsub("/%*.-%*/", "")  -- names in comments do not count
+    for name in text:gmatch("(rsr_[%w_]+)%s*%(") do out[name] = true end
+    return out
+  end
+  local declared = names(hf:read("a"))
+  local cdef = names(lf:read("a"):match("ffi%.cdef%s*%[%[(.-)%]%]"))
+  hf:close()
+  lf:close()
+  for name in pairs(declared) do check(cdef[name], name .. " is missing from the cdef") end
+  for name in pairs(cdef) do check(declared[name], name .. " is in the cdef but not in rsr.h") end
+end)
+
 test("to-be-closed maps free at the end of their scope (Lua 5.4)", function()
   if jit then return print("  (LuaJIT has no <close>)") end
   -- load(), since `<close>` would not even parse under LuaJIT.
