@@ -159,6 +159,7 @@ RSR_EXPORT rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out) {
         copy->merge = map->merge;
         copy->free_cells = map->free_cells;
         copy->preprocess_ns = map->preprocess_ns;
+        copy->updates_since_build = map->updates_since_build;
         if (map->dec) copy->dec = std::make_unique<rsr::Decomposition>(*map->dec);
         *out = copy.release();
         return RSR_OK;
@@ -183,11 +184,14 @@ RSR_EXPORT int rsr_map_is_blocked(const rsr_map *map, int32_t x, int32_t y) {
 RSR_EXPORT rsr_status rsr_preprocess(rsr_map *map) {
     return guarded([&] {
         if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_preprocess: map is NULL");
-        if (map->dec) return RSR_OK; // updates keep it current: nothing to do
+        // Updates keep the structures current; after any, a second call
+        // rebuilds from scratch to undo the drift of local repairs.
+        if (map->dec && map->updates_since_build == 0) return RSR_OK;
         auto t0 = std::chrono::steady_clock::now();
         auto dec = std::make_unique<rsr::Decomposition>();
         dec->build(map->grid, map->decomposition_options());
         map->dec = std::move(dec);
+        map->updates_since_build = 0;
         map->preprocess_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                           std::chrono::steady_clock::now() - t0)
                                           .count());
@@ -224,6 +228,7 @@ RSR_EXPORT rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value
         auto dec = std::make_unique<rsr::Decomposition>();
         dec->build(map->grid, opts);
         map->dec = std::move(dec);
+        map->updates_since_build = 0;
         *slot = bool(value);
         return RSR_OK;
     });

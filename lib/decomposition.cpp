@@ -10,10 +10,6 @@ namespace rsr {
 
 namespace {
 
-struct Box {
-    int32_t x0, y0, x1, y1;
-};
-
 Box clip(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
     return {std::max(x0, 0), std::max(y0, 0), std::min(x1, grid.width - 1),
             std::min(y1, grid.height - 1)};
@@ -21,7 +17,9 @@ Box clip(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
 
 } // namespace
 
-int32_t Decomposition::new_rect(const Grid &grid, Rect r) {
+// Callers reserve rects beforehand (prepare_repair), so push_back here
+// never reallocates.
+int32_t Decomposition::new_rect(const Grid &grid, Rect r) noexcept {
     int32_t id;
     if (!free_ids.empty()) {
         id = free_ids.back();
@@ -39,7 +37,7 @@ int32_t Decomposition::new_rect(const Grid &grid, Rect r) {
     return id;
 }
 
-void Decomposition::remove_rect(const Grid &grid, int32_t id) {
+void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
     Rect &r = rects[size_t(id)];
     for (int32_t y = r.y0; y <= r.y1; ++y) {
         int32_t *row = &rect_of[grid.index(0, y)];
@@ -50,24 +48,43 @@ void Decomposition::remove_rect(const Grid &grid, int32_t id) {
     --live_rects;
 }
 
-void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int32_t ax1,
-                                 int32_t ay1) {
-    const Box b = clip(grid, ax0, ay0, ax1, ay1);
+void Decomposition::prepare_repair(Box box, CoverScratch &scratch) {
+    const size_t n = box.cells();
+    for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids})
+        if (v->size() < n) v->resize(n);
+    if (scratch.next.size() < n) scratch.next.resize(n);
+    if (scratch.bucket.size() < n + 1) scratch.bucket.resize(n + 1);
+    // At most one new rectangle per cell; every id is live or free.
+    rects.reserve(rects.size() + n);
+    free_ids.reserve(rects.capacity());
+}
+
+void Decomposition::repair(const Grid &grid, Box box, CoverScratch &scratch) noexcept {
+    cover(grid, box, scratch);
+    if (options.merge) box = merge(grid, box, scratch.ids);
+    refresh_retained(grid, Box{box.x0 - 1, box.y0 - 1, box.x1 + 1, box.y1 + 1});
+}
+
+void Decomposition::cover(const Grid &grid, Box box, CoverScratch &scratch) noexcept {
+    const Box b = clip(grid, box.x0, box.y0, box.x1, box.y1);
     if (b.x0 > b.x1 || b.y0 > b.y1) return;
     const int32_t bw = b.x1 - b.x0 + 1, bh = b.y1 - b.y0 + 1;
     const size_t n = size_t(bw) * size_t(bh);
+    int32_t *right = scratch.right.data(), *down = scratch.down.data();
+    int32_t *bound = scratch.bound.data();
 
     // Within the box, for each cell still to cover: how many cells to cover
     // start there going right, and going down (0: nothing to cover). Kept
     // exact as rectangles are taken, so a seed is evaluated in O(side).
-    // bound[i] starts as the side of the largest square with its top-left
-    // corner at i, and becomes an upper bound of i's area.
-    std::vector<int32_t> right(n), down(n), bound(n);
+    // bound[i]: the side of the largest square with its top-left corner at i.
     for (int32_t y = bh - 1; y >= 0; --y)
         for (int32_t x = bw - 1; x >= 0; --x) {
             const size_t i = size_t(y) * size_t(bw) + size_t(x);
             const uint32_t c = grid.index(b.x0 + x, b.y0 + y);
-            if (grid.blocked[c] || rect_of[c] >= 0) continue;
+            if (grid.blocked[c] || rect_of[c] >= 0) {
+                right[i] = down[i] = bound[i] = 0;
+                continue;
+            }
             const bool has_r = x + 1 < bw, has_d = y + 1 < bh;
             right[i] = 1 + (has_r ? right[i + 1] : 0);
             down[i] = 1 + (has_d ? down[i + size_t(bw)] : 0);
@@ -98,12 +115,12 @@ void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int
     // scanned from the largest down. Areas only shrink as cells are taken,
     // so a popped seed is re-grown: accepted if its area still fills its
     // bucket (no other seed can beat it), else moved to the smaller bucket.
-    const size_t nil = SIZE_MAX;
-    std::vector<size_t> next(n, nil);
-    std::vector<size_t> bucket(n + 1, nil);
+    const uint32_t nil = UINT32_MAX;
+    uint32_t *next = scratch.next.data(), *bucket = scratch.bucket.data();
+    std::fill(bucket, bucket + n + 1, nil);
     auto push = [&](uint64_t a, size_t i) {
         next[i] = bucket[a];
-        bucket[a] = i;
+        bucket[a] = uint32_t(i);
     };
     // Initial keys are cheap upper bounds (square side times the longer
     // run): most seeds are covered before they are popped, and the rest are
@@ -112,7 +129,7 @@ void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int
         if (right[i] > 0) push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
 
     for (uint64_t level = n; level > 0;) {
-        const size_t i = bucket[level];
+        const uint32_t i = bucket[level];
         if (i == nil) {
             --level;
             continue;
@@ -140,17 +157,19 @@ void Decomposition::cover_region(const Grid &grid, int32_t ax0, int32_t ay0, int
     }
 }
 
-void Decomposition::merge_around(const Grid &grid, int32_t &ax0, int32_t &ay0, int32_t &ax1,
-                                 int32_t &ay1) {
-    const Box b = clip(grid, ax0, ay0, ax1, ay1);
-    std::vector<int32_t> ids;
+// Merges rectangles that share a whole side, starting from those that
+// intersect the box; returns the box grown over every merged rectangle.
+// ids holds at least box.cells() entries (one per rectangle it can meet).
+Box Decomposition::merge(const Grid &grid, Box box, std::vector<int32_t> &ids) noexcept {
+    const Box b = clip(grid, box.x0, box.y0, box.x1, box.y1);
+    size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)
         for (int32_t x = b.x0; x <= b.x1; ++x) {
             const int32_t id = rect_of[grid.index(x, y)];
             if (id < 0) continue;
             // Collect each rectangle once: where it first enters the box.
             const Rect &r = rects[size_t(id)];
-            if (x == std::max(r.x0, b.x0) && y == std::max(r.y0, b.y0)) ids.push_back(id);
+            if (x == std::max(r.x0, b.x0) && y == std::max(r.y0, b.y0)) ids[count++] = id;
         }
 
     // Absorbs rectangle `other` into `id` and relabels its cells.
@@ -167,7 +186,8 @@ void Decomposition::merge_around(const Grid &grid, int32_t &ax0, int32_t &ay0, i
     };
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
 
-    for (int32_t id : ids) {
+    for (size_t k = 0; k < count; ++k) {
+        const int32_t id = ids[k];
         if (!rects[size_t(id)].live()) continue;
         for (bool merged = true; merged;) {
             merged = false;
@@ -187,14 +207,13 @@ void Decomposition::merge_around(const Grid &grid, int32_t &ax0, int32_t &ay0, i
             }
         }
         const Rect &r = rects[size_t(id)];
-        ax0 = std::min(ax0, r.x0);
-        ay0 = std::min(ay0, r.y0);
-        ax1 = std::max(ax1, r.x1);
-        ay1 = std::max(ay1, r.y1);
+        box = Box{std::min(box.x0, r.x0), std::min(box.y0, r.y0), std::max(box.x1, r.x1),
+                  std::max(box.y1, r.y1)};
     }
+    return box;
 }
 
-bool Decomposition::is_entrance(const Grid &grid, uint32_t c, int32_t id) const {
+bool Decomposition::is_entrance(const Grid &grid, uint32_t c, int32_t id) const noexcept {
     const int32_t stride = grid.stride;
     auto other = [&](uint32_t v) { return rect_of[v] >= 0 && rect_of[v] != id; };
     if (other(c - 1) || other(c + 1) || other(c - uint32_t(stride)) || other(c + uint32_t(stride)))
@@ -207,9 +226,8 @@ bool Decomposition::is_entrance(const Grid &grid, uint32_t c, int32_t id) const 
            (s && w && other(c + uint32_t(stride) - 1)) || (s && e && other(c + uint32_t(stride) + 1));
 }
 
-void Decomposition::refresh_retained(const Grid &grid, int32_t ax0, int32_t ay0, int32_t ax1,
-                                     int32_t ay1) {
-    const Box b = clip(grid, ax0, ay0, ax1, ay1);
+void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
+    const Box b = clip(grid, box.x0, box.y0, box.x1, box.y1);
     for (int32_t y = b.y0; y <= b.y1; ++y)
         for (int32_t x = b.x0; x <= b.x1; ++x) {
             const uint32_t c = grid.index(x, y);
@@ -230,10 +248,10 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     free_ids.clear();
     live_rects = 0;
     retained_count = 0;
-    int32_t x0 = 0, y0 = 0, x1 = grid.width - 1, y1 = grid.height - 1;
-    cover_region(grid, x0, y0, x1, y1);
-    if (options.merge) merge_around(grid, x0, y0, x1, y1);
-    refresh_retained(grid, 0, 0, grid.width - 1, grid.height - 1);
+    const Box all{0, 0, grid.width - 1, grid.height - 1};
+    CoverScratch scratch;
+    prepare_repair(all, scratch);
+    repair(grid, all, scratch);
 }
 
 size_t Decomposition::memory_bytes() const {

@@ -28,6 +28,22 @@ struct DecompositionOptions {
     bool merge = true;                // merge rectangles sharing a whole side
 };
 
+// A box of cells in map coordinates, inclusive.
+struct Box {
+    int32_t x0, y0, x1, y1;
+    size_t cells() const {
+        return x0 > x1 || y0 > y1 ? 0 : size_t(x1 - x0 + 1) * size_t(y1 - y0 + 1);
+    }
+};
+
+// Working memory for covering a box with rectangles, allocated before the
+// decomposition is touched so that a repair cannot fail half-way.
+struct CoverScratch {
+    std::vector<int32_t> right, down, bound;
+    std::vector<uint32_t> next, bucket;
+    std::vector<int32_t> ids;
+};
+
 struct Decomposition {
     DecompositionOptions options;
     std::vector<int32_t> rect_of;   // by padded cell index; -1 for blocked cells and the border
@@ -40,28 +56,26 @@ struct Decomposition {
     // Decomposes the whole grid from scratch.
     void build(const Grid &grid, DecompositionOptions opts);
 
-    // Recomputes the retained flag of every cell in the given map-coordinate
-    // box (clipped to the map), keeping retained_count right.
-    void refresh_retained(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32_t y1);
+    // Repairing a box: prepare_repair allocates everything (it may throw,
+    // and changes nothing visible); then remove_rect and repair never
+    // allocate. repair covers every free, unassigned cell inside the box
+    // with new rectangles, merges (if enabled) and refreshes the retained
+    // flags in and one cell around everything it changed.
+    void prepare_repair(Box box, CoverScratch &scratch);
+    void remove_rect(const Grid &grid, int32_t id) noexcept;
+    void repair(const Grid &grid, Box box, CoverScratch &scratch) noexcept;
 
-    // Covers every free, unassigned cell inside the box with new
-    // rectangles (greedy, then merged if enabled). Returns the bounding box
-    // of what it touched through the out parameters' union.
-    void cover_region(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32_t y1);
-
-    // Unassigns every cell of rectangle id and frees the id.
-    void remove_rect(const Grid &grid, int32_t id);
-
-    // Merges rectangles that share a whole side, starting from the
-    // rectangles that intersect the box; returns the box grown to cover
-    // every rectangle a merge produced.
-    void merge_around(const Grid &grid, int32_t &x0, int32_t &y0, int32_t &x1, int32_t &y1);
+    // Recomputes the retained flag of every cell in the box (clipped to the
+    // map), keeping retained_count right.
+    void refresh_retained(const Grid &grid, Box box) noexcept;
 
     size_t memory_bytes() const;
 
 private:
-    int32_t new_rect(const Grid &grid, Rect r);
-    bool is_entrance(const Grid &grid, uint32_t c, int32_t id) const;
+    int32_t new_rect(const Grid &grid, Rect r) noexcept;
+    bool is_entrance(const Grid &grid, uint32_t c, int32_t id) const noexcept;
+    void cover(const Grid &grid, Box box, CoverScratch &scratch) noexcept;
+    Box merge(const Grid &grid, Box box, std::vector<int32_t> &ids) noexcept;
 };
 
 } // namespace rsr

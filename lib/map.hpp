@@ -18,6 +18,9 @@ struct rsr_map {
     bool merge = true;
     uint64_t free_cells = 0;
     uint64_t preprocess_ns = 0;
+    // Local repairs since the last full build: rsr_preprocess rebuilds from
+    // scratch when there were any (compaction).
+    uint64_t updates_since_build = 0;
     // Null until rsr_preprocess; queries then search the reduced graph.
     std::unique_ptr<rsr::Decomposition> dec;
 
