@@ -334,9 +334,13 @@ std::string expect_cells(rsr_map *map, int32_t x, int32_t y, int32_t w, int32_t 
     return "";
 }
 
-// Skips (exit 77) when operator new is not ours, as under valgrind, which
-// substitutes its own allocator for the program's.
+// False when operator new is not ours, as under valgrind, which substitutes
+// its own allocator for the program's (recognised by its preload library,
+// before anything is allocated: a probe's delete, inlined here, would then
+// free valgrind's block with our free()).
 bool allocator_is_ours() {
+    const char *preload = std::getenv("LD_PRELOAD");
+    if (preload && std::strstr(preload, "vgpreload")) return false;
     const long before = live;
     int *probe = new int(1);
     const bool ours = live == before + 1;
