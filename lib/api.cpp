@@ -322,6 +322,7 @@ RSR_EXPORT rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int3
 RSR_EXPORT rsr_status rsr_path_create(rsr_path **out) {
     return guarded([&] {
         if (rsr_status st = check_out(out, "rsr_path_create")) return st;
+        *out = nullptr;
         *out = new rsr_path();
         return RSR_OK;
     });
@@ -332,7 +333,7 @@ RSR_EXPORT void rsr_path_destroy(rsr_path *path) { delete path; }
 RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
                                          int32_t gy, rsr_algorithm algorithm, rsr_path *path) {
     if (path) path->result.clear();
-    return guarded([&] {
+    const rsr_status status = guarded([&] {
         if (!map || !path)
             return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
         if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
@@ -375,6 +376,10 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
         }
         return RSR_OK;
     });
+    // An exception part-way through (out of memory) may leave a partial
+    // result behind: a failed query always leaves an empty path.
+    if (status != RSR_OK && status != RSR_ERR_NO_PATH && path) path->result.clear();
+    return status;
 }
 
 RSR_EXPORT rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <memory>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -49,9 +48,10 @@ extern "C" RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_qu
         try {
             for (unsigned t = 1; t < threads; ++t)
                 pool.emplace_back(work, map, queries, n, paths, costs, statuses, &next);
-        } catch (const std::system_error &) {
-            // Fewer threads than asked for: the ones running, and this one,
-            // still finish the batch.
+        } catch (...) {
+            // Fewer threads than asked for (no thread or no memory for one):
+            // the ones running, and this one, still finish the batch, and
+            // every started thread is joined before the pool goes away.
         }
         work(map, queries, n, paths, costs, statuses, &next);
         for (std::thread &t : pool) t.join();
