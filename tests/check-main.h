@@ -14,6 +14,14 @@ static inline double test_scale(void) {
     return v > 0 ? v : 1.0;
 }
 
+/* An assertion for hot loops: ck_assert_msg records every passing check
+ * through a system call, which dominates tests that make millions of them;
+ * this one only calls into Check when the condition fails. */
+#define RSR_REQUIRE(cond, ...)                                                                     \
+    do {                                                                                           \
+        if (!(cond)) ck_abort_msg(__VA_ARGS__);                                                    \
+    } while (0)
+
 #define RSR_CHECK_MAIN(suite_fn)                                                                   \
     int main(void) {                                                                               \
         SRunner *sr = srunner_create(suite_fn());                                                  \

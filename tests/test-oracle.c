@@ -57,22 +57,22 @@ static void check_all_pairs(const uint8_t *b, int w, int h, int eight, const cha
             for (size_t v = 0; v < NVARIANTS; ++v) {
                 rsr_status st = rsr_find_path(maps[v], sx, sy, gx, gy, path);
                 if (dist[g] < 0) {
-                    ck_assert_msg(st == RSR_ERR_NO_PATH,
+                    RSR_REQUIRE(st == RSR_ERR_NO_PATH,
                                   "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d, expected NO_PATH",
                                   what, variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, st);
-                    ck_assert_uint_eq(rsr_path_size(path), 0);
+                    RSR_REQUIRE(rsr_path_size(path) == 0, "%s: failed query left a path", what);
                     continue;
                 }
-                ck_assert_msg(st == RSR_OK, "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d (%s)",
+                RSR_REQUIRE(st == RSR_OK, "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d (%s)",
                               what, variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, st,
                               rsr_last_error());
                 double cost = rsr_path_cost(path);
-                ck_assert_msg(fabs(cost - dist[g]) < 1e-6,
+                RSR_REQUIRE(fabs(cost - dist[g]) < 1e-6,
                               "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what,
                               variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, cost, dist[g]);
                 const char *fault = oracle_check_walk(b, w, h, eight, sx, sy, gx, gy,
                                                       rsr_path_points(path), rsr_path_size(path), cost);
-                ck_assert_msg(fault == NULL, "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): %s", what,
+                RSR_REQUIRE(fault == NULL, "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): %s", what,
                               variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, fault);
             }
         }

@@ -32,27 +32,27 @@ void check_invariants(const rsr_map *map, const char *what) {
         ++live;
         for (int32_t y = r.y0; y <= r.y1; ++y)
             for (int32_t x = r.x0; x <= r.x1; ++x) {
-                ck_assert_msg(g.free_at(x, y), "%s: rectangle %zu covers blocked (%d,%d)", what, id, x, y);
-                ck_assert_msg(d.rect_of[g.index(x, y)] == int32_t(id),
+                RSR_REQUIRE(g.free_at(x, y), "%s: rectangle %zu covers blocked (%d,%d)", what, id, x, y);
+                RSR_REQUIRE(d.rect_of[g.index(x, y)] == int32_t(id),
                               "%s: (%d,%d) in rectangle %zu is labelled %d", what, x, y, id,
                               d.rect_of[g.index(x, y)]);
             }
     }
-    ck_assert_msg(live == d.live_rects, "%s: %llu live rectangles, counted %llu", what,
+    RSR_REQUIRE(live == d.live_rects, "%s: %llu live rectangles, counted %llu", what,
                   (unsigned long long)live, (unsigned long long)d.live_rects);
     for (int32_t y = 0; y < g.height; ++y)
         for (int32_t x = 0; x < g.width; ++x) {
             int32_t id = d.rect_of[g.index(x, y)];
-            ck_assert_msg(g.free_at(x, y) == (id >= 0), "%s: (%d,%d) free=%d but rectangle %d", what,
+            RSR_REQUIRE(g.free_at(x, y) == (id >= 0), "%s: (%d,%d) free=%d but rectangle %d", what,
                           x, y, int(g.free_at(x, y)), id);
         }
     rsr::Decomposition fresh = d;
     fresh.refresh_retained(g, rsr::Box{0, 0, g.width - 1, g.height - 1});
-    ck_assert_msg(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
+    RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
                   what, (unsigned long long)d.retained_count, (unsigned long long)fresh.retained_count);
     for (int32_t y = 0; y < g.height; ++y)
         for (int32_t x = 0; x < g.width; ++x)
-            ck_assert_msg(fresh.retained[g.index(x, y)] == d.retained[g.index(x, y)],
+            RSR_REQUIRE(fresh.retained[g.index(x, y)] == d.retained[g.index(x, y)],
                           "%s: stale retained flag at (%d,%d)", what, x, y);
 }
 
@@ -67,19 +67,19 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
             if (b[t]) continue;
             rsr_status st = rsr_find_path(map, s % w, s / w, t % w, t / w, path);
             if (dist[size_t(t)] < 0) {
-                ck_assert_msg(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
                               what, s % w, s / w, t % w, t / w, st);
                 continue;
             }
-            ck_assert_msg(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
+            RSR_REQUIRE(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
                           t / w, st);
-            ck_assert_msg(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+            RSR_REQUIRE(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
                           "%s (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what, s % w, s / w, t % w,
                           t / w, rsr_path_cost(path), dist[size_t(t)]);
             const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
                                                   rsr_path_points(path), rsr_path_size(path),
                                                   rsr_path_cost(path));
-            ck_assert_msg(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
+            RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
         }
     }
     rsr_path_destroy(path);
@@ -161,7 +161,7 @@ void churn(int seed, int maps) {
                           seed, m, w, h, eight ? 8 : 4, options, batch);
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x)
-                    ck_assert_msg(rsr_map_is_blocked(map, x, y) == b[size_t(y * w + x)],
+                    RSR_REQUIRE(rsr_map_is_blocked(map, x, y) == b[size_t(y * w + x)],
                                   "%s: map and mirror disagree at (%d,%d)", what, x, y);
             check_invariants(map, what);
             check_queries(map, b.data(), w, h, eight, what);
@@ -170,7 +170,7 @@ void churn(int seed, int maps) {
     }
 }
 
-START_TEST(churn_random) { churn(_i, std::max(1, int(25 * test_scale()))); }
+START_TEST(churn_random) { churn(_i, std::max(1, int(80 * test_scale()))); }
 END_TEST
 
 // Queries interleaved with updates that touch the query's own start and

@@ -117,11 +117,11 @@ void check_rectangles(bool eight, int rounds) {
                 rsr::for_each_macro_edge(
                     f.grid, f.dec, f.r, mx, my, eight, false, [&](int32_t x, int32_t y, bool primary) {
                         Cell n{x, y};
-                        ck_assert_msg(f.dec.retained[f.grid.index(x, y)],
+                        RSR_REQUIRE(f.dec.retained[f.grid.index(x, y)],
                                       "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
                                       my, x, y);
-                        ck_assert_msg(!(n == m), "%dx%d m=(%d,%d): emitted m itself", w, h, mx, my);
-                        ck_assert_msg(primary == !secondary(f.r, m, n),
+                        RSR_REQUIRE(!(n == m), "%dx%d m=(%d,%d): emitted m itself", w, h, mx, my);
+                        RSR_REQUIRE(primary == !secondary(f.r, m, n),
                                       "%dx%d m=(%d,%d) n=(%d,%d): primary flag %d is wrong", w, h,
                                       mx, my, x, y, int(primary));
                         got.insert(n);
@@ -131,17 +131,17 @@ void check_rectangles(bool eight, int rounds) {
                 std::set<Cell> got_primary;
                 rsr::for_each_macro_edge(f.grid, f.dec, f.r, mx, my, eight, true,
                                          [&](int32_t x, int32_t y, bool primary) {
-                                             ck_assert_msg(primary, "primary_only emitted a secondary edge");
+                                             RSR_REQUIRE(primary, "primary_only emitted a secondary edge");
                                              got_primary.insert(Cell{x, y});
                                          });
                 for (Cell n : want)
                     if (!secondary(f.r, m, n))
-                        ck_assert_msg(got_primary.count(n),
+                        RSR_REQUIRE(got_primary.count(n),
                                       "%s %dx%d m=(%d,%d): primary_only misses (%d,%d)",
                                       eight ? "8-conn" : "4-conn", w, h, mx - 1, my - 1, n.x - 1, n.y - 1);
                 needed += long(want.size());
                 for (Cell n : want)
-                    ck_assert_msg(got.count(n), "%s %dx%d density %d m=(%d,%d): misses edge to (%d,%d)",
+                    RSR_REQUIRE(got.count(n), "%s %dx%d density %d m=(%d,%d): misses edge to (%d,%d)",
                                   eight ? "8-conn" : "4-conn", w, h, density, mx - 1, my - 1,
                                   n.x - 1, n.y - 1);
             }
@@ -150,10 +150,10 @@ void check_rectangles(bool eight, int rounds) {
                 eight ? 8 : 4, edges, needed, needed ? 100.0 * double(edges - needed) / double(needed) : 0.0);
 }
 
-START_TEST(macro_edges_eight) { check_rectangles(true, int(3000 * test_scale())); }
+START_TEST(macro_edges_eight) { check_rectangles(true, int(10000 * test_scale())); }
 END_TEST
 
-START_TEST(macro_edges_four) { check_rectangles(false, int(3000 * test_scale())); }
+START_TEST(macro_edges_four) { check_rectangles(false, int(10000 * test_scale())); }
 END_TEST
 
 Suite *macro_edges_suite() {
