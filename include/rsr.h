@@ -89,8 +89,8 @@ typedef enum rsr_neighborhood {
 
 /** A cell: x is the column, y the row, (0, 0) the top-left cell. @since 0.1 */
 typedef struct rsr_point {
-    int32_t x;
-    int32_t y;
+    int32_t x; /**< column, 0 at the left */
+    int32_t y; /**< row, 0 at the top */
 } rsr_point;
 
 /** Largest accepted width or height. @since 0.1 */
@@ -103,7 +103,8 @@ typedef struct rsr_point {
  * bytes, row-major, nonzero = blocked; NULL makes every cell free. The bytes
  * are copied. Sizes must be positive, at most RSR_MAX_SIDE each and
  * RSR_MAX_CELLS together. On success *out owns a new map the caller frees
- * with rsr_map_destroy. @since 0.1
+ * with rsr_map_destroy. Errors: RSR_ERR_INVALID_ARGUMENT (NULL out, size out
+ * of range, nb not 4 or 8), RSR_ERR_OUT_OF_MEMORY. Any thread. @since 0.1
  */
 rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_t *blocked,
                           rsr_neighborhood nb, rsr_map **out);
@@ -116,16 +117,21 @@ rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_t *blocked,
  */
 rsr_status rsr_map_load(const char *path, rsr_neighborhood nb, rsr_map **out);
 
-/** As rsr_map_load, from @p length bytes of text (need not be NUL-terminated). @since 0.1 */
+/**
+ * As rsr_map_load, from @p length bytes of text (need not be NUL-terminated),
+ * read during the call only. Errors: RSR_ERR_INVALID_ARGUMENT (NULL text or
+ * out, bad nb), RSR_ERR_PARSE with the line in rsr_last_error(). @since 0.1
+ */
 rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighborhood nb, rsr_map **out);
 
 /**
  * Creates an independent copy of @p map, RSR structures and options
- * included. @since 0.1
+ * included. Shared access to @p map (queries may run on it meanwhile);
+ * *out is the caller's, freed with rsr_map_destroy. @since 0.1
  */
 rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out);
 
-/** Frees @p map. NULL is fine. No query may be running on it. @since 0.1 */
+/** Frees @p map. NULL is fine. Exclusive access: no query may be running on it. @since 0.1 */
 void rsr_map_destroy(rsr_map *map);
 
 /** Width in cells, 0 for NULL. @since 0.1 */
@@ -168,11 +174,16 @@ int rsr_map_is_preprocessed(const rsr_map *map);
 /**
  * Sets option @p key to @p value (0 or 1). Takes effect at once: changing
  * perimeter reduction or merging on a preprocessed map rebuilds what
- * depends on it. Exclusive access. @since 0.1
+ * depends on it. Errors: RSR_ERR_INVALID_ARGUMENT (NULL map, unknown key,
+ * value not 0 or 1), RSR_ERR_OUT_OF_MEMORY when the rebuild fails (option
+ * and structures then unchanged). Exclusive access. @since 0.1
  */
 rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value);
 
-/** Reads option @p key into *value. @since 0.1 */
+/**
+ * Reads option @p key into *value. Errors: RSR_ERR_INVALID_ARGUMENT for a
+ * NULL map or value, or an unknown key. Shared access. @since 0.1
+ */
 rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
 
 /** Map statistics, read with rsr_map_get_stat. @since 0.1 */
@@ -181,10 +192,15 @@ typedef enum rsr_map_stat {
     RSR_MAP_STAT_RECTANGLES = 2,   /**< rectangles of the decomposition (0 if not preprocessed) */
     RSR_MAP_STAT_RETAINED = 3,     /**< retained perimeter nodes (0 if not preprocessed) */
     RSR_MAP_STAT_MEMORY_BYTES = 4, /**< bytes the map holds, grid and RSR structures */
-    RSR_MAP_STAT_PREPROCESS_NS = 5 /**< wall time of the last full rsr_preprocess, in ns */
+    RSR_MAP_STAT_PREPROCESS_NS = 5, /**< wall time of the last full rsr_preprocess, in ns */
+    /** rectangle ids in use or free: every id is below this (0 if not preprocessed) */
+    RSR_MAP_STAT_RECTANGLE_SLOTS = 6
 } rsr_map_stat;
 
-/** Reads statistic @p key into *value. @since 0.1 */
+/**
+ * Reads statistic @p key into *value. Errors: RSR_ERR_INVALID_ARGUMENT for a
+ * NULL map or value, or an unknown key. Shared access. @since 0.1
+ */
 rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *value);
 
 /**
@@ -195,10 +211,11 @@ rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *valu
 int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);
 
 /**
- * Bounds of rectangle @p id: top-left cell and size. RSR_ERR_OUT_OF_BOUNDS
- * for an id that names no rectangle. Ids are stable until the next update
- * or preprocess; after updates some ids in the range may be unused.
- * @since 0.1
+ * Bounds of rectangle @p id: top-left cell and size. Errors:
+ * RSR_ERR_OUT_OF_BOUNDS for an id that names no rectangle,
+ * RSR_ERR_NOT_PREPROCESSED, RSR_ERR_INVALID_ARGUMENT for NULL outputs. Ids
+ * are below RSR_MAP_STAT_RECTANGLE_SLOTS and stable until the next update or
+ * preprocess; after updates some ids in the range may be unused. @since 0.1
  */
 rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y,
                              int32_t *width, int32_t *height);
@@ -215,18 +232,24 @@ int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y);
 
 /**
  * Blocks (@p blocked nonzero) or frees one cell. On a preprocessed map it
- * repairs the decomposition locally; later answers stay optimal. A cell
- * already in the requested state is a no-op. Exclusive access: no query may
- * run on this map during the call. On failure the map is unchanged.
+ * repairs the decomposition locally (the rectangles within a few cells of
+ * the change); later answers stay optimal. A cell already in the requested
+ * state is a no-op. Local repairs drift from what a fresh decomposition
+ * would give; calling rsr_preprocess after updates rebuilds from scratch.
+ * Errors: RSR_ERR_INVALID_ARGUMENT (NULL map), RSR_ERR_OUT_OF_BOUNDS,
+ * RSR_ERR_OUT_OF_MEMORY. Exclusive access: the caller stops every query on
+ * this map (on every thread) first. On failure the map is unchanged.
  * @since 0.1
  */
 rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked);
 
 /**
  * Sets a @p width x @p height block of cells at (x, y) at once from
- * @p blocked (width*height bytes, row-major, nonzero = blocked); cheaper
- * than the cells one by one. The whole block must lie inside the map.
- * Exclusive access. On failure the map is unchanged. @since 0.1
+ * @p blocked (width*height bytes, row-major, nonzero = blocked, read during
+ * the call only); cheaper than the cells one by one. The whole block must
+ * lie inside the map. Errors: RSR_ERR_INVALID_ARGUMENT (NULL, size not
+ * positive), RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_OUT_OF_MEMORY. Exclusive access,
+ * as rsr_update_cell. On failure the map is unchanged. @since 0.1
  */
 rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
                              int32_t height, const uint8_t *blocked);
@@ -268,11 +291,19 @@ void rsr_path_destroy(rsr_path *path);
 rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
                          rsr_path *path);
 
-/** As rsr_find_path with an explicit algorithm (for benchmarks and checks). @since 0.1 */
+/**
+ * As rsr_find_path with an explicit algorithm (for benchmarks and checks).
+ * Also RSR_ERR_INVALID_ARGUMENT for an unknown algorithm and
+ * RSR_ERR_NOT_PREPROCESSED for RSR on a map without structures. @since 0.1
+ */
 rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
                               int32_t gy, rsr_algorithm algorithm, rsr_path *path);
 
-/** Cells on the path, start and goal included; 0 after a failure or for NULL. @since 0.1 */
+/**
+ * Cells on the path, start and goal included; 0 after a failure or for NULL.
+ * The rsr_path_* accessors are for the thread that owns the path, never
+ * during a query on it. @since 0.1
+ */
 size_t rsr_path_size(const rsr_path *path);
 
 /**
@@ -292,7 +323,10 @@ uint64_t rsr_path_nodes_generated(const rsr_path *path);
 
 /** One query of a batch: start and goal cells. Frozen layout. @since 0.1 */
 typedef struct rsr_query {
-    int32_t sx, sy, gx, gy;
+    int32_t sx; /**< start column */
+    int32_t sy; /**< start row */
+    int32_t gx; /**< goal column */
+    int32_t gy; /**< goal row */
 } rsr_query;
 
 /**
