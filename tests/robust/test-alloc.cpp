@@ -8,6 +8,7 @@
 // was (cells, options, decomposition) and still answering like the oracle,
 // and nothing leaked once every handle is destroyed. Also: sizes beyond
 // RSR_MAX_SIDE / RSR_MAX_CELLS are refused before anything is allocated.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -184,7 +185,7 @@ Snapshot snapshot(const rsr_map *map) {
     return s;
 }
 
-// Every query between two free cells (a sample of starts at small scales),
+// Queries from a sample of starts to every free cell,
 // all algorithms the map supports, against the oracle. Returns "" or the
 // first fault.
 std::string check_answers(const rsr_map *map) {
@@ -193,7 +194,9 @@ std::string check_answers(const rsr_map *map) {
     std::vector<double> dist(size_t(n), 0.0);
     rsr_path *path = nullptr;
     if (rsr_path_create(&path) != RSR_OK) return "rsr_path_create failed";
-    const int step = test_scale() >= 1.0 ? 1 : 7;
+    // Every third start (fewer at smaller RSR_TEST_SCALE), every goal: this
+    // runs after each of hundreds of injected failures.
+    const int step = std::max(1, int(3.0 / test_scale()));
     std::string fault;
     for (int st = 0; st < n && fault.empty(); st += step) {
         if (s.cells[size_t(st)]) continue;
