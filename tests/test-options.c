@@ -81,7 +81,7 @@ START_TEST(stat_errors) {
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, 6, -1, 1000};
+    const int bad_keys[] = {0, RSR_MAP_STAT_RECTANGLE_SLOTS + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_uint_eq(v, 99);
@@ -97,6 +97,7 @@ START_TEST(stats_before_preprocessing) {
     ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
     ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
     ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
     ck_assert_uint_ge(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), 6);
     ck_assert_int_eq(rsr_map_rectangle_at(map, 1, 0), -1);
     ck_assert_int_eq(rsr_map_is_retained(map, 1, 0), 0);
@@ -138,7 +139,7 @@ END_TEST
 /* The decomposition invariants, through the public accessors only. */
 static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int h) {
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
-    int32_t max_id = -1;
+    const uint64_t slots = map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS);
     uint64_t free_cells = 0, retained = 0;
     for (int c = 0; c < w * h; ++c) {
         int32_t id = rsr_map_rectangle_at(map, c % w, c / w);
@@ -149,7 +150,8 @@ static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int
         }
         ++free_cells;
         ck_assert_int_ge(id, 0);
-        if (id > max_id) max_id = id;
+        ck_assert_msg((uint64_t)id < slots, "cell (%d,%d): id %d, only %llu slots", c % w, c / w, id,
+                      (unsigned long long)slots);
         int32_t x, y, rw, rh;
         ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &rw, &rh), RSR_OK);
         const int cx = c % w, cy = c / w;
@@ -167,9 +169,10 @@ static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int
     /* Every live rectangle: inside the map, all free, every cell labelled
      * with its id (so no two overlap and no live one is empty of labels). */
     uint64_t live = 0, area = 0;
-    for (int32_t id = 0; id <= max_id + 1; ++id) {
+    for (int32_t id = 0; (uint64_t)id <= slots; ++id) { /* one past: no rectangle there */
         int32_t x, y, rw, rh;
         rsr_status st = rsr_map_rectangle(map, id, &x, &y, &rw, &rh);
+        if ((uint64_t)id == slots) ck_assert_int_eq(st, RSR_ERR_OUT_OF_BOUNDS);
         if (st == RSR_ERR_OUT_OF_BOUNDS) continue;
         ck_assert_int_eq(st, RSR_OK);
         ++live;
