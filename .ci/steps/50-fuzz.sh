@@ -46,6 +46,6 @@ fuzz() {
         -artifact_prefix="$build/artifacts/$target-" "$work" "fuzz/corpus/$target"
     rm -rf "$work"
 }
-fuzz parse 200000
+fuzz parse 1000000
 fuzz api 20000
 echo "50-fuzz: ok"
