@@ -43,8 +43,10 @@ echo "--- address,undefined (gcc), RSR_TEST_SCALE=$RSR_TEST_SCALE"
 CC=gcc CXX=g++ setup build-ci-asan -Db_sanitize=address,undefined -Db_lundef=false \
     --buildtype=debugoptimized
 ninja -C build-ci-asan
+# A failure here still lets the TSan run below report; the step fails at the end.
+failed=0
 meson test -C build-ci-asan --print-errorlogs --no-suite abi --no-suite bindings \
-    --no-suite install
+    --no-suite install || failed=1
 
 # clang's sanitizer runtimes are static, so librsr.so cannot link here (it
 # passes -Wl,--no-undefined); the concurrency test links the static
@@ -53,5 +55,9 @@ echo "--- thread (clang)"
 CC=clang CXX=clang++ setup build-ci-tsan -Db_sanitize=thread -Db_lundef=false \
     --buildtype=debugoptimized
 ninja -C build-ci-tsan tests/robust/test-threads
-RSR_TEST_SCALE=1 meson test -C build-ci-tsan --no-rebuild --print-errorlogs threads
+RSR_TEST_SCALE=1 meson test -C build-ci-tsan --no-rebuild --print-errorlogs threads || failed=1
+if [ $failed -ne 0 ]; then
+    echo "40-sanitizers: FAILED (see the test logs above)" >&2
+    exit 1
+fi
 echo "40-sanitizers: ok"
