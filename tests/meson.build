@@ -28,8 +28,10 @@ foreach name, src : test_programs
   test(name, exe, timeout : 900, suite : 'unit', env : test_env)
 endforeach
 
-# `meson test --setup valgrind`: every test under memcheck, Check not
-# forking (so valgrind sees the tests themselves) and the random work cut.
+# `meson test --setup valgrind`: every compiled test under memcheck, Check
+# not forking (so valgrind sees the tests themselves) and the random work
+# cut. Suites driven by bash, Python or LuaJIT are left out: memcheck would
+# check the interpreter, not librsr.
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
   add_test_setup('valgrind',
@@ -38,6 +40,7 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect,possible',
                    '--track-origins=yes', '--quiet'],
     env : ['CK_FORK=no', 'RSR_TEST_SCALE=0.02'],
+    exclude_suites : ['abi', 'install', 'bindings', 'doc'],
     timeout_multiplier : 10)
 endif
 
