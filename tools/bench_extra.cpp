@@ -34,8 +34,14 @@ bool time_queries(const rsr_map *map, const std::vector<Query> &qs, rsr_algorith
                   rsr_path *path, std::vector<double> &costs, bool check, const std::string &what,
                   Timed &out) {
     double total = 0, expanded = 0;
-    // Untimed: the path's first query on a larger map allocates its scratch.
-    if (!qs.empty()) rsr_find_path_with(map, qs[0].sx, qs[0].sy, qs[0].gx, qs[0].gy, alg, path);
+    // Untimed: the path's first search on a larger map allocates its
+    // scratch, and the farthest pair surely searches.
+    const Query *far = qs.empty() ? nullptr : &qs[0];
+    for (const Query &q : qs)
+        if (std::abs(q.gx - q.sx) + std::abs(q.gy - q.sy) >
+            std::abs(far->gx - far->sx) + std::abs(far->gy - far->sy))
+            far = &q;
+    if (far) rsr_find_path_with(map, far->sx, far->sy, far->gx, far->gy, alg, path);
     for (size_t i = 0; i < qs.size(); ++i) {
         const Query &q = qs[i];
         const uint64_t t0 = bench_now();

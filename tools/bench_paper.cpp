@@ -3,6 +3,7 @@
 // A* and the four RSR variants, 4- and 8-connected, with every cost checked.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 
@@ -142,13 +143,19 @@ bool unsolvable_row(const Query &q) {
     return q.optimum == 0.0 && (q.sx != q.gx || q.sy != q.gy);
 }
 
-// An rsr_path grows its scratch on its first query on a larger map (an
+// An rsr_path grows its scratch on its first search on a larger map (an
 // allocation proportional to the map); one untimed query per variant keeps
-// that one-off cost out of the per-query times.
+// that one-off cost out of the per-query times. The query is the map's
+// farthest pair: a short one may be answered inside one rectangle without
+// any search, and then grows nothing.
 void warm_up(const Prepared &p, const Cells &cells, bool eight, const std::vector<Query> &qs,
              PathPtr *paths) {
     if (qs.empty()) return;
-    for (size_t v = 1; v < kNumVariants; ++v) run_variant(v, p, cells, eight, qs[0], paths[v].get());
+    const auto spread = [](const Query &q) { return std::abs(q.gx - q.sx) + std::abs(q.gy - q.sy); };
+    const Query *far = &qs[0];
+    for (const Query &q : qs)
+        if (spread(q) > spread(*far)) far = &q;
+    for (size_t v = 1; v < kNumVariants; ++v) run_variant(v, p, cells, eight, *far, paths[v].get());
 }
 
 // Context of one map for the error message of a wrong answer.
