@@ -287,7 +287,7 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
 
 RSR_EXPORT int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y) {
     if (!map || !map->dec || !map->grid.inside(x, y)) return 0;
-    return map->dec->retained[map->grid.index(x, y)] ? 1 : 0;
+    return map->dec->is_retained(x, y) ? 1 : 0;
 }
 
 RSR_EXPORT rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked) {

@@ -235,15 +235,18 @@ void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
             uint8_t keep = 0;
             if (id >= 0 && rects[size_t(id)].on_perimeter(x, y))
                 keep = options.perimeter_reduction ? is_entrance(grid, c, id) : 1;
-            retained_count += uint64_t(keep) - uint64_t(retained[c]);
-            retained[c] = keep;
+            const bool was = is_retained(x, y);
+            if (keep == was) continue;
+            retained_count += keep ? 1 : uint64_t(-1);
+            set_retained(x, y, keep);
         }
 }
 
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     options = opts;
     rect_of.assign(grid.cells(), -1);
-    retained.assign(grid.cells(), 0);
+    retained_rows.reset(grid.height, grid.width);
+    retained_cols.reset(grid.width, grid.height);
     rects.clear();
     free_ids.clear();
     live_rects = 0;
@@ -255,7 +258,8 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
 }
 
 size_t Decomposition::memory_bytes() const {
-    return rect_of.capacity() * sizeof(int32_t) + retained.capacity() +
+    return rect_of.capacity() * sizeof(int32_t) + retained_rows.memory_bytes() +
+           retained_cols.memory_bytes() +
            rects.capacity() * sizeof(Rect) + free_ids.capacity() * sizeof(int32_t);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bitlines.hpp"
 #include "grid.hpp"
 
 namespace rsr {
@@ -47,7 +48,10 @@ struct CoverScratch {
 struct Decomposition {
     DecompositionOptions options;
     std::vector<int32_t> rect_of;   // by padded cell index; -1 for blocked cells and the border
-    std::vector<uint8_t> retained;  // by padded cell index
+    // Retained flags in map coordinates, twice: by row (bit x of row y) and
+    // by column (bit y of column x), so that macro-edge generation scans a
+    // side of any orientation a word at a time.
+    BitLines retained_rows, retained_cols;
     std::vector<Rect> rects;        // by id
     std::vector<int32_t> free_ids;  // unused ids, reused by later rectangles
     uint64_t live_rects = 0;
@@ -68,6 +72,12 @@ struct Decomposition {
     // Recomputes the retained flag of every cell in the box (clipped to the
     // map), keeping retained_count right.
     void refresh_retained(const Grid &grid, Box box) noexcept;
+
+    bool is_retained(int32_t x, int32_t y) const { return retained_rows.get(y, x); }
+    void set_retained(int32_t x, int32_t y, bool on) {
+        retained_rows.set(y, x, on);
+        retained_cols.set(x, y, on);
+    }
 
     size_t memory_bytes() const;
 

@@ -24,54 +24,63 @@ enum Side { kTop = 0, kBottom = 1, kLeft = 2, kRight = 3 };
 // candidates are not generated at all: a side opposite to m then offers
 // only its two corners, emitted whenever retained (a superset again).
 template <class Emit>
-void for_each_macro_edge(const Grid &grid, const Decomposition &dec, const Rect &r, int32_t mx,
-                         int32_t my, bool eight, bool primary_only, Emit &&emit) {
-    const uint8_t *retained = dec.retained.data();
+void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, int32_t my, bool eight,
+                         bool primary_only, Emit &&emit) {
     const int32_t w = r.width(), h = r.height();
     if (w == 1 || h == 1) {
         // A line: everything beyond the next retained cell each way is
         // reached through it. Every cell lies on two sides, so all primary.
-        const bool row = h == 1;
-        const int32_t p = row ? mx : my, lo = row ? r.x0 : r.y0, hi = row ? r.x1 : r.y1;
-        auto at = [&](int32_t v) { return row ? grid.index(v, my) : grid.index(mx, v); };
-        for (int32_t v = p + 1; v <= hi; ++v)
-            if (retained[at(v)]) { row ? emit(v, my, true) : emit(mx, v, true); break; }
-        for (int32_t v = p - 1; v >= lo; --v)
-            if (retained[at(v)]) { row ? emit(v, my, true) : emit(mx, v, true); break; }
+        if (h == 1) {
+            int32_t v = dec.retained_rows.next(my, mx + 1, r.x1);
+            if (v >= 0) emit(v, my, true);
+            v = dec.retained_rows.prev(my, mx - 1, r.x0);
+            if (v >= 0) emit(v, my, true);
+        } else {
+            int32_t v = dec.retained_cols.next(mx, my + 1, r.y1);
+            if (v >= 0) emit(mx, v, true);
+            v = dec.retained_cols.prev(mx, my - 1, r.y0);
+            if (v >= 0) emit(mx, v, true);
+        }
         return;
     }
 
     const bool on[4] = {my == r.y0, my == r.y1, mx == r.x0, mx == r.x1};
     for (int s = 0; s < 4; ++s) {
+        // Side s is a line of cells: row `fixed` (top, bottom) or column
+        // `fixed` (left, right), positions v in [lo, hi] along it.
         const bool horizontal = s < 2;
+        const BitLines &bits = horizontal ? dec.retained_rows : dec.retained_cols;
         const int32_t fixed = s == kTop ? r.y0 : s == kBottom ? r.y1 : s == kLeft ? r.x0 : r.x1;
         const int32_t lo = horizontal ? r.x0 : r.y0, hi = horizontal ? r.x1 : r.y1;
         const int32_t p = horizontal ? mx : my;
         const int32_t D = horizontal ? std::abs(my - fixed) : std::abs(mx - fixed);
         const bool m_opposite = on[s ^ 1];
-        auto cell = [&](int32_t v) { return horizontal ? grid.index(v, fixed) : grid.index(fixed, v); };
         auto put = [&](int32_t v) {
             const bool corner = v == lo || v == hi;
             const bool primary = corner || !m_opposite;
             horizontal ? emit(v, fixed, primary) : emit(fixed, v, primary);
         };
-        // Offsets j along the side from p in direction dir, within the side.
-        auto inside = [&](int32_t dir, int32_t j) {
-            int32_t v = p + dir * j;
-            return v >= lo && v <= hi;
-        };
+        // The first retained cell at offset >= j from p in direction dir.
         auto first_from = [&](int32_t dir, int32_t j) {
-            for (; inside(dir, j); ++j)
-                if (retained[cell(p + dir * j)]) { put(p + dir * j); return; }
+            const int32_t v = dir > 0 ? bits.next(fixed, p + j, hi) : bits.prev(fixed, p - j, lo);
+            if (v >= 0) put(v);
         };
+        // Every retained cell at offsets j0..j1 from p in direction dir.
         auto all_in = [&](int32_t dir, int32_t j0, int32_t j1) {
-            for (int32_t j = j0; j <= j1 && inside(dir, j); ++j)
-                if (retained[cell(p + dir * j)]) put(p + dir * j);
+            if (dir > 0) {
+                const int32_t end = std::min(p + j1, hi);
+                for (int32_t v = bits.next(fixed, p + j0, end); v >= 0; v = bits.next(fixed, v + 1, end))
+                    put(v);
+            } else {
+                const int32_t end = std::max(p - j1, lo);
+                for (int32_t v = bits.prev(fixed, p - j0, end); v >= 0; v = bits.prev(fixed, v - 1, end))
+                    put(v);
+            }
         };
 
         if (primary_only && m_opposite) {
-            if (retained[cell(lo)]) put(lo);
-            if (retained[cell(hi)]) put(hi);
+            if (bits.get(fixed, lo)) put(lo);
+            if (bits.get(fixed, hi)) put(hi);
             continue;
         }
         if (on[s]) {
@@ -89,13 +98,11 @@ void for_each_macro_edge(const Grid &grid, const Decomposition &dec, const Rect 
             const int32_t dir = (orth == kLeft || orth == kTop) ? +1 : -1;
             // k: distance from m along its own side, towards s, to the
             // first retained cell (D + 1 when there is none).
-            const int32_t toward = (s == kBottom || s == kRight) ? +1 : -1;
-            int32_t k = 1;
-            for (; k <= D; ++k) {
-                uint32_t c = horizontal ? grid.index(mx, my + toward * k)
-                                        : grid.index(mx + toward * k, my);
-                if (retained[c]) break;
-            }
+            const bool toward_up = s == kTop || s == kLeft;
+            const BitLines &own = horizontal ? dec.retained_cols : dec.retained_rows;
+            const int32_t line = horizontal ? mx : my, at = horizontal ? my : mx;
+            const int32_t hit = toward_up ? own.prev(line, at - 1, at - D) : own.next(line, at + 1, at + D);
+            const int32_t k = hit < 0 ? D + 1 : std::abs(hit - at);
             if (eight) {
                 all_in(dir, std::max(D - k + 1, 0), D - 1);
                 first_from(dir, D);
@@ -111,7 +118,7 @@ void for_each_macro_edge(const Grid &grid, const Decomposition &dec, const Rect 
             all_in(-1, 1, D - 1);
             first_from(+1, D);
             first_from(-1, D);
-        } else if (retained[cell(p)]) {
+        } else if (bits.get(fixed, p)) {
             put(p);
         } else {
             first_from(+1, 1);

@@ -75,7 +75,7 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
         // Macro edges. Online pruning: a node entered from inside its own
         // rectangle only follows primary edges.
         const bool all = u == start || rect_of[nodes[u].parent] != id || !options.online_pruning;
-        for_each_macro_edge(grid, dec, dec.rects[size_t(id)], ux, uy, eight, !all,
+        for_each_macro_edge(dec, dec.rects[size_t(id)], ux, uy, eight, !all,
                             [&](int32_t x, int32_t y, bool) {
                                 relax(grid.index(x, y), x, y,
                                       g + grid_distance(x - ux, y - uy, eight), u);

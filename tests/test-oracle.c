@@ -118,15 +118,29 @@ static int maps_per_batch(void) {
     return n < 1 ? 1 : n;
 }
 
-START_TEST(oracle_noise) { run_batch(_i, ORACLE_NOISE, maps_per_batch()); }
+/* Below one map per batch (valgrind runs), drop whole batches instead:
+ * batch b runs while the scaled total of 10 x 40 maps exceeds b. */
+static int batch_runs(int batch) { return batch == 0 || batch < (int)(400 * test_scale()); }
+
+START_TEST(oracle_noise) {
+    if (batch_runs(_i)) run_batch(_i, ORACLE_NOISE, maps_per_batch());
+}
 END_TEST
-START_TEST(oracle_rooms) { run_batch(_i, ORACLE_ROOMS, maps_per_batch()); }
+START_TEST(oracle_rooms) {
+    if (batch_runs(_i)) run_batch(_i, ORACLE_ROOMS, maps_per_batch());
+}
 END_TEST
-START_TEST(oracle_diagonal) { run_batch(_i, ORACLE_DIAGONAL, maps_per_batch()); }
+START_TEST(oracle_diagonal) {
+    if (batch_runs(_i)) run_batch(_i, ORACLE_DIAGONAL, maps_per_batch());
+}
 END_TEST
-START_TEST(oracle_open) { run_batch(_i, ORACLE_OPEN, maps_per_batch()); }
+START_TEST(oracle_open) {
+    if (batch_runs(_i)) run_batch(_i, ORACLE_OPEN, maps_per_batch());
+}
 END_TEST
-START_TEST(oracle_maze) { run_batch(_i, ORACLE_MAZE, maps_per_batch()); }
+START_TEST(oracle_maze) {
+    if (batch_runs(_i)) run_batch(_i, ORACLE_MAZE, maps_per_batch());
+}
 END_TEST
 
 START_TEST(oracle_single_cell) {

@@ -52,7 +52,7 @@ void check_invariants(const rsr_map *map, const char *what) {
                   what, (unsigned long long)d.retained_count, (unsigned long long)fresh.retained_count);
     for (int32_t y = 0; y < g.height; ++y)
         for (int32_t x = 0; x < g.width; ++x)
-            RSR_REQUIRE(fresh.retained[g.index(x, y)] == d.retained[g.index(x, y)],
+            RSR_REQUIRE(fresh.is_retained(x, y) == d.is_retained(x, y),
                           "%s: stale retained flag at (%d,%d)", what, x, y);
 }
 
@@ -96,12 +96,13 @@ void interesting_cell(const rsr_map *map, oracle_rng *rng, int *x, int *y) {
         return;
     }
     const auto &rects = map->dec->rects;
-    const rsr::Rect &r = rects[size_t(oracle_below(rng, int(rects.size())))];
-    if (!r.live()) {
+    if (rects.empty() || !rects[size_t(oracle_below(rng, int(rects.size())))].live()) {
         *x = oracle_below(rng, g.width);
         *y = oracle_below(rng, g.height);
         return;
     }
+    const rsr::Rect &r = rects[size_t(oracle_below(rng, int(rects.size())))];
+    if (!r.live()) return interesting_cell(map, rng, x, y);
     *x = oracle_below(rng, 2) ? r.x0 : r.x1;
     *y = oracle_below(rng, 2) ? r.y0 : r.y1;
 }

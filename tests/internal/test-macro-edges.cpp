@@ -63,7 +63,8 @@ void make(Fixture &f, int w, int h, int density, unsigned &seed) {
     f.grid = rsr::Grid(w + 2, h + 2);
     f.r = Rect{1, 1, w, h};
     f.dec.rect_of.assign(f.grid.cells(), -1);
-    f.dec.retained.assign(f.grid.cells(), 0);
+    f.dec.retained_rows.reset(f.grid.height, f.grid.width);
+    f.dec.retained_cols.reset(f.grid.width, f.grid.height);
     f.dec.rects.assign(1, f.r);
     for (int y = 1; y <= h; ++y)
         for (int x = 1; x <= w; ++x) {
@@ -71,7 +72,7 @@ void make(Fixture &f, int w, int h, int density, unsigned &seed) {
             f.grid.blocked[c] = 0;
             f.dec.rect_of[c] = 0;
             seed = seed * 1103515245u + 12345u;
-            if (f.r.on_perimeter(x, y) && int((seed >> 16) % 100u) < density) f.dec.retained[c] = 1;
+            if (f.r.on_perimeter(x, y) && int((seed >> 16) % 100u) < density) f.dec.set_retained(x, y, true);
         }
 }
 
@@ -79,7 +80,7 @@ std::set<Cell> definition(const Fixture &f, Cell m, bool eight) {
     std::vector<Cell> kept;
     for (int y = f.r.y0; y <= f.r.y1; ++y)
         for (int x = f.r.x0; x <= f.r.x1; ++x)
-            if (f.dec.retained[f.grid.index(x, y)]) kept.push_back({x, y});
+            if (f.dec.is_retained(x, y)) kept.push_back({x, y});
     std::set<Cell> e;
     for (Cell n : kept) {
         if (n == m) continue;
@@ -115,9 +116,9 @@ void check_rectangles(bool eight, int rounds) {
                 std::set<Cell> want = definition(f, m, eight);
                 std::set<Cell> got;
                 rsr::for_each_macro_edge(
-                    f.grid, f.dec, f.r, mx, my, eight, false, [&](int32_t x, int32_t y, bool primary) {
+                    f.dec, f.r, mx, my, eight, false, [&](int32_t x, int32_t y, bool primary) {
                         Cell n{x, y};
-                        RSR_REQUIRE(f.dec.retained[f.grid.index(x, y)],
+                        RSR_REQUIRE(f.dec.is_retained(x, y),
                                       "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
                                       my, x, y);
                         RSR_REQUIRE(!(n == m), "%dx%d m=(%d,%d): emitted m itself", w, h, mx, my);
@@ -129,7 +130,7 @@ void check_rectangles(bool eight, int rounds) {
                     });
                 // primary_only: every primary member of E(m) still comes.
                 std::set<Cell> got_primary;
-                rsr::for_each_macro_edge(f.grid, f.dec, f.r, mx, my, eight, true,
+                rsr::for_each_macro_edge(f.dec, f.r, mx, my, eight, true,
                                          [&](int32_t x, int32_t y, bool primary) {
                                              RSR_REQUIRE(primary, "primary_only emitted a secondary edge");
                                              got_primary.insert(Cell{x, y});

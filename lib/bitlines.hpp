@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// A bit per cell, stored line by line (one bitset per row, or per column),
+// so that the next set bit along a line is found a word at a time.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rsr {
+
+class BitLines {
+public:
+    void reset(int32_t lines, int32_t length) {
+        words_per_line_ = (size_t(length) + 63) / 64;
+        words_.assign(size_t(lines) * words_per_line_, 0);
+    }
+    bool get(int32_t line, int32_t pos) const {
+        return (word(line, pos) >> (pos & 63)) & 1u;
+    }
+    void set(int32_t line, int32_t pos, bool on) {
+        uint64_t &w = words_[size_t(line) * words_per_line_ + size_t(pos >> 6)];
+        const uint64_t bit = uint64_t(1) << (pos & 63);
+        w = on ? (w | bit) : (w & ~bit);
+    }
+    // First set position in [from, to], or -1.
+    int32_t next(int32_t line, int32_t from, int32_t to) const {
+        if (from > to) return -1;
+        const uint64_t *base = &words_[size_t(line) * words_per_line_];
+        int32_t wi = from >> 6;
+        uint64_t w = base[wi] & (~uint64_t(0) << (from & 63));
+        for (;;) {
+            if (w) {
+                const int32_t pos = (wi << 6) + __builtin_ctzll(w);
+                return pos <= to ? pos : -1;
+            }
+            if (++wi > (to >> 6)) return -1;
+            w = base[wi];
+        }
+    }
+    // Last set position in [to, from] (scanning downwards from `from`), or -1.
+    int32_t prev(int32_t line, int32_t from, int32_t to) const {
+        if (from < to) return -1;
+        const uint64_t *base = &words_[size_t(line) * words_per_line_];
+        int32_t wi = from >> 6;
+        uint64_t w = base[wi] & (~uint64_t(0) >> (63 - (from & 63)));
+        for (;;) {
+            if (w) {
+                const int32_t pos = (wi << 6) + 63 - __builtin_clzll(w);
+                return pos >= to ? pos : -1;
+            }
+            if (--wi < (to >> 6)) return -1;
+            w = base[wi];
+        }
+    }
+    size_t memory_bytes() const { return words_.capacity() * sizeof(uint64_t); }
+
+private:
+    uint64_t word(int32_t line, int32_t pos) const {
+        return words_[size_t(line) * words_per_line_ + size_t(pos >> 6)];
+    }
+    size_t words_per_line_ = 0;
+    std::vector<uint64_t> words_;
+};
+
+} // namespace rsr
