@@ -34,11 +34,20 @@ rsr_status guarded(Body &&body) noexcept {
     }
 }
 
-bool valid_neighborhood(rsr_neighborhood nb) {
-    return nb == RSR_NEIGHBORHOOD_4 || nb == RSR_NEIGHBORHOOD_8;
+// A C caller may pass any int as an enum, but in C++ a value outside the
+// enumerators' range is undefined behaviour: every enum argument is copied
+// into an int before anything looks at it.
+template <class Enum>
+int as_int(Enum e) {
+    static_assert(sizeof(Enum) == sizeof(int), "enums are int-sized");
+    int v;
+    std::memcpy(&v, &e, sizeof v);
+    return v;
 }
 
-rsr_status new_map(rsr::Grid &&grid, rsr_neighborhood nb, rsr_map **out) {
+bool valid_neighborhood(int nb) { return nb == RSR_NEIGHBORHOOD_4 || nb == RSR_NEIGHBORHOOD_8; }
+
+rsr_status new_map(rsr::Grid &&grid, int nb, rsr_map **out) {
     auto map = std::make_unique<rsr_map>();
     map->grid = std::move(grid);
     map->eight = nb == RSR_NEIGHBORHOOD_8;
@@ -52,7 +61,7 @@ rsr_status check_out(void *out, const char *fn) {
     return out ? RSR_OK : fail(RSR_ERR_INVALID_ARGUMENT, "%s: out is NULL", fn);
 }
 
-rsr_status parse_into(const char *text, size_t length, rsr_neighborhood nb, rsr_map **out) {
+rsr_status parse_into(const char *text, size_t length, int nb, rsr_map **out) {
     rsr::Grid grid;
     rsr_status st = rsr::parse_map(text, length, &grid);
     if (st != RSR_OK) return st;
@@ -63,8 +72,8 @@ rsr_status parse_into(const char *text, size_t length, rsr_neighborhood nb, rsr_
 
 extern "C" {
 
-RSR_EXPORT const char *rsr_status_string(rsr_status status) {
-    switch (status) {
+RSR_EXPORT const char *rsr_status_string(rsr_status status_arg) {
+    switch (as_int(status_arg)) {
     case RSR_OK: return "ok";
     case RSR_ERR_INVALID_ARGUMENT: return "invalid argument";
     case RSR_ERR_OUT_OF_MEMORY: return "out of memory";
@@ -86,7 +95,8 @@ RSR_EXPORT const char *rsr_version(void) { return RSR_VERSION_STRING; }
 RSR_EXPORT uint32_t rsr_version_number(void) { return RSR_VERSION_NUMBER; }
 
 RSR_EXPORT rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_t *blocked,
-                                     rsr_neighborhood nb, rsr_map **out) {
+                                     rsr_neighborhood nb_arg, rsr_map **out) {
+    const int nb = as_int(nb_arg);
     return guarded([&] {
         if (rsr_status st = check_out(out, "rsr_map_create")) return st;
         *out = nullptr;
@@ -106,8 +116,9 @@ RSR_EXPORT rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_
     });
 }
 
-RSR_EXPORT rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighborhood nb,
+RSR_EXPORT rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighborhood nb_arg,
                                     rsr_map **out) {
+    const int nb = as_int(nb_arg);
     return guarded([&] {
         if (rsr_status st = check_out(out, "rsr_map_parse")) return st;
         *out = nullptr;
@@ -119,7 +130,8 @@ RSR_EXPORT rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighbo
     });
 }
 
-RSR_EXPORT rsr_status rsr_map_load(const char *path, rsr_neighborhood nb, rsr_map **out) {
+RSR_EXPORT rsr_status rsr_map_load(const char *path, rsr_neighborhood nb_arg, rsr_map **out) {
+    const int nb = as_int(nb_arg);
     return guarded([&] {
         if (rsr_status st = check_out(out, "rsr_map_load")) return st;
         *out = nullptr;
@@ -201,7 +213,8 @@ RSR_EXPORT rsr_status rsr_preprocess(rsr_map *map) {
 
 RSR_EXPORT int rsr_map_is_preprocessed(const rsr_map *map) { return map && map->dec ? 1 : 0; }
 
-RSR_EXPORT rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value) {
+RSR_EXPORT rsr_status rsr_map_set_option(rsr_map *map, rsr_option key_arg, int value) {
+    const int key = as_int(key_arg);
     return guarded([&] {
         if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_set_option: map is NULL");
         if (value != 0 && value != 1)
@@ -234,7 +247,8 @@ RSR_EXPORT rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value
     });
 }
 
-RSR_EXPORT rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value) {
+RSR_EXPORT rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key_arg, int *value) {
+    const int key = as_int(key_arg);
     if (!map || !value)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_option: %s is NULL",
                     map ? "value" : "map");
@@ -246,7 +260,8 @@ RSR_EXPORT rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int
     return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_option: unknown option %d", int(key));
 }
 
-RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *value) {
+RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg, uint64_t *value) {
+    const int key = as_int(key_arg);
     if (!map || !value)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_stat: %s is NULL",
                     map ? "value" : "map");
@@ -332,7 +347,8 @@ RSR_EXPORT rsr_status rsr_path_create(rsr_path **out) {
 RSR_EXPORT void rsr_path_destroy(rsr_path *path) { delete path; }
 
 RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                         int32_t gy, rsr_algorithm algorithm, rsr_path *path) {
+                                         int32_t gy, rsr_algorithm algorithm_arg, rsr_path *path) {
+    const int algorithm = as_int(algorithm_arg);
     if (path) path->result.clear();
     const rsr_status status = guarded([&] {
         if (!map || !path)
