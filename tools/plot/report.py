@@ -48,6 +48,7 @@ class Results:
         self.scaling = load(results, "scaling.csv")
         self.updates = load(results, "updates.csv")
         self.threads = load(results, "threads.csv")
+        self.instances = load(results, "instances.csv")
         machine = os.path.join(results, "machine.txt")
         self.machine = open(machine).read().strip() if os.path.exists(machine) else "(unknown)"
 
@@ -99,6 +100,23 @@ def t_table1(res):
                  rows)
 
 
+def best_bin(res, set_name, nb):
+    """RSR's largest speedup over the 10 equal-count path-length bins of
+    speedup_length.py (same-rectangle instances left out), as the paper's
+    "up to" figures read off its Figure 3."""
+    sel = sorted((r for r in res.instances if r["set"] == set_name and r["nb"] == str(nb)
+                  and r["same_rect"] == "0"), key=lambda r: float(r["cost"]))
+    if not sel:
+        return ""
+    size = -(-len(sel) // 10)
+    best = 0.0
+    for i in range(0, len(sel), size):
+        chunk = sel[i:i + size]
+        best = max(best, sum(float(r["t_astar"]) for r in chunk) /
+                   max(sum(float(r["t_rsr"]) for r in chunk), 1e-9))
+    return f(best, 1)
+
+
 def t_table2(res):
     rows = []
     for scale in ("", ":x3"):
@@ -109,13 +127,17 @@ def t_table2(res):
             cells = [SET_LABEL[base] + (" x3" if scale else "")]
             for v in ("err", "err_pr", "err_op", "rsr"):
                 cells.append(f(res.row(s, 4, v)["speedup_excl"], 2))
-            cells.append(PAPER_SPEEDUP_4.get(base, "figure only") if not scale else
-                         "up to 38 (max, figure)")
+            if scale:
+                paper = "up to 38 (best of all x3 sets)" if base == "rooms256" else "figure only"
+            else:
+                paper = PAPER_SPEEDUP_4.get(base, "figure only")
+            cells += [paper, best_bin(res, s, 4)]
             r8 = res.row(s, 8, "rsr")
-            cells.append(f(r8["speedup_excl"], 2) if r8 else "")
+            cells += [f(r8["speedup_excl"], 2) if r8 else "", best_bin(res, s, 8)]
             rows.append(cells)
     return table(["set", "4ERR", "4ERR+PR", "4ERR+OP", "RSR 4-conn", "paper RSR 4-conn",
-                  "RSR 8-conn"], rows)
+                  "RSR 4-conn, best length bin", "RSR 8-conn", "RSR 8-conn, best length bin"],
+                 rows)
 
 
 def t_variants(res):
