@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Proves the benchmark runner works end to end: every mode of `rsr bench` in
-# --quick form (each well under a minute), plus the plots when matplotlib is
-# there. No timing is asserted; a wrong answer (exit 1) fails the step.
+# --quick form (each well under a minute), plus the plots and the report
+# when matplotlib is there. No timing is asserted; a wrong answer (exit 1) fails the step.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -26,5 +26,6 @@ rsr=build/tools/rsr
 "$rsr" bench --quick --threads --data "$data" --out "$out"
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
     tools/plot/all.sh "$out" "$out/plots"
+    /usr/bin/python3 tools/plot/report.py "$out" "$out/benchmarks.md"
 fi
 echo "70-bench-quick: ok"
