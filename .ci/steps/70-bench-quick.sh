@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Proves the benchmark runner works end to end: every mode of `rsr bench` in
 # --quick form (each well under a minute), plus the plots and the report
-# when matplotlib is there. No timing is asserted; a wrong answer (exit 1) fails the step.
+# when matplotlib is there. No timing is asserted; a wrong answer (exit 1)
+# fails the step.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
