@@ -213,17 +213,19 @@ Box Decomposition::merge(const Grid &grid, Box box, std::vector<int32_t> &ids) n
     return box;
 }
 
-bool Decomposition::is_entrance(const Grid &grid, uint32_t c, int32_t id) const noexcept {
-    const int32_t stride = grid.stride;
+uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept {
+    const uint32_t stride = uint32_t(grid.stride);
     auto other = [&](uint32_t v) { return rect_of[v] >= 0 && rect_of[v] != id; };
-    if (other(c - 1) || other(c + 1) || other(c - uint32_t(stride)) || other(c + uint32_t(stride)))
-        return true;
-    if (!options.eight) return false;
+    uint8_t moves = uint8_t(other(c - stride) << kNorth | other(c + stride) << kSouth |
+                            other(c - 1) << kWest | other(c + 1) << kEast);
+    if (!options.eight) return moves;
     const uint8_t *bl = grid.blocked.data();
-    const bool n = !bl[c - uint32_t(stride)], s = !bl[c + uint32_t(stride)];
-    const bool w = !bl[c - 1], e = !bl[c + 1];
-    return (n && w && other(c - uint32_t(stride) - 1)) || (n && e && other(c - uint32_t(stride) + 1)) ||
-           (s && w && other(c + uint32_t(stride) - 1)) || (s && e && other(c + uint32_t(stride) + 1));
+    const bool n = !bl[c - stride], s = !bl[c + stride], w = !bl[c - 1], e = !bl[c + 1];
+    moves |= uint8_t((n && w && other(c - stride - 1)) << kNorthWest |
+                     (n && e && other(c - stride + 1)) << kNorthEast |
+                     (s && w && other(c + stride - 1)) << kSouthWest |
+                     (s && e && other(c + stride + 1)) << kSouthEast);
+    return moves;
 }
 
 void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
@@ -232,9 +234,10 @@ void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
         for (int32_t x = b.x0; x <= b.x1; ++x) {
             const uint32_t c = grid.index(x, y);
             const int32_t id = rect_of[c];
-            uint8_t keep = 0;
-            if (id >= 0 && rects[size_t(id)].on_perimeter(x, y))
-                keep = options.perimeter_reduction ? is_entrance(grid, c, id) : 1;
+            const bool perimeter = id >= 0 && rects[size_t(id)].on_perimeter(x, y);
+            const uint8_t moves = perimeter ? crossings_of(grid, c, id) : 0;
+            crossings[c] = moves;
+            const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
             const bool was = is_retained(x, y);
             if (keep == was) continue;
             retained_count += keep ? 1 : uint64_t(-1);
@@ -245,6 +248,7 @@ void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     options = opts;
     rect_of.assign(grid.cells(), -1);
+    crossings.assign(grid.cells(), 0);
     retained_rows.reset(grid.height, grid.width);
     retained_cols.reset(grid.width, grid.height);
     rects.clear();
@@ -259,7 +263,7 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
 
 size_t Decomposition::memory_bytes() const {
     return rect_of.capacity() * sizeof(int32_t) + retained_rows.memory_bytes() +
-           retained_cols.memory_bytes() +
+           retained_cols.memory_bytes() + crossings.capacity() +
            rects.capacity() * sizeof(Rect) + free_ids.capacity() * sizeof(int32_t);
 }
 

@@ -29,6 +29,12 @@ struct DecompositionOptions {
     bool merge = true;                // merge rectangles sharing a whole side
 };
 
+// The eight grid moves, as bits of Decomposition::crossings. Straight
+// moves first: on 4-connected maps only bits 0-3 are ever set.
+enum Move { kNorth, kSouth, kWest, kEast, kNorthWest, kNorthEast, kSouthWest, kSouthEast };
+constexpr int32_t kMoveDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+constexpr int32_t kMoveDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+
 // A box of cells in map coordinates, inclusive.
 struct Box {
     int32_t x0, y0, x1, y1;
@@ -52,6 +58,10 @@ struct Decomposition {
     // by column (bit y of column x), so that macro-edge generation scans a
     // side of any orientation a word at a time.
     BitLines retained_rows, retained_cols;
+    // By padded cell index: the legal moves (bits of Move) from a perimeter
+    // cell into another rectangle, checked on the real grid (no corner
+    // cutting). Nonzero exactly for entrances; 0 elsewhere.
+    std::vector<uint8_t> crossings;
     std::vector<Rect> rects;        // by id
     std::vector<int32_t> free_ids;  // unused ids, reused by later rectangles
     uint64_t live_rects = 0;
@@ -83,7 +93,7 @@ struct Decomposition {
 
 private:
     int32_t new_rect(const Grid &grid, Rect r) noexcept;
-    bool is_entrance(const Grid &grid, uint32_t c, int32_t id) const noexcept;
+    uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
     void cover(const Grid &grid, Box box, CoverScratch &scratch) noexcept;
     Box merge(const Grid &grid, Box box, std::vector<int32_t> &ids) noexcept;
 };

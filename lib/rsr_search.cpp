@@ -27,17 +27,18 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
     scratch.begin(grid.cells());
     NodeRecord *nodes = scratch.nodes.data();
     const int32_t *rect_of = dec.rect_of.data();
-    const uint8_t *blocked = grid.blocked.data();
-    const uint32_t stride = uint32_t(grid.stride);
     const uint32_t closed_stamp = scratch.closed_stamp;
     uint64_t expanded = 0, generated = 1;
 
+    // The heuristic is computed only for a move that improves: most do not.
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
-        generated += scratch.relax(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
+        if (!scratch.improves(v, g)) return;
+        scratch.update(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
+        ++generated;
     };
 
-    scratch.relax(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
-                  start);
+    scratch.update(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
+                   start);
     while (!scratch.open.empty()) {
         const uint32_t u = scratch.open.pop(nodes);
         nodes[u].stamp = closed_stamp;
@@ -52,21 +53,11 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
         const int32_t ux = grid.x_of(u), uy = grid.y_of(u);
         const int32_t id = rect_of[u];
 
-        // Grid moves into other rectangles (only entrances have any).
-        auto cross = [&](uint32_t v) { return rect_of[v] >= 0 && rect_of[v] != id; };
-        if (cross(u - stride)) relax(u - stride, ux, uy - 1, g + 1.0, u);
-        if (cross(u + stride)) relax(u + stride, ux, uy + 1, g + 1.0, u);
-        if (cross(u - 1)) relax(u - 1, ux - 1, uy, g + 1.0, u);
-        if (cross(u + 1)) relax(u + 1, ux + 1, uy, g + 1.0, u);
-        if (eight) {
-            // Diagonals checked against the real grid: no corner cutting.
-            const bool n = !blocked[u - stride], s = !blocked[u + stride];
-            const bool w = !blocked[u - 1], e = !blocked[u + 1];
-            const double gd = g + kSqrt2;
-            if (n && w && cross(u - stride - 1)) relax(u - stride - 1, ux - 1, uy - 1, gd, u);
-            if (n && e && cross(u - stride + 1)) relax(u - stride + 1, ux + 1, uy - 1, gd, u);
-            if (s && w && cross(u + stride - 1)) relax(u + stride - 1, ux - 1, uy + 1, gd, u);
-            if (s && e && cross(u + stride + 1)) relax(u + stride + 1, ux + 1, uy + 1, gd, u);
+        // Grid moves into other rectangles, precomputed per entrance.
+        for (uint32_t moves = dec.crossings[u]; moves != 0; moves &= moves - 1) {
+            const int bit = __builtin_ctz(moves);
+            const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
+            relax(grid.index(vx, vy), vx, vy, g + (bit < 4 ? 1.0 : kSqrt2), u);
         }
 
         // The goal, from every node of its rectangle; never pruned.

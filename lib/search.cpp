@@ -117,12 +117,15 @@ rsr_status astar_search(const Grid &grid, bool eight, uint32_t start, uint32_t g
     const uint32_t closed_stamp = scratch.closed_stamp;
     uint64_t expanded = 0, generated = 1;
 
+    // The heuristic is computed only for a move that improves: most do not.
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
-        generated += scratch.relax(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
+        if (!scratch.improves(v, g)) return;
+        scratch.update(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
+        ++generated;
     };
 
-    scratch.relax(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
-                  start);
+    scratch.update(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
+                   start);
     while (!scratch.open.empty()) {
         const uint32_t u = scratch.open.pop(nodes);
         nodes[u].stamp = closed_stamp;

@@ -60,18 +60,22 @@ struct SearchScratch {
     // larger map comes along, otherwise just advances the stamps.
     void begin(size_t cells);
 
-    // Records g and parent for cell v and puts it on the open list with
-    // priority g + h, unless it is closed or already has g at most this.
-    // Returns whether it did.
-    bool relax(uint32_t v, double g, double h, uint32_t parent) {
+    // Whether reaching cell v at cost g would improve on what the search
+    // has: v is neither closed nor open with g at most this.
+    bool improves(uint32_t v, double g) const {
+        const NodeRecord &r = nodes[v];
+        return r.stamp != closed_stamp && (r.stamp != open_stamp || g < r.g);
+    }
+
+    // Records g and parent for cell v (improves(v, g) holds) and puts it on
+    // the open list with priority g + h.
+    void update(uint32_t v, double g, double h, uint32_t parent) {
         NodeRecord &r = nodes[v];
         const bool was_open = r.stamp == open_stamp;
-        if (r.stamp == closed_stamp || (was_open && r.g <= g)) return false;
         r.g = g;
         r.parent = parent;
         r.stamp = open_stamp;
         open.push(nodes.data(), open_stamp, was_open, g + h, g, v);
-        return true;
     }
 };
 

@@ -52,8 +52,9 @@ void check_invariants(const rsr_map *map, const char *what) {
                   what, (unsigned long long)d.retained_count, (unsigned long long)fresh.retained_count);
     for (int32_t y = 0; y < g.height; ++y)
         for (int32_t x = 0; x < g.width; ++x)
-            RSR_REQUIRE(fresh.is_retained(x, y) == d.is_retained(x, y),
-                          "%s: stale retained flag at (%d,%d)", what, x, y);
+            RSR_REQUIRE(fresh.is_retained(x, y) == d.is_retained(x, y) &&
+                            fresh.crossings[g.index(x, y)] == d.crossings[g.index(x, y)],
+                        "%s: stale retained flag or crossings at (%d,%d)", what, x, y);
 }
 
 void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight, const char *what) {
