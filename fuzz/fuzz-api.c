@@ -119,12 +119,11 @@ static query_case read_query(input *in, const mirror *m) {
     q.sy = coordinate(in, m->h);
     q.gx = coordinate(in, m->w);
     q.gy = coordinate(in, m->h);
-    /* 3 is no algorithm. Values outside 0..3 are as bad, but the C++ side
-     * cannot even read them without undefined behaviour (an enum's range
-     * is its enumerators' bit width): left out until lib/ reads enum
-     * arguments as integers. */
-    const uint8_t a = take(in) % 7;
-    q.algorithm = a < 6 ? a % 3 : 3;
+    /* Mostly valid algorithms; otherwise any int, far outside the enum too
+     * (lib/ reads enum arguments as plain integers). */
+    static const int bad[] = {3, -1, 99, INT32_MIN, INT32_MAX};
+    const uint8_t a = take(in) % 11;
+    q.algorithm = a < 6 ? a % 3 : bad[a - 6];
     return q;
 }
 
@@ -174,9 +173,10 @@ static void op_preprocess(mirror *m, rsr_map *map) {
 }
 
 static void op_option(input *in, mirror *m, rsr_map *map) {
-    /* Keys 1..3 and values 0..1 are valid; key 0 is the one invalid key in
-     * the enum's range (see read_query). */
-    const int key = take(in) % 4, value = take(in) % 3;
+    /* Keys 1..3 and values 0..1 are valid; the rest, any int. */
+    static const int bad_keys[] = {0, 4, -1, INT32_MIN, INT32_MAX};
+    const uint8_t k8 = take(in) % 8;
+    const int key = k8 < 3 ? k8 + 1 : bad_keys[k8 - 3], value = take(in) % 3;
     const rsr_status st = rsr_map_set_option(map, (rsr_option)key, value);
     const int valid = key >= 1 && key <= 3 && value <= 1;
     FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "set_option(%d, %d): status %d",
@@ -301,7 +301,8 @@ static void op_bad_create(input *in) {
     static const int32_t sides[] = {0, -1, INT32_MIN, RSR_MAX_SIDE + 1, INT32_MAX, RSR_MAX_SIDE};
     const uint8_t b = take(in);
     const int32_t w = sides[b % 6], h = sides[(b / 6) % 6];
-    const int nb = b & 0x80 ? 6 : RSR_NEIGHBORHOOD_8;
+    static const int bad_nb[] = {6, 0, -4, INT32_MIN};
+    const int nb = b & 0x80 ? bad_nb[(b >> 5) & 3] : RSR_NEIGHBORHOOD_8;
     const int ok_side_w = w > 0 && w <= RSR_MAX_SIDE, ok_side_h = h > 0 && h <= RSR_MAX_SIDE;
     /* Only RSR_MAX_SIDE x RSR_MAX_SIDE is valid per side yet too many cells. */
     FUZZ_CHECK(!(ok_side_w && ok_side_h) || (int64_t)w * h > RSR_MAX_CELLS, "table holds a valid size");
