@@ -24,57 +24,29 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
         return RSR_OK;
     }
 
-    scratch.begin(grid.cells());
-    NodeRecord *nodes = scratch.nodes.data();
     const int32_t *rect_of = dec.rect_of.data();
-    const uint32_t closed_stamp = scratch.closed_stamp;
-    uint64_t expanded = 0, generated = 1;
-
-    // The heuristic is computed only for a move that improves: most do not.
-    auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
-        if (!scratch.improves(v, g)) return;
-        scratch.update(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
-        ++generated;
-    };
-
-    scratch.update(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
-                   start);
-    while (!scratch.open.empty()) {
-        const uint32_t u = scratch.open.pop(nodes);
-        nodes[u].stamp = closed_stamp;
-        ++expanded;
-        if (u == goal) {
-            result.expanded = expanded;
-            result.generated = generated;
-            build_path(grid, eight, start, goal, scratch, result);
-            return RSR_OK;
-        }
-        const double g = nodes[u].g;
-        const int32_t ux = grid.x_of(u), uy = grid.y_of(u);
-        const int32_t id = rect_of[u];
-
-        // Grid moves into other rectangles, precomputed per entrance.
-        for (uint32_t moves = dec.crossings[u]; moves != 0; moves &= moves - 1) {
-            const int bit = __builtin_ctz(moves);
-            const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
-            relax(grid.index(vx, vy), vx, vy, g + (bit < 4 ? 1.0 : kSqrt2), u);
-        }
-
-        // The goal, from every node of its rectangle; never pruned.
-        if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight), u);
-
-        // Macro edges. Online pruning: a node entered from inside its own
-        // rectangle only follows primary edges.
-        const bool all = u == start || rect_of[nodes[u].parent] != id || !options.online_pruning;
-        for_each_macro_edge(dec, dec.rects[size_t(id)], ux, uy, eight, !all,
-                            [&](int32_t x, int32_t y, bool) {
-                                relax(grid.index(x, y), x, y,
-                                      g + grid_distance(x - ux, y - uy, eight), u);
-                            });
-    }
-    result.expanded = expanded;
-    result.generated = generated;
-    return RSR_ERR_NO_PATH;
+    return best_first_search(
+        grid, eight, start, goal, scratch, result,
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
+            const int32_t id = rect_of[u];
+            // Grid moves into other rectangles, precomputed per entrance.
+            for (uint32_t moves = dec.crossings[u]; moves != 0; moves &= moves - 1) {
+                const int bit = __builtin_ctz(moves);
+                const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
+                relax(grid.index(vx, vy), vx, vy, g + (bit < 4 ? 1.0 : kSqrt2));
+            }
+            // The goal, from every node of its rectangle; never pruned.
+            if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight));
+            // Macro edges. Online pruning: a node entered from inside its
+            // own rectangle only follows primary edges.
+            const bool all =
+                u == start || rect_of[scratch.nodes[u].parent] != id || !options.online_pruning;
+            for_each_macro_edge(dec, dec.rects[size_t(id)], ux, uy, eight, !all,
+                                [&](int32_t x, int32_t y, bool) {
+                                    relax(grid.index(x, y), x, y,
+                                          g + grid_distance(x - ux, y - uy, eight));
+                                });
+        });
 }
 
 } // namespace rsr

@@ -109,52 +109,25 @@ void build_path(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
 
 rsr_status astar_search(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
                         SearchScratch &scratch, SearchResult &result) {
-    scratch.begin(grid.cells());
-    NodeRecord *nodes = scratch.nodes.data();
     const uint8_t *blocked = grid.blocked.data();
-    const int32_t stride = grid.stride;
-    const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    const uint32_t closed_stamp = scratch.closed_stamp;
-    uint64_t expanded = 0, generated = 1;
-
-    // The heuristic is computed only for a move that improves: most do not.
-    auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, uint32_t parent) {
-        if (!scratch.improves(v, g)) return;
-        scratch.update(v, g, grid_distance(vx - gx, vy - gy, eight), parent);
-        ++generated;
-    };
-
-    scratch.update(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
-                   start);
-    while (!scratch.open.empty()) {
-        const uint32_t u = scratch.open.pop(nodes);
-        nodes[u].stamp = closed_stamp;
-        ++expanded;
-        if (u == goal) {
-            result.expanded = expanded;
-            result.generated = generated;
-            build_path(grid, eight, start, goal, scratch, result);
-            return RSR_OK;
-        }
-        const double g = nodes[u].g;
-        const int32_t ux = grid.x_of(u), uy = grid.y_of(u);
-        const bool n = !blocked[u - stride], s = !blocked[u + stride];
-        const bool w = !blocked[u - 1], east = !blocked[u + 1];
-        if (n) relax(u - stride, ux, uy - 1, g + 1.0, u);
-        if (s) relax(u + stride, ux, uy + 1, g + 1.0, u);
-        if (w) relax(u - 1, ux - 1, uy, g + 1.0, u);
-        if (east) relax(u + 1, ux + 1, uy, g + 1.0, u);
-        if (eight) {
+    const uint32_t stride = uint32_t(grid.stride);
+    return best_first_search(
+        grid, eight, start, goal, scratch, result,
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
+            const bool n = !blocked[u - stride], s = !blocked[u + stride];
+            const bool w = !blocked[u - 1], e = !blocked[u + 1];
+            if (n) relax(u - stride, ux, uy - 1, g + 1.0);
+            if (s) relax(u + stride, ux, uy + 1, g + 1.0);
+            if (w) relax(u - 1, ux - 1, uy, g + 1.0);
+            if (e) relax(u + 1, ux + 1, uy, g + 1.0);
+            if (!eight) return;
+            // Diagonals need both orthogonal cells free: no corner cutting.
             const double gd = g + kSqrt2;
-            if (n && w && !blocked[u - stride - 1]) relax(u - stride - 1, ux - 1, uy - 1, gd, u);
-            if (n && east && !blocked[u - stride + 1]) relax(u - stride + 1, ux + 1, uy - 1, gd, u);
-            if (s && w && !blocked[u + stride - 1]) relax(u + stride - 1, ux - 1, uy + 1, gd, u);
-            if (s && east && !blocked[u + stride + 1]) relax(u + stride + 1, ux + 1, uy + 1, gd, u);
-        }
-    }
-    result.expanded = expanded;
-    result.generated = generated;
-    return RSR_ERR_NO_PATH;
+            if (n && w && !blocked[u - stride - 1]) relax(u - stride - 1, ux - 1, uy - 1, gd);
+            if (n && e && !blocked[u - stride + 1]) relax(u - stride + 1, ux + 1, uy - 1, gd);
+            if (s && w && !blocked[u + stride - 1]) relax(u + stride - 1, ux - 1, uy + 1, gd);
+            if (s && e && !blocked[u + stride + 1]) relax(u + stride + 1, ux + 1, uy + 1, gd);
+        });
 }
 
 } // namespace rsr

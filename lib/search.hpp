@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid.hpp"
 #include "rsr.h"
 
 namespace rsr {
 
-struct Grid;
 struct Decomposition;
 
 // Per-cell search record. A cell's record is meaningful only when its stamp
@@ -97,6 +97,42 @@ struct SearchResult {
 // rectangle) into grid steps.
 void build_path(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
                 const SearchScratch &scratch, SearchResult &result);
+
+// The A* loop both searches share: pops the best open cell, stops at the
+// goal (filling result), and otherwise calls expand(u, ux, uy, g, relax),
+// which generates successors through relax(v, vx, vy, g_v). The heuristic
+// is computed only for a move that improves on what is known: most do not.
+template <class Expand>
+rsr_status best_first_search(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
+                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
+    scratch.begin(grid.cells());
+    NodeRecord *nodes = scratch.nodes.data();
+    const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
+    uint64_t expanded = 0, generated = 1;
+    uint32_t u = start;
+    auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
+        if (!scratch.improves(v, g)) return;
+        scratch.update(v, g, grid_distance(vx - gx, vy - gy, eight), u);
+        ++generated;
+    };
+    scratch.update(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
+                   start);
+    rsr_status status = RSR_ERR_NO_PATH;
+    while (!scratch.open.empty()) {
+        u = scratch.open.pop(nodes);
+        nodes[u].stamp = scratch.closed_stamp;
+        ++expanded;
+        if (u == goal) {
+            status = RSR_OK;
+            break;
+        }
+        expand(u, grid.x_of(u), grid.y_of(u), nodes[u].g, relax);
+    }
+    result.expanded = expanded;
+    result.generated = generated;
+    if (status == RSR_OK) build_path(grid, eight, start, goal, scratch, result);
+    return status;
+}
 
 // Both searches assume validated, free, distinct start and goal cells
 // (padded indices) and return RSR_OK or RSR_ERR_NO_PATH.
