@@ -37,8 +37,9 @@ rsr_status guarded(Body &&body) noexcept {
 // A C caller may pass any int as an enum, but in C++ a value outside the
 // enumerators' range is undefined behaviour: every enum argument is copied
 // into an int before anything looks at it.
+// (By reference: even copying the parameter by value is a load of it.)
 template <class Enum>
-int as_int(Enum e) {
+int as_int(const Enum &e) {
     static_assert(sizeof(Enum) == sizeof(int), "enums are int-sized");
     int v;
     std::memcpy(&v, &e, sizeof v);
