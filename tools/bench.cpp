@@ -56,6 +56,8 @@ const char kBenchHelp[] =
     "                    CPU time (default: robust on a shared machine) or by\n"
     "                    wall time (--threads always uses wall time)\n"
     "  --quick           a few maps and instances: under a minute, for CI\n"
+    "  --interleave      run every variant on each instance in turn (default: each\n"
+    "                    variant answers all of a map's instances in a row)\n"
     "  --out DIR         write CSV results into DIR (for tools/plot/all.sh)\n"
     "\n"
     "Progress goes to stderr, tables to stdout.\n";
@@ -90,7 +92,8 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     const std::string bad = args.unknown({"--scaling", "--updates", "--threads", "--data", "--sets",
                                           "--scale", "--every", "--instances", "--maps-every",
                                           "--max-maps", "--scales", "--4", "--8", "--seed",
-                                          "--quick", "--out", "--toggles", "--clock"});
+                                          "--quick", "--out", "--toggles", "--clock",
+                                          "--interleave"});
     if (!bad.empty()) return "unknown option " + bad + " (see rsr bench --help)";
     if (!args.positional().empty())
         return "unexpected argument '" + args.positional()[0] + "' (see rsr bench --help)";
@@ -98,6 +101,7 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     opts.data = args.get("--data", env && *env ? env : RSR_DEFAULT_DATA);
     opts.out = args.get("--out", "");
     opts.quick = args.has("--quick");
+    opts.interleave = args.has("--interleave");
     if (opts.quick) {
         opts.max_queries = 10;
         opts.scales = {1, 2};
@@ -312,8 +316,10 @@ int cmd_bench(int argc, char **argv) {
     BenchOptions opts;
     const std::string error = parse_options(args, opts);
     if (!error.empty()) return fail("bench", error);
-    std::printf("# rsr bench, librsr %s, times by %s\n", rsr_version(),
-                bench_clock_is_wall() ? "wall clock" : "thread CPU time");
+    std::printf("# rsr bench, librsr %s, times by %s, %s\n", rsr_version(),
+                bench_clock_is_wall() ? "wall clock" : "thread CPU time",
+                opts.interleave ? "variants interleaved per instance"
+                                : "each variant over a map's instances in a row");
     const int modes = args.has("--scaling") + args.has("--updates") + args.has("--threads");
     if (modes > 1) return fail("bench", "pick one of --scaling, --updates, --threads");
     if (args.has("--scaling")) return bench_scaling(opts);

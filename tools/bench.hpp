@@ -28,6 +28,11 @@ struct BenchOptions {
     std::vector<int> scales; // --scaling factors
     bool nb4 = true, nb8 = true;
     bool quick = false;
+    // Timing order: false (default) lets each variant answer all of a map's
+    // instances in a row, as a game issuing many queries would and as the
+    // paper timed them; true runs every variant on each instance in turn,
+    // so each query starts with caches full of the other variants' data.
+    bool interleave = false;
     uint64_t seed = 2011;
 };
 

@@ -2,6 +2,7 @@
 // The paper's comparison: on the same instances, the textbook A*, librsr's
 // A* and the four RSR variants, 4- and 8-connected, with every cost checked.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -174,16 +175,36 @@ int wrong_answer(const Where &w, const Query &q, const std::string &who, double 
     return kExitMismatch;
 }
 
-// Runs every variant on one query (starting with a different variant each
-// time, so no variant always meets warm or cold caches), checks the costs
-// and records times. Returns kExitOk or kExitMismatch.
-int run_query(const Where &w, size_t qi, const Query &q, const Prepared &p, const Cells &cells,
-              PathPtr *paths, Tally &t, FILE *inst) {
-    Answer ans[kNumVariants];
-    for (size_t k = 0; k < kNumVariants; ++k) {
-        const size_t v = (qi + k) % kNumVariants;
-        ans[v] = run_variant(v, p, cells, w.eight, q, paths[v].get());
+// Every variant's answer to every query of a map. Interleaved: each query
+// by every variant in turn (starting with a different variant each time,
+// so no variant always meets warm or cold caches). Otherwise in blocks:
+// each variant answers all the queries in a row, the order of the variants
+// rotated from map to map for the same reason.
+std::vector<std::array<Answer, kNumVariants>> answer_all(const std::vector<Query> &qs,
+                                                         const Prepared &p, const Cells &cells,
+                                                         bool eight, PathPtr *paths,
+                                                         bool interleave, size_t map_index) {
+    std::vector<std::array<Answer, kNumVariants>> ans(qs.size());
+    if (interleave) {
+        for (size_t qi = 0; qi < qs.size(); ++qi)
+            for (size_t k = 0; k < kNumVariants; ++k) {
+                const size_t v = (qi + k) % kNumVariants;
+                ans[qi][v] = run_variant(v, p, cells, eight, qs[qi], paths[v].get());
+            }
+        return ans;
     }
+    for (size_t k = 0; k < kNumVariants; ++k) {
+        const size_t v = (map_index + k) % kNumVariants;
+        for (size_t qi = 0; qi < qs.size(); ++qi)
+            ans[qi][v] = run_variant(v, p, cells, eight, qs[qi], paths[v].get());
+    }
+    return ans;
+}
+
+// Checks the costs of every variant's answer to one query and records the
+// times. Returns kExitOk or kExitMismatch.
+int record_query(const Where &w, const Query &q, const std::array<Answer, kNumVariants> &ans,
+                 const Prepared &p, Tally &t, FILE *inst) {
     const double want = ans[kAstar].cost;
     if (want < 0) {
         // A few Moving AI rows (dao brc000d, for one) join disconnected
@@ -365,9 +386,11 @@ int bench_paper(const BenchOptions &options) {
                 write_map_row(out.maps, set, job, eight, cells, p);
                 warm_up(p, cells, eight, queries, paths);
                 const Where where{&set, &job, eight};
+                const auto answers =
+                    answer_all(queries, p, cells, eight, paths, opts.interleave, mi);
                 for (size_t qi = 0; qi < queries.size(); ++qi)
-                    if (run_query(where, qi, queries[qi], p, cells, paths, tally[e],
-                                  out.instances) != kExitOk)
+                    if (record_query(where, queries[qi], answers[qi], p, tally[e],
+                                     out.instances) != kExitOk)
                         return kExitMismatch;
                 progress.add(job_work(job, opts, set.scale));
                 progress.report(set.name + (eight ? " 8-conn" : " 4-conn") + ": map " +
