@@ -25,7 +25,18 @@ test_programs = {
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
-  test(name, exe, timeout : 900, suite : 'unit', env : test_env)
+  if name == 'movingai'
+    # Two meson tests from one program, so that they run in parallel: the
+    # sampled cases, and every row of rooms and bg512 ("full sets").
+    test(name, exe, timeout : 900, suite : 'unit', env : test_env)
+    full_env = environment()
+    full_env.set('RSR_SHARED_DATA', shared_data)
+    full_env.set('RSR_SOURCE_ROOT', meson.project_source_root())
+    full_env.set('RSR_MOVINGAI_FULL', '1')
+    test('movingai-full', exe, timeout : 900, suite : 'unit', env : full_env)
+  else
+    test(name, exe, timeout : 900, suite : 'unit', env : test_env)
+  endif
 endforeach
 
 # `meson test --setup valgrind`: every compiled test under memcheck, Check

@@ -290,6 +290,67 @@ START_TEST(published_optima) {
 }
 END_TEST
 
+/* The sets checked row by row in full ("full sets", its own meson test):
+ * rooms and bg512. Every row at full scale (every 1/scale-th below), RSR
+ * on the preprocessed map against the published optimum, every path
+ * walked. A* is left out here: it would take ten times as long, and the
+ * sampled case above already checks it on the same files. */
+static const char *const full_sets[] = {"rooms", "bg512"};
+
+START_TEST(full_set_optima) {
+    char *set_dir = join(movingai_dir, full_sets[_i]);
+    char *scen_dir = join(set_dir, "scen"), *maps_dir = join(set_dir, "maps");
+    size_t n;
+    char **files = list_dir(scen_dir, ".scen", &n);
+    if (!files || n == 0) {
+        printf("%s: no scenarios in %s, skipped\n", full_sets[_i], scen_dir);
+        free(scen_dir);
+        free(maps_dir);
+        free(set_dir);
+        return;
+    }
+    const size_t row_stride = test_scale() < 1 ? (size_t)(1.0 / test_scale()) : 1;
+    rsr_path *path = NULL;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    size_t rows = 0;
+    for (size_t f = 0; f < n; ++f) {
+        char *p = join(scen_dir, files[f]);
+        scen_file sc;
+        read_scen(p, maps_dir, &sc);
+        rsr_map *map;
+        RSR_REQUIRE(rsr_map_load(sc.map_path, RSR_NEIGHBORHOOD_8, &map) == RSR_OK, "%s: %s",
+                    sc.map_path, rsr_last_error());
+        RSR_REQUIRE(rsr_preprocess(map) == RSR_OK, "%s: %s", sc.map_path, rsr_last_error());
+        uint8_t *cells = cells_of(map);
+        const int w = rsr_map_width(map), h = rsr_map_height(map);
+        for (size_t i = f % row_stride; i < sc.n; i += row_stride, ++rows) {
+            const scen_row *r = &sc.rows[i];
+            const rsr_status st = rsr_find_path_with(map, r->sx, r->sy, r->gx, r->gy,
+                                                     RSR_ALGORITHM_RSR, path);
+            RSR_REQUIRE(st == RSR_OK, "%s row %zu: %s", p, i + 1, rsr_last_error());
+            const double cost = rsr_path_cost(path);
+            RSR_REQUIRE(fabs(cost - r->optimum) <= OPTIMUM_TOLERANCE,
+                        "%s row %zu (%d,%d)->(%d,%d): RSR cost %.6f, published optimum %.6f", p,
+                        i + 1, r->sx, r->sy, r->gx, r->gy, cost, r->optimum);
+            const char *fault = oracle_check_walk(cells, w, h, 1, r->sx, r->sy, r->gx, r->gy,
+                                                  rsr_path_points(path), rsr_path_size(path), cost);
+            RSR_REQUIRE(fault == NULL, "%s row %zu: %s", p, i + 1, fault);
+        }
+        free(cells);
+        rsr_map_destroy(map);
+        free_scen(&sc);
+        free(p);
+    }
+    printf("%s: %zu rows (one in %zu) matched their published optima with RSR\n", full_sets[_i],
+           rows, row_stride);
+    rsr_path_destroy(path);
+    free_list(files, n);
+    free(scen_dir);
+    free(maps_dir);
+    free(set_dir);
+}
+END_TEST
+
 /* Loop index: one Moving AI set; random queries on a few of its maps. */
 START_TEST(set_random_queries) {
     char *maps_dir = join(movingai_dir, sets[_i]);
@@ -344,6 +405,20 @@ static Suite *movingai_suite(void) {
         exit(77);
     }
     Suite *s = suite_create("movingai");
+    /* RSR_MOVINGAI_FULL=1: only the full sets (a meson test of their own,
+     * so that it runs beside the sampled cases). */
+    const int full_only = getenv("RSR_MOVINGAI_FULL") && atoi(getenv("RSR_MOVINGAI_FULL"));
+    if (full_only) {
+        if (!movingai_dir) {
+            printf("no Moving AI data: skipping the full rooms and bg512 sets\n");
+            exit(77);
+        }
+        TCase *full = tcase_create("full sets");
+        tcase_set_timeout(full, 900);
+        tcase_add_loop_test(full, full_set_optima, 0, (int)(sizeof full_sets / sizeof full_sets[0]));
+        suite_add_tcase(s, full);
+        return s;
+    }
     if (shipped_dir) {
         TCase *tc = tcase_create("shipped");
         tcase_set_timeout(tc, 300);
