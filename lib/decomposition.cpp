@@ -54,9 +54,12 @@ void Decomposition::prepare_repair(Box box, CoverScratch &scratch) {
         if (v->size() < n) v->resize(n);
     if (scratch.next.size() < n) scratch.next.resize(n);
     if (scratch.bucket.size() < n + 1) scratch.bucket.resize(n + 1);
-    // At most one new rectangle per cell; every id is live or free.
-    rects.reserve(rects.size() + n);
-    free_ids.reserve(rects.capacity());
+    // At most one new rectangle per cell; every id is live or free. Grown
+    // geometrically, so a stream of small updates does not copy the table
+    // each time.
+    if (rects.capacity() < rects.size() + n)
+        rects.reserve(std::max(rects.size() + n, 2 * rects.capacity()));
+    if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
 }
 
 void Decomposition::repair(const Grid &grid, Box box, CoverScratch &scratch) noexcept {
@@ -259,6 +262,9 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     CoverScratch scratch;
     prepare_repair(all, scratch);
     repair(grid, all, scratch);
+    // The repair reserved a slot per cell; keep what the map really uses.
+    rects.shrink_to_fit();
+    free_ids.shrink_to_fit();
 }
 
 size_t Decomposition::memory_bytes() const {
