@@ -25,8 +25,11 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
     }
 
     const int32_t *rect_of = dec.rect_of.data();
+    // The costliest edge: a macro edge across the largest rectangle side to
+    // side, or a goal edge (both within width + height of the map).
+    const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     return best_first_search(
-        grid, eight, start, goal, scratch, result,
+        grid, eight, start, goal, max_step, scratch, result,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
             const int32_t id = rect_of[u];
             // Grid moves into other rectangles, precomputed per entrance.

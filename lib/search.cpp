@@ -3,6 +3,7 @@
 #include "search.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "grid.hpp"
 
@@ -112,7 +113,7 @@ rsr_status astar_search(const Grid &grid, bool eight, uint32_t start, uint32_t g
     const uint8_t *blocked = grid.blocked.data();
     const uint32_t stride = uint32_t(grid.stride);
     return best_first_search(
-        grid, eight, start, goal, scratch, result,
+        grid, eight, start, goal, 1, scratch, result,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
             const bool n = !blocked[u - stride], s = !blocked[u + stride];
             const bool w = !blocked[u - 1], e = !blocked[u + 1];

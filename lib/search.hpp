@@ -50,9 +50,55 @@ private:
     std::vector<Entry> heap_;
 };
 
+// The open list on 4-connected maps, where every cost and the Manhattan
+// heuristic are integers, so f is too: a bucket of cells per f value,
+// circular over the span f can grow by in one step (the costliest edge,
+// twice: the heuristic may drop by as much as the cost). O(1) push and pop;
+// within a bucket the newest cell, usually the deepest, comes first, which
+// is what the heap's tie-break on larger g does. Improved cells are pushed
+// again; the stale entry is skipped once the cell is closed.
+class BucketQueue {
+public:
+    // Empties the queue for a search whose f starts at f and grows by at
+    // most span per step.
+    void start(int64_t f, int64_t span) {
+        // What the last search left lies in buckets f_ .. top_.
+        if (count_ > 0)
+            for (int64_t k = f_; k <= top_ && k - f_ <= int64_t(mask_); ++k)
+                buckets_[size_t(k) & mask_].clear();
+        size_t n = 4;
+        while (n < size_t(span) + 1) n *= 2;
+        if (buckets_.size() < n) buckets_.resize(n);
+        mask_ = buckets_.size() - 1;
+        f_ = top_ = f;
+        count_ = 0;
+    }
+    bool empty() const { return count_ == 0; }
+    void push(int64_t f, uint32_t cell) {
+        buckets_[size_t(f) & mask_].push_back(cell);
+        if (f > top_) top_ = f;
+        ++count_;
+    }
+    uint32_t pop() {
+        while (buckets_[size_t(f_) & mask_].empty()) ++f_;
+        std::vector<uint32_t> &b = buckets_[size_t(f_) & mask_];
+        const uint32_t cell = b.back();
+        b.pop_back();
+        --count_;
+        return cell;
+    }
+
+private:
+    std::vector<std::vector<uint32_t>> buckets_;
+    size_t mask_ = 0;
+    int64_t f_ = 0, top_ = 0; // the lowest f that may be non-empty, the highest pushed
+    size_t count_ = 0;
+};
+
 struct SearchScratch {
     std::vector<NodeRecord> nodes;
-    OpenList open;
+    OpenList open;       // 8-connected maps
+    BucketQueue buckets; // 4-connected maps
     uint32_t open_stamp = 0;
     uint32_t closed_stamp = 0;
 
@@ -68,14 +114,17 @@ struct SearchScratch {
     }
 
     // Records g and parent for cell v (improves(v, g) holds) and puts it on
-    // the open list with priority g + h.
+    // the open list with priority g + h: the heap, or the buckets when f is
+    // an integer (4-connected maps).
+    template <bool kIntegerF>
     void update(uint32_t v, double g, double h, uint32_t parent) {
         NodeRecord &r = nodes[v];
         const bool was_open = r.stamp == open_stamp;
         r.g = g;
         r.parent = parent;
         r.stamp = open_stamp;
-        open.push(nodes.data(), open_stamp, was_open, g + h, g, v);
+        if (kIntegerF) buckets.push(int64_t(g + h), v);
+        else open.push(nodes.data(), open_stamp, was_open, g + h, g, v);
     }
 };
 
@@ -98,13 +147,10 @@ struct SearchResult {
 void build_path(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
                 const SearchScratch &scratch, SearchResult &result);
 
-// The A* loop both searches share: pops the best open cell, stops at the
-// goal (filling result), and otherwise calls expand(u, ux, uy, g, relax),
-// which generates successors through relax(v, vx, vy, g_v). The heuristic
-// is computed only for a move that improves on what is known: most do not.
-template <class Expand>
-rsr_status best_first_search(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
-                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
+template <bool kIntegerF, class Expand>
+rsr_status best_first(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
+                      SearchScratch &scratch, SearchResult &result, Expand &expand) {
+    constexpr bool eight = !kIntegerF;
     scratch.begin(grid.cells());
     NodeRecord *nodes = scratch.nodes.data();
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
@@ -112,14 +158,16 @@ rsr_status best_first_search(const Grid &grid, bool eight, uint32_t start, uint3
     uint32_t u = start;
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
         if (!scratch.improves(v, g)) return;
-        scratch.update(v, g, grid_distance(vx - gx, vy - gy, eight), u);
+        scratch.update<kIntegerF>(v, g, grid_distance(vx - gx, vy - gy, eight), u);
         ++generated;
     };
-    scratch.update(start, 0.0, grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight),
-                   start);
+    const double h0 = grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, eight);
+    if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
+    scratch.update<kIntegerF>(start, 0.0, h0, start);
     rsr_status status = RSR_ERR_NO_PATH;
-    while (!scratch.open.empty()) {
-        u = scratch.open.pop(nodes);
+    while (kIntegerF ? !scratch.buckets.empty() : !scratch.open.empty()) {
+        u = kIntegerF ? scratch.buckets.pop() : scratch.open.pop(nodes);
+        if (nodes[u].stamp == scratch.closed_stamp) continue; // a stale bucket entry
         nodes[u].stamp = scratch.closed_stamp;
         ++expanded;
         if (u == goal) {
@@ -132,6 +180,20 @@ rsr_status best_first_search(const Grid &grid, bool eight, uint32_t start, uint3
     result.generated = generated;
     if (status == RSR_OK) build_path(grid, eight, start, goal, scratch, result);
     return status;
+}
+
+// The A* loop both searches share: pops the best open cell, stops at the
+// goal (filling result), and otherwise calls expand(u, ux, uy, g, relax),
+// which generates successors through relax(v, vx, vy, g_v). The heuristic
+// is computed only for a move that improves on what is known: most do not.
+// On 4-connected maps (integer f) the open list is the bucket queue;
+// max_step bounds any one edge's cost there.
+template <class Expand>
+rsr_status best_first_search(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
+                             int64_t max_step, SearchScratch &scratch, SearchResult &result,
+                             Expand &&expand) {
+    return eight ? best_first<false>(grid, start, goal, 0, scratch, result, expand)
+                 : best_first<true>(grid, start, goal, max_step, scratch, result, expand);
 }
 
 // Both searches assume validated, free, distinct start and goal cells
