@@ -51,7 +51,8 @@ rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value);
 rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
 typedef enum rsr_map_stat {
     RSR_MAP_STAT_FREE_CELLS = 1, RSR_MAP_STAT_RECTANGLES = 2, RSR_MAP_STAT_RETAINED = 3,
-    RSR_MAP_STAT_MEMORY_BYTES = 4, RSR_MAP_STAT_PREPROCESS_NS = 5
+    RSR_MAP_STAT_MEMORY_BYTES = 4, RSR_MAP_STAT_PREPROCESS_NS = 5,
+    RSR_MAP_STAT_RECTANGLE_SLOTS = 6
 } rsr_map_stat;
 rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *value);
 int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);

@@ -41,6 +41,7 @@ class Stat(enum.IntEnum):
     RETAINED = 3
     MEMORY_BYTES = 4
     PREPROCESS_NS = 5
+    RECTANGLE_SLOTS = 6
 
 
 def _check(lib, status):
@@ -509,17 +510,13 @@ class Map:
             return self._all_rectangles(h)
 
     def _all_rectangles(self, h):
-        # Ids may have gaps after updates, so walk ids until every counted
-        # rectangle is found; a rectangle has at least one cell, which caps ids.
-        count = ctypes.c_uint64()
-        _check(self._lib, self._lib.rsr_map_get_stat(h, Stat.RECTANGLES, ctypes.byref(count)))
-        cap = self._lib.rsr_map_width(h) * self._lib.rsr_map_height(h)
+        # Every id is below RECTANGLE_SLOTS; after updates some are unused.
+        slots = ctypes.c_uint64()
+        _check(self._lib, self._lib.rsr_map_get_stat(h, Stat.RECTANGLE_SLOTS, ctypes.byref(slots)))
         out, box = {}, [ctypes.c_int32() for _ in range(4)]
-        rid = 0
-        while len(out) < count.value and rid < cap:
+        for rid in range(slots.value):
             if self._lib.rsr_map_rectangle(h, rid, *map(ctypes.byref, box)) == _errors.OK:
                 out[rid] = tuple(v.value for v in box)
-            rid += 1
         return out
 
     def is_retained(self, x, y):
