@@ -79,8 +79,8 @@ struct Decomposition {
     void remove_rect(const Grid &grid, int32_t id) noexcept;
     void repair(const Grid &grid, Box box, CoverScratch &scratch) noexcept;
 
-    // Recomputes the retained flag of every cell in the box (clipped to the
-    // map), keeping retained_count right.
+    // Recomputes the crossings and the retained flag of every cell in the
+    // box (clipped to the map), keeping retained_count right.
     void refresh_retained(const Grid &grid, Box box) noexcept;
 
     bool is_retained(int32_t x, int32_t y) const { return retained_rows.get(y, x); }

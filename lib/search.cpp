@@ -21,8 +21,7 @@ void OpenList::sift_up(NodeRecord *nodes, size_t i, Entry e) {
     nodes[e.cell].heap_pos = uint32_t(i);
 }
 
-void OpenList::push(NodeRecord *nodes, uint32_t, bool was_open, double f, double g,
-                    uint32_t cell) {
+void OpenList::push(NodeRecord *nodes, bool was_open, double f, double g, uint32_t cell) {
     const Entry e{f, float(g), cell};
     if (was_open) {
         // A lower g means a lower f (h is fixed): the entry can only rise.

@@ -38,8 +38,7 @@ public:
     void clear() { heap_.clear(); }
     bool empty() const { return heap_.empty(); }
     // Inserts cell, or lowers its key if it is already in the heap.
-    void push(NodeRecord *nodes, uint32_t open_stamp, bool was_open, double f, double g,
-              uint32_t cell);
+    void push(NodeRecord *nodes, bool was_open, double f, double g, uint32_t cell);
     uint32_t pop(NodeRecord *nodes);
 
 private:
@@ -124,7 +123,7 @@ struct SearchScratch {
         r.parent = parent;
         r.stamp = open_stamp;
         if (kIntegerF) buckets.push(int64_t(g + h), v);
-        else open.push(nodes.data(), open_stamp, was_open, g + h, g, v);
+        else open.push(nodes.data(), was_open, g + h, g, v);
     }
 };
 
