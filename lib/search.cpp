@@ -92,18 +92,17 @@ void append_walk(const Grid &grid, bool eight, uint32_t a, uint32_t b,
 }
 
 // Walks parent links from goal to start, unpacking each link into grid
-// steps, and fills result.points start-first.
+// steps, then reverses: result.points keeps its capacity across queries, so
+// nothing is allocated once it has held the longest path. (Each link is
+// walked child to parent; reversed, that is another optimal walk inside the
+// same rectangle.)
 void build_path(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
                 const SearchScratch &scratch, SearchResult &result) {
-    std::vector<uint32_t> chain;
-    for (uint32_t c = goal; c != start; c = scratch.nodes[c].parent) chain.push_back(c);
     result.points.clear();
-    result.points.push_back({grid.x_of(start), grid.y_of(start)});
-    uint32_t prev = start;
-    for (size_t i = chain.size(); i-- > 0;) {
-        append_walk(grid, eight, prev, chain[i], result.points);
-        prev = chain[i];
-    }
+    result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
+    for (uint32_t c = goal; c != start; c = scratch.nodes[c].parent)
+        append_walk(grid, eight, c, scratch.nodes[c].parent, result.points);
+    std::reverse(result.points.begin(), result.points.end());
     result.cost = scratch.nodes[goal].g;
 }
 
