@@ -23,22 +23,26 @@ enum Side { kTop = 0, kBottom = 1, kLeft = 2, kRight = 3 };
 // whose parent is in the same rectangle. With primary_only, secondary
 // candidates are not generated at all: a side opposite to m then offers
 // only its two corners, emitted whenever retained (a superset again).
+//
+// Only the candidates inside `keep` (a box within r) are emitted: the
+// search's directional pruning of entrances (rsr_search.cpp) cuts whole
+// half-planes, and clipping the scans skips them at no cost.
 template <class Emit>
-void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, int32_t my, bool eight,
-                         bool primary_only, Emit &&emit) {
+void for_each_macro_edge(const Decomposition &dec, const Rect &r, const Box &keep, int32_t mx,
+                         int32_t my, bool eight, bool primary_only, Emit &&emit) {
     const int32_t w = r.width(), h = r.height();
     if (w == 1 || h == 1) {
         // A line: everything beyond the next retained cell each way is
         // reached through it. Every cell lies on two sides, so all primary.
         if (h == 1) {
-            int32_t v = dec.retained_rows.next(my, mx + 1, r.x1);
+            int32_t v = dec.retained_rows.next(my, mx + 1, keep.x1);
             if (v >= 0) emit(v, my, true);
-            v = dec.retained_rows.prev(my, mx - 1, r.x0);
+            v = dec.retained_rows.prev(my, mx - 1, keep.x0);
             if (v >= 0) emit(v, my, true);
         } else {
-            int32_t v = dec.retained_cols.next(mx, my + 1, r.y1);
+            int32_t v = dec.retained_cols.next(mx, my + 1, keep.y1);
             if (v >= 0) emit(mx, v, true);
-            v = dec.retained_cols.prev(mx, my - 1, r.y0);
+            v = dec.retained_cols.prev(mx, my - 1, keep.y0);
             if (v >= 0) emit(mx, v, true);
         }
         return;
@@ -52,6 +56,10 @@ void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, in
         const BitLines &bits = horizontal ? dec.retained_rows : dec.retained_cols;
         const int32_t fixed = s == kTop ? r.y0 : s == kBottom ? r.y1 : s == kLeft ? r.x0 : r.x1;
         const int32_t lo = horizontal ? r.x0 : r.y0, hi = horizontal ? r.x1 : r.y1;
+        // The part of the side inside `keep`: where the scans look.
+        if (horizontal ? (fixed < keep.y0 || fixed > keep.y1) : (fixed < keep.x0 || fixed > keep.x1))
+            continue;
+        const int32_t keep_lo = horizontal ? keep.x0 : keep.y0, keep_hi = horizontal ? keep.x1 : keep.y1;
         const int32_t p = horizontal ? mx : my;
         const int32_t D = horizontal ? std::abs(my - fixed) : std::abs(mx - fixed);
         const bool m_opposite = on[s ^ 1];
@@ -62,25 +70,26 @@ void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, in
         };
         // The first retained cell at offset >= j from p in direction dir.
         auto first_from = [&](int32_t dir, int32_t j) {
-            const int32_t v = dir > 0 ? bits.next(fixed, p + j, hi) : bits.prev(fixed, p - j, lo);
+            const int32_t v =
+                dir > 0 ? bits.next(fixed, p + j, keep_hi) : bits.prev(fixed, p - j, keep_lo);
             if (v >= 0) put(v);
         };
         // Every retained cell at offsets j0..j1 from p in direction dir.
         auto all_in = [&](int32_t dir, int32_t j0, int32_t j1) {
             if (dir > 0) {
-                const int32_t end = std::min(p + j1, hi);
+                const int32_t end = std::min(p + j1, keep_hi);
                 for (int32_t v = bits.next(fixed, p + j0, end); v >= 0; v = bits.next(fixed, v + 1, end))
                     put(v);
             } else {
-                const int32_t end = std::max(p - j1, lo);
+                const int32_t end = std::max(p - j1, keep_lo);
                 for (int32_t v = bits.prev(fixed, p - j0, end); v >= 0; v = bits.prev(fixed, v - 1, end))
                     put(v);
             }
         };
 
         if (primary_only && m_opposite) {
-            if (bits.get(fixed, lo)) put(lo);
-            if (bits.get(fixed, hi)) put(hi);
+            if (keep_lo == lo && bits.get(fixed, lo)) put(lo);
+            if (keep_hi == hi && bits.get(fixed, hi)) put(hi);
             continue;
         }
         if (on[s]) {
@@ -119,12 +128,18 @@ void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, in
             first_from(+1, D);
             first_from(-1, D);
         } else if (bits.get(fixed, p)) {
-            put(p);
+            if (p >= keep_lo && p <= keep_hi) put(p);
         } else {
             first_from(+1, 1);
             first_from(-1, 1);
         }
     }
+}
+
+template <class Emit>
+void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, int32_t my, bool eight,
+                         bool primary_only, Emit &&emit) {
+    for_each_macro_edge(dec, r, Box{r.x0, r.y0, r.x1, r.y1}, mx, my, eight, primary_only, emit);
 }
 
 } // namespace rsr
