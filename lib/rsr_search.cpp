@@ -34,51 +34,58 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
         grid, eight, start, goal, max_step, scratch, result,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
             const int32_t id = rect_of[u];
-            // Grid moves into other rectangles, precomputed per entrance.
-            for (uint32_t moves = dec.crossings[u]; moves != 0; moves &= moves - 1) {
-                const int bit = __builtin_ctz(moves);
-                const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
-                relax(grid.index(vx, vy), vx, vy, g + (bit < 4 ? 1.0 : kSqrt2));
-            }
-            // The goal, from every node of its rectangle; never pruned.
-            if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight));
-            // Macro edges. Online pruning: a node entered from inside its
-            // own rectangle only follows primary edges.
-            const uint32_t parent = scratch.nodes[u].parent;
-            const bool entry = u == start || rect_of[parent] != id;
             const Rect &r = dec.rects[size_t(id)];
-            if (!entry && options.online_pruning) {
-                // Only targets ahead of the move from the parent c: a target
-                // n with d(c, n) < d(c, u) + d(u, n) is reached from c's
-                // side at least as cheaply, because inside a rectangle the
-                // search reaches every retained cell from every expanded one
-                // at no more than their distance. Ahead is a wedge of
-                // directions (the quadrant, or the half-plane, of the move);
-                // its bounding box within the rectangle is a safe superset.
-                const int32_t cx = grid.x_of(parent), cy = grid.y_of(parent);
-                Box keep{r.x0, r.y0, r.x1, r.y1};
-                if (cx < ux) keep.x0 = ux;
-                if (cx > ux) keep.x1 = ux;
-                if (cy < uy) keep.y0 = uy;
-                if (cy > uy) keep.y1 = uy;
-                for_each_macro_edge(dec, r, keep, ux, uy, eight, true, [&](int32_t x, int32_t y, bool) {
-                    relax(grid.index(x, y), x, y, g + grid_distance(x - ux, y - uy, eight));
-                });
-                return;
-            }
-            // Directional pruning of an entry u, entered by a grid move
-            // from p outside the rectangle: when p also moves into the
-            // rectangle cell u + e next to u, every target n beyond u in
-            // direction e, (n - u) . e > 0, is left to that cell. p -> (u + e)
-            // -> n is then shorter than p -> u -> n, or as short with u
-            // entered straight and u + e diagonally: ties go to the diagonal,
-            // as in jump point search. p generated all its moves when it was
-            // expanded, so u + e is on the open or closed list already.
+            const uint32_t parent = scratch.nodes[u].parent;
+            const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
+            const int32_t parent_rect = rect_of[parent];
+            // Entered from another rectangle (or the start): all of E(u).
+            // Otherwise, with online pruning, only primary edges.
+            const bool entry = u == start || parent_rect != id;
+            const bool pruning = options.online_pruning && u != start;
+
+            // Which targets to keep (see doc/design.md, "Online pruning").
+            uint32_t moves = dec.crossings[u];
             Box keep{r.x0, r.y0, r.x1, r.y1};
-            if (u != start && options.online_pruning && eight) {
-                const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
-                for (uint32_t moves = dec.crossings[parent]; moves != 0; moves &= moves - 1) {
-                    const int bit = __builtin_ctz(moves);
+            if (pruning && !entry) {
+                // Parent c in the rectangle. Inside a rectangle the search
+                // reaches every retained cell from every expanded one at no
+                // more than their distance, so a target n with
+                // d(c, n) < d(c, u) + d(u, n) is reached from c's side at
+                // least as cheaply. What is left, the targets ahead of the
+                // move c -> u, lies in the quadrant (or half-plane) of that
+                // move: its box within the rectangle.
+                if (px < ux) keep.x0 = ux;
+                if (px > ux) keep.x1 = ux;
+                if (py < uy) keep.y0 = uy;
+                if (py > uy) keep.y1 = uy;
+                // Likewise a diagonal move out of the rectangle with a
+                // component towards c: the cell w one step along that
+                // component lies in the rectangle, is no further from c
+                // than u less a straight step, and moves straight on to
+                // the same target: d(c, w) + 1 < d(c, u) + sqrt 2.
+                if (px < ux) moves &= ~(1u << kNorthWest | 1u << kSouthWest);
+                if (px > ux) moves &= ~(1u << kNorthEast | 1u << kSouthEast);
+                if (py < uy) moves &= ~(1u << kNorthWest | 1u << kNorthEast);
+                if (py > uy) moves &= ~(1u << kSouthWest | 1u << kSouthEast);
+            } else if (pruning) {
+                // Parent p outside, u entered by a grid move. A move back
+                // into p's rectangle is never worth it: that rectangle
+                // reaches the target from p in at most 2, while p -> u ->
+                // target costs more (the three cells are never in a row
+                // inside one rectangle, which would hold u).
+                for (uint32_t m = moves; m != 0; m &= m - 1) {
+                    const int bit = __builtin_ctz(m);
+                    if (rect_of[grid.index(ux + kMoveDx[bit], uy + kMoveDy[bit])] == parent_rect)
+                        moves &= ~(1u << bit);
+                }
+                // When p also moves into the rectangle cell u + e next to
+                // u, every target n beyond u in direction e, (n - u) . e > 0,
+                // is left to that cell: p -> (u + e) -> n is shorter than
+                // p -> u -> n, or as short with u entered straight and u + e
+                // diagonally (ties go to the diagonal, as in jump point
+                // search). p generated all its moves when it was expanded.
+                for (uint32_t m = dec.crossings[parent]; eight && m != 0; m &= m - 1) {
+                    const int bit = __builtin_ctz(m);
                     const int32_t vx = px + kMoveDx[bit], vy = py + kMoveDy[bit];
                     if (std::abs(vx - ux) + std::abs(vy - uy) != 1) continue;
                     if (rect_of[grid.index(vx, vy)] != id) continue;
@@ -88,9 +95,21 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                     if (vy < uy) keep.y0 = uy;
                 }
             }
-            for_each_macro_edge(dec, r, keep, ux, uy, eight, false, [&](int32_t x, int32_t y, bool) {
-                relax(grid.index(x, y), x, y, g + grid_distance(x - ux, y - uy, eight));
-            });
+
+            // Grid moves into other rectangles, precomputed per entrance.
+            for (; moves != 0; moves &= moves - 1) {
+                const int bit = __builtin_ctz(moves);
+                const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
+                relax(grid.index(vx, vy), vx, vy, g + (bit < 4 ? 1.0 : kSqrt2));
+            }
+            // The goal, from every node of its rectangle; never pruned.
+            if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight));
+            // Macro edges.
+            for_each_macro_edge(dec, r, keep, ux, uy, eight, pruning && !entry,
+                                [&](int32_t x, int32_t y, bool) {
+                                    relax(grid.index(x, y), x, y,
+                                          g + grid_distance(x - ux, y - uy, eight));
+                                });
         });
 }
 
