@@ -60,9 +60,9 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 if (py > uy) keep.y1 = uy;
                 // Likewise a diagonal move out of the rectangle with a
                 // component towards c: the cell w one step along that
-                // component lies in the rectangle, is no further from c
-                // than u less a straight step, and moves straight on to
-                // the same target: d(c, w) + 1 < d(c, u) + sqrt 2.
+                // component lies in the rectangle, is closer to c than u by
+                // sqrt 2 - 1 at least, and moves straight on to the same
+                // target: d(c, w) + 1 < d(c, u) + sqrt 2.
                 if (px < ux) moves &= ~(1u << kNorthWest | 1u << kSouthWest);
                 if (px > ux) moves &= ~(1u << kNorthEast | 1u << kSouthEast);
                 if (py < uy) moves &= ~(1u << kNorthWest | 1u << kNorthEast);
@@ -83,7 +83,8 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 // is left to that cell: p -> (u + e) -> n is shorter than
                 // p -> u -> n, or as short with u entered straight and u + e
                 // diagonally (ties go to the diagonal, as in jump point
-                // search). p generated all its moves when it was expanded.
+                // search). p generated that move when it was expanded, or
+                // dropped it for a strictly cheaper way onto u + e (above).
                 for (uint32_t m = dec.crossings[parent]; eight && m != 0; m &= m - 1) {
                     const int bit = __builtin_ctz(m);
                     const int32_t vx = px + kMoveDx[bit], vy = py + kMoveDy[bit];

@@ -3,7 +3,8 @@
 // straight from its definition (../shared/design/rsr-algorithm.md, section
 // 3), on random rectangles with random retained cells: the generator must
 // yield a superset of E(m), only retained cells of the rectangle other than
-// m, and the right primary flag for each.
+// m, and the right primary flag for each; clipped to a box around m, it
+// must yield exactly its unclipped candidates inside the box.
 #include <check.h>
 
 #include <cmath>
@@ -140,6 +141,37 @@ void check_rectangles(bool eight, int rounds) {
                         RSR_REQUIRE(got_primary.count(n),
                                       "%s %dx%d m=(%d,%d): primary_only misses (%d,%d)",
                                       eight ? "8-conn" : "4-conn", w, h, mx - 1, my - 1, n.x - 1, n.y - 1);
+                // A clip box around m (as directional pruning makes them):
+                // exactly the unclipped candidates inside it, both modes.
+                for (int k = 0; k < 4; ++k) {
+                    seed = seed * 1103515245u + 12345u;
+                    const unsigned cut = seed >> 16;
+                    rsr::Box keep{f.r.x0, f.r.y0, f.r.x1, f.r.y1};
+                    if (cut & 1u) keep.x0 = mx;
+                    if (cut & 2u) keep.x1 = mx;
+                    if (cut & 4u) keep.y0 = my;
+                    if (cut & 8u) keep.y1 = my;
+                    auto inside = [&](Cell n) {
+                        return n.x >= keep.x0 && n.x <= keep.x1 && n.y >= keep.y0 && n.y <= keep.y1;
+                    };
+                    for (bool primary_only : {false, true}) {
+                        std::multiset<Cell> full, clipped;
+                        rsr::for_each_macro_edge(f.dec, f.r, mx, my, eight, primary_only,
+                                                 [&](int32_t x, int32_t y, bool) {
+                                                     if (inside(Cell{x, y})) full.insert(Cell{x, y});
+                                                 });
+                        rsr::for_each_macro_edge(f.dec, f.r, keep, mx, my, eight, primary_only,
+                                                 [&](int32_t x, int32_t y, bool) {
+                                                     clipped.insert(Cell{x, y});
+                                                 });
+                        RSR_REQUIRE(full == clipped,
+                                    "%s %dx%d m=(%d,%d) clip (%d,%d)-(%d,%d)%s: %zu clipped, %zu "
+                                    "unclipped inside",
+                                    eight ? "8-conn" : "4-conn", w, h, mx, my, keep.x0, keep.y0,
+                                    keep.x1, keep.y1, primary_only ? " primary only" : "",
+                                    clipped.size(), full.size());
+                    }
+                }
                 needed += long(want.size());
                 for (Cell n : want)
                     RSR_REQUIRE(got.count(n), "%s %dx%d density %d m=(%d,%d): misses edge to (%d,%d)",
