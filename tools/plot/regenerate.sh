@@ -23,7 +23,7 @@ sets=$sets,adaptive-depth:x3,bgmaps:x3/6,rooms256:x3/30
 commands=(
     "$rsr bench --sets $sets --every 100 --out $results"
     "$rsr bench --scaling --sets bg512,rooms,random --instances 10 --out $results"
-    "$rsr bench --updates --out $results"
+    "$rsr bench --updates --instances 1000 --out $results"
     "$rsr bench --threads --out $results"
 )
 {
