@@ -43,7 +43,7 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
             const bool entry = u == start || parent_rect != id;
             const bool pruning = options.online_pruning && u != start;
 
-            // Which targets to keep (see doc/design.md, "Online pruning").
+            // Which targets to keep (doc/design.md, "The search", has the argument).
             uint32_t moves = dec.crossings[u];
             Box keep{r.x0, r.y0, r.x1, r.y1};
             if (pruning && !entry) {
