@@ -18,6 +18,7 @@ struct Rect {
     int32_t width() const { return x1 - x0 + 1; }
     int32_t height() const { return y1 - y0 + 1; }
     bool live() const { return x0 <= x1; }
+    bool contains(int32_t x, int32_t y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
     bool on_perimeter(int32_t x, int32_t y) const {
         return x == x0 || x == x1 || y == y0 || y == y1;
     }

@@ -37,10 +37,9 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
             const Rect &r = dec.rects[size_t(id)];
             const uint32_t parent = scratch.nodes[u].parent;
             const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
-            const int32_t parent_rect = rect_of[parent];
             // Entered from another rectangle (or the start): all of E(u).
             // Otherwise, with online pruning, only primary edges.
-            const bool entry = u == start || parent_rect != id;
+            const bool entry = u == start || !r.contains(px, py);
             const bool pruning = options.online_pruning && u != start;
 
             // Which targets to keep (doc/design.md, "The search", has the argument).
@@ -73,10 +72,10 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 // reaches the target from p in at most 2, while p -> u ->
                 // target costs more (the three cells are never in a row
                 // inside one rectangle, which would hold u).
+                const Rect &pr = dec.rects[size_t(rect_of[parent])];
                 for (uint32_t m = moves; m != 0; m &= m - 1) {
                     const int bit = __builtin_ctz(m);
-                    if (rect_of[grid.index(ux + kMoveDx[bit], uy + kMoveDy[bit])] == parent_rect)
-                        moves &= ~(1u << bit);
+                    if (pr.contains(ux + kMoveDx[bit], uy + kMoveDy[bit])) moves &= ~(1u << bit);
                 }
                 // When p also moves into the rectangle cell u + e next to
                 // u, every target n beyond u in direction e, (n - u) . e > 0,
@@ -88,8 +87,7 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 for (uint32_t m = dec.crossings[parent]; eight && m != 0; m &= m - 1) {
                     const int bit = __builtin_ctz(m);
                     const int32_t vx = px + kMoveDx[bit], vy = py + kMoveDy[bit];
-                    if (std::abs(vx - ux) + std::abs(vy - uy) != 1) continue;
-                    if (rect_of[grid.index(vx, vy)] != id) continue;
+                    if (std::abs(vx - ux) + std::abs(vy - uy) != 1 || !r.contains(vx, vy)) continue;
                     if (vx > ux) keep.x1 = ux;
                     if (vx < ux) keep.x0 = ux;
                     if (vy > uy) keep.y1 = uy;
