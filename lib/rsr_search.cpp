@@ -45,6 +45,7 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
             // Which targets to keep (doc/design.md, "The search", has the argument).
             uint32_t moves = dec.crossings[u];
             Box keep{r.x0, r.y0, r.x1, r.y1};
+            bool macro = true;
             if (pruning && !entry) {
                 // Parent c in the rectangle. Inside a rectangle the search
                 // reaches every retained cell from every expanded one at no
@@ -57,6 +58,16 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 if (px > ux) keep.x1 = ux;
                 if (py < uy) keep.y0 = uy;
                 if (py > uy) keep.y1 = uy;
+                // 8-connected, the wedge is narrower when the move is
+                // closer to one axis than to the diagonal: it holds no cell
+                // in line with u across that axis, so on the side the move
+                // points at it holds nothing at all.
+                const int32_t dx = ux - px, dy = uy - py;
+                if (eight && std::abs(dx) != std::abs(dy)) {
+                    const bool along_x = std::abs(dx) > std::abs(dy);
+                    if (along_x ? ux == (dx > 0 ? r.x1 : r.x0) : uy == (dy > 0 ? r.y1 : r.y0))
+                        macro = false;
+                }
                 // Likewise a diagonal move out of the rectangle with a
                 // component towards c: the cell w one step along that
                 // component lies in the rectangle, is closer to c than u by
@@ -104,7 +115,8 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
             // The goal, from every node of its rectangle; never pruned.
             if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight));
             // Macro edges.
-            for_each_macro_edge(dec, r, keep, ux, uy, eight, pruning && !entry,
+            if (macro)
+                for_each_macro_edge(dec, r, keep, ux, uy, eight, pruning && !entry,
                                 [&](int32_t x, int32_t y, bool) {
                                     relax(grid.index(x, y), x, y,
                                           g + grid_distance(x - ux, y - uy, eight));
