@@ -10,6 +10,16 @@
 
 namespace rsr {
 
+namespace {
+
+// The Move from a cell to its neighbour at offset (dx, dy), by [dy + 1][dx + 1]
+// (the centre, no move, maps to a bit no cell has: 8).
+constexpr int kMoveOf[3][3] = {{kNorthWest, kNorth, kNorthEast},
+                               {kWest, 8, kEast},
+                               {kSouthWest, kSouth, kSouthEast}};
+
+} // namespace
+
 rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                       RsrSearchOptions options, uint32_t start, uint32_t goal,
                       SearchScratch &scratch, SearchResult &result) {
@@ -84,9 +94,21 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 // target costs more (the three cells are never in a row
                 // inside one rectangle, which would hold u).
                 const Rect &pr = dec.rects[size_t(rect_of[parent])];
+                const uint32_t parent_moves = dec.crossings[parent];
                 for (uint32_t m = moves; m != 0; m &= m - 1) {
                     const int bit = __builtin_ctz(m);
-                    if (pr.contains(ux + kMoveDx[bit], uy + kMoveDy[bit])) moves &= ~(1u << bit);
+                    const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
+                    if (pr.contains(vx, vy)) {
+                        moves &= ~(1u << bit);
+                        continue;
+                    }
+                    // Likewise a cell next to p that p moves onto itself:
+                    // sqrt 2 at most, against 2 at least through u. (p made
+                    // that move, or dropped it for a cheaper way.)
+                    const int32_t ex = vx - px, ey = vy - py;
+                    if (std::abs(ex) <= 1 && std::abs(ey) <= 1 &&
+                        (parent_moves >> kMoveOf[ey + 1][ex + 1] & 1u))
+                        moves &= ~(1u << bit);
                 }
                 // When p also moves into the rectangle cell u + e next to
                 // u, every target n beyond u in direction e, (n - u) . e > 0,
