@@ -117,7 +117,7 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, bool eight,
                 // diagonally (ties go to the diagonal, as in jump point
                 // search). p generated that move when it was expanded, or
                 // dropped it for a strictly cheaper way onto u + e (above).
-                for (uint32_t m = dec.crossings[parent]; eight && m != 0; m &= m - 1) {
+                for (uint32_t m = parent_moves; eight && m != 0; m &= m - 1) {
                     const int bit = __builtin_ctz(m);
                     const int32_t vx = px + kMoveDx[bit], vy = py + kMoveDy[bit];
                     if (std::abs(vx - ux) + std::abs(vy - uy) != 1 || !r.contains(vx, vy)) continue;
