@@ -1,38 +1,23 @@
 // SPDX-License-Identifier: MIT
-// The C entry points: argument checks, exception fences, status codes.
+// The C entry points: they check arguments, run their bodies through the
+// exception fence and delegate to the map (lib/map.cpp) and the query
+// (lib/find_path.cpp).
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <new>
-#include <stdexcept>
+#include <memory>
 #include <string>
 
 #include "error.hpp"
 #include "export.h"
+#include "find_path.hpp"
 #include "map.hpp"
 #include "parse.hpp"
 
 using rsr::fail;
+using rsr::guarded;
 
 namespace {
-
-// Every entry point runs its body through this: no C++ exception crosses
-// the C boundary.
-template <class Body>
-rsr_status guarded(Body &&body) noexcept {
-    try {
-        return body();
-    } catch (const std::bad_alloc &) {
-        return fail(RSR_ERR_OUT_OF_MEMORY, "out of memory");
-    } catch (const std::length_error &) {
-        return fail(RSR_ERR_OUT_OF_MEMORY, "out of memory (size limit)");
-    } catch (const std::exception &e) {
-        return fail(RSR_ERR_INTERNAL, "internal error: %s", e.what());
-    } catch (...) {
-        return fail(RSR_ERR_INTERNAL, "internal error: unknown exception");
-    }
-}
 
 // A C caller may pass any int as an enum, but in C++ a value outside the
 // enumerators' range is undefined behaviour: every enum argument is copied
@@ -49,12 +34,8 @@ int as_int(const Enum &e) {
 bool valid_neighborhood(int nb) { return nb == RSR_NEIGHBORHOOD_4 || nb == RSR_NEIGHBORHOOD_8; }
 
 rsr_status new_map(rsr::Grid &&grid, int nb, rsr_map **out) {
-    auto map = std::make_unique<rsr_map>();
-    map->grid = std::move(grid);
-    map->eight = nb == RSR_NEIGHBORHOOD_8;
-    for (int32_t y = 0; y < map->grid.height; ++y)
-        for (int32_t x = 0; x < map->grid.width; ++x) map->free_cells += map->grid.free_at(x, y);
-    *out = map.release();
+    grid.eight = nb == RSR_NEIGHBORHOOD_8;
+    *out = new rsr_map(std::move(grid));
     return RSR_OK;
 }
 
@@ -164,17 +145,7 @@ RSR_EXPORT rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out) {
         if (rsr_status st = check_out(out, "rsr_map_copy")) return st;
         *out = nullptr;
         if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_copy: map is NULL");
-        auto copy = std::make_unique<rsr_map>();
-        copy->grid = map->grid;
-        copy->eight = map->eight;
-        copy->perimeter_reduction = map->perimeter_reduction;
-        copy->online_pruning = map->online_pruning;
-        copy->merge = map->merge;
-        copy->free_cells = map->free_cells;
-        copy->preprocess_ns = map->preprocess_ns;
-        copy->updates_since_build = map->updates_since_build;
-        if (map->dec) copy->dec = std::make_unique<rsr::Decomposition>(*map->dec);
-        *out = copy.release();
+        *out = new rsr_map(*map);
         return RSR_OK;
     });
 }
@@ -186,7 +157,7 @@ RSR_EXPORT int32_t rsr_map_width(const rsr_map *map) { return map ? map->grid.wi
 RSR_EXPORT int32_t rsr_map_height(const rsr_map *map) { return map ? map->grid.height : 0; }
 
 RSR_EXPORT rsr_neighborhood rsr_map_neighborhood(const rsr_map *map) {
-    return map && !map->eight ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
+    return map && !map->grid.eight ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
 }
 
 RSR_EXPORT int rsr_map_is_blocked(const rsr_map *map, int32_t x, int32_t y) {
@@ -197,17 +168,7 @@ RSR_EXPORT int rsr_map_is_blocked(const rsr_map *map, int32_t x, int32_t y) {
 RSR_EXPORT rsr_status rsr_preprocess(rsr_map *map) {
     return guarded([&] {
         if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_preprocess: map is NULL");
-        // Updates keep the structures current; after any, a second call
-        // rebuilds from scratch to undo the drift of local repairs.
-        if (map->dec && map->updates_since_build == 0) return RSR_OK;
-        auto t0 = std::chrono::steady_clock::now();
-        auto dec = std::make_unique<rsr::Decomposition>();
-        dec->build(map->grid, map->decomposition_options());
-        map->dec = std::move(dec);
-        map->updates_since_build = 0;
-        map->preprocess_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                          std::chrono::steady_clock::now() - t0)
-                                          .count());
+        map->preprocess();
         return RSR_OK;
     });
 }
@@ -221,29 +182,9 @@ RSR_EXPORT rsr_status rsr_map_set_option(rsr_map *map, rsr_option key_arg, int v
         if (value != 0 && value != 1)
             return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_set_option: value %d is not 0 or 1",
                         value);
-        bool *slot;
-        switch (key) {
-        case RSR_OPTION_PERIMETER_REDUCTION: slot = &map->perimeter_reduction; break;
-        case RSR_OPTION_ONLINE_PRUNING: slot = &map->online_pruning; break;
-        case RSR_OPTION_MERGE_RECTANGLES: slot = &map->merge; break;
-        default:
-            return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_set_option: unknown option %d",
-                        int(key));
-        }
-        if (*slot == bool(value)) return RSR_OK;
-        if (key == RSR_OPTION_ONLINE_PRUNING || !map->dec) {
-            *slot = bool(value);
-            return RSR_OK;
-        }
-        // The decomposition depends on this option: rebuild it first, so a
-        // failure leaves both the option and the structures as they were.
-        rsr::DecompositionOptions opts = map->decomposition_options();
-        (key == RSR_OPTION_PERIMETER_REDUCTION ? opts.perimeter_reduction : opts.merge) = value;
-        auto dec = std::make_unique<rsr::Decomposition>();
-        dec->build(map->grid, opts);
-        map->dec = std::move(dec);
-        map->updates_since_build = 0;
-        *slot = bool(value);
+        if (!map->option(key))
+            return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_set_option: unknown option %d", key);
+        map->set_option(key, value != 0);
         return RSR_OK;
     });
 }
@@ -253,10 +194,9 @@ RSR_EXPORT rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key_arg,
     if (!map || !value)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_option: %s is NULL",
                     map ? "value" : "map");
-    switch (key) {
-    case RSR_OPTION_PERIMETER_REDUCTION: *value = map->perimeter_reduction; return RSR_OK;
-    case RSR_OPTION_ONLINE_PRUNING: *value = map->online_pruning; return RSR_OK;
-    case RSR_OPTION_MERGE_RECTANGLES: *value = map->merge; return RSR_OK;
+    if (const bool *slot = map->option(key)) {
+        *value = *slot;
+        return RSR_OK;
     }
     return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_option: unknown option %d", int(key));
 }
@@ -266,14 +206,13 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
     if (!map || !value)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_stat: %s is NULL",
                     map ? "value" : "map");
-    const rsr::Decomposition *dec = map->dec.get();
+    const rsr::Decomposition *dec = map->dec ? &*map->dec : nullptr;
     switch (key) {
     case RSR_MAP_STAT_FREE_CELLS: *value = map->free_cells; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLES: *value = dec ? dec->live_rects : 0; return RSR_OK;
     case RSR_MAP_STAT_RETAINED: *value = dec ? dec->retained_count : 0; return RSR_OK;
     case RSR_MAP_STAT_MEMORY_BYTES:
-        *value = sizeof(rsr_map) + map->grid.blocked.capacity() +
-                 (dec ? sizeof(*dec) + dec->memory_bytes() : 0);
+        *value = map->memory_bytes();
         return RSR_OK;
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLE_SLOTS: *value = dec ? dec->rects.size() : 0; return RSR_OK;
@@ -313,7 +252,7 @@ RSR_EXPORT rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int bl
             return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_update_cell: (%d, %d) is outside the %dx%d map",
                         int(x), int(y), int(map->grid.width), int(map->grid.height));
         const uint8_t b = blocked ? 1 : 0;
-        rsr::update_cells(*map, x, y, 1, 1, &b);
+        map->update(x, y, 1, 1, &b);
         return RSR_OK;
     });
 }
@@ -331,7 +270,7 @@ RSR_EXPORT rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int3
             return fail(RSR_ERR_OUT_OF_BOUNDS,
                         "rsr_update_region: %dx%d at (%d, %d) is not inside the %dx%d map",
                         int(width), int(height), int(x), int(y), int(g.width), int(g.height));
-        rsr::update_cells(*map, x, y, width, height, blocked);
+        map->update(x, y, width, height, blocked);
         return RSR_OK;
     });
 }
@@ -350,54 +289,12 @@ RSR_EXPORT void rsr_path_destroy(rsr_path *path) { delete path; }
 RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
                                          int32_t gy, rsr_algorithm algorithm_arg, rsr_path *path) {
     const int algorithm = as_int(algorithm_arg);
-    if (path) path->result.clear();
-    const rsr_status status = guarded([&] {
-        if (!map || !path)
-            return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
-        if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
-            algorithm != RSR_ALGORITHM_RSR)
-            return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d",
-                        int(algorithm));
-        const rsr::Grid &g = map->grid;
-        for (int end = 0; end < 2; ++end) {
-            const int32_t x = end ? gx : sx, y = end ? gy : sy;
-            const char *what = end ? "goal" : "start";
-            if (!g.inside(x, y))
-                return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_find_path: %s (%d, %d) is outside the %dx%d map",
-                            what, int(x), int(y), int(g.width), int(g.height));
-            if (!g.free_at(x, y))
-                return fail(RSR_ERR_BLOCKED, "rsr_find_path: %s (%d, %d) is blocked", what, int(x),
-                            int(y));
-        }
-        if (algorithm == RSR_ALGORITHM_RSR && !map->dec)
-            return fail(RSR_ERR_NOT_PREPROCESSED,
-                        "rsr_find_path: RSR requested but the map is not preprocessed");
-        rsr::SearchResult &res = path->result;
-        if (sx == gx && sy == gy) {
-            res.points.push_back({sx, sy});
-            return RSR_OK;
-        }
-        const uint32_t start = g.index(sx, sy), goal = g.index(gx, gy);
-        const bool use_rsr = algorithm == RSR_ALGORITHM_RSR ||
-                             (algorithm == RSR_ALGORITHM_AUTO && map->dec);
-        rsr_status st =
-            use_rsr ? rsr::rsr_search(g, *map->dec, map->eight, {map->online_pruning}, start, goal,
-                                      path->scratch, res)
-                    : rsr::astar_search(g, map->eight, start, goal, path->scratch, res);
-        if (st != RSR_OK) {
-            const uint64_t expanded = res.expanded, generated = res.generated;
-            res.clear();
-            res.expanded = expanded;
-            res.generated = generated;
-            return fail(st, "rsr_find_path: no path from (%d, %d) to (%d, %d)", int(sx), int(sy),
-                        int(gx), int(gy));
-        }
-        return RSR_OK;
-    });
-    // An exception part-way through (out of memory) may leave a partial
-    // result behind: a failed query always leaves an empty path.
-    if (status != RSR_OK && status != RSR_ERR_NO_PATH && path) path->result.clear();
-    return status;
+    if (!map || !path) {
+        if (path) path->result.clear();
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
+    }
+    return rsr::find_path(*map, rsr::Query{sx, sy, gx, gy, algorithm}, path->scratch,
+                          path->result);
 }
 
 RSR_EXPORT rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,

@@ -2,29 +2,30 @@
 // rsr_find_paths: many queries on one map, spread over worker threads.
 #include <algorithm>
 #include <atomic>
-#include <memory>
 #include <thread>
 #include <vector>
 
 #include "error.hpp"
 #include "export.h"
-#include "map.hpp"
+#include "find_path.hpp"
 
 namespace {
 
-// Each worker owns one rsr_path as scratch and takes query indices from a
-// shared counter, so uneven queries balance themselves.
+// Each worker owns one scratch and takes query indices from a shared
+// counter, so uneven queries balance themselves. A query's answer goes to
+// its rsr_path when the caller gave one, else to the worker's own result.
+// find_path never throws, so neither does a worker.
 void work(const rsr_map *map, const rsr_query *queries, size_t n, rsr_path *const *paths,
-          double *costs, rsr_status *statuses, std::atomic<size_t> *next) {
-    rsr_path scratch;
+          double *costs, rsr_status *statuses, std::atomic<size_t> *next) noexcept {
+    rsr::SearchScratch scratch;
+    rsr::SearchResult own;
     for (size_t i; (i = next->fetch_add(1, std::memory_order_relaxed)) < n;) {
         const rsr_query &q = queries[i];
-        rsr_path *out = paths && paths[i] ? paths[i] : &scratch;
-        if (out != &scratch) std::swap(out->scratch, scratch.scratch);
-        rsr_status st = rsr_find_path(map, q.sx, q.sy, q.gx, q.gy, out);
-        if (out != &scratch) std::swap(out->scratch, scratch.scratch);
+        rsr::SearchResult &out = paths && paths[i] ? paths[i]->result : own;
+        const rsr_status st =
+            rsr::find_path(*map, rsr::Query{q.sx, q.sy, q.gx, q.gy, RSR_ALGORITHM_AUTO}, scratch, out);
         statuses[i] = st;
-        if (costs) costs[i] = st == RSR_OK ? rsr_path_cost(out) : 0.0;
+        if (costs) costs[i] = st == RSR_OK ? out.cost : 0.0;
     }
 }
 
@@ -39,7 +40,7 @@ extern "C" RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_qu
     if (!queries || !statuses)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_paths: %s is NULL",
                     queries ? "statuses" : "queries");
-    try {
+    return rsr::guarded([&] {
         if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
         threads = unsigned(std::min<size_t>(threads, n));
         std::atomic<size_t> next{0};
@@ -56,9 +57,5 @@ extern "C" RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_qu
         work(map, queries, n, paths, costs, statuses, &next);
         for (std::thread &t : pool) t.join();
         return RSR_OK;
-    } catch (const std::bad_alloc &) {
-        return fail(RSR_ERR_OUT_OF_MEMORY, "rsr_find_paths: out of memory");
-    } catch (...) {
-        return fail(RSR_ERR_INTERNAL, "rsr_find_paths: internal error");
-    }
+    });
 }

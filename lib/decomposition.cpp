@@ -8,15 +8,6 @@
 
 namespace rsr {
 
-namespace {
-
-Box clip(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
-    return {std::max(x0, 0), std::max(y0, 0), std::min(x1, grid.width - 1),
-            std::min(y1, grid.height - 1)};
-}
-
-} // namespace
-
 // Callers reserve rects beforehand (prepare_repair), so push_back here
 // never reallocates.
 int32_t Decomposition::new_rect(const Grid &grid, Rect r) noexcept {
@@ -43,12 +34,12 @@ void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
         int32_t *row = &rect_of[grid.index(0, y)];
         std::fill(row + r.x0, row + r.x1 + 1, -1);
     }
-    r = Rect{0, 0, -1, -1};
+    r = Rect::empty();
     free_ids.push_back(id);
     --live_rects;
 }
 
-void Decomposition::prepare_repair(Box box, CoverScratch &scratch) {
+void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
     const size_t n = box.cells();
     for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids})
         if (v->size() < n) v->resize(n);
@@ -62,14 +53,14 @@ void Decomposition::prepare_repair(Box box, CoverScratch &scratch) {
     if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
 }
 
-void Decomposition::repair(const Grid &grid, Box box, CoverScratch &scratch) noexcept {
+void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
     cover(grid, box, scratch);
     if (options.merge) box = merge(grid, box, scratch.ids);
-    refresh_retained(grid, Box{box.x0 - 1, box.y0 - 1, box.x1 + 1, box.y1 + 1});
+    refresh_retained(grid, box.grown(1));
 }
 
-void Decomposition::cover(const Grid &grid, Box box, CoverScratch &scratch) noexcept {
-    const Box b = clip(grid, box.x0, box.y0, box.x1, box.y1);
+void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
+    const Rect b = grid.clip(box);
     if (b.x0 > b.x1 || b.y0 > b.y1) return;
     const int32_t bw = b.x1 - b.x0 + 1, bh = b.y1 - b.y0 + 1;
     const size_t n = size_t(bw) * size_t(bh);
@@ -112,7 +103,6 @@ void Decomposition::cover(const Grid &grid, Box box, CoverScratch &scratch) noex
         return min_right >= min_down ? Rect{x, y, x + min_right - 1, y + s - 1}
                                      : Rect{x, y, x + s - 1, y + min_down - 1};
     };
-    auto area = [](const Rect &r) { return uint64_t(r.width()) * uint64_t(r.height()); };
 
     // Seeds in a bucket queue by area: one singly linked list per area,
     // scanned from the largest down. Areas only shrink as cells are taken,
@@ -140,7 +130,7 @@ void Decomposition::cover(const Grid &grid, Box box, CoverScratch &scratch) noex
         bucket[level] = next[i];
         if (right[i] == 0) continue;
         const Rect r = grow(i);
-        const uint64_t a = area(r);
+        const uint64_t a = r.area();
         if (a < level) {
             push(a, i);
             continue;
@@ -163,8 +153,8 @@ void Decomposition::cover(const Grid &grid, Box box, CoverScratch &scratch) noex
 // Merges rectangles that share a whole side, starting from those that
 // intersect the box; returns the box grown over every merged rectangle.
 // ids holds at least box.cells() entries (one per rectangle it can meet).
-Box Decomposition::merge(const Grid &grid, Box box, std::vector<int32_t> &ids) noexcept {
-    const Box b = clip(grid, box.x0, box.y0, box.x1, box.y1);
+Rect Decomposition::merge(const Grid &grid, Rect box, std::vector<int32_t> &ids) noexcept {
+    const Rect b = grid.clip(box);
     size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)
         for (int32_t x = b.x0; x <= b.x1; ++x) {
@@ -180,8 +170,7 @@ Box Decomposition::merge(const Grid &grid, Box box, std::vector<int32_t> &ids) n
         Rect o = rects[size_t(other)];
         remove_rect(grid, other);
         Rect &r = rects[size_t(id)];
-        r = Rect{std::min(r.x0, o.x0), std::min(r.y0, o.y0), std::max(r.x1, o.x1),
-                 std::max(r.y1, o.y1)};
+        r = hull(r, o);
         for (int32_t y = o.y0; y <= o.y1; ++y) {
             int32_t *row = &rect_of[grid.index(0, y)];
             std::fill(row + o.x0, row + o.x1 + 1, id);
@@ -209,30 +198,23 @@ Box Decomposition::merge(const Grid &grid, Box box, std::vector<int32_t> &ids) n
                 merged = true;
             }
         }
-        const Rect &r = rects[size_t(id)];
-        box = Box{std::min(box.x0, r.x0), std::min(box.y0, r.y0), std::max(box.x1, r.x1),
-                  std::max(box.y1, r.y1)};
+        box = hull(box, rects[size_t(id)]);
     }
     return box;
 }
 
 uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept {
-    const uint32_t stride = uint32_t(grid.stride);
-    auto other = [&](uint32_t v) { return rect_of[v] >= 0 && rect_of[v] != id; };
-    uint8_t moves = uint8_t(other(c - stride) << kNorth | other(c + stride) << kSouth |
-                            other(c - 1) << kWest | other(c + 1) << kEast);
-    if (!options.eight) return moves;
-    const uint8_t *bl = grid.blocked.data();
-    const bool n = !bl[c - stride], s = !bl[c + stride], w = !bl[c - 1], e = !bl[c + 1];
-    moves |= uint8_t((n && w && other(c - stride - 1)) << kNorthWest |
-                     (n && e && other(c - stride + 1)) << kNorthEast |
-                     (s && w && other(c + stride - 1)) << kSouthWest |
-                     (s && e && other(c + stride + 1)) << kSouthEast);
-    return moves;
+    uint32_t moves = 0;
+    for (uint32_t m = grid.legal_moves(c); m != 0; m &= m - 1) {
+        const int bit = __builtin_ctz(m);
+        const int32_t other = rect_of[c + uint32_t(grid.offset(bit))];
+        if (other >= 0 && other != id) moves |= 1u << bit;
+    }
+    return uint8_t(moves);
 }
 
-void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
-    const Box b = clip(grid, box.x0, box.y0, box.x1, box.y1);
+void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
+    const Rect b = grid.clip(box);
     for (int32_t y = b.y0; y <= b.y1; ++y)
         for (int32_t x = b.x0; x <= b.x1; ++x) {
             const uint32_t c = grid.index(x, y);
@@ -250,6 +232,7 @@ void Decomposition::refresh_retained(const Grid &grid, Box box) noexcept {
 
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     options = opts;
+    eight = grid.eight;
     rect_of.assign(grid.cells(), -1);
     crossings.assign(grid.cells(), 0);
     retained_rows.reset(grid.height, grid.width);
@@ -258,7 +241,7 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     free_ids.clear();
     live_rects = 0;
     retained_count = 0;
-    const Box all{0, 0, grid.width - 1, grid.height - 1};
+    const Rect all = grid.bounds();
     CoverScratch scratch;
     prepare_repair(all, scratch);
     repair(grid, all, scratch);

@@ -8,40 +8,14 @@
 #include <vector>
 
 #include "bitlines.hpp"
+#include "geometry.hpp"
 #include "grid.hpp"
 
 namespace rsr {
 
-// Inclusive bounds in map coordinates. An unused id has x0 > x1.
-struct Rect {
-    int32_t x0, y0, x1, y1;
-    int32_t width() const { return x1 - x0 + 1; }
-    int32_t height() const { return y1 - y0 + 1; }
-    bool live() const { return x0 <= x1; }
-    bool contains(int32_t x, int32_t y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
-    bool on_perimeter(int32_t x, int32_t y) const {
-        return x == x0 || x == x1 || y == y0 || y == y1;
-    }
-};
-
 struct DecompositionOptions {
-    bool eight = true;                // which moves make a cell an entrance
     bool perimeter_reduction = true;  // retain entrances only, not the whole perimeter
     bool merge = true;                // merge rectangles sharing a whole side
-};
-
-// The eight grid moves, as bits of Decomposition::crossings. Straight
-// moves first: on 4-connected maps only bits 0-3 are ever set.
-enum Move { kNorth, kSouth, kWest, kEast, kNorthWest, kNorthEast, kSouthWest, kSouthEast };
-constexpr int32_t kMoveDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
-constexpr int32_t kMoveDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
-
-// A box of cells in map coordinates, inclusive.
-struct Box {
-    int32_t x0, y0, x1, y1;
-    size_t cells() const {
-        return x0 > x1 || y0 > y1 ? 0 : size_t(x1 - x0 + 1) * size_t(y1 - y0 + 1);
-    }
 };
 
 // Working memory for covering a box with rectangles, allocated before the
@@ -54,14 +28,15 @@ struct CoverScratch {
 
 struct Decomposition {
     DecompositionOptions options;
+    bool eight = true; // the neighbourhood of the grid it was built for
     std::vector<int32_t> rect_of;   // by padded cell index; -1 for blocked cells and the border
     // Retained flags in map coordinates, twice: by row (bit x of row y) and
     // by column (bit y of column x), so that macro-edge generation scans a
     // side of any orientation a word at a time.
     BitLines retained_rows, retained_cols;
-    // By padded cell index: the legal moves (bits of Move) from a perimeter
-    // cell into another rectangle, checked on the real grid (no corner
-    // cutting). Nonzero exactly for entrances; 0 elsewhere.
+    // By padded cell index: the legal moves (bits of Move, Grid::legal_moves)
+    // from a perimeter cell into another rectangle. Nonzero exactly for
+    // entrances; 0 elsewhere.
     std::vector<uint8_t> crossings;
     std::vector<Rect> rects;        // by id
     std::vector<int32_t> free_ids;  // unused ids, reused by later rectangles
@@ -76,13 +51,13 @@ struct Decomposition {
     // allocate. repair covers every free, unassigned cell inside the box
     // with new rectangles, merges (if enabled) and refreshes the retained
     // flags in and one cell around everything it changed.
-    void prepare_repair(Box box, CoverScratch &scratch);
+    void prepare_repair(Rect box, CoverScratch &scratch);
     void remove_rect(const Grid &grid, int32_t id) noexcept;
-    void repair(const Grid &grid, Box box, CoverScratch &scratch) noexcept;
+    void repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
 
     // Recomputes the crossings and the retained flag of every cell in the
     // box (clipped to the map), keeping retained_count right.
-    void refresh_retained(const Grid &grid, Box box) noexcept;
+    void refresh_retained(const Grid &grid, Rect box) noexcept;
 
     bool is_retained(int32_t x, int32_t y) const { return retained_rows.get(y, x); }
     void set_retained(int32_t x, int32_t y, bool on) {
@@ -95,8 +70,8 @@ struct Decomposition {
 private:
     int32_t new_rect(const Grid &grid, Rect r) noexcept;
     uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
-    void cover(const Grid &grid, Box box, CoverScratch &scratch) noexcept;
-    Box merge(const Grid &grid, Box box, std::vector<int32_t> &ids) noexcept;
+    void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
+    Rect merge(const Grid &grid, Rect box, std::vector<int32_t> &ids) noexcept;
 };
 
 } // namespace rsr

@@ -1,14 +1,42 @@
 // SPDX-License-Identifier: MIT
-// The raw grid: blocked bytes in a padded, row-major array.
+// The raw grid: blocked bytes in a padded, row-major array, its
+// neighbourhood, and the moves that are legal on it.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "geometry.hpp"
+
 namespace rsr {
 
 constexpr double kSqrt2 = 1.4142135623730951;
+
+// The eight grid moves, as bits of a move mask. Straight moves first: on
+// 4-connected maps only bits 0-3 are ever set.
+enum Move { kNorth, kSouth, kWest, kEast, kNorthWest, kNorthEast, kSouthWest, kSouthEast };
+constexpr int32_t kMoveDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+constexpr int32_t kMoveDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+constexpr double kMoveCost[8] = {1.0, 1.0, 1.0, 1.0, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
+
+// The move to the neighbour at offset (dx, dy), each in -1..1, by
+// [dy + 1][dx + 1]; the centre (no move) maps to bit 8, which no mask has.
+constexpr int kMoveOf[3][3] = {{kNorthWest, kNorth, kNorthEast},
+                               {kWest, 8, kEast},
+                               {kSouthWest, kSouth, kSouthEast}};
+
+// Exact distance between two cells on an empty grid: octile on 8-connected
+// maps, Manhattan on 4-connected ones. Also the A* heuristic. (A free
+// function of `eight` so that searches templated on the neighbourhood fold
+// it away; Grid::distance is the same for a given grid.)
+inline double grid_distance(int32_t dx, int32_t dy, bool eight) {
+    if (dx < 0) dx = -dx;
+    if (dy < 0) dy = -dy;
+    if (!eight) return double(dx + dy);
+    int32_t lo = dx < dy ? dx : dy;
+    return double(dx + dy) + (kSqrt2 - 2.0) * double(lo);
+}
 
 // The grid carries a one-cell blocked border so that every neighbour of a
 // map cell is an array element: searches never test bounds.
@@ -17,6 +45,8 @@ struct Grid {
     int32_t width = 0;
     int32_t height = 0;
     int32_t stride = 0; // width + 2
+    // 8-connected (diagonal moves allowed, no corner cutting) or 4-connected.
+    bool eight = true;
     std::vector<uint8_t> blocked;
 
     Grid() = default;
@@ -33,16 +63,42 @@ struct Grid {
     }
     bool free_at(int32_t x, int32_t y) const { return !blocked[index(x, y)]; }
     size_t cells() const { return blocked.size(); }
+    Rect bounds() const { return Rect{0, 0, width - 1, height - 1}; }
+    // The part of box that lies on the map.
+    Rect clip(const Rect &box) const { return intersection(box, bounds()); }
+    // Index offset of a move.
+    int32_t offset(int move) const { return kMoveDy[move] * stride + kMoveDx[move]; }
+    double distance(int32_t dx, int32_t dy) const { return grid_distance(dx, dy, eight); }
+    uint64_t count_free() const;
+
+    // The legal moves (bits of Move) from cell c: a straight move onto a
+    // free cell; on 8-connected maps also a diagonal onto a free cell whose
+    // two orthogonal neighbours on the way are free (no corner cutting).
+    // The neighbourhood is a template argument so hot loops fold it away.
+    template <bool kEight>
+    uint32_t legal_moves(uint32_t c) const {
+        const uint8_t *b = blocked.data();
+        const uint32_t s = uint32_t(stride);
+        const bool n = !b[c - s], so = !b[c + s], w = !b[c - 1], e = !b[c + 1];
+        uint32_t moves = uint32_t(n) << kNorth | uint32_t(so) << kSouth | uint32_t(w) << kWest |
+                         uint32_t(e) << kEast;
+        if (!kEight) return moves;
+        moves |= uint32_t(n && w && !b[c - s - 1]) << kNorthWest |
+                 uint32_t(n && e && !b[c - s + 1]) << kNorthEast |
+                 uint32_t(so && w && !b[c + s - 1]) << kSouthWest |
+                 uint32_t(so && e && !b[c + s + 1]) << kSouthEast;
+        return moves;
+    }
+    uint32_t legal_moves(uint32_t c) const {
+        return eight ? legal_moves<true>(c) : legal_moves<false>(c);
+    }
 };
 
-// Exact distance between two cells on an empty grid: octile on 8-connected
-// maps, Manhattan on 4-connected ones. Also the A* heuristic.
-inline double grid_distance(int32_t dx, int32_t dy, bool eight) {
-    if (dx < 0) dx = -dx;
-    if (dy < 0) dy = -dy;
-    if (!eight) return double(dx + dy);
-    int32_t lo = dx < dy ? dx : dy;
-    return double(dx + dy) + (kSqrt2 - 2.0) * double(lo);
+inline uint64_t Grid::count_free() const {
+    uint64_t n = 0;
+    for (int32_t y = 0; y < height; ++y)
+        for (int32_t x = 0; x < width; ++x) n += free_at(x, y);
+    return n;
 }
 
 } // namespace rsr

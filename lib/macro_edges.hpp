@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The macro edges E(m) of a cell inside its rectangle, generated on the fly
 // from the rectangle's bounds and the retained flags (nothing is stored per
-// edge). See ../shared/design/rsr-algorithm.md, section 3: E(m) is every
-// retained cell of the rectangle not dominated through another retained cell
-// from which the rest of the way is a primary edge. This generator yields a
-// superset of E(m) (supersets are safe; a missing edge is not); the tests
-// check it against E(m) computed from the definition.
+// edge). doc/design.md, "The reduced graph", defines E(m) (every retained
+// cell of the rectangle not dominated through another retained cell from
+// which the rest of the way is a primary edge) and derives the closed forms
+// used here. This generator yields a superset of E(m) (supersets are safe; a
+// missing edge is not); tests/internal/test-macro-edges.cpp checks it
+// against E(m) computed from the definition.
 #pragma once
 
 #include <cstdint>
@@ -25,11 +26,13 @@ enum Side { kTop = 0, kBottom = 1, kLeft = 2, kRight = 3 };
 // only its two corners, emitted whenever retained (a superset again).
 //
 // Only the candidates inside `keep` (a box within r) are emitted: the
-// search's directional pruning of entrances (rsr_search.cpp) cuts whole
-// half-planes, and clipping the scans skips them at no cost.
+// search's directional pruning (rsr_search.cpp, P2 and P7) cuts whole
+// half-planes, and clipping the scans skips them at no cost. The
+// neighbourhood is the one the decomposition was built for.
 template <class Emit>
-void for_each_macro_edge(const Decomposition &dec, const Rect &r, const Box &keep, int32_t mx,
-                         int32_t my, bool eight, bool primary_only, Emit &&emit) {
+void for_each_macro_edge(const Decomposition &dec, const Rect &r, const Rect &keep, int32_t mx,
+                         int32_t my, bool primary_only, Emit &&emit) {
+    const bool eight = dec.eight;
     const int32_t w = r.width(), h = r.height();
     if (w == 1 || h == 1) {
         // A line: everything beyond the next retained cell each way is
@@ -137,9 +140,9 @@ void for_each_macro_edge(const Decomposition &dec, const Rect &r, const Box &kee
 }
 
 template <class Emit>
-void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, int32_t my, bool eight,
+void for_each_macro_edge(const Decomposition &dec, const Rect &r, int32_t mx, int32_t my,
                          bool primary_only, Emit &&emit) {
-    for_each_macro_edge(dec, r, Box{r.x0, r.y0, r.x1, r.y1}, mx, my, eight, primary_only, emit);
+    for_each_macro_edge(dec, r, r, mx, my, primary_only, emit);
 }
 
 } // namespace rsr

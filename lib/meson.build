@@ -1,12 +1,16 @@
 rsr_sources = files(
   'api.cpp',
+  'astar.cpp',
   'batch.cpp',
   'decomposition.cpp',
   'error.cpp',
+  'find_path.cpp',
+  'map.cpp',
+  'open_list.cpp',
   'parse.cpp',
+  'path.cpp',
   'rsr_search.cpp',
-  'search.cpp',
-  'update.cpp',
+  'scratch.cpp',
 )
 rsr_sym = files('librsr.sym')
 rsr_sym_path = meson.current_source_dir() / 'librsr.sym'

@@ -47,7 +47,7 @@ void check_invariants(const rsr_map *map, const char *what) {
                           x, y, int(g.free_at(x, y)), id);
         }
     rsr::Decomposition fresh = d;
-    fresh.refresh_retained(g, rsr::Box{0, 0, g.width - 1, g.height - 1});
+    fresh.refresh_retained(g, g.bounds());
     RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
                   what, (unsigned long long)d.retained_count, (unsigned long long)fresh.retained_count);
     for (int32_t y = 0; y < g.height; ++y)

@@ -111,13 +111,14 @@ void check_rectangles(bool eight, int rounds) {
         int density = (seed >> 16) % 4u == 0 ? 100 : int((seed >> 16) % 70u);
         Fixture f;
         make(f, w, h, density, seed);
+        f.grid.eight = f.dec.eight = eight;
         for (int my = f.r.y0; my <= f.r.y1; ++my)
             for (int mx = f.r.x0; mx <= f.r.x1; ++mx) {
                 Cell m{mx, my};
                 std::set<Cell> want = definition(f, m, eight);
                 std::set<Cell> got;
                 rsr::for_each_macro_edge(
-                    f.dec, f.r, mx, my, eight, false, [&](int32_t x, int32_t y, bool primary) {
+                    f.dec, f.r, mx, my, false, [&](int32_t x, int32_t y, bool primary) {
                         Cell n{x, y};
                         RSR_REQUIRE(f.dec.is_retained(x, y),
                                       "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
@@ -131,7 +132,7 @@ void check_rectangles(bool eight, int rounds) {
                     });
                 // primary_only: every primary member of E(m) still comes.
                 std::set<Cell> got_primary;
-                rsr::for_each_macro_edge(f.dec, f.r, mx, my, eight, true,
+                rsr::for_each_macro_edge(f.dec, f.r, mx, my, true,
                                          [&](int32_t x, int32_t y, bool primary) {
                                              RSR_REQUIRE(primary, "primary_only emitted a secondary edge");
                                              got_primary.insert(Cell{x, y});
@@ -146,7 +147,7 @@ void check_rectangles(bool eight, int rounds) {
                 for (int k = 0; k < 4; ++k) {
                     seed = seed * 1103515245u + 12345u;
                     const unsigned cut = seed >> 16;
-                    rsr::Box keep{f.r.x0, f.r.y0, f.r.x1, f.r.y1};
+                    rsr::Rect keep = f.r;
                     if (cut & 1u) keep.x0 = mx;
                     if (cut & 2u) keep.x1 = mx;
                     if (cut & 4u) keep.y0 = my;
@@ -156,11 +157,11 @@ void check_rectangles(bool eight, int rounds) {
                     };
                     for (bool primary_only : {false, true}) {
                         std::multiset<Cell> full, clipped;
-                        rsr::for_each_macro_edge(f.dec, f.r, mx, my, eight, primary_only,
+                        rsr::for_each_macro_edge(f.dec, f.r, mx, my, primary_only,
                                                  [&](int32_t x, int32_t y, bool) {
                                                      if (inside(Cell{x, y})) full.insert(Cell{x, y});
                                                  });
-                        rsr::for_each_macro_edge(f.dec, f.r, keep, mx, my, eight, primary_only,
+                        rsr::for_each_macro_edge(f.dec, f.r, keep, mx, my, primary_only,
                                                  [&](int32_t x, int32_t y, bool) {
                                                      clipped.insert(Cell{x, y});
                                                  });

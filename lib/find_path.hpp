@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// One query, from its arguments to its answer: the one place that checks a
+// query against its map and picks the search that answers it. The C entry
+// points and the batch workers all come through here.
+#pragma once
+
+#include <cstdint>
+
+#include "map.hpp"
+#include "rsr.h"
+#include "scratch.hpp"
+
+struct rsr_path {
+    rsr::SearchScratch scratch;
+    rsr::SearchResult result;
+};
+
+namespace rsr {
+
+struct Query {
+    int32_t sx, sy, gx, gy;
+    int algorithm; // an rsr_algorithm value, not yet checked
+};
+
+// Answers q on map into result, using scratch. On success result holds the
+// path; on RSR_ERR_NO_PATH it is empty but keeps the search's counters;
+// on any other failure it is cleared. The status's message is in
+// rsr_last_error(). Never throws.
+rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
+                     SearchResult &result) noexcept;
+
+} // namespace rsr

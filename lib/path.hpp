@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// From a finished search's parent links to the cells of the path.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grid.hpp"
+#include "scratch.hpp"
+
+namespace rsr {
+
+// Appends the cells of a straight-line-optimal walk from a to b that stays
+// inside their bounding box (diagonal steps first on 8-connected maps),
+// excluding a, including b. Legal whenever the box is free, as inside one
+// rectangle of the decomposition.
+void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point> &points);
+
+// Fills result.points and result.cost from the parent links of a finished
+// search, unpacking each link (a grid move or a macro edge inside one
+// rectangle) into grid steps.
+void build_path(const Grid &grid, uint32_t start, uint32_t goal, const SearchScratch &scratch,
+                SearchResult &result);
+
+// The answer when start and goal share an empty rectangle (or are one
+// cell): the straight-line-optimal walk, no search.
+void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result);
+
+} // namespace rsr
