@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "grid.hpp"
 #include "path.hpp"
@@ -11,11 +12,16 @@
 
 namespace rsr {
 
-namespace detail {
-
+// Pops the best open cell, stops at the goal (filling result), and
+// otherwise calls expand(u, ux, uy, g, relax), which generates successors
+// through relax(v, vx, vy, g_v). The heuristic is computed only for a move
+// that improves on what is known: most do not. On 4-connected maps (integer
+// f) the open list is the bucket queue; max_step bounds any one edge's cost
+// there. kEight is grid.eight (see by_neighbourhood). Returns RSR_OK or
+// RSR_ERR_NO_PATH.
 template <bool kEight, class Expand>
-rsr_status best_first(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                      SearchScratch &scratch, SearchResult &result, Expand &expand) {
+rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
+                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
     // 4-connected costs and heuristics are integers: the bucket queue.
     constexpr bool kIntegerF = !kEight;
     scratch.begin(grid.cells());
@@ -49,22 +55,12 @@ rsr_status best_first(const Grid &grid, uint32_t start, uint32_t goal, int64_t m
     return status;
 }
 
-} // namespace detail
-
-// Pops the best open cell, stops at the goal (filling result), and
-// otherwise calls expand(u, ux, uy, g, relax), which generates successors
-// through relax(v, vx, vy, g_v). The heuristic is computed only for a move
-// that improves on what is known: most do not. On 4-connected maps (integer
-// f) the open list is the bucket queue; max_step bounds any one edge's cost
-// there. The expansion is instantiated per neighbourhood, so
-// grid_distance(.., kEight) inside it folds. Returns RSR_OK or
-// RSR_ERR_NO_PATH.
-template <class Expand>
-rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
-    return grid.eight ? detail::best_first<true>(grid, start, goal, 0, scratch, result, expand)
-                      : detail::best_first<false>(grid, start, goal, max_step, scratch, result,
-                                                  expand);
+// Calls f(std::true_type{}) on 8-connected grids, f(std::false_type{}) on
+// 4-connected ones: a search instantiates its expansion per neighbourhood,
+// so the neighbourhood's tests fold away in the inner loops.
+template <class F>
+decltype(auto) by_neighbourhood(const Grid &grid, F &&f) {
+    return grid.eight ? f(std::true_type{}) : f(std::false_type{});
 }
 
 } // namespace rsr

@@ -71,22 +71,32 @@ struct Grid {
     double distance(int32_t dx, int32_t dy) const { return grid_distance(dx, dy, eight); }
     uint64_t count_free() const;
 
-    // The legal moves (bits of Move) from cell c: a straight move onto a
+    // Calls f(move) for each legal move from cell c: a straight move onto a
     // free cell; on 8-connected maps also a diagonal onto a free cell whose
     // two orthogonal neighbours on the way are free (no corner cutting).
-    // The neighbourhood is a template argument so hot loops fold it away.
-    template <bool kEight>
-    uint32_t legal_moves(uint32_t c) const {
+    // This is the one statement of that rule. The neighbourhood is a
+    // template argument, and f is inlined with a constant move, so a
+    // search's inner loop becomes one test per move.
+    template <bool kEight, class F>
+    void for_each_legal_move(uint32_t c, F &&f) const {
         const uint8_t *b = blocked.data();
         const uint32_t s = uint32_t(stride);
         const bool n = !b[c - s], so = !b[c + s], w = !b[c - 1], e = !b[c + 1];
-        uint32_t moves = uint32_t(n) << kNorth | uint32_t(so) << kSouth | uint32_t(w) << kWest |
-                         uint32_t(e) << kEast;
-        if (!kEight) return moves;
-        moves |= uint32_t(n && w && !b[c - s - 1]) << kNorthWest |
-                 uint32_t(n && e && !b[c - s + 1]) << kNorthEast |
-                 uint32_t(so && w && !b[c + s - 1]) << kSouthWest |
-                 uint32_t(so && e && !b[c + s + 1]) << kSouthEast;
+        if (n) f(kNorth);
+        if (so) f(kSouth);
+        if (w) f(kWest);
+        if (e) f(kEast);
+        if (!kEight) return;
+        if (n && w && !b[c - s - 1]) f(kNorthWest);
+        if (n && e && !b[c - s + 1]) f(kNorthEast);
+        if (so && w && !b[c + s - 1]) f(kSouthWest);
+        if (so && e && !b[c + s + 1]) f(kSouthEast);
+    }
+    // The same moves as a mask (bits of Move).
+    template <bool kEight>
+    uint32_t legal_moves(uint32_t c) const {
+        uint32_t moves = 0;
+        for_each_legal_move<kEight>(c, [&](int m) { moves |= 1u << m; });
         return moves;
     }
     uint32_t legal_moves(uint32_t c) const {

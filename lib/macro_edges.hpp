@@ -101,7 +101,7 @@ void for_each_macro_edge(const Decomposition &dec, const Rect &r, const Rect &ke
             first_from(-1, 1);
             continue;
         }
-        // The side of m orthogonal to s, if any: (b) in the design note.
+        // The side of m orthogonal to s, if any: closed form (b) in doc/design.md.
         int orth = -1;
         if (horizontal) orth = on[kLeft] ? kLeft : on[kRight] ? kRight : -1;
         else orth = on[kTop] ? kTop : on[kBottom] ? kBottom : -1;

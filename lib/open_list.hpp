@@ -80,4 +80,29 @@ private:
     size_t count_ = 0;
 };
 
+// Inline: every relaxation pushes, and a call per push costs what the
+// push itself does (measured: 15% more instructions for A*).
+inline void OpenList::sift_up(NodeRecord *nodes, size_t i, Entry e) {
+    while (i > 0) {
+        const size_t parent = (i - 1) / 4;
+        if (!before(e, heap_[parent])) break;
+        heap_[i] = heap_[parent];
+        nodes[heap_[i].cell].heap_pos = uint32_t(i);
+        i = parent;
+    }
+    heap_[i] = e;
+    nodes[e.cell].heap_pos = uint32_t(i);
+}
+
+inline void OpenList::push(NodeRecord *nodes, bool was_open, double f, double g, uint32_t cell) {
+    const Entry e{f, float(g), cell};
+    if (was_open) {
+        // A lower g means a lower f (h is fixed): the entry can only rise.
+        sift_up(nodes, nodes[cell].heap_pos, e);
+        return;
+    }
+    heap_.push_back(e);
+    sift_up(nodes, heap_.size() - 1, e);
+}
+
 } // namespace rsr

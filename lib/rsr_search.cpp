@@ -95,12 +95,13 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptio
     }
 
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    const bool eight = grid.eight;
     const int32_t *rect_of = dec.rect_of.data();
     // The costliest edge: a macro edge across the largest rectangle side to
     // side, or a goal edge (both within width + height of the map).
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
-    return best_first_search(
+    return by_neighbourhood(grid, [&](auto neighbourhood) {
+      constexpr bool eight = decltype(neighbourhood)::value;
+      return best_first_search<eight>(
         grid, start, goal, max_step, scratch, result,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
             const int32_t id = rect_of[u];
@@ -143,6 +144,7 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptio
                                               g + grid_distance(x - ux, y - uy, eight));
                                     });
         });
+    });
 }
 
 } // namespace rsr
