@@ -41,7 +41,7 @@ static int free_at(const uint8_t *b, int w, int h, int x, int y) {
 }
 
 /* The legality of one step, written out from the rules in
- * ../shared/design/rsr-algorithm.md section 1. Returns its cost or -1. */
+ * doc/design.md, "The model". Returns its cost or -1. */
 static double step_cost(const uint8_t *b, int w, int h, int eight, int x, int y, int dx, int dy) {
     if (dx < -1 || dx > 1 || dy < -1 || dy > 1 || (dx == 0 && dy == 0)) return -1;
     if (!free_at(b, w, h, x + dx, y + dy)) return -1;

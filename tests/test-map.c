@@ -252,7 +252,7 @@ START_TEST(parse_header_errors) {
 END_TEST
 
 START_TEST(parse_row_errors) {
-    /* The design note's example: rows start on line 5, the third is short. */
+    /* Rows start on line 5 and the third is short: the error names line 7. */
     char *t = map_text(512, 4, 4, 2, 511);
     expect_parse_error(t, "line 7: row has 511 cells, expected 512");
     free(t);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The fast macro-edge generator (lib/macro_edges.hpp) against E(m) computed
-// straight from its definition (../shared/design/rsr-algorithm.md, section
-// 3), on random rectangles with random retained cells: the generator must
+// straight from its definition (doc/design.md, "The macro edges E(m)"),
+// on random rectangles with random retained cells: the generator must
 // yield a superset of E(m), only retained cells of the rectangle other than
 // m, and the right primary flag for each; clipped to a box around m, it
 // must yield exactly its unclipped candidates inside the box.
