@@ -2,6 +2,15 @@
 # A missing interpreter (or pytest) skips its test with a message instead of
 # failing the build: a distribution builder may have neither.
 
+# The Lua bindings' view of rsr.h (declarations for the LuaJIT FFI, enum
+# names for both), generated from the header so that nothing copies it.
+lua_api = custom_target('lua-api',
+  input : ['lua/gen-cdef.py', meson.project_source_root() / 'include' / 'rsr.h'],
+  output : ['rsr_cdef.lua', 'rsr-enums.h'],
+  command : [import('python').find_installation(), '@INPUT0@', '@INPUT1@', '@OUTPUT0@', '@OUTPUT1@'],
+  build_by_default : true,
+  install : true, install_dir : [get_option('datadir') / 'lua' / '5.1', false])
+
 binding_env = environment()
 binding_env.set('RSR_LIBRARY', librsr.full_path())
 binding_env.set('RSR_MAPS_DIR', meson.project_source_root() / 'data' / 'maps')
@@ -21,8 +30,11 @@ endif
 
 luajit = find_program('luajit', required : false)
 if luajit.found()
+  luajit_env = binding_env
+  luajit_env.set('LUA_PATH', meson.current_source_dir() / 'lua' / '?.lua;'
+                 + meson.current_build_dir() / '?.lua;;')
   test('luajit', luajit, args : [meson.current_source_dir() / 'lua' / 'test_rsr.lua'],
-       env : binding_env, depends : librsr, suite : 'bindings', timeout : 300)
+       env : luajit_env, depends : [librsr, lua_api], suite : 'bindings', timeout : 300)
 else
   message('LuaJIT binding test skipped: no luajit (apt-get install luajit)')
 endif
@@ -32,7 +44,7 @@ endif
 lua54_dep = dependency('lua5.4', 'lua-5.4', required : false)
 lua54 = find_program('lua5.4', required : false)
 if lua54_dep.found()
-  lua54_module = shared_module('rsr', 'lua/rsr54.c', name_prefix : '',
+  lua54_module = shared_module('rsr', 'lua/rsr54.c', lua_api[1], name_prefix : '',
     dependencies : [lua54_dep, rsr_dep],
     install : true, install_dir : 'lib' / 'lua' / '5.4')
   if lua54.found()

@@ -15,83 +15,27 @@
 -- `status`, `name` and `message`; tostring gives "rsr: name: message").
 local ffi = require("ffi")
 
-ffi.cdef [[
-typedef enum rsr_status {
-    RSR_OK = 0, RSR_ERR_INVALID_ARGUMENT = -1, RSR_ERR_OUT_OF_MEMORY = -2,
-    RSR_ERR_OUT_OF_BOUNDS = -3, RSR_ERR_BLOCKED = -4, RSR_ERR_NO_PATH = -5,
-    RSR_ERR_PARSE = -6, RSR_ERR_IO = -7, RSR_ERR_NOT_PREPROCESSED = -8,
-    RSR_ERR_INTERNAL = -9
-} rsr_status;
-const char *rsr_status_string(rsr_status status);
-const char *rsr_last_error(void);
-const char *rsr_version(void);
-uint32_t rsr_version_number(void);
+-- The declarations and enums of rsr.h, generated from the header at build
+-- time (bindings/lua/gen-cdef.py) and installed next to this file; in a
+-- build tree it is <build>/bindings/rsr_cdef.lua. Nothing here copies rsr.h.
+local found, api = pcall(require, "rsr_cdef")
+if not found then
+  error("rsr: rsr_cdef.lua, generated when librsr is built, is not on package.path (" ..
+        tostring(api) .. ")", 2)
+end
+ffi.cdef(api.cdef)
 
-typedef struct rsr_map rsr_map;
-typedef enum rsr_neighborhood { RSR_NEIGHBORHOOD_4 = 4, RSR_NEIGHBORHOOD_8 = 8 } rsr_neighborhood;
-typedef struct rsr_point { int32_t x; int32_t y; } rsr_point;
-rsr_status rsr_map_create(int32_t width, int32_t height, const uint8_t *blocked,
-                          rsr_neighborhood nb, rsr_map **out);
-rsr_status rsr_map_load(const char *path, rsr_neighborhood nb, rsr_map **out);
-rsr_status rsr_map_parse(const char *text, size_t length, rsr_neighborhood nb, rsr_map **out);
-rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out);
-void rsr_map_destroy(rsr_map *map);
-int32_t rsr_map_width(const rsr_map *map);
-int32_t rsr_map_height(const rsr_map *map);
-rsr_neighborhood rsr_map_neighborhood(const rsr_map *map);
-int rsr_map_is_blocked(const rsr_map *map, int32_t x, int32_t y);
-
-typedef enum rsr_option {
-    RSR_OPTION_PERIMETER_REDUCTION = 1, RSR_OPTION_ONLINE_PRUNING = 2,
-    RSR_OPTION_MERGE_RECTANGLES = 3
-} rsr_option;
-rsr_status rsr_preprocess(rsr_map *map);
-int rsr_map_is_preprocessed(const rsr_map *map);
-rsr_status rsr_map_set_option(rsr_map *map, rsr_option key, int value);
-rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
-typedef enum rsr_map_stat {
-    RSR_MAP_STAT_FREE_CELLS = 1, RSR_MAP_STAT_RECTANGLES = 2, RSR_MAP_STAT_RETAINED = 3,
-    RSR_MAP_STAT_MEMORY_BYTES = 4, RSR_MAP_STAT_PREPROCESS_NS = 5,
-    RSR_MAP_STAT_RECTANGLE_SLOTS = 6
-} rsr_map_stat;
-rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *value);
-int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);
-rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y,
-                             int32_t *width, int32_t *height);
-int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y);
-
-rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked);
-rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
-                             int32_t height, const uint8_t *blocked);
-
-typedef struct rsr_path rsr_path;
-typedef enum rsr_algorithm {
-    RSR_ALGORITHM_AUTO = 0, RSR_ALGORITHM_ASTAR = 1, RSR_ALGORITHM_RSR = 2
-} rsr_algorithm;
-rsr_status rsr_path_create(rsr_path **out);
-void rsr_path_destroy(rsr_path *path);
-rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
-                         rsr_path *path);
-rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                              int32_t gy, rsr_algorithm algorithm, rsr_path *path);
-size_t rsr_path_size(const rsr_path *path);
-const rsr_point *rsr_path_points(const rsr_path *path);
-double rsr_path_cost(const rsr_path *path);
-uint64_t rsr_path_nodes_expanded(const rsr_path *path);
-uint64_t rsr_path_nodes_generated(const rsr_path *path);
-typedef struct rsr_query { int32_t sx, sy, gx, gy; } rsr_query;
-rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
-                          rsr_path *const *paths, double *costs, rsr_status *statuses,
-                          unsigned threads);
-]]
+-- Binding name -> value for one enum of rsr.h ("free_cells" -> 1).
+local function names_of(enum)
+  local out = {}
+  for _, member in ipairs(api.enums[enum]) do out[member[2]] = member[3] end
+  return out
+end
 
 local M = {}
 
 -- rsr_status numbers and the names errors carry.
-M.status = {
-  OK = 0, INVALID_ARGUMENT = -1, OUT_OF_MEMORY = -2, OUT_OF_BOUNDS = -3, BLOCKED = -4,
-  NO_PATH = -5, PARSE = -6, IO = -7, NOT_PREPROCESSED = -8, INTERNAL = -9,
-}
+M.status = names_of("rsr_status")
 local status_name = {}
 for name, number in pairs(M.status) do status_name[number] = name end
 
@@ -314,8 +258,7 @@ end
 
 function Map:is_preprocessed() return C.rsr_map_is_preprocessed(live(self)) ~= 0 end
 
-local options = {perimeter_reduction = 1, online_pruning = 2, merge_rectangles = 3}
-local stats = {free_cells = 1, rectangles = 2, retained = 3, memory_bytes = 4, preprocess_ns = 5}
+local options, stats = names_of("rsr_option"), names_of("rsr_map_stat")
 
 local function key_of(tab, name, what)
   local key = tab[name]
@@ -369,7 +312,7 @@ function Map:is_retained(x, y)
   return C.rsr_map_is_retained(live(self), coord(x, "x"), coord(y, "y")) ~= 0
 end
 
-local algorithms = {auto = 0, astar = 1, rsr = 2}
+local algorithms = names_of("rsr_algorithm")
 
 local function read_path(p)
   local n = tonumber(C.rsr_path_size(p))

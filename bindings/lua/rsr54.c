@@ -16,6 +16,11 @@
 #include <stdarg.h>
 #include <string.h>
 
+/* The enum names (status, option, statistic, algorithm), generated from
+ * rsr.h at build time by bindings/lua/gen-cdef.py: a value added to the
+ * header reaches this module with no edit here. */
+#include "rsr-enums.h"
+
 #define MAP_META "rsr.Map"
 #define ERROR_META "rsr.Error"
 
@@ -24,12 +29,10 @@ typedef struct lmap {
     rsr_path *scratch; /* created by the first find_path */
 } lmap;
 
-static const char *const status_names[] = {
-    "OK",      "INVALID_ARGUMENT", "OUT_OF_MEMORY", "OUT_OF_BOUNDS",    "BLOCKED",
-    "NO_PATH", "PARSE",            "IO",            "NOT_PREPROCESSED", "INTERNAL"};
-
 static const char *status_name(int status) {
-    return status <= 0 && status >= -9 ? status_names[-status] : "UNKNOWN";
+    for (const rsr_lua_name *n = rsr_status_names; n->name; ++n)
+        if (n->value == status) return n->name;
+    return "UNKNOWN";
 }
 
 /* Pushes an error object for @status with @message. */
@@ -316,19 +319,13 @@ static int m_is_preprocessed(lua_State *L) {
     return 1;
 }
 
-static const char *const option_names[] = {"perimeter_reduction", "online_pruning",
-                                           "merge_rectangles", NULL};
-static const char *const stat_names[] = {"free_cells", "rectangles", "retained", "memory_bytes",
-                                         "preprocess_ns", NULL};
-static const char *const algorithm_names[] = {"auto", "astar", "rsr", NULL};
-
-/* Index + 1 of the name at @idx in @names, @dflt when absent (not
+/* The enum value named at @idx in @names, @dflt when absent (not
  * luaL_checkoption: its errors are plain strings, not error objects). */
-static int name_arg(lua_State *L, int idx, const char *const *names, const char *what, const char *dflt) {
+static int name_arg(lua_State *L, int idx, const rsr_lua_name *names, const char *what, const char *dflt) {
     const char *name = lua_isnoneornil(L, idx) ? dflt
                        : lua_type(L, idx) == LUA_TSTRING ? lua_tostring(L, idx) : NULL;
-    for (int i = 0; name && names[i]; ++i)
-        if (!strcmp(names[i], name)) return i + 1;
+    for (int i = 0; name && names[i].name; ++i)
+        if (!strcmp(names[i].name, name)) return names[i].value;
     return raisef(L, RSR_ERR_INVALID_ARGUMENT, "unknown %s %s", what,
                   name ? name : luaL_typename(L, idx));
 }
@@ -336,14 +333,14 @@ static int name_arg(lua_State *L, int idx, const char *const *names, const char 
 static int m_get_option(lua_State *L) {
     const rsr_map *map = check_map(L, 1)->map;
     int value = 0;
-    check(L, rsr_map_get_option(map, (rsr_option)name_arg(L, 2, option_names, "option", NULL), &value));
+    check(L, rsr_map_get_option(map, (rsr_option)name_arg(L, 2, rsr_option_names, "option", NULL), &value));
     lua_pushboolean(L, value);
     return 1;
 }
 
 static int m_set_option(lua_State *L) {
     rsr_map *map = check_map(L, 1)->map;
-    const rsr_option key = (rsr_option)name_arg(L, 2, option_names, "option", NULL);
+    const rsr_option key = (rsr_option)name_arg(L, 2, rsr_option_names, "option", NULL);
     if (lua_type(L, 3) != LUA_TBOOLEAN)
         raisef(L, RSR_ERR_INVALID_ARGUMENT, "option value must be true or false, not %s",
                luaL_typename(L, 3));
@@ -359,16 +356,16 @@ static void push_stat(lua_State *L, const rsr_map *map, int key) {
 
 static int m_stat(lua_State *L) {
     const rsr_map *map = check_map(L, 1)->map;
-    push_stat(L, map, name_arg(L, 2, stat_names, "statistic", NULL));
+    push_stat(L, map, name_arg(L, 2, rsr_map_stat_names, "statistic", NULL));
     return 1;
 }
 
 static int m_stats(lua_State *L) {
     const rsr_map *map = check_map(L, 1)->map;
     lua_newtable(L);
-    for (int i = 0; stat_names[i]; ++i) {
-        push_stat(L, map, i + 1);
-        lua_setfield(L, -2, stat_names[i]);
+    for (int i = 0; rsr_map_stat_names[i].name; ++i) {
+        push_stat(L, map, rsr_map_stat_names[i].value);
+        lua_setfield(L, -2, rsr_map_stat_names[i].name);
     }
     return 1;
 }
@@ -419,7 +416,7 @@ static int m_find_path(lua_State *L) {
     lmap *m = check_map(L, 1);
     const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
     const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
-    const rsr_algorithm alg = (rsr_algorithm)(name_arg(L, 6, algorithm_names, "algorithm", "auto") - 1);
+    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
     if (!m->scratch) check(L, rsr_path_create(&m->scratch));
     check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
     push_path(L, m->scratch);
@@ -525,10 +522,10 @@ int luaopen_rsr(lua_State *L) {
     luaL_newlib(L, module_functions);
     lua_rotate(L, -2, 1); /* module below the methods table */
     lua_setfield(L, -2, "Map");
-    lua_createtable(L, 0, 10);
-    for (int s = 0; s >= -9; --s) {
-        lua_pushinteger(L, s);
-        lua_setfield(L, -2, status_names[-s]);
+    lua_newtable(L);
+    for (const rsr_lua_name *n = rsr_status_names; n->name; ++n) {
+        lua_pushinteger(L, n->value);
+        lua_setfield(L, -2, n->name);
     }
     lua_setfield(L, -2, "status");
     return 1;

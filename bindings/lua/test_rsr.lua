@@ -345,22 +345,73 @@ test("collected maps are freed", function()
   collectgarbage()
 end)
 
-test("the FFI cdef declares every function of rsr.h", function()
-  local header = os.getenv("RSR_HEADER") or (here .. "/../../include/rsr.h")
-  local hf, lf = io.open(header), io.open(here .. "/rsr.lua")
-  if not jit or not hf or not lf then return print("  (LuaJIT, rsr.h and rsr.lua needed)") end
-  local function names(text)
-    local out = {}
-    text = text:gsub("/%*.-%*/", "")  -- names in comments do not count
-    for name in text:gmatch("(rsr_[%w_]+)%s*%(") do out[name] = true end
-    return out
+-- rsr.h read here independently of bindings/lua/gen-cdef.py: its function
+-- names and its enums, member by member, with their values.
+local function read_header()
+  local path = os.getenv("RSR_HEADER") or (here .. "/../../include/rsr.h")
+  local f = io.open(path)
+  if not f then return nil end
+  local text = f:read("a"):gsub("/%*.-%*/", ""):gsub("//[^\n]*", "")
+  f:close()
+  local functions, enums = {}, {}
+  for name in text:gmatch("(rsr_[%w_]+)%s*%(") do functions[name] = true end
+  for body, name in text:gmatch("typedef%s+enum%s+[%w_]+%s*(%b{})%s*([%w_]+)%s*;") do
+    local members, value = {}, -1
+    for item in body:sub(2, -2):gmatch("[^,]+") do
+      local member, expr = item:match("^%s*([%w_]+)%s*=?%s*(%-?%d*)%s*$")
+      if member then
+        value = expr ~= "" and tonumber(expr) or value + 1
+        members[#members + 1] = {member, value}
+      end
+    end
+    enums[name] = members
   end
-  local declared = names(hf:read("a"))
-  local cdef = names(lf:read("a"):match("ffi%.cdef%s*%[%[(.-)%]%]"))
-  hf:close()
-  lf:close()
-  for name in pairs(declared) do check(cdef[name], name .. " is missing from the cdef") end
-  for name in pairs(cdef) do check(declared[name], name .. " is in the cdef but not in rsr.h") end
+  return functions, enums
+end
+
+test("every enum value of rsr.h reaches the binding by name", function()
+  local _, enums = read_header()
+  if not enums then return print("  (rsr.h not found: set RSR_HEADER)") end
+  local m = rsr.new(4, 4):preprocess()
+  local function key(member, prefix) return member:sub(#prefix + 1):lower() end
+  local count = 0
+  for _, e in ipairs(enums.rsr_status) do
+    local name = e[1]:gsub("^RSR_ERR_", ""):gsub("^RSR_", "")
+    check(rsr.status[name] == e[2], "rsr.status." .. name .. " is not " .. e[2])
+    count = count + 1
+  end
+  local n = 0
+  for _ in pairs(rsr.status) do n = n + 1 end
+  check(n == count, "rsr.status has names rsr.h does not")
+  local stats = m:stats()
+  for _, e in ipairs(enums.rsr_map_stat) do
+    local name = key(e[1], "RSR_MAP_STAT_")
+    check(stats[name] ~= nil, "m:stats() lacks " .. name)
+    check(m:stat(name) == stats[name] or name == "preprocess_ns", "m:stat(" .. name .. ")")
+  end
+  for _, e in ipairs(enums.rsr_option) do
+    local name = key(e[1], "RSR_OPTION_")
+    check(type(m:get_option(name)) == "boolean", "m:get_option(" .. name .. ")")
+  end
+  for _, e in ipairs(enums.rsr_algorithm) do
+    local name = key(e[1], "RSR_ALGORITHM_")
+    check(m:find_path(0, 0, 3, 3, name).cost > 0, "find_path with " .. name)
+  end
+  m:close()
+end)
+
+test("the FFI declarations are rsr.h's, function by function (LuaJIT)", function()
+  if not jit then return print("  (the C module compiles against rsr.h itself)") end
+  local functions = read_header()
+  if not functions then return print("  (rsr.h not found: set RSR_HEADER)") end
+  local declared = {}
+  for name in require("rsr_cdef").cdef:gmatch("(rsr_[%w_]+)%s*%(") do declared[name] = true end
+  local C = rsr.load_library()
+  for name in pairs(functions) do
+    check(declared[name], name .. " is missing from the generated cdef")
+    check(pcall(function() return C[name] end), name .. " is not exported by the library")
+  end
+  for name in pairs(declared) do check(functions[name], name .. " is declared but not in rsr.h") end
 end)
 
 test("to-be-closed maps free at the end of their scope (Lua 5.4)", function()
