@@ -25,6 +25,7 @@ inc = include_directories('include', '.')
 
 subdir('lib')
 subdir('tools')
+subdir('bench')
 subdir('examples')
 subdir('fuzz')
 if get_option('tests').allowed()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // rsr path: one query on one map, printed with its statistics and cells.
 #include <cstdio>
+#include <vector>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -10,63 +11,85 @@ namespace tools {
 namespace {
 
 const char kPathHelp[] =
-    "usage: rsr path MAP SX SY GX GY [--4] [--astar] [--no-pr] [--no-op]\n"
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar] [--no-pr] [--no-op] [--repeat N]\n"
     "\n"
     "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
     "(x is the column, y the row, (0, 0) the top-left cell) and prints its cost,\n"
-    "its length in cells, the nodes expanded, then one \"x y\" line per cell.\n"
+    "its length in cells, the nodes expanded, the search time (wall clock) and\n"
+    "what that time is, then one \"x y\" line per cell.\n"
     "\n"
-    "  --4      4-connected moves only (default: 8-connected, no corner cutting)\n"
-    "  --astar  plain A* on the grid instead of RSR\n"
-    "  --no-pr  RSR without perimeter reduction\n"
-    "  --no-op  RSR without online pruning\n"
+    "  --4         4-connected moves only (default: 8-connected, no corner cutting)\n"
+    "  --astar     plain A* on the grid instead of RSR\n"
+    "  --no-pr     RSR without perimeter reduction\n"
+    "  --no-op     RSR without online pruning\n"
+    "  --repeat N  time the query N more times after the first and print their\n"
+    "              median: the first query of a process is cold (it allocates the\n"
+    "              search's memory and faults its pages in), the repeats are warm\n"
+    "              (default 0: the first query's time)\n"
     "\n"
     "Exit status: 0 path found, 1 no path, 2 usage or input error.\n";
 
 } // namespace
 
 int cmd_path(int argc, char **argv) {
-    const Args args(argc, argv, {});
+    const Args args(argc, argv, {"--repeat"});
     if (args.has("--help")) {
         std::fputs(kPathHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--no-pr", "--no-op"});
-    if (!bad.empty()) return fail("path", "unknown option " + bad + " (see rsr path --help)");
+    const std::string bad = args.unknown({"--4", "--astar", "--no-pr", "--no-op", "--repeat"});
+    if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();
-    if (pos.size() != 5) return fail("path", "expected MAP SX SY GX GY (see rsr path --help)");
+    if (pos.size() != 5) return fail("rsr path", "expected MAP SX SY GX GY (see rsr path --help)");
     int32_t c[4];
     for (int i = 0; i < 4; ++i)
         if (!parse_int(pos[size_t(i) + 1], c[i]))
-            return fail("path", "'" + pos[size_t(i) + 1] + "' is not a coordinate");
+            return fail("rsr path", "'" + pos[size_t(i) + 1] + "' is not a coordinate");
+    bool ok = true;
+    const long repeat = args.get_long("--repeat", 0, ok);
+    if (!ok || repeat > 1000000)
+        return fail("rsr path", "--repeat needs an integer from 0 to 1000000");
 
     const bool astar = args.has("--astar");
     rsr_map *map = nullptr;
     rsr_path *path = nullptr;
     int rc = kExitOk;
     const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
-    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("path", "cannot load map", true);
+    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("rsr path", "cannot load map", true);
     if (!astar && (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
                    rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, !args.has("--no-op")) ||
                    rsr_preprocess(map))) {
-        rc = fail("path", "cannot preprocess the map", true);
+        rc = fail("rsr path", "cannot preprocess the map", true);
     } else if (rsr_path_create(&path) != RSR_OK) {
-        rc = fail("path", "cannot create a path", true);
+        rc = fail("rsr path", "cannot create a path", true);
     } else {
-        const uint64_t t0 = now_ns();
-        const rsr_status st = rsr_find_path_with(map, c[0], c[1], c[2], c[3],
-                                                 astar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR, path);
-        const double us = double(now_ns() - t0) / 1e3;
+        const rsr_algorithm alg = astar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
+        // The first query doubles as the warm-up of the repeats.
+        uint64_t t0 = now_ns();
+        const rsr_status st = rsr_find_path_with(map, c[0], c[1], c[2], c[3], alg, path);
+        double us = double(now_ns() - t0) / 1e3;
+        std::vector<double> warm;
+        for (long i = 0; st == RSR_OK && i < repeat; ++i) {
+            t0 = now_ns();
+            rsr_find_path_with(map, c[0], c[1], c[2], c[3], alg, path);
+            warm.push_back(double(now_ns() - t0) / 1e3);
+        }
+        if (!warm.empty()) us = median(warm);
         if (st == RSR_ERR_NO_PATH) {
             std::printf("no path\nexpanded %llu\n",
                         (unsigned long long)rsr_path_nodes_expanded(path));
             rc = kExitMismatch;
         } else if (st != RSR_OK) {
-            rc = fail("path", "query failed", true);
+            rc = fail("rsr path", "query failed", true);
         } else {
-            std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\npath\n",
+            std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\n",
                         astar ? "A*" : "RSR", rsr_path_cost(path), rsr_path_size(path),
                         (unsigned long long)rsr_path_nodes_expanded(path), us);
+            if (warm.empty())
+                std::printf("timed the first query (cold: it allocates the search's memory)\n");
+            else
+                std::printf("timed median of %zu warm queries after the first\n", warm.size());
+            std::printf("path\n");
             const rsr_point *p = rsr_path_points(path);
             for (size_t i = 0; i < rsr_path_size(path); ++i) std::printf("%d %d\n", p[i].x, p[i].y);
         }

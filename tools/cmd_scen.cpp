@@ -82,18 +82,18 @@ int cmd_scen(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad = args.unknown({"--4", "--astar", "--maps", "--every"});
-    if (!bad.empty()) return fail("scen", "unknown option " + bad + " (see rsr scen --help)");
-    if (args.positional().empty()) return fail("scen", "no scenario file (see rsr scen --help)");
+    if (!bad.empty()) return fail("rsr scen", "unknown option " + bad + " (see rsr scen --help)");
+    if (args.positional().empty()) return fail("rsr scen", "no scenario file (see rsr scen --help)");
     bool ok = true;
     const long every = args.get_long("--every", 1, ok);
-    if (!ok || every < 1) return fail("scen", "--every needs a positive integer");
+    if (!ok || every < 1) return fail("rsr scen", "--every needs a positive integer");
     const bool eight = !args.has("--4"), astar = args.has("--astar");
     const rsr_neighborhood nb = eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
 
     rsr_path *path = nullptr, *check = nullptr;
     if (rsr_path_create(&path) != RSR_OK || rsr_path_create(&check) != RSR_OK) {
         rsr_path_destroy(path);
-        return fail("scen", "cannot create a path", true);
+        return fail("rsr scen", "cannot create a path", true);
     }
     std::printf("%-28s %7s %10s %10s %10s %7s\n", "map", "queries", "prep_ms", "avg_us", "max_us",
                 "wrong");
@@ -102,20 +102,20 @@ int cmd_scen(int argc, char **argv) {
         std::vector<MapQueries> maps;
         std::string error;
         if (!read_scenarios(file, int(every), maps, error)) {
-            rc = fail("scen", error);
+            rc = fail("rsr scen", error);
             break;
         }
         for (const MapQueries &mq : maps) {
             const std::string map_path = resolve_map(file, mq.map, args.get("--maps", ""));
             rsr_map *map = nullptr;
             if (rsr_map_load(map_path.c_str(), nb, &map) != RSR_OK) {
-                rc = fail("scen", "cannot load map", true); // the error names the file
+                rc = fail("rsr scen", "cannot load map", true); // the error names the file
                 break;
             }
             const uint64_t t0 = now_ns();
             if (!astar && rsr_preprocess(map) != RSR_OK) {
                 rsr_map_destroy(map);
-                rc = fail("scen", "cannot preprocess " + map_path, true);
+                rc = fail("rsr scen", "cannot preprocess " + map_path, true);
                 break;
             }
             const double prep_ms = double(now_ns() - t0) / 1e6;

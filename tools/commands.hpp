@@ -9,7 +9,6 @@ namespace tools {
 
 int cmd_path(int argc, char **argv);
 int cmd_scen(int argc, char **argv);
-int cmd_bench(int argc, char **argv);
 int cmd_render(int argc, char **argv);
 
 } // namespace tools

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Helpers shared by the rsr subcommands: argument parsing, clocks, grids
-// read back through the public API, scenario files and random instances.
+// Helpers shared by the rsr subcommands and by the benchmark program
+// (bench/): exit codes, argument parsing, a clock, grids read back through
+// the public API, scenario files and medians.
 #pragma once
 
 #include <chrono>
@@ -12,14 +13,15 @@
 
 namespace tools {
 
-// Exit codes of every subcommand.
+// Exit codes of every rsr subcommand and of rsr-bench.
 constexpr int kExitOk = 0;
 constexpr int kExitMismatch = 1; // a wrong or unexpected answer
 constexpr int kExitUsage = 2;    // bad arguments, unreadable input, library errors
 
-// Prints "rsr CMD: MESSAGE" (plus rsr_last_error() when it has detail) to
+// Prints "PROGRAM: MESSAGE" (plus rsr_last_error() when it has detail) to
 // stderr and returns kExitUsage, so callers can `return fail(...)`.
-int fail(const char *cmd, const std::string &message, bool with_library_error = false);
+// PROGRAM names what failed as the user typed it: "rsr path", "rsr-bench".
+int fail(const char *program, const std::string &message, bool with_library_error = false);
 
 // A command line split into flags (--name, --name VALUE) and positionals.
 class Args {
@@ -51,16 +53,6 @@ inline uint64_t now_ns() {
                         .count());
 }
 
-// The benchmark clock. On a shared machine wall time charges a query for
-// every preemption, so by default benchmarks read the thread's CPU time;
-// `wall` selects the steady clock. Either way the clock's own cost,
-// measured once, is subtracted from each reading.
-void use_bench_clock(bool wall);
-bool bench_clock_is_wall();
-uint64_t bench_now();
-// Microseconds from `t0` (a bench_now() value) to now, minus the clock cost.
-double bench_us(uint64_t t0);
-
 // A map's cells as plain bytes (row-major, 1 = blocked), read through the
 // public API so that the tools depend on include/rsr.h only.
 struct Cells {
@@ -71,10 +63,6 @@ struct Cells {
 };
 
 Cells read_cells(const rsr_map *map);
-// Every cell becomes a k x k block.
-Cells scale_cells(const Cells &in, int32_t k);
-// A new map of `cells`; nullptr (with rsr_last_error set) on failure.
-rsr_map *make_map(const Cells &cells, rsr_neighborhood nb);
 
 struct Query {
     int32_t sx, sy, gx, gy;
@@ -103,33 +91,9 @@ std::string resolve_map(const std::string &scen_path, const std::string &map_nam
 std::string base_name(const std::string &path);
 std::string dir_name(const std::string &path);
 bool file_exists(const std::string &path);
-// Files in `dir` whose names end with `suffix`, sorted.
-std::vector<std::string> list_files(const std::string &dir, const std::string &suffix);
 
-// splitmix64: a tiny seeded generator whose output is the same everywhere
-// (std::uniform_int_distribution is not), so instance sets are reproducible.
-class Rng {
-public:
-    explicit Rng(uint64_t seed) : state_(seed) {}
-    uint64_t next();
-    // Uniform in [0, n).
-    uint64_t below(uint64_t n) { return next() % n; }
-
-private:
-    uint64_t state_;
-};
-
-uint64_t hash_string(const std::string &s);
-
-// `count` random instances with distinct start and goal in the same
-// 4-connected component. On these maps (no corner cutting) 8-connected
-// reachability equals 4-connected reachability, so every instance is
-// solvable in both neighbourhoods, as the paper required. Fewer than `count`
-// only when the map has no component of two or more cells.
-std::vector<Query> random_instances(const Cells &cells, size_t count, uint64_t seed);
-
-double median(std::vector<double> values);
+// The p-th percentile (0 to 100) of `values`, interpolated; 0 when empty.
 double percentile(std::vector<double> values, double p);
-double mean(const std::vector<double> &values);
+double median(std::vector<double> values);
 
 } // namespace tools

@@ -1,29 +1,25 @@
-# rsr, the command-line program. It uses the public API only: include/rsr.h
-# and the shared library (rsr_dep), never lib/ internals.
-shared_data = get_option('shared_data')
-if shared_data == ''
-  shared_data = meson.project_source_root() / '..' / 'shared' / 'data'
-endif
+# rsr, the installed command-line program. It uses the public API only:
+# include/rsr.h and the shared library (rsr_dep), never lib/ internals.
+
+# The helpers rsr shares with the benchmark program (bench/rsr-bench):
+# argument parsing, exit codes, scenario files, medians.
+cli_common = static_library('rsr-cli-common', 'common.cpp', dependencies : rsr_dep)
+cli_common_dep = declare_dependency(link_with : cli_common, dependencies : rsr_dep,
+                                    include_directories : include_directories('.'))
 
 rsr_tool_sources = files(
-  'bench.cpp',
-  'bench_extra.cpp',
-  'bench_paper.cpp',
   'cmd_path.cpp',
   'cmd_scen.cpp',
-  'common.cpp',
   'main.cpp',
   'render.cpp',
-  'textbook_astar.cpp',
 )
 
 # rsr render writes PNG through libpng when it is there, SVG always.
 png_dep = dependency('libpng', required : get_option('png'))
 
 rsr_tool = executable('rsr', rsr_tool_sources,
-  dependencies : [rsr_dep, png_dep],
-  cpp_args : ['-DRSR_DEFAULT_DATA="' + shared_data + '"',
-              '-DRSR_HAVE_PNG=' + (png_dep.found() ? '1' : '0')],
+  dependencies : [cli_common_dep, png_dep],
+  cpp_args : ['-DRSR_HAVE_PNG=' + (png_dep.found() ? '1' : '0')],
   install : true)
 
 # The shipped sample scenarios (data/) must all be answered optimally, by
@@ -35,4 +31,7 @@ test('rsr-scen-samples-4', rsr_tool, args : ['scen', '--4', sample_scen], suite 
 test('rsr-scen-samples-astar', rsr_tool, args : ['scen', '--astar', sample_scen],
      suite : 'tools')
 test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : true,
+     suite : 'tools')
+test('rsr-path-repeat', rsr_tool,
+     args : ['path', files('../data/maps/arena2.map'), '91', '2', '279', '207', '--repeat', '3'],
      suite : 'tools')

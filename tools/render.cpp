@@ -278,8 +278,8 @@ bool add_path(const rsr_map *map, Scene &s, bool &no_path) {
 
 int draw(const rsr_map *map, Scene &s, int scale, const std::string &out) {
     bool no_path = false;
-    if (!read_scene(map, s)) return fail("render", "cannot read the decomposition", true);
-    if (s.has_query && !add_path(map, s, no_path)) return fail("render", "query failed", true);
+    if (!read_scene(map, s)) return fail("rsr render", "cannot read the decomposition", true);
+    if (s.has_query && !add_path(map, s, no_path)) return fail("rsr render", "query failed", true);
     bool ok;
     if (ends_with(out, ".svg")) {
         ok = write_svg(s, scale, out);
@@ -287,10 +287,10 @@ int draw(const rsr_map *map, Scene &s, int scale, const std::string &out) {
 #if RSR_HAVE_PNG
         ok = write_png(rasterize(s, scale), out);
 #else
-        return fail("render", "this rsr was built without libpng: write an .svg instead");
+        return fail("rsr render", "this rsr was built without libpng: write an .svg instead");
 #endif
     }
-    if (!ok) return fail("render", "cannot write " + out);
+    if (!ok) return fail("rsr render", "cannot write " + out);
     std::printf("wrote %s: %dx%d cells at %d px, %zu rectangles, %zu retained nodes", out.c_str(),
                 s.cells.width, s.cells.height, scale, s.rects.size(), s.retained.size());
     if (s.has_query) {
@@ -312,38 +312,38 @@ int cmd_render(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad = args.unknown({"--path", "--out", "--4", "--scale"});
-    if (!bad.empty()) return fail("render", "unknown option " + bad + " (see rsr render --help)");
+    if (!bad.empty()) return fail("rsr render", "unknown option " + bad + " (see rsr render --help)");
     const auto &pos = args.positional();
     Scene s;
     s.has_query = args.has("--path");
     if (pos.size() != (s.has_query ? 5u : 1u))
-        return fail("render", s.has_query ? "--path needs SX SY GX GY after MAP"
+        return fail("rsr render", s.has_query ? "--path needs SX SY GX GY after MAP"
                                           : "expected MAP (see rsr render --help)");
     int32_t c[4] = {0, 0, 0, 0};
     for (size_t i = 1; i < pos.size(); ++i)
-        if (!parse_int(pos[i], c[i - 1])) return fail("render", "'" + pos[i] + "' is not a coordinate");
+        if (!parse_int(pos[i], c[i - 1])) return fail("rsr render", "'" + pos[i] + "' is not a coordinate");
     s.start = {c[0], c[1]};
     s.goal = {c[2], c[3]};
     const std::string out = args.get("--out", default_out(pos[0]));
     if (!ends_with(out, ".svg") && !ends_with(out, ".png"))
-        return fail("render", "--out must name a .svg or .png file, not '" + out + "'");
+        return fail("rsr render", "--out must name a .svg or .png file, not '" + out + "'");
     bool ok = true;
     const long scale_arg = args.get_long("--scale", 0, ok);
     if (!ok || scale_arg > 64 || (args.has("--scale") && scale_arg < 1))
-        return fail("render", "--scale must be a whole number from 1 to 64");
+        return fail("rsr render", "--scale must be a whole number from 1 to 64");
 
     const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
     rsr_map *map = nullptr;
-    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("render", "cannot load map", true);
+    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("rsr render", "cannot load map", true);
     int rc;
     if (rsr_preprocess(map) != RSR_OK) {
-        rc = fail("render", "cannot preprocess the map", true);
+        rc = fail("rsr render", "cannot preprocess the map", true);
     } else {
         const int32_t side = std::max(rsr_map_width(map), rsr_map_height(map));
         const int scale = scale_arg ? int(scale_arg) : int(std::min<int32_t>(16, std::max<int32_t>(1, 1024 / side)));
         s.name = base_name(pos[0]);
         if (int64_t(side) * scale > kMaxPixelsAcross)
-            rc = fail("render", "the picture would be over " + std::to_string(kMaxPixelsAcross) +
+            rc = fail("rsr render", "the picture would be over " + std::to_string(kMaxPixelsAcross) +
                                     " pixels across: use a smaller --scale");
         else
             rc = draw(map, s, scale, out);

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "common.hpp"
+#include "measure.hpp"
 
-namespace tools {
+namespace bench {
 
 struct TextbookResult {
     bool found = false;
@@ -24,4 +24,4 @@ struct TextbookResult {
 TextbookResult textbook_astar(const Cells &cells, bool eight, int32_t sx, int32_t sy, int32_t gx,
                               int32_t gy);
 
-} // namespace tools
+} // namespace bench

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-"""Writes doc/benchmarks.md from the CSVs of rsr bench and the hand-written
-analysis in tools/plot/benchmarks-notes.md.
+"""Writes doc/benchmarks.md from the CSVs of rsr-bench and the hand-written
+analysis in bench/plot/benchmarks-notes.md.
 
 usage: report.py RESULTS_DIR OUT_MD
 

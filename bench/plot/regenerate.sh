@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # Regenerates doc/benchmarks.md and its plots from scratch: runs every
-# benchmark of `rsr bench` with the settings doc/benchmarks.md reports, then
+# benchmark of rsr-bench with the settings doc/benchmarks.md reports, then
 # the plots and the report. Takes about 20 minutes on an idle 2-core
 # machine, longer on a shared one.
-# usage: tools/plot/regenerate.sh BUILD_DIR [RESULTS_DIR]
+# usage: bench/plot/regenerate.sh BUILD_DIR [RESULTS_DIR]
 #   BUILD_DIR: a meson build of librsr (benchmarks want -Dbuildtype=release)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-build=${1:?usage: tools/plot/regenerate.sh BUILD_DIR [RESULTS_DIR]}
+build=${1:?usage: bench/plot/regenerate.sh BUILD_DIR [RESULTS_DIR]}
 results=${2:-$build/bench-results}
-rsr="$build/tools/rsr"
+bench="$build/bench/rsr-bench"
 mkdir -p "$results"
 
 # The paper's comparison, sampled to fit a ~20-minute budget on 2 cores:
@@ -21,10 +21,10 @@ mkdir -p "$results"
 sets=dao,bg512,rooms,random,mazes/2,adaptive-depth,bgmaps/2,rooms256/10
 sets=$sets,adaptive-depth:x3,bgmaps:x3/6,rooms256:x3/30
 commands=(
-    "$rsr bench --sets $sets --every 100 --out $results"
-    "$rsr bench --scaling --sets bg512,rooms,random --instances 10 --out $results"
-    "$rsr bench --updates --instances 1000 --out $results"
-    "$rsr bench --threads --out $results"
+    "$bench --sets $sets --every 100 --out $results"
+    "$bench --scaling --sets bg512,rooms,random --instances 10 --out $results"
+    "$bench --updates --instances 1000 --out $results"
+    "$bench --threads --out $results"
 )
 {
     echo "date: $(date -u '+%Y-%m-%d %H:%M UTC')"

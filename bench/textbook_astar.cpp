@@ -7,7 +7,7 @@
 #include <functional>
 #include <queue>
 
-namespace tools {
+namespace bench {
 
 namespace {
 
@@ -79,4 +79,4 @@ TextbookResult textbook_astar(const Cells &cells, bool eight, int32_t sx, int32_
     return res;
 }
 
-} // namespace tools
+} // namespace bench

@@ -14,7 +14,7 @@ SET_ORDER = ["dao", "bg512", "rooms", "random", "mazes",
              "adaptive-depth", "bgmaps", "rooms256",
              "adaptive-depth:x3", "bgmaps:x3", "rooms256:x3"]
 
-# Variant keys of rsr bench and how the plots name them.
+# Variant keys of rsr-bench (bench/variants.hpp) and how the plots name them.
 VARIANTS = [("textbook", "textbook A*"), ("astar", "librsr A*"), ("err", "ERR"),
             ("err_pr", "ERR+PR"), ("err_op", "ERR+OP"), ("rsr", "RSR")]
 

@@ -1,22 +1,22 @@
 // SPDX-License-Identifier: MIT
-// rsr bench: the benchmark runner. bench.cpp holds the option parsing, the
-// benchmark sets and the main comparison (A* against the RSR variants);
-// bench_extra.cpp the scaling, dynamic-map and thread benchmarks.
+// rsr-bench, the benchmark program: its options, the benchmark sets and
+// their maps (sets.cpp) and the four modes. main.cpp parses the options and
+// finds the data; paper.cpp is the paper's comparison of every variant
+// (variants.hpp); scaling.cpp, updates.cpp and threads.cpp the other modes.
 #pragma once
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "common.hpp"
+#include "measure.hpp"
 
-namespace tools {
+namespace bench {
 
 struct BenchOptions {
-    std::string data;        // folder holding movingai/ and rsr2011/
+    std::string data;        // folder holding movingai/ and rsr2011/ (main.cpp finds it)
     std::string out;         // results folder ("" = none)
-    std::vector<std::string> sets; // the default list when !sets_given
-    bool sets_given = false;
+    std::vector<std::string> sets; // --sets; empty: each mode's own list
     int every = 20;          // Moving AI scenario rows: keep every Nth
     int maps_every = 1;      // keep every Nth map of a set
     // 0 below means "the mode's default" (see with_defaults).
@@ -34,6 +34,9 @@ struct BenchOptions {
     // so each query starts with caches full of the other variants' data.
     bool interleave = false;
     uint64_t seed = 2011;
+
+    // Whether the 8-connected (else the 4-connected) neighbourhood runs.
+    bool wants(bool eight) const { return eight ? nb8 : nb4; }
 };
 
 // How a set gets its instances.
@@ -60,12 +63,18 @@ struct MapJob {
 // `opts` with the mode's defaults in place of the options left at 0.
 BenchOptions with_defaults(BenchOptions opts, int instances, int max_maps, int toggles = 0);
 
-// Resolves "name", "name:xK", "name/M" or "name:xK/M" (every Mth map) to a set under opts.data; false with `error`.
+// Resolves "name", "name:xK", "name/M" or "name:xK/M" (every Mth map) to a
+// set under opts.data; false with `error`.
 bool find_set(const BenchOptions &opts, const std::string &spec, BenchSet &set, std::string &error);
 // The maps of a set after --maps-every / --max-maps, with scenario rows
 // after --every; false with `error`.
 bool set_jobs(const BenchOptions &opts, const BenchSet &set, std::vector<MapJob> &jobs,
               std::string &error);
+// find_set and set_jobs for each set of --sets, or of `defaults` (the
+// mode's own list) without it; false with `error` at the first bad one.
+bool load_sets(const BenchOptions &opts, const std::vector<std::string> &defaults,
+               std::vector<BenchSet> &sets, std::vector<std::vector<MapJob>> &jobs,
+               std::string &error);
 // Loads a job's map (scaled) as cells; false with `error`.
 bool load_cells(const MapJob &job, int scale, Cells &cells, std::string &error);
 // The job's instances: its scenario rows, or `opts.instances` generated
@@ -94,4 +103,4 @@ int bench_scaling(const BenchOptions &opts);
 int bench_updates(const BenchOptions &opts);
 int bench_threads(const BenchOptions &opts);
 
-} // namespace tools
+} // namespace bench

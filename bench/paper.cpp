@@ -1,56 +1,27 @@
 // SPDX-License-Identifier: MIT
-// The paper's comparison: on the same instances, the textbook A*, librsr's
-// A* and the four RSR variants, 4- and 8-connected, with every cost checked.
+// The paper's comparison: every variant of variants.hpp (the textbook A*,
+// librsr's A*, the four RSR variants) on the same instances, 4- and
+// 8-connected, with every cost checked against librsr's A*.
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
-#include <memory>
 
 #include "bench.hpp"
+#include "instances.hpp"
 #include "textbook_astar.hpp"
+#include "variants.hpp"
 
-namespace tools {
+namespace bench {
 
 namespace {
 
-struct Variant {
-    const char *key;   // CSV column stem
-    const char *label; // table label; "ERR" reads 4ERR or 8ERR by neighbourhood
-    bool textbook;
-    int pr, op;        // RSR options; -1 for the A* variants
-};
-
-const Variant kVariants[] = {
-    {"textbook", "textbook A*", true, -1, -1}, {"astar", "librsr A*", false, -1, -1},
-    {"err", "ERR", false, 0, 0},               {"err_pr", "ERR+PR", false, 1, 0},
-    {"err_op", "ERR+OP", false, 0, 1},         {"rsr", "RSR", false, 1, 1},
-};
-constexpr size_t kNumVariants = sizeof kVariants / sizeof kVariants[0];
-constexpr size_t kAstar = 1; // the baseline every speedup divides by
-constexpr double kCostTolerance = 1e-6;
 constexpr double kPublishedTolerance = 5e-3;
 
-std::string variant_label(size_t v, bool eight) {
-    const std::string l = kVariants[v].label;
-    return l.compare(0, 3, "ERR") == 0 ? (eight ? "8" : "4") + l : l;
-}
-
-struct MapDeleter {
-    void operator()(rsr_map *m) const { rsr_map_destroy(m); }
-};
-using MapPtr = std::unique_ptr<rsr_map, MapDeleter>;
-struct PathDeleter {
-    void operator()(rsr_path *p) const { rsr_path_destroy(p); }
-};
-using PathPtr = std::unique_ptr<rsr_path, PathDeleter>;
-
-uint64_t stat(const rsr_map *m, rsr_map_stat key) {
-    uint64_t v = 0;
-    rsr_map_get_stat(m, key, &v);
-    return v;
-}
+// The paper's three sets appear twice in a full run: as published and x3.
+const std::vector<std::string> kDefaultSets = {
+    "dao",    "bg512",    "rooms",          "random",    "mazes",      "adaptive-depth",
+    "bgmaps", "rooms256", "adaptive-depth:x3", "bgmaps:x3", "rooms256:x3"};
 
 // Everything measured for one (set, neighbourhood).
 struct Tally {
@@ -64,12 +35,29 @@ struct Tally {
     double memory = 0, grid_memory = 0, free_cells = 0, cells = 0;
 };
 
-// One map in one neighbourhood: the preprocessed map for librsr's A* and RSR,
-// and copies with the other option pairs for the ERR variants.
+// One map in one neighbourhood: the preprocessed map, and a copy with its
+// own options for each variant that is not on_base_map (the ERR variants).
 struct Prepared {
-    MapPtr maps[kNumVariants];
+    MapPtr base;
+    MapPtr copies[kNumVariants];
     double prep_ms = 0;
+    const rsr_map *map(size_t v) const {
+        return on_base_map(kVariants[v]) ? base.get() : copies[v].get();
+    }
 };
+
+// A variant without perimeter reduction, whose map counts the retained
+// nodes before that reduction; kNumVariants when there is none.
+constexpr size_t no_pr_variant() {
+    for (size_t v = 0; v < kNumVariants; ++v)
+        if (!kVariants[v].textbook && !kVariants[v].pr) return v;
+    return kNumVariants;
+}
+
+uint64_t retained_nopr(const Prepared &p) {
+    constexpr size_t v = no_pr_variant();
+    return v < kNumVariants ? map_stat(p.map(v), RSR_MAP_STAT_RETAINED) : 0;
+}
 
 bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std::string &error) {
     MapPtr base(make_map(cells, nb));
@@ -77,15 +65,15 @@ bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std
         error = std::string("rsr_map_create: ") + rsr_last_error();
         return false;
     }
-    const uint64_t grid_memory = stat(base.get(), RSR_MAP_STAT_MEMORY_BYTES);
+    const uint64_t grid_memory = map_stat(base.get(), RSR_MAP_STAT_MEMORY_BYTES);
     const uint64_t t0 = bench_now();
     if (rsr_preprocess(base.get()) != RSR_OK) {
         error = std::string("rsr_preprocess: ") + rsr_last_error();
         return false;
     }
     p.prep_ms = bench_us(t0) / 1e3;
-    for (size_t v = 2; v < kNumVariants; ++v) {
-        if (kVariants[v].pr == 1 && kVariants[v].op == 1) continue;
+    for (size_t v = 0; v < kNumVariants; ++v) {
+        if (on_base_map(kVariants[v])) continue;
         rsr_map *copy = nullptr;
         if (rsr_map_copy(base.get(), &copy) != RSR_OK ||
             rsr_map_set_option(copy, RSR_OPTION_PERIMETER_REDUCTION, kVariants[v].pr) != RSR_OK ||
@@ -94,25 +82,20 @@ bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std
             error = std::string("variant ") + kVariants[v].key + ": " + rsr_last_error();
             return false;
         }
-        p.maps[v].reset(copy);
+        p.copies[v].reset(copy);
     }
     ++t.maps;
     t.prep_ms += p.prep_ms;
     if (p.prep_ms > t.prep_max_ms) t.prep_max_ms = p.prep_ms;
-    t.rects += double(stat(base.get(), RSR_MAP_STAT_RECTANGLES));
-    t.retained += double(stat(base.get(), RSR_MAP_STAT_RETAINED));
-    t.retained_nopr += double(stat(p.maps[2].get(), RSR_MAP_STAT_RETAINED));
-    t.memory += double(stat(base.get(), RSR_MAP_STAT_MEMORY_BYTES));
+    p.base = std::move(base);
+    t.rects += double(map_stat(p.base.get(), RSR_MAP_STAT_RECTANGLES));
+    t.retained += double(map_stat(p.base.get(), RSR_MAP_STAT_RETAINED));
+    t.retained_nopr += double(retained_nopr(p));
+    t.memory += double(map_stat(p.base.get(), RSR_MAP_STAT_MEMORY_BYTES));
     t.grid_memory += double(grid_memory);
-    t.free_cells += double(stat(base.get(), RSR_MAP_STAT_FREE_CELLS));
+    t.free_cells += double(map_stat(p.base.get(), RSR_MAP_STAT_FREE_CELLS));
     t.cells += double(cells.width) * double(cells.height);
-    p.maps[kAstar] = std::move(base);
     return true;
-}
-
-const rsr_map *variant_map(const Prepared &p, size_t v) {
-    const bool rsr_default = kVariants[v].pr == 1 && kVariants[v].op == 1;
-    return (v == 0 || rsr_default) ? p.maps[kAstar].get() : p.maps[v].get();
 }
 
 struct Answer {
@@ -131,9 +114,9 @@ Answer run_variant(size_t v, const Prepared &p, const Cells &cells, bool eight, 
         a.expanded = r.expanded;
         return a;
     }
-    const rsr_algorithm alg = v == kAstar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
     const uint64_t t0 = bench_now();
-    const rsr_status st = rsr_find_path_with(variant_map(p, v), q.sx, q.sy, q.gx, q.gy, alg, path);
+    const rsr_status st =
+        rsr_find_path_with(p.map(v), q.sx, q.sy, q.gx, q.gy, kVariants[v].algorithm, path);
     a.us = bench_us(t0);
     a.cost = st == RSR_OK ? rsr_path_cost(path) : -1;
     a.expanded = rsr_path_nodes_expanded(path);
@@ -144,19 +127,14 @@ bool unsolvable_row(const Query &q) {
     return q.optimum == 0.0 && (q.sx != q.gx || q.sy != q.gy);
 }
 
-// An rsr_path grows its scratch on its first search on a larger map (an
-// allocation proportional to the map); one untimed query per variant keeps
-// that one-off cost out of the per-query times. The query is the map's
-// farthest pair: a short one may be answered inside one rectangle without
-// any search, and then grows nothing.
+// One untimed query per variant (the farthest pair, see farthest()) keeps
+// the one-off growth of each path's scratch out of the per-query times.
+// The textbook A* allocates afresh on every query: nothing to warm.
 void warm_up(const Prepared &p, const Cells &cells, bool eight, const std::vector<Query> &qs,
              PathPtr *paths) {
-    if (qs.empty()) return;
-    const auto spread = [](const Query &q) { return std::abs(q.gx - q.sx) + std::abs(q.gy - q.sy); };
-    const Query *far = &qs[0];
-    for (const Query &q : qs)
-        if (spread(q) > spread(*far)) far = &q;
-    for (size_t v = 1; v < kNumVariants; ++v) run_variant(v, p, cells, eight, *far, paths[v].get());
+    if (const Query *far = farthest(qs))
+        for (size_t v = 0; v < kNumVariants; ++v)
+            if (!kVariants[v].textbook) run_variant(v, p, cells, eight, *far, paths[v].get());
 }
 
 // Context of one map for the error message of a wrong answer.
@@ -167,12 +145,9 @@ struct Where {
 };
 
 int wrong_answer(const Where &w, const Query &q, const std::string &who, double got, double want) {
-    std::fprintf(stderr,
-                 "\nWRONG ANSWER (a librsr bug, please report it): set %s, map %s (%s), %s, "
-                 "%d-connected, query (%d, %d) -> (%d, %d): cost %.9f, expected %.9f\n",
-                 w.set->name.c_str(), w.job->name.c_str(), w.job->path.c_str(), who.c_str(),
-                 w.eight ? 8 : 4, q.sx, q.sy, q.gx, q.gy, got, want);
-    return kExitMismatch;
+    const std::string what = "set " + w.set->name + ", map " + w.job->name + " (" + w.job->path +
+                             "), " + who + ", " + (w.eight ? "8" : "4") + "-connected";
+    return bench::wrong_answer(what, q, got, want);
 }
 
 // Every variant's answer to every query of a map. Interleaved: each query
@@ -205,7 +180,7 @@ std::vector<std::array<Answer, kNumVariants>> answer_all(const std::vector<Query
 // times. Returns kExitOk or kExitMismatch.
 int record_query(const Where &w, const Query &q, const std::array<Answer, kNumVariants> &ans,
                  const Prepared &p, Tally &t, FILE *inst) {
-    const double want = ans[kAstar].cost;
+    const double want = ans[kBaseline].cost;
     if (want < 0) {
         // A few Moving AI rows (dao brc000d, for one) join disconnected
         // cells and publish length 0: every variant must then agree there
@@ -219,10 +194,10 @@ int record_query(const Where &w, const Query &q, const std::array<Answer, kNumVa
     if (w.eight && q.optimum >= 0 && std::fabs(want - q.optimum) > kPublishedTolerance)
         return wrong_answer(w, q, "librsr A* vs the published optimum", want, q.optimum);
     for (size_t v = 0; v < kNumVariants; ++v)
-        if (std::fabs(ans[v].cost - want) > kCostTolerance * (1.0 + want))
+        if (!same_cost(ans[v].cost, want))
             return wrong_answer(w, q, variant_label(v, w.eight), ans[v].cost, want);
 
-    const rsr_map *m = p.maps[kAstar].get();
+    const rsr_map *m = p.base.get();
     const int32_t rs = rsr_map_rectangle_at(m, q.sx, q.sy);
     const bool same = rs >= 0 && rs == rsr_map_rectangle_at(m, q.gx, q.gy);
     t.same_rect += same;
@@ -254,7 +229,7 @@ void print_tally(const BenchSet &set, bool eight, const Tally &t) {
                     t.unsolvable);
     std::printf("%-12s %10s %10s %8s %12s %12s\n", "variant", "avg_us", "median_us", "speedup",
                 "speedup_excl", "expanded");
-    const double base = mean(t.time[kAstar]), base_excl = mean(t.time_excl[kAstar]);
+    const double base = mean(t.time[kBaseline]), base_excl = mean(t.time_excl[kBaseline]);
     for (size_t v = 0; v < kNumVariants; ++v) {
         const double avg = mean(t.time[v]), avg_excl = mean(t.time_excl[v]);
         std::printf("%-12s %10.1f %10.1f %8.2f %12.2f %12.0f\n", variant_label(v, eight).c_str(),
@@ -280,7 +255,7 @@ void write_summary(FILE *f, const BenchSet &set, bool eight, const Tally &t) {
     const size_t n = t.time[0].size();
     if (!f || n == 0) return;
     const double m = double(t.maps);
-    const double base = mean(t.time[kAstar]), base_excl = mean(t.time_excl[kAstar]);
+    const double base = mean(t.time[kBaseline]), base_excl = mean(t.time_excl[kBaseline]);
     for (size_t v = 0; v < kNumVariants; ++v) {
         const double avg = mean(t.time[v]), avg_excl = mean(t.time_excl[v]);
         std::fprintf(f, "%s,%s,%d,%d,%s,%zu,%zu,%zu,%.3f,%.3f,%.3f,%.4f,%.4f,%.1f,%.4f,%.4f,%.1f,"
@@ -322,15 +297,15 @@ bool open_outputs(const BenchOptions &opts, Outputs &o, std::string &error) {
 void write_map_row(FILE *f, const BenchSet &set, const MapJob &job, bool eight, const Cells &c,
                    const Prepared &p) {
     if (!f) return;
-    const rsr_map *m = p.maps[kAstar].get();
+    const rsr_map *m = p.base.get();
     std::fprintf(f, "%s,%s,%d,%d,%d,%llu,%.4f,%.4f,%llu,%llu,%llu,%llu\n", set.name.c_str(),
                  job.name.c_str(), eight ? 8 : 4, c.width, c.height,
-                 (unsigned long long)stat(m, RSR_MAP_STAT_FREE_CELLS), p.prep_ms,
-                 double(stat(m, RSR_MAP_STAT_PREPROCESS_NS)) / 1e6,
-                 (unsigned long long)stat(m, RSR_MAP_STAT_RECTANGLES),
-                 (unsigned long long)stat(m, RSR_MAP_STAT_RETAINED),
-                 (unsigned long long)stat(p.maps[2].get(), RSR_MAP_STAT_RETAINED),
-                 (unsigned long long)stat(m, RSR_MAP_STAT_MEMORY_BYTES));
+                 (unsigned long long)map_stat(m, RSR_MAP_STAT_FREE_CELLS), p.prep_ms,
+                 double(map_stat(m, RSR_MAP_STAT_PREPROCESS_NS)) / 1e6,
+                 (unsigned long long)map_stat(m, RSR_MAP_STAT_RECTANGLES),
+                 (unsigned long long)map_stat(m, RSR_MAP_STAT_RETAINED),
+                 (unsigned long long)retained_nopr(p),
+                 (unsigned long long)map_stat(m, RSR_MAP_STAT_MEMORY_BYTES));
 }
 
 // Rough cost of a map's work for the time-left estimate: the A* searches
@@ -348,25 +323,16 @@ int bench_paper(const BenchOptions &options) {
     std::vector<BenchSet> sets;
     std::vector<std::vector<MapJob>> jobs;
     std::string error;
+    if (!load_sets(opts, kDefaultSets, sets, jobs, error)) return fail(kProgram, error);
     double total = 0;
     const int nbs = int(opts.nb4) + int(opts.nb8);
-    for (const std::string &spec : opts.sets) {
-        BenchSet s;
-        std::vector<MapJob> j;
-        if (!find_set(opts, spec, s, error) || !set_jobs(opts, s, j, error))
-            return fail("bench", error);
-        for (const MapJob &job : j) total += job_work(job, opts, s.scale) * nbs;
-        sets.push_back(s);
-        jobs.push_back(std::move(j));
-    }
+    for (size_t si = 0; si < sets.size(); ++si)
+        for (const MapJob &job : jobs[si]) total += job_work(job, opts, sets[si].scale) * nbs;
     Outputs out;
-    if (!open_outputs(opts, out, error)) return fail("bench", error);
+    if (!open_outputs(opts, out, error)) return fail(kProgram, error);
     PathPtr paths[kNumVariants];
-    for (PathPtr &p : paths) {
-        rsr_path *raw = nullptr;
-        if (rsr_path_create(&raw) != RSR_OK) return fail("bench", "rsr_path_create", true);
-        p.reset(raw);
-    }
+    for (PathPtr &p : paths)
+        if (!(p = new_path())) return fail(kProgram, "rsr_path_create", true);
     Progress progress(total);
     for (size_t si = 0; si < sets.size(); ++si) {
         const BenchSet &set = sets[si];
@@ -374,15 +340,15 @@ int bench_paper(const BenchOptions &options) {
         for (size_t mi = 0; mi < jobs[si].size(); ++mi) {
             const MapJob &job = jobs[si][mi];
             Cells cells;
-            if (!load_cells(job, set.scale, cells, error)) return fail("bench", error);
+            if (!load_cells(job, set.scale, cells, error)) return fail(kProgram, error);
             const std::vector<Query> queries = job_queries(opts, set, job, cells);
             for (int e = 0; e < 2; ++e) {
                 const bool eight = e == 1;
-                if (eight ? !opts.nb8 : !opts.nb4) continue;
+                if (!opts.wants(eight)) continue;
                 Prepared p;
                 if (!prepare(cells, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, p, tally[e],
                              error))
-                    return fail("bench", job.path + ": " + error);
+                    return fail(kProgram, job.path + ": " + error);
                 write_map_row(out.maps, set, job, eight, cells, p);
                 warm_up(p, cells, eight, queries, paths);
                 const Where where{&set, &job, eight};
@@ -407,4 +373,4 @@ int bench_paper(const BenchOptions &options) {
     return kExitOk;
 }
 
-} // namespace tools
+} // namespace bench

@@ -1,0 +1,16 @@
+# rsr-bench, the benchmark program: built, not installed. Like rsr it uses
+# the public API only (include/rsr.h and the shared library), plus the
+# helpers it shares with rsr (tools/common.hpp). It finds the benchmark
+# data at run time (rsr-bench --help).
+rsr_bench = executable('rsr-bench',
+  'instances.cpp',
+  'main.cpp',
+  'measure.cpp',
+  'paper.cpp',
+  'scaling.cpp',
+  'sets.cpp',
+  'textbook_astar.cpp',
+  'threads.cpp',
+  'updates.cpp',
+  dependencies : cli_common_dep,
+  install : false)
