@@ -2,4 +2,4 @@
 # Everything the build and the test suite need (apt-get, only what is missing).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash tools/install-deps.sh
+bash scripts/install-deps.sh

@@ -3,4 +3,4 @@
 # suite (unit, ABI, install-and-consume, examples, bindings).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash tools/test.sh
+bash scripts/test.sh

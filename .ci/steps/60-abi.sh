@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-bash tools/install-deps.sh
+bash scripts/install-deps.sh
 if ! dpkg-query -W -f='${Status}' abigail-tools 2>/dev/null | grep -q 'install ok installed'; then
     apt-get install -y --no-install-recommends abigail-tools ||
         { apt-get update && apt-get install -y --no-install-recommends abigail-tools; }

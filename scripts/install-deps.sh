@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Installs, with apt-get, whatever the build and the whole test suite need
+# and is not yet installed. Idempotent: with everything present it changes
+# nothing and needs no network. As root it runs apt-get itself; otherwise
+# through sudo when sudo is there.
+set -euo pipefail
+
+packages=(
+    meson ninja-build pkg-config gcc g++ clang binutils # build, ABI tests
+    check valgrind                                      # unit tests, valgrind setup
+    python3 python3-pytest python3-numpy luajit         # binding tests
+    doxygen libpng-dev                                  # doc test, rsr render --png
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: everything is installed"
+    exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+    as_root=()
+elif command -v sudo >/dev/null; then
+    as_root=(sudo)
+else
+    echo "install-deps: missing ${missing[*]}; run as root or install sudo" >&2
+    exit 1
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+# A fresh container has no package lists yet.
+"${as_root[@]}" apt-get install -y --no-install-recommends "${missing[@]}" ||
+    { "${as_root[@]}" apt-get update && "${as_root[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; }
