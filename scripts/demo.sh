@@ -13,12 +13,13 @@ scen=data/scen/arena2.map.scen
 repeat=20
 
 bash scripts/install-deps.sh
-if [ -f "$build/build.ninja" ]; then
-    meson configure "$build" -Dbuildtype=release >/dev/null
-else
+if [ ! -f "$build/build.ninja" ]; then
     meson setup "$build" --buildtype=release >/dev/null
+elif ! meson introspect "$build" --buildoptions | grep -q '"name": "buildtype", "value": "release"'; then
+    meson configure "$build" -Dbuildtype=release >/dev/null
 fi
-ninja -C "$build" tools/rsr
+echo "demo: building $build/tools/rsr (release)"
+ninja -C "$build" tools/rsr | tail -n 1
 rsr=$build/tools/rsr
 
 echo
