@@ -268,7 +268,9 @@ typedef struct rsr_path rsr_path;
 typedef enum rsr_algorithm {
     RSR_ALGORITHM_AUTO = 0,  /**< RSR on a preprocessed map, else A* */
     RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
-    RSR_ALGORITHM_RSR = 2    /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
+    RSR_ALGORITHM_RSR = 2,   /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
+    /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
+    RSR_ALGORITHM_JPS = 3
 } rsr_algorithm;
 
 /**

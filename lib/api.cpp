@@ -10,6 +10,7 @@
 
 #include "error.hpp"
 #include "export.h"
+#include "jps.hpp"
 #include "map.hpp"
 #include "parse.hpp"
 
@@ -52,6 +53,7 @@ rsr_status new_map(rsr::Grid &&grid, int nb, rsr_map **out) {
     auto map = std::make_unique<rsr_map>();
     map->grid = std::move(grid);
     map->eight = nb == RSR_NEIGHBORHOOD_8;
+    map->bits.build(map->grid);
     for (int32_t y = 0; y < map->grid.height; ++y)
         for (int32_t x = 0; x < map->grid.width; ++x) map->free_cells += map->grid.free_at(x, y);
     *out = map.release();
@@ -166,6 +168,7 @@ RSR_EXPORT rsr_status rsr_map_copy(const rsr_map *map, rsr_map **out) {
         if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_copy: map is NULL");
         auto copy = std::make_unique<rsr_map>();
         copy->grid = map->grid;
+        copy->bits = map->bits;
         copy->eight = map->eight;
         copy->perimeter_reduction = map->perimeter_reduction;
         copy->online_pruning = map->online_pruning;
@@ -272,7 +275,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
     case RSR_MAP_STAT_RECTANGLES: *value = dec ? dec->live_rects : 0; return RSR_OK;
     case RSR_MAP_STAT_RETAINED: *value = dec ? dec->retained_count : 0; return RSR_OK;
     case RSR_MAP_STAT_MEMORY_BYTES:
-        *value = sizeof(rsr_map) + map->grid.blocked.capacity() +
+        *value = sizeof(rsr_map) + map->grid.blocked.capacity() + map->bits.memory_bytes() +
                  (dec ? sizeof(*dec) + dec->memory_bytes() : 0);
         return RSR_OK;
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
@@ -355,7 +358,7 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
         if (!map || !path)
             return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
         if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
-            algorithm != RSR_ALGORITHM_RSR)
+            algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS)
             return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d",
                         int(algorithm));
         const rsr::Grid &g = map->grid;
@@ -381,7 +384,9 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
         const bool use_rsr = algorithm == RSR_ALGORITHM_RSR ||
                              (algorithm == RSR_ALGORITHM_AUTO && map->dec);
         rsr_status st =
-            use_rsr ? rsr::rsr_search(g, *map->dec, map->eight, {map->online_pruning}, start, goal,
+            algorithm == RSR_ALGORITHM_JPS
+                ? rsr::jps_search(g, map->bits, map->eight, start, goal, path->scratch, res)
+            : use_rsr ? rsr::rsr_search(g, *map->dec, map->eight, {map->online_pruning}, start, goal,
                                       path->scratch, res)
                     : rsr::astar_search(g, map->eight, start, goal, path->scratch, res);
         if (st != RSR_OK) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "bitgrid.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
@@ -12,6 +13,7 @@
 
 struct rsr_map {
     rsr::Grid grid;
+    rsr::BitGrid bits; // the grid as bit lines, for jump point search
     bool eight = true;
     bool perimeter_reduction = true;
     bool online_pruning = true;

@@ -1,8 +1,10 @@
 rsr_sources = files(
   'api.cpp',
   'batch.cpp',
+  'bitgrid.cpp',
   'decomposition.cpp',
   'error.cpp',
+  'jps_search.cpp',
   'parse.cpp',
   'rsr_search.cpp',
   'search.cpp',

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "grid.hpp"
+#include "jps.hpp"
 
 namespace rsr {
 
@@ -97,11 +98,12 @@ void append_walk(const Grid &grid, bool eight, uint32_t a, uint32_t b,
 // walked child to parent; reversed, that is another optimal walk inside the
 // same rectangle.)
 void build_path(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
-                const SearchScratch &scratch, SearchResult &result) {
+                const SearchScratch &scratch, SearchResult &result, PathLinks links) {
     result.points.clear();
     result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
     for (uint32_t c = goal; c != start; c = scratch.nodes[c].parent)
-        append_walk(grid, eight, c, scratch.nodes[c].parent, result.points);
+        if (links == PathLinks::kJump) append_jump_link(grid, eight, c, scratch.nodes[c].parent, result.points);
+        else append_walk(grid, eight, c, scratch.nodes[c].parent, result.points);
     std::reverse(result.points.begin(), result.points.end());
     result.cost = scratch.nodes[goal].g;
 }

@@ -140,15 +140,21 @@ struct SearchResult {
     }
 };
 
+// What a parent link stands for: a grid move or a macro edge inside one
+// empty rectangle (any optimal walk will do), or a jump link, legal only
+// walked forwards from the parent (lib/jps.hpp).
+enum class PathLinks { kInsideRectangle, kJump };
+
 // Fills result.points and result.cost from the parent links of a finished
-// search, unpacking each link (a grid move or a macro edge inside one
-// rectangle) into grid steps.
+// search, unpacking each link into grid steps.
 void build_path(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
-                const SearchScratch &scratch, SearchResult &result);
+                const SearchScratch &scratch, SearchResult &result,
+                PathLinks links = PathLinks::kInsideRectangle);
 
 template <bool kIntegerF, class Expand>
 rsr_status best_first(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                      SearchScratch &scratch, SearchResult &result, Expand &expand) {
+                      SearchScratch &scratch, SearchResult &result, Expand &expand,
+                      PathLinks links) {
     constexpr bool eight = !kIntegerF;
     scratch.begin(grid.cells());
     NodeRecord *nodes = scratch.nodes.data();
@@ -177,7 +183,7 @@ rsr_status best_first(const Grid &grid, uint32_t start, uint32_t goal, int64_t m
     }
     result.expanded = expanded;
     result.generated = generated;
-    if (status == RSR_OK) build_path(grid, eight, start, goal, scratch, result);
+    if (status == RSR_OK) build_path(grid, eight, start, goal, scratch, result, links);
     return status;
 }
 
@@ -190,9 +196,10 @@ rsr_status best_first(const Grid &grid, uint32_t start, uint32_t goal, int64_t m
 template <class Expand>
 rsr_status best_first_search(const Grid &grid, bool eight, uint32_t start, uint32_t goal,
                              int64_t max_step, SearchScratch &scratch, SearchResult &result,
-                             Expand &&expand) {
-    return eight ? best_first<false>(grid, start, goal, 0, scratch, result, expand)
-                 : best_first<true>(grid, start, goal, max_step, scratch, result, expand);
+                             Expand &&expand,
+                             PathLinks links = PathLinks::kInsideRectangle) {
+    return eight ? best_first<false>(grid, start, goal, 0, scratch, result, expand, links)
+                 : best_first<true>(grid, start, goal, max_step, scratch, result, expand, links);
 }
 
 // Both searches assume validated, free, distinct start and goal cells

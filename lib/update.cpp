@@ -57,6 +57,7 @@ void update_cells(rsr_map &map, int32_t x, int32_t y, int32_t width, int32_t hei
     // Apply: from here on nothing allocates or throws.
     for (uint32_t c : changed) {
         grid.blocked[c] ^= 1;
+        map.bits.set(grid, c, grid.blocked[c]);
         map.free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
     if (!dec) return;

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT
  * Optimality, exhaustively: on thousands of small random maps of every kind,
  * both neighbourhoods, every query between two free cells is answered by
- * A*, and by RSR under all four variants (perimeter reduction and online
- * pruning on and off, with and without rectangle merging), and compared
+ * A*, by RSR under all four variants (perimeter reduction and online
+ * pruning on and off, with and without rectangle merging) and by jump point
+ * search, and compared
  * with an independent Dijkstra. Every returned path is walked. */
 #include <math.h>
 #include <stdio.h>
@@ -16,15 +17,17 @@
 typedef struct variant {
     const char *name;
     int preprocess, perimeter_reduction, online_pruning, merge;
+    rsr_algorithm algorithm;
 } variant;
 
 static const variant variants[] = {
-    {"A*", 0, 0, 0, 0},
-    {"4ERR", 1, 0, 0, 1},
-    {"4ERR+PR", 1, 1, 0, 1},
-    {"4ERR+OP", 1, 0, 1, 1},
-    {"RSR", 1, 1, 1, 1},
-    {"RSR-nomerge", 1, 1, 1, 0},
+    {"A*", 0, 0, 0, 0, RSR_ALGORITHM_AUTO},
+    {"4ERR", 1, 0, 0, 1, RSR_ALGORITHM_AUTO},
+    {"4ERR+PR", 1, 1, 0, 1, RSR_ALGORITHM_AUTO},
+    {"4ERR+OP", 1, 0, 1, 1, RSR_ALGORITHM_AUTO},
+    {"RSR", 1, 1, 1, 1, RSR_ALGORITHM_AUTO},
+    {"RSR-nomerge", 1, 1, 1, 0, RSR_ALGORITHM_AUTO},
+    {"JPS", 0, 0, 0, 0, RSR_ALGORITHM_JPS},
 };
 #define NVARIANTS (sizeof variants / sizeof variants[0])
 
@@ -55,7 +58,8 @@ static void check_all_pairs(const uint8_t *b, int w, int h, int eight, const cha
             if (b[g]) continue;
             int gx = g % w, gy = g / w;
             for (size_t v = 0; v < NVARIANTS; ++v) {
-                rsr_status st = rsr_find_path(maps[v], sx, sy, gx, gy, path);
+                rsr_status st =
+                    rsr_find_path_with(maps[v], sx, sy, gx, gy, variants[v].algorithm, path);
                 if (dist[g] < 0) {
                     RSR_REQUIRE(st == RSR_ERR_NO_PATH,
                                   "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d, expected NO_PATH",

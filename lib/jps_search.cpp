@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+// Jump point search on the raw grid, block-based: straight jumps read 64
+// cells of a line (and of its two neighbour lines) per step from the bit
+// grid, and only straight jump points become search nodes (Harabor and
+// Grastien's 2014 improvement): a diagonal run, or on 4-connected maps a
+// horizontal run, generates the jump points its straight scans find
+// directly, with the run's cell in the cost and the run's origin as parent.
+// The rules and their optimality argument are in doc/jps.md.
+#include <cstdlib>
+
+#include "jps.hpp"
+
+namespace rsr {
+
+namespace {
+
+// The first position after `from` along `line`, in direction kDir, where a
+// straight run stops: the line is blocked there (dead = true), or a side
+// line changes from blocked to free (a forced neighbour, dead = false).
+// The grid's blocked border guarantees a stop before the line ends.
+template <int kDir>
+int32_t scan_line(const uint64_t *side_a, const uint64_t *line, const uint64_t *side_b,
+                  int32_t from, bool &dead) {
+    // carry: the side cell just behind the first cell of the next word.
+    uint64_t carry_a = JumpLines::ahead(side_a, from) & 1;
+    uint64_t carry_b = JumpLines::ahead(side_b, from) & 1;
+    if (kDir > 0) {
+        for (int32_t n = from + 1;; n += 64) {
+            const uint64_t wall = JumpLines::ahead(line, n);
+            const uint64_t a = JumpLines::ahead(side_a, n), b = JumpLines::ahead(side_b, n);
+            const uint64_t stop = wall | (((a << 1) | carry_a) & ~a) | (((b << 1) | carry_b) & ~b);
+            if (stop) {
+                const int k = __builtin_ctzll(stop);
+                dead = (wall >> k) & 1;
+                return n + k;
+            }
+            carry_a = a >> 63;
+            carry_b = b >> 63;
+        }
+    }
+    for (int32_t n = from - 1;; n -= 64) {
+        const uint64_t wall = JumpLines::behind(line, n);
+        const uint64_t a = JumpLines::behind(side_a, n), b = JumpLines::behind(side_b, n);
+        const uint64_t stop =
+            wall | (((a >> 1) | (carry_a << 63)) & ~a) | (((b >> 1) | (carry_b << 63)) & ~b);
+        if (stop) {
+            const int k = __builtin_clzll(stop);
+            dead = (wall << k) >> 63;
+            return n - k;
+        }
+        carry_a = a & 1;
+        carry_b = b & 1;
+    }
+}
+
+// Straight jumps on one map towards one goal, in padded coordinates.
+class Jumper {
+public:
+    Jumper(const Grid &grid, const BitGrid &bits, uint32_t goal)
+        : rows_(bits.rows()), cols_(bits.cols()), gx_(grid.x_of(goal) + 1),
+          gy_(grid.y_of(goal) + 1) {}
+
+    // Jumps from (x, y) in direction (dx, dy), one of them 0: true with the
+    // jump point (or the goal, when the run passes it) in (jx, jy); false
+    // when the run dies at an obstacle.
+    bool straight(int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t &jx, int32_t &jy) const {
+        bool dead;
+        if (dy == 0) {
+            const int32_t s = run(rows_, y, x, dx, dead);
+            jy = y;
+            if (y == gy_ && (dx > 0 ? gx_ > x && gx_ <= s : gx_ < x && gx_ >= s)) {
+                jx = gx_;
+                return true;
+            }
+            jx = s;
+            return !dead;
+        }
+        const int32_t s = run(cols_, x, y, dy, dead);
+        jx = x;
+        if (x == gx_ && (dy > 0 ? gy_ > y && gy_ <= s : gy_ < y && gy_ >= s)) {
+            jy = gy_;
+            return true;
+        }
+        jy = s;
+        return !dead;
+    }
+
+private:
+    static int32_t run(const JumpLines &lines, int32_t l, int32_t from, int32_t dir, bool &dead) {
+        const uint64_t *a = lines.line(l - 1), *m = lines.line(l), *b = lines.line(l + 1);
+        return dir > 0 ? scan_line<1>(a, m, b, from, dead) : scan_line<-1>(a, m, b, from, dead);
+    }
+    JumpLines rows_, cols_;
+    int32_t gx_, gy_;
+};
+
+int32_t sign(int32_t v) { return (v > 0) - (v < 0); }
+
+} // namespace
+
+rsr_status jps_search(const Grid &grid, const BitGrid &bits, bool eight, uint32_t start,
+                      uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+    const Jumper jump(grid, bits, goal);
+    const uint8_t *blocked = grid.blocked.data();
+    const int32_t stride = grid.stride;
+    // The costliest link: a run along the map and a scan across it.
+    const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
+    return best_first_search(
+        grid, eight, start, goal, max_step, scratch, result,
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
+            const int32_t x = ux + 1, y = uy + 1; // padded
+            const uint8_t *here = blocked + u;
+            // A straight jump from (sx, sy), reached at cost g0.
+            auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
+                int32_t jx, jy;
+                if (jump.straight(sx, sy, dx, dy, jx, jy))
+                    relax(uint32_t(jy * stride + jx), jx - 1, jy - 1,
+                          g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
+            };
+            // 8-connected: a diagonal run from u, both straight jumps from
+            // each of its cells; no corner cutting.
+            auto diagonal = [&](int32_t dx, int32_t dy) {
+                const int32_t dv = dy * stride;
+                const uint8_t *c = here;
+                int32_t cx = x, cy = y;
+                for (int32_t k = 1;; ++k) {
+                    if (c[dx] | c[dv] | c[dv + dx]) return;
+                    c += dv + dx;
+                    cx += dx;
+                    cy += dy;
+                    const double gk = g + double(k) * kSqrt2;
+                    if (c == blocked + goal) {
+                        relax(goal, cx - 1, cy - 1, gk);
+                        return;
+                    }
+                    straight(cx, cy, dx, 0, gk);
+                    straight(cx, cy, 0, dy, gk);
+                }
+            };
+            // 4-connected: a horizontal run from u, both vertical jumps from
+            // each of its cells.
+            auto horizontal = [&](int32_t dx) {
+                const uint8_t *c = here;
+                int32_t cx = x;
+                for (int32_t k = 1;; ++k) {
+                    if (c[dx]) return;
+                    c += dx;
+                    cx += dx;
+                    const double gk = g + double(k);
+                    if (c == blocked + goal) {
+                        relax(goal, cx - 1, uy, gk);
+                        return;
+                    }
+                    straight(cx, y, 0, -1, gk);
+                    straight(cx, y, 0, 1, gk);
+                }
+            };
+            if (u == start) {
+                for (int32_t d = -1; d <= 1; d += 2) {
+                    straight(x, y, 0, d, g);
+                    if (eight) {
+                        straight(x, y, d, 0, g);
+                        diagonal(d, -1);
+                        diagonal(d, 1);
+                    } else {
+                        horizontal(d);
+                    }
+                }
+                return;
+            }
+            // Every node but the start and the goal was reached by a
+            // straight move: 8-connected, along the longer axis of its
+            // parent link; 4-connected, vertically (a link's last part).
+            const uint32_t parent = scratch.nodes[u].parent;
+            const int32_t ddx = x - (grid.x_of(parent) + 1), ddy = y - (grid.y_of(parent) + 1);
+            if (eight && std::abs(ddx) > std::abs(ddy)) {
+                const int32_t dx = sign(ddx);
+                straight(x, y, dx, 0, g);
+                for (int32_t s = -1; s <= 1; s += 2)
+                    if (here[s * stride - dx] && !here[s * stride]) {
+                        straight(x, y, 0, s, g);
+                        diagonal(dx, s);
+                    }
+                return;
+            }
+            const int32_t dy = sign(ddy);
+            straight(x, y, 0, dy, g);
+            for (int32_t s = -1; s <= 1; s += 2)
+                if (here[s - dy * stride] && !here[s]) {
+                    if (eight) {
+                        straight(x, y, s, 0, g);
+                        diagonal(s, dy);
+                    } else {
+                        horizontal(s);
+                    }
+                }
+        },
+        PathLinks::kJump);
+}
+
+void append_jump_link(const Grid &grid, bool eight, uint32_t child, uint32_t parent,
+                      std::vector<rsr_point> &points) {
+    int32_t x = grid.x_of(child), y = grid.y_of(child);
+    const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
+    const int32_t sx = sign(px - x), sy = sign(py - y);
+    int32_t ax = std::abs(px - x), ay = std::abs(py - y);
+    // The straight tail first: 8-connected, the excess of the longer axis;
+    // 4-connected, the whole vertical part.
+    if (eight) {
+        for (; ax > ay; --ax) points.push_back({x += sx, y});
+        for (; ay > ax; --ay) points.push_back({x, y += sy});
+        for (; ax > 0; --ax) points.push_back({x += sx, y += sy});
+        return;
+    }
+    for (; ay > 0; --ay) points.push_back({x, y += sy});
+    for (; ax > 0; --ax) points.push_back({x += sx, y});
+}
+
+} // namespace rsr
