@@ -15,22 +15,15 @@ namespace rsr {
 // One family of lines (the rows, or the columns) of the padded grid: line
 // `l`, position `p` is padded cell (p, l) for rows, (l, p) for columns.
 // Every line carries a word of blocked bits before position 0 and at least
-// two after its end, so reads 63 cells either side of any position need no
-// bounds test; the grid's own blocked border stops every scan before that.
+// one after its end, so a scan may read the words either side of the one it
+// is in without a bounds test; the grid's own blocked border stops every
+// scan before the line ends.
 struct JumpLines {
+    static constexpr uint32_t kLead = 64; // position p is stored bit p + kLead
     const uint64_t *words = nullptr;
     size_t per_line = 0;
 
     const uint64_t *line(int32_t l) const { return words + size_t(l) * per_line; }
-    // Bits p .. p + 63 of line `base` (bit 0 = position p).
-    static uint64_t ahead(const uint64_t *base, int32_t p) {
-        const uint32_t q = uint32_t(p) + 64;
-        const uint32_t i = q >> 6, s = q & 63;
-        // (w1 << 1) << (63 - s): no undefined shift by 64 when s == 0.
-        return (base[i] >> s) | ((base[i + 1] << 1) << (63 - s));
-    }
-    // Bits p - 63 .. p (bit 63 = position p).
-    static uint64_t behind(const uint64_t *base, int32_t p) { return ahead(base, p - 63); }
 };
 
 class BitGrid {

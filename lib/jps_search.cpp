@@ -17,39 +17,40 @@ namespace {
 // The first position after `from` along `line`, in direction kDir, where a
 // straight run stops: the line is blocked there (dead = true), or a side
 // line changes from blocked to free (a forced neighbour, dead = false).
-// The grid's blocked border guarantees a stop before the line ends.
+// Reads aligned words, 64 cells of the three lines per step; the grid's
+// blocked border guarantees a stop before the line ends.
 template <int kDir>
 int32_t scan_line(const uint64_t *side_a, const uint64_t *line, const uint64_t *side_b,
                   int32_t from, bool &dead) {
-    // carry: the side cell just behind the first cell of the next word.
-    uint64_t carry_a = JumpLines::ahead(side_a, from) & 1;
-    uint64_t carry_b = JumpLines::ahead(side_b, from) & 1;
+    const uint32_t q = uint32_t(from + kDir) + JumpLines::kLead; // stored bit of the first cell
+    size_t j = q >> 6;
     if (kDir > 0) {
-        for (int32_t n = from + 1;; n += 64) {
-            const uint64_t wall = JumpLines::ahead(line, n);
-            const uint64_t a = JumpLines::ahead(side_a, n), b = JumpLines::ahead(side_b, n);
-            const uint64_t stop = wall | (((a << 1) | carry_a) & ~a) | (((b << 1) | carry_b) & ~b);
+        uint64_t mask = ~uint64_t(0) << (q & 63);
+        for (;; ++j, mask = ~uint64_t(0)) {
+            const uint64_t wall = line[j], a = side_a[j], b = side_b[j];
+            // A side cell's predecessor along the run: one bit lower.
+            const uint64_t pa = (a << 1) | (side_a[j - 1] >> 63);
+            const uint64_t pb = (b << 1) | (side_b[j - 1] >> 63);
+            const uint64_t stop = (wall | (pa & ~a) | (pb & ~b)) & mask;
             if (stop) {
                 const int k = __builtin_ctzll(stop);
                 dead = (wall >> k) & 1;
-                return n + k;
+                return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
             }
-            carry_a = a >> 63;
-            carry_b = b >> 63;
         }
     }
-    for (int32_t n = from - 1;; n -= 64) {
-        const uint64_t wall = JumpLines::behind(line, n);
-        const uint64_t a = JumpLines::behind(side_a, n), b = JumpLines::behind(side_b, n);
-        const uint64_t stop =
-            wall | (((a >> 1) | (carry_a << 63)) & ~a) | (((b >> 1) | (carry_b << 63)) & ~b);
+    uint64_t mask = ~uint64_t(0) >> (63 - (q & 63));
+    for (;; --j, mask = ~uint64_t(0)) {
+        const uint64_t wall = line[j], a = side_a[j], b = side_b[j];
+        // Running backwards, the predecessor is one bit higher.
+        const uint64_t pa = (a >> 1) | (side_a[j + 1] << 63);
+        const uint64_t pb = (b >> 1) | (side_b[j + 1] << 63);
+        const uint64_t stop = (wall | (pa & ~a) | (pb & ~b)) & mask;
         if (stop) {
-            const int k = __builtin_clzll(stop);
-            dead = (wall << k) >> 63;
-            return n - k;
+            const int k = 63 - __builtin_clzll(stop);
+            dead = (wall >> k) & 1;
+            return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
         }
-        carry_a = a & 1;
-        carry_b = b & 1;
     }
 }
 

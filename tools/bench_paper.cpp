@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The paper's comparison: on the same instances, the textbook A*, librsr's
-// A* and the four RSR variants, 4- and 8-connected, with every cost checked.
+// A*, the four RSR variants and jump point search, 4- and 8-connected, with every cost checked.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,6 +26,7 @@ const Variant kVariants[] = {
     {"textbook", "textbook A*", true, -1, -1}, {"astar", "librsr A*", false, -1, -1},
     {"err", "ERR", false, 0, 0},               {"err_pr", "ERR+PR", false, 1, 0},
     {"err_op", "ERR+OP", false, 0, 1},         {"rsr", "RSR", false, 1, 1},
+    {"jps", "JPS", false, -1, -1},
 };
 constexpr size_t kNumVariants = sizeof kVariants / sizeof kVariants[0];
 constexpr size_t kAstar = 1; // the baseline every speedup divides by
@@ -85,7 +86,7 @@ bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std
     }
     p.prep_ms = bench_us(t0) / 1e3;
     for (size_t v = 2; v < kNumVariants; ++v) {
-        if (kVariants[v].pr == 1 && kVariants[v].op == 1) continue;
+        if (kVariants[v].pr < 0 || (kVariants[v].pr == 1 && kVariants[v].op == 1)) continue;
         rsr_map *copy = nullptr;
         if (rsr_map_copy(base.get(), &copy) != RSR_OK ||
             rsr_map_set_option(copy, RSR_OPTION_PERIMETER_REDUCTION, kVariants[v].pr) != RSR_OK ||
@@ -112,7 +113,7 @@ bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std
 
 const rsr_map *variant_map(const Prepared &p, size_t v) {
     const bool rsr_default = kVariants[v].pr == 1 && kVariants[v].op == 1;
-    return (v == 0 || rsr_default) ? p.maps[kAstar].get() : p.maps[v].get();
+    return (kVariants[v].pr < 0 || rsr_default) ? p.maps[kAstar].get() : p.maps[v].get();
 }
 
 struct Answer {
@@ -131,7 +132,9 @@ Answer run_variant(size_t v, const Prepared &p, const Cells &cells, bool eight, 
         a.expanded = r.expanded;
         return a;
     }
-    const rsr_algorithm alg = v == kAstar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
+    const rsr_algorithm alg = v == kAstar          ? RSR_ALGORITHM_ASTAR
+                              : kVariants[v].pr < 0 ? RSR_ALGORITHM_JPS
+                                                    : RSR_ALGORITHM_RSR;
     const uint64_t t0 = bench_now();
     const rsr_status st = rsr_find_path_with(variant_map(p, v), q.sx, q.sy, q.gx, q.gy, alg, path);
     a.us = bench_us(t0);
