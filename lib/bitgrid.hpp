@@ -38,6 +38,8 @@ public:
     }
     JumpLines rows() const { return {rows_.data(), row_words_}; }
     JumpLines cols() const { return {cols_.data(), col_words_}; }
+    // Both copies equal (the churn test compares with a fresh build).
+    bool same_as(const BitGrid &o) const { return rows_ == o.rows_ && cols_ == o.cols_; }
     size_t memory_bytes() const {
         return (rows_.capacity() + cols_.capacity()) * sizeof(uint64_t);
     }

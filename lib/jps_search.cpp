@@ -134,8 +134,12 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, bool eight, uint32_
                         relax(goal, cx - 1, cy - 1, gk);
                         return;
                     }
-                    straight(cx, cy, dx, 0, gk);
-                    straight(cx, cy, 0, dy, gk);
+                    // A scan whose first cell is blocked finds nothing;
+                    // either one blocked also ends the run.
+                    const bool along_x = !c[dx], along_y = !c[dv];
+                    if (along_x) straight(cx, cy, dx, 0, gk);
+                    if (along_y) straight(cx, cy, 0, dy, gk);
+                    if (!(along_x && along_y)) return;
                 }
             };
             // 4-connected: a horizontal run from u, both vertical jumps from
@@ -152,8 +156,8 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, bool eight, uint32_
                         relax(goal, cx - 1, uy, gk);
                         return;
                     }
-                    straight(cx, y, 0, -1, gk);
-                    straight(cx, y, 0, 1, gk);
+                    if (!c[-stride]) straight(cx, y, 0, -1, gk);
+                    if (!c[stride]) straight(cx, y, 0, 1, gk);
                 }
             };
             if (u == start) {

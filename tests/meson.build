@@ -22,6 +22,7 @@ test_programs = {
   'update' : 'test-update.c',
   'batch' : 'test-batch.c',
   'movingai' : 'test-movingai.c',
+  'jps' : 'test-jps.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)

@@ -134,18 +134,20 @@ static void unload(loaded *m) {
     free(m->cells);
 }
 
-/* One row, by A* on the plain map and RSR on the preprocessed one. */
+/* One row, by A* and JPS on the plain map and RSR on the preprocessed one. */
 static void check_row(const loaded *m, rsr_path *path, const scen_file *s, size_t i) {
     const scen_row *r = &s->rows[i];
     const struct {
         const rsr_map *map;
         rsr_algorithm algorithm;
         const char *name;
-    } runs[2] = {{m->plain, RSR_ALGORITHM_ASTAR, "A*"}, {m->reduced, RSR_ALGORITHM_RSR, "RSR"}};
+    } runs[3] = {{m->plain, RSR_ALGORITHM_ASTAR, "A*"},
+                 {m->reduced, RSR_ALGORITHM_RSR, "RSR"},
+                 {m->plain, RSR_ALGORITHM_JPS, "JPS"}};
     /* Some dao files list start/goal pairs in different components with
      * length 0 (173 rows, all bucket 0): the answer there is "no path". */
     const int unreachable = r->optimum == 0 && (r->sx != r->gx || r->sy != r->gy);
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < 3; ++k) {
         rsr_status st = rsr_find_path_with(runs[k].map, r->sx, r->sy, r->gx, r->gy, runs[k].algorithm,
                                            path);
         if (unreachable) {
@@ -186,8 +188,8 @@ static size_t check_scen_file(const char *scen_path, const char *maps_dir, size_
     return per_map;
 }
 
-/* Random queries between free cells: A* on the plain map and RSR on the
- * preprocessed one agree on reachability and cost. */
+/* Random queries between free cells: A* and JPS on the plain map and RSR on
+ * the preprocessed one agree on reachability and cost. */
 static void check_random_queries(const char *map_path, rsr_neighborhood nb, int queries,
                                  uint64_t seed) {
     loaded m;
@@ -213,6 +215,15 @@ static void check_random_queries(const char *map_path, rsr_neighborhood nb, int 
                                               gy, rsr_path_points(b), rsr_path_size(b),
                                               rsr_path_cost(b));
         ck_assert_msg(fault == NULL, "%s %d-conn (%d,%d)->(%d,%d) RSR: %s", map_path, (int)nb, sx, sy,
+                      gx, gy, fault);
+        /* JPS on the plain map, in the same neighbourhood. */
+        ck_assert_int_eq(rsr_find_path_with(m.plain, sx, sy, gx, gy, RSR_ALGORITHM_JPS, b), RSR_OK);
+        ck_assert_msg(fabs(rsr_path_cost(a) - rsr_path_cost(b)) < 1e-6,
+                      "%s %d-conn (%d,%d)->(%d,%d): A* %.6f, JPS %.6f", map_path, (int)nb, sx, sy, gx,
+                      gy, rsr_path_cost(a), rsr_path_cost(b));
+        fault = oracle_check_walk(m.cells, m.w, m.h, nb == RSR_NEIGHBORHOOD_8, sx, sy, gx, gy,
+                                  rsr_path_points(b), rsr_path_size(b), rsr_path_cost(b));
+        ck_assert_msg(fault == NULL, "%s %d-conn (%d,%d)->(%d,%d) JPS: %s", map_path, (int)nb, sx, sy,
                       gx, gy, fault);
     }
     rsr_path_destroy(a);

@@ -3,8 +3,8 @@
 // preprocessed maps, in both neighbourhoods and under every option
 // combination, each batch followed by (a) the decomposition's invariants,
 // checked white-box against a recomputation, and (b) every query between two
-// free cells compared with an independent Dijkstra on a mirrored grid, with
-// every path walked.
+// free cells, by RSR and by jump point search, compared with an independent
+// Dijkstra on a mirrored grid, with every path walked.
 #include <check.h>
 
 #include <cmath>
@@ -46,6 +46,9 @@ void check_invariants(const rsr_map *map, const char *what) {
             RSR_REQUIRE(g.free_at(x, y) == (id >= 0), "%s: (%d,%d) free=%d but rectangle %d", what,
                           x, y, int(g.free_at(x, y)), id);
         }
+    rsr::BitGrid bits;
+    bits.build(g);
+    RSR_REQUIRE(bits.same_as(map->bits), "%s: the bit grid differs from a fresh build", what);
     rsr::Decomposition fresh = d;
     fresh.refresh_retained(g, rsr::Box{0, 0, g.width - 1, g.height - 1});
     RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
@@ -70,6 +73,9 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
             if (dist[size_t(t)] < 0) {
                 RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
                               what, s % w, s / w, t % w, t / w, st);
+                st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): JPS status %d, expected no path",
+                            what, s % w, s / w, t % w, t / w, st);
                 continue;
             }
             RSR_REQUIRE(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
@@ -81,6 +87,14 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
                                                   rsr_path_points(path), rsr_path_size(path),
                                                   rsr_path_cost(path));
             RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
+            // Jump point search reads the bit grid the updates keep current.
+            st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
+            RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                        "%s (%d,%d)->(%d,%d): JPS status %d cost %.6f, optimum %.6f", what, s % w,
+                        s / w, t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
+            fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                      rsr_path_points(path), rsr_path_size(path), rsr_path_cost(path));
+            RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) JPS: %s", what, s % w, s / w, t % w, t / w, fault);
         }
     }
     rsr_path_destroy(path);
