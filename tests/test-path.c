@@ -11,7 +11,8 @@
 #include "rsr.h"
 
 static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                           RSR_ALGORITHM_RSR};
+                                           RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS};
+#define NALGORITHMS (sizeof algorithms / sizeof algorithms[0])
 
 static rsr_path *new_path(void) {
     rsr_path *path = NULL;
@@ -80,7 +81,7 @@ START_TEST(out_of_bounds) {
         rsr_map *map = new_map(5, 3, NULL, RSR_NEIGHBORHOOD_8, pre);
         rsr_path *path = new_path();
         for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i)
-            for (size_t a = 0; a < 3; ++a) {
+            for (size_t a = 0; a < NALGORITHMS; ++a) {
                 fill(path);
                 rsr_status st = rsr_find_path_with(map, bad[i][0], bad[i][1], bad[i][2], bad[i][3],
                                                    algorithms[a], path);
@@ -99,7 +100,7 @@ START_TEST(blocked_ends) {
     for (int pre = 0; pre < 2; ++pre) {
         rsr_map *map = new_map(3, 3, b, RSR_NEIGHBORHOOD_8, pre);
         rsr_path *path = new_path();
-        for (size_t a = 0; a < 3; ++a) {
+        for (size_t a = 0; a < NALGORITHMS; ++a) {
             fill(path);
             ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 0, 0, algorithms[a], path), RSR_ERR_BLOCKED);
             assert_empty(path);
@@ -117,7 +118,7 @@ START_TEST(blocked_ends) {
 END_TEST
 
 START_TEST(unknown_algorithm) {
-    const int bad[] = {-1, 3, 4, 100, INT32_MIN};
+    const int bad[] = {-1, 4, 5, 100, INT32_MIN}; /* 3 is RSR_ALGORITHM_JPS since 0.2 */
     rsr_map *map = new_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
     rsr_path *path = new_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -141,7 +142,7 @@ START_TEST(rsr_needs_preprocessing) {
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_AUTO, path), RSR_OK);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_ASTAR, path), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    for (size_t a = 0; a < 3; ++a) {
+    for (size_t a = 0; a < NALGORITHMS; ++a) {
         ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, algorithms[a], path), RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), 5 * sqrt(2.0), 1e-9);
     }
@@ -161,7 +162,7 @@ START_TEST(no_path) {
             const int32_t goal[2][2] = {{2, 4}, {1, 1}};
             rsr_path *path = new_path();
             for (int m = 0; m < 2; ++m)
-                for (size_t a = 0; a < 3; ++a) {
+                for (size_t a = 0; a < NALGORITHMS; ++a) {
                     if (!pre && algorithms[a] == RSR_ALGORITHM_RSR) continue;
                     fill(path);
                     rsr_status st = rsr_find_path_with(maps[m], 0, 0, goal[m][0], goal[m][1],
@@ -183,7 +184,7 @@ START_TEST(start_is_goal) {
         for (int nb = 4; nb <= 8; nb += 4) {
             rsr_map *map = new_map(3, 2, b, (rsr_neighborhood)nb, pre);
             rsr_path *path = new_path();
-            for (size_t a = 0; a < 3; ++a) {
+            for (size_t a = 0; a < NALGORITHMS; ++a) {
                 if (!pre && algorithms[a] == RSR_ALGORITHM_RSR) continue;
                 ck_assert_int_eq(rsr_find_path_with(map, 2, 0, 2, 0, algorithms[a], path), RSR_OK);
                 ck_assert_uint_eq(rsr_path_size(path), 1);

@@ -66,7 +66,7 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
 
 typedef struct rsr_path rsr_path;
 typedef enum rsr_algorithm {
-    RSR_ALGORITHM_AUTO = 0, RSR_ALGORITHM_ASTAR = 1, RSR_ALGORITHM_RSR = 2
+    RSR_ALGORITHM_AUTO = 0, RSR_ALGORITHM_ASTAR = 1, RSR_ALGORITHM_RSR = 2, RSR_ALGORITHM_JPS = 3
 } rsr_algorithm;
 rsr_status rsr_path_create(rsr_path **out);
 void rsr_path_destroy(rsr_path *path);

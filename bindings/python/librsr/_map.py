@@ -25,6 +25,7 @@ class Algorithm(enum.IntEnum):
     AUTO = 0
     ASTAR = 1
     RSR = 2
+    JPS = 3
 
 
 class Option(enum.IntEnum):
