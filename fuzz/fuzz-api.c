@@ -60,7 +60,7 @@ typedef struct query_case {
 /* Statuses the library may answer without searching, as a bit set by -status. */
 static unsigned early_errors(const mirror *m, const query_case *q) {
     unsigned set = 0;
-    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_RSR)
+    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS)
         set |= 1u << -RSR_ERR_INVALID_ARGUMENT;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q->gx : q->sx, y = end ? q->gy : q->sy;
