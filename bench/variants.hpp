@@ -31,6 +31,7 @@ constexpr Variant kVariants[] = {
     {"err_pr", "ERR+PR", false, RSR_ALGORITHM_RSR, true, false, false},
     {"err_op", "ERR+OP", false, RSR_ALGORITHM_RSR, false, true, false},
     {"rsr", "RSR", false, RSR_ALGORITHM_RSR, true, true, true},
+    {"jps", "JPS", false, RSR_ALGORITHM_JPS, true, true, true},
 };
 constexpr size_t kNumVariants = sizeof kVariants / sizeof kVariants[0];
 

@@ -17,11 +17,13 @@ namespace rsr {
 // through relax(v, vx, vy, g_v). The heuristic is computed only for a move
 // that improves on what is known: most do not. On 4-connected maps (integer
 // f) the open list is the bucket queue; max_step bounds any one edge's cost
-// there. kEight is grid.eight (see by_neighbourhood). Returns RSR_OK or
+// there. links says how to unpack the parent links into the path. kEight
+// is grid.eight (see by_neighbourhood). Returns RSR_OK or
 // RSR_ERR_NO_PATH.
 template <bool kEight, class Expand>
 rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
+                             SearchScratch &scratch, SearchResult &result, Expand &&expand,
+                             PathLinks links = PathLinks::kInsideRectangle) {
     // 4-connected costs and heuristics are integers: the bucket queue.
     constexpr bool kIntegerF = !kEight;
     scratch.begin(grid.cells());
@@ -51,7 +53,7 @@ rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, in
     }
     result.expanded = expanded;
     result.generated = generated;
-    if (status == RSR_OK) build_path(grid, start, goal, scratch, result);
+    if (status == RSR_OK) build_path(grid, start, goal, scratch, result, links);
     return status;
 }
 

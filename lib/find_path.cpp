@@ -3,6 +3,7 @@
 
 #include "astar.hpp"
 #include "error.hpp"
+#include "jps.hpp"
 #include "rsr_search.hpp"
 
 namespace rsr {
@@ -13,7 +14,7 @@ rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
                   SearchResult &result) {
     int algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
-        algorithm != RSR_ALGORITHM_RSR)
+        algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     const Grid &g = map.grid;
     for (int end = 0; end < 2; ++end) {
@@ -35,10 +36,14 @@ rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
         return RSR_OK;
     }
     if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.dec ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_ASTAR;
-    const rsr_status st =
-        algorithm == RSR_ALGORITHM_RSR
-            ? rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result)
-            : astar_search(g, start, goal, scratch, result);
+    rsr_status st;
+    switch (algorithm) {
+    case RSR_ALGORITHM_RSR:
+        st = rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result);
+        break;
+    case RSR_ALGORITHM_JPS: st = jps_search(g, map.bits, start, goal, scratch, result); break;
+    default: st = astar_search(g, start, goal, scratch, result); break;
+    }
     if (st != RSR_OK)
         return fail(st, "rsr_find_path: no path from (%d, %d) to (%d, %d)", int(q.sx), int(q.sy),
                     int(q.gx), int(q.gy));

@@ -9,7 +9,9 @@
 using rsr::Decomposition;
 using rsr::Rect;
 
-rsr_map::rsr_map(rsr::Grid g) : grid(std::move(g)), free_cells(grid.count_free()) {}
+rsr_map::rsr_map(rsr::Grid g) : grid(std::move(g)), free_cells(grid.count_free()) {
+    bits.build(grid);
+}
 
 void rsr_map::rebuild(rsr::DecompositionOptions opts) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -90,6 +92,7 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     // Apply: from here on nothing allocates or throws.
     for (uint32_t c : changed) {
         grid.blocked[c] ^= 1;
+        bits.set(grid, c, grid.blocked[c]);
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
     if (!d) return;
@@ -99,5 +102,6 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
 }
 
 uint64_t rsr_map::memory_bytes() const {
-    return sizeof(rsr_map) + grid.blocked.capacity() + (dec ? dec->memory_bytes() : 0);
+    return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() +
+           (dec ? dec->memory_bytes() : 0);
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "bitgrid.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
@@ -24,6 +25,7 @@ struct MapOptions {
 
 struct rsr_map {
     rsr::Grid grid; // with its neighbourhood
+    rsr::BitGrid bits; // the grid as bit lines, for jump point search; kept by update()
     rsr::MapOptions options;
     uint64_t free_cells = 0;
     uint64_t preprocess_ns = 0;

@@ -16,11 +16,23 @@ namespace rsr {
 // rectangle of the decomposition.
 void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point> &points);
 
+// What a parent link stands for: a grid move or a macro edge inside one
+// empty rectangle (any straight-line-optimal walk will do), or a jump link
+// (jump point search), legal only as the search made it: from the parent,
+// diagonal steps first, then straight (8-connected), or horizontal steps
+// first, then vertical (4-connected).
+enum class PathLinks { kInsideRectangle, kJump };
+
+// Appends the cells of the jump link parent -> child walked backwards, from
+// child to parent (excluding child, including parent): the straight
+// (vertical) part first.
+void append_jump_link(const Grid &grid, uint32_t child, uint32_t parent,
+                      std::vector<rsr_point> &points);
+
 // Fills result.points and result.cost from the parent links of a finished
-// search, unpacking each link (a grid move or a macro edge inside one
-// rectangle) into grid steps.
+// search, unpacking each link into grid steps.
 void build_path(const Grid &grid, uint32_t start, uint32_t goal, const SearchScratch &scratch,
-                SearchResult &result);
+                SearchResult &result, PathLinks links = PathLinks::kInsideRectangle);
 
 // The answer when start and goal share an empty rectangle (or are one
 // cell): the straight-line-optimal walk, no search.
