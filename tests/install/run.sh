@@ -8,21 +8,7 @@
 # Usage: run.sh SOURCE_ROOT BUILD_DIR PROJECT_VERSION
 set -euo pipefail
 src=$(cd "$1" && pwd) build=$(cd "$2" && pwd) version=$3
-dest=$(mktemp -d)
-trap 'rm -rf "$dest"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-# The build is current (meson test built it); only copy files.
-meson install -C "$build" --no-rebuild --destdir "$dest" --quiet >"$dest.log" 2>&1 ||
-    { cat "$dest.log"; rm -f "$dest.log"; fail "meson install"; }
-rm -f "$dest.log"
-
-prefix=$(meson introspect "$build" --buildoptions |
-    python3 -c 'import json,sys; print(next(o["value"] for o in json.load(sys.stdin) if o["name"] == "prefix"))')
-root=$dest$prefix
-pc=$(find "$root" -name rsr.pc -path '*/pkgconfig/*' | head -n 1)
-[ -n "$pc" ] || fail "rsr.pc not installed under $root"
-libdir=$(dirname "$(dirname "$pc")")
+. "$src/tests/install/install-tree.sh"
 for h in rsr.h rsr-version.h; do
     [ -f "$root/include/$h" ] || fail "$h not installed in $root/include"
 done
