@@ -3,8 +3,7 @@ project('librsr', 'c', 'cpp',
   license : 'MIT',
   meson_version : '>= 0.63',
   default_options : ['c_std=c99', 'cpp_std=c++17', 'warning_level=2',
-                     'buildtype=debugoptimized', 'b_ndebug=if-release',
-                     'default_library=both'])
+                     'buildtype=debugoptimized', 'b_ndebug=if-release'])
 
 # The soname is librsr.so.1 for the life of this ABI; it never follows the
 # project version. Adding symbols is compatible; removing or changing one

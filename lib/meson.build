@@ -36,6 +36,7 @@ librsr = shared_library('rsr',
   gnu_symbol_visibility : 'hidden',
   link_args : ['-Wl,--version-script,' + rsr_sym_path, '-Wl,--no-undefined'],
   link_depends : rsr_sym,
+  build_by_default : not rsr_static_only,
   install : not rsr_static_only,
   install_dir : rsr_wheel ? rsr_wheel_dir : get_option('libdir'))
 

@@ -57,5 +57,6 @@ endif
 
 subdir('abi')
 subdir('install')
+subdir('consumers')
 subdir('internal')
 subdir('robust')

@@ -1,0 +1,8 @@
+# Consumers that build librsr themselves (suite 'consumers'): a meson
+# project vendoring it as a subproject, pip installing the source tree, and
+# the C# binding under Mono. Each skips (exit 77) with a message when its
+# tools are missing; tools/install-deps.sh installs them all.
+bash = find_program('bash')
+test('consumer-subproject', bash,
+  args : [files('subproject.sh'), meson.project_source_root()],
+  suite : 'consumers', timeout : 300, is_parallel : false)
