@@ -6,3 +6,6 @@ bash = find_program('bash')
 test('consumer-subproject', bash,
   args : [files('subproject.sh'), meson.project_source_root()],
   suite : 'consumers', timeout : 300, is_parallel : false)
+test('consumer-pip', bash,
+  args : [files('pip.sh'), meson.project_source_root(), meson.project_build_root()],
+  suite : 'consumers', timeout : 300, is_parallel : false)

@@ -7,9 +7,10 @@
         path = m.find_path((4, 4), (200, 150))
         print(path.cost, path[:3])
 
-The C library is found by soname (librsr.so.1), or at the path in the
-RSR_LIBRARY environment variable, or where load_library(path) says. It is
-loaded on first use, so importing this package never fails for lack of it.
+The C library is the one at the path in the RSR_LIBRARY environment
+variable, else the one a wheel (pip install) put inside this package, else
+librsr.so.1 by soname, or where load_library(path) says. It is loaded on
+first use, so importing this package never fails for lack of it.
 """
 from ._errors import (
     BlockedError, ClosedError, InternalError, InvalidArgumentError, LibraryNotFoundError,

@@ -88,16 +88,27 @@ def _declare(cdll):
     return cdll
 
 
+def _bundled():
+    """The shared library inside the package (a wheel built from pyproject.toml), or None."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for name in (SONAME, SONAME + ".0.0"):
+        candidate = os.path.join(here, name)
+        if os.path.isfile(candidate):
+            return candidate
+    return None
+
+
 def load_library(path=None):
     """Loads librsr and makes it the library every later call uses.
 
     Looks at @path, else the RSR_LIBRARY environment variable, else the
-    soname librsr.so.1 through the dynamic loader's usual search. Raises
+    library a wheel (pip install) put beside this file, else the soname
+    librsr.so.1 through the dynamic loader's usual search. Raises
     LibraryNotFoundError when that file cannot be loaded or is not librsr.
     Maps created with an earlier library keep using it.
     """
     global _lib
-    where = path if path is not None else os.environ.get(ENV_VAR) or SONAME
+    where = path if path is not None else os.environ.get(ENV_VAR) or _bundled() or SONAME
     where = os.fspath(where)
     try:
         cdll = ctypes.CDLL(where)

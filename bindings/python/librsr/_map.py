@@ -17,6 +17,12 @@ except ImportError:  # pragma: no cover - depends on the machine
     _np = None
 
 _INT32_MIN, _INT32_MAX = -(1 << 31), (1 << 31) - 1
+
+
+def _need_numpy(what):
+    if _np is None:
+        raise ImportError("Map.%s needs NumPy (apt-get install python3-numpy)" % what)
+    return _np
 _UINT_MAX = (1 << 32) - 1
 
 
@@ -551,6 +557,57 @@ class Map:
                 return _read_path(self._lib, scratch)
             finally:
                 self._scratch.append(scratch)
+
+    def find_path_array(self, start, goal, algorithm=Algorithm.AUTO):
+        """As find_path, for NumPy: (points, cost), points an (n, 2) int32 array of (x, y) rows.
+
+        The cells are copied out of the C path in one step, with no Python
+        object per cell. Needs NumPy.
+        """
+        np = _need_numpy("find_path_array")
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        alg = _algorithm(algorithm)
+        with self._reading() as h:
+            scratch = self._take_scratch()
+            try:
+                _check(self._lib, self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
+                n = self._lib.rsr_path_size(scratch)
+                raw = ctypes.cast(self._lib.rsr_path_points(scratch), ctypes.POINTER(ctypes.c_int32))
+                points = np.ctypeslib.as_array(raw, shape=(n, 2)).copy()
+                return points, self._lib.rsr_path_cost(scratch)
+            finally:
+                self._scratch.append(scratch)
+
+    def find_paths_array(self, queries, threads=0):
+        """A batch for NumPy: @queries an (n, 4) integer array of (sx, sy, gx, gy) rows.
+
+        Returns (costs, statuses): an (n,) float64 array of path costs and an
+        (n,) int32 array of rsr_status numbers (0 for a path; a failed
+        query's cost is 0). The arrays go to rsr_find_paths as they are: no
+        Python loop over the queries. Needs NumPy.
+        """
+        np = _need_numpy("find_paths_array")
+        q = np.asarray(queries)
+        if q.ndim != 2 or q.shape[1] != 4:
+            raise InvalidArgumentError("queries must be an (n, 4) array, not shape %r" % (q.shape,))
+        if q.dtype.kind not in "iu":
+            raise TypeError("queries must hold integers, not %s" % q.dtype)
+        if q.size and (q.min() < _INT32_MIN or q.max() > _INT32_MAX):
+            raise OutOfBoundsError("a query coordinate does not fit in 32 bits")
+        q = np.ascontiguousarray(q, dtype=np.int32)
+        threads = _integer(threads, "threads")
+        if not 0 <= threads <= _UINT_MAX:
+            raise InvalidArgumentError("threads must be between 0 and %d" % _UINT_MAX)
+        n = q.shape[0]
+        costs = np.zeros(n, dtype=np.float64)
+        statuses = np.zeros(n, dtype=np.intc)  # rsr_status is a C int
+        with self._reading() as h:
+            _check(self._lib, self._lib.rsr_find_paths(
+                h, q.ctypes.data_as(ctypes.POINTER(_lib.Query)), n, None,
+                costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
+                statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), threads))
+        return costs, statuses.astype(np.int32, copy=False)
 
     def find_paths(self, queries, threads=0, points=False):
         """Answers many queries at once over @threads C threads (0: one per core).

@@ -517,3 +517,38 @@ def test_every_header_function_is_declared():
         text = f.read()
     declared = set(re.findall(r"\b(rsr_\w+)\s*\(", text))
     assert declared == set(_lib.SIGNATURES)
+
+
+def test_numpy_path_and_batch(map_path):
+    """find_path_array and find_paths_array agree with the list API, failures included."""
+    if numpy is None:
+        pytest.skip("NumPy not installed")
+    with librsr.Map.from_file(map_path("arena2.map")) as m:
+        m.preprocess()
+        points, cost = m.find_path_array((91, 2), (279, 207))
+        path = m.find_path((91, 2), (279, 207))
+        assert points.dtype == numpy.int32 and points.shape == (len(path), 2)
+        assert [tuple(p) for p in points.tolist()] == list(path)
+        assert cost == path.cost
+
+        rng = random.Random(15)
+        cells = [(x, y) for y in range(m.height) for x in range(m.width) if not m[x, y]]
+        pairs = [rng.sample(cells, 2) for _ in range(200)]
+        queries = numpy.array([s + g for s, g in pairs], dtype=numpy.int64)
+        queries[7] = (0, 0, 1, 1)                 # blocked corner
+        queries[9] = (-1, 0, 5, 5)                # outside
+        costs, statuses = m.find_paths_array(queries, threads=2)
+        assert costs.dtype == numpy.float64 and statuses.dtype == numpy.int32
+        expected = m.find_paths([tuple(q) for q in queries.tolist()])
+        for i, p in enumerate(expected):
+            assert statuses[i] == p.status
+            assert costs[i] == (p.cost if p.error is None else 0.0)
+        assert statuses[9] == librsr.OutOfBoundsError.status
+
+        assert m.find_paths_array(numpy.zeros((0, 4), dtype=numpy.int32))[0].shape == (0,)
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_paths_array(numpy.zeros((3, 2), dtype=numpy.int32))
+        with pytest.raises(TypeError):
+            m.find_paths_array(numpy.zeros((3, 4)))
+        with pytest.raises(librsr.OutOfBoundsError):
+            m.find_paths_array(numpy.array([[0, 0, 1 << 40, 0]]))
