@@ -55,3 +55,31 @@ if py_install.found()
                                    'python/librsr/_lib.py', 'python/librsr/_map.py'),
                              subdir : 'librsr', pure : true)
 endif
+
+# C# (bindings/csharp): the P/Invoke binding compiled with Mono's mcs into
+# Librsr.dll (with Librsr.dll.config mapping "rsr" to librsr.so.1), and its
+# test run by mono against the library just built.
+mcs = find_program('mcs', required : false)
+mono = find_program('mono', required : false)
+if mcs.found() and mono.found()
+  csharp_dll = custom_target('csharp-dll',
+    input : 'csharp/Librsr.cs', output : 'Librsr.dll',
+    command : [mcs, '-nologo', '-warnaserror+', '-target:library', '-out:@OUTPUT@', '@INPUT@'],
+    build_by_default : true)
+  csharp_config = configure_file(input : 'csharp/Librsr.dll.config', output : 'Librsr.dll.config',
+                                 copy : true)
+  csharp_test = custom_target('csharp-test',
+    input : ['csharp/tests/TestLibrsr.cs', csharp_dll], output : 'TestLibrsr.exe',
+    command : [mcs, '-nologo', '-warnaserror+', '-r:@INPUT1@', '-out:@OUTPUT@', '@INPUT0@'],
+    build_by_default : true)
+  csharp_env = environment()
+  csharp_env.set('LD_LIBRARY_PATH', meson.project_build_root() / 'lib')
+  csharp_env.set('MONO_PATH', meson.current_build_dir())
+  test('csharp', mono, args : [csharp_test, meson.project_source_root() / 'data' / 'maps'],
+       env : csharp_env, depends : [librsr, csharp_dll, csharp_test], suite : 'bindings',
+       timeout : 120)
+else
+  test('csharp', find_program('bash'),
+       args : ['-c', 'echo "SKIP: no mcs/mono (apt-get install mono-mcs mono-runtime)"; exit 77'],
+       suite : 'bindings')
+endif

@@ -11,6 +11,7 @@ packages=(
     check valgrind                                      # unit tests, valgrind setup
     python3 python3-pytest python3-numpy luajit         # binding tests
     doxygen libpng-dev                                  # doc test, rsr render --png
+    cmake python3-mesonpy python3-venv mono-mcs mono-runtime # consumer tests: CMake, pip, C#
 )
 
 missing=()
