@@ -51,7 +51,7 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect,possible',
                    '--track-origins=yes', '--quiet'],
     env : ['CK_FORK=no', 'RSR_TEST_SCALE=0.02'],
-    exclude_suites : ['abi', 'install', 'bindings', 'doc'],
+    exclude_suites : ['abi', 'install', 'consumers', 'bindings', 'doc'],
     timeout_multiplier : 10)
 endif
 

@@ -45,7 +45,7 @@ CC=gcc CXX=g++ setup build-ci-asan -Db_sanitize=address,undefined -Db_lundef=fal
 ninja -C build-ci-asan
 # A failure here still lets the TSan run below report; the step fails at the end.
 failed=0
-meson test -C build-ci-asan --print-errorlogs --no-suite abi --no-suite bindings \
+meson test -C build-ci-asan --print-errorlogs --no-suite abi --no-suite bindings --no-suite consumers \
     --no-suite install || failed=1
 
 # clang's sanitizer runtimes are static, so librsr.so cannot link here (it
