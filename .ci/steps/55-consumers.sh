@@ -15,7 +15,7 @@ else
     meson setup "$build" -Ddefault_library=both
 fi
 ninja -C "$build"
-meson test -C "$build" --print-errorlogs --suite install --suite consumers csharp
+meson test -C "$build" --print-errorlogs --suite install --suite consumers --suite bindings
 skipped=$(python3 -c '
 import json, sys
 for line in open(sys.argv[1]):
