@@ -21,7 +21,8 @@ if [ -e "$tree/.git" ] || find "$tree" -maxdepth 1 -name 'build*' | grep -q .; t
     echo "57-dist: $tarball holds a .git or build directory" >&2
     exit 1
 fi
-meson setup "$tree/build" "$tree"
+# Both library kinds, as distributions build them: install-static runs too.
+meson setup "$tree/build" "$tree" -Ddefault_library=both
 ninja -C "$tree/build"
 meson test -C "$tree/build" --print-errorlogs
 echo "57-dist: ok, $(basename "$tarball") ($(du -h "$tarball" | cut -f1)) builds and passes its tests"
