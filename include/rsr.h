@@ -162,8 +162,10 @@ typedef enum rsr_option {
 
 /**
  * Builds the RSR structures (decomposition into empty rectangles and
- * retained perimeter nodes). After it, rsr_find_path searches the reduced
- * graph. Idempotent: a second call on an unchanged map does nothing.
+ * retained perimeter nodes), then times RSR against jump point search on
+ * a few probe queries to choose what rsr_find_path runs on this map
+ * (RSR_ALGORITHM_AUTO). Idempotent: a second call on an unchanged map does
+ * nothing.
  * Exclusive access. On failure the map stays as it was. @since 0.1
  */
 rsr_status rsr_preprocess(rsr_map *map);
@@ -194,7 +196,13 @@ typedef enum rsr_map_stat {
     RSR_MAP_STAT_MEMORY_BYTES = 4, /**< bytes the map holds, grid and RSR structures */
     RSR_MAP_STAT_PREPROCESS_NS = 5, /**< wall time of the last full rsr_preprocess, in ns */
     /** rectangle ids in use or free: every id is below this (0 if not preprocessed) */
-    RSR_MAP_STAT_RECTANGLE_SLOTS = 6
+    RSR_MAP_STAT_RECTANGLE_SLOTS = 6,
+    /**
+     * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
+     * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS and
+     * RSR was faster on probe queries timed there. @since 0.2
+     */
+    RSR_MAP_STAT_DEFAULT_ALGORITHM = 7
 } rsr_map_stat;
 
 /**
@@ -266,7 +274,15 @@ typedef struct rsr_path rsr_path;
 
 /** Which search answers a query. @since 0.1 */
 typedef enum rsr_algorithm {
-    RSR_ALGORITHM_AUTO = 0,  /**< RSR on a preprocessed map, else A* */
+    /**
+     * The fastest search this library has for the map: jump point search on
+     * a map never preprocessed; on a preprocessed map, JPS or RSR, whichever
+     * answered a fixed set of probe queries faster when rsr_preprocess ran
+     * (RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
+     * either way; code that needs the same cells on every machine (lockstep
+     * games) names an algorithm with rsr_find_path_with instead.
+     */
+    RSR_ALGORITHM_AUTO = 0,
     RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
     RSR_ALGORITHM_RSR = 2,   /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
     /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
@@ -285,7 +301,8 @@ void rsr_path_destroy(rsr_path *path);
 
 /**
  * Finds an optimal path from (sx, sy) to (gx, gy) into @p path (replacing
- * its previous result): RSR on a preprocessed map, A* otherwise. Errors:
+ * its previous result) with RSR_ALGORITHM_AUTO, the fastest search for the
+ * map. Errors:
  * RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_BLOCKED, RSR_ERR_NO_PATH; after any
  * failure the path is empty. Thread-safe on a shared map with one path per
  * thread. @since 0.1

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "find_path.hpp"
 
+#include <chrono>
+#include <ctime>
+
 #include "astar.hpp"
 #include "error.hpp"
 #include "jps.hpp"
@@ -35,7 +38,7 @@ rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
         result.points.push_back({q.sx, q.sy});
         return RSR_OK;
     }
-    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.dec ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_ASTAR;
+    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
     rsr_status st;
     switch (algorithm) {
     case RSR_ALGORITHM_RSR:
@@ -50,7 +53,69 @@ rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
     return RSR_OK;
 }
 
+// CPU time of the calling thread: what the probes compare (immune to the
+// thread being descheduled on a shared machine).
+uint64_t thread_ns() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return uint64_t(ts.tv_sec) * 1000000000u + uint64_t(ts.tv_nsec);
+}
+
+// Probe queries: pairs of free cells from a fixed generator, so a map gets
+// the same probes every time.
+constexpr int kProbes = 16;
+constexpr int kProbeRounds = 2;
+
 } // namespace
+
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
+    const Grid &g = map.grid;
+    uint32_t probe[kProbes][2];
+    int n = 0;
+    uint64_t state = 2011;
+    auto random_free = [&](uint32_t &cell) {
+        for (int tries = 0; tries < 64; ++tries) {
+            state = state * 6364136223846793005u + 1442695040888963407u;
+            const int32_t x = int32_t((state >> 33) % uint64_t(g.width));
+            const int32_t y = int32_t((state >> 11) % uint64_t(g.height));
+            if (g.free_at(x, y)) {
+                cell = g.index(x, y);
+                return true;
+            }
+        }
+        return false;
+    };
+    for (int i = 0; i < kProbes; ++i)
+        if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1]) ++n;
+    if (n == 0) return RSR_ALGORITHM_JPS;
+
+    SearchScratch scratch;
+    SearchResult result;
+    uint64_t best[kProbes][2];
+    for (int i = 0; i < n; ++i) best[i][0] = best[i][1] = UINT64_MAX;
+    for (int round = 0; round < kProbeRounds; ++round)
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < 2; ++k) {
+                // Alternate which goes first, so neither always runs on a
+                // cache the other warmed.
+                const bool rsr = (k + i + round) % 2 == 1;
+                const uint64_t t0 = thread_ns();
+                if (rsr)
+                    rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1], scratch,
+                               result);
+                else
+                    jps_search(g, map.bits, probe[i][0], probe[i][1], scratch, result);
+                const uint64_t t = thread_ns() - t0;
+                uint64_t &b = best[i][rsr ? 1 : 0];
+                if (t < b) b = t;
+            }
+    uint64_t jps = 0, rsr = 0;
+    for (int i = 0; i < n; ++i) {
+        jps += best[i][0];
+        rsr += best[i][1];
+    }
+    return rsr < jps ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_JPS;
+}
 
 rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept {

@@ -2,6 +2,8 @@
 // What a map does: construction, preprocessing, options, updates.
 #include "map.hpp"
 
+#include "find_path.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -17,7 +19,9 @@ void rsr_map::rebuild(rsr::DecompositionOptions opts) {
     const auto t0 = std::chrono::steady_clock::now();
     Decomposition fresh;
     fresh.build(grid, opts);
+    const int chosen = rsr::fastest_algorithm(*this, fresh);
     dec = std::move(fresh);
+    default_algorithm = chosen;
     updates_since_build = 0;
     preprocess_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                  std::chrono::steady_clock::now() - t0)

@@ -34,6 +34,10 @@ struct rsr_map {
     uint64_t updates_since_build = 0;
     // Empty until rsr_preprocess; queries then search the reduced graph.
     std::optional<rsr::Decomposition> dec;
+    // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
+    // then whichever of JPS and RSR answered probe queries faster
+    // (rsr::fastest_algorithm in lib/find_path.cpp).
+    int default_algorithm = RSR_ALGORITHM_JPS;
 
     explicit rsr_map(rsr::Grid g);
 

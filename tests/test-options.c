@@ -81,7 +81,7 @@ START_TEST(stat_errors) {
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, RSR_MAP_STAT_RECTANGLE_SLOTS + 1, -1, 1000};
+    const int bad_keys[] = {0, RSR_MAP_STAT_DEFAULT_ALGORITHM + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_uint_eq(v, 99);
@@ -99,6 +99,8 @@ START_TEST(stats_before_preprocessing) {
     ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
     ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
     ck_assert_uint_ge(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), 6);
+    /* A plain map answers with jump point search. */
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS);
     ck_assert_int_eq(rsr_map_rectangle_at(map, 1, 0), -1);
     ck_assert_int_eq(rsr_map_is_retained(map, 1, 0), 0);
     int32_t x, y, w, h;
@@ -131,6 +133,9 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
     ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
+    /* Preprocessed: whichever of JPS and RSR the probes found faster. */
+    const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
+    ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_RSR);
     rsr_map_destroy(map);
     ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
 }

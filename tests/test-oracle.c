@@ -21,13 +21,15 @@ typedef struct variant {
 } variant;
 
 static const variant variants[] = {
-    {"A*", 0, 0, 0, 0, RSR_ALGORITHM_AUTO},
-    {"4ERR", 1, 0, 0, 1, RSR_ALGORITHM_AUTO},
-    {"4ERR+PR", 1, 1, 0, 1, RSR_ALGORITHM_AUTO},
-    {"4ERR+OP", 1, 0, 1, 1, RSR_ALGORITHM_AUTO},
-    {"RSR", 1, 1, 1, 1, RSR_ALGORITHM_AUTO},
-    {"RSR-nomerge", 1, 1, 1, 0, RSR_ALGORITHM_AUTO},
+    {"A*", 0, 0, 0, 0, RSR_ALGORITHM_ASTAR},
+    {"4ERR", 1, 0, 0, 1, RSR_ALGORITHM_RSR},
+    {"4ERR+PR", 1, 1, 0, 1, RSR_ALGORITHM_RSR},
+    {"4ERR+OP", 1, 0, 1, 1, RSR_ALGORITHM_RSR},
+    {"RSR", 1, 1, 1, 1, RSR_ALGORITHM_RSR},
+    {"RSR-nomerge", 1, 1, 1, 0, RSR_ALGORITHM_RSR},
     {"JPS", 0, 0, 0, 0, RSR_ALGORITHM_JPS},
+    {"default (preprocessed)", 1, 1, 1, 1, RSR_ALGORITHM_AUTO},
+    {"default (plain)", 0, 0, 0, 0, RSR_ALGORITHM_AUTO},
 };
 #define NVARIANTS (sizeof variants / sizeof variants[0])
 

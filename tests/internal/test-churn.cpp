@@ -64,12 +64,15 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     std::vector<double> dist(size_t(w * h));
+    // RSR itself on a preprocessed map (the default may pick JPS there),
+    // and JPS, the default on a plain one, as well below.
+    const rsr_algorithm first = rsr_map_is_preprocessed(map) ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_AUTO;
     for (int s = 0; s < w * h; ++s) {
         if (b[s]) continue;
         oracle_dijkstra(b, w, h, eight, s % w, s / w, dist.data());
         for (int t = 0; t < w * h; ++t) {
             if (b[t]) continue;
-            rsr_status st = rsr_find_path(map, s % w, s / w, t % w, t / w, path);
+            rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, first, path);
             if (dist[size_t(t)] < 0) {
                 RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
                               what, s % w, s / w, t % w, t / w, st);

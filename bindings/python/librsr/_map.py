@@ -49,6 +49,7 @@ class Stat(enum.IntEnum):
     MEMORY_BYTES = 4
     PREPROCESS_NS = 5
     RECTANGLE_SLOTS = 6
+    DEFAULT_ALGORITHM = 7
 
 
 def _check(lib, status):
