@@ -162,7 +162,7 @@ typedef enum rsr_option {
 
 /**
  * Builds the RSR structures (decomposition into empty rectangles and
- * retained perimeter nodes), then times RSR against jump point search on
+ * retained perimeter nodes), then times RSR, jump point search and A* on
  * a few probe queries to choose what rsr_find_path runs on this map
  * (RSR_ALGORITHM_AUTO). Idempotent: a second call on an unchanged map does
  * nothing.
@@ -199,8 +199,8 @@ typedef enum rsr_map_stat {
     RSR_MAP_STAT_RECTANGLE_SLOTS = 6,
     /**
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
-     * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS and
-     * RSR was faster on probe queries timed there. @since 0.2
+     * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
+     * RSR and A* was fastest on probe queries timed there. @since 0.2
      */
     RSR_MAP_STAT_DEFAULT_ALGORITHM = 7
 } rsr_map_stat;
@@ -276,8 +276,8 @@ typedef struct rsr_path rsr_path;
 typedef enum rsr_algorithm {
     /**
      * The fastest search this library has for the map: jump point search on
-     * a map never preprocessed; on a preprocessed map, JPS or RSR, whichever
-     * answered a fixed set of probe queries faster when rsr_preprocess ran
+     * a map never preprocessed; on a preprocessed map, JPS, RSR or A*,
+     * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
      * (RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
      * either way; code that needs the same cells on every machine (lockstep
      * games) names an algorithm with rsr_find_path_with instead.

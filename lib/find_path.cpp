@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "find_path.hpp"
 
-#include <chrono>
+#include <algorithm>
 #include <ctime>
 
 #include "astar.hpp"
@@ -89,32 +89,49 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
         if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1]) ++n;
     if (n == 0) return RSR_ALGORITHM_JPS;
 
+    // Candidates: JPS, RSR, and A* (which wins on some 4-connected maps,
+    // such as random ones, where jumps are short). A* is dropped as soon as
+    // its time so far exceeds twice the best candidate's: on large open
+    // maps it is far behind, and its probes would cost what the rest does.
+    enum { kJps, kRsr, kAstar, kCandidates };
     SearchScratch scratch;
     SearchResult result;
-    uint64_t best[kProbes][2];
-    for (int i = 0; i < n; ++i) best[i][0] = best[i][1] = UINT64_MAX;
+    uint64_t best[kProbes][kCandidates];
+    for (int i = 0; i < n; ++i)
+        for (int c = 0; c < kCandidates; ++c) best[i][c] = UINT64_MAX;
+    uint64_t total[kCandidates] = {0, 0, 0};
+    bool astar_in = true;
     for (int round = 0; round < kProbeRounds; ++round)
         for (int i = 0; i < n; ++i)
-            for (int k = 0; k < 2; ++k) {
-                // Alternate which goes first, so neither always runs on a
-                // cache the other warmed.
-                const bool rsr = (k + i + round) % 2 == 1;
+            for (int k = 0; k < kCandidates; ++k) {
+                // Rotate which goes first, so none always runs on a cache
+                // another warmed.
+                const int c = (k + i + round) % kCandidates;
+                if (c == kAstar && !astar_in) continue;
                 const uint64_t t0 = thread_ns();
-                if (rsr)
+                if (c == kRsr)
                     rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1], scratch,
                                result);
-                else
+                else if (c == kJps)
                     jps_search(g, map.bits, probe[i][0], probe[i][1], scratch, result);
+                else
+                    astar_search(g, probe[i][0], probe[i][1], scratch, result);
                 const uint64_t t = thread_ns() - t0;
-                uint64_t &b = best[i][rsr ? 1 : 0];
-                if (t < b) b = t;
+                if (round == 0) total[c] += t;
+                if (t < best[i][c]) best[i][c] = t;
+                if (round == 0 && c == kAstar && total[kAstar] > 2 * std::min(total[kJps], total[kRsr]) &&
+                    total[kJps] > 0 && total[kRsr] > 0)
+                    astar_in = false;
             }
-    uint64_t jps = 0, rsr = 0;
-    for (int i = 0; i < n; ++i) {
-        jps += best[i][0];
-        rsr += best[i][1];
+    int fastest = kJps;
+    uint64_t fastest_sum = UINT64_MAX;
+    for (int c = 0; c < kCandidates; ++c) {
+        if (c == kAstar && !astar_in) continue;
+        uint64_t sum = 0;
+        for (int i = 0; i < n; ++i) sum += best[i][c];
+        if (sum < fastest_sum) fastest_sum = sum, fastest = c;
     }
-    return rsr < jps ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_JPS;
+    return fastest == kRsr ? RSR_ALGORITHM_RSR : fastest == kAstar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_JPS;
 }
 
 rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,

@@ -30,10 +30,10 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept;
 
 // The fastest of the searches RSR_ALGORITHM_AUTO may pick on map with the
-// decomposition dec (built for it, not yet installed): JPS or RSR, by the
-// CPU time each takes on the same probe queries (deterministic pairs of free
-// cells), the lower sum of per-query minimums over two rounds. May throw
-// (the probes' scratch); changes nothing.
+// decomposition dec (built for it, not yet installed): JPS, RSR or A*, by
+// the CPU time each takes on the same probe queries (deterministic pairs of
+// free cells), the lowest sum of per-query minimums over two rounds. May
+// throw (the probes' scratch); changes nothing.
 int fastest_algorithm(const rsr_map &map, const Decomposition &dec);
 
 } // namespace rsr

@@ -35,7 +35,7 @@ struct rsr_map {
     // Empty until rsr_preprocess; queries then search the reduced graph.
     std::optional<rsr::Decomposition> dec;
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
-    // then whichever of JPS and RSR answered probe queries faster
+    // then whichever of JPS, RSR and A* answered probe queries fastest
     // (rsr::fastest_algorithm in lib/find_path.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
 

@@ -133,9 +133,10 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
     ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
-    /* Preprocessed: whichever of JPS and RSR the probes found faster. */
+    /* Preprocessed: whichever of JPS, RSR and A* the probes found fastest. */
     const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
-    ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_RSR);
+    ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_RSR ||
+              chosen == RSR_ALGORITHM_ASTAR);
     rsr_map_destroy(map);
     ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
 }
