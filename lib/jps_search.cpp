@@ -88,7 +88,7 @@ public:
 
 private:
     static int32_t run(const JumpLines &lines, int32_t l, int32_t from, int32_t dir, bool &dead) {
-        const uint64_t *a = lines.line(l - 1), *m = lines.line(l), *b = lines.line(l + 1);
+        const uint64_t *a = lines.line(l - 1), *m = a + lines.per_line, *b = m + lines.per_line;
         return dir > 0 ? scan_line<1>(a, m, b, from, dead) : scan_line<-1>(a, m, b, from, dead);
     }
     JumpLines rows_, cols_;
@@ -106,6 +106,9 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, bool eight, uint32_
     const int32_t stride = grid.stride;
     // The costliest link: a run along the map and a scan across it.
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
+    // Row of a padded index without a division: n * ceil(2^64 / stride)
+    // >> 64 is exact for every 32-bit n (the rounding error stays below 1 / stride).
+    const uint64_t row_magic = ~uint64_t(0) / uint64_t(grid.stride) + 1;
     return best_first_search(
         grid, eight, start, goal, max_step, scratch, result,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
@@ -177,7 +180,9 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, bool eight, uint32_
             // straight move: 8-connected, along the longer axis of its
             // parent link; 4-connected, vertically (a link's last part).
             const uint32_t parent = scratch.nodes[u].parent;
-            const int32_t ddx = x - (grid.x_of(parent) + 1), ddy = y - (grid.y_of(parent) + 1);
+            const uint32_t prow = uint32_t((unsigned __int128)parent * row_magic >> 64);
+            const int32_t ddx = x - int32_t(parent - prow * uint32_t(stride));
+            const int32_t ddy = y - int32_t(prow);
             if (eight && std::abs(ddx) > std::abs(ddy)) {
                 const int32_t dx = sign(ddx);
                 straight(x, y, dx, 0, g);
