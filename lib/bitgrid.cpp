@@ -6,8 +6,8 @@ namespace rsr {
 namespace {
 
 // Words per line of `length` positions: the leading word, the positions,
-// and two words of slack for reads that run past the end.
-size_t words_for(int32_t length) { return (size_t(length) + 63) / 64 + 3; }
+// and a word of slack for the backward scan's look at the word above.
+size_t words_for(int32_t length) { return (size_t(length) + 63) / 64 + 2; }
 
 } // namespace
 

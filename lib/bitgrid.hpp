@@ -14,10 +14,10 @@ namespace rsr {
 
 // One family of lines (the rows, or the columns) of the padded grid: line
 // `l`, position `p` is padded cell (p, l) for rows, (l, p) for columns.
-// Every line carries a word of blocked bits before position 0 and at least
-// one after its end, so a scan may read the words either side of the one it
-// is in without a bounds test; the grid's own blocked border stops every
-// scan before the line ends.
+// Every line carries a word of blocked bits before position 0 and slack
+// after its end, so a scan may read the words either side of the one it is
+// in without a bounds test; the grid's own blocked border stops every scan
+// before the line ends.
 struct JumpLines {
     static constexpr uint32_t kLead = 64; // position p is stored bit p + kLead
     const uint64_t *words = nullptr;
