@@ -346,6 +346,79 @@ rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n
 
 /** @} */
 
+/* ---- agents of several sizes (0.2) ---------------------------------- */
+
+/**
+ * @defgroup agents Agents of several sizes
+ *
+ * An agent of size k occupies a k x k square of cells. Everywhere in the
+ * API it is named by its anchor, the square's top-left cell: the agent at
+ * (x, y) covers columns x..x+k-1 and rows y..y+k-1, and paths list
+ * anchors. An anchor is usable by size k when its square lies inside the
+ * map and every cell of it is free. A size-k agent moves between usable
+ * anchors like a one-cell agent between free cells: the same moves and
+ * costs, and a diagonal needs both orthogonal anchors usable (no corner
+ * cutting), so that the (k+1) x (k+1) box it sweeps is free.
+ *
+ * One map serves every size it has enabled. Enabling size k builds that
+ * size's view (the inflated grid and, on a preprocessed map, its own
+ * decomposition) under exclusive access, so that queries, which take a
+ * const map and may run concurrently, never build anything. Afterwards
+ * rsr_preprocess, rsr_map_set_option, rsr_update_cell, rsr_update_region
+ * and rsr_map_copy carry every enabled size along: an update of one cell
+ * costs at most about k^2 times a one-cell update per enabled size, and
+ * RSR_MAP_STAT_MEMORY_BYTES counts the views. Size 1 is the map itself and
+ * is always enabled.
+ * @{
+ */
+
+/** Largest agent size. @since 0.2 */
+#define RSR_MAX_AGENT_SIZE 8
+
+/**
+ * Enables agents of size @p size (1..RSR_MAX_AGENT_SIZE) on @p map: builds
+ * their view now, preprocessed when the map is. Enabling a size already
+ * enabled, or size 1, does nothing. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
+ * map, size out of range), RSR_ERR_OUT_OF_MEMORY (the map is then as it
+ * was). Exclusive access. @since 0.2
+ */
+rsr_status rsr_map_enable_agent_size(rsr_map *map, int size);
+
+/**
+ * Frees the view of size @p size; a size not enabled is a no-op. Errors:
+ * RSR_ERR_INVALID_ARGUMENT (NULL map, size out of range, or 1, which is
+ * the map itself). Exclusive access. @since 0.2
+ */
+rsr_status rsr_map_disable_agent_size(rsr_map *map, int size);
+
+/** 1 when @p size is enabled on @p map (always for 1), else 0 (also for NULL). @since 0.2 */
+int rsr_map_agent_size_enabled(const rsr_map *map, int size);
+
+/**
+ * 1 when an agent of size @p size fits at anchor (x, y): its square lies
+ * inside the map and is free; 0 otherwise (also for NULL or a size out of
+ * range). Needs no enabled size. Shared access. @since 0.2
+ */
+int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size);
+
+/**
+ * As rsr_find_path for an agent of size @p agent_size, from anchor
+ * (sx, sy) to anchor (gx, gy): an optimal path over the anchors usable by
+ * that size (RSR on a preprocessed map, A* otherwise); its points are
+ * anchors. Size 1 is rsr_find_path. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
+ * map or path, size out of range, or a size above 1 not enabled with
+ * rsr_map_enable_agent_size), RSR_ERR_OUT_OF_BOUNDS (an anchor outside the
+ * map), RSR_ERR_BLOCKED (an anchor whose square leaves the map or covers a
+ * blocked cell; rsr_last_error() says which), RSR_ERR_NO_PATH. Thread-safe
+ * on a shared map with one path per thread. @since 0.2
+ */
+rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                               int32_t gy, int agent_size, rsr_path *path);
+
+/** @} */
+
+/* ---- end agents of several sizes ------------------------------------ */
+
 #ifdef __cplusplus
 }
 #endif

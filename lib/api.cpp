@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "agents.hpp"
 #include "error.hpp"
 #include "export.h"
 #include "find_path.hpp"
@@ -321,3 +322,63 @@ RSR_EXPORT uint64_t rsr_path_nodes_generated(const rsr_path *path) {
 }
 
 } // extern "C"
+
+// ---- agents of several sizes (0.2) -------------------------------------
+
+namespace {
+
+rsr_status check_agent_size(int size, const char *fn) {
+    if (size >= 1 && size <= RSR_MAX_AGENT_SIZE) return RSR_OK;
+    return fail(RSR_ERR_INVALID_ARGUMENT, "%s: agent size %d is not in 1..%d", fn, size,
+                RSR_MAX_AGENT_SIZE);
+}
+
+} // namespace
+
+extern "C" {
+
+RSR_EXPORT rsr_status rsr_map_enable_agent_size(rsr_map *map, int size) {
+    return guarded([&] {
+        if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_enable_agent_size: map is NULL");
+        if (rsr_status st = check_agent_size(size, "rsr_map_enable_agent_size")) return st;
+        map->enable_agent_size(size);
+        return RSR_OK;
+    });
+}
+
+RSR_EXPORT rsr_status rsr_map_disable_agent_size(rsr_map *map, int size) {
+    return guarded([&] {
+        if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_disable_agent_size: map is NULL");
+        if (rsr_status st = check_agent_size(size, "rsr_map_disable_agent_size")) return st;
+        if (size == 1)
+            return fail(RSR_ERR_INVALID_ARGUMENT,
+                        "rsr_map_disable_agent_size: size 1 is the map itself");
+        map->disable_agent_size(size);
+        return RSR_OK;
+    });
+}
+
+RSR_EXPORT int rsr_map_agent_size_enabled(const rsr_map *map, int size) {
+    return map && size >= 1 && size <= RSR_MAX_AGENT_SIZE && map->agent_view(size) ? 1 : 0;
+}
+
+RSR_EXPORT int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size) {
+    if (!map || size < 1 || size > RSR_MAX_AGENT_SIZE) return 0;
+    return rsr::agent_fits(*map, x, y, size) ? 1 : 0;
+}
+
+RSR_EXPORT rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                          int32_t gy, int agent_size, rsr_path *path) {
+    if (!map || !path) {
+        if (path) path->result.clear();
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_sized: %s is NULL",
+                    map ? "path" : "map");
+    }
+    rsr::Query q{sx, sy, gx, gy, RSR_ALGORITHM_AUTO};
+    q.agent_size = agent_size;
+    return rsr::find_path(*map, q, path->scratch, path->result);
+}
+
+} // extern "C"
+
+// ---- end agents of several sizes ---------------------------------------

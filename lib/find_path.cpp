@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "find_path.hpp"
 
+#include "agents.hpp"
 #include "astar.hpp"
 #include "error.hpp"
 #include "rsr_search.hpp"
@@ -9,12 +10,18 @@ namespace rsr {
 
 namespace {
 
-rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
+rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
                   SearchResult &result) {
     int algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
         algorithm != RSR_ALGORITHM_RSR)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
+    // A larger agent searches its size's view, an ordinary map.
+    const rsr_map *view = &whole;
+    if (q.agent_size != 1)
+        if (rsr_status st = agent_view_for(whole, q.agent_size, q.sx, q.sy, q.gx, q.gy, &view))
+            return st;
+    const rsr_map &map = *view;
     const Grid &g = map.grid;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q.gx : q.sx, y = end ? q.gy : q.sy;

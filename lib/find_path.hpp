@@ -20,6 +20,7 @@ namespace rsr {
 struct Query {
     int32_t sx, sy, gx, gy;
     int algorithm; // an rsr_algorithm value, not yet checked
+    int agent_size = 1; // the agent's side in cells (lib/agents.hpp), not yet checked
 };
 
 // Answers q on map into result, using scratch. On success result holds the

@@ -11,22 +11,31 @@ using rsr::Rect;
 
 rsr_map::rsr_map(rsr::Grid g) : grid(std::move(g)), free_cells(grid.count_free()) {}
 
-void rsr_map::rebuild(rsr::DecompositionOptions opts) {
+rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
-    Decomposition fresh;
-    fresh.build(grid, opts);
-    dec = std::move(fresh);
+    Fresh fresh;
+    fresh.dec.build(grid, opts);
+    fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::steady_clock::now() - t0)
+                            .count());
+    return fresh;
+}
+
+void rsr_map::install(Fresh &&fresh) noexcept {
+    dec = std::move(fresh.dec);
     updates_since_build = 0;
-    preprocess_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::steady_clock::now() - t0)
-                                 .count());
+    preprocess_ns = fresh.ns;
 }
 
 void rsr_map::preprocess() {
     // Updates keep the structures current; after any, a second call
-    // rebuilds from scratch to undo the drift of local repairs.
-    if (dec && updates_since_build == 0) return;
-    rebuild(decomposition_options());
+    // rebuilds from scratch to undo the drift of local repairs. Everything
+    // (the agent views too) is built aside before anything is installed.
+    std::optional<Fresh> mine;
+    if (needs_build()) mine = build_aside(decomposition_options());
+    std::vector<std::optional<Fresh>> views = build_agent_views(decomposition_options(), false);
+    if (mine) install(std::move(*mine));
+    install_agent_views(views);
 }
 
 bool *rsr_map::option(int key) {
@@ -45,9 +54,13 @@ void rsr_map::set_option(int key, bool value) {
         // The decomposition depends on this option.
         rsr::DecompositionOptions opts = decomposition_options();
         (key == RSR_OPTION_PERIMETER_REDUCTION ? opts.perimeter_reduction : opts.merge) = value;
-        rebuild(opts);
+        Fresh mine = build_aside(opts);
+        std::vector<std::optional<Fresh>> views = build_agent_views(opts, true);
+        install(std::move(mine));
+        install_agent_views(views);
     }
     *slot = value;
+    for (rsr_map &view : agents.views) *view.option(key) = value;
 }
 
 namespace {
@@ -59,12 +72,12 @@ constexpr int32_t kRepairMargin = 4;
 
 } // namespace
 
-void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked) {
+bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
+                          const uint8_t *blocked, UpdatePlan &plan) {
     Decomposition *d = dec ? &*dec : nullptr;
-
-    // Plan: which cells change, which rectangles go, the box to cover.
-    std::vector<uint32_t> changed;
-    std::vector<int32_t> doomed;
+    std::vector<uint32_t> &changed = plan.changed;
+    std::vector<int32_t> &doomed = plan.doomed;
+    // Which cells change, which rectangles go, the box to cover.
     for (int32_t j = 0; j < height; ++j)
         for (int32_t i = 0; i < width; ++i) {
             const uint8_t want = blocked[size_t(j) * size_t(width) + size_t(i)] ? 1 : 0;
@@ -79,25 +92,38 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
                     if (id >= 0) doomed.push_back(id);
                 }
         }
-    if (changed.empty()) return;
+    if (changed.empty()) return false;
     std::sort(doomed.begin(), doomed.end());
     doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
-    Rect box{x, y, x + width - 1, y + height - 1};
-    for (int32_t id : doomed) box = hull(box, d->rects[size_t(id)]);
-    rsr::CoverScratch scratch;
-    if (d) d->prepare_repair(box, scratch);
+    plan.box = Rect{x, y, x + width - 1, y + height - 1};
+    for (int32_t id : doomed) plan.box = hull(plan.box, d->rects[size_t(id)]);
+    // Reserves room in the decomposition too: a capacity, not a change.
+    if (d) d->prepare_repair(plan.box, plan.scratch);
+    return true;
+}
 
-    // Apply: from here on nothing allocates or throws.
-    for (uint32_t c : changed) {
+void rsr_map::apply_update(UpdatePlan &plan) noexcept {
+    for (uint32_t c : plan.changed) {
         grid.blocked[c] ^= 1;
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
-    if (!d) return;
-    for (int32_t id : doomed) d->remove_rect(grid, id);
-    d->repair(grid, box, scratch);
+    if (!dec) return;
+    for (int32_t id : plan.doomed) dec->remove_rect(grid, id);
+    dec->repair(grid, plan.box, plan.scratch);
     ++updates_since_build;
 }
 
+void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked) {
+    // Plan this map and every agent view, then apply them all: from the
+    // first apply on nothing allocates or throws.
+    UpdatePlan mine;
+    if (!plan_update(x, y, width, height, blocked, mine)) return;
+    std::vector<UpdatePlan> views = plan_agent_updates(x, y, width, height, blocked);
+    apply_update(mine);
+    apply_agent_updates(views);
+}
+
 uint64_t rsr_map::memory_bytes() const {
-    return sizeof(rsr_map) + grid.blocked.capacity() + (dec ? dec->memory_bytes() : 0);
+    return sizeof(rsr_map) + grid.blocked.capacity() + (dec ? dec->memory_bytes() : 0) +
+           agents.memory_bytes();
 }

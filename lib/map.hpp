@@ -6,7 +6,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
+#include "agents.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
@@ -32,6 +34,10 @@ struct rsr_map {
     uint64_t updates_since_build = 0;
     // Empty until rsr_preprocess; queries then search the reduced graph.
     std::optional<rsr::Decomposition> dec;
+    // The views for agents larger than one cell (lib/agents.cpp): each one
+    // an rsr_map of its own, kept in step with this one by preprocess(),
+    // set_option() and update().
+    rsr::AgentViews agents;
 
     explicit rsr_map(rsr::Grid g);
 
@@ -53,13 +59,51 @@ struct rsr_map {
     // may throw) leaves the map exactly as it was.
     void update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked);
 
-    // Bytes held: the grid and everything built on it.
+    // Bytes held: the grid and everything built on it, agent views included.
     uint64_t memory_bytes() const;
+
+    // Agent sizes (lib/agents.cpp). Enabling size k (2..RSR_MAX_AGENT_SIZE)
+    // builds its view, preprocessed when this map is; 1 is this map. On
+    // failure (it may throw) the map is as it was.
+    void enable_agent_size(int k);
+    // Frees size k's view; false when it was not enabled.
+    bool disable_agent_size(int k);
+    // The map a size-k agent searches: this one for k = 1, nullptr for a
+    // size not enabled.
+    const rsr_map *agent_view(int k) const;
+
+    // An update in two halves, so that this map and its views change all
+    // together or not at all: plan_update allocates (it may throw) and
+    // changes nothing but capacities; apply_update cannot fail.
+    struct UpdatePlan {
+        std::vector<uint32_t> changed;
+        std::vector<int32_t> doomed;
+        rsr::Rect box;
+        rsr::CoverScratch scratch;
+    };
+    // False when no cell changes (the plan is then empty).
+    bool plan_update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked,
+                     UpdatePlan &plan);
+    void apply_update(UpdatePlan &plan) noexcept;
+
+    // A decomposition built aside, with its build time.
+    struct Fresh {
+        rsr::Decomposition dec;
+        uint64_t ns = 0;
+    };
 
 private:
     rsr::DecompositionOptions decomposition_options() const {
         return {options.perimeter_reduction, options.merge};
     }
-    // Builds a decomposition with opts aside, then puts it in place.
-    void rebuild(rsr::DecompositionOptions opts);
+    bool needs_build() const { return !dec || updates_since_build != 0; }
+    Fresh build_aside(rsr::DecompositionOptions opts) const;
+    void install(Fresh &&fresh) noexcept;
+    // The views' halves of preprocess/set_option and update (lib/agents.cpp).
+    std::vector<std::optional<Fresh>> build_agent_views(rsr::DecompositionOptions opts,
+                                                        bool all) const;
+    void install_agent_views(std::vector<std::optional<Fresh>> &fresh) noexcept;
+    std::vector<UpdatePlan> plan_agent_updates(int32_t x, int32_t y, int32_t width,
+                                               int32_t height, const uint8_t *blocked);
+    void apply_agent_updates(std::vector<UpdatePlan> &plans) noexcept;
 };

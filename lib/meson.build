@@ -1,4 +1,5 @@
 rsr_sources = files(
+  'agents.cpp',
   'api.cpp',
   'astar.cpp',
   'batch.cpp',
