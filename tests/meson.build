@@ -21,6 +21,7 @@ test_programs = {
   'options' : 'test-options.c',
   'update' : 'test-update.c',
   'batch' : 'test-batch.c',
+  'agents' : 'test-agents.c',
   'movingai' : 'test-movingai.c',
 }
 foreach name, src : test_programs
