@@ -19,9 +19,12 @@ from ._errors import (
 from ._lib import load_library
 from ._map import Algorithm, Map, Option, Path, Stat
 
+# The largest agent side Map.enable_agent_size takes (RSR_MAX_AGENT_SIZE).
+MAX_AGENT_SIZE = 8
+
 __all__ = [
     "Algorithm", "BlockedError", "ClosedError", "InternalError", "InvalidArgumentError",
-    "LibraryNotFoundError", "Map", "NoPathError", "NotPreprocessedError", "Option",
+    "LibraryNotFoundError", "MAX_AGENT_SIZE", "Map", "NoPathError", "NotPreprocessedError", "Option",
     "OutOfBoundsError", "OutOfMemoryError", "ParseError", "Path", "RsrError", "RsrIOError",
     "Stat", "load_library", "status_string", "version", "version_number",
 ]

@@ -70,6 +70,12 @@ SIGNATURES = {
     "rsr_find_paths": (_status, [_p, ctypes.POINTER(Query), ctypes.c_size_t, _pp,
                                  ctypes.POINTER(ctypes.c_double),
                                  ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
+    # agents of several sizes (0.2)
+    "rsr_map_enable_agent_size": (_status, [_p, ctypes.c_int]),
+    "rsr_map_disable_agent_size": (_status, [_p, ctypes.c_int]),
+    "rsr_map_agent_size_enabled": (ctypes.c_int, [_p, ctypes.c_int]),
+    "rsr_map_agent_fits": (ctypes.c_int, [_p, _i32, _i32, ctypes.c_int]),
+    "rsr_find_path_sized": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p]),
 }
 
 _lock = threading.Lock()

@@ -535,22 +535,65 @@ class Map:
             _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
             return out.value
 
-    def find_path(self, start, goal, algorithm=Algorithm.AUTO):
+    def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
         @algorithm: "auto" (RSR when preprocessed, else A*), "astar" or "rsr".
-        Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError.
+        @agent_size: the side of a square agent (enable_agent_size first for
+        sizes above 1); start, goal and the path's points are then anchors,
+        the agent's top-left cell, and the algorithm must be "auto".
+        Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError,
+        InvalidArgumentError (a size out of range or not enabled).
         """
         sx, sy = _point(start, "start")
         gx, gy = _point(goal, "goal")
         alg = _algorithm(algorithm)
+        size = _int32(agent_size, "agent_size")
+        if size != 1 and alg != Algorithm.AUTO:
+            raise InvalidArgumentError("agent_size %d takes algorithm 'auto'" % size)
         with self._reading() as h:
             scratch = self._take_scratch()
             try:
-                _check(self._lib, self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
+                if size == 1:
+                    st = self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch)
+                else:
+                    st = self._lib.rsr_find_path_sized(h, sx, sy, gx, gy, size, scratch)
+                _check(self._lib, st)
                 return _read_path(self._lib, scratch)
             finally:
                 self._scratch.append(scratch)
+
+    # -- agents of several sizes (0.2) -------------------------------------------
+
+    def enable_agent_size(self, size):
+        """Lets find_path serve square agents of side @size (1..MAX_AGENT_SIZE).
+
+        Builds that size's view now (preprocessed when the map is); later
+        updates, preprocess, options and copies carry it along.
+        """
+        size = _int32(size, "agent size")
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_map_enable_agent_size(h, size))
+        return self
+
+    def disable_agent_size(self, size):
+        """Frees the view of @size (not 1); a size not enabled is a no-op."""
+        size = _int32(size, "agent size")
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_map_disable_agent_size(h, size))
+        return self
+
+    def agent_size_enabled(self, size):
+        size = _int32(size, "agent size")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_agent_size_enabled(h, size))
+
+    def agent_fits(self, anchor, size):
+        """True when a @size x @size agent with top-left cell @anchor is on the map and free."""
+        x, y = _point(anchor, "anchor")
+        size = _int32(size, "agent size")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_agent_fits(h, x, y, size))
 
     def find_paths(self, queries, threads=0, points=False):
         """Answers many queries at once over @threads C threads (0: one per core).

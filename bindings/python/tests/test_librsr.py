@@ -517,3 +517,94 @@ def test_every_header_function_is_declared():
         text = f.read()
     declared = set(re.findall(r"\b(rsr_\w+)\s*\(", text))
     assert declared == set(_lib.SIGNATURES)
+
+
+# -- agents of several sizes -------------------------------------------------
+
+def inflate(rows, k):
+    """Rows of the size-k grid: anchor (x, y) is free when its k x k square is on the map and free."""
+    h, w = len(rows), len(rows[0])
+    return [[0 if x + k <= w and y + k <= h and
+             not any(rows[y + j][x + i] for j in range(k) for i in range(k)) else 1
+             for x in range(w)] for y in range(h)]
+
+
+def check_sized(m, rows, eight, rng, sizes):
+    for k in sizes:
+        inflated = inflate(rows, k)
+        cells = free_cells(inflated)
+        for start in rng.sample(cells, min(3, len(cells))):
+            dist = dijkstra(inflated, start, eight)
+            for goal in rng.sample(cells, min(20, len(cells))):
+                if goal not in dist:
+                    with pytest.raises(librsr.NoPathError):
+                        m.find_path(start, goal, agent_size=k)
+                    continue
+                p = m.find_path(start, goal, agent_size=k)
+                assert p[0] == start and p[-1] == goal
+                assert p.cost == pytest.approx(dist[goal], abs=1e-6)
+                assert path_cost(inflated, p, eight) == pytest.approx(p.cost, abs=1e-6)
+
+
+@pytest.mark.parametrize("eight", [False, True])
+@pytest.mark.parametrize("preprocess", [False, True])
+def test_agent_sizes_optimal(eight, preprocess):
+    rng = random.Random(14 + 2 * eight + preprocess)
+    w, h = 30, 24
+    rows = random_rows(rng, w, h, 0.06)
+    with librsr.Map(w, h, rows, neighborhood=8 if eight else 4) as m:
+        for k in (2, 3, 4):
+            m.enable_agent_size(k)
+        if preprocess:
+            m.preprocess()
+        assert all(m.agent_size_enabled(k) for k in (1, 2, 3, 4))
+        assert not m.agent_size_enabled(5)
+        check_sized(m, rows, eight, rng, (1, 2, 3, 4))
+        for _ in range(40):
+            x, y, v = rng.randrange(w), rng.randrange(h), int(rng.random() < 0.5)
+            m[x, y] = v
+            rows[y][x] = v
+        m.update_region(3, 4, [[1, 1], [0, 1]])
+        rows[4][3:5] = [1, 1]
+        rows[5][3:5] = [0, 1]
+        check_sized(m, rows, eight, rng, (1, 2, 3, 4))
+        with m.copy() as c:
+            check_sized(c, rows, eight, rng, (2, 3))
+
+
+def test_agent_size_errors():
+    rows = [[0] * 6 for _ in range(5)]
+    rows[1][3] = 1
+    with librsr.Map(6, 5, rows) as m:
+        assert librsr.MAX_AGENT_SIZE == 8
+        with pytest.raises(librsr.InvalidArgumentError, match="not enabled"):
+            m.find_path((0, 0), (4, 0), agent_size=2)
+        for bad in (0, -1, librsr.MAX_AGENT_SIZE + 1):
+            with pytest.raises(librsr.InvalidArgumentError, match="agent size"):
+                m.enable_agent_size(bad)
+            with pytest.raises(librsr.InvalidArgumentError, match="agent size"):
+                m.find_path((0, 0), (1, 1), agent_size=bad)
+        m.enable_agent_size(2)
+        assert m.find_path((0, 0), (4, 0), agent_size=2)[-1] == (4, 0)
+        with pytest.raises(librsr.BlockedError, match="leaves the 6x5 map"):
+            m.find_path((5, 0), (0, 0), agent_size=2)
+        with pytest.raises(librsr.BlockedError, match=r"covers blocked cell \(3, 1\)"):
+            m.find_path((0, 0), (2, 0), agent_size=2)
+        with pytest.raises(librsr.InvalidArgumentError, match="auto"):
+            m.find_path((0, 0), (4, 0), algorithm="astar", agent_size=2)
+        assert m.agent_fits((4, 0), 2) and not m.agent_fits((2, 0), 2)
+        assert not m.agent_fits((5, 0), 2)
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.disable_agent_size(1)
+        m.disable_agent_size(2)
+        assert not m.agent_size_enabled(2)
+
+
+def test_max_agent_size_matches_header():
+    header = os.environ.get("RSR_HEADER") or os.path.join(HERE, "..", "..", "..", "include", "rsr.h")
+    if not os.path.exists(header):
+        pytest.skip("include/rsr.h not found")
+    import re
+    with open(header) as f:
+        value = re.search(r"#define RSR_MAX_AGENT_SIZE (\d+)", f.read()).group(1)
+    assert librsr.MAX_AGENT_SIZE == int(value)
