@@ -7,7 +7,8 @@ time, so that nothing in bindings/lua copies the header by hand.
 
 rsr_cdef.lua (for rsr.lua, LuaJIT FFI) returns {cdef = <the declarations of
 rsr.h, without comments and preprocessor lines>, enums = <every enum of
-rsr.h, member by member>}. rsr-enums.h (for rsr54.c, Lua 5.4) holds the same
+rsr.h, member by member>, macros = <every macro of rsr.h whose value is an
+integer literal, such as RSR_MAX_AGENT_SIZE>}. rsr-enums.h (for rsr54.c, Lua 5.4) holds the same
 enum members as name tables. Both bindings take their option, statistic,
 algorithm and status names from these, so a value added to rsr.h reaches
 them with no edit. A construct this script does not understand (an enum
@@ -88,7 +89,7 @@ def short_name(enum, member):
     return member[len(prefix):].lower()
 
 
-def lua_file(body, found):
+def lua_file(body, found, macros):
     out = ["-- Generated from include/rsr.h by bindings/lua/gen-cdef.py: do not edit.",
            "return {", "  cdef = [==[", body.rstrip("\n"), "]==],",
            "  -- enums.<type> = {{c_name, binding_name, value}, ...}, in header order.",
@@ -96,6 +97,8 @@ def lua_file(body, found):
     for enum, members in found:
         items = ", ".join('{"%s", "%s", %d}' % (n, short_name(enum, n), v) for n, v in members)
         out.append("    %s = {%s}," % (enum, items))
+    out += ["  },", "  -- macros.<name> = value, for the integer-literal macros.", "  macros = {"]
+    out += ["    %s = %s," % (n, v) for n, v in macros.items() if re.fullmatch(r"-?\d+", v)]
     out += ["  },", "}", ""]
     return "\n".join(out)
 
@@ -120,12 +123,12 @@ def main():
     if len(sys.argv) != 4:
         sys.exit("usage: gen-cdef.py rsr.h rsr_cdef.lua rsr-enums.h")
     with open(sys.argv[1]) as f:
-        body, _ = declarations(strip_comments(f.read()))
+        body, macros = declarations(strip_comments(f.read()))
     found = enums(body)
     if "]==]" in body:
         sys.exit("gen-cdef: the header contains ]==]")
     with open(sys.argv[2], "w") as f:
-        f.write(lua_file(body, found))
+        f.write(lua_file(body, found, macros))
     with open(sys.argv[3], "w") as f:
         f.write(c_file(found))
 

@@ -339,6 +339,45 @@ function Map:find_path(sx, sy, gx, gy, algorithm)
   return read_path(self.scratch)
 end
 
+-- Agents of several sizes: a size-k agent is a k x k square named by its
+-- top-left cell (its anchor); find_path_sized's points are anchors.
+M.MAX_AGENT_SIZE = api.macros.RSR_MAX_AGENT_SIZE
+
+-- Builds the view for size k (2..MAX_AGENT_SIZE; 1 is the map itself).
+function Map:enable_agent_size(k)
+  check(C.rsr_map_enable_agent_size(live(self), int32(k, "agent size")))
+  return self
+end
+
+function Map:disable_agent_size(k)
+  check(C.rsr_map_disable_agent_size(live(self), int32(k, "agent size")))
+  return self
+end
+
+function Map:agent_size_enabled(k)
+  return C.rsr_map_agent_size_enabled(live(self), int32(k, "agent size")) ~= 0
+end
+
+-- True when a k x k agent anchored at (x, y) is on the map and free.
+function Map:agent_fits(x, y, k)
+  local h = live(self)
+  return C.rsr_map_agent_fits(h, coord(x, "x"), coord(y, "y"), int32(k, "agent size")) ~= 0
+end
+
+-- As find_path (algorithm "auto") for a k x k agent, anchor to anchor.
+function Map:find_path_sized(sx, sy, gx, gy, k)
+  local h = live(self)
+  sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
+  k = int32(k, "agent size")
+  if self.scratch == nil then
+    local out = ffi.new("rsr_path *[1]")
+    check(C.rsr_path_create(out))
+    self.scratch = ffi.gc(out[0], C.rsr_path_destroy)
+  end
+  check(C.rsr_find_path_sized(h, sx, sy, gx, gy, k, self.scratch))
+  return read_path(self.scratch)
+end
+
 -- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per
 -- core). Returns one result per query: {cost = c}, or {error = e} with e an
 -- error object like those raised (status, name, message).

@@ -423,6 +423,45 @@ static int m_find_path(lua_State *L) {
     return 1;
 }
 
+/* Agents of several sizes: as in rsr.lua. */
+static int m_enable_agent_size(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    check(L, rsr_map_enable_agent_size(m->map, (int)size_arg(L, 2, "agent size")));
+    lua_settop(L, 1);
+    return 1;
+}
+
+static int m_disable_agent_size(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    check(L, rsr_map_disable_agent_size(m->map, (int)size_arg(L, 2, "agent size")));
+    lua_settop(L, 1);
+    return 1;
+}
+
+static int m_agent_size_enabled(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    lua_pushboolean(L, rsr_map_agent_size_enabled(m->map, (int)size_arg(L, 2, "agent size")));
+    return 1;
+}
+
+static int m_agent_fits(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const int32_t x = coord_arg(L, 2, "x"), y = coord_arg(L, 3, "y");
+    lua_pushboolean(L, rsr_map_agent_fits(m->map, x, y, (int)size_arg(L, 4, "agent size")));
+    return 1;
+}
+
+static int m_find_path_sized(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
+    const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
+    const int k = (int)size_arg(L, 6, "agent size");
+    if (!m->scratch) check(L, rsr_path_create(&m->scratch));
+    check(L, rsr_find_path_sized(m->map, sx, sy, gx, gy, k, m->scratch));
+    push_path(L, m->scratch);
+    return 1;
+}
+
 /* Reads query @i (1-based) of the table at stack index 2 into *q. */
 static void query_arg(lua_State *L, lua_Integer i, rsr_query *q) {
     if (lua_rawgeti(L, 2, i) != LUA_TTABLE || lua_rawlen(L, -1) != 4)
@@ -489,6 +528,11 @@ static const luaL_Reg map_methods[] = {
     {"is_retained", m_is_retained},
     {"find_path", m_find_path},
     {"find_paths", m_find_paths},
+    {"enable_agent_size", m_enable_agent_size},
+    {"disable_agent_size", m_disable_agent_size},
+    {"agent_size_enabled", m_agent_size_enabled},
+    {"agent_fits", m_agent_fits},
+    {"find_path_sized", m_find_path_sized},
     {NULL, NULL},
 };
 
@@ -528,5 +572,7 @@ int luaopen_rsr(lua_State *L) {
         lua_setfield(L, -2, n->name);
     }
     lua_setfield(L, -2, "status");
+    lua_pushinteger(L, RSR_MAX_AGENT_SIZE);
+    lua_setfield(L, -2, "MAX_AGENT_SIZE");
     return 1;
 }

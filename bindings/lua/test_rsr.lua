@@ -277,6 +277,88 @@ test("batch queries match single ones", function()
   raises("INVALID_ARGUMENT", m.find_paths, m, qs, -1)
 end)
 
+-- The size-k grid as rows: anchor (x, y) free when its k x k square is on the map and free.
+local function inflate(rows, w, h, k)
+  local out = {}
+  for y = 0, h - 1 do
+    out[y + 1] = {}
+    for x = 0, w - 1 do
+      local fits = x + k <= w and y + k <= h
+      for j = 0, k - 1 do for i = 0, k - 1 do
+        if fits and rows[y + j + 1][x + i + 1] ~= 0 then fits = false end
+      end end
+      out[y + 1][x + 1] = fits and 0 or 1
+    end
+  end
+  return out
+end
+
+local function check_sized(m, rows, w, h, eight, k)
+  local inflated = inflate(rows, w, h, k)
+  local cells = free_cells(inflated, w, h)
+  if #cells == 0 then return end
+  for _ = 1, 3 do
+    local s = cells[random(#cells) + 1]
+    local dist = dijkstra(inflated, w, eight, s[1], s[2])
+    for _ = 1, 20 do
+      local g = cells[random(#cells) + 1]
+      local want = dist[g[2] * w + g[1]]
+      if want == nil then
+        raises("NO_PATH", m.find_path_sized, m, s[1], s[2], g[1], g[2], k)
+      else
+        local p = m:find_path_sized(s[1], s[2], g[1], g[2], k)
+        check(p[1].x == s[1] and p[1].y == s[2] and p[#p].x == g[1] and p[#p].y == g[2])
+        check(near(p.cost, want), ("size %d cost %.6f, Dijkstra %.6f"):format(k, p.cost, want))
+        check(near(walk_cost(inflated, eight, p), p.cost))
+      end
+    end
+  end
+end
+
+test("agents of several sizes match a Dijkstra on the inflated grid", function()
+  for _, eight in ipairs({false, true}) do
+    for _, pre in ipairs({false, true}) do
+      local rows = random_rows(30, 24, 5)
+      local m = rsr.new(30, 24, rows, eight and 8 or 4)
+      for k = 2, 4 do m:enable_agent_size(k) end
+      if pre then m:preprocess() end
+      for k = 1, 4 do check(m:agent_size_enabled(k)); check_sized(m, rows, 30, 24, eight, k) end
+      for _ = 1, 30 do
+        local x, y = random(30), random(24)
+        rows[y + 1][x + 1] = 1 - rows[y + 1][x + 1]
+        m:set(x, y, rows[y + 1][x + 1] == 1)
+      end
+      for k = 1, 4 do check_sized(m, rows, 30, 24, eight, k) end
+      local c = m:copy()
+      check_sized(c, rows, 30, 24, eight, 3)
+      c:close()
+      m:close()
+    end
+  end
+end)
+
+test("agent size errors say why", function()
+  check(rsr.MAX_AGENT_SIZE == 8)
+  local m = rsr.parse("type octile\nheight 5\nwidth 6\nmap\n......\n...@..\n......\n......\n......\n")
+  local e = raises("INVALID_ARGUMENT", m.find_path_sized, m, 0, 0, 4, 0, 2)
+  check(e.message:find("not enabled"), e.message)
+  raises("INVALID_ARGUMENT", m.enable_agent_size, m, 0)
+  raises("INVALID_ARGUMENT", m.enable_agent_size, m, rsr.MAX_AGENT_SIZE + 1)
+  raises("INVALID_ARGUMENT", m.find_path_sized, m, 0, 0, 1, 1, 9)
+  raises("INVALID_ARGUMENT", m.disable_agent_size, m, 1)
+  raises("INVALID_ARGUMENT", m.enable_agent_size, m, 1.5)
+  check(m:enable_agent_size(2) == m)
+  check(m:find_path_sized(0, 0, 4, 0, 2)[1].x == 0)
+  e = raises("BLOCKED", m.find_path_sized, m, 5, 0, 0, 0, 2)
+  check(e.message:find("leaves the 6x5 map"), e.message)
+  e = raises("BLOCKED", m.find_path_sized, m, 0, 0, 2, 0, 2)
+  check(e.message:find("covers blocked cell (3, 1)", 1, true), e.message)
+  raises("OUT_OF_BOUNDS", m.find_path_sized, m, 0, 0, 6, 0, 2)
+  check(m:agent_fits(4, 0, 2) and not m:agent_fits(2, 0, 2) and not m:agent_fits(5, 0, 2))
+  m:disable_agent_size(2)
+  check(not m:agent_size_enabled(2))
+end)
+
 test("bad input raises, never crashes", function()
   local m = rsr.parse("type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n")
   raises("OUT_OF_BOUNDS", m.find_path, m, 0, 0, 4, 0)
