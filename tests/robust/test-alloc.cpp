@@ -499,6 +499,89 @@ START_TEST(update_region) {
 }
 END_TEST
 
+// Size-2 answers against the oracle on the inflated grid (built here from
+// the definition in rsr.h), or "" when right. Also checks that size 2 is
+// enabled exactly when want_enabled says.
+std::string check_size2(const rsr_map *map, bool want_enabled) {
+    if (rsr_map_agent_size_enabled(map, 2) != int(want_enabled)) return "size 2 enabled flag";
+    if (!want_enabled) return "";
+    const Snapshot s = snapshot(map);
+    std::vector<uint8_t> inflated(s.cells.size());
+    for (int32_t y = 0; y < s.h; ++y)
+        for (int32_t x = 0; x < s.w; ++x) {
+            bool fits = x + 2 <= s.w && y + 2 <= s.h;
+            for (int j = 0; fits && j < 2; ++j)
+                for (int i = 0; fits && i < 2; ++i)
+                    if (s.cells[size_t((y + j) * s.w + x + i)]) fits = false;
+            inflated[size_t(y * s.w + x)] = !fits;
+        }
+    std::vector<double> dist(s.cells.size());
+    rsr_path *path = nullptr;
+    if (rsr_path_create(&path) != RSR_OK) return "rsr_path_create failed";
+    std::string fault;
+    const int n = s.w * s.h;
+    for (int st = 0; st < n && fault.empty(); st += 5) {
+        if (inflated[size_t(st)]) continue;
+        oracle_dijkstra(inflated.data(), s.w, s.h, s.eight, st % s.w, st / s.w, dist.data());
+        for (int g = 0; g < n && fault.empty(); ++g) {
+            if (inflated[size_t(g)]) continue;
+            const rsr_status got =
+                rsr_find_path_sized(map, st % s.w, st / s.w, g % s.w, g / s.w, 2, path);
+            const double best = dist[size_t(g)];
+            if (got != (best < 0 ? RSR_ERR_NO_PATH : RSR_OK) ||
+                (best >= 0 && std::fabs(rsr_path_cost(path) - best) > 1e-6))
+                fault = "size 2 (" + std::to_string(st % s.w) + "," + std::to_string(st / s.w) +
+                        ")->(" + std::to_string(g % s.w) + "," + std::to_string(g / s.w) +
+                        "): status " + std::to_string(got);
+        }
+    }
+    rsr_path_destroy(path);
+    return fault;
+}
+
+rsr_map *make_sized_map(bool preprocess) {
+    rsr_map *map = make_map(false);
+    ck_assert_int_eq(rsr_map_enable_agent_size(map, 2), RSR_OK);
+    if (preprocess) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    return map;
+}
+
+// on_map, with size 2 checked too (disarmed), after failures as after
+// successes: enabled before the call (had2) or made so by its success.
+Scenario on_sized_map(const char *name, MapFixture &f, bool had2,
+                      std::function<rsr_map *()> make, std::function<rsr_status(rsr_map *)> call) {
+    Scenario sc = on_map(name, f, make, call, [](rsr_map *) { return std::string(); });
+    sc.verify = [&f, had2, plain = sc.verify](rsr_status st) {
+        std::string fault = plain(st);
+        if (fault.empty()) fault = check_size2(f.map, had2 || st == RSR_OK);
+        return fault;
+    };
+    return sc;
+}
+
+// The calls that build or change agent views: a failure leaves the map and
+// its views as they were, and size 2 answers right either way.
+START_TEST(agent_sizes) {
+    MapFixture f;
+    static const uint8_t block[6] = {1, 0, 1, 0, 1, 1};
+    for (int pre = 0; pre < 2; ++pre) {
+        run_with_failures(on_sized_map(
+            pre ? "rsr_map_enable_agent_size (preprocessed)" : "rsr_map_enable_agent_size", f,
+            false, [pre] { return make_map(pre); },
+            [](rsr_map *m) { return rsr_map_enable_agent_size(m, 2); }));
+        run_with_failures(on_sized_map(
+            pre ? "rsr_update_region, size 2 (preprocessed)" : "rsr_update_region, size 2", f,
+            true, [pre] { return make_sized_map(pre); },
+            [](rsr_map *m) { return rsr_update_region(m, 5, 4, 3, 2, block); }));
+    }
+    run_with_failures(on_sized_map("rsr_preprocess, size 2", f, true,
+                                   [] { return make_sized_map(false); }, rsr_preprocess));
+    run_with_failures(on_sized_map(
+        "rsr_map_set_option(merge, 0), size 2", f, true, [] { return make_sized_map(true); },
+        [](rsr_map *m) { return rsr_map_set_option(m, RSR_OPTION_MERGE_RECTANGLES, 0); }));
+}
+END_TEST
+
 START_TEST(find_path) {
     // A fresh path (its scratch must grow) and a used one, both algorithms.
     const std::vector<uint8_t> b = test_cells(42);
@@ -734,6 +817,7 @@ static Suite *alloc_suite(void) {
     tcase_add_test(tc, find_path);
     tcase_add_test(tc, find_paths);
     tcase_add_test(tc, path_create);
+    tcase_add_test(tc, agent_sizes);
     suite_add_tcase(s, tc);
     TCase *lim = tcase_create("limits");
     tcase_add_test(lim, size_limits);
