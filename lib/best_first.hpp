@@ -13,45 +13,46 @@
 namespace rsr {
 
 // Pops the best open cell, stops at the goal (filling result), and
-// otherwise calls expand(u, ux, uy, g, relax), which generates successors
-// through relax(v, vx, vy, g_v). The heuristic is computed only for a move
+// otherwise calls expand(u, ux, uy, g, parent, relax), which generates
+// successors through relax(v, vx, vy, g_v). Records is the table that holds
+// the search's records (PagedRecords or HashedRecords, see scratch.hpp). The heuristic is computed only for a move
 // that improves on what is known: most do not. On 4-connected maps (integer
 // f) the open list is the bucket queue; max_step bounds any one edge's cost
 // there. kEight is grid.eight (see by_neighbourhood). Returns RSR_OK or
 // RSR_ERR_NO_PATH.
-template <bool kEight, class Expand>
+template <bool kEight, class Records, class Expand>
 rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
                              SearchScratch &scratch, SearchResult &result, Expand &&expand) {
     // 4-connected costs and heuristics are integers: the bucket queue.
     constexpr bool kIntegerF = !kEight;
-    scratch.begin(grid.cells());
-    NodeRecord *nodes = scratch.nodes.data();
+    SearchSpace<Records> space(scratch, grid.cells());
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
     uint64_t expanded = 0, generated = 1;
     uint32_t u = start;
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
-        if (!scratch.improves(v, g)) return;
-        scratch.update<kIntegerF>(v, g, grid_distance(vx - gx, vy - gy, kEight), u);
+        NodeRecord &r = space.record(v);
+        if (!space.improves(r, g)) return;
+        space.template update<kIntegerF>(r, v, g, grid_distance(vx - gx, vy - gy, kEight), u);
         ++generated;
     };
     const double h0 = grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, kEight);
     if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
-    scratch.update<kIntegerF>(start, 0.0, h0, start);
+    space.template update<kIntegerF>(space.record(start), start, 0.0, h0, start);
     rsr_status status = RSR_ERR_NO_PATH;
     while (kIntegerF ? !scratch.buckets.empty() : !scratch.open.empty()) {
-        u = kIntegerF ? scratch.buckets.pop() : scratch.open.pop(nodes);
-        if (nodes[u].stamp == scratch.closed_stamp) continue; // a stale bucket entry
-        nodes[u].stamp = scratch.closed_stamp;
+        u = kIntegerF ? scratch.buckets.pop() : scratch.open.pop(space);
+        if (!space.close(u)) continue; // a stale bucket entry
         ++expanded;
         if (u == goal) {
             status = RSR_OK;
             break;
         }
-        expand(u, grid.x_of(u), grid.y_of(u), nodes[u].g, relax);
+        const NodeRecord &r = space.at(u);
+        expand(u, grid.x_of(u), grid.y_of(u), r.g, r.parent, relax);
     }
     result.expanded = expanded;
     result.generated = generated;
-    if (status == RSR_OK) build_path(grid, start, goal, scratch, result);
+    if (status == RSR_OK) build_path(grid, start, goal, space, result);
     return status;
 }
 

@@ -3,30 +3,6 @@
 
 namespace rsr {
 
-uint32_t OpenList::pop(NodeRecord *nodes) {
-    const uint32_t top = heap_[0].cell;
-    const Entry last = heap_.back();
-    heap_.pop_back();
-    const size_t n = heap_.size();
-    if (n == 0) return top;
-    size_t i = 0;
-    for (;;) {
-        const size_t first = 4 * i + 1;
-        if (first >= n) break;
-        size_t best = first;
-        const size_t end = first + 4 < n ? first + 4 : n;
-        for (size_t c = first + 1; c < end; ++c)
-            if (before(heap_[c], heap_[best])) best = c;
-        if (!before(heap_[best], last)) break;
-        heap_[i] = heap_[best];
-        nodes[heap_[i].cell].heap_pos = uint32_t(i);
-        i = best;
-    }
-    heap_[i] = last;
-    nodes[last.cell].heap_pos = uint32_t(i);
-    return top;
-}
-
 void BucketQueue::start(int64_t f, int64_t span) {
     // What the last search left lies in buckets f_ .. top_.
     if (count_ > 0)

@@ -9,14 +9,15 @@
 
 namespace rsr {
 
-// Per-cell search record. A cell's record is meaningful only when its stamp
-// equals the current search's open or closed stamp, so a new search starts
-// by bumping the stamp instead of clearing the array.
+// A cell's search record. It is meaningful only when its stamp is the
+// current search's (see Stamps in scratch.hpp), so a new search starts by
+// advancing the stamps instead of clearing records. 24 bytes.
 struct NodeRecord {
     double g;
     uint32_t parent;
     uint32_t stamp;
     uint32_t heap_pos; // index in the open list while open
+    uint32_t cell;     // the key, in a hashed table
 };
 
 // Indexed 4-ary min-heap of open cells on f, with decrease-key: the heap
@@ -35,14 +36,18 @@ public:
     void clear() { heap_.clear(); }
     bool empty() const { return heap_.empty(); }
     // Inserts cell, or lowers its key if it is already in the heap.
-    void push(NodeRecord *nodes, bool was_open, double f, double g, uint32_t cell);
-    uint32_t pop(NodeRecord *nodes);
+    template <class Positions>
+    void push(Positions &pos, bool was_open, double f, double g, uint32_t cell);
+    template <class Positions>
+    uint32_t pop(Positions &pos);
+    size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry); }
 
 private:
     static bool before(const Entry &a, const Entry &b) {
         return a.f < b.f || (a.f == b.f && a.g > b.g);
     }
-    void sift_up(NodeRecord *nodes, size_t i, Entry e);
+    template <class Positions>
+    void sift_up(Positions &pos, size_t i, Entry e);
     std::vector<Entry> heap_;
 };
 
@@ -59,6 +64,11 @@ public:
     // most span per step.
     void start(int64_t f, int64_t span);
     bool empty() const { return count_ == 0; }
+    size_t memory_bytes() const {
+        size_t n = buckets_.capacity() * sizeof(buckets_[0]);
+        for (const auto &b : buckets_) n += b.capacity() * sizeof(uint32_t);
+        return n;
+    }
     void push(int64_t f, uint32_t cell) {
         buckets_[size_t(f) & mask_].push_back(cell);
         if (f > top_) top_ = f;
@@ -82,27 +92,54 @@ private:
 
 // Inline: every relaxation pushes, and a call per push costs what the
 // push itself does (measured: 15% more instructions for A*).
-inline void OpenList::sift_up(NodeRecord *nodes, size_t i, Entry e) {
+template <class Positions>
+inline void OpenList::sift_up(Positions &pos, size_t i, Entry e) {
     while (i > 0) {
         const size_t parent = (i - 1) / 4;
         if (!before(e, heap_[parent])) break;
         heap_[i] = heap_[parent];
-        nodes[heap_[i].cell].heap_pos = uint32_t(i);
+        pos.heap_pos(heap_[i].cell) = uint32_t(i);
         i = parent;
     }
     heap_[i] = e;
-    nodes[e.cell].heap_pos = uint32_t(i);
+    pos.heap_pos(e.cell) = uint32_t(i);
 }
 
-inline void OpenList::push(NodeRecord *nodes, bool was_open, double f, double g, uint32_t cell) {
+template <class Positions>
+inline void OpenList::push(Positions &pos, bool was_open, double f, double g, uint32_t cell) {
     const Entry e{f, float(g), cell};
     if (was_open) {
         // A lower g means a lower f (h is fixed): the entry can only rise.
-        sift_up(nodes, nodes[cell].heap_pos, e);
+        sift_up(pos, pos.heap_pos(cell), e);
         return;
     }
     heap_.push_back(e);
-    sift_up(nodes, heap_.size() - 1, e);
+    sift_up(pos, heap_.size() - 1, e);
+}
+
+template <class Positions>
+uint32_t OpenList::pop(Positions &pos) {
+    const uint32_t top = heap_[0].cell;
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    const size_t n = heap_.size();
+    if (n == 0) return top;
+    size_t i = 0;
+    for (;;) {
+        const size_t first = 4 * i + 1;
+        if (first >= n) break;
+        size_t best = first;
+        const size_t end = first + 4 < n ? first + 4 : n;
+        for (size_t c = first + 1; c < end; ++c)
+            if (before(heap_[c], heap_[best])) best = c;
+        if (!before(heap_[best], last)) break;
+        heap_[i] = heap_[best];
+        pos.heap_pos(heap_[i].cell) = uint32_t(i);
+        i = best;
+    }
+    heap_[i] = last;
+    pos.heap_pos(last.cell) = uint32_t(i);
+    return top;
 }
 
 } // namespace rsr

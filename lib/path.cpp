@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "path.hpp"
 
-#include <algorithm>
-
 namespace rsr {
 
 void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point> &points) {
@@ -25,21 +23,6 @@ void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point
         y += sy;
         points.push_back({x, y});
     }
-}
-
-// Walks parent links from goal to start, unpacking each link into grid
-// steps, then reverses: result.points keeps its capacity across queries, so
-// nothing is allocated once it has held the longest path. (Each link is
-// walked child to parent; reversed, that is another optimal walk inside the
-// same rectangle.)
-void build_path(const Grid &grid, uint32_t start, uint32_t goal, const SearchScratch &scratch,
-                SearchResult &result) {
-    result.points.clear();
-    result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
-    for (uint32_t c = goal; c != start; c = scratch.nodes[c].parent)
-        append_walk(grid, c, scratch.nodes[c].parent, result.points);
-    std::reverse(result.points.begin(), result.points.end());
-    result.cost = scratch.nodes[goal].g;
 }
 
 void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result) {

@@ -2,6 +2,7 @@
 // From a finished search's parent links to the cells of the path.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -17,10 +18,22 @@ namespace rsr {
 void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point> &points);
 
 // Fills result.points and result.cost from the parent links of a finished
-// search, unpacking each link (a grid move or a macro edge inside one
-// rectangle) into grid steps.
-void build_path(const Grid &grid, uint32_t start, uint32_t goal, const SearchScratch &scratch,
-                SearchResult &result);
+// search (space: a SearchSpace), unpacking each link (a grid move or a
+// macro edge inside one rectangle) into grid steps. Walks from goal to
+// start, then reverses: result.points keeps its capacity across queries,
+// so nothing is allocated once it has held the longest path. (Each link is
+// walked child to parent; reversed, that is another optimal walk inside the
+// same rectangle.)
+template <class Space>
+void build_path(const Grid &grid, uint32_t start, uint32_t goal, const Space &space,
+                SearchResult &result) {
+    result.points.clear();
+    result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
+    for (uint32_t c = goal; c != start; c = space.parent(c))
+        append_walk(grid, c, space.parent(c), result.points);
+    std::reverse(result.points.begin(), result.points.end());
+    result.cost = space.g(goal);
+}
 
 // The answer when start and goal share an empty rectangle (or are one
 // cell): the straight-line-optimal walk, no search.

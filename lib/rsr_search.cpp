@@ -101,12 +101,12 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptio
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
-      return best_first_search<eight>(
+      // Retained nodes lie scattered over the map: the hashed table.
+      return best_first_search<eight, HashedRecords>(
         grid, start, goal, max_step, scratch, result,
-        [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
             const int32_t id = rect_of[u];
             const Rect &r = dec.rects[size_t(id)];
-            const uint32_t parent = scratch.nodes[u].parent;
             const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
             // Entered from another rectangle (or the start): all of E(u).
             const bool entrance = u == start || !r.contains(px, py);
