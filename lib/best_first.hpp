@@ -40,15 +40,15 @@ rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, in
     space.template update<kIntegerF>(space.record(start), start, 0.0, h0, start);
     rsr_status status = RSR_ERR_NO_PATH;
     while (kIntegerF ? !scratch.buckets.empty() : !scratch.open.empty()) {
-        u = kIntegerF ? scratch.buckets.pop() : scratch.open.pop(space);
-        if (!space.close(u)) continue; // a stale bucket entry
+        NodeRecord *r = space.template pop<kIntegerF>(u);
+        if (!r) continue; // a stale bucket entry
+        space.close(*r);
         ++expanded;
         if (u == goal) {
             status = RSR_OK;
             break;
         }
-        const NodeRecord &r = space.at(u);
-        expand(u, grid.x_of(u), grid.y_of(u), r.g, r.parent, relax);
+        expand(u, grid.x_of(u), grid.y_of(u), r->g, r->parent, relax);
     }
     result.expanded = expanded;
     result.generated = generated;

@@ -31,16 +31,21 @@ public:
     struct Entry {
         double f;
         float g;
-        uint32_t cell;
+        uint32_t node; // a handle
     };
     void clear() { heap_.clear(); }
     bool empty() const { return heap_.empty(); }
     // Inserts cell, or lowers its key if it is already in the heap.
     template <class Positions>
-    void push(Positions &pos, bool was_open, double f, double g, uint32_t cell);
+    void push(Positions &pos, bool was_open, double f, double g, uint32_t node);
     template <class Positions>
     uint32_t pop(Positions &pos);
     size_t memory_bytes() const { return heap_.capacity() * sizeof(Entry); }
+    // Replaces every handle h by f(h) (when the record table moves).
+    template <class F>
+    void renumber(F &&f) {
+        for (Entry &e : heap_) e.node = f(e.node);
+    }
 
 private:
     static bool before(const Entry &a, const Entry &b) {
@@ -98,19 +103,19 @@ inline void OpenList::sift_up(Positions &pos, size_t i, Entry e) {
         const size_t parent = (i - 1) / 4;
         if (!before(e, heap_[parent])) break;
         heap_[i] = heap_[parent];
-        pos.heap_pos(heap_[i].cell) = uint32_t(i);
+        pos.heap_pos(heap_[i].node) = uint32_t(i);
         i = parent;
     }
     heap_[i] = e;
-    pos.heap_pos(e.cell) = uint32_t(i);
+    pos.heap_pos(e.node) = uint32_t(i);
 }
 
 template <class Positions>
-inline void OpenList::push(Positions &pos, bool was_open, double f, double g, uint32_t cell) {
-    const Entry e{f, float(g), cell};
+inline void OpenList::push(Positions &pos, bool was_open, double f, double g, uint32_t node) {
+    const Entry e{f, float(g), node};
     if (was_open) {
         // A lower g means a lower f (h is fixed): the entry can only rise.
-        sift_up(pos, pos.heap_pos(cell), e);
+        sift_up(pos, pos.heap_pos(node), e);
         return;
     }
     heap_.push_back(e);
@@ -119,7 +124,7 @@ inline void OpenList::push(Positions &pos, bool was_open, double f, double g, ui
 
 template <class Positions>
 uint32_t OpenList::pop(Positions &pos) {
-    const uint32_t top = heap_[0].cell;
+    const uint32_t top = heap_[0].node;
     const Entry last = heap_.back();
     heap_.pop_back();
     const size_t n = heap_.size();
@@ -134,11 +139,11 @@ uint32_t OpenList::pop(Positions &pos) {
             if (before(heap_[c], heap_[best])) best = c;
         if (!before(heap_[best], last)) break;
         heap_[i] = heap_[best];
-        pos.heap_pos(heap_[i].cell) = uint32_t(i);
+        pos.heap_pos(heap_[i].node) = uint32_t(i);
         i = best;
     }
     heap_[i] = last;
-    pos.heap_pos(last.cell) = uint32_t(i);
+    pos.heap_pos(last.node) = uint32_t(i);
     return top;
 }
 

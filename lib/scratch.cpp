@@ -27,8 +27,9 @@ constexpr unsigned kFirstSlotBits = 10;
 size_t limit_for(size_t slots) { return slots / 4 * 3; }
 } // namespace
 
-void HashedRecords::begin(uint32_t seen) {
+void HashedRecords::begin(uint32_t seen, OpenList &open) {
     seen_ = seen;
+    open_ = &open;
     live_ = 0;
     if (!slots_) {
         slots_.reset(new NodeRecord[size_t(1) << kFirstSlotBits]());
@@ -56,6 +57,8 @@ NodeRecord &HashedRecords::grow_and_insert(uint32_t cell) {
             NodeRecord &r = record(grown[i].cell);
             r = grown[i];
         }
+    // The open list names records by their old slots.
+    open_->renumber([&](uint32_t h) { return handle(at(grown[h].cell), 0); });
     return record(cell);
 }
 

@@ -60,6 +60,10 @@ public:
     }
     // A cell record() has returned in this search.
     NodeRecord &at(uint32_t cell) const { return dir_[cell >> kPageBits][cell & (kPageCells - 1)]; }
+    // Handles (see SearchSpace) are cells.
+    uint32_t handle(const NodeRecord &, uint32_t cell) const { return cell; }
+    NodeRecord &by_handle(uint32_t h) const { return at(h); }
+    uint32_t cell_of(uint32_t h, const NodeRecord &) const { return h; }
     size_t memory_bytes() const {
         return dir_.capacity() * sizeof(NodeRecord *) + pages_.capacity() * sizeof(pages_[0]) +
                pages_.size() * kPageCells * sizeof(NodeRecord);
@@ -77,8 +81,9 @@ private:
 // one search nothing is ever removed, which keeps probe chains intact.
 class HashedRecords {
 public:
-    // Starts a search whose records carry stamps from seen on.
-    void begin(uint32_t seen);
+    // Starts a search whose records carry stamps from seen on; open holds
+    // the search's handles, renumbered when the table grows.
+    void begin(uint32_t seen, OpenList &open);
     void forget();
     NodeRecord &record(uint32_t cell) {
         for (size_t i = slot_of(cell);; i = (i + 1) & mask_) {
@@ -98,6 +103,10 @@ public:
         while (slots_[i].cell != cell || slots_[i].stamp < seen_) i = (i + 1) & mask_;
         return slots_[i];
     }
+    // Handles (see SearchSpace) are slots.
+    uint32_t handle(const NodeRecord &r, uint32_t) const { return uint32_t(&r - slots_.get()); }
+    NodeRecord &by_handle(uint32_t h) const { return slots_[h]; }
+    uint32_t cell_of(uint32_t, const NodeRecord &r) const { return r.cell; }
     size_t memory_bytes() const { return (mask_ + 1) * sizeof(NodeRecord) * (slots_ != nullptr); }
 
 private:
@@ -108,6 +117,7 @@ private:
     unsigned shift_ = 32;
     size_t live_ = 0, limit_ = 0; // records of this search; grow beyond limit_
     uint32_t seen_ = 0;
+    OpenList *open_ = nullptr;
 };
 
 struct SearchScratch {
@@ -131,7 +141,9 @@ struct SearchScratch {
 // One search's view of a scratch through one record table (PagedRecords or
 // HashedRecords). Constructing it starts the search. A reference from
 // record() or at() is valid only until the next record() call, which may
-// move the table.
+// move the table. The heap names a cell by a handle, the table's cheapest
+// way back to the record: the cell in a paged table, the slot in a hashed
+// one (so sifting does not hash).
 template <class Records>
 class SearchSpace {
 public:
@@ -142,7 +154,7 @@ public:
             s_.hashed.forget();
         }
         if constexpr (std::is_same_v<Records, PagedRecords>) records_.begin(cells);
-        else records_.begin(s_.stamps.seen);
+        else records_.begin(s_.stamps.seen, s_.open);
         s_.open.clear();
     }
 
@@ -166,20 +178,30 @@ public:
         r.parent = parent;
         r.stamp = s_.stamps.open;
         if (kIntegerF) s_.buckets.push(int64_t(g + h), cell);
-        else s_.open.push(*this, was_open, g + h, g, cell);
+        else s_.open.push(*this, was_open, g + h, g, records_.handle(r, cell));
     }
-    // Closes a cell taken off the open list; false if it already was (a
-    // stale bucket entry).
-    bool close(uint32_t cell) {
-        NodeRecord &r = records_.at(cell);
-        if (r.stamp == s_.stamps.closed) return false;
-        r.stamp = s_.stamps.closed;
-        return true;
+    // Takes the best cell off the open list into cell and returns its
+    // record, or nullptr for a stale bucket entry (a cell already closed).
+    template <bool kIntegerF>
+    NodeRecord *pop(uint32_t &cell) {
+        NodeRecord *r;
+        if (kIntegerF) {
+            cell = s_.buckets.pop();
+            r = &records_.at(cell);
+            if (r->stamp == s_.stamps.closed) return nullptr;
+        } else {
+            const uint32_t h = s_.open.pop(*this);
+            r = &records_.by_handle(h);
+            cell = records_.cell_of(h, *r);
+        }
+        return r;
     }
+    // Closes the cell of r, just popped.
+    void close(NodeRecord &r) { r.stamp = s_.stamps.closed; }
     double g(uint32_t cell) const { return at(cell).g; }
     uint32_t parent(uint32_t cell) const { return at(cell).parent; }
     // The open list's position of an open cell (OpenList keeps it).
-    uint32_t &heap_pos(uint32_t cell) { return records_.at(cell).heap_pos; }
+    uint32_t &heap_pos(uint32_t handle) { return records_.by_handle(handle).heap_pos; }
 
 private:
     SearchScratch &s_;
