@@ -344,6 +344,19 @@ rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n
                           rsr_path *const *paths, double *costs, rsr_status *statuses,
                           unsigned threads);
 
+/* ---- @since 0.2: search memory (issue 13) ---- */
+
+/**
+ * Bytes @p path holds: its result and the search records and open lists it
+ * keeps for reuse. They follow what its searches touched (RSR's nodes, the
+ * region A* expanded), not the map's size, and stay allocated for later
+ * queries until rsr_path_destroy. 0 for NULL. For the owning thread, like
+ * the other rsr_path_* accessors. @since 0.2
+ */
+size_t rsr_path_memory_bytes(const rsr_path *path);
+
+/* ---- end @since 0.2: search memory ---- */
+
 /** @} */
 
 #ifdef __cplusplus

@@ -320,4 +320,10 @@ RSR_EXPORT uint64_t rsr_path_nodes_generated(const rsr_path *path) {
     return path ? path->result.generated : 0;
 }
 
+RSR_EXPORT size_t rsr_path_memory_bytes(const rsr_path *path) {
+    if (!path) return 0;
+    return sizeof(*path) + path->scratch.memory_bytes() +
+           path->result.points.capacity() * sizeof(rsr_point);
+}
+
 } // extern "C"

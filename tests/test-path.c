@@ -52,6 +52,7 @@ START_TEST(create_and_destroy) {
     assert_empty(NULL);
     ck_assert_uint_eq(rsr_path_nodes_expanded(NULL), 0);
     ck_assert_uint_eq(rsr_path_nodes_generated(NULL), 0);
+    ck_assert_uint_eq(rsr_path_memory_bytes(NULL), 0);
 }
 END_TEST
 
@@ -306,6 +307,40 @@ START_TEST(scratch_reuse_across_sizes) {
 }
 END_TEST
 
+/* Search memory follows what the searches touch, not the map: on a large,
+ * mostly empty map (a wall with one gap, so RSR has rectangles to cross and
+ * A* a region to fill), a path after queries across it holds far less than
+ * one record (24 bytes) per cell, with either search. */
+START_TEST(memory_follows_the_search) {
+    const int w = 2048, h = 2048;
+    uint8_t *b = calloc((size_t)w * h, 1);
+    ck_assert_ptr_nonnull(b);
+    for (int y = 0; y < h; ++y)
+        if (y < h / 2 - 2 || y > h / 2 + 2) b[(size_t)y * w + w / 2] = 1;
+    for (int e = 0; e < 2; ++e) {
+        rsr_map *map = new_map(w, h, b, e ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 1);
+        rsr_path *path = new_path();
+        const size_t empty = rsr_path_memory_bytes(path);
+        ck_assert_uint_gt(empty, 0);
+        for (int q = 0; q < 10; ++q)
+            ck_assert_int_eq(rsr_find_path_with(map, q * 7, q * 13, w - 1 - q * 11, h - 1 - q * 5,
+                                                RSR_ALGORITHM_RSR, path),
+                             RSR_OK);
+        const size_t rsr = rsr_path_memory_bytes(path);
+        ck_assert_uint_ge(rsr, rsr_path_size(path) * sizeof(rsr_point));
+        ck_assert_uint_lt(rsr, (size_t)w * h / 4); /* a quarter byte a cell, not 24 */
+        /* A* expands a region around the straight line, not the map. */
+        ck_assert_int_eq(rsr_find_path_with(map, w / 2 - 40, h / 2 - 40, w / 2 + 40, h / 2 + 40,
+                                            RSR_ALGORITHM_ASTAR, path),
+                         RSR_OK);
+        ck_assert_uint_lt(rsr_path_memory_bytes(path), (size_t)w * h * 24 / 16);
+        rsr_path_destroy(path);
+        rsr_map_destroy(map);
+    }
+    free(b);
+}
+END_TEST
+
 START_TEST(query_leaves_map_alone) {
     /* Queries take a const map: they must not change what it reports. */
     rsr_map *map = new_map(8, 8, NULL, RSR_NEIGHBORHOOD_8, 1);
@@ -338,6 +373,7 @@ static Suite *path_suite(void) {
     tcase_add_test(tc, statistics_after_search);
     tcase_add_test(tc, scratch_reuse_across_sizes);
     tcase_add_test(tc, query_leaves_map_alone);
+    tcase_add_test(tc, memory_follows_the_search);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -67,6 +67,7 @@ SIGNATURES = {
     "rsr_path_cost": (ctypes.c_double, [_p]),
     "rsr_path_nodes_expanded": (ctypes.c_uint64, [_p]),
     "rsr_path_nodes_generated": (ctypes.c_uint64, [_p]),
+    "rsr_path_memory_bytes": (ctypes.c_size_t, [_p]),
     "rsr_find_paths": (_status, [_p, ctypes.POINTER(Query), ctypes.c_size_t, _pp,
                                  ctypes.POINTER(ctypes.c_double),
                                  ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
