@@ -113,9 +113,10 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uin
     const uint64_t row_magic = ~uint64_t(0) / uint64_t(grid.stride) + 1;
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
-      return best_first_search<eight>(
+      // Jump points are few and far apart: hashed records.
+      return best_first_search<eight, HashedRecords>(
         grid, start, goal, max_step, scratch, result,
-        [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
             const int32_t x = ux + 1, y = uy + 1; // padded
             const uint8_t *here = blocked + u;
             // A straight jump from (sx, sy), reached at cost g0.
@@ -183,7 +184,6 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uin
             // Every node but the start and the goal was reached by a
             // straight move: 8-connected, along the longer axis of its
             // parent link; 4-connected, vertically (a link's last part).
-            const uint32_t parent = scratch.nodes[u].parent;
             const uint32_t prow = uint32_t((unsigned __int128)parent * row_magic >> 64);
             const int32_t ddx = x - int32_t(parent - prow * uint32_t(stride));
             const int32_t ddy = y - int32_t(prow);

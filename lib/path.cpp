@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "path.hpp"
 
-#include <algorithm>
 #include <cstdlib>
 
 namespace rsr {
@@ -44,23 +43,6 @@ void append_jump_link(const Grid &grid, uint32_t child, uint32_t parent,
     }
     for (; ay > 0; --ay) points.push_back({x, y += sy});
     for (; ax > 0; --ax) points.push_back({x += sx, y});
-}
-
-// Walks parent links from goal to start, unpacking each link into grid
-// steps, then reverses: result.points keeps its capacity across queries, so
-// nothing is allocated once it has held the longest path. (Each link is
-// walked child to parent; reversed, that is another optimal walk inside the
-// same rectangle. A jump link is walked as the search made it.)
-void build_path(const Grid &grid, uint32_t start, uint32_t goal, const SearchScratch &scratch,
-                SearchResult &result, PathLinks links) {
-    result.points.clear();
-    result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
-    for (uint32_t c = goal; c != start; c = scratch.nodes[c].parent) {
-        if (links == PathLinks::kJump) append_jump_link(grid, c, scratch.nodes[c].parent, result.points);
-        else append_walk(grid, c, scratch.nodes[c].parent, result.points);
-    }
-    std::reverse(result.points.begin(), result.points.end());
-    result.cost = scratch.nodes[goal].g;
 }
 
 void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result) {
