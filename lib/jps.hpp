@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Online jump point search on the raw grid (doc/jps.md has the rules and
+// Online jump point search on the raw grid (doc/design.md, "Jump point search", has the rules and
 // why they keep every answer optimal).
 #pragma once
 

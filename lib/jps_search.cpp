@@ -5,7 +5,7 @@
 // Grastien's 2014 improvement): a diagonal run, or on 4-connected maps a
 // horizontal run, generates the jump points its straight scans find
 // directly, with the run's cell in the cost and the run's origin as parent.
-// The rules and their optimality argument are in doc/jps.md.
+// The rules and their optimality argument are in doc/design.md, "Jump point search".
 #include <cstdlib>
 
 #include "jps.hpp"
