@@ -16,7 +16,10 @@ namespace bench {
 
 namespace {
 
+// Published optima are rounded, and on long maze paths summed in floats:
+// 5e-3 absolute, plus 1e-5 relative (0.02 on a 2,000-long path).
 constexpr double kPublishedTolerance = 5e-3;
+constexpr double kPublishedRelative = 1e-5;
 
 // The paper's three sets appear twice in a full run: as published and x3.
 const std::vector<std::string> kDefaultSets = {
@@ -191,7 +194,8 @@ int record_query(const Where &w, const Query &q, const std::array<Answer, kNumVa
         ++t.unsolvable;
         return kExitOk;
     }
-    if (w.eight && q.optimum >= 0 && std::fabs(want - q.optimum) > kPublishedTolerance)
+    if (w.eight && q.optimum >= 0 &&
+        std::fabs(want - q.optimum) > kPublishedTolerance + kPublishedRelative * q.optimum)
         return wrong_answer(w, q, "librsr A* vs the published optimum", want, q.optimum);
     for (size_t v = 0; v < kNumVariants; ++v)
         if (!same_cost(ans[v].cost, want))

@@ -11,7 +11,7 @@ namespace tools {
 namespace {
 
 const char kPathHelp[] =
-    "usage: rsr path MAP SX SY GX GY [--4] [--astar] [--no-pr] [--no-op] [--repeat N]\n"
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps] [--no-pr] [--no-op] [--repeat N]\n"
     "\n"
     "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
     "(x is the column, y the row, (0, 0) the top-left cell) and prints its cost,\n"
@@ -20,6 +20,7 @@ const char kPathHelp[] =
     "\n"
     "  --4         4-connected moves only (default: 8-connected, no corner cutting)\n"
     "  --astar     plain A* on the grid instead of RSR\n"
+    "  --jps       jump point search on the grid (no preprocessing) instead of RSR\n"
     "  --no-pr     RSR without perimeter reduction\n"
     "  --no-op     RSR without online pruning\n"
     "  --repeat N  time the query N more times after the first and print their\n"
@@ -37,7 +38,7 @@ int cmd_path(int argc, char **argv) {
         std::fputs(kPathHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--no-pr", "--no-op", "--repeat"});
+    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--no-pr", "--no-op", "--repeat"});
     if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();
     if (pos.size() != 5) return fail("rsr path", "expected MAP SX SY GX GY (see rsr path --help)");
@@ -50,20 +51,24 @@ int cmd_path(int argc, char **argv) {
     if (!ok || repeat > 1000000)
         return fail("rsr path", "--repeat needs an integer from 0 to 1000000");
 
-    const bool astar = args.has("--astar");
+    if (args.has("--astar") && args.has("--jps"))
+        return fail("rsr path", "--astar and --jps exclude each other");
+    const rsr_algorithm alg = args.has("--astar") ? RSR_ALGORITHM_ASTAR
+                              : args.has("--jps") ? RSR_ALGORITHM_JPS
+                                                  : RSR_ALGORITHM_RSR;
+    const char *label = alg == RSR_ALGORITHM_ASTAR ? "A*" : alg == RSR_ALGORITHM_JPS ? "JPS" : "RSR";
     rsr_map *map = nullptr;
     rsr_path *path = nullptr;
     int rc = kExitOk;
     const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
     if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("rsr path", "cannot load map", true);
-    if (!astar && (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
+    if (alg == RSR_ALGORITHM_RSR && (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
                    rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, !args.has("--no-op")) ||
                    rsr_preprocess(map))) {
         rc = fail("rsr path", "cannot preprocess the map", true);
     } else if (rsr_path_create(&path) != RSR_OK) {
         rc = fail("rsr path", "cannot create a path", true);
     } else {
-        const rsr_algorithm alg = astar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
         // The first query doubles as the warm-up of the repeats.
         uint64_t t0 = now_ns();
         const rsr_status st = rsr_find_path_with(map, c[0], c[1], c[2], c[3], alg, path);
@@ -83,7 +88,7 @@ int cmd_path(int argc, char **argv) {
             rc = fail("rsr path", "query failed", true);
         } else {
             std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\n",
-                        astar ? "A*" : "RSR", rsr_path_cost(path), rsr_path_size(path),
+                        label, rsr_path_cost(path), rsr_path_size(path),
                         (unsigned long long)rsr_path_nodes_expanded(path), us);
             if (warm.empty())
                 std::printf("timed the first query (cold: it allocates the search's memory)\n");

@@ -12,7 +12,7 @@ namespace tools {
 namespace {
 
 const char kScenHelp[] =
-    "usage: rsr scen FILE... [--4] [--astar] [--maps DIR] [--every N]\n"
+    "usage: rsr scen FILE... [--4] [--astar | --jps] [--maps DIR] [--every N]\n"
     "\n"
     "Runs every row of the Moving AI .scen files FILE... (or HOG .scenario\n"
     "files) and checks each answer: 8-connected against the published optimum\n"
@@ -23,6 +23,7 @@ const char kScenHelp[] =
     "\n"
     "  --4        4-connected moves only\n"
     "  --astar    answer with plain A* instead of RSR\n"
+    "  --jps      answer with jump point search (no preprocessing) instead of RSR\n"
     "  --maps DIR folder holding the maps\n"
     "  --every N  run rows 0, N, 2N, ... of each file only (default 1: all)\n"
     "\n"
@@ -38,10 +39,10 @@ struct MapRun {
 };
 
 // Answers one map's queries; prints each wrong answer to stderr.
-MapRun run_map(const rsr_map *map, const MapQueries &mq, bool astar, bool eight, rsr_path *path,
-               rsr_path *check) {
+MapRun run_map(const rsr_map *map, const MapQueries &mq, rsr_algorithm alg, bool eight,
+               rsr_path *path, rsr_path *check) {
     MapRun r;
-    const rsr_algorithm alg = astar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_RSR;
+    const bool astar = alg == RSR_ALGORITHM_ASTAR;
     for (const Query &q : mq.queries) {
         const uint64_t t0 = now_ns();
         const rsr_status st = rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, alg, path);
@@ -81,13 +82,18 @@ int cmd_scen(int argc, char **argv) {
         std::fputs(kScenHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--maps", "--every"});
+    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--maps", "--every"});
     if (!bad.empty()) return fail("rsr scen", "unknown option " + bad + " (see rsr scen --help)");
     if (args.positional().empty()) return fail("rsr scen", "no scenario file (see rsr scen --help)");
     bool ok = true;
     const long every = args.get_long("--every", 1, ok);
     if (!ok || every < 1) return fail("rsr scen", "--every needs a positive integer");
-    const bool eight = !args.has("--4"), astar = args.has("--astar");
+    const bool eight = !args.has("--4");
+    if (args.has("--astar") && args.has("--jps"))
+        return fail("rsr scen", "--astar and --jps exclude each other");
+    const rsr_algorithm alg = args.has("--astar") ? RSR_ALGORITHM_ASTAR
+                              : args.has("--jps") ? RSR_ALGORITHM_JPS
+                                                  : RSR_ALGORITHM_RSR;
     const rsr_neighborhood nb = eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
 
     rsr_path *path = nullptr, *check = nullptr;
@@ -113,13 +119,13 @@ int cmd_scen(int argc, char **argv) {
                 break;
             }
             const uint64_t t0 = now_ns();
-            if (!astar && rsr_preprocess(map) != RSR_OK) {
+            if (alg == RSR_ALGORITHM_RSR && rsr_preprocess(map) != RSR_OK) {
                 rsr_map_destroy(map);
                 rc = fail("rsr scen", "cannot preprocess " + map_path, true);
                 break;
             }
             const double prep_ms = double(now_ns() - t0) / 1e6;
-            const MapRun r = run_map(map, mq, astar, eight, path, check);
+            const MapRun r = run_map(map, mq, alg, eight, path, check);
             rsr_map_destroy(map);
             std::printf("%-28s %7zu %10.2f %10.1f %10.1f %7d\n", mq.map.c_str(), mq.queries.size(),
                         prep_ms, mq.queries.empty() ? 0.0 : r.total_us / double(mq.queries.size()),
