@@ -5,8 +5,34 @@
 #include "decomposition.hpp"
 
 #include <algorithm>
+#include <new>
+
+#include <sys/mman.h>
 
 namespace rsr {
+
+namespace {
+constexpr size_t kHugePage = size_t(2) << 20;
+}
+
+void *allocate_scratch(size_t bytes) {
+    if (bytes < 2 * kHugePage) return ::operator new(bytes);
+    bytes = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void *p = ::operator new(bytes, std::align_val_t(kHugePage));
+#ifdef MADV_HUGEPAGE
+    madvise(p, bytes, MADV_HUGEPAGE); // advice only: no huge pages is fine
+#endif
+    return p;
+}
+
+// The same size test as allocate_scratch picks the matching delete.
+void release_scratch(void *p, size_t bytes) noexcept {
+    if (!p) return;
+    if (bytes < 2 * kHugePage)
+        ::operator delete(p);
+    else
+        ::operator delete(p, std::align_val_t(kHugePage));
+}
 
 // Callers reserve rects beforehand (prepare_repair), so push_back here
 // never reallocates.
@@ -41,10 +67,9 @@ void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
 
 void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
     const size_t n = box.cells();
-    for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids})
-        if (v->size() < n) v->resize(n);
-    if (scratch.next.size() < n) scratch.next.resize(n);
-    if (scratch.bucket.size() < n + 1) scratch.bucket.resize(n + 1);
+    for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids}) v->ensure(n);
+    scratch.next.ensure(n);
+    scratch.bucket.ensure(n + 1);
     // At most one new rectangle per cell; every id is live or free. Grown
     // geometrically, so a stream of small updates does not copy the table
     // each time.
@@ -55,7 +80,7 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
     cover(grid, box, scratch);
-    if (options.merge) box = merge(grid, box, scratch.ids);
+    if (options.merge) box = merge(grid, box, scratch.ids.data());
     refresh_retained(grid, box.grown(1));
 }
 
@@ -108,18 +133,33 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
     // scanned from the largest down. Areas only shrink as cells are taken,
     // so a popped seed is re-grown: accepted if its area still fills its
     // bucket (no other seed can beat it), else moved to the smaller bucket.
-    const uint32_t nil = UINT32_MAX;
+    // Only corners are seeds: cells whose left or upper neighbour is not to
+    // be covered. A seed inside a free region is re-grown over and over as
+    // the rectangles around it are taken, at a cost of its square's side
+    // each time, which made the cover grow with the size of the regions and
+    // not only with their number; the rectangles a corner yields are as
+    // good in practice (counts within 1% on the benchmark sets). Taking a
+    // rectangle makes corners of the cells just right of it and below it.
+    const uint32_t nil = UINT32_MAX, idle = UINT32_MAX - 1;
     uint32_t *next = scratch.next.data(), *bucket = scratch.bucket.data();
     std::fill(bucket, bucket + n + 1, nil);
+    std::fill(next, next + n, idle);
+    // Keys are cheap upper bounds (square side times the longer run; bound
+    // is not kept current, but only shrinks): most seeds are covered before
+    // they are popped, and the rest are re-grown exactly then.
     auto push = [&](uint64_t a, size_t i) {
         next[i] = bucket[a];
         bucket[a] = uint32_t(i);
     };
-    // Initial keys are cheap upper bounds (square side times the longer
-    // run): most seeds are covered before they are popped, and the rest are
-    // re-grown exactly then.
-    for (size_t i = n; i-- > 0;)
-        if (right[i] > 0) push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
+    auto offer = [&](size_t i) {
+        if (right[i] > 0 && next[i] == idle)
+            push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
+    };
+    for (int32_t y = 0; y < bh; ++y)
+        for (int32_t x = 0; x < bw; ++x) {
+            const size_t i = size_t(y) * size_t(bw) + size_t(x);
+            if (x == 0 || y == 0 || right[i - 1] == 0 || right[i - size_t(bw)] == 0) offer(i);
+        }
 
     for (uint64_t level = n; level > 0;) {
         const uint32_t i = bucket[level];
@@ -128,6 +168,7 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
             continue;
         }
         bucket[level] = next[i];
+        next[i] = idle;
         if (right[i] == 0) continue;
         const Rect r = grow(i);
         const uint64_t a = r.area();
@@ -147,13 +188,17 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
             for (int32_t y = r.y0 - 1; y >= 0 && down[size_t(y) * size_t(bw) + size_t(x)] > 0; --y)
                 down[size_t(y) * size_t(bw) + size_t(x)] = r.y0 - y;
         }
+        if (r.x1 + 1 < bw)
+            for (int32_t y = r.y0; y <= r.y1; ++y) offer(size_t(y) * size_t(bw) + size_t(r.x1 + 1));
+        if (r.y1 + 1 < bh)
+            for (int32_t x = r.x0; x <= r.x1; ++x) offer(size_t(r.y1 + 1) * size_t(bw) + size_t(x));
     }
 }
 
 // Merges rectangles that share a whole side, starting from those that
 // intersect the box; returns the box grown over every merged rectangle.
 // ids holds at least box.cells() entries (one per rectangle it can meet).
-Rect Decomposition::merge(const Grid &grid, Rect box, std::vector<int32_t> &ids) noexcept {
+Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "bitlines.hpp"
@@ -20,10 +21,40 @@ struct DecompositionOptions {
 
 // Working memory for covering a box with rectangles, allocated before the
 // decomposition is touched so that a repair cannot fail half-way.
+// Its arrays are left uninitialised: every one is written before it is read,
+// and zeroing them first cost as much as the cover itself on large maps.
+// Large ones are aligned to and advised as huge pages (where the system has
+// them): faulting in 4 KiB pages was a third of a large build.
+void *allocate_scratch(size_t bytes);
+void release_scratch(void *p, size_t bytes) noexcept;
+
+template <class T>
+class ScratchArray {
+public:
+    ScratchArray() = default;
+    ScratchArray(const ScratchArray &) = delete;
+    ScratchArray &operator=(const ScratchArray &) = delete;
+    ~ScratchArray() { release_scratch(data_, size_ * sizeof(T)); }
+    // At least n elements; old contents are not kept.
+    void ensure(size_t n) {
+        if (n <= size_) return;
+        void *fresh = allocate_scratch(n * sizeof(T)); // may throw: nothing changed yet
+        release_scratch(data_, size_ * sizeof(T));
+        data_ = static_cast<T *>(fresh);
+        size_ = n;
+    }
+    T *data() { return data_; }
+    T &operator[](size_t i) { return data_[i]; }
+
+private:
+    T *data_ = nullptr;
+    size_t size_ = 0;
+};
+
 struct CoverScratch {
-    std::vector<int32_t> right, down, bound;
-    std::vector<uint32_t> next, bucket;
-    std::vector<int32_t> ids;
+    ScratchArray<int32_t> right, down, bound;
+    ScratchArray<uint32_t> next, bucket;
+    ScratchArray<int32_t> ids; // the rectangles merge starts from
 };
 
 struct Decomposition {
@@ -71,7 +102,7 @@ private:
     int32_t new_rect(const Grid &grid, Rect r) noexcept;
     uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
-    Rect merge(const Grid &grid, Rect box, std::vector<int32_t> &ids) noexcept;
+    Rect merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
 };
 
 } // namespace rsr
