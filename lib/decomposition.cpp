@@ -258,6 +258,104 @@ uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) co
     return uint8_t(moves);
 }
 
+void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
+    for (int32_t y = r.y0; y <= r.y1; ++y) {
+        int32_t *row = &rect_of[grid.index(0, y)];
+        std::fill(row + r.x0, row + r.x1 + 1, id);
+    }
+}
+
+// The cells on r's boundary and those just outside it: the only ones whose
+// retained flag can change when r is joined to or cut from a neighbour
+// (inside, interior cells stay interior).
+void Decomposition::refresh_ring(const Grid &grid, Rect r) noexcept {
+    refresh_retained(grid, Rect{r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y0});
+    refresh_retained(grid, Rect{r.x0 - 1, r.y1, r.x1 + 1, r.y1 + 1});
+    refresh_retained(grid, Rect{r.x0 - 1, r.y0 - 1, r.x0, r.y1 + 1});
+    refresh_retained(grid, Rect{r.x1, r.y0 - 1, r.x1 + 1, r.y1 + 1});
+}
+
+void Decomposition::prepare_cell() {
+    // Up to three new ids for a split, one for a freed cell; every id is
+    // live or free. Grown geometrically, as in prepare_repair.
+    if (rects.capacity() < rects.size() + 4)
+        rects.reserve(std::max(rects.size() + 4, 2 * rects.capacity()));
+    if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
+}
+
+void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
+    const uint32_t c = grid.index(x, y);
+    const int32_t id = rect_of[c];
+    const Rect cell{x, y, x, y};
+    if (id < 0) { // not covered (cannot happen on a built decomposition)
+        refresh_retained(grid, cell.grown(1));
+        return;
+    }
+    const Rect r = rects[size_t(id)];
+    // Full-width bands above and below with the row's two stubs, or
+    // full-height bands left and right with the column's two stubs.
+    const Rect rows[4] = {{r.x0, r.y0, r.x1, y - 1}, {r.x0, y + 1, r.x1, r.y1},
+                          {r.x0, y, x - 1, y}, {x + 1, y, r.x1, y}};
+    const Rect cols[4] = {{r.x0, r.y0, x - 1, r.y1}, {x + 1, r.y0, r.x1, r.y1},
+                          {x, r.y0, x, y - 1}, {x, y + 1, x, r.y1}};
+    // The largest piece keeps the id; the others are relabelled.
+    auto largest = [](const Rect *p) {
+        int best = 0;
+        for (int k = 1; k < 4; ++k)
+            if (p[k].cells() > p[best].cells()) best = k;
+        return best;
+    };
+    const int kr = largest(rows), kc = largest(cols);
+    const bool by_rows = rows[kr].cells() >= cols[kc].cells();
+    const Rect *piece = by_rows ? rows : cols;
+    const int keep = by_rows ? kr : kc;
+    if (!piece[keep].live()) {
+        remove_rect(grid, id); // r was the cell alone
+    } else {
+        rect_of[c] = -1;
+        rects[size_t(id)] = piece[keep];
+        for (int k = 0; k < 4; ++k)
+            if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
+    }
+    // The cut lines and their neighbours, which hold every cell around c.
+    refresh_retained(grid, by_rows ? Rect{r.x0 - 1, y - 1, r.x1 + 1, y + 1}
+                                   : Rect{x - 1, r.y0 - 1, x + 1, r.y1 + 1});
+}
+
+void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
+    const Rect cell{x, y, x, y};
+    int32_t id = new_rect(grid, cell);
+    // The moves around the cell changed, and its own rectangle is new.
+    refresh_retained(grid, cell.grown(1));
+    if (!options.merge) return;
+    auto at = [&](int32_t xx, int32_t yy) { return rect_of[grid.index(xx, yy)]; };
+    for (;;) {
+        const Rect r = rects[size_t(id)];
+        const int32_t cand[4] = {at(r.x0, r.y1 + 1), at(r.x0, r.y0 - 1), at(r.x1 + 1, r.y0),
+                                 at(r.x0 - 1, r.y0)};
+        int32_t other = -1;
+        for (int side = 0; side < 4 && other < 0; ++side) {
+            const int32_t o = cand[side];
+            if (o < 0 || o == id) continue;
+            const Rect &q = rects[size_t(o)];
+            if (side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1) : (q.y0 == r.y0 && q.y1 == r.y1))
+                other = o;
+        }
+        if (other < 0) return;
+        // Relabel the smaller of the two, so that a cell freed beside a
+        // large room costs the size of its own side of the seam.
+        int32_t big = id, small = other;
+        if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
+        const Rect s = rects[size_t(small)];
+        const Rect joined = hull(r, rects[size_t(other)]);
+        remove_rect(grid, small);
+        rects[size_t(big)] = joined;
+        relabel(grid, s, big);
+        refresh_ring(grid, s);
+        id = big;
+    }
+}
+
 void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
     const Rect b = grid.clip(box);
     for (int32_t y = b.y0; y <= b.y1; ++y)

@@ -86,6 +86,18 @@ struct Decomposition {
     void remove_rect(const Grid &grid, int32_t id) noexcept;
     void repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
 
+    // Repairing one changed cell, whatever the size of the rectangles around
+    // it: prepare_cell allocates (it may throw, and changes nothing
+    // visible), then block_cell or free_cell, called after the grid cell
+    // changed, never allocate. A newly blocked cell splits only its own
+    // rectangle, into at most four pieces (the cut that relabels the fewest
+    // cells); a freed cell becomes a 1x1 rectangle merged with neighbours
+    // that share a whole side with it (the smaller of two is relabelled).
+    // Retained flags are refreshed along the cuts and seams only.
+    void prepare_cell();
+    void block_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
+    void free_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
+
     // Recomputes the crossings and the retained flag of every cell in the
     // box (clipped to the map), keeping retained_count right.
     void refresh_retained(const Grid &grid, Rect box) noexcept;
@@ -103,6 +115,8 @@ private:
     uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
     Rect merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
+    void relabel(const Grid &grid, Rect r, int32_t id) noexcept;
+    void refresh_ring(const Grid &grid, Rect r) noexcept;
 };
 
 } // namespace rsr

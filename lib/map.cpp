@@ -52,7 +52,8 @@ void rsr_map::set_option(int key, bool value) {
 
 namespace {
 
-// Every rectangle within this many cells of a changed cell is rebuilt: the
+// For a block of several cells, every rectangle within this many cells of a
+// changed cell is rebuilt: the
 // margin lets the repair re-merge what a change split, which bounds the
 // drift from a fresh decomposition (doc/dynamic.md has the measurements).
 constexpr int32_t kRepairMargin = 4;
@@ -62,37 +63,57 @@ constexpr int32_t kRepairMargin = 4;
 void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked) {
     Decomposition *d = dec ? &*dec : nullptr;
 
-    // Plan: which cells change, which rectangles go, the box to cover.
+    // Plan: which cells change.
     std::vector<uint32_t> changed;
-    std::vector<int32_t> doomed;
     for (int32_t j = 0; j < height; ++j)
         for (int32_t i = 0; i < width; ++i) {
             const uint8_t want = blocked[size_t(j) * size_t(width) + size_t(i)] ? 1 : 0;
             const uint32_t c = grid.index(x + i, y + j);
-            if (grid.blocked[c] == want) continue;
-            changed.push_back(c);
-            if (!d) continue;
-            const Rect near = grid.clip(Rect{x + i, y + j, x + i, y + j}.grown(kRepairMargin));
-            for (int32_t yy = near.y0; yy <= near.y1; ++yy)
-                for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
-                    const int32_t id = d->rect_of[grid.index(xx, yy)];
-                    if (id >= 0) doomed.push_back(id);
-                }
+            if (grid.blocked[c] != want) changed.push_back(c);
         }
     if (changed.empty()) return;
+    auto flip = [&](uint32_t c) {
+        grid.blocked[c] ^= 1;
+        free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
+    };
+    if (!d) {
+        for (uint32_t c : changed) flip(c);
+        return;
+    }
+    if (changed.size() == 1) {
+        // One cell: split or merge around it, at a cost that does not grow
+        // with the rectangles it touches.
+        const uint32_t c = changed[0];
+        d->prepare_cell();
+        flip(c);
+        if (grid.blocked[c])
+            d->block_cell(grid, grid.x_of(c), grid.y_of(c));
+        else
+            d->free_cell(grid, grid.x_of(c), grid.y_of(c));
+        ++updates_since_build;
+        return;
+    }
+
+    // A block of cells: which rectangles go, the box to cover.
+    std::vector<int32_t> doomed;
+    for (uint32_t c : changed) {
+        const Rect near = grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
+                                        .grown(kRepairMargin));
+        for (int32_t yy = near.y0; yy <= near.y1; ++yy)
+            for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
+                const int32_t id = d->rect_of[grid.index(xx, yy)];
+                if (id >= 0) doomed.push_back(id);
+            }
+    }
     std::sort(doomed.begin(), doomed.end());
     doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
     Rect box{x, y, x + width - 1, y + height - 1};
     for (int32_t id : doomed) box = hull(box, d->rects[size_t(id)]);
     rsr::CoverScratch scratch;
-    if (d) d->prepare_repair(box, scratch);
+    d->prepare_repair(box, scratch);
 
     // Apply: from here on nothing allocates or throws.
-    for (uint32_t c : changed) {
-        grid.blocked[c] ^= 1;
-        free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
-    }
-    if (!d) return;
+    for (uint32_t c : changed) flip(c);
     for (int32_t id : doomed) d->remove_rect(grid, id);
     d->repair(grid, box, scratch);
     ++updates_since_build;
