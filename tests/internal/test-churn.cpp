@@ -205,12 +205,54 @@ START_TEST(churn_start_goal) {
 }
 END_TEST
 
+// The single-cell repairs one path at a time: cuts of long thin rectangles
+// (by rows and by columns), the same cell toggled over and over, blocks in
+// the middle of a room and the merges when they are freed again.
+START_TEST(churn_split_merge) {
+    struct Case {
+        int w, h;
+        int cells[8][2]; // toggled in this order, then again in reverse
+    };
+    const Case cases[] = {
+        {30, 1, {{15, 0}, {14, 0}, {0, 0}, {29, 0}, {16, 0}, {15, 0}, {1, 0}, {28, 0}}},
+        {1, 30, {{0, 15}, {0, 14}, {0, 0}, {0, 29}, {0, 16}, {0, 15}, {0, 1}, {0, 28}}},
+        {24, 3, {{12, 1}, {12, 0}, {12, 2}, {5, 1}, {6, 0}, {0, 1}, {23, 2}, {11, 1}}},
+        {12, 12, {{6, 6}, {5, 5}, {7, 7}, {6, 5}, {0, 6}, {11, 6}, {6, 0}, {6, 11}}},
+        {12, 12, {{6, 6}, {6, 6}, {6, 6}, {6, 6}, {5, 6}, {5, 6}, {6, 6}, {7, 6}}},
+    };
+    for (const Case &c : cases)
+        for (int eight = 0; eight < 2; ++eight)
+            for (int merge = 0; merge < 2; ++merge) {
+                std::vector<uint8_t> b(size_t(c.w * c.h), 0);
+                rsr_map *map;
+                ck_assert_int_eq(rsr_map_create(c.w, c.h, b.data(),
+                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                                 RSR_OK);
+                rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
+                ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+                for (int step = 0; step < 16; ++step) {
+                    const int *cell = c.cells[step < 8 ? step : 15 - step];
+                    const size_t i = size_t(cell[1] * c.w + cell[0]);
+                    b[i] = !b[i];
+                    ck_assert_int_eq(rsr_update_cell(map, cell[0], cell[1], b[i]), RSR_OK);
+                    char what[96];
+                    std::snprintf(what, sizeof what, "%dx%d %d-conn merge %d step %d (%d,%d)", c.w,
+                                  c.h, eight ? 8 : 4, merge, step, cell[0], cell[1]);
+                    check_invariants(map, what);
+                    check_queries(map, b.data(), c.w, c.h, eight, what);
+                }
+                rsr_map_destroy(map);
+            }
+}
+END_TEST
+
 Suite *churn_suite() {
     Suite *s = suite_create("churn");
     TCase *tc = tcase_create("updates");
     tcase_set_timeout(tc, 600);
     tcase_add_loop_test(tc, churn_random, 0, 16);
     tcase_add_test(tc, churn_start_goal);
+    tcase_add_test(tc, churn_split_merge);
     suite_add_tcase(s, tc);
     return s;
 }
