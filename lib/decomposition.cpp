@@ -248,16 +248,6 @@ Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
     return box;
 }
 
-uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept {
-    uint32_t moves = 0;
-    for (uint32_t m = grid.legal_moves(c); m != 0; m &= m - 1) {
-        const int bit = __builtin_ctz(m);
-        const int32_t other = rect_of[c + uint32_t(grid.offset(bit))];
-        if (other >= 0 && other != id) moves |= 1u << bit;
-    }
-    return uint8_t(moves);
-}
-
 void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
     for (int32_t y = r.y0; y <= r.y1; ++y) {
         int32_t *row = &rect_of[grid.index(0, y)];
@@ -356,14 +346,28 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     }
 }
 
-void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
-    const Rect b = grid.clip(box);
-    for (int32_t y = b.y0; y <= b.y1; ++y)
+// The legal moves from perimeter cell c of rectangle id into another
+// rectangle. Templated on the neighbourhood like the searches: this is the
+// inner loop of every refresh, so of a build and of an update.
+template <bool kEight>
+uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept {
+    uint32_t moves = 0;
+    grid.for_each_legal_move<kEight>(c, [&](int m) {
+        const int32_t other = rect_of[c + uint32_t(grid.offset(m))];
+        if (other >= 0 && other != id) moves |= 1u << m;
+    });
+    return uint8_t(moves);
+}
+
+template <bool kEight>
+void Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
+    for (int32_t y = b.y0; y <= b.y1; ++y) {
+        const uint32_t row = grid.index(0, y);
         for (int32_t x = b.x0; x <= b.x1; ++x) {
-            const uint32_t c = grid.index(x, y);
+            const uint32_t c = row + uint32_t(x);
             const int32_t id = rect_of[c];
             const bool perimeter = id >= 0 && rects[size_t(id)].on_perimeter(x, y);
-            const uint8_t moves = perimeter ? crossings_of(grid, c, id) : 0;
+            const uint8_t moves = perimeter ? crossings_of<kEight>(grid, c, id) : 0;
             crossings[c] = moves;
             const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
             const bool was = is_retained(x, y);
@@ -371,6 +375,16 @@ void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
             retained_count += keep ? 1 : uint64_t(-1);
             set_retained(x, y, keep);
         }
+    }
+}
+
+void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
+    const Rect b = grid.clip(box);
+    if (!b.live()) return;
+    if (grid.eight)
+        refresh_box<true>(grid, b);
+    else
+        refresh_box<false>(grid, b);
 }
 
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {

@@ -112,7 +112,10 @@ struct Decomposition {
 
 private:
     int32_t new_rect(const Grid &grid, Rect r) noexcept;
+    template <bool kEight>
     uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
+    template <bool kEight>
+    void refresh_box(const Grid &grid, Rect b) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
     Rect merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
     void relabel(const Grid &grid, Rect r, int32_t id) noexcept;
