@@ -13,7 +13,9 @@ namespace rsr {
 
 namespace {
 constexpr size_t kHugePage = size_t(2) << 20;
-}
+// A build covers bands of at least this many rows, or cells.
+constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
+} // namespace
 
 void *allocate_scratch(size_t bytes) {
     if (bytes < 2 * kHugePage) return ::operator new(bytes);
@@ -399,10 +401,25 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     live_rects = 0;
     retained_count = 0;
     const Rect all = grid.bounds();
+    // Covered in bands of whole rows, so that the cover's working memory
+    // (20 bytes a cell) is one band's, faulted in once and reused: zeroing
+    // fresh pages for the whole map was a third of a large build. A band is
+    // taller than any room of the benchmark maps at their scale, and merge
+    // rejoins a rectangle that a band edge cut (exactly when both halves
+    // have the same width, as they do in a rectangular room).
+    const int32_t band = int32_t(std::min<size_t>(
+        size_t(grid.height), std::max<size_t>(kBandRows, kBandCells / size_t(grid.width))));
     CoverScratch scratch;
-    prepare_repair(all, scratch);
-    repair(grid, all, scratch);
-    // The repair reserved a slot per cell; keep what the map really uses.
+    prepare_repair(Rect{0, 0, grid.width - 1, band - 1}, scratch);
+    if (rects.capacity() < all.cells()) rects.reserve(all.cells());
+    for (int32_t y0 = 0; y0 < grid.height; y0 += band)
+        cover(grid, Rect{0, y0, grid.width - 1, std::min(grid.height - 1, y0 + band - 1)}, scratch);
+    if (options.merge) {
+        std::vector<int32_t> ids(rects.size()); // each rectangle at most once
+        merge(grid, all, ids.data());
+    }
+    refresh_retained(grid, all);
+    // The cover reserved a slot per cell; keep what the map really uses.
     rects.shrink_to_fit();
     free_ids.shrink_to_fit();
 }
