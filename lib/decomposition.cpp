@@ -180,15 +180,25 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
         }
         new_rect(grid, Rect{b.x0 + r.x0, b.y0 + r.y0, b.x0 + r.x1, b.y0 + r.y1});
         // Take its cells, and shorten the runs that reached into it.
+        // Row by row: zeroing down column by column missed the cache on
+        // every cell and was most of a large build.
         for (int32_t y = r.y0; y <= r.y1; ++y) {
             int32_t *row = &right[size_t(y) * size_t(bw)];
             std::fill(row + r.x0, row + r.x1 + 1, 0);
             for (int32_t x = r.x0 - 1; x >= 0 && row[x] > 0; --x) row[x] = r.x0 - x;
+            int32_t *drow = &down[size_t(y) * size_t(bw)];
+            std::fill(drow + r.x0, drow + r.x1 + 1, 0);
         }
-        for (int32_t x = r.x0; x <= r.x1; ++x) {
-            for (int32_t y = r.y0; y <= r.y1; ++y) down[size_t(y) * size_t(bw) + size_t(x)] = 0;
-            for (int32_t y = r.y0 - 1; y >= 0 && down[size_t(y) * size_t(bw) + size_t(x)] > 0; --y)
-                down[size_t(y) * size_t(bw) + size_t(x)] = r.y0 - y;
+        for (int32_t y = r.y0 - 1; y >= 0; --y) {
+            int32_t *drow = &down[size_t(y) * size_t(bw)];
+            bool any = false;
+            // Only the runs that reached the rectangle's top row.
+            for (int32_t x = r.x0; x <= r.x1; ++x)
+                if (drow[x] > r.y0 - y) {
+                    drow[x] = r.y0 - y;
+                    any = true;
+                }
+            if (!any) break;
         }
         if (r.x1 + 1 < bw)
             for (int32_t y = r.y0; y <= r.y1; ++y) offer(size_t(y) * size_t(bw) + size_t(r.x1 + 1));
