@@ -157,8 +157,9 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
         if (right[i] > 0 && next[i] == idle)
             push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
     };
-    for (int32_t y = 0; y < bh; ++y)
-        for (int32_t x = 0; x < bw; ++x) {
+    // Pushed from the bottom-right, so that equal keys pop top-left first.
+    for (int32_t y = bh - 1; y >= 0; --y)
+        for (int32_t x = bw - 1; x >= 0; --x) {
             const size_t i = size_t(y) * size_t(bw) + size_t(x);
             if (x == 0 || y == 0 || right[i - 1] == 0 || right[i - size_t(bw)] == 0) offer(i);
         }

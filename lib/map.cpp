@@ -52,7 +52,7 @@ void rsr_map::set_option(int key, bool value) {
 
 namespace {
 
-// For a block of several cells, every rectangle within this many cells of a
+// For a block of cells (or one among small rectangles), every rectangle within this many cells of a
 // changed cell is rebuilt: the
 // margin lets the repair re-merge what a change split, which bounds the
 // drift from a fresh decomposition (doc/dynamic.md has the measurements).
@@ -80,21 +80,8 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
         for (uint32_t c : changed) flip(c);
         return;
     }
-    if (changed.size() == 1) {
-        // One cell: split or merge around it, at a cost that does not grow
-        // with the rectangles it touches.
-        const uint32_t c = changed[0];
-        d->prepare_cell();
-        flip(c);
-        if (grid.blocked[c])
-            d->block_cell(grid, grid.x_of(c), grid.y_of(c));
-        else
-            d->free_cell(grid, grid.x_of(c), grid.y_of(c));
-        ++updates_since_build;
-        return;
-    }
-
-    // A block of cells: which rectangles go, the box to cover.
+    // A block of cells, or one in small rectangles: which rectangles go,
+    // the box to cover.
     std::vector<int32_t> doomed;
     for (uint32_t c : changed) {
         const Rect near = grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
@@ -109,6 +96,21 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
     Rect box{x, y, x + width - 1, y + height - 1};
     for (int32_t id : doomed) box = hull(box, d->rects[size_t(id)]);
+
+    if (changed.size() == 1 && box.cells() > recover_cells) {
+        // One cell among large rectangles: split or merge around it, at a
+        // cost that does not grow with the rectangles it touches.
+        const uint32_t c = changed[0];
+        d->prepare_cell();
+        flip(c);
+        if (grid.blocked[c])
+            d->block_cell(grid, grid.x_of(c), grid.y_of(c));
+        else
+            d->free_cell(grid, grid.x_of(c), grid.y_of(c));
+        ++updates_since_build;
+        return;
+    }
+
     rsr::CoverScratch scratch;
     d->prepare_repair(box, scratch);
 

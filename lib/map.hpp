@@ -30,6 +30,12 @@ struct rsr_map {
     // Local repairs since the last full build: rsr_preprocess rebuilds from
     // scratch when there were any (compaction).
     uint64_t updates_since_build = 0;
+    // A single changed cell whose neighbourhood (the rectangles within the
+    // repair margin) covers at most this many cells is repaired by
+    // re-covering it, as a block is: cheap there, and it keeps the
+    // decomposition close to a fresh one. Beyond it, split or merge.
+    // (A field so that tests can force either path.)
+    uint64_t recover_cells = 256;
     // Empty until rsr_preprocess; queries then search the reduced graph.
     std::optional<rsr::Decomposition> dec;
 

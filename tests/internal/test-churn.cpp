@@ -108,7 +108,9 @@ void interesting_cell(const rsr_map *map, oracle_rng *rng, int *x, int *y) {
     *y = oracle_below(rng, 2) ? r.y0 : r.y1;
 }
 
-void churn(int seed, int maps) {
+// local: every single-cell update takes the split/merge path, however small
+// the rectangles around it (rsr_map::recover_cells 0).
+void churn(int seed, int maps, bool local = false) {
     oracle_rng rng = {0xabcdef1234567ULL + uint64_t(seed) * 0x9e3779b97f4a7c15ULL};
     for (int m = 0; m < maps; ++m) {
         const int w = 1 + oracle_below(&rng, 12), h = 1 + oracle_below(&rng, 12);
@@ -122,6 +124,7 @@ void churn(int seed, int maps) {
         rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, options & 1);
         rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, (options >> 1) & 1);
         rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (options >> 2) & 1);
+        if (local) map->recover_cells = 0;
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
         for (int batch = 0; batch < 6; ++batch) {
             const int updates = 1 + oracle_below(&rng, 4);
@@ -173,6 +176,9 @@ void churn(int seed, int maps) {
 }
 
 START_TEST(churn_random) { churn(_i, std::max(1, int(80 * test_scale()))); }
+END_TEST
+
+START_TEST(churn_random_local) { churn(1000 + _i, std::max(1, int(80 * test_scale())), true); }
 END_TEST
 
 // Queries interleaved with updates that touch the query's own start and
@@ -229,6 +235,7 @@ START_TEST(churn_split_merge) {
                                                 eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
                                  RSR_OK);
                 rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
+                map->recover_cells = 0; // these maps are small: force split and merge
                 ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
                 for (int step = 0; step < 16; ++step) {
                     const int *cell = c.cells[step < 8 ? step : 15 - step];
@@ -253,6 +260,7 @@ Suite *churn_suite() {
     tcase_add_loop_test(tc, churn_random, 0, 16);
     tcase_add_test(tc, churn_start_goal);
     tcase_add_test(tc, churn_split_merge);
+    tcase_add_loop_test(tc, churn_random_local, 0, 8);
     suite_add_tcase(s, tc);
     return s;
 }
