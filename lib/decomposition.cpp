@@ -153,9 +153,15 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
         next[i] = bucket[a];
         bucket[a] = uint32_t(i);
     };
+    // The bucket being scanned. A corner made by a taken rectangle is
+    // pushed at most there: its bound can exceed it (an interior cell was
+    // never a seed, so nothing compared it with this level), and a bucket
+    // above the scan is never scanned again, which left its cells
+    // uncovered. Popped here, it is re-grown and, if smaller, moved down.
+    uint64_t level = n;
     auto offer = [&](size_t i) {
         if (right[i] > 0 && next[i] == idle)
-            push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
+            push(std::min(level, uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i]))), i);
     };
     // Pushed from the bottom-right, so that equal keys pop top-left first.
     for (int32_t y = bh - 1; y >= 0; --y)
@@ -164,7 +170,7 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
             if (x == 0 || y == 0 || right[i - 1] == 0 || right[i - size_t(bw)] == 0) offer(i);
         }
 
-    for (uint64_t level = n; level > 0;) {
+    while (level > 0) {
         const uint32_t i = bucket[level];
         if (i == nil) {
             --level;

@@ -253,6 +253,83 @@ START_TEST(churn_split_merge) {
 }
 END_TEST
 
+// Fresh builds of maps large enough for the cover's later rectangles to
+// open corners whose bound exceeds the bucket being scanned (lost seeds
+// left free cells uncovered, and RSR then detoured around them): the
+// invariants, then RSR against Dijkstra from a few sources.
+void check_fresh(const uint8_t *b, int w, int h, int eight, int merge, oracle_rng *rng,
+                 const char *what) {
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                     RSR_OK);
+    rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    check_invariants(map, what);
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    std::vector<double> dist(size_t(w) * size_t(h));
+    auto free_cell = [&]() {
+        for (int tries = 0; tries < 1000; ++tries) {
+            const int c = oracle_below(rng, w * h);
+            if (!b[c]) return c;
+        }
+        return -1;
+    };
+    for (int k = 0; k < 4; ++k) {
+        const int s = free_cell();
+        if (s < 0) break;
+        oracle_dijkstra(b, w, h, eight, s % w, s / w, dist.data());
+        for (int q = 0; q < 50; ++q) {
+            const int t = free_cell();
+            if (t < 0) break;
+            const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
+                                                     RSR_ALGORITHM_RSR, path);
+            if (dist[size_t(t)] < 0) {
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
+                            what, s % w, s / w, t % w, t / w, st);
+                continue;
+            }
+            RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                        "%s (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f", what, s % w, s / w,
+                        t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
+            const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                                  rsr_path_points(path), rsr_path_size(path),
+                                                  rsr_path_cost(path));
+            RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
+        }
+    }
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+}
+
+START_TEST(fresh_noise) {
+    const int w = 300, h = 300, densities[] = {5, 10, 20, 30, 40};
+    oracle_rng rng = {0x5eed0000ULL + uint64_t(_i)};
+    std::vector<uint8_t> b(size_t(w * h));
+    for (int density : densities) {
+        for (auto &c : b) c = oracle_below(&rng, 100) < density;
+        char what[96];
+        std::snprintf(what, sizeof what, "fresh %dx%d noise %d%%, %d-conn, merge %d", w, h, density,
+                      _i & 1 ? 8 : 4, _i >> 1);
+        check_fresh(b.data(), w, h, _i & 1, _i >> 1, &rng, what);
+    }
+}
+END_TEST
+
+START_TEST(fresh_structured) {
+    const int w = 301, h = 257;
+    oracle_rng rng = {0x57a7ULL + uint64_t(_i)};
+    std::vector<uint8_t> b(size_t(w * h));
+    for (int kind = 0; kind < ORACLE_KINDS; ++kind) {
+        oracle_fill(&rng, kind, w, h, b.data());
+        char what[96];
+        std::snprintf(what, sizeof what, "fresh %dx%d kind %d, %d-conn, merge %d", w, h, kind,
+                      _i & 1 ? 8 : 4, _i >> 1);
+        check_fresh(b.data(), w, h, _i & 1, _i >> 1, &rng, what);
+    }
+}
+END_TEST
+
 Suite *churn_suite() {
     Suite *s = suite_create("churn");
     TCase *tc = tcase_create("updates");
@@ -262,6 +339,11 @@ Suite *churn_suite() {
     tcase_add_test(tc, churn_split_merge);
     tcase_add_loop_test(tc, churn_random_local, 0, 8);
     suite_add_tcase(s, tc);
+    TCase *fresh = tcase_create("fresh");
+    tcase_set_timeout(fresh, 600);
+    tcase_add_loop_test(fresh, fresh_noise, 0, 4);
+    tcase_add_loop_test(fresh, fresh_structured, 0, 4);
+    suite_add_tcase(s, fresh);
     return s;
 }
 
