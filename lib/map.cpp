@@ -71,7 +71,8 @@ void rsr_map::set_option(int key, bool value) {
 
 namespace {
 
-// Every rectangle within this many cells of a changed cell is rebuilt: the
+// For a block of cells (or one among small rectangles), every rectangle within this many cells of a
+// changed cell is rebuilt: the
 // margin lets the repair re-merge what a change split, which bounds the
 // drift from a fresh decomposition (doc/dynamic.md has the measurements).
 constexpr int32_t kRepairMargin = 4;
@@ -81,30 +82,38 @@ constexpr int32_t kRepairMargin = 4;
 bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
                           const uint8_t *blocked, UpdatePlan &plan) {
     Decomposition *d = dec ? &*dec : nullptr;
+    // Which cells change.
     std::vector<uint32_t> &changed = plan.changed;
-    std::vector<int32_t> &doomed = plan.doomed;
-    // Which cells change, which rectangles go, the box to cover.
     for (int32_t j = 0; j < height; ++j)
         for (int32_t i = 0; i < width; ++i) {
             const uint8_t want = blocked[size_t(j) * size_t(width) + size_t(i)] ? 1 : 0;
             const uint32_t c = grid.index(x + i, y + j);
-            if (grid.blocked[c] == want) continue;
-            changed.push_back(c);
-            if (!d) continue;
-            const Rect near = grid.clip(Rect{x + i, y + j, x + i, y + j}.grown(kRepairMargin));
-            for (int32_t yy = near.y0; yy <= near.y1; ++yy)
-                for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
-                    const int32_t id = d->rect_of[grid.index(xx, yy)];
-                    if (id >= 0) doomed.push_back(id);
-                }
+            if (grid.blocked[c] != want) changed.push_back(c);
         }
     if (changed.empty()) return false;
+    if (!d) return true;
+    // Which rectangles a re-cover would remove, and the box it covers.
+    std::vector<int32_t> &doomed = plan.doomed;
+    for (uint32_t c : changed) {
+        const Rect near = grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
+                                        .grown(kRepairMargin));
+        for (int32_t yy = near.y0; yy <= near.y1; ++yy)
+            for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
+                const int32_t id = d->rect_of[grid.index(xx, yy)];
+                if (id >= 0) doomed.push_back(id);
+            }
+    }
     std::sort(doomed.begin(), doomed.end());
     doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
     plan.box = Rect{x, y, x + width - 1, y + height - 1};
     for (int32_t id : doomed) plan.box = hull(plan.box, d->rects[size_t(id)]);
+    // One cell among large rectangles: split or merge around it, at a cost
+    // that does not grow with the rectangles it touches. Otherwise (a block
+    // of cells, or small rectangles) re-cover the box.
+    plan.local = changed.size() == 1 && plan.box.cells() > recover_cells;
     // Reserves room in the decomposition too: a capacity, not a change.
-    if (d) d->prepare_repair(plan.box, plan.scratch);
+    if (plan.local) d->prepare_cell();
+    else d->prepare_repair(plan.box, plan.scratch);
     return true;
 }
 
@@ -115,8 +124,14 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
     if (!dec) return;
-    for (int32_t id : plan.doomed) dec->remove_rect(grid, id);
-    dec->repair(grid, plan.box, plan.scratch);
+    if (plan.local) {
+        const uint32_t c = plan.changed[0];
+        if (grid.blocked[c]) dec->block_cell(grid, grid.x_of(c), grid.y_of(c));
+        else dec->free_cell(grid, grid.x_of(c), grid.y_of(c));
+    } else {
+        for (int32_t id : plan.doomed) dec->remove_rect(grid, id);
+        dec->repair(grid, plan.box, plan.scratch);
+    }
     ++updates_since_build;
 }
 
