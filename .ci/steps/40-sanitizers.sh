@@ -37,8 +37,9 @@ export RSR_TEST_SCALE=${RSR_TEST_SCALE:-0.1}
 # with them. b_lundef=false because the runtime's symbols resolve at load
 # time. Left out: the abi suite (it checks the shipped library's imports,
 # which a sanitizer adds to), and the bindings and install suites (they load
-# the library into python, luajit, lua and a consumer built without the
-# sanitizer, where the ASan runtime cannot come first).
+# the library into python, luajit, lua and consumers built without the
+# sanitizer, where the ASan runtime cannot come first; the README's C
+# snippets, compiled by tests/readme, are such consumers too).
 echo "--- address,undefined (gcc), RSR_TEST_SCALE=$RSR_TEST_SCALE"
 CC=gcc CXX=g++ setup build-ci-asan -Db_sanitize=address,undefined -Db_lundef=false \
     --buildtype=debugoptimized
@@ -46,7 +47,7 @@ ninja -C build-ci-asan
 # A failure here still lets the TSan run below report; the step fails at the end.
 failed=0
 meson test -C build-ci-asan --print-errorlogs --no-suite abi --no-suite bindings --no-suite consumers \
-    --no-suite install || failed=1
+    --no-suite install --no-suite readme || failed=1
 
 # clang's sanitizer runtimes are static, so librsr.so cannot link here (it
 # passes -Wl,--no-undefined); the concurrency test links the static
