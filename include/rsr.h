@@ -194,7 +194,9 @@ typedef enum rsr_map_stat {
     RSR_MAP_STAT_MEMORY_BYTES = 4, /**< bytes the map holds, grid and RSR structures */
     RSR_MAP_STAT_PREPROCESS_NS = 5, /**< wall time of the last full rsr_preprocess, in ns */
     /** rectangle ids in use or free: every id is below this (0 if not preprocessed) */
-    RSR_MAP_STAT_RECTANGLE_SLOTS = 6
+    RSR_MAP_STAT_RECTANGLE_SLOTS = 6,
+    /** connected components of the free cells (see rsr_map_component) @since 0.2 */
+    RSR_MAP_STAT_COMPONENTS = 7
 } rsr_map_stat;
 
 /**
@@ -345,6 +347,46 @@ rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n
                           unsigned threads);
 
 /** @} */
+
+/* ---- librsr 0.2: connected components (issue 14, item 1) ---- */
+
+/**
+ * @defgroup components Connected components
+ * @{
+ *
+ * librsr keeps a connected-component label per free cell, under the map's
+ * neighbourhood and its move rule (on 8-connected maps a diagonal past a
+ * blocked corner joins nothing). rsr_find_path uses it to answer a query
+ * between cells of different components with RSR_ERR_NO_PATH in O(1),
+ * without searching. The labels are computed when the map is created
+ * (one pass over it), kept current by updates that free cells
+ * (at the cost of relabelling the smaller components they join), and
+ * recomputed by the first query after an update that may split one (a
+ * blocked cell whose neighbours do not stay connected around it, or a
+ * region that blocks more than one cell): that query pays one pass over
+ * the map. Concurrent queries on one map remain safe (a recomputation is
+ * serialised inside librsr).
+ */
+
+/**
+ * Component id of cell (x, y): nonzero for a free cell, equal for two free
+ * cells exactly when a path joins them; 0 for a blocked cell, a cell
+ * outside the map, or a NULL map (and, exceptionally, when the labels
+ * could not be computed for lack of memory). Ids are arbitrary and valid
+ * until the next update of the map. Shared access. @since 0.2
+ */
+uint32_t rsr_map_component(const rsr_map *map, int32_t x, int32_t y);
+
+/**
+ * 1 when (ax, ay) and (bx, by) are free cells joined by a path, else 0
+ * (blocked, outside the map, NULL map, different components). O(1) once
+ * the labels are current. Shared access. @since 0.2
+ */
+int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int32_t bx, int32_t by);
+
+/** @} */
+
+/* ---- end of librsr 0.2: connected components ---- */
 
 #ifdef __cplusplus
 }

@@ -216,6 +216,11 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
         return RSR_OK;
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLE_SLOTS: *value = dec ? dec->rects.size() : 0; return RSR_OK;
+    case RSR_MAP_STAT_COMPONENTS:
+        return guarded([&] {
+            *value = map->components.count(map->grid);
+            return RSR_OK;
+        });
     }
     return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_stat: unknown statistic %d", int(key));
 }
@@ -318,6 +323,32 @@ RSR_EXPORT uint64_t rsr_path_nodes_expanded(const rsr_path *path) {
 
 RSR_EXPORT uint64_t rsr_path_nodes_generated(const rsr_path *path) {
     return path ? path->result.generated : 0;
+}
+
+// ---- librsr 0.2: connected components (lib/components.hpp) ----
+
+RSR_EXPORT uint32_t rsr_map_component(const rsr_map *map, int32_t x, int32_t y) {
+    if (!map || !map->grid.inside(x, y)) return 0;
+    uint32_t id = 0;
+    // The labels may need computing; out of memory reads as "no component".
+    guarded([&] {
+        id = map->components.label(map->grid, map->grid.index(x, y));
+        return RSR_OK;
+    });
+    return id;
+}
+
+RSR_EXPORT int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int32_t bx,
+                                 int32_t by) {
+    if (!map || !map->grid.inside(ax, ay) || !map->grid.inside(bx, by)) return 0;
+    const rsr::Grid &g = map->grid;
+    if (!g.free_at(ax, ay) || !g.free_at(bx, by)) return 0;
+    int joined = 0;
+    guarded([&] {
+        joined = map->components.connected(g, g.index(ax, ay), g.index(bx, by));
+        return RSR_OK;
+    });
+    return joined;
 }
 
 } // extern "C"

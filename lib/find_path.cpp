@@ -30,6 +30,10 @@ rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: RSR requested but the map is not preprocessed");
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
+    // Different components: no search can connect them (lib/components.hpp).
+    if (!map.components.connected(g, start, goal))
+        return fail(RSR_ERR_NO_PATH, "rsr_find_path: (%d, %d) and (%d, %d) are not connected",
+                    int(q.sx), int(q.sy), int(q.gx), int(q.gy));
     if (start == goal) {
         result.points.push_back({q.sx, q.sy});
         return RSR_OK;

@@ -3,19 +3,33 @@
 #include "map.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <vector>
 
 using rsr::Decomposition;
 using rsr::Rect;
 
-rsr_map::rsr_map(rsr::Grid g) : grid(std::move(g)), free_cells(grid.count_free()) {}
+namespace {
+
+uint64_t next_version() {
+    static std::atomic<uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
+} // namespace
+
+rsr_map::rsr_map(rsr::Grid g)
+    : grid(std::move(g)), free_cells(grid.count_free()), version(next_version()) {
+    components.build(grid);
+}
 
 void rsr_map::rebuild(rsr::DecompositionOptions opts) {
     const auto t0 = std::chrono::steady_clock::now();
     Decomposition fresh;
     fresh.build(grid, opts);
     dec = std::move(fresh);
+    version = next_version();
     updates_since_build = 0;
     preprocess_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                  std::chrono::steady_clock::now() - t0)
@@ -48,6 +62,7 @@ void rsr_map::set_option(int key, bool value) {
         rebuild(opts);
     }
     *slot = value;
+    version = next_version();
 }
 
 namespace {
@@ -92,6 +107,8 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
         grid.blocked[c] ^= 1;
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
+    version = next_version();
+    components.after_update(grid, changed);
     if (!d) return;
     for (int32_t id : doomed) d->remove_rect(grid, id);
     d->repair(grid, box, scratch);
@@ -99,5 +116,6 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
 }
 
 uint64_t rsr_map::memory_bytes() const {
-    return sizeof(rsr_map) + grid.blocked.capacity() + (dec ? dec->memory_bytes() : 0);
+    return sizeof(rsr_map) + grid.blocked.capacity() + (dec ? dec->memory_bytes() : 0) +
+           components.memory_bytes();
 }

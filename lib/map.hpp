@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "components.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
@@ -32,6 +33,12 @@ struct rsr_map {
     uint64_t updates_since_build = 0;
     // Empty until rsr_preprocess; queries then search the reduced graph.
     std::optional<rsr::Decomposition> dec;
+    // Connected components of the free cells (lib/components.hpp).
+    rsr::Components components;
+    // Changes whenever anything a search reads changes (cells, structures,
+    // options); unique across maps, so a copy shares it until either
+    // changes. A time-sliced search checks it between steps.
+    uint64_t version;
 
     explicit rsr_map(rsr::Grid g);
 

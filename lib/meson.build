@@ -2,6 +2,7 @@ rsr_sources = files(
   'api.cpp',
   'astar.cpp',
   'batch.cpp',
+  'components.cpp',
   'decomposition.cpp',
   'error.cpp',
   'find_path.cpp',

@@ -22,6 +22,7 @@ test_programs = {
   'update' : 'test-update.c',
   'batch' : 'test-batch.c',
   'movingai' : 'test-movingai.c',
+  'components' : 'test-components.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)

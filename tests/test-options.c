@@ -81,7 +81,7 @@ START_TEST(stat_errors) {
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, RSR_MAP_STAT_RECTANGLE_SLOTS + 1, -1, 1000};
+    const int bad_keys[] = {0, RSR_MAP_STAT_COMPONENTS + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_uint_eq(v, 99);

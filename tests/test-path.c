@@ -233,8 +233,8 @@ START_TEST(statistics_after_search) {
         rsr_path *path = new_path();
         rsr_status st = rsr_find_path(map, 0, 0, 39, 29, path);
         if (st == RSR_ERR_NO_PATH) {
-            /* The statistics still describe the failed search. */
-            ck_assert_uint_gt(rsr_path_nodes_expanded(path), 0);
+            /* Different components: answered without a search (0.2). */
+            ck_assert_uint_eq(rsr_path_nodes_expanded(path), 0);
         } else {
             ck_assert_int_eq(st, RSR_OK);
             ck_assert_uint_gt(rsr_path_nodes_expanded(path), 0);

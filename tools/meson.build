@@ -36,3 +36,7 @@ test('rsr-scen-samples-astar', rsr_tool, args : ['scen', '--astar', sample_scen]
      suite : 'tools')
 test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : true,
      suite : 'tools')
+
+# Issue-14 micro-benchmarks (public API only, not installed): the cost of a
+# no-path query, and of a time-sliced query against a one-shot one.
+executable('bench-nopath', 'bench_nopath.c', dependencies : rsr_dep, install : false)

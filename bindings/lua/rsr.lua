@@ -370,6 +370,20 @@ function Map:find_paths(queries, threads)
   return out
 end
 
+-- librsr 0.2: connected components.
+
+-- Component id of (x, y), or nil for a blocked cell or one outside the map.
+function Map:component(x, y)
+  local id = C.rsr_map_component(live(self), coord(x, "x"), coord(y, "y"))
+  return id ~= 0 and tonumber(id) or nil
+end
+
+-- true when (ax, ay) and (bx, by) are free and joined by a path; O(1).
+function Map:connected(ax, ay, bx, by)
+  return C.rsr_map_connected(live(self), coord(ax, "ax"), coord(ay, "ay"), coord(bx, "bx"),
+                             coord(by, "by")) ~= 0
+end
+
 Map.__tostring = function(self)
   if self.handle == nil then return "rsr.Map(closed)" end
   return ("rsr.Map(%dx%d)"):format(self:width(), self:height())

@@ -392,6 +392,24 @@ static int m_is_retained(lua_State *L) {
     return 1;
 }
 
+/* ---- librsr 0.2: connected components ---- */
+
+static int m_component(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    const uint32_t id = rsr_map_component(map, coord_arg(L, 2, "x"), coord_arg(L, 3, "y"));
+    if (id == 0) lua_pushnil(L);
+    else lua_pushinteger(L, (lua_Integer)id);
+    return 1;
+}
+
+static int m_connected(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    const int32_t ax = coord_arg(L, 2, "ax"), ay = coord_arg(L, 3, "ay");
+    const int32_t bx = coord_arg(L, 4, "bx"), by = coord_arg(L, 5, "by");
+    lua_pushboolean(L, rsr_map_connected(map, ax, ay, bx, by));
+    return 1;
+}
+
 static void push_path(lua_State *L, const rsr_path *p) {
     const size_t n = rsr_path_size(p);
     const rsr_point *pts = rsr_path_points(p);
@@ -489,6 +507,8 @@ static const luaL_Reg map_methods[] = {
     {"is_retained", m_is_retained},
     {"find_path", m_find_path},
     {"find_paths", m_find_paths},
+    {"component", m_component},
+    {"connected", m_connected},
     {NULL, NULL},
 };
 

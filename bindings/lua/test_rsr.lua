@@ -369,6 +369,50 @@ local function read_header()
   return functions, enums
 end
 
+-- librsr 0.2 ------------------------------------------------------------
+
+test("components match Dijkstra, before and after updates (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    for pre = 0, 1 do
+      local rows = random_rows(24, 16, 35)
+      local m = rsr.new(24, 16, rows, nb)
+      if pre == 1 then m:preprocess() end
+      for round = 1, 4 do
+        local seen, ids, count = {}, {}, 0
+        for y = 0, 15 do
+          for x = 0, 23 do
+            if free(rows, x, y) and not seen[y * 24 + x] then
+              count = count + 1
+              local dist = dijkstra(rows, 24, nb == 8, x, y)
+              local id = m:component(x, y)
+              check(id and not ids[id], "a component id shared or missing")
+              ids[id] = true
+              for k in pairs(dist) do
+                seen[k] = true
+                check(m:component(k % 24, math.floor(k / 24)) == id, "label differs from Dijkstra")
+              end
+              if count > 1 then
+                check(not m:connected(0, 0, x, y) or dist[0] ~= nil)
+              end
+            elseif not free(rows, x, y) then
+              check(m:component(x, y) == nil, "blocked cell with a component")
+            end
+          end
+        end
+        check(m:stat("components") == count, "component count")
+        for _ = 1, 10 do
+          local x, y = random(24), random(16)
+          rows[y + 1][x + 1] = 1 - rows[y + 1][x + 1]
+          m:set(x, y, rows[y + 1][x + 1] == 1)
+        end
+      end
+    end
+  end
+  local m = rsr.new(3, 1, {{0, 1, 0}})
+  check(not m:connected(0, 0, 2, 0) and m:connected(0, 0, 0, 0))
+  raises("NO_PATH", m.find_path, m, 0, 0, 2, 0)
+end)
+
 test("every enum value of rsr.h reaches the binding by name", function()
   local _, enums = read_header()
   if not enums then return print("  (rsr.h not found: set RSR_HEADER)") end

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # The exported ABI of librsr.so is exactly what lib/librsr.sym lists, which
 # is exactly what include/rsr.h declares, all of it rsr_-prefixed, C only,
-# one version node; and what the library imports comes from the C and C++
+# in LIBRSR_0.x version nodes; and what the library imports comes from the C and C++
 # runtimes it names, nothing else.
 # Usage: check-exports.sh LIBRSR.so LIBRSR.sym RSR.h BUILD_DIR
 set -euo pipefail
@@ -34,10 +34,10 @@ fi
 if grep -v '^rsr_' "$tmp/exported"; then fail "exported symbols above lack the rsr_ prefix"; fi
 if grep '^_Z' "$tmp/exported"; then fail "C++ symbols above leak out of the library"; fi
 
-# Every export is a function of the LIBRSR_0.1 node.
+# Every export is a function of a LIBRSR_0.x node of the version script.
 objdump -T "$lib" | awk '$NF ~ /^rsr_/' >"$tmp/table"
-if awk '$3 != "DF" || $(NF-1) != "LIBRSR_0.1"' "$tmp/table" | grep .; then
-    fail "exports above are not functions of version node LIBRSR_0.1"
+if awk '$3 != "DF" || $(NF-1) !~ /^LIBRSR_0\.[0-9]+$/' "$tmp/table" | grep .; then
+    fail "exports above are not functions of a LIBRSR_0.x version node"
 fi
 
 # Imports: only from the runtimes the library is linked against, and every
@@ -55,5 +55,5 @@ fi
 if ldd -r "$lib" 2>&1 | grep -i 'undefined symbol'; then fail "unresolved symbols above"; fi
 
 count=$(wc -l <"$tmp/exported")
-[ "$status" = 0 ] && echo "ok: $count symbols, all rsr_, all in LIBRSR_0.1, header == script == library"
+[ "$status" = 0 ] && echo "ok: $count symbols, all rsr_, all in LIBRSR_0.x nodes, header == script == library"
 exit "$status"

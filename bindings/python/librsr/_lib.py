@@ -70,6 +70,9 @@ SIGNATURES = {
     "rsr_find_paths": (_status, [_p, ctypes.POINTER(Query), ctypes.c_size_t, _pp,
                                  ctypes.POINTER(ctypes.c_double),
                                  ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
+    # librsr 0.2
+    "rsr_map_component": (ctypes.c_uint32, [_p, _i32, _i32]),
+    "rsr_map_connected": (ctypes.c_int, [_p, _i32, _i32, _i32, _i32]),
 }
 
 _lock = threading.Lock()

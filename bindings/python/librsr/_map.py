@@ -42,6 +42,7 @@ class Stat(enum.IntEnum):
     MEMORY_BYTES = 4
     PREPROCESS_NS = 5
     RECTANGLE_SLOTS = 6
+    COMPONENTS = 7
 
 
 def _check(lib, status):
@@ -524,6 +525,29 @@ class Map:
         x, y = _coord(x, "x"), _coord(y, "y")
         with self._reading() as h:
             return bool(self._lib.rsr_map_is_retained(h, x, y))
+
+    # -- connected components (librsr 0.2) ----------------------------------
+
+    component_count = property(lambda self: self.get_stat(Stat.COMPONENTS),
+                               doc="Connected components of the free cells.")
+
+    def component(self, x, y):
+        """Component id of cell (x, y), or None for a blocked cell or one outside the map.
+
+        Two free cells have the same id exactly when a path joins them; ids
+        are arbitrary and change with updates.
+        """
+        x, y = _coord(x, "x"), _coord(y, "y")
+        with self._reading() as h:
+            cid = self._lib.rsr_map_component(h, x, y)
+        return cid or None
+
+    def connected(self, a, b):
+        """True when cells @a and @b, (x, y) pairs, are free and joined by a path. O(1)."""
+        ax, ay = _point(a, "a")
+        bx, by = _point(b, "b")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_connected(h, ax, ay, bx, by))
 
     # -- queries ------------------------------------------------------------
 

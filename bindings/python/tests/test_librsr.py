@@ -517,3 +517,54 @@ def test_every_header_function_is_declared():
         text = f.read()
     declared = set(re.findall(r"\b(rsr_\w+)\s*\(", text))
     assert declared == set(_lib.SIGNATURES)
+
+
+# -- librsr 0.2 ---------------------------------------------------------------
+
+def oracle_components(rows, eight):
+    """{cell: representative} from repeated Dijkstra runs."""
+    comp = {}
+    for cell in free_cells(rows):
+        if cell in comp:
+            continue
+        for reached in dijkstra(rows, cell, eight):
+            comp[reached] = cell
+    return comp
+
+
+@pytest.mark.parametrize("eight", [False, True])
+@pytest.mark.parametrize("pre", [False, True])
+def test_components_match_oracle_before_and_after_updates(eight, pre):
+    rng = random.Random(14 + eight + 2 * pre)
+    rows = random_rows(rng, 24, 16, 0.35)
+    with librsr.Map(24, 16, rows, neighborhood=8 if eight else 4) as m:
+        if pre:
+            m.preprocess()
+        for round_ in range(6):
+            comp = oracle_components(rows, eight)
+            assert m.component_count == len(set(comp.values()))
+            ids = {}
+            for y, row in enumerate(rows):
+                for x, c in enumerate(row):
+                    cid = m.component(x, y)
+                    if c:
+                        assert cid is None
+                        continue
+                    assert ids.setdefault(comp[(x, y)], cid) == cid
+            assert len(set(ids.values())) == len(ids)
+            reps = sorted(set(comp.values()))
+            for a, b in zip(reps, reps[1:]):
+                assert not m.connected(a, b)
+                with pytest.raises(librsr.NoPathError):
+                    m.find_path(a, b)
+            for cell in free_cells(rows)[::7]:
+                assert m.connected(cell, comp[cell])
+            # Block some cells and free others.
+            for _ in range(12):
+                x, y = rng.randrange(24), rng.randrange(16)
+                rows[y][x] = 1 - rows[y][x]
+                m[x, y] = bool(rows[y][x])
+            if round_ % 2:
+                m.update_region(3, 3, [[1, 0, 1], [1, 1, 1]])
+                rows[3][3:6], rows[4][3:6] = [1, 0, 1], [1, 1, 1]
+    assert not librsr.Map(3, 1, [[0, 1, 0]]).connected((0, 0), (2, 0))

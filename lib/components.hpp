@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// Connected-component labels of the free cells, so that a query between
+// two cells in different components answers RSR_ERR_NO_PATH in O(1).
+//
+// Labels follow the map's neighbourhood and its move rule
+// (Grid::for_each_legal_move): on 8-connected maps two cells touching only
+// diagonally past a blocked corner are not joined.
+//
+// Consistency model. Queries take a `const rsr_map *` and may run at once
+// on one map; updates run alone (rsr.h). So:
+// - freeing cells is repaired eagerly in update(): the freed cell takes the
+//   label of its largest neighbouring component and every smaller one is
+//   relabelled into it (cost: the cells of the smaller components);
+// - blocking a cell can split a component. When the free cells around it
+//   stay connected among themselves (the common case) nothing can split
+//   and nothing is done; otherwise the labels are marked stale, and the
+//   next reader recomputes all of them (one flood fill of the map) under a
+//   mutex, with an atomic flag so that readers of fresh labels never lock.
+// A new map is labelled when it is created (one flood fill), so that no
+// query of an unchanged map ever allocates or recomputes.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+#include "grid.hpp"
+
+namespace rsr {
+
+class Components {
+public:
+    Components() = default;
+    // Copies take the labels under the source's lock (a copy may run while
+    // queries recompute them); the copy gets its own mutex.
+    Components(const Components &other);
+    Components &operator=(const Components &other);
+
+    // The component id of cell c (padded index), 0 for a blocked cell.
+    // Brings the labels up to date first; may throw std::bad_alloc then.
+    uint32_t label(const Grid &grid, uint32_t c) const {
+        if (stale_.load(std::memory_order_acquire)) refresh(grid);
+        return labels_[c];
+    }
+    // Whether free cells a and b are in one component.
+    bool connected(const Grid &grid, uint32_t a, uint32_t b) const {
+        if (stale_.load(std::memory_order_acquire)) refresh(grid);
+        return labels_[a] == labels_[b] && labels_[a] != 0;
+    }
+    // How many components the free cells form.
+    uint64_t count(const Grid &grid) const {
+        if (stale_.load(std::memory_order_acquire)) refresh(grid);
+        return live_;
+    }
+
+    // Labels every free cell now (a new map). May throw std::bad_alloc.
+    void build(const Grid &grid) {
+        recompute(grid);
+        stale_.store(false, std::memory_order_release);
+    }
+
+    // After the cells in `changed` (padded indices) flipped on grid (which
+    // already holds their new state). Never throws: if the repair cannot
+    // allocate, the labels are marked stale instead. Exclusive access.
+    void after_update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept;
+
+    uint64_t memory_bytes() const {
+        return labels_.capacity() * sizeof(uint32_t) + sizes_.capacity() * sizeof(uint32_t);
+    }
+
+private:
+    void refresh(const Grid &grid) const;
+    void recompute(const Grid &grid) const;
+    // Sets every cell of the component holding c (labelled `from`) to `to`.
+    template <bool kEight>
+    void relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t to) const;
+    uint32_t new_label() const;
+    void join_freed(const Grid &grid, uint32_t c);
+    bool ring_stays_connected(const Grid &grid, uint32_t c) const;
+
+    // Written by a const reader only under mutex_ while stale_ is set.
+    mutable std::vector<uint32_t> labels_; // per padded cell; 0 = blocked
+    mutable std::vector<uint32_t> sizes_;  // cells per label; 0 = unused label
+    mutable std::vector<uint32_t> unused_; // labels free for reuse
+    mutable std::vector<uint32_t> stack_;  // flood-fill work list
+    mutable uint64_t live_ = 0;            // labels in use
+    mutable std::atomic<bool> stale_{true};
+    mutable std::mutex mutex_;
+};
+
+} // namespace rsr

@@ -1,0 +1,222 @@
+/* SPDX-License-Identifier: MIT
+ * Connected components (rsr_map_component, rsr_map_connected, the instant
+ * RSR_ERR_NO_PATH of rsr_find_path) against the oracle's Dijkstra, in both
+ * neighbourhoods, on plain and preprocessed maps, before and after updates
+ * that free cells (joins) and block them (splits), and under concurrent
+ * queries on a map whose labels need recomputing. */
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check-main.h"
+#include "oracle.h"
+#include "rsr.h"
+
+enum { W = 37, H = 23 };
+
+/* _i of the loop tests: bit 0 = 8-connected, bit 1 = preprocessed. */
+static rsr_map *new_map(const uint8_t *b, int variant) {
+    rsr_map *map = NULL;
+    ck_assert_int_eq(rsr_map_create(W, H, b, (variant & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                                    &map),
+                     RSR_OK);
+    if (variant & 2) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    return map;
+}
+
+/* Checks every label of the map against Dijkstra from each free cell's
+ * first-seen representative, the component count, and a no-path query
+ * between two components. */
+static void check_against_oracle(const rsr_map *map, const uint8_t *b, int eight, rsr_path *path) {
+    static double dist[W * H];
+    int comp[W * H]; /* oracle component per cell, -1 blocked */
+    int reps[W * H], n = 0;
+    for (int c = 0; c < W * H; ++c) comp[c] = -1;
+    for (int c = 0; c < W * H; ++c) {
+        if (b[c] || comp[c] >= 0) continue;
+        oracle_dijkstra(b, W, H, eight, c % W, c / W, dist);
+        for (int v = 0; v < W * H; ++v)
+            if (dist[v] >= 0) comp[v] = n;
+        reps[n++] = c;
+    }
+    uint64_t count = 0;
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    RSR_REQUIRE(count == (uint64_t)n, "%llu components, oracle %d", (unsigned long long)count, n);
+    uint32_t *label_of = calloc((size_t)n, sizeof *label_of);
+    for (int c = 0; c < W * H; ++c) {
+        const uint32_t id = rsr_map_component(map, c % W, c / W);
+        if (comp[c] < 0) {
+            RSR_REQUIRE(id == 0, "blocked cell %d has component %u", c, id);
+            continue;
+        }
+        RSR_REQUIRE(id != 0, "free cell %d has no component", c);
+        if (label_of[comp[c]] == 0) label_of[comp[c]] = id;
+        RSR_REQUIRE(label_of[comp[c]] == id, "cell %d: label %u, its component has %u", c, id,
+                    label_of[comp[c]]);
+    }
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n && j < i + 4; ++j) {
+            RSR_REQUIRE(label_of[i] != label_of[j], "two components share label %u", label_of[i]);
+            const int ax = reps[i] % W, ay = reps[i] / W, bx = reps[j] % W, by = reps[j] / W;
+            RSR_REQUIRE(!rsr_map_connected(map, ax, ay, bx, by), "different components connected");
+            RSR_REQUIRE(rsr_find_path(map, ax, ay, bx, by, path) == RSR_ERR_NO_PATH, "no-path query");
+            RSR_REQUIRE(rsr_path_nodes_expanded(path) == 0, "a no-path query searched");
+            RSR_REQUIRE(rsr_path_size(path) == 0, "a no-path query has cells");
+        }
+    /* Same component: connected, and the path exists. */
+    for (int c = 0; c < W * H; c += 17) {
+        if (comp[c] < 0) continue;
+        const int r = reps[comp[c]];
+        RSR_REQUIRE(rsr_map_connected(map, c % W, c / W, r % W, r / W), "same component");
+        RSR_REQUIRE(rsr_find_path(map, c % W, c / W, r % W, r / W, path) == RSR_OK, "a path");
+    }
+    free(label_of);
+}
+
+START_TEST(labels_match_oracle_under_updates) {
+    const int eight = _i & 1;
+    oracle_rng rng = {0x5eed + (uint64_t)_i};
+    rsr_path *path = NULL;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    const int maps = (int)(12 * test_scale()) + 1;
+    for (int k = 0; k < maps; ++k) {
+        uint8_t b[W * H];
+        oracle_fill(&rng, k % ORACLE_KINDS, W, H, b);
+        rsr_map *map = new_map(b, _i);
+        check_against_oracle(map, b, eight, path);
+        for (int round = 0; round < 30; ++round) {
+            const int kind = oracle_below(&rng, 4);
+            if (kind < 3) {
+                /* One cell: blocking (may split) or freeing (may join). */
+                const int c = oracle_below(&rng, W * H);
+                const int v = kind == 0 ? 0 : (kind == 1 ? 1 : !b[c]);
+                b[c] = (uint8_t)v;
+                ck_assert_int_eq(rsr_update_cell(map, c % W, c / W, v), RSR_OK);
+            } else {
+                /* A region: a wall or a gap, mixed cells. */
+                const int rw = 1 + oracle_below(&rng, 6), rh = 1 + oracle_below(&rng, 6);
+                const int x = oracle_below(&rng, W - rw + 1), y = oracle_below(&rng, H - rh + 1);
+                uint8_t cells[36];
+                const int fill = oracle_below(&rng, 3);
+                for (int j = 0; j < rh; ++j)
+                    for (int i = 0; i < rw; ++i) {
+                        cells[j * rw + i] = (uint8_t)(fill == 2 ? oracle_below(&rng, 2) : fill);
+                        b[(y + j) * W + x + i] = cells[j * rw + i];
+                    }
+                ck_assert_int_eq(rsr_update_region(map, x, y, rw, rh, cells), RSR_OK);
+            }
+            if (round % 3 == 2) check_against_oracle(map, b, eight, path);
+        }
+        /* A copy keeps the labels and then lives its own life. */
+        rsr_map *copy = NULL;
+        ck_assert_int_eq(rsr_map_copy(map, &copy), RSR_OK);
+        rsr_map_destroy(map);
+        check_against_oracle(copy, b, eight, path);
+        rsr_map_destroy(copy);
+    }
+    rsr_path_destroy(path);
+}
+END_TEST
+
+START_TEST(arguments_and_blocked_cells) {
+    uint8_t b[W * H] = {0};
+    b[5] = 1;
+    rsr_map *map = new_map(b, _i);
+    ck_assert_uint_eq(rsr_map_component(NULL, 0, 0), 0);
+    ck_assert_uint_eq(rsr_map_component(map, -1, 0), 0);
+    ck_assert_uint_eq(rsr_map_component(map, W, 0), 0);
+    ck_assert_uint_eq(rsr_map_component(map, 5, 0), 0);
+    ck_assert_uint_ne(rsr_map_component(map, 4, 0), 0);
+    ck_assert_int_eq(rsr_map_connected(NULL, 0, 0, 1, 1), 0);
+    ck_assert_int_eq(rsr_map_connected(map, 0, 0, 5, 0), 0);
+    ck_assert_int_eq(rsr_map_connected(map, 0, 0, 0, H), 0);
+    ck_assert_int_eq(rsr_map_connected(map, 0, 0, 0, 0), 1);
+    ck_assert_int_eq(rsr_map_connected(map, 0, 0, W - 1, H - 1), 1);
+    rsr_map_destroy(map);
+}
+END_TEST
+
+/* 8-connected: two cells touching only at a corner between two blocked
+ * cells are not joined (no corner cutting); 4-connected never. */
+START_TEST(diagonal_past_corner_joins_nothing) {
+    /* .#
+     * #.  */
+    const uint8_t b[4] = {0, 1, 1, 0};
+    for (int nb = 4; nb <= 8; nb += 4) {
+        rsr_map *map = NULL;
+        ck_assert_int_eq(rsr_map_create(2, 2, b, (rsr_neighborhood)nb, &map), RSR_OK);
+        ck_assert_int_eq(rsr_map_connected(map, 0, 0, 1, 1), 0);
+        ck_assert_int_eq(rsr_update_cell(map, 1, 0, 0), RSR_OK); /* now a way round */
+        ck_assert_int_eq(rsr_map_connected(map, 0, 0, 1, 1), 1);
+        ck_assert_int_eq(rsr_update_cell(map, 1, 0, 1), RSR_OK);
+        ck_assert_int_eq(rsr_map_connected(map, 0, 0, 1, 1), 0);
+        rsr_map_destroy(map);
+    }
+}
+END_TEST
+
+typedef struct reader {
+    const rsr_map *map;
+    const uint8_t *b;
+    int ok;
+} reader;
+
+static void *read_all(void *arg) {
+    reader *r = arg;
+    r->ok = 1;
+    rsr_path *path = NULL;
+    if (rsr_path_create(&path) != RSR_OK) return r->ok = 0, NULL;
+    for (int c = 0; c < W * H; ++c) {
+        const int x = c % W, y = c / W;
+        /* Left half and right half are split by the wall at column W / 2. */
+        const int expect = !r->b[c] && x < W / 2;
+        if (rsr_map_connected(r->map, 0, 0, x, y) != expect) r->ok = 0;
+        const rsr_status st = rsr_find_path(r->map, 0, 0, x, y, path);
+        if (expect && st != RSR_OK) r->ok = 0;
+        if (!expect && !r->b[c] && st != RSR_ERR_NO_PATH) r->ok = 0;
+    }
+    rsr_path_destroy(path);
+    return NULL;
+}
+
+/* Concurrent readers of a map whose labels are stale (a fresh map, then a
+ * wall that splits it) all see the right answer. */
+START_TEST(concurrent_readers_recompute_once) {
+    uint8_t b[W * H] = {0};
+    rsr_map *map = new_map(b, _i);
+    for (int round = 0; round < 2; ++round) {
+        if (round == 1) {
+            uint8_t wall[H];
+            memset(wall, 1, sizeof wall);
+            for (int y = 0; y < H; ++y) b[y * W + W / 2] = 1;
+            ck_assert_int_eq(rsr_update_region(map, W / 2, 0, 1, H, wall), RSR_OK);
+        }
+        pthread_t t[4];
+        reader r[4];
+        for (int i = 0; i < 4; ++i) {
+            r[i] = (reader){map, b, 0};
+            ck_assert_int_eq(pthread_create(&t[i], NULL, read_all, &r[i]), 0);
+        }
+        for (int i = 0; i < 4; ++i) {
+            pthread_join(t[i], NULL);
+            if (round == 0) continue; /* before the wall everything is joined */
+            ck_assert_msg(r[i].ok, "reader %d saw a wrong answer", i);
+        }
+    }
+    rsr_map_destroy(map);
+}
+END_TEST
+
+static Suite *components_suite(void) {
+    Suite *s = suite_create("components");
+    TCase *tc = tcase_create("components");
+    tcase_set_timeout(tc, 600);
+    tcase_add_loop_test(tc, labels_match_oracle_under_updates, 0, 4);
+    tcase_add_loop_test(tc, arguments_and_blocked_cells, 0, 4);
+    tcase_add_test(tc, diagonal_past_corner_joins_nothing);
+    tcase_add_loop_test(tc, concurrent_readers_recompute_once, 0, 4);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+RSR_CHECK_MAIN(components_suite)
