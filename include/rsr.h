@@ -388,6 +388,51 @@ int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int32_t bx, in
 
 /* ---- end of librsr 0.2: connected components ---- */
 
+/* ---- librsr 0.2: waypoints and smoothed paths (issue 14, item 4) ---- */
+
+/**
+ * @defgroup smoothing Waypoints and smoothed paths
+ * @{
+ *
+ * Both are derived from the optimal grid path a query left in an
+ * ::rsr_path, after the search: they do not search again. The smoothed
+ * path is that grid path shortened by string pulling, not an optimal
+ * any-angle path (a shorter any-angle path may exist).
+ *
+ * Both fill a caller's buffer: they write at most @p capacity points to
+ * @p out and return how many points there are, so a call with capacity 0
+ * (out may then be NULL) returns the size to allocate.
+ */
+
+/**
+ * The waypoints of the path: its first and last cells and every cell
+ * where the direction of the next step differs from that of the step
+ * before. Consecutive waypoints are joined by a straight run of
+ * identical steps. 0 for an empty path or NULL. Owner (path). @since 0.2
+ */
+size_t rsr_path_waypoints(const rsr_path *path, rsr_point *out, size_t capacity);
+
+/**
+ * An any-angle path by string pulling over the waypoints: from its first
+ * cell, repeatedly the farthest later waypoint in line of sight, up to the
+ * goal. Points are cell centres. A segment is in line of sight when every
+ * cell whose interior it crosses is free and, where it passes exactly
+ * through a cell corner, the two cells beside that corner are not both
+ * blocked (it never squeezes diagonally between two blocked cells).
+ * *length, when @p length is not NULL, receives its Euclidean length,
+ * never more than rsr_path_cost(). @p map must be the map the path was
+ * found on, unchanged since (else segments are checked against the map as
+ * it is now, and may be fewer than promised). 0 (and length 0) for an
+ * empty path, NULL path or NULL map. Shared (map), owner (path).
+ * @since 0.2
+ */
+size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *out,
+                         size_t capacity, double *length);
+
+/** @} */
+
+/* ---- end of librsr 0.2: waypoints and smoothed paths ---- */
+
 #ifdef __cplusplus
 }
 #endif

@@ -13,6 +13,7 @@
 #include "find_path.hpp"
 #include "map.hpp"
 #include "parse.hpp"
+#include "smooth.hpp"
 
 using rsr::fail;
 using rsr::guarded;
@@ -349,6 +350,23 @@ RSR_EXPORT int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int
         return RSR_OK;
     });
     return joined;
+}
+
+// ---- librsr 0.2: waypoints and smoothed paths (lib/smooth.hpp) ----
+
+RSR_EXPORT size_t rsr_path_waypoints(const rsr_path *path, rsr_point *out, size_t capacity) {
+    if (!path) return 0;
+    return rsr::waypoints(path->result.points, out, out ? capacity : 0);
+}
+
+RSR_EXPORT size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *out,
+                                    size_t capacity, double *length) {
+    if (length) *length = 0.0;
+    if (!map || !path) return 0;
+    // A path from another (larger) map would read outside this grid.
+    for (const rsr_point &p : path->result.points)
+        if (!map->grid.inside(p.x, p.y)) return 0;
+    return rsr::smoothed(map->grid, path->result.points, out, out ? capacity : 0, length);
 }
 
 } // extern "C"

@@ -12,6 +12,7 @@ rsr_sources = files(
   'path.cpp',
   'rsr_search.cpp',
   'scratch.cpp',
+  'smooth.cpp',
 )
 rsr_sym = files('librsr.sym')
 rsr_sym_path = meson.current_source_dir() / 'librsr.sym'

@@ -23,6 +23,7 @@ test_programs = {
   'batch' : 'test-batch.c',
   'movingai' : 'test-movingai.c',
   'components' : 'test-components.c',
+  'smooth' : 'test-smooth.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)

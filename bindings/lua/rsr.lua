@@ -320,6 +320,12 @@ local function read_path(p)
   local out = {cost = C.rsr_path_cost(p), nodes_expanded = tonumber(C.rsr_path_nodes_expanded(p)),
                nodes_generated = tonumber(C.rsr_path_nodes_generated(p))}
   for i = 0, n - 1 do out[i + 1] = {x = pts[i].x, y = pts[i].y} end
+  -- librsr 0.2: where the direction changes, ends included.
+  local nw = tonumber(C.rsr_path_waypoints(p, nil, 0))
+  local buf = ffi.new("rsr_point[?]", math.max(nw, 1))
+  C.rsr_path_waypoints(p, buf, nw)
+  out.waypoints = {}
+  for i = 0, nw - 1 do out.waypoints[i + 1] = {x = buf[i].x, y = buf[i].y} end
   return out
 end
 
@@ -337,6 +343,21 @@ function Map:find_path(sx, sy, gx, gy, algorithm)
   end
   check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, self.scratch))
   return read_path(self.scratch)
+end
+
+-- As find_path, plus `smoothed` (the string-pulled any-angle path over the
+-- waypoints, {x =, y =} cell centres) and `smoothed_length` (Euclidean).
+-- Derived from the optimal grid path: not an optimal any-angle path.
+function Map:find_path_smoothed(sx, sy, gx, gy, algorithm)
+  local out = self:find_path(sx, sy, gx, gy, algorithm)
+  local h = self.handle
+  local ns = tonumber(C.rsr_path_smoothed(h, self.scratch, nil, 0, nil))
+  local buf = ffi.new("rsr_point[?]", math.max(ns, 1))
+  local length = ffi.new("double[1]")
+  C.rsr_path_smoothed(h, self.scratch, buf, ns, length)
+  out.smoothed, out.smoothed_length = {}, length[0]
+  for i = 0, ns - 1 do out.smoothed[i + 1] = {x = buf[i].x, y = buf[i].y} end
+  return out
 end
 
 -- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per

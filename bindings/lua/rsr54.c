@@ -410,6 +410,19 @@ static int m_connected(lua_State *L) {
     return 1;
 }
 
+/* Pushes a table of n {x =, y =} points. */
+static void push_points(lua_State *L, const rsr_point *pts, size_t n) {
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        lua_createtable(L, 0, 2);
+        lua_pushinteger(L, pts[i].x);
+        lua_setfield(L, -2, "x");
+        lua_pushinteger(L, pts[i].y);
+        lua_setfield(L, -2, "y");
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+}
+
 static void push_path(lua_State *L, const rsr_path *p) {
     const size_t n = rsr_path_size(p);
     const rsr_point *pts = rsr_path_points(p);
@@ -428,7 +441,17 @@ static void push_path(lua_State *L, const rsr_path *p) {
     lua_setfield(L, -2, "nodes_expanded");
     lua_pushinteger(L, (lua_Integer)rsr_path_nodes_generated(p));
     lua_setfield(L, -2, "nodes_generated");
+    /* librsr 0.2: the waypoints, in a userdata buffer the GC frees. */
+    const size_t nw = rsr_path_waypoints(p, NULL, 0);
+    rsr_point *wp = lua_newuserdatauv(L, (nw ? nw : 1) * sizeof *wp, 0);
+    rsr_path_waypoints(p, wp, nw);
+    push_points(L, wp, nw);
+    lua_setfield(L, -3, "waypoints");
+    lua_pop(L, 1);
 }
+
+/* As find_path, plus the smoothed path (librsr 0.2). */
+static int m_find_path_smoothed(lua_State *L);
 
 static int m_find_path(lua_State *L) {
     lmap *m = check_map(L, 1);
@@ -438,6 +461,21 @@ static int m_find_path(lua_State *L) {
     if (!m->scratch) check(L, rsr_path_create(&m->scratch));
     check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
     push_path(L, m->scratch);
+    return 1;
+}
+
+static int m_find_path_smoothed(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    m_find_path(L);
+    const size_t ns = rsr_path_smoothed(m->map, m->scratch, NULL, 0, NULL);
+    rsr_point *pts = lua_newuserdatauv(L, (ns ? ns : 1) * sizeof *pts, 0);
+    double length = 0.0;
+    rsr_path_smoothed(m->map, m->scratch, pts, ns, &length);
+    push_points(L, pts, ns);
+    lua_setfield(L, -3, "smoothed");
+    lua_pop(L, 1);
+    lua_pushnumber(L, length);
+    lua_setfield(L, -2, "smoothed_length");
     return 1;
 }
 
@@ -509,6 +547,7 @@ static const luaL_Reg map_methods[] = {
     {"find_paths", m_find_paths},
     {"component", m_component},
     {"connected", m_connected},
+    {"find_path_smoothed", m_find_path_smoothed},
     {NULL, NULL},
 };
 

@@ -413,6 +413,35 @@ test("components match Dijkstra, before and after updates (0.2)", function()
   raises("NO_PATH", m.find_path, m, 0, 0, 2, 0)
 end)
 
+test("waypoints and smoothed paths (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    local rows = random_rows(30, 20, 25)
+    local m = rsr.new(30, 20, rows, nb)
+    for pre = 0, 1 do
+      if pre == 1 then m:preprocess() end
+      local done = 0
+      for _ = 1, 60 do
+        local sx, sy, gx, gy = random(30), random(20), random(30), random(20)
+        if free(rows, sx, sy) and free(rows, gx, gy) and m:connected(sx, sy, gx, gy) then
+          local p = m:find_path_smoothed(sx, sy, gx, gy)
+          local wp, sm = p.waypoints, p.smoothed
+          check(wp[1].x == sx and wp[1].y == sy and wp[#wp].x == gx and wp[#wp].y == gy)
+          check(sm[1].x == sx and sm[#sm].y == gy and #sm <= #wp)
+          local total = 0
+          for i = 2, #sm do
+            total = total + math.sqrt((sm[i].x - sm[i - 1].x) ^ 2 + (sm[i].y - sm[i - 1].y) ^ 2)
+          end
+          check(near(total, p.smoothed_length), "length is the segments' sum")
+          check(p.smoothed_length <= p.cost + 1e-9, "smoothed longer than the grid path")
+          check(#m:find_path(sx, sy, gx, gy).waypoints == #wp)
+          done = done + 1
+        end
+      end
+      check(done > 5)
+    end
+  end
+end)
+
 test("every enum value of rsr.h reaches the binding by name", function()
   local _, enums = read_header()
   if not enums then return print("  (rsr.h not found: set RSR_HEADER)") end

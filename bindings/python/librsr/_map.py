@@ -179,6 +179,14 @@ class Path(list):
         self.nodes_expanded = nodes_expanded
         self.nodes_generated = nodes_generated
         self.error = error
+        # librsr 0.2: the cells where the direction changes (ends included),
+        # and, from find_path(..., smooth=True), the string-pulled any-angle
+        # path over them with its Euclidean length. Both are derived from
+        # this optimal grid path; the smoothed one is not an optimal
+        # any-angle path.
+        self.waypoints = []
+        self.smoothed = None
+        self.smoothed_length = None
 
     @property
     def status(self):
@@ -191,15 +199,31 @@ class Path(list):
         return "Path(%d cells, cost=%.6g)" % (len(self), self.cost)
 
 
-def _read_path(lib, handle, with_points=True):
+def _points(buf, n):
+    flat = list(ctypes.cast(buf, ctypes.POINTER(ctypes.c_int32 * (2 * n))).contents)
+    return list(zip(flat[0::2], flat[1::2]))
+
+
+def _read_path(lib, handle, with_points=True, smooth_on=None):
     n = lib.rsr_path_size(handle)
     points = []
     if with_points and n:
-        raw = lib.rsr_path_points(handle)
-        flat = list(ctypes.cast(raw, ctypes.POINTER(ctypes.c_int32 * (2 * n))).contents)
-        points = list(zip(flat[0::2], flat[1::2]))
-    return Path(points, lib.rsr_path_cost(handle), lib.rsr_path_nodes_expanded(handle),
+        points = _points(lib.rsr_path_points(handle), n)
+    path = Path(points, lib.rsr_path_cost(handle), lib.rsr_path_nodes_expanded(handle),
                 lib.rsr_path_nodes_generated(handle))
+    if with_points and n:
+        nw = lib.rsr_path_waypoints(handle, None, 0)
+        buf = (_lib.Point * nw)()
+        lib.rsr_path_waypoints(handle, buf, nw)
+        path.waypoints = _points(buf, nw)
+        if smooth_on is not None:
+            ns = lib.rsr_path_smoothed(smooth_on, handle, None, 0, None)
+            buf = (_lib.Point * ns)()
+            length = ctypes.c_double()
+            lib.rsr_path_smoothed(smooth_on, handle, buf, ns, ctypes.byref(length))
+            path.smoothed = _points(buf, ns)
+            path.smoothed_length = length.value
+    return path
 
 
 class _SharedExclusiveLock:
@@ -559,10 +583,12 @@ class Map:
             _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
             return out.value
 
-    def find_path(self, start, goal, algorithm=Algorithm.AUTO):
+    def find_path(self, start, goal, algorithm=Algorithm.AUTO, smooth=False):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
         @algorithm: "auto" (RSR when preprocessed, else A*), "astar" or "rsr".
+        The Path carries its waypoints; with @smooth also the smoothed
+        any-angle path (.smoothed, .smoothed_length).
         Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError.
         """
         sx, sy = _point(start, "start")
@@ -572,7 +598,7 @@ class Map:
             scratch = self._take_scratch()
             try:
                 _check(self._lib, self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
-                return _read_path(self._lib, scratch)
+                return _read_path(self._lib, scratch, smooth_on=h if smooth else None)
             finally:
                 self._scratch.append(scratch)
 

@@ -568,3 +568,62 @@ def test_components_match_oracle_before_and_after_updates(eight, pre):
                 m.update_region(3, 3, [[1, 0, 1], [1, 1, 1]])
                 rows[3][3:6], rows[4][3:6] = [1, 0, 1], [1, 1, 1]
     assert not librsr.Map(3, 1, [[0, 1, 0]]).connected((0, 0), (2, 0))
+
+
+def clear_segment(rows, a, b):
+    """Line of sight between cell centres, by dense exact-rational sampling of
+    the crossed cells: every cell entered is free, no squeeze at a corner."""
+    from fractions import Fraction as F
+    (ax, ay), (bx, by) = a, b
+    h, w = len(rows), len(rows[0])
+
+    def blocked(x, y):
+        return not (0 <= x < w and 0 <= y < h) or rows[y][x]
+
+    dx, dy = bx - ax, by - ay
+    steps = 4 * (abs(dx) + abs(dy)) + 4
+    for k in range(steps + 1):
+        t = F(k, steps)
+        x, y = F(2 * ax + 1, 2) + t * dx, F(2 * ay + 1, 2) + t * dy
+        if x.denominator == 1 and y.denominator == 1:  # a lattice corner
+            sx, sy = (1 if dx > 0 else -1), (1 if dy > 0 else -1)
+            i, j = int(x), int(y)
+            side1 = (i if sx > 0 else i - 1, j - 1 if sy > 0 else j)
+            side2 = (i - 1 if sx > 0 else i, j if sy > 0 else j - 1)
+            if blocked(*side1) and blocked(*side2):
+                return False
+        elif x.denominator != 1 and y.denominator != 1:
+            if blocked(int(x), int(y)):  # inside a cell (floor of positive)
+                return False
+    return True
+
+
+@pytest.mark.parametrize("eight", [False, True])
+@pytest.mark.parametrize("pre", [False, True])
+def test_waypoints_and_smoothed_paths(eight, pre):
+    rng = random.Random(40 + eight + 2 * pre)
+    rows = random_rows(rng, 30, 20, 0.25)
+    with librsr.Map(30, 20, rows, neighborhood=8 if eight else 4) as m:
+        if pre:
+            m.preprocess()
+        cells = free_cells(rows)
+        checked = 0
+        for _ in range(80):
+            a, b = rng.sample(cells, 2)
+            try:
+                p = m.find_path(a, b, smooth=True)
+            except librsr.NoPathError:
+                continue
+            checked += 1
+            assert p.waypoints[0] == a and p.waypoints[-1] == b
+            assert set(p.waypoints) <= set(p)
+            assert p.smoothed[0] == a and p.smoothed[-1] == b
+            assert set(p.smoothed) <= set(p.waypoints)
+            total = 0.0
+            for s, t in zip(p.smoothed, p.smoothed[1:]):
+                assert clear_segment(rows, s, t), (s, t)
+                total += math.hypot(t[0] - s[0], t[1] - s[1])
+            assert total == pytest.approx(p.smoothed_length, abs=1e-9)
+            assert p.smoothed_length <= p.cost + 1e-9
+            assert m.find_path(a, b).smoothed is None
+        assert checked > 10
