@@ -42,7 +42,11 @@ typedef enum rsr_status {
     RSR_ERR_PARSE = -6,            /**< malformed map text */
     RSR_ERR_IO = -7,               /**< a file could not be read */
     RSR_ERR_NOT_PREPROCESSED = -8, /**< RSR asked for on a map without rsr_preprocess */
-    RSR_ERR_INTERNAL = -9          /**< a bug in librsr: please report it */
+    RSR_ERR_INTERNAL = -9,         /**< a bug in librsr: please report it */
+    /** a time-sliced search needs more steps (not an error) @since 0.2 */
+    RSR_IN_PROGRESS = 1,
+    /** the map changed since the time-sliced search began; it is cancelled @since 0.2 */
+    RSR_ERR_MAP_CHANGED = -10
 } rsr_status;
 
 /**
@@ -432,6 +436,59 @@ size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *ou
 /** @} */
 
 /* ---- end of librsr 0.2: waypoints and smoothed paths ---- */
+
+/* ---- librsr 0.2: time-sliced queries (issue 14, item 2) ---- */
+
+/**
+ * @defgroup slicing Time-sliced queries
+ * @{
+ *
+ * A query spread over several frames: rsr_find_path_begin starts it on a
+ * path object, each rsr_find_path_step advances it by at most a given
+ * number of expansions and returns RSR_IN_PROGRESS until it is done, and
+ * rsr_find_path_cancel drops it. The answer is the one rsr_find_path_with
+ * gives for the same query (same search, same path). The map must not
+ * change between the steps: every update, rsr_preprocess that rebuilds
+ * and option change is noticed, and the next step returns
+ * RSR_ERR_MAP_CHANGED (the search is then cancelled; begin again) instead
+ * of a wrong path. The search state lives in the path: a path runs one
+ * search at a time, and any other query on it cancels the one under way.
+ * A* and RSR can be sliced. Each step is a query for the threads rules:
+ * shared access to the map, the path owned by the calling thread.
+ */
+
+/**
+ * Begins a time-sliced search from (sx, sy) to (gx, gy) into @p path,
+ * cancelling any search under way on it. Returns RSR_IN_PROGRESS when it
+ * needs steps (the path is empty meanwhile), or the final answer when none
+ * are needed: RSR_OK (start and goal equal, or in one empty rectangle),
+ * RSR_ERR_NO_PATH between components, and every error of
+ * rsr_find_path_with. Does no expansion. @since 0.2
+ */
+rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                               int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+
+/**
+ * Advances the search under way on @p path by at most @p max_expansions
+ * expansions (nodes taken off the open list). Returns RSR_IN_PROGRESS
+ * when it needs more steps (rsr_path_nodes_expanded counts those so far),
+ * RSR_OK with the path filled, or RSR_ERR_NO_PATH; both end the search.
+ * Errors: RSR_ERR_MAP_CHANGED when @p map is not the map the search
+ * began on, as it was then (the search is cancelled);
+ * RSR_ERR_INVALID_ARGUMENT for NULL, max_expansions 0, or no search
+ * under way on the path. @since 0.2
+ */
+rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path, uint64_t max_expansions);
+
+/**
+ * Cancels the search under way on @p path, if any; the path is left empty.
+ * NULL is fine. Owner (path). @since 0.2
+ */
+void rsr_find_path_cancel(rsr_path *path);
+
+/** @} */
+
+/* ---- end of librsr 0.2: time-sliced queries ---- */
 
 #ifdef __cplusplus
 }

@@ -67,6 +67,8 @@ RSR_EXPORT const char *rsr_status_string(rsr_status status_arg) {
     case RSR_ERR_IO: return "i/o error";
     case RSR_ERR_NOT_PREPROCESSED: return "map is not preprocessed";
     case RSR_ERR_INTERNAL: return "internal error";
+    case RSR_IN_PROGRESS: return "in progress";
+    case RSR_ERR_MAP_CHANGED: return "map changed since the search began";
     }
     return "unknown status";
 }
@@ -299,6 +301,7 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
         if (path) path->result.clear();
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
     }
+    path->slice.active = false; // a one-shot query ends any sliced one
     return rsr::find_path(*map, rsr::Query{sx, sy, gx, gy, algorithm}, path->scratch,
                           path->result);
 }
@@ -367,6 +370,32 @@ RSR_EXPORT size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rs
     for (const rsr_point &p : path->result.points)
         if (!map->grid.inside(p.x, p.y)) return 0;
     return rsr::smoothed(map->grid, path->result.points, out, out ? capacity : 0, length);
+}
+
+// ---- librsr 0.2: time-sliced queries (lib/slicing.hpp) ----
+
+RSR_EXPORT rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                          int32_t gy, rsr_algorithm algorithm_arg, rsr_path *path) {
+    const int algorithm = as_int(algorithm_arg);
+    if (!map || !path) {
+        if (path) rsr::cancel_search(*path);
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_begin: %s is NULL",
+                    map ? "path" : "map");
+    }
+    return rsr::begin_search(*map, rsr::Query{sx, sy, gx, gy, algorithm}, *path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path,
+                                         uint64_t max_expansions) {
+    if (!map || !path)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: %s is NULL", map ? "path" : "map");
+    if (max_expansions == 0)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: max_expansions is 0");
+    return rsr::step_search(*map, *path, max_expansions);
+}
+
+RSR_EXPORT void rsr_find_path_cancel(rsr_path *path) {
+    if (path) rsr::cancel_search(*path);
 }
 
 } // extern "C"

@@ -15,4 +15,11 @@ namespace rsr {
 rsr_status astar_search(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch,
                         SearchResult &result);
 
+// The same search in steps (lib/slicing.cpp): astar_begin, then
+// astar_resume with at most budget expansions per call until it returns
+// something other than RSR_IN_PROGRESS.
+void astar_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch);
+rsr_status astar_resume(const Grid &grid, SearchScratch &scratch, SearchResult &result,
+                        uint64_t budget);
+
 } // namespace rsr

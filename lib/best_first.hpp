@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "grid.hpp"
 #include "path.hpp"
@@ -12,33 +13,57 @@
 
 namespace rsr {
 
-// Pops the best open cell, stops at the goal (filling result), and
-// otherwise calls expand(u, ux, uy, g, relax), which generates successors
-// through relax(v, vx, vy, g_v). The heuristic is computed only for a move
-// that improves on what is known: most do not. On 4-connected maps (integer
-// f) the open list is the bucket queue; max_step bounds any one edge's cost
-// there. kEight is grid.eight (see by_neighbourhood). Returns RSR_OK or
-// RSR_ERR_NO_PATH.
-template <bool kEight, class Expand>
-rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
-    // 4-connected costs and heuristics are integers: the bucket queue.
+// No limit on the expansions of a step: a one-shot search.
+constexpr uint64_t kUnlimited = UINT64_MAX;
+
+// Starts a search from start to goal: the open list holds the start. On
+// 4-connected maps (integer f) the open list is the bucket queue; max_step
+// bounds any one edge's cost there. kEight is grid.eight (see
+// by_neighbourhood).
+template <bool kEight>
+void best_first_begin(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
+                      SearchScratch &scratch) {
     constexpr bool kIntegerF = !kEight;
     scratch.begin(grid.cells());
+    scratch.start = start;
+    scratch.goal = goal;
+    scratch.expanded = 0;
+    scratch.generated = 1;
+    const double h0 = grid_distance(grid.x_of(start) - grid.x_of(goal),
+                                    grid.y_of(start) - grid.y_of(goal), kEight);
+    if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
+    scratch.update<kIntegerF>(start, 0.0, h0, start);
+}
+
+// Runs the search begun in scratch for at most budget more expansions:
+// pops the best open cell, stops at the goal (filling result), and
+// otherwise calls expand(u, ux, uy, g, relax), which generates successors
+// through relax(v, vx, vy, g_v). The heuristic is computed only for a move
+// that improves on what is known: most do not. All the loop's state lives
+// in scratch, so a later call resumes exactly where this one stopped, and
+// a one-shot search is one call with kUnlimited. Returns RSR_OK,
+// RSR_ERR_NO_PATH, or RSR_IN_PROGRESS when the budget ran out first.
+template <bool kEight, class Expand>
+rsr_status best_first_resume(const Grid &grid, SearchScratch &scratch, SearchResult &result,
+                             uint64_t budget, Expand &&expand) {
+    constexpr bool kIntegerF = !kEight;
     NodeRecord *nodes = scratch.nodes.data();
+    const uint32_t goal = scratch.goal;
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    uint64_t expanded = 0, generated = 1;
-    uint32_t u = start;
+    uint64_t expanded = scratch.expanded, generated = scratch.generated;
+    const uint64_t limit = budget >= kUnlimited - expanded ? kUnlimited : expanded + budget;
+    uint32_t u = scratch.start;
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
         if (!scratch.improves(v, g)) return;
         scratch.update<kIntegerF>(v, g, grid_distance(vx - gx, vy - gy, kEight), u);
         ++generated;
     };
-    const double h0 = grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, kEight);
-    if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
-    scratch.update<kIntegerF>(start, 0.0, h0, start);
     rsr_status status = RSR_ERR_NO_PATH;
     while (kIntegerF ? !scratch.buckets.empty() : !scratch.open.empty()) {
+        if (expanded == limit) {
+            status = RSR_IN_PROGRESS;
+            break;
+        }
         u = kIntegerF ? scratch.buckets.pop() : scratch.open.pop(nodes);
         if (nodes[u].stamp == scratch.closed_stamp) continue; // a stale bucket entry
         nodes[u].stamp = scratch.closed_stamp;
@@ -49,10 +74,23 @@ rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, in
         }
         expand(u, grid.x_of(u), grid.y_of(u), nodes[u].g, relax);
     }
-    result.expanded = expanded;
-    result.generated = generated;
-    if (status == RSR_OK) build_path(grid, start, goal, scratch, result);
+    scratch.expanded = result.expanded = expanded;
+    scratch.generated = result.generated = generated;
+    if (status == RSR_OK) build_path(grid, scratch.start, goal, scratch, result);
     return status;
+}
+
+// A whole search at once. Searches that only run one-shot (a new search
+// such as JPS, until it supports time slicing) call this; to become
+// resumable a search calls best_first_begin and best_first_resume itself
+// (lib/astar.cpp, lib/rsr_search.cpp) and gets a step entry point in
+// lib/slicing.cpp.
+template <bool kEight, class Expand>
+rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
+                             SearchScratch &scratch, SearchResult &result, Expand &&expand) {
+    best_first_begin<kEight>(grid, start, goal, max_step, scratch);
+    return best_first_resume<kEight>(grid, scratch, result, kUnlimited,
+                                     std::forward<Expand>(expand));
 }
 
 // Calls f(std::true_type{}) on 8-connected grids, f(std::false_type{}) on

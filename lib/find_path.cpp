@@ -7,11 +7,8 @@
 
 namespace rsr {
 
-namespace {
-
-rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
-                  SearchResult &result) {
-    int algorithm = q.algorithm;
+rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm) {
+    algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
         algorithm != RSR_ALGORITHM_RSR)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
@@ -29,16 +26,27 @@ rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
     if (algorithm == RSR_ALGORITHM_RSR && !map.dec)
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: RSR requested but the map is not preprocessed");
+    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.dec ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_ASTAR;
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     // Different components: no search can connect them (lib/components.hpp).
     if (!map.components.connected(g, start, goal))
         return fail(RSR_ERR_NO_PATH, "rsr_find_path: (%d, %d) and (%d, %d) are not connected",
                     int(q.sx), int(q.sy), int(q.gx), int(q.gy));
+    return RSR_OK;
+}
+
+namespace {
+
+rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
+                  SearchResult &result) {
+    int algorithm;
+    if (rsr_status st = check_query(map, q, algorithm)) return st;
+    const Grid &g = map.grid;
+    const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     if (start == goal) {
         result.points.push_back({q.sx, q.sy});
         return RSR_OK;
     }
-    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.dec ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_ASTAR;
     const rsr_status st =
         algorithm == RSR_ALGORITHM_RSR
             ? rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result)

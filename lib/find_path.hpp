@@ -9,10 +9,12 @@
 #include "map.hpp"
 #include "rsr.h"
 #include "scratch.hpp"
+#include "slicing.hpp"
 
 struct rsr_path {
     rsr::SearchScratch scratch;
     rsr::SearchResult result;
+    rsr::Slice slice; // a time-sliced search under way (lib/slicing.hpp)
 };
 
 namespace rsr {
@@ -21,6 +23,12 @@ struct Query {
     int32_t sx, sy, gx, gy;
     int algorithm; // an rsr_algorithm value, not yet checked
 };
+
+// Checks q against map: the algorithm, both cells inside and free, RSR
+// only on a preprocessed map, both cells in one component. Sets
+// algorithm to the search that answers it (AUTO resolved). Returns RSR_OK
+// or the failure (message in rsr_last_error()). May throw bad_alloc.
+rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm);
 
 // Answers q on map into result, using scratch. On success result holds the
 // path; on RSR_ERR_NO_PATH it is empty but keeps the search's counters;

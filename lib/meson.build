@@ -12,6 +12,7 @@ rsr_sources = files(
   'path.cpp',
   'rsr_search.cpp',
   'scratch.cpp',
+  'slicing.cpp',
   'smooth.cpp',
 )
 rsr_sym = files('librsr.sym')

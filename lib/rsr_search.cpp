@@ -85,24 +85,32 @@ Rect leave_to_neighbouring_entrances(Rect keep, const Rect &r, uint32_t parent_m
 
 } // namespace
 
-rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
-                      uint32_t start, uint32_t goal, SearchScratch &scratch, SearchResult &result) {
-    const int32_t goal_rect = dec.rect_of[goal];
-    if (dec.rect_of[start] == goal_rect) {
+rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t start,
+                            uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+    if (dec.rect_of[start] == dec.rect_of[goal]) {
         // An empty rectangle holds a straight-line-optimal walk: no search.
         straight_path(grid, start, goal, result);
         return RSR_OK;
     }
-
-    const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    const int32_t *rect_of = dec.rect_of.data();
     // The costliest edge: a macro edge across the largest rectangle side to
     // side, or a goal edge (both within width + height of the map).
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
+    by_neighbourhood(grid, [&](auto eight) {
+        best_first_begin<decltype(eight)::value>(grid, start, goal, max_step, scratch);
+    });
+    return RSR_IN_PROGRESS;
+}
+
+rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
+                             SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+    const uint32_t start = scratch.start, goal = scratch.goal;
+    const int32_t goal_rect = dec.rect_of[goal];
+    const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
+    const int32_t *rect_of = dec.rect_of.data();
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
-      return best_first_search<eight>(
-        grid, start, goal, max_step, scratch, result,
+      return best_first_resume<eight>(
+        grid, scratch, result, budget,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
             const int32_t id = rect_of[u];
             const Rect &r = dec.rects[size_t(id)];
@@ -145,6 +153,13 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptio
                                     });
         });
     });
+}
+
+rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
+                      uint32_t start, uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+    const rsr_status st = rsr_search_begin(grid, dec, start, goal, scratch, result);
+    if (st != RSR_IN_PROGRESS) return st;
+    return rsr_search_resume(grid, dec, options, scratch, result, kUnlimited);
 }
 
 } // namespace rsr

@@ -23,4 +23,14 @@ struct RsrSearchOptions {
 rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
                       uint32_t start, uint32_t goal, SearchScratch &scratch, SearchResult &result);
 
+// The same search in steps (lib/slicing.cpp). rsr_search_begin returns
+// RSR_OK when it answered at once (start and goal in one rectangle: the
+// result holds the path), else RSR_IN_PROGRESS; then rsr_search_resume
+// with at most budget expansions per call, on the unchanged map, until it
+// returns something other than RSR_IN_PROGRESS.
+rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t start,
+                            uint32_t goal, SearchScratch &scratch, SearchResult &result);
+rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
+                             SearchScratch &scratch, SearchResult &result, uint64_t budget);
+
 } // namespace rsr

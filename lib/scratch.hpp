@@ -17,6 +17,10 @@ struct SearchScratch {
     BucketQueue buckets; // 4-connected maps
     uint32_t open_stamp = 0;
     uint32_t closed_stamp = 0;
+    // The best-first loop's own state, so that a search can stop after a
+    // number of expansions and resume later (lib/best_first.hpp).
+    uint32_t start = 0, goal = 0;
+    uint64_t expanded = 0, generated = 0;
 
     // Prepares for a search over `cells` cells: grows the array only when a
     // larger map comes along, otherwise just advances the stamps.

@@ -24,6 +24,7 @@ test_programs = {
   'movingai' : 'test-movingai.c',
   'components' : 'test-components.c',
   'smooth' : 'test-smooth.c',
+  'sliced' : 'test-sliced.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)

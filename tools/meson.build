@@ -40,3 +40,4 @@ test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : 
 # Issue-14 micro-benchmarks (public API only, not installed): the cost of a
 # no-path query, and of a time-sliced query against a one-shot one.
 executable('bench-nopath', 'bench_nopath.c', dependencies : rsr_dep, install : false)
+executable('bench-sliced', 'bench_sliced.c', dependencies : rsr_dep, install : false)

@@ -360,6 +360,51 @@ function Map:find_path_smoothed(sx, sy, gx, gy, algorithm)
   return out
 end
 
+-- librsr 0.2: time-sliced queries. m:begin_search(sx, sy, gx, gy [, algorithm])
+-- returns a search; s:step(n) advances it by at most n expansions and returns
+-- nil while it needs more steps, the path (as find_path's) when done; it
+-- raises NO_PATH, MAP_CHANGED (the map changed since it began) and the
+-- errors of find_path. s:cancel() drops it.
+local Search = {}
+Search.__index = Search
+
+local function search_result(s, st)
+  st = tonumber(st)
+  if st == M.status.IN_PROGRESS then return nil end
+  s.done = true
+  check(st)
+  s.path = read_path(s.handle)
+  return s.path
+end
+
+function Map:begin_search(sx, sy, gx, gy, algorithm)
+  local h = live(self)
+  sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
+  local alg = key_of(algorithms, algorithm or "auto", "algorithm")
+  local out = ffi.new("rsr_path *[1]")
+  check(C.rsr_path_create(out))
+  local s = setmetatable({map = self, handle = ffi.gc(out[0], C.rsr_path_destroy), done = false}, Search)
+  search_result(s, C.rsr_find_path_begin(h, sx, sy, gx, gy, alg, s.handle))
+  return s
+end
+
+function Search:step(n)
+  if self.done then return self.path end
+  n = int32(n or 100, "max_expansions")
+  if n <= 0 then invalid("max_expansions must be positive") end
+  local ok, result = pcall(search_result, self, C.rsr_find_path_step(live(self.map), self.handle, n))
+  if not ok then
+    self.done = true
+    error(result, 2)
+  end
+  return result
+end
+
+function Search:cancel()
+  C.rsr_find_path_cancel(self.handle)
+  self.done = true
+end
+
 -- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per
 -- core). Returns one result per query: {cost = c}, or {error = e} with e an
 -- error object like those raised (status, name, message).

@@ -479,6 +479,82 @@ static int m_find_path_smoothed(lua_State *L) {
     return 1;
 }
 
+/* ---- librsr 0.2: time-sliced queries ---- */
+
+#define SEARCH_META "rsr.Search"
+
+/* A search userdata: its own rsr_path; its user value keeps the map alive. */
+typedef struct lsearch {
+    rsr_path *path;
+    int done;
+} lsearch;
+
+/* Pushes nothing and returns 0 while in progress; else pushes the path
+ * (or raises) and marks the search done. */
+static int search_result(lua_State *L, lsearch *s, rsr_status st) {
+    if (st == RSR_IN_PROGRESS) return 0;
+    s->done = 1;
+    check(L, st);
+    push_path(L, s->path);
+    return 1;
+}
+
+static int m_begin_search(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
+    const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
+    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    lsearch *s = lua_newuserdatauv(L, sizeof *s, 1);
+    s->path = NULL;
+    s->done = 0;
+    luaL_setmetatable(L, SEARCH_META);
+    lua_pushvalue(L, 1);
+    lua_setiuservalue(L, -2, 1);
+    check(L, rsr_path_create(&s->path));
+    const int top = lua_gettop(L);
+    if (search_result(L, s, rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)))
+        lua_pop(L, 1); /* answered at once: step() will return it */
+    lua_settop(L, top);
+    return 1;
+}
+
+static int s_step(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    const int32_t n = lua_isnoneornil(L, 2) ? 100 : size_arg(L, 2, "max_expansions");
+    if (n <= 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be positive");
+    if (s->done) {
+        push_path(L, s->path);
+        return 1;
+    }
+    lua_getiuservalue(L, 1, 1);
+    lmap *m = check_map(L, -1);
+    rsr_status st = rsr_find_path_step(m->map, s->path, (uint64_t)n);
+    if (st != RSR_IN_PROGRESS && st != RSR_OK) s->done = 1;
+    if (search_result(L, s, st)) return 1;
+    lua_pushnil(L);
+    return 1;
+}
+
+static int s_cancel(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    rsr_find_path_cancel(s->path);
+    s->done = 1;
+    return 0;
+}
+
+static int s_gc(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    rsr_path_destroy(s->path);
+    s->path = NULL;
+    return 0;
+}
+
+static const luaL_Reg search_methods[] = {
+    {"step", s_step},
+    {"cancel", s_cancel},
+    {NULL, NULL},
+};
+
 /* Reads query @i (1-based) of the table at stack index 2 into *q. */
 static void query_arg(lua_State *L, lua_Integer i, rsr_query *q) {
     if (lua_rawgeti(L, 2, i) != LUA_TTABLE || lua_rawlen(L, -1) != 4)
@@ -548,6 +624,7 @@ static const luaL_Reg map_methods[] = {
     {"component", m_component},
     {"connected", m_connected},
     {"find_path_smoothed", m_find_path_smoothed},
+    {"begin_search", m_begin_search},
     {NULL, NULL},
 };
 
@@ -565,6 +642,13 @@ int luaopen_rsr(lua_State *L) {
     luaL_newmetatable(L, ERROR_META);
     lua_pushcfunction(L, error_tostring);
     lua_setfield(L, -2, "__tostring");
+    lua_pop(L, 1);
+
+    luaL_newmetatable(L, SEARCH_META);
+    luaL_newlib(L, search_methods);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, s_gc);
+    lua_setfield(L, -2, "__gc");
     lua_pop(L, 1);
 
     luaL_newmetatable(L, MAP_META);

@@ -442,6 +442,39 @@ test("waypoints and smoothed paths (0.2)", function()
   end
 end)
 
+test("time-sliced queries equal one-shot ones (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    local rows = random_rows(30, 20, 25)
+    local m = rsr.new(30, 20, rows, nb)
+    for pre = 0, 1 do
+      if pre == 1 then m:preprocess() end
+      for _ = 1, 20 do
+        local sx, sy, gx, gy = random(30), random(20), random(30), random(20)
+        if free(rows, sx, sy) and free(rows, gx, gy) and m:connected(sx, sy, gx, gy) then
+          local one = m:find_path(sx, sy, gx, gy)
+          for _, n in ipairs({1, 7, 100}) do
+            local s = m:begin_search(sx, sy, gx, gy)
+            local p = s:step(n)
+            while p == nil do p = s:step(n) end
+            check(p.cost == one.cost and #p == #one, "sliced differs from one-shot")
+            for i = 1, #p do check(p[i].x == one[i].x and p[i].y == one[i].y) end
+          end
+        end
+      end
+    end
+  end
+  local m = rsr.new(40, 1)
+  local s = m:begin_search(0, 0, 39, 0, "astar")
+  check(s:step(1) == nil)
+  m:set(20, 0, false) -- a no-op: not a change
+  check(s:step(1) == nil)
+  m:set(20, 0, true)
+  raises("MAP_CHANGED", s.step, s, 1)
+  s = m:begin_search(0, 0, 5, 0, "astar")
+  s:cancel()
+  raises("NO_PATH", m.begin_search, m, 0, 0, 39, 0)
+end)
+
 test("every enum value of rsr.h reaches the binding by name", function()
   local _, enums = read_header()
   if not enums then return print("  (rsr.h not found: set RSR_HEADER)") end

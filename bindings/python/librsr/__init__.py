@@ -13,17 +13,17 @@ loaded on first use, so importing this package never fails for lack of it.
 """
 from ._errors import (
     BlockedError, ClosedError, InternalError, InvalidArgumentError, LibraryNotFoundError,
-    NoPathError, NotPreprocessedError, OutOfBoundsError, OutOfMemoryError, ParseError,
+    MapChangedError, NoPathError, NotPreprocessedError, OutOfBoundsError, OutOfMemoryError, ParseError,
     RsrError, RsrIOError,
 )
 from ._lib import load_library
-from ._map import Algorithm, Map, Option, Path, Stat
+from ._map import Algorithm, Map, Option, Path, Search, Stat
 
 __all__ = [
     "Algorithm", "BlockedError", "ClosedError", "InternalError", "InvalidArgumentError",
-    "LibraryNotFoundError", "Map", "NoPathError", "NotPreprocessedError", "Option",
+    "LibraryNotFoundError", "Map", "MapChangedError", "NoPathError", "NotPreprocessedError", "Option",
     "OutOfBoundsError", "OutOfMemoryError", "ParseError", "Path", "RsrError", "RsrIOError",
-    "Stat", "load_library", "status_string", "version", "version_number",
+    "Search", "Stat", "load_library", "status_string", "version", "version_number",
 ]
 
 

@@ -16,6 +16,8 @@ ERR_PARSE = -6
 ERR_IO = -7
 ERR_NOT_PREPROCESSED = -8
 ERR_INTERNAL = -9
+IN_PROGRESS = 1  # not an error: a time-sliced search needs more steps
+ERR_MAP_CHANGED = -10
 
 
 class RsrError(Exception):
@@ -76,9 +78,14 @@ class InternalError(RsrError):
     status = ERR_INTERNAL
 
 
+class MapChangedError(RsrError):
+    """The map changed between the steps of a time-sliced search (it is cancelled)."""
+    status = ERR_MAP_CHANGED
+
+
 _BY_STATUS = {cls.status: cls for cls in (
     InvalidArgumentError, OutOfMemoryError, OutOfBoundsError, BlockedError, NoPathError,
-    ParseError, RsrIOError, NotPreprocessedError, InternalError)}
+    ParseError, RsrIOError, NotPreprocessedError, InternalError, MapChangedError)}
 
 
 def error_for(status, message):

@@ -73,6 +73,9 @@ SIGNATURES = {
     # librsr 0.2
     "rsr_map_component": (ctypes.c_uint32, [_p, _i32, _i32]),
     "rsr_map_connected": (ctypes.c_int, [_p, _i32, _i32, _i32, _i32]),
+    "rsr_find_path_begin": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p]),
+    "rsr_find_path_step": (_status, [_p, _p, ctypes.c_uint64]),
+    "rsr_find_path_cancel": (None, [_p]),
     "rsr_path_waypoints": (ctypes.c_size_t, [_p, ctypes.POINTER(Point), ctypes.c_size_t]),
     "rsr_path_smoothed": (ctypes.c_size_t, [_p, _p, ctypes.POINTER(Point), ctypes.c_size_t,
                                             ctypes.POINTER(ctypes.c_double)]),

@@ -9,7 +9,7 @@ import threading
 
 from . import _errors
 from . import _lib
-from ._errors import ClosedError, InvalidArgumentError, OutOfBoundsError, error_for
+from ._errors import ClosedError, InvalidArgumentError, OutOfBoundsError, RsrError, error_for
 
 try:  # NumPy is optional: arrays are accepted when it is there.
     import numpy as _np
@@ -602,6 +602,17 @@ class Map:
             finally:
                 self._scratch.append(scratch)
 
+    def begin_search(self, start, goal, algorithm=Algorithm.AUTO):
+        """A time-sliced query (librsr 0.2): a Search to advance with step(n).
+
+        Its answer is find_path's. The map may change between steps; the
+        next step then raises MapChangedError.
+        """
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        alg = _algorithm(algorithm)
+        return Search(self, (sx, sy, gx, gy, alg))
+
     def find_paths(self, queries, threads=0, points=False):
         """Answers many queries at once over @threads C threads (0: one per core).
 
@@ -661,3 +672,66 @@ class Map:
         if paths is not None:
             return _read_path(self._lib, paths[i])
         return Path(cost=costs[i])
+
+
+class Search:
+    """A time-sliced query on a Map (Map.begin_search); owns its own rsr_path.
+
+    step(max_expansions) returns None while the search needs more steps and
+    the Path when it is done; it raises NoPathError, MapChangedError (the map
+    changed since the search began) and the errors of find_path. cancel()
+    drops it; `done` says whether it ended; `nodes_expanded` counts so far.
+    """
+
+    def __init__(self, map_, query):
+        self._map = map_
+        self._lib = map_._lib
+        out = ctypes.c_void_p()
+        _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
+        self._handle = out.value
+        self.done = False
+        self.path = None
+        with map_._reading() as h:
+            st = self._lib.rsr_find_path_begin(h, *query, self._handle)
+            self._finish(h, st)
+
+    def _finish(self, h, st):
+        if st == _errors.IN_PROGRESS:
+            return None
+        self.done = True
+        _check(self._lib, st)
+        self.path = _read_path(self._lib, self._handle)
+        return self.path
+
+    def step(self, max_expansions=100):
+        if self.done:
+            return self.path
+        n = _integer(max_expansions, "max_expansions")
+        if not 0 < n < (1 << 64):
+            raise InvalidArgumentError("max_expansions must be positive")
+        with self._map._reading() as h:
+            try:
+                return self._finish(h, self._lib.rsr_find_path_step(h, self._handle, n))
+            except RsrError:
+                self.done = True
+                raise
+
+    def run(self, max_expansions=100):
+        """Steps until done; returns the Path."""
+        while True:
+            p = self.step(max_expansions)
+            if p is not None:
+                return p
+
+    @property
+    def nodes_expanded(self):
+        return self._lib.rsr_path_nodes_expanded(self._handle)
+
+    def cancel(self):
+        self._lib.rsr_find_path_cancel(self._handle)
+        self.done = True
+
+    def __del__(self):
+        handle, self._handle = getattr(self, "_handle", None), None
+        if handle:
+            self._lib.rsr_path_destroy(handle)

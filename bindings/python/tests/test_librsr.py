@@ -627,3 +627,35 @@ def test_waypoints_and_smoothed_paths(eight, pre):
             assert p.smoothed_length <= p.cost + 1e-9
             assert m.find_path(a, b).smoothed is None
         assert checked > 10
+
+
+@pytest.mark.parametrize("eight", [False, True])
+@pytest.mark.parametrize("pre", [False, True])
+def test_time_sliced_equals_one_shot(eight, pre):
+    rng = random.Random(70 + eight + 2 * pre)
+    rows = random_rows(rng, 30, 20, 0.25)
+    with librsr.Map(30, 20, rows, neighborhood=8 if eight else 4) as m:
+        if pre:
+            m.preprocess()
+        cells = free_cells(rows)
+        for _ in range(30):
+            a, b = rng.sample(cells, 2)
+            dist = dijkstra(rows, a, eight)
+            for n in (1, 7, 100):
+                if b not in dist:  # answered at once, by the components
+                    with pytest.raises(librsr.NoPathError):
+                        m.begin_search(a, b).run(n)
+                    continue
+                p = m.begin_search(a, b).run(n)
+                one = m.find_path(a, b)
+                assert list(p) == list(one) and p.cost == one.cost
+                assert p.cost == pytest.approx(dist[b], abs=1e-6)
+        # A change between steps is reported.
+        a, b = max(((a, b) for a in cells[:3] for b in cells[-3:]),
+                   key=lambda q: dijkstra(rows, q[0], eight).get(q[1], -1))
+        s = m.begin_search(a, b, algorithm="astar") if m.connected(a, b) else None
+        if s is not None and s.step(1) is None:
+            x, y = next(c for c in cells if c not in (a, b))
+            m[x, y] = True
+            with pytest.raises(librsr.MapChangedError):
+                s.step(1)

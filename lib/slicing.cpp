@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#include "slicing.hpp"
+
+#include "astar.hpp"
+#include "error.hpp"
+#include "find_path.hpp"
+#include "rsr_search.hpp"
+
+namespace rsr {
+
+namespace {
+
+// A finished search (any status but RSR_IN_PROGRESS) leaves the path as a
+// one-shot query would: the answer on success, empty with its counters on
+// RSR_ERR_NO_PATH, cleared on anything else.
+rsr_status finish(rsr_path &path, rsr_status st) {
+    if (st == RSR_IN_PROGRESS) return st;
+    path.slice.active = false;
+    if (st == RSR_ERR_NO_PATH) {
+        path.result.points.clear();
+        path.result.cost = 0.0;
+    } else if (st != RSR_OK) {
+        path.result.clear();
+    }
+    return st;
+}
+
+} // namespace
+
+rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noexcept {
+    path.slice.active = false;
+    path.result.clear();
+    const rsr_status st = guarded([&] {
+        int algorithm;
+        if (rsr_status bad = check_query(map, q, algorithm)) return bad;
+        const Grid &g = map.grid;
+        const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
+        if (start == goal) {
+            path.result.points.push_back({q.sx, q.sy});
+            return RSR_OK;
+        }
+        rsr_status begun = RSR_IN_PROGRESS;
+        if (algorithm == RSR_ALGORITHM_RSR)
+            begun = rsr_search_begin(g, *map.dec, start, goal, path.scratch, path.result);
+        else
+            astar_begin(g, start, goal, path.scratch);
+        // Hook for further searches (JPS): until one has a begin/resume
+        // pair, it cannot be sliced; AUTO never resolves to it here.
+        if (begun == RSR_IN_PROGRESS) path.slice = Slice{true, algorithm, map.version};
+        return begun;
+    });
+    return finish(path, st);
+}
+
+rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget) noexcept {
+    if (!path.slice.active)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: no search under way on this path");
+    if (map.version != path.slice.version) {
+        finish(path, RSR_ERR_MAP_CHANGED);
+        return fail(RSR_ERR_MAP_CHANGED,
+                    "rsr_find_path_step: the map changed since the search began; begin again");
+    }
+    const rsr_status st = guarded([&] {
+        const Grid &g = map.grid;
+        rsr_status got =
+            path.slice.algorithm == RSR_ALGORITHM_RSR
+                ? rsr_search_resume(g, *map.dec, {map.options.online_pruning}, path.scratch,
+                                    path.result, budget)
+                : astar_resume(g, path.scratch, path.result, budget);
+        if (got == RSR_ERR_NO_PATH) got = fail(got, "rsr_find_path_step: no path");
+        return got;
+    });
+    return finish(path, st);
+}
+
+void cancel_search(rsr_path &path) noexcept {
+    path.slice.active = false;
+    path.result.clear();
+}
+
+} // namespace rsr
