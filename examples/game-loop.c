@@ -9,7 +9,12 @@
  * The door is found on the map itself: a row or column of exactly three
  * free cells between two blocked ones, with free cells on both sides, that
  * the agents' first paths go through; on a map without such a doorway it
- * stands across the first agent's way. SPDX-License-Identifier: MIT
+ * stands across the first agent's way.
+ *
+ * librsr 0.2 features on show: plans are time-sliced (a bounded number of
+ * expansions per frame), a goal cut off by the door is known unreachable
+ * at once from the connected components (no search), and each plan
+ * reports its waypoints. SPDX-License-Identifier: MIT
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,6 +38,7 @@ typedef struct agent {
     rsr_point at, goal;
     rsr_point *route; /* own copy of the plan: the rsr_path is reused by every agent */
     size_t len, next; /* route[next] is the cell of the next step */
+    size_t waypoints; /* turns of the plan, ends included: what a steering layer would follow */
     int waiting;      /* no way to the goal for now */
     int arrived;
     double walked;
@@ -71,12 +77,31 @@ static int in_door(const door *d, rsr_point p) {
     return p.x >= d->x && p.x < d->x + d->w && p.y >= d->y && p.y < d->y + d->h;
 }
 
-/* Plans from the agent's cell to its goal. RSR_ERR_NO_PATH makes it wait. */
+/* Expansions a plan may use per frame: a long search is spread over
+ * several frames (time slicing) instead of stalling one. */
+#define EXPANSIONS_PER_FRAME 200
+
+static long frames_planning; /* frames spent in sliced searches, for the summary */
+
+/* Plans from the agent's cell to its goal. RSR_ERR_NO_PATH makes it wait.
+ * A goal in another component (behind the closed door) is known at once,
+ * with no search; otherwise the search runs EXPANSIONS_PER_FRAME at a time.
+ * (Here the frames of one plan follow each other; a game would do its other
+ * work between the steps, with the map unchanged meanwhile, or get
+ * RSR_ERR_MAP_CHANGED and begin again.) */
 static rsr_status plan(const rsr_map *m, rsr_path *path, agent *a) {
-    rsr_status st = rsr_find_path(m, a->at.x, a->at.y, a->goal.x, a->goal.y, path);
-    a->waiting = st == RSR_ERR_NO_PATH;
     a->len = a->next = 0;
+    a->waiting = !rsr_map_connected(m, a->at.x, a->at.y, a->goal.x, a->goal.y);
+    if (a->waiting) return RSR_OK;
+    rsr_status st = rsr_find_path_begin(m, a->at.x, a->at.y, a->goal.x, a->goal.y,
+                                        RSR_ALGORITHM_AUTO, path);
+    while (st == RSR_IN_PROGRESS) {
+        st = rsr_find_path_step(m, path, EXPANSIONS_PER_FRAME);
+        ++frames_planning;
+    }
+    a->waiting = st == RSR_ERR_NO_PATH;
     if (st != RSR_OK) return a->waiting ? RSR_OK : st;
+    a->waypoints = rsr_path_waypoints(path, NULL, 0);
     const size_t n = rsr_path_size(path);
     rsr_point *copy = realloc(a->route, n * sizeof *copy);
     if (!copy) return RSR_ERR_OUT_OF_MEMORY;
@@ -191,7 +216,8 @@ static void print_plan(int tick, int i, const agent *a, const char *why) {
         printf("tick %4d: agent %d %s: no way to (%d, %d), waits\n", tick, i, why, (int)a->goal.x,
                (int)a->goal.y);
     else
-        printf("tick %4d: agent %d %s: %zu cells to go\n", tick, i, why, a->len - 1);
+        printf("tick %4d: agent %d %s: %zu cells to go, %zu waypoints\n", tick, i, why,
+               a->len - 1, a->waypoints);
 }
 
 /* Closes the door with one region update; re-plans the agents it cuts off. */
@@ -267,7 +293,8 @@ static int run(rsr_map *m, rsr_path *path, agent *agents, const door *d) {
         if (st != RSR_OK) return report("door", st);
         if (!walk(m, agents, tick, &arrived)) return 1;
     }
-    printf("%d of %d agents arrived in %d ticks, %d re-plans\n", arrived, AGENTS, tick - 1, replans);
+    printf("%d of %d agents arrived in %d ticks, %d re-plans, %ld planning frames of at most %d "
+           "expansions\n", arrived, AGENTS, tick - 1, replans, frames_planning, EXPANSIONS_PER_FRAME);
     return 0;
 }
 
