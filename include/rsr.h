@@ -166,8 +166,10 @@ typedef enum rsr_option {
 
 /**
  * Builds the RSR structures (decomposition into empty rectangles and
- * retained perimeter nodes). After it, rsr_find_path searches the reduced
- * graph. Idempotent: a second call on an unchanged map does nothing.
+ * retained perimeter nodes), then times RSR, jump point search and A* on
+ * a few probe queries to choose what rsr_find_path runs on this map
+ * (RSR_ALGORITHM_AUTO). Idempotent: a second call on an unchanged map does
+ * nothing.
  * Exclusive access. On failure the map stays as it was. @since 0.1
  */
 rsr_status rsr_preprocess(rsr_map *map);
@@ -199,8 +201,14 @@ typedef enum rsr_map_stat {
     RSR_MAP_STAT_PREPROCESS_NS = 5, /**< wall time of the last full rsr_preprocess, in ns */
     /** rectangle ids in use or free: every id is below this (0 if not preprocessed) */
     RSR_MAP_STAT_RECTANGLE_SLOTS = 6,
+    /**
+     * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
+     * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
+     * RSR and A* was fastest on probe queries timed there. @since 0.2
+     */
+    RSR_MAP_STAT_DEFAULT_ALGORITHM = 7,
     /** connected components of the free cells (see rsr_map_component) @since 0.2 */
-    RSR_MAP_STAT_COMPONENTS = 7
+    RSR_MAP_STAT_COMPONENTS = 8
 } rsr_map_stat;
 
 /**
@@ -272,9 +280,19 @@ typedef struct rsr_path rsr_path;
 
 /** Which search answers a query. @since 0.1 */
 typedef enum rsr_algorithm {
-    RSR_ALGORITHM_AUTO = 0,  /**< RSR on a preprocessed map, else A* */
+    /**
+     * The fastest search this library has for the map: jump point search on
+     * a map never preprocessed; on a preprocessed map, JPS, RSR or A*,
+     * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
+     * (RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
+     * either way; code that needs the same cells on every machine (lockstep
+     * games) names an algorithm with rsr_find_path_with instead.
+     */
+    RSR_ALGORITHM_AUTO = 0,
     RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
-    RSR_ALGORITHM_RSR = 2    /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
+    RSR_ALGORITHM_RSR = 2,   /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
+    /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
+    RSR_ALGORITHM_JPS = 3
 } rsr_algorithm;
 
 /**
@@ -289,7 +307,8 @@ void rsr_path_destroy(rsr_path *path);
 
 /**
  * Finds an optimal path from (sx, sy) to (gx, gy) into @p path (replacing
- * its previous result): RSR on a preprocessed map, A* otherwise. Errors:
+ * its previous result) with RSR_ALGORITHM_AUTO, the fastest search for the
+ * map. Errors:
  * RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_BLOCKED, RSR_ERR_NO_PATH; after any
  * failure the path is empty. Thread-safe on a shared map with one path per
  * thread. @since 0.1
@@ -350,7 +369,93 @@ rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n
                           rsr_path *const *paths, double *costs, rsr_status *statuses,
                           unsigned threads);
 
+/* ---- @since 0.2: search memory (issue 13) ---- */
+
+/**
+ * Bytes @p path holds: its result and the search records and open lists it
+ * keeps for reuse. They follow what its searches touched (RSR's nodes, the
+ * region A* expanded), not the map's size, and stay allocated for later
+ * queries until rsr_path_destroy. 0 for NULL. For the owning thread, like
+ * the other rsr_path_* accessors. @since 0.2
+ */
+size_t rsr_path_memory_bytes(const rsr_path *path);
+
+/* ---- end @since 0.2: search memory ---- */
+
 /** @} */
+
+/* ---- agents of several sizes (0.2) ---------------------------------- */
+
+/**
+ * @defgroup agents Agents of several sizes
+ *
+ * An agent of size k occupies a k x k square of cells. Everywhere in the
+ * API it is named by its anchor, the square's top-left cell: the agent at
+ * (x, y) covers columns x..x+k-1 and rows y..y+k-1, and paths list
+ * anchors. An anchor is usable by size k when its square lies inside the
+ * map and every cell of it is free. A size-k agent moves between usable
+ * anchors like a one-cell agent between free cells: the same moves and
+ * costs, and a diagonal needs both orthogonal anchors usable (no corner
+ * cutting), so that the (k+1) x (k+1) box it sweeps is free.
+ *
+ * One map serves every size it has enabled. Enabling size k builds that
+ * size's view (the inflated grid and, on a preprocessed map, its own
+ * decomposition) under exclusive access, so that queries, which take a
+ * const map and may run concurrently, never build anything. Afterwards
+ * rsr_preprocess, rsr_map_set_option, rsr_update_cell, rsr_update_region
+ * and rsr_map_copy carry every enabled size along: an update of one cell
+ * costs at most about k^2 times a one-cell update per enabled size, and
+ * RSR_MAP_STAT_MEMORY_BYTES counts the views. Size 1 is the map itself and
+ * is always enabled.
+ * @{
+ */
+
+/** Largest agent size. @since 0.2 */
+#define RSR_MAX_AGENT_SIZE 8
+
+/**
+ * Enables agents of size @p size (1..RSR_MAX_AGENT_SIZE) on @p map: builds
+ * their view now, preprocessed when the map is. Enabling a size already
+ * enabled, or size 1, does nothing. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
+ * map, size out of range), RSR_ERR_OUT_OF_MEMORY (the map is then as it
+ * was). Exclusive access. @since 0.2
+ */
+rsr_status rsr_map_enable_agent_size(rsr_map *map, int size);
+
+/**
+ * Frees the view of size @p size; a size not enabled is a no-op. Errors:
+ * RSR_ERR_INVALID_ARGUMENT (NULL map, size out of range, or 1, which is
+ * the map itself). Exclusive access. @since 0.2
+ */
+rsr_status rsr_map_disable_agent_size(rsr_map *map, int size);
+
+/** 1 when @p size is enabled on @p map (always for 1), else 0 (also for NULL). @since 0.2 */
+int rsr_map_agent_size_enabled(const rsr_map *map, int size);
+
+/**
+ * 1 when an agent of size @p size fits at anchor (x, y): its square lies
+ * inside the map and is free; 0 otherwise (also for NULL or a size out of
+ * range). Needs no enabled size. Shared access. @since 0.2
+ */
+int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size);
+
+/**
+ * As rsr_find_path for an agent of size @p agent_size, from anchor
+ * (sx, sy) to anchor (gx, gy): an optimal path over the anchors usable by
+ * that size (RSR on a preprocessed map, A* otherwise); its points are
+ * anchors. Size 1 is rsr_find_path. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
+ * map or path, size out of range, or a size above 1 not enabled with
+ * rsr_map_enable_agent_size), RSR_ERR_OUT_OF_BOUNDS (an anchor outside the
+ * map), RSR_ERR_BLOCKED (an anchor whose square leaves the map or covers a
+ * blocked cell; rsr_last_error() says which), RSR_ERR_NO_PATH. Thread-safe
+ * on a shared map with one path per thread. @since 0.2
+ */
+rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                               int32_t gy, int agent_size, rsr_path *path);
+
+/** @} */
+
+/* ---- end agents of several sizes ------------------------------------ */
 
 /* ---- librsr 0.2: connected components (issue 14, item 1) ---- */
 
@@ -453,8 +558,12 @@ size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *ou
  * RSR_ERR_MAP_CHANGED (the search is then cancelled; begin again) instead
  * of a wrong path. The search state lives in the path: a path runs one
  * search at a time, and any other query on it cancels the one under way.
- * A* and RSR can be sliced. Each step is a query for the threads rules:
- * shared access to the map, the path owned by the calling thread.
+ * Every algorithm can be sliced (A*, RSR, JPS); RSR_ALGORITHM_AUTO slices
+ * the search rsr_find_path would run (RSR_MAP_STAT_DEFAULT_ALGORITHM).
+ * Sliced queries are for one-cell agents only: there is no sized variant
+ * (use rsr_find_path_sized one-shot for larger agents). Each step is a
+ * query for the threads rules: shared access to the map, the path owned
+ * by the calling thread.
  */
 
 /**

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "agents.hpp"
 #include "error.hpp"
 #include "export.h"
 #include "find_path.hpp"
@@ -219,6 +220,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
         return RSR_OK;
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLE_SLOTS: *value = dec ? dec->rects.size() : 0; return RSR_OK;
+    case RSR_MAP_STAT_DEFAULT_ALGORITHM: *value = uint64_t(map->default_algorithm); return RSR_OK;
     case RSR_MAP_STAT_COMPONENTS:
         return guarded([&] {
             *value = map->components.count(map->grid);
@@ -329,6 +331,12 @@ RSR_EXPORT uint64_t rsr_path_nodes_generated(const rsr_path *path) {
     return path ? path->result.generated : 0;
 }
 
+RSR_EXPORT size_t rsr_path_memory_bytes(const rsr_path *path) {
+    if (!path) return 0;
+    return sizeof(*path) + path->scratch.memory_bytes() +
+           path->result.points.capacity() * sizeof(rsr_point);
+}
+
 // ---- librsr 0.2: connected components (lib/components.hpp) ----
 
 RSR_EXPORT uint32_t rsr_map_component(const rsr_map *map, int32_t x, int32_t y) {
@@ -399,3 +407,64 @@ RSR_EXPORT void rsr_find_path_cancel(rsr_path *path) {
 }
 
 } // extern "C"
+
+// ---- agents of several sizes (0.2) -------------------------------------
+
+namespace {
+
+rsr_status check_agent_size(int size, const char *fn) {
+    if (size >= 1 && size <= RSR_MAX_AGENT_SIZE) return RSR_OK;
+    return fail(RSR_ERR_INVALID_ARGUMENT, "%s: agent size %d is not in 1..%d", fn, size,
+                RSR_MAX_AGENT_SIZE);
+}
+
+} // namespace
+
+extern "C" {
+
+RSR_EXPORT rsr_status rsr_map_enable_agent_size(rsr_map *map, int size) {
+    return guarded([&] {
+        if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_enable_agent_size: map is NULL");
+        if (rsr_status st = check_agent_size(size, "rsr_map_enable_agent_size")) return st;
+        map->enable_agent_size(size);
+        return RSR_OK;
+    });
+}
+
+RSR_EXPORT rsr_status rsr_map_disable_agent_size(rsr_map *map, int size) {
+    return guarded([&] {
+        if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_disable_agent_size: map is NULL");
+        if (rsr_status st = check_agent_size(size, "rsr_map_disable_agent_size")) return st;
+        if (size == 1)
+            return fail(RSR_ERR_INVALID_ARGUMENT,
+                        "rsr_map_disable_agent_size: size 1 is the map itself");
+        map->disable_agent_size(size);
+        return RSR_OK;
+    });
+}
+
+RSR_EXPORT int rsr_map_agent_size_enabled(const rsr_map *map, int size) {
+    return map && size >= 1 && size <= RSR_MAX_AGENT_SIZE && map->agent_view(size) ? 1 : 0;
+}
+
+RSR_EXPORT int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size) {
+    if (!map || size < 1 || size > RSR_MAX_AGENT_SIZE) return 0;
+    return rsr::agent_fits(*map, x, y, size) ? 1 : 0;
+}
+
+RSR_EXPORT rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                          int32_t gy, int agent_size, rsr_path *path) {
+    if (!map || !path) {
+        if (path) path->result.clear();
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_sized: %s is NULL",
+                    map ? "path" : "map");
+    }
+    path->slice.active = false; // a one-shot query ends any sliced one
+    rsr::Query q{sx, sy, gx, gy, RSR_ALGORITHM_AUTO};
+    q.agent_size = agent_size;
+    return rsr::find_path(*map, q, path->scratch, path->result);
+}
+
+} // extern "C"
+
+// ---- end agents of several sizes ---------------------------------------

@@ -26,6 +26,27 @@ Components &Components::operator=(const Components &other) {
     return *this;
 }
 
+Components::Components(Components &&other) noexcept
+    : labels_(std::move(other.labels_)), sizes_(std::move(other.sizes_)),
+      unused_(std::move(other.unused_)), live_(other.live_) {
+    stale_.store(other.stale_.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    // What is left behind must recompute before use, like a new map's.
+    other.live_ = 0;
+    other.stale_.store(true, std::memory_order_relaxed);
+}
+
+Components &Components::operator=(Components &&other) noexcept {
+    if (this == &other) return *this;
+    labels_ = std::move(other.labels_);
+    sizes_ = std::move(other.sizes_);
+    unused_ = std::move(other.unused_);
+    live_ = other.live_;
+    stale_.store(other.stale_.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    other.live_ = 0;
+    other.stale_.store(true, std::memory_order_relaxed);
+    return *this;
+}
+
 void Components::refresh(const Grid &grid) const {
     std::lock_guard<std::mutex> lock(mutex_);
     // Another reader may have recomputed while this one waited.

@@ -36,6 +36,10 @@ public:
     // queries recompute them); the copy gets its own mutex.
     Components(const Components &other);
     Components &operator=(const Components &other);
+    // Moves never allocate (a map moved into its agent views after room was
+    // reserved must not fail); they need exclusive access to both.
+    Components(Components &&other) noexcept;
+    Components &operator=(Components &&other) noexcept;
 
     // The component id of cell c (padded index), 0 for a blocked cell.
     // Brings the labels up to date first; may throw std::bad_alloc then.

@@ -5,8 +5,36 @@
 #include "decomposition.hpp"
 
 #include <algorithm>
+#include <new>
+
+#include <sys/mman.h>
 
 namespace rsr {
+
+namespace {
+constexpr size_t kHugePage = size_t(2) << 20;
+// A build covers bands of at least this many rows, or cells.
+constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
+} // namespace
+
+void *allocate_scratch(size_t bytes) {
+    if (bytes < 2 * kHugePage) return ::operator new(bytes);
+    bytes = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void *p = ::operator new(bytes, std::align_val_t(kHugePage));
+#ifdef MADV_HUGEPAGE
+    madvise(p, bytes, MADV_HUGEPAGE); // advice only: no huge pages is fine
+#endif
+    return p;
+}
+
+// The same size test as allocate_scratch picks the matching delete.
+void release_scratch(void *p, size_t bytes) noexcept {
+    if (!p) return;
+    if (bytes < 2 * kHugePage)
+        ::operator delete(p);
+    else
+        ::operator delete(p, std::align_val_t(kHugePage));
+}
 
 // Callers reserve rects beforehand (prepare_repair), so push_back here
 // never reallocates.
@@ -41,10 +69,9 @@ void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
 
 void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
     const size_t n = box.cells();
-    for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids})
-        if (v->size() < n) v->resize(n);
-    if (scratch.next.size() < n) scratch.next.resize(n);
-    if (scratch.bucket.size() < n + 1) scratch.bucket.resize(n + 1);
+    for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids}) v->ensure(n);
+    scratch.next.ensure(n);
+    scratch.bucket.ensure(n + 1);
     // At most one new rectangle per cell; every id is live or free. Grown
     // geometrically, so a stream of small updates does not copy the table
     // each time.
@@ -55,7 +82,7 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
     cover(grid, box, scratch);
-    if (options.merge) box = merge(grid, box, scratch.ids);
+    if (options.merge) box = merge(grid, box, scratch.ids.data());
     refresh_retained(grid, box.grown(1));
 }
 
@@ -108,26 +135,49 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
     // scanned from the largest down. Areas only shrink as cells are taken,
     // so a popped seed is re-grown: accepted if its area still fills its
     // bucket (no other seed can beat it), else moved to the smaller bucket.
-    const uint32_t nil = UINT32_MAX;
+    // Only corners are seeds: cells whose left or upper neighbour is not to
+    // be covered. A seed inside a free region is re-grown over and over as
+    // the rectangles around it are taken, at a cost of its square's side
+    // each time, which made the cover grow with the size of the regions and
+    // not only with their number; the rectangles a corner yields are as
+    // good in practice (counts within 1% on the benchmark sets). Taking a
+    // rectangle makes corners of the cells just right of it and below it.
+    const uint32_t nil = UINT32_MAX, idle = UINT32_MAX - 1;
     uint32_t *next = scratch.next.data(), *bucket = scratch.bucket.data();
     std::fill(bucket, bucket + n + 1, nil);
+    std::fill(next, next + n, idle);
+    // Keys are cheap upper bounds (square side times the longer run; bound
+    // is not kept current, but only shrinks): most seeds are covered before
+    // they are popped, and the rest are re-grown exactly then.
     auto push = [&](uint64_t a, size_t i) {
         next[i] = bucket[a];
         bucket[a] = uint32_t(i);
     };
-    // Initial keys are cheap upper bounds (square side times the longer
-    // run): most seeds are covered before they are popped, and the rest are
-    // re-grown exactly then.
-    for (size_t i = n; i-- > 0;)
-        if (right[i] > 0) push(uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i])), i);
+    // The bucket being scanned. A corner made by a taken rectangle is
+    // pushed at most there: its bound can exceed it (an interior cell was
+    // never a seed, so nothing compared it with this level), and a bucket
+    // above the scan is never scanned again, which left its cells
+    // uncovered. Popped here, it is re-grown and, if smaller, moved down.
+    uint64_t level = n;
+    auto offer = [&](size_t i) {
+        if (right[i] > 0 && next[i] == idle)
+            push(std::min(level, uint64_t(bound[i]) * uint64_t(std::max(right[i], down[i]))), i);
+    };
+    // Pushed from the bottom-right, so that equal keys pop top-left first.
+    for (int32_t y = bh - 1; y >= 0; --y)
+        for (int32_t x = bw - 1; x >= 0; --x) {
+            const size_t i = size_t(y) * size_t(bw) + size_t(x);
+            if (x == 0 || y == 0 || right[i - 1] == 0 || right[i - size_t(bw)] == 0) offer(i);
+        }
 
-    for (uint64_t level = n; level > 0;) {
+    while (level > 0) {
         const uint32_t i = bucket[level];
         if (i == nil) {
             --level;
             continue;
         }
         bucket[level] = next[i];
+        next[i] = idle;
         if (right[i] == 0) continue;
         const Rect r = grow(i);
         const uint64_t a = r.area();
@@ -137,23 +187,37 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
         }
         new_rect(grid, Rect{b.x0 + r.x0, b.y0 + r.y0, b.x0 + r.x1, b.y0 + r.y1});
         // Take its cells, and shorten the runs that reached into it.
+        // Row by row: zeroing down column by column missed the cache on
+        // every cell and was most of a large build.
         for (int32_t y = r.y0; y <= r.y1; ++y) {
             int32_t *row = &right[size_t(y) * size_t(bw)];
             std::fill(row + r.x0, row + r.x1 + 1, 0);
             for (int32_t x = r.x0 - 1; x >= 0 && row[x] > 0; --x) row[x] = r.x0 - x;
+            int32_t *drow = &down[size_t(y) * size_t(bw)];
+            std::fill(drow + r.x0, drow + r.x1 + 1, 0);
         }
-        for (int32_t x = r.x0; x <= r.x1; ++x) {
-            for (int32_t y = r.y0; y <= r.y1; ++y) down[size_t(y) * size_t(bw) + size_t(x)] = 0;
-            for (int32_t y = r.y0 - 1; y >= 0 && down[size_t(y) * size_t(bw) + size_t(x)] > 0; --y)
-                down[size_t(y) * size_t(bw) + size_t(x)] = r.y0 - y;
+        for (int32_t y = r.y0 - 1; y >= 0; --y) {
+            int32_t *drow = &down[size_t(y) * size_t(bw)];
+            bool any = false;
+            // Only the runs that reached the rectangle's top row.
+            for (int32_t x = r.x0; x <= r.x1; ++x)
+                if (drow[x] > r.y0 - y) {
+                    drow[x] = r.y0 - y;
+                    any = true;
+                }
+            if (!any) break;
         }
+        if (r.x1 + 1 < bw)
+            for (int32_t y = r.y0; y <= r.y1; ++y) offer(size_t(y) * size_t(bw) + size_t(r.x1 + 1));
+        if (r.y1 + 1 < bh)
+            for (int32_t x = r.x0; x <= r.x1; ++x) offer(size_t(r.y1 + 1) * size_t(bw) + size_t(x));
     }
 }
 
 // Merges rectangles that share a whole side, starting from those that
 // intersect the box; returns the box grown over every merged rectangle.
 // ids holds at least box.cells() entries (one per rectangle it can meet).
-Rect Decomposition::merge(const Grid &grid, Rect box, std::vector<int32_t> &ids) noexcept {
+Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)
@@ -203,24 +267,126 @@ Rect Decomposition::merge(const Grid &grid, Rect box, std::vector<int32_t> &ids)
     return box;
 }
 
+void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
+    for (int32_t y = r.y0; y <= r.y1; ++y) {
+        int32_t *row = &rect_of[grid.index(0, y)];
+        std::fill(row + r.x0, row + r.x1 + 1, id);
+    }
+}
+
+// The cells on r's boundary and those just outside it: the only ones whose
+// retained flag can change when r is joined to or cut from a neighbour
+// (inside, interior cells stay interior).
+void Decomposition::refresh_ring(const Grid &grid, Rect r) noexcept {
+    refresh_retained(grid, Rect{r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y0});
+    refresh_retained(grid, Rect{r.x0 - 1, r.y1, r.x1 + 1, r.y1 + 1});
+    refresh_retained(grid, Rect{r.x0 - 1, r.y0 - 1, r.x0, r.y1 + 1});
+    refresh_retained(grid, Rect{r.x1, r.y0 - 1, r.x1 + 1, r.y1 + 1});
+}
+
+void Decomposition::prepare_cell() {
+    // Up to three new ids for a split, one for a freed cell; every id is
+    // live or free. Grown geometrically, as in prepare_repair.
+    if (rects.capacity() < rects.size() + 4)
+        rects.reserve(std::max(rects.size() + 4, 2 * rects.capacity()));
+    if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
+}
+
+void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
+    const uint32_t c = grid.index(x, y);
+    const int32_t id = rect_of[c];
+    const Rect cell{x, y, x, y};
+    if (id < 0) { // not covered (cannot happen on a built decomposition)
+        refresh_retained(grid, cell.grown(1));
+        return;
+    }
+    const Rect r = rects[size_t(id)];
+    // Full-width bands above and below with the row's two stubs, or
+    // full-height bands left and right with the column's two stubs.
+    const Rect rows[4] = {{r.x0, r.y0, r.x1, y - 1}, {r.x0, y + 1, r.x1, r.y1},
+                          {r.x0, y, x - 1, y}, {x + 1, y, r.x1, y}};
+    const Rect cols[4] = {{r.x0, r.y0, x - 1, r.y1}, {x + 1, r.y0, r.x1, r.y1},
+                          {x, r.y0, x, y - 1}, {x, y + 1, x, r.y1}};
+    // The largest piece keeps the id; the others are relabelled.
+    auto largest = [](const Rect *p) {
+        int best = 0;
+        for (int k = 1; k < 4; ++k)
+            if (p[k].cells() > p[best].cells()) best = k;
+        return best;
+    };
+    const int kr = largest(rows), kc = largest(cols);
+    const bool by_rows = rows[kr].cells() >= cols[kc].cells();
+    const Rect *piece = by_rows ? rows : cols;
+    const int keep = by_rows ? kr : kc;
+    if (!piece[keep].live()) {
+        remove_rect(grid, id); // r was the cell alone
+    } else {
+        rect_of[c] = -1;
+        rects[size_t(id)] = piece[keep];
+        for (int k = 0; k < 4; ++k)
+            if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
+    }
+    // The cut lines and their neighbours, which hold every cell around c.
+    refresh_retained(grid, by_rows ? Rect{r.x0 - 1, y - 1, r.x1 + 1, y + 1}
+                                   : Rect{x - 1, r.y0 - 1, x + 1, r.y1 + 1});
+}
+
+void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
+    const Rect cell{x, y, x, y};
+    int32_t id = new_rect(grid, cell);
+    // The moves around the cell changed, and its own rectangle is new.
+    refresh_retained(grid, cell.grown(1));
+    if (!options.merge) return;
+    auto at = [&](int32_t xx, int32_t yy) { return rect_of[grid.index(xx, yy)]; };
+    for (;;) {
+        const Rect r = rects[size_t(id)];
+        const int32_t cand[4] = {at(r.x0, r.y1 + 1), at(r.x0, r.y0 - 1), at(r.x1 + 1, r.y0),
+                                 at(r.x0 - 1, r.y0)};
+        int32_t other = -1;
+        for (int side = 0; side < 4 && other < 0; ++side) {
+            const int32_t o = cand[side];
+            if (o < 0 || o == id) continue;
+            const Rect &q = rects[size_t(o)];
+            if (side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1) : (q.y0 == r.y0 && q.y1 == r.y1))
+                other = o;
+        }
+        if (other < 0) return;
+        // Relabel the smaller of the two, so that a cell freed beside a
+        // large room costs the size of its own side of the seam.
+        int32_t big = id, small = other;
+        if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
+        const Rect s = rects[size_t(small)];
+        const Rect joined = hull(r, rects[size_t(other)]);
+        remove_rect(grid, small);
+        rects[size_t(big)] = joined;
+        relabel(grid, s, big);
+        refresh_ring(grid, s);
+        id = big;
+    }
+}
+
+// The legal moves from perimeter cell c of rectangle id into another
+// rectangle. Templated on the neighbourhood like the searches: this is the
+// inner loop of every refresh, so of a build and of an update.
+template <bool kEight>
 uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept {
     uint32_t moves = 0;
-    for (uint32_t m = grid.legal_moves(c); m != 0; m &= m - 1) {
-        const int bit = __builtin_ctz(m);
-        const int32_t other = rect_of[c + uint32_t(grid.offset(bit))];
-        if (other >= 0 && other != id) moves |= 1u << bit;
-    }
+    grid.for_each_legal_move<kEight>(c, [&](int m) {
+        const int32_t other = rect_of[c + uint32_t(grid.offset(m))];
+        if (other >= 0 && other != id) moves |= 1u << m;
+    });
     return uint8_t(moves);
 }
 
-void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
-    const Rect b = grid.clip(box);
-    for (int32_t y = b.y0; y <= b.y1; ++y)
+template <bool kEight>
+void Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
+    for (int32_t y = b.y0; y <= b.y1; ++y) {
+        const uint32_t row = grid.index(0, y);
         for (int32_t x = b.x0; x <= b.x1; ++x) {
-            const uint32_t c = grid.index(x, y);
+            const uint32_t c = row + uint32_t(x);
             const int32_t id = rect_of[c];
             const bool perimeter = id >= 0 && rects[size_t(id)].on_perimeter(x, y);
-            const uint8_t moves = perimeter ? crossings_of(grid, c, id) : 0;
+            const uint8_t moves = perimeter ? crossings_of<kEight>(grid, c, id) : 0;
             crossings[c] = moves;
             const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
             const bool was = is_retained(x, y);
@@ -228,6 +394,16 @@ void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
             retained_count += keep ? 1 : uint64_t(-1);
             set_retained(x, y, keep);
         }
+    }
+}
+
+void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
+    const Rect b = grid.clip(box);
+    if (!b.live()) return;
+    if (grid.eight)
+        refresh_box<true>(grid, b);
+    else
+        refresh_box<false>(grid, b);
 }
 
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
@@ -242,10 +418,25 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     live_rects = 0;
     retained_count = 0;
     const Rect all = grid.bounds();
+    // Covered in bands of whole rows, so that the cover's working memory
+    // (20 bytes a cell) is one band's, faulted in once and reused: zeroing
+    // fresh pages for the whole map was a third of a large build. A band is
+    // taller than any room of the benchmark maps at their scale, and merge
+    // rejoins a rectangle that a band edge cut (exactly when both halves
+    // have the same width, as they do in a rectangular room).
+    const int32_t band = int32_t(std::min<size_t>(
+        size_t(grid.height), std::max<size_t>(kBandRows, kBandCells / size_t(grid.width))));
     CoverScratch scratch;
-    prepare_repair(all, scratch);
-    repair(grid, all, scratch);
-    // The repair reserved a slot per cell; keep what the map really uses.
+    prepare_repair(Rect{0, 0, grid.width - 1, band - 1}, scratch);
+    if (rects.capacity() < all.cells()) rects.reserve(all.cells());
+    for (int32_t y0 = 0; y0 < grid.height; y0 += band)
+        cover(grid, Rect{0, y0, grid.width - 1, std::min(grid.height - 1, y0 + band - 1)}, scratch);
+    if (options.merge) {
+        std::vector<int32_t> ids(rects.size()); // each rectangle at most once
+        merge(grid, all, ids.data());
+    }
+    refresh_retained(grid, all);
+    // The cover reserved a slot per cell; keep what the map really uses.
     rects.shrink_to_fit();
     free_ids.shrink_to_fit();
 }

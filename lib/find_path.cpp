@@ -1,17 +1,29 @@
 // SPDX-License-Identifier: MIT
 #include "find_path.hpp"
 
+#include <algorithm>
+#include <ctime>
+
+#include "agents.hpp"
 #include "astar.hpp"
 #include "error.hpp"
+#include "jps.hpp"
 #include "rsr_search.hpp"
 
 namespace rsr {
 
-rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm) {
+rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&view,
+                       int &algorithm) {
     algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
-        algorithm != RSR_ALGORITHM_RSR)
+        algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
+    // A larger agent searches its size's view, an ordinary map.
+    view = &whole;
+    if (q.agent_size != 1)
+        if (rsr_status st = agent_view_for(whole, q.agent_size, q.sx, q.sy, q.gx, q.gy, &view))
+            return st;
+    const rsr_map &map = *view;
     const Grid &g = map.grid;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q.gx : q.sx, y = end ? q.gy : q.sy;
@@ -26,9 +38,11 @@ rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm) {
     if (algorithm == RSR_ALGORITHM_RSR && !map.dec)
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: RSR requested but the map is not preprocessed");
-    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.dec ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_ASTAR;
+    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     // Different components: no search can connect them (lib/components.hpp).
+    // A view's components are those of its own grid, the anchors usable by
+    // its agent size, kept by its own updates.
     if (!map.components.connected(g, start, goal))
         return fail(RSR_ERR_NO_PATH, "rsr_find_path: (%d, %d) and (%d, %d) are not connected",
                     int(q.sx), int(q.sy), int(q.gx), int(q.gy));
@@ -37,27 +51,112 @@ rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm) {
 
 namespace {
 
-rsr_status answer(const rsr_map &map, const Query &q, SearchScratch &scratch,
+rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
                   SearchResult &result) {
+    const rsr_map *view;
     int algorithm;
-    if (rsr_status st = check_query(map, q, algorithm)) return st;
+    if (rsr_status st = check_query(whole, q, view, algorithm)) return st;
+    const rsr_map &map = *view;
     const Grid &g = map.grid;
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     if (start == goal) {
         result.points.push_back({q.sx, q.sy});
         return RSR_OK;
     }
-    const rsr_status st =
-        algorithm == RSR_ALGORITHM_RSR
-            ? rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result)
-            : astar_search(g, start, goal, scratch, result);
+    rsr_status st;
+    switch (algorithm) {
+    case RSR_ALGORITHM_RSR:
+        st = rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result);
+        break;
+    case RSR_ALGORITHM_JPS: st = jps_search(g, map.bits, start, goal, scratch, result); break;
+    default: st = astar_search(g, start, goal, scratch, result); break;
+    }
     if (st != RSR_OK)
         return fail(st, "rsr_find_path: no path from (%d, %d) to (%d, %d)", int(q.sx), int(q.sy),
                     int(q.gx), int(q.gy));
     return RSR_OK;
 }
 
+// CPU time of the calling thread: what the probes compare (immune to the
+// thread being descheduled on a shared machine).
+uint64_t thread_ns() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return uint64_t(ts.tv_sec) * 1000000000u + uint64_t(ts.tv_nsec);
+}
+
+// Probe queries: pairs of free cells from a fixed generator, so a map gets
+// the same probes every time.
+constexpr int kProbes = 16;
+constexpr int kProbeRounds = 2;
+
 } // namespace
+
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
+    const Grid &g = map.grid;
+    uint32_t probe[kProbes][2];
+    int n = 0;
+    uint64_t state = 2011;
+    auto random_free = [&](uint32_t &cell) {
+        for (int tries = 0; tries < 64; ++tries) {
+            state = state * 6364136223846793005u + 1442695040888963407u;
+            const int32_t x = int32_t((state >> 33) % uint64_t(g.width));
+            const int32_t y = int32_t((state >> 11) % uint64_t(g.height));
+            if (g.free_at(x, y)) {
+                cell = g.index(x, y);
+                return true;
+            }
+        }
+        return false;
+    };
+    for (int i = 0; i < kProbes; ++i)
+        if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1]) ++n;
+    if (n == 0) return RSR_ALGORITHM_JPS;
+
+    // Candidates: JPS, RSR, and A* (which wins on some 4-connected maps,
+    // such as random ones, where jumps are short). A* is dropped as soon as
+    // its time so far exceeds twice the best candidate's: on large open
+    // maps it is far behind, and its probes would cost what the rest does.
+    enum { kJps, kRsr, kAstar, kCandidates };
+    SearchScratch scratch;
+    SearchResult result;
+    uint64_t best[kProbes][kCandidates];
+    for (int i = 0; i < n; ++i)
+        for (int c = 0; c < kCandidates; ++c) best[i][c] = UINT64_MAX;
+    uint64_t total[kCandidates] = {0, 0, 0};
+    bool astar_in = true;
+    for (int round = 0; round < kProbeRounds; ++round)
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < kCandidates; ++k) {
+                // Rotate which goes first, so none always runs on a cache
+                // another warmed.
+                const int c = (k + i + round) % kCandidates;
+                if (c == kAstar && !astar_in) continue;
+                const uint64_t t0 = thread_ns();
+                if (c == kRsr)
+                    rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1], scratch,
+                               result);
+                else if (c == kJps)
+                    jps_search(g, map.bits, probe[i][0], probe[i][1], scratch, result);
+                else
+                    astar_search(g, probe[i][0], probe[i][1], scratch, result);
+                const uint64_t t = thread_ns() - t0;
+                if (round == 0) total[c] += t;
+                if (t < best[i][c]) best[i][c] = t;
+                if (round == 0 && c == kAstar && total[kAstar] > 2 * std::min(total[kJps], total[kRsr]) &&
+                    total[kJps] > 0 && total[kRsr] > 0)
+                    astar_in = false;
+            }
+    int fastest = kJps;
+    uint64_t fastest_sum = UINT64_MAX;
+    for (int c = 0; c < kCandidates; ++c) {
+        if (c == kAstar && !astar_in) continue;
+        uint64_t sum = 0;
+        for (int i = 0; i < n; ++i) sum += best[i][c];
+        if (sum < fastest_sum) fastest_sum = sum, fastest = c;
+    }
+    return fastest == kRsr ? RSR_ALGORITHM_RSR : fastest == kAstar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_JPS;
+}
 
 rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept {

@@ -22,13 +22,16 @@ namespace rsr {
 struct Query {
     int32_t sx, sy, gx, gy;
     int algorithm; // an rsr_algorithm value, not yet checked
+    int agent_size = 1; // the agent's side in cells (lib/agents.hpp), not yet checked
 };
 
-// Checks q against map: the algorithm, both cells inside and free, RSR
-// only on a preprocessed map, both cells in one component. Sets
-// algorithm to the search that answers it (AUTO resolved). Returns RSR_OK
-// or the failure (message in rsr_last_error()). May throw bad_alloc.
-rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm);
+// Checks q against map: the algorithm, the agent size, both cells inside
+// and free, RSR only on a preprocessed map, both cells in one component.
+// Sets view to the map the search runs on (map itself, or the agent
+// size's view) and algorithm to the search that answers it (AUTO resolved
+// to the view's default_algorithm). Returns RSR_OK or the failure
+// (message in rsr_last_error()). May throw bad_alloc.
+rsr_status check_query(const rsr_map &map, const Query &q, const rsr_map *&view, int &algorithm);
 
 // Answers q on map into result, using scratch. On success result holds the
 // path; on RSR_ERR_NO_PATH it is empty but keeps the search's counters;
@@ -36,5 +39,12 @@ rsr_status check_query(const rsr_map &map, const Query &q, int &algorithm);
 // rsr_last_error(). Never throws.
 rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept;
+
+// The fastest of the searches RSR_ALGORITHM_AUTO may pick on map with the
+// decomposition dec (built for it, not yet installed): JPS, RSR or A*, by
+// the CPU time each takes on the same probe queries (deterministic pairs of
+// free cells), the lowest sum of per-query minimums over two rounds. May
+// throw (the probes' scratch); changes nothing.
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec);
 
 } // namespace rsr

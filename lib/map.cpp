@@ -2,6 +2,8 @@
 // What a map does: construction, preprocessing, options, updates.
 #include "map.hpp"
 
+#include "find_path.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -21,26 +23,38 @@ uint64_t next_version() {
 
 rsr_map::rsr_map(rsr::Grid g)
     : grid(std::move(g)), free_cells(grid.count_free()), version(next_version()) {
+    bits.build(grid);
     components.build(grid);
 }
 
-void rsr_map::rebuild(rsr::DecompositionOptions opts) {
+rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
-    Decomposition fresh;
-    fresh.build(grid, opts);
-    dec = std::move(fresh);
+    Fresh fresh;
+    fresh.dec.build(grid, opts);
+    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec);
+    fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::steady_clock::now() - t0)
+                            .count());
+    return fresh;
+}
+
+void rsr_map::install(Fresh &&fresh) noexcept {
+    dec = std::move(fresh.dec);
+    default_algorithm = fresh.algorithm;
     version = next_version();
     updates_since_build = 0;
-    preprocess_ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::steady_clock::now() - t0)
-                                 .count());
+    preprocess_ns = fresh.ns;
 }
 
 void rsr_map::preprocess() {
     // Updates keep the structures current; after any, a second call
-    // rebuilds from scratch to undo the drift of local repairs.
-    if (dec && updates_since_build == 0) return;
-    rebuild(decomposition_options());
+    // rebuilds from scratch to undo the drift of local repairs. Everything
+    // (the agent views too) is built aside before anything is installed.
+    std::optional<Fresh> mine;
+    if (needs_build()) mine = build_aside(decomposition_options());
+    std::vector<std::optional<Fresh>> views = build_agent_views(decomposition_options(), false);
+    if (mine) install(std::move(*mine));
+    install_agent_views(views);
 }
 
 bool *rsr_map::option(int key) {
@@ -59,63 +73,96 @@ void rsr_map::set_option(int key, bool value) {
         // The decomposition depends on this option.
         rsr::DecompositionOptions opts = decomposition_options();
         (key == RSR_OPTION_PERIMETER_REDUCTION ? opts.perimeter_reduction : opts.merge) = value;
-        rebuild(opts);
+        Fresh mine = build_aside(opts);
+        std::vector<std::optional<Fresh>> views = build_agent_views(opts, true);
+        install(std::move(mine));
+        install_agent_views(views);
     }
     *slot = value;
     version = next_version();
+    for (rsr_map &view : agents.views) *view.option(key) = value;
 }
 
 namespace {
 
-// Every rectangle within this many cells of a changed cell is rebuilt: the
+// For a block of cells (or one among small rectangles), every rectangle within this many cells of a
+// changed cell is rebuilt: the
 // margin lets the repair re-merge what a change split, which bounds the
 // drift from a fresh decomposition (doc/dynamic.md has the measurements).
 constexpr int32_t kRepairMargin = 4;
 
 } // namespace
 
-void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked) {
+bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
+                          const uint8_t *blocked, UpdatePlan &plan) {
     Decomposition *d = dec ? &*dec : nullptr;
-
-    // Plan: which cells change, which rectangles go, the box to cover.
-    std::vector<uint32_t> changed;
-    std::vector<int32_t> doomed;
+    // Which cells change.
+    std::vector<uint32_t> &changed = plan.changed;
     for (int32_t j = 0; j < height; ++j)
         for (int32_t i = 0; i < width; ++i) {
             const uint8_t want = blocked[size_t(j) * size_t(width) + size_t(i)] ? 1 : 0;
             const uint32_t c = grid.index(x + i, y + j);
-            if (grid.blocked[c] == want) continue;
-            changed.push_back(c);
-            if (!d) continue;
-            const Rect near = grid.clip(Rect{x + i, y + j, x + i, y + j}.grown(kRepairMargin));
-            for (int32_t yy = near.y0; yy <= near.y1; ++yy)
-                for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
-                    const int32_t id = d->rect_of[grid.index(xx, yy)];
-                    if (id >= 0) doomed.push_back(id);
-                }
+            if (grid.blocked[c] != want) changed.push_back(c);
         }
-    if (changed.empty()) return;
+    if (changed.empty()) return false;
+    if (!d) return true;
+    // Which rectangles a re-cover would remove, and the box it covers.
+    std::vector<int32_t> &doomed = plan.doomed;
+    for (uint32_t c : changed) {
+        const Rect near = grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
+                                        .grown(kRepairMargin));
+        for (int32_t yy = near.y0; yy <= near.y1; ++yy)
+            for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
+                const int32_t id = d->rect_of[grid.index(xx, yy)];
+                if (id >= 0) doomed.push_back(id);
+            }
+    }
     std::sort(doomed.begin(), doomed.end());
     doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
-    Rect box{x, y, x + width - 1, y + height - 1};
-    for (int32_t id : doomed) box = hull(box, d->rects[size_t(id)]);
-    rsr::CoverScratch scratch;
-    if (d) d->prepare_repair(box, scratch);
+    plan.box = Rect{x, y, x + width - 1, y + height - 1};
+    for (int32_t id : doomed) plan.box = hull(plan.box, d->rects[size_t(id)]);
+    // One cell among large rectangles: split or merge around it, at a cost
+    // that does not grow with the rectangles it touches. Otherwise (a block
+    // of cells, or small rectangles) re-cover the box.
+    plan.local = changed.size() == 1 && plan.box.cells() > recover_cells;
+    // Reserves room in the decomposition too: a capacity, not a change.
+    if (plan.local) d->prepare_cell();
+    else d->prepare_repair(plan.box, plan.scratch);
+    return true;
+}
 
-    // Apply: from here on nothing allocates or throws.
-    for (uint32_t c : changed) {
+void rsr_map::apply_update(UpdatePlan &plan) noexcept {
+    for (uint32_t c : plan.changed) {
         grid.blocked[c] ^= 1;
+        bits.set(grid, c, grid.blocked[c]);
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
     version = next_version();
-    components.after_update(grid, changed);
-    if (!d) return;
-    for (int32_t id : doomed) d->remove_rect(grid, id);
-    d->repair(grid, box, scratch);
+    components.after_update(grid, plan.changed);
+    if (!dec) return;
+    if (plan.local) {
+        const uint32_t c = plan.changed[0];
+        if (grid.blocked[c]) dec->block_cell(grid, grid.x_of(c), grid.y_of(c));
+        else dec->free_cell(grid, grid.x_of(c), grid.y_of(c));
+    } else {
+        for (int32_t id : plan.doomed) dec->remove_rect(grid, id);
+        dec->repair(grid, plan.box, plan.scratch);
+    }
     ++updates_since_build;
 }
 
+void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked) {
+    // Plan this map and every agent view, then apply them all: from the
+    // first apply on nothing allocates or throws.
+    UpdatePlan mine;
+    if (!plan_update(x, y, width, height, blocked, mine)) return;
+    std::vector<UpdatePlan> views = plan_agent_updates(x, y, width, height, blocked);
+    apply_update(mine);
+    apply_agent_updates(views);
+}
+
 uint64_t rsr_map::memory_bytes() const {
-    return sizeof(rsr_map) + grid.blocked.capacity() + (dec ? dec->memory_bytes() : 0) +
+    return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() +
+           (dec ? dec->memory_bytes() : 0) + agents.memory_bytes() +
            components.memory_bytes();
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "path.hpp"
 
-#include <algorithm>
+#include <cstdlib>
 
 namespace rsr {
 
@@ -27,19 +27,22 @@ void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point
     }
 }
 
-// Walks parent links from goal to start, unpacking each link into grid
-// steps, then reverses: result.points keeps its capacity across queries, so
-// nothing is allocated once it has held the longest path. (Each link is
-// walked child to parent; reversed, that is another optimal walk inside the
-// same rectangle.)
-void build_path(const Grid &grid, uint32_t start, uint32_t goal, const SearchScratch &scratch,
-                SearchResult &result) {
-    result.points.clear();
-    result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
-    for (uint32_t c = goal; c != start; c = scratch.nodes[c].parent)
-        append_walk(grid, c, scratch.nodes[c].parent, result.points);
-    std::reverse(result.points.begin(), result.points.end());
-    result.cost = scratch.nodes[goal].g;
+void append_jump_link(const Grid &grid, uint32_t child, uint32_t parent,
+                      std::vector<rsr_point> &points) {
+    int32_t x = grid.x_of(child), y = grid.y_of(child);
+    const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
+    const int32_t sx = (px > x) - (px < x), sy = (py > y) - (py < y);
+    int32_t ax = std::abs(px - x), ay = std::abs(py - y);
+    // The straight tail first: 8-connected, the excess of the longer axis;
+    // 4-connected, the whole vertical part.
+    if (grid.eight) {
+        for (; ax > ay; --ax) points.push_back({x += sx, y});
+        for (; ay > ax; --ay) points.push_back({x, y += sy});
+        for (; ax > 0; --ax) points.push_back({x += sx, y += sy});
+        return;
+    }
+    for (; ay > 0; --ay) points.push_back({x, y += sy});
+    for (; ax > 0; --ax) points.push_back({x += sx, y});
 }
 
 void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result) {

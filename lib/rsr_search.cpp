@@ -96,7 +96,8 @@ rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t
     // side, or a goal edge (both within width + height of the map).
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     by_neighbourhood(grid, [&](auto eight) {
-        best_first_begin<decltype(eight)::value>(grid, start, goal, max_step, scratch);
+        best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
+                                                               scratch);
     });
     return RSR_IN_PROGRESS;
 }
@@ -109,12 +110,12 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
     const int32_t *rect_of = dec.rect_of.data();
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
-      return best_first_resume<eight>(
+      // Retained nodes lie scattered over the map: the hashed table.
+      return best_first_resume<eight, HashedRecords>(
         grid, scratch, result, budget,
-        [&](uint32_t u, int32_t ux, int32_t uy, double g, auto &relax) {
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
             const int32_t id = rect_of[u];
             const Rect &r = dec.rects[size_t(id)];
-            const uint32_t parent = scratch.nodes[u].parent;
             const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
             // Entered from another rectangle (or the start): all of E(u).
             const bool entrance = u == start || !r.contains(px, py);

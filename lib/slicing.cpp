@@ -4,6 +4,7 @@
 #include "astar.hpp"
 #include "error.hpp"
 #include "find_path.hpp"
+#include "jps.hpp"
 #include "rsr_search.hpp"
 
 namespace rsr {
@@ -31,21 +32,25 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
     path.slice.active = false;
     path.result.clear();
     const rsr_status st = guarded([&] {
+        // The C API slices size-1 queries only (q.agent_size is 1): the
+        // view is the map itself.
+        const rsr_map *view;
         int algorithm;
-        if (rsr_status bad = check_query(map, q, algorithm)) return bad;
-        const Grid &g = map.grid;
+        if (rsr_status bad = check_query(map, q, view, algorithm)) return bad;
+        const Grid &g = view->grid;
         const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
         if (start == goal) {
             path.result.points.push_back({q.sx, q.sy});
             return RSR_OK;
         }
         rsr_status begun = RSR_IN_PROGRESS;
-        if (algorithm == RSR_ALGORITHM_RSR)
-            begun = rsr_search_begin(g, *map.dec, start, goal, path.scratch, path.result);
-        else
-            astar_begin(g, start, goal, path.scratch);
-        // Hook for further searches (JPS): until one has a begin/resume
-        // pair, it cannot be sliced; AUTO never resolves to it here.
+        switch (algorithm) {
+        case RSR_ALGORITHM_RSR:
+            begun = rsr_search_begin(g, *view->dec, start, goal, path.scratch, path.result);
+            break;
+        case RSR_ALGORITHM_JPS: jps_begin(g, start, goal, path.scratch); break;
+        default: astar_begin(g, start, goal, path.scratch); break;
+        }
         if (begun == RSR_IN_PROGRESS) path.slice = Slice{true, algorithm, map.version};
         return begun;
     });
@@ -62,11 +67,17 @@ rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget) noex
     }
     const rsr_status st = guarded([&] {
         const Grid &g = map.grid;
-        rsr_status got =
-            path.slice.algorithm == RSR_ALGORITHM_RSR
-                ? rsr_search_resume(g, *map.dec, {map.options.online_pruning}, path.scratch,
-                                    path.result, budget)
-                : astar_resume(g, path.scratch, path.result, budget);
+        rsr_status got;
+        switch (path.slice.algorithm) {
+        case RSR_ALGORITHM_RSR:
+            got = rsr_search_resume(g, *map.dec, {map.options.online_pruning}, path.scratch,
+                                    path.result, budget);
+            break;
+        case RSR_ALGORITHM_JPS:
+            got = jps_resume(g, map.bits, path.scratch, path.result, budget);
+            break;
+        default: got = astar_resume(g, path.scratch, path.result, budget); break;
+        }
         if (got == RSR_ERR_NO_PATH) got = fail(got, "rsr_find_path_step: no path");
         return got;
     });

@@ -19,7 +19,7 @@ struct Query;
 // What an rsr_path remembers of the search under way.
 struct Slice {
     bool active = false;
-    int algorithm = 0;    // resolved: RSR_ALGORITHM_ASTAR or RSR_ALGORITHM_RSR
+    int algorithm = 0;    // resolved (never AUTO): A*, RSR or JPS
     uint64_t version = 0; // rsr_map::version when it began
 };
 

@@ -21,7 +21,9 @@ test_programs = {
   'options' : 'test-options.c',
   'update' : 'test-update.c',
   'batch' : 'test-batch.c',
+  'agents' : 'test-agents.c',
   'movingai' : 'test-movingai.c',
+  'jps' : 'test-jps.c',
   'components' : 'test-components.c',
   'smooth' : 'test-smooth.c',
   'sliced' : 'test-sliced.c',
@@ -54,11 +56,13 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect,possible',
                    '--track-origins=yes', '--quiet'],
     env : ['CK_FORK=no', 'RSR_TEST_SCALE=0.02'],
-    exclude_suites : ['abi', 'install', 'bindings', 'doc'],
+    exclude_suites : ['abi', 'install', 'consumers', 'bindings', 'doc'],
     timeout_multiplier : 10)
 endif
 
 subdir('abi')
 subdir('install')
+subdir('consumers')
 subdir('internal')
 subdir('robust')
+subdir('readme')

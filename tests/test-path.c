@@ -11,7 +11,8 @@
 #include "rsr.h"
 
 static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                           RSR_ALGORITHM_RSR};
+                                           RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS};
+#define NALGORITHMS (sizeof algorithms / sizeof algorithms[0])
 
 static rsr_path *new_path(void) {
     rsr_path *path = NULL;
@@ -52,6 +53,7 @@ START_TEST(create_and_destroy) {
     assert_empty(NULL);
     ck_assert_uint_eq(rsr_path_nodes_expanded(NULL), 0);
     ck_assert_uint_eq(rsr_path_nodes_generated(NULL), 0);
+    ck_assert_uint_eq(rsr_path_memory_bytes(NULL), 0);
 }
 END_TEST
 
@@ -80,7 +82,7 @@ START_TEST(out_of_bounds) {
         rsr_map *map = new_map(5, 3, NULL, RSR_NEIGHBORHOOD_8, pre);
         rsr_path *path = new_path();
         for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i)
-            for (size_t a = 0; a < 3; ++a) {
+            for (size_t a = 0; a < NALGORITHMS; ++a) {
                 fill(path);
                 rsr_status st = rsr_find_path_with(map, bad[i][0], bad[i][1], bad[i][2], bad[i][3],
                                                    algorithms[a], path);
@@ -99,7 +101,7 @@ START_TEST(blocked_ends) {
     for (int pre = 0; pre < 2; ++pre) {
         rsr_map *map = new_map(3, 3, b, RSR_NEIGHBORHOOD_8, pre);
         rsr_path *path = new_path();
-        for (size_t a = 0; a < 3; ++a) {
+        for (size_t a = 0; a < NALGORITHMS; ++a) {
             fill(path);
             ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 0, 0, algorithms[a], path), RSR_ERR_BLOCKED);
             assert_empty(path);
@@ -117,7 +119,7 @@ START_TEST(blocked_ends) {
 END_TEST
 
 START_TEST(unknown_algorithm) {
-    const int bad[] = {-1, 3, 4, 100, INT32_MIN};
+    const int bad[] = {-1, 4, 5, 100, INT32_MIN}; /* 3 is RSR_ALGORITHM_JPS since 0.2 */
     rsr_map *map = new_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
     rsr_path *path = new_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -141,7 +143,7 @@ START_TEST(rsr_needs_preprocessing) {
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_AUTO, path), RSR_OK);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_ASTAR, path), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    for (size_t a = 0; a < 3; ++a) {
+    for (size_t a = 0; a < NALGORITHMS; ++a) {
         ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, algorithms[a], path), RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), 5 * sqrt(2.0), 1e-9);
     }
@@ -161,7 +163,7 @@ START_TEST(no_path) {
             const int32_t goal[2][2] = {{2, 4}, {1, 1}};
             rsr_path *path = new_path();
             for (int m = 0; m < 2; ++m)
-                for (size_t a = 0; a < 3; ++a) {
+                for (size_t a = 0; a < NALGORITHMS; ++a) {
                     if (!pre && algorithms[a] == RSR_ALGORITHM_RSR) continue;
                     fill(path);
                     rsr_status st = rsr_find_path_with(maps[m], 0, 0, goal[m][0], goal[m][1],
@@ -183,7 +185,7 @@ START_TEST(start_is_goal) {
         for (int nb = 4; nb <= 8; nb += 4) {
             rsr_map *map = new_map(3, 2, b, (rsr_neighborhood)nb, pre);
             rsr_path *path = new_path();
-            for (size_t a = 0; a < 3; ++a) {
+            for (size_t a = 0; a < NALGORITHMS; ++a) {
                 if (!pre && algorithms[a] == RSR_ALGORITHM_RSR) continue;
                 ck_assert_int_eq(rsr_find_path_with(map, 2, 0, 2, 0, algorithms[a], path), RSR_OK);
                 ck_assert_uint_eq(rsr_path_size(path), 1);
@@ -306,6 +308,40 @@ START_TEST(scratch_reuse_across_sizes) {
 }
 END_TEST
 
+/* Search memory follows what the searches touch, not the map: on a large,
+ * mostly empty map (a wall with one gap, so RSR has rectangles to cross and
+ * A* a region to fill), a path after queries across it holds far less than
+ * one record (24 bytes) per cell, with either search. */
+START_TEST(memory_follows_the_search) {
+    const int w = 2048, h = 2048;
+    uint8_t *b = calloc((size_t)w * h, 1);
+    ck_assert_ptr_nonnull(b);
+    for (int y = 0; y < h; ++y)
+        if (y < h / 2 - 2 || y > h / 2 + 2) b[(size_t)y * w + w / 2] = 1;
+    for (int e = 0; e < 2; ++e) {
+        rsr_map *map = new_map(w, h, b, e ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 1);
+        rsr_path *path = new_path();
+        const size_t empty = rsr_path_memory_bytes(path);
+        ck_assert_uint_gt(empty, 0);
+        for (int q = 0; q < 10; ++q)
+            ck_assert_int_eq(rsr_find_path_with(map, q * 7, q * 13, w - 1 - q * 11, h - 1 - q * 5,
+                                                RSR_ALGORITHM_RSR, path),
+                             RSR_OK);
+        const size_t rsr = rsr_path_memory_bytes(path);
+        ck_assert_uint_ge(rsr, rsr_path_size(path) * sizeof(rsr_point));
+        ck_assert_uint_lt(rsr, (size_t)w * h / 4); /* a quarter byte a cell, not 24 */
+        /* A* expands a region around the straight line, not the map. */
+        ck_assert_int_eq(rsr_find_path_with(map, w / 2 - 40, h / 2 - 40, w / 2 + 40, h / 2 + 40,
+                                            RSR_ALGORITHM_ASTAR, path),
+                         RSR_OK);
+        ck_assert_uint_lt(rsr_path_memory_bytes(path), (size_t)w * h * 24 / 16);
+        rsr_path_destroy(path);
+        rsr_map_destroy(map);
+    }
+    free(b);
+}
+END_TEST
+
 START_TEST(query_leaves_map_alone) {
     /* Queries take a const map: they must not change what it reports. */
     rsr_map *map = new_map(8, 8, NULL, RSR_NEIGHBORHOOD_8, 1);
@@ -338,6 +374,7 @@ static Suite *path_suite(void) {
     tcase_add_test(tc, statistics_after_search);
     tcase_add_test(tc, scratch_reuse_across_sizes);
     tcase_add_test(tc, query_leaves_map_alone);
+    tcase_add_test(tc, memory_follows_the_search);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT
  * Time-sliced queries (rsr_find_path_begin / _step / _cancel): the sliced
  * answer is the one-shot one (same path, same counters) and optimal by the
- * oracle, for step sizes 1, 7 and 100, A* and RSR, both neighbourhoods,
+ * oracle, for step sizes 1, 7 and 100, A*, JPS, RSR and AUTO (which slices
+ * the search the map resolves it to), both neighbourhoods,
  * before and after updates; a change of the map between steps is reported
  * as RSR_ERR_MAP_CHANGED. */
 #include <math.h>
@@ -53,12 +54,26 @@ START_TEST(sliced_equals_one_shot) {
                 do s = oracle_below(&rng, W * H); while (b[s]);
                 do g = oracle_below(&rng, W * H); while (b[g]);
                 oracle_dijkstra(b, W, H, eight, s % W, s / W, dist);
-                for (int a = pre ? 0 : 1; a <= (pre ? 2 : 1); ++a) {
-                    const rsr_algorithm alg = (rsr_algorithm)a;
+                /* RSR needs the decomposition; AUTO runs what the map
+                 * resolves it to (RSR_MAP_STAT_DEFAULT_ALGORITHM). */
+                const rsr_algorithm algs[4] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
+                                               RSR_ALGORITHM_JPS, RSR_ALGORITHM_RSR};
+                for (int a = 0; a < (pre ? 4 : 3); ++a) {
+                    const rsr_algorithm alg = algs[a];
                     const rsr_status st1 = rsr_find_path_with(map, s % W, s / W, g % W, g / W, alg, one);
                     RSR_REQUIRE(st1 == (dist[g] < 0 ? RSR_ERR_NO_PATH : RSR_OK), "one-shot status");
                     if (st1 == RSR_OK)
                         RSR_REQUIRE(fabs(rsr_path_cost(one) - dist[g]) < 1e-6, "one-shot cost");
+                    if (alg == RSR_ALGORITHM_AUTO && st1 == RSR_OK) {
+                        /* The sliced AUTO below must match this one-shot run
+                         * of the resolved search, counters and all. */
+                        uint64_t def = 0;
+                        ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM, &def),
+                                         RSR_OK);
+                        ck_assert_int_eq(rsr_find_path_with(map, s % W, s / W, g % W, g / W,
+                                                            (rsr_algorithm)def, one),
+                                         RSR_OK);
+                    }
                     for (int k = 0; k < 3; ++k) {
                         int n_steps;
                         const rsr_status st2 =

@@ -3,8 +3,8 @@
 // preprocessed maps, in both neighbourhoods and under every option
 // combination, each batch followed by (a) the decomposition's invariants,
 // checked white-box against a recomputation, and (b) every query between two
-// free cells compared with an independent Dijkstra on a mirrored grid, with
-// every path walked.
+// free cells, by RSR and by jump point search, compared with an independent
+// Dijkstra on a mirrored grid, with every path walked.
 #include <check.h>
 
 #include <cmath>
@@ -46,6 +46,9 @@ void check_invariants(const rsr_map *map, const char *what) {
             RSR_REQUIRE(g.free_at(x, y) == (id >= 0), "%s: (%d,%d) free=%d but rectangle %d", what,
                           x, y, int(g.free_at(x, y)), id);
         }
+    rsr::BitGrid bits;
+    bits.build(g);
+    RSR_REQUIRE(bits.same_as(map->bits), "%s: the bit grid differs from a fresh build", what);
     rsr::Decomposition fresh = d;
     fresh.refresh_retained(g, g.bounds());
     RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
@@ -61,15 +64,21 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     std::vector<double> dist(size_t(w * h));
+    // RSR itself on a preprocessed map (the default may pick JPS there),
+    // and JPS, the default on a plain one, as well below.
+    const rsr_algorithm first = rsr_map_is_preprocessed(map) ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_AUTO;
     for (int s = 0; s < w * h; ++s) {
         if (b[s]) continue;
         oracle_dijkstra(b, w, h, eight, s % w, s / w, dist.data());
         for (int t = 0; t < w * h; ++t) {
             if (b[t]) continue;
-            rsr_status st = rsr_find_path(map, s % w, s / w, t % w, t / w, path);
+            rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, first, path);
             if (dist[size_t(t)] < 0) {
                 RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
                               what, s % w, s / w, t % w, t / w, st);
+                st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): JPS status %d, expected no path",
+                            what, s % w, s / w, t % w, t / w, st);
                 continue;
             }
             RSR_REQUIRE(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
@@ -81,6 +90,14 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
                                                   rsr_path_points(path), rsr_path_size(path),
                                                   rsr_path_cost(path));
             RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
+            // Jump point search reads the bit grid the updates keep current.
+            st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
+            RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                        "%s (%d,%d)->(%d,%d): JPS status %d cost %.6f, optimum %.6f", what, s % w,
+                        s / w, t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
+            fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                      rsr_path_points(path), rsr_path_size(path), rsr_path_cost(path));
+            RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) JPS: %s", what, s % w, s / w, t % w, t / w, fault);
         }
     }
     rsr_path_destroy(path);
@@ -108,7 +125,9 @@ void interesting_cell(const rsr_map *map, oracle_rng *rng, int *x, int *y) {
     *y = oracle_below(rng, 2) ? r.y0 : r.y1;
 }
 
-void churn(int seed, int maps) {
+// local: every single-cell update takes the split/merge path, however small
+// the rectangles around it (rsr_map::recover_cells 0).
+void churn(int seed, int maps, bool local = false) {
     oracle_rng rng = {0xabcdef1234567ULL + uint64_t(seed) * 0x9e3779b97f4a7c15ULL};
     for (int m = 0; m < maps; ++m) {
         const int w = 1 + oracle_below(&rng, 12), h = 1 + oracle_below(&rng, 12);
@@ -122,6 +141,7 @@ void churn(int seed, int maps) {
         rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, options & 1);
         rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, (options >> 1) & 1);
         rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (options >> 2) & 1);
+        if (local) map->recover_cells = 0;
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
         for (int batch = 0; batch < 6; ++batch) {
             const int updates = 1 + oracle_below(&rng, 4);
@@ -175,6 +195,9 @@ void churn(int seed, int maps) {
 START_TEST(churn_random) { churn(_i, std::max(1, int(80 * test_scale()))); }
 END_TEST
 
+START_TEST(churn_random_local) { churn(1000 + _i, std::max(1, int(80 * test_scale())), true); }
+END_TEST
+
 // Queries interleaved with updates that touch the query's own start and
 // goal: block the goal (an error), free it again, block a start's rectangle.
 START_TEST(churn_start_goal) {
@@ -205,13 +228,139 @@ START_TEST(churn_start_goal) {
 }
 END_TEST
 
+// The single-cell repairs one path at a time: cuts of long thin rectangles
+// (by rows and by columns), the same cell toggled over and over, blocks in
+// the middle of a room and the merges when they are freed again.
+START_TEST(churn_split_merge) {
+    struct Case {
+        int w, h;
+        int cells[8][2]; // toggled in this order, then again in reverse
+    };
+    const Case cases[] = {
+        {30, 1, {{15, 0}, {14, 0}, {0, 0}, {29, 0}, {16, 0}, {15, 0}, {1, 0}, {28, 0}}},
+        {1, 30, {{0, 15}, {0, 14}, {0, 0}, {0, 29}, {0, 16}, {0, 15}, {0, 1}, {0, 28}}},
+        {24, 3, {{12, 1}, {12, 0}, {12, 2}, {5, 1}, {6, 0}, {0, 1}, {23, 2}, {11, 1}}},
+        {12, 12, {{6, 6}, {5, 5}, {7, 7}, {6, 5}, {0, 6}, {11, 6}, {6, 0}, {6, 11}}},
+        {12, 12, {{6, 6}, {6, 6}, {6, 6}, {6, 6}, {5, 6}, {5, 6}, {6, 6}, {7, 6}}},
+    };
+    for (const Case &c : cases)
+        for (int eight = 0; eight < 2; ++eight)
+            for (int merge = 0; merge < 2; ++merge) {
+                std::vector<uint8_t> b(size_t(c.w * c.h), 0);
+                rsr_map *map;
+                ck_assert_int_eq(rsr_map_create(c.w, c.h, b.data(),
+                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                                 RSR_OK);
+                rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
+                map->recover_cells = 0; // these maps are small: force split and merge
+                ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+                for (int step = 0; step < 16; ++step) {
+                    const int *cell = c.cells[step < 8 ? step : 15 - step];
+                    const size_t i = size_t(cell[1] * c.w + cell[0]);
+                    b[i] = !b[i];
+                    ck_assert_int_eq(rsr_update_cell(map, cell[0], cell[1], b[i]), RSR_OK);
+                    char what[96];
+                    std::snprintf(what, sizeof what, "%dx%d %d-conn merge %d step %d (%d,%d)", c.w,
+                                  c.h, eight ? 8 : 4, merge, step, cell[0], cell[1]);
+                    check_invariants(map, what);
+                    check_queries(map, b.data(), c.w, c.h, eight, what);
+                }
+                rsr_map_destroy(map);
+            }
+}
+END_TEST
+
+// Fresh builds of maps large enough for the cover's later rectangles to
+// open corners whose bound exceeds the bucket being scanned (lost seeds
+// left free cells uncovered, and RSR then detoured around them): the
+// invariants, then RSR against Dijkstra from a few sources.
+void check_fresh(const uint8_t *b, int w, int h, int eight, int merge, oracle_rng *rng,
+                 const char *what) {
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                     RSR_OK);
+    rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    check_invariants(map, what);
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    std::vector<double> dist(size_t(w) * size_t(h));
+    auto free_cell = [&]() {
+        for (int tries = 0; tries < 1000; ++tries) {
+            const int c = oracle_below(rng, w * h);
+            if (!b[c]) return c;
+        }
+        return -1;
+    };
+    for (int k = 0; k < 4; ++k) {
+        const int s = free_cell();
+        if (s < 0) break;
+        oracle_dijkstra(b, w, h, eight, s % w, s / w, dist.data());
+        for (int q = 0; q < 50; ++q) {
+            const int t = free_cell();
+            if (t < 0) break;
+            const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
+                                                     RSR_ALGORITHM_RSR, path);
+            if (dist[size_t(t)] < 0) {
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
+                            what, s % w, s / w, t % w, t / w, st);
+                continue;
+            }
+            RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                        "%s (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f", what, s % w, s / w,
+                        t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
+            const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                                  rsr_path_points(path), rsr_path_size(path),
+                                                  rsr_path_cost(path));
+            RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
+        }
+    }
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+}
+
+START_TEST(fresh_noise) {
+    const int w = 300, h = 300, densities[] = {5, 10, 20, 30, 40};
+    oracle_rng rng = {0x5eed0000ULL + uint64_t(_i)};
+    std::vector<uint8_t> b(size_t(w * h));
+    for (int density : densities) {
+        for (auto &c : b) c = oracle_below(&rng, 100) < density;
+        char what[96];
+        std::snprintf(what, sizeof what, "fresh %dx%d noise %d%%, %d-conn, merge %d", w, h, density,
+                      _i & 1 ? 8 : 4, _i >> 1);
+        check_fresh(b.data(), w, h, _i & 1, _i >> 1, &rng, what);
+    }
+}
+END_TEST
+
+START_TEST(fresh_structured) {
+    const int w = 301, h = 257;
+    oracle_rng rng = {0x57a7ULL + uint64_t(_i)};
+    std::vector<uint8_t> b(size_t(w * h));
+    for (int kind = 0; kind < ORACLE_KINDS; ++kind) {
+        oracle_fill(&rng, kind, w, h, b.data());
+        char what[96];
+        std::snprintf(what, sizeof what, "fresh %dx%d kind %d, %d-conn, merge %d", w, h, kind,
+                      _i & 1 ? 8 : 4, _i >> 1);
+        check_fresh(b.data(), w, h, _i & 1, _i >> 1, &rng, what);
+    }
+}
+END_TEST
+
 Suite *churn_suite() {
     Suite *s = suite_create("churn");
     TCase *tc = tcase_create("updates");
     tcase_set_timeout(tc, 600);
     tcase_add_loop_test(tc, churn_random, 0, 16);
     tcase_add_test(tc, churn_start_goal);
+    tcase_add_test(tc, churn_split_merge);
+    tcase_add_loop_test(tc, churn_random_local, 0, 8);
     suite_add_tcase(s, tc);
+    TCase *fresh = tcase_create("fresh");
+    tcase_set_timeout(fresh, 600);
+    tcase_add_loop_test(fresh, fresh_noise, 0, 4);
+    tcase_add_loop_test(fresh, fresh_structured, 0, 4);
+    suite_add_tcase(s, fresh);
     return s;
 }
 

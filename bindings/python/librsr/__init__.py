@@ -7,9 +7,10 @@
         path = m.find_path((4, 4), (200, 150))
         print(path.cost, path[:3])
 
-The C library is found by soname (librsr.so.1), or at the path in the
-RSR_LIBRARY environment variable, or where load_library(path) says. It is
-loaded on first use, so importing this package never fails for lack of it.
+The C library is the one at the path in the RSR_LIBRARY environment
+variable, else the one a wheel (pip install) put inside this package, else
+librsr.so.1 by soname, or where load_library(path) says. It is loaded on
+first use, so importing this package never fails for lack of it.
 """
 from ._errors import (
     BlockedError, ClosedError, InternalError, InvalidArgumentError, LibraryNotFoundError,
@@ -19,9 +20,13 @@ from ._errors import (
 from ._lib import load_library
 from ._map import Algorithm, Map, Option, Path, Search, Stat
 
+# The largest agent side Map.enable_agent_size takes (RSR_MAX_AGENT_SIZE).
+MAX_AGENT_SIZE = 8
+
 __all__ = [
     "Algorithm", "BlockedError", "ClosedError", "InternalError", "InvalidArgumentError",
-    "LibraryNotFoundError", "Map", "MapChangedError", "NoPathError", "NotPreprocessedError", "Option",
+    "LibraryNotFoundError", "MAX_AGENT_SIZE", "Map", "MapChangedError", "NoPathError",
+    "NotPreprocessedError", "Option",
     "OutOfBoundsError", "OutOfMemoryError", "ParseError", "Path", "RsrError", "RsrIOError",
     "Search", "Stat", "load_library", "status_string", "version", "version_number",
 ]

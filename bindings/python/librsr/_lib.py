@@ -67,10 +67,17 @@ SIGNATURES = {
     "rsr_path_cost": (ctypes.c_double, [_p]),
     "rsr_path_nodes_expanded": (ctypes.c_uint64, [_p]),
     "rsr_path_nodes_generated": (ctypes.c_uint64, [_p]),
+    "rsr_path_memory_bytes": (ctypes.c_size_t, [_p]),
     "rsr_find_paths": (_status, [_p, ctypes.POINTER(Query), ctypes.c_size_t, _pp,
                                  ctypes.POINTER(ctypes.c_double),
                                  ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
-    # librsr 0.2
+    # agents of several sizes (0.2)
+    "rsr_map_enable_agent_size": (_status, [_p, ctypes.c_int]),
+    "rsr_map_disable_agent_size": (_status, [_p, ctypes.c_int]),
+    "rsr_map_agent_size_enabled": (ctypes.c_int, [_p, ctypes.c_int]),
+    "rsr_map_agent_fits": (ctypes.c_int, [_p, _i32, _i32, ctypes.c_int]),
+    "rsr_find_path_sized": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p]),
+    # issue 14 (0.2)
     "rsr_map_component": (ctypes.c_uint32, [_p, _i32, _i32]),
     "rsr_map_connected": (ctypes.c_int, [_p, _i32, _i32, _i32, _i32]),
     "rsr_find_path_begin": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p]),
@@ -97,16 +104,27 @@ def _declare(cdll):
     return cdll
 
 
+def _bundled():
+    """The shared library inside the package (a wheel built from pyproject.toml), or None."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for name in (SONAME, SONAME + ".0.0"):
+        candidate = os.path.join(here, name)
+        if os.path.isfile(candidate):
+            return candidate
+    return None
+
+
 def load_library(path=None):
     """Loads librsr and makes it the library every later call uses.
 
     Looks at @path, else the RSR_LIBRARY environment variable, else the
-    soname librsr.so.1 through the dynamic loader's usual search. Raises
+    library a wheel (pip install) put beside this file, else the soname
+    librsr.so.1 through the dynamic loader's usual search. Raises
     LibraryNotFoundError when that file cannot be loaded or is not librsr.
     Maps created with an earlier library keep using it.
     """
     global _lib
-    where = path if path is not None else os.environ.get(ENV_VAR) or SONAME
+    where = path if path is not None else os.environ.get(ENV_VAR) or _bundled() or SONAME
     where = os.fspath(where)
     try:
         cdll = ctypes.CDLL(where)

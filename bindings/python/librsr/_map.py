@@ -17,6 +17,12 @@ except ImportError:  # pragma: no cover - depends on the machine
     _np = None
 
 _INT32_MIN, _INT32_MAX = -(1 << 31), (1 << 31) - 1
+
+
+def _need_numpy(what):
+    if _np is None:
+        raise ImportError("Map.%s needs NumPy (apt-get install python3-numpy)" % what)
+    return _np
 _UINT_MAX = (1 << 32) - 1
 
 
@@ -25,6 +31,7 @@ class Algorithm(enum.IntEnum):
     AUTO = 0
     ASTAR = 1
     RSR = 2
+    JPS = 3
 
 
 class Option(enum.IntEnum):
@@ -42,7 +49,8 @@ class Stat(enum.IntEnum):
     MEMORY_BYTES = 4
     PREPROCESS_NS = 5
     RECTANGLE_SLOTS = 6
-    COMPONENTS = 7
+    DEFAULT_ALGORITHM = 7
+    COMPONENTS = 8
 
 
 def _check(lib, status):
@@ -583,14 +591,46 @@ class Map:
             _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
             return out.value
 
-    def find_path(self, start, goal, algorithm=Algorithm.AUTO, smooth=False):
+    def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1, smooth=False):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
-        @algorithm: "auto" (RSR when preprocessed, else A*), "astar" or "rsr".
-        The Path carries its waypoints; with @smooth also the smoothed
-        any-angle path (.smoothed, .smoothed_length).
-        Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError.
+        @algorithm: "auto" (the map's fastest search), "astar", "rsr" or "jps".
+        @agent_size: the side of a square agent (enable_agent_size first for
+        sizes above 1); start, goal and the path's points are then anchors,
+        the agent's top-left cell, and the algorithm must be "auto".
+        The Path carries its waypoints; with @smooth (agent_size 1 only) also
+        the smoothed any-angle path (.smoothed, .smoothed_length).
+        Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError,
+        InvalidArgumentError (a size out of range or not enabled).
         """
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        alg = _algorithm(algorithm)
+        size = _int32(agent_size, "agent_size")
+        if size != 1 and alg != Algorithm.AUTO:
+            raise InvalidArgumentError("agent_size %d takes algorithm 'auto'" % size)
+        if size != 1 and smooth:
+            # Smoothing checks line of sight for a one-cell agent.
+            raise InvalidArgumentError("smooth takes agent_size 1, not %d" % size)
+        with self._reading() as h:
+            scratch = self._take_scratch()
+            try:
+                if size == 1:
+                    st = self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch)
+                else:
+                    st = self._lib.rsr_find_path_sized(h, sx, sy, gx, gy, size, scratch)
+                _check(self._lib, st)
+                return _read_path(self._lib, scratch, smooth_on=h if smooth else None)
+            finally:
+                self._scratch.append(scratch)
+
+    def find_path_array(self, start, goal, algorithm=Algorithm.AUTO):
+        """As find_path, for NumPy: (points, cost), points an (n, 2) int32 array of (x, y) rows.
+
+        The cells are copied out of the C path in one step, with no Python
+        object per cell. Needs NumPy.
+        """
+        np = _need_numpy("find_path_array")
         sx, sy = _point(start, "start")
         gx, gy = _point(goal, "goal")
         alg = _algorithm(algorithm)
@@ -598,9 +638,74 @@ class Map:
             scratch = self._take_scratch()
             try:
                 _check(self._lib, self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
-                return _read_path(self._lib, scratch, smooth_on=h if smooth else None)
+                n = self._lib.rsr_path_size(scratch)
+                raw = ctypes.cast(self._lib.rsr_path_points(scratch), ctypes.POINTER(ctypes.c_int32))
+                points = np.ctypeslib.as_array(raw, shape=(n, 2)).copy()
+                return points, self._lib.rsr_path_cost(scratch)
             finally:
                 self._scratch.append(scratch)
+
+    def find_paths_array(self, queries, threads=0):
+        """A batch for NumPy: @queries an (n, 4) integer array of (sx, sy, gx, gy) rows.
+
+        Returns (costs, statuses): an (n,) float64 array of path costs and an
+        (n,) int32 array of rsr_status numbers (0 for a path; a failed
+        query's cost is 0). The arrays go to rsr_find_paths as they are: no
+        Python loop over the queries. Needs NumPy.
+        """
+        np = _need_numpy("find_paths_array")
+        q = np.asarray(queries)
+        if q.ndim != 2 or q.shape[1] != 4:
+            raise InvalidArgumentError("queries must be an (n, 4) array, not shape %r" % (q.shape,))
+        if q.dtype.kind not in "iu":
+            raise TypeError("queries must hold integers, not %s" % q.dtype)
+        if q.size and (q.min() < _INT32_MIN or q.max() > _INT32_MAX):
+            raise OutOfBoundsError("a query coordinate does not fit in 32 bits")
+        q = np.ascontiguousarray(q, dtype=np.int32)
+        threads = _integer(threads, "threads")
+        if not 0 <= threads <= _UINT_MAX:
+            raise InvalidArgumentError("threads must be between 0 and %d" % _UINT_MAX)
+        n = q.shape[0]
+        costs = np.zeros(n, dtype=np.float64)
+        statuses = np.zeros(n, dtype=np.intc)  # rsr_status is a C int
+        with self._reading() as h:
+            _check(self._lib, self._lib.rsr_find_paths(
+                h, q.ctypes.data_as(ctypes.POINTER(_lib.Query)), n, None,
+                costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
+                statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), threads))
+        return costs, statuses.astype(np.int32, copy=False)
+
+    # -- agents of several sizes (0.2) -------------------------------------------
+
+    def enable_agent_size(self, size):
+        """Lets find_path serve square agents of side @size (1..MAX_AGENT_SIZE).
+
+        Builds that size's view now (preprocessed when the map is); later
+        updates, preprocess, options and copies carry it along.
+        """
+        size = _int32(size, "agent size")
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_map_enable_agent_size(h, size))
+        return self
+
+    def disable_agent_size(self, size):
+        """Frees the view of @size (not 1); a size not enabled is a no-op."""
+        size = _int32(size, "agent size")
+        with self._writing() as h:
+            _check(self._lib, self._lib.rsr_map_disable_agent_size(h, size))
+        return self
+
+    def agent_size_enabled(self, size):
+        size = _int32(size, "agent size")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_agent_size_enabled(h, size))
+
+    def agent_fits(self, anchor, size):
+        """True when a @size x @size agent with top-left cell @anchor is on the map and free."""
+        x, y = _point(anchor, "anchor")
+        size = _int32(size, "agent size")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_agent_fits(h, x, y, size))
 
     def begin_search(self, start, goal, algorithm=Algorithm.AUTO):
         """A time-sliced query (librsr 0.2): a Search to advance with step(n).

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${RSR_BUILD_DIR:-build}
 
-bash tools/install-deps.sh
+bash scripts/install-deps.sh
 if [ -f "$build/build.ninja" ]; then
     meson setup --reconfigure "$build"
 else

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// Online jump point search on the raw grid (doc/design.md, "Jump point search", has the rules and
+// why they keep every answer optimal).
+#pragma once
+
+#include <cstdint>
+
+#include "bitgrid.hpp"
+#include "grid.hpp"
+#include "rsr.h"
+#include "scratch.hpp"
+
+namespace rsr {
+
+// Assumes validated, free, distinct start and goal cells (padded indices)
+// and bits current with grid; returns RSR_OK or RSR_ERR_NO_PATH.
+rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
+                      SearchScratch &scratch, SearchResult &result);
+
+// The same search in steps (lib/slicing.cpp): jps_begin, then jps_resume
+// with at most budget expansions per call, with bits unchanged, until it
+// returns something other than RSR_IN_PROGRESS.
+void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch);
+rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scratch,
+                      SearchResult &result, uint64_t budget);
+
+} // namespace rsr

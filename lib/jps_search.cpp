@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+// Jump point search on the raw grid, block-based: straight jumps read 64
+// cells of a line (and of its two neighbour lines) per step from the bit
+// grid, and only straight jump points become search nodes (Harabor and
+// Grastien's 2014 improvement): a diagonal run, or on 4-connected maps a
+// horizontal run, generates the jump points its straight scans find
+// directly, with the run's cell in the cost and the run's origin as parent.
+// The rules and their optimality argument are in doc/design.md, "Jump point search".
+#include <cstdlib>
+
+#include "jps.hpp"
+
+#include "best_first.hpp"
+
+namespace rsr {
+
+namespace {
+
+// The first position after `from` along `line`, in direction kDir, where a
+// straight run stops: the line is blocked there (dead = true), or a side
+// line changes from blocked to free (a forced neighbour, dead = false).
+// Reads aligned words, 64 cells of the three lines per step; the grid's
+// blocked border guarantees a stop before the line ends.
+template <int kDir>
+int32_t scan_line(const uint64_t *side_a, const uint64_t *line, const uint64_t *side_b,
+                  int32_t from, bool &dead) {
+    const uint32_t q = uint32_t(from + kDir) + JumpLines::kLead; // stored bit of the first cell
+    size_t j = q >> 6;
+    if (kDir > 0) {
+        uint64_t mask = ~uint64_t(0) << (q & 63);
+        for (;; ++j, mask = ~uint64_t(0)) {
+            const uint64_t wall = line[j], a = side_a[j], b = side_b[j];
+            // A side cell's predecessor along the run: one bit lower.
+            const uint64_t pa = (a << 1) | (side_a[j - 1] >> 63);
+            const uint64_t pb = (b << 1) | (side_b[j - 1] >> 63);
+            const uint64_t stop = (wall | (pa & ~a) | (pb & ~b)) & mask;
+            if (stop) {
+                const int k = __builtin_ctzll(stop);
+                dead = (wall >> k) & 1;
+                return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
+            }
+        }
+    }
+    uint64_t mask = ~uint64_t(0) >> (63 - (q & 63));
+    for (;; --j, mask = ~uint64_t(0)) {
+        const uint64_t wall = line[j], a = side_a[j], b = side_b[j];
+        // Running backwards, the predecessor is one bit higher.
+        const uint64_t pa = (a >> 1) | (side_a[j + 1] << 63);
+        const uint64_t pb = (b >> 1) | (side_b[j + 1] << 63);
+        const uint64_t stop = (wall | (pa & ~a) | (pb & ~b)) & mask;
+        if (stop) {
+            const int k = 63 - __builtin_clzll(stop);
+            dead = (wall >> k) & 1;
+            return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
+        }
+    }
+}
+
+// Straight jumps on one map towards one goal, in padded coordinates.
+class Jumper {
+public:
+    Jumper(const Grid &grid, const BitGrid &bits, uint32_t goal)
+        : rows_(bits.rows()), cols_(bits.cols()), gx_(grid.x_of(goal) + 1),
+          gy_(grid.y_of(goal) + 1) {}
+
+    // Jumps from (x, y) in direction (dx, dy), one of them 0: true with the
+    // jump point (or the goal, when the run passes it) in (jx, jy); false
+    // when the run dies at an obstacle.
+    bool straight(int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t &jx, int32_t &jy) const {
+        bool dead;
+        if (dy == 0) {
+            const int32_t s = run(rows_, y, x, dx, dead);
+            jy = y;
+            if (y == gy_ && (dx > 0 ? gx_ > x && gx_ <= s : gx_ < x && gx_ >= s)) {
+                jx = gx_;
+                return true;
+            }
+            jx = s;
+            return !dead;
+        }
+        const int32_t s = run(cols_, x, y, dy, dead);
+        jx = x;
+        if (x == gx_ && (dy > 0 ? gy_ > y && gy_ <= s : gy_ < y && gy_ >= s)) {
+            jy = gy_;
+            return true;
+        }
+        jy = s;
+        return !dead;
+    }
+
+private:
+    static int32_t run(const JumpLines &lines, int32_t l, int32_t from, int32_t dir, bool &dead) {
+        const uint64_t *a = lines.line(l - 1), *m = a + lines.per_line, *b = m + lines.per_line;
+        return dir > 0 ? scan_line<1>(a, m, b, from, dead) : scan_line<-1>(a, m, b, from, dead);
+    }
+    JumpLines rows_, cols_;
+    int32_t gx_, gy_;
+};
+
+int32_t sign(int32_t v) { return (v > 0) - (v < 0); }
+
+} // namespace
+
+void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch) {
+    // The costliest link: a run along the map and a scan across it.
+    const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
+    by_neighbourhood(grid, [&](auto eight) {
+        best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
+                                                               scratch);
+    });
+}
+
+rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scratch,
+                      SearchResult &result, uint64_t budget) {
+    const uint32_t start = scratch.start, goal = scratch.goal;
+    const Jumper jump(grid, bits, goal);
+    const uint8_t *blocked = grid.blocked.data();
+    const int32_t stride = grid.stride;
+    // Row of a padded index without a division: n * ceil(2^64 / stride)
+    // >> 64 is exact for every 32-bit n (the rounding error stays below 1 / stride).
+    const uint64_t row_magic = ~uint64_t(0) / uint64_t(grid.stride) + 1;
+    return by_neighbourhood(grid, [&](auto neighbourhood) {
+      constexpr bool eight = decltype(neighbourhood)::value;
+      // Jump points are few and far apart: hashed records.
+      return best_first_resume<eight, HashedRecords>(
+        grid, scratch, result, budget,
+        [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
+            const int32_t x = ux + 1, y = uy + 1; // padded
+            const uint8_t *here = blocked + u;
+            // A straight jump from (sx, sy), reached at cost g0.
+            auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
+                int32_t jx, jy;
+                if (jump.straight(sx, sy, dx, dy, jx, jy))
+                    relax(uint32_t(jy * stride + jx), jx - 1, jy - 1,
+                          g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
+            };
+            // 8-connected: a diagonal run from u, both straight jumps from
+            // each of its cells; no corner cutting.
+            auto diagonal = [&](int32_t dx, int32_t dy) {
+                const int32_t dv = dy * stride;
+                const uint8_t *c = here;
+                int32_t cx = x, cy = y;
+                for (int32_t k = 1;; ++k) {
+                    if (c[dx] | c[dv] | c[dv + dx]) return;
+                    c += dv + dx;
+                    cx += dx;
+                    cy += dy;
+                    const double gk = g + double(k) * kSqrt2;
+                    if (c == blocked + goal) {
+                        relax(goal, cx - 1, cy - 1, gk);
+                        return;
+                    }
+                    // A scan whose first cell is blocked finds nothing;
+                    // either one blocked also ends the run.
+                    const bool along_x = !c[dx], along_y = !c[dv];
+                    if (along_x) straight(cx, cy, dx, 0, gk);
+                    if (along_y) straight(cx, cy, 0, dy, gk);
+                    if (!(along_x && along_y)) return;
+                }
+            };
+            // 4-connected: a horizontal run from u, both vertical jumps from
+            // each of its cells.
+            auto horizontal = [&](int32_t dx) {
+                const uint8_t *c = here;
+                int32_t cx = x;
+                for (int32_t k = 1;; ++k) {
+                    if (c[dx]) return;
+                    c += dx;
+                    cx += dx;
+                    const double gk = g + double(k);
+                    if (c == blocked + goal) {
+                        relax(goal, cx - 1, uy, gk);
+                        return;
+                    }
+                    if (!c[-stride]) straight(cx, y, 0, -1, gk);
+                    if (!c[stride]) straight(cx, y, 0, 1, gk);
+                }
+            };
+            if (u == start) {
+                for (int32_t d = -1; d <= 1; d += 2) {
+                    straight(x, y, 0, d, g);
+                    if (eight) {
+                        straight(x, y, d, 0, g);
+                        diagonal(d, -1);
+                        diagonal(d, 1);
+                    } else {
+                        horizontal(d);
+                    }
+                }
+                return;
+            }
+            // Every node but the start and the goal was reached by a
+            // straight move: 8-connected, along the longer axis of its
+            // parent link; 4-connected, vertically (a link's last part).
+            const uint32_t prow = uint32_t((unsigned __int128)parent * row_magic >> 64);
+            const int32_t ddx = x - int32_t(parent - prow * uint32_t(stride));
+            const int32_t ddy = y - int32_t(prow);
+            if (eight && std::abs(ddx) > std::abs(ddy)) {
+                const int32_t dx = sign(ddx);
+                straight(x, y, dx, 0, g);
+                for (int32_t s = -1; s <= 1; s += 2)
+                    if (here[s * stride - dx] && !here[s * stride]) {
+                        straight(x, y, 0, s, g);
+                        diagonal(dx, s);
+                    }
+                return;
+            }
+            const int32_t dy = sign(ddy);
+            straight(x, y, 0, dy, g);
+            for (int32_t s = -1; s <= 1; s += 2)
+                if (here[s - dy * stride] && !here[s]) {
+                    if (eight) {
+                        straight(x, y, s, 0, g);
+                        diagonal(s, dy);
+                    } else {
+                        horizontal(s);
+                    }
+                }
+        },
+        PathLinks::kJump);
+    });
+}
+
+rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
+                      SearchScratch &scratch, SearchResult &result) {
+    jps_begin(grid, start, goal, scratch);
+    return jps_resume(grid, bits, scratch, result, kUnlimited);
+}
+
+} // namespace rsr
