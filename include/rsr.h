@@ -42,7 +42,11 @@ typedef enum rsr_status {
     RSR_ERR_PARSE = -6,            /**< malformed map text */
     RSR_ERR_IO = -7,               /**< a file could not be read */
     RSR_ERR_NOT_PREPROCESSED = -8, /**< RSR asked for on a map without rsr_preprocess */
-    RSR_ERR_INTERNAL = -9          /**< a bug in librsr: please report it */
+    RSR_ERR_INTERNAL = -9,         /**< a bug in librsr: please report it */
+    /** a time-sliced search needs more steps (not an error) @since 0.2 */
+    RSR_IN_PROGRESS = 1,
+    /** the map changed since the time-sliced search began; it is cancelled @since 0.2 */
+    RSR_ERR_MAP_CHANGED = -10
 } rsr_status;
 
 /**
@@ -202,7 +206,9 @@ typedef enum rsr_map_stat {
      * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
      * RSR and A* was fastest on probe queries timed there. @since 0.2
      */
-    RSR_MAP_STAT_DEFAULT_ALGORITHM = 7
+    RSR_MAP_STAT_DEFAULT_ALGORITHM = 7,
+    /** connected components of the free cells (see rsr_map_component) @since 0.2 */
+    RSR_MAP_STAT_COMPONENTS = 8
 } rsr_map_stat;
 
 /**
@@ -450,6 +456,148 @@ rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32
 /** @} */
 
 /* ---- end agents of several sizes ------------------------------------ */
+
+/* ---- librsr 0.2: connected components (issue 14, item 1) ---- */
+
+/**
+ * @defgroup components Connected components
+ * @{
+ *
+ * librsr keeps a connected-component label per free cell, under the map's
+ * neighbourhood and its move rule (on 8-connected maps a diagonal past a
+ * blocked corner joins nothing). rsr_find_path uses it to answer a query
+ * between cells of different components with RSR_ERR_NO_PATH in O(1),
+ * without searching. The labels are computed when the map is created
+ * (one pass over it), kept current by updates that free cells
+ * (at the cost of relabelling the smaller components they join), and
+ * recomputed by the first query after an update that may split one (a
+ * blocked cell whose neighbours do not stay connected around it, or a
+ * region that blocks more than one cell): that query pays one pass over
+ * the map. Concurrent queries on one map remain safe (a recomputation is
+ * serialised inside librsr).
+ */
+
+/**
+ * Component id of cell (x, y): nonzero for a free cell, equal for two free
+ * cells exactly when a path joins them; 0 for a blocked cell, a cell
+ * outside the map, or a NULL map (and, exceptionally, when the labels
+ * could not be computed for lack of memory). Ids are arbitrary and valid
+ * until the next update of the map. Shared access. @since 0.2
+ */
+uint32_t rsr_map_component(const rsr_map *map, int32_t x, int32_t y);
+
+/**
+ * 1 when (ax, ay) and (bx, by) are free cells joined by a path, else 0
+ * (blocked, outside the map, NULL map, different components). O(1) once
+ * the labels are current. Shared access. @since 0.2
+ */
+int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int32_t bx, int32_t by);
+
+/** @} */
+
+/* ---- end of librsr 0.2: connected components ---- */
+
+/* ---- librsr 0.2: waypoints and smoothed paths (issue 14, item 4) ---- */
+
+/**
+ * @defgroup smoothing Waypoints and smoothed paths
+ * @{
+ *
+ * Both are derived from the optimal grid path a query left in an
+ * ::rsr_path, after the search: they do not search again. The smoothed
+ * path is that grid path shortened by string pulling, not an optimal
+ * any-angle path (a shorter any-angle path may exist).
+ *
+ * Both fill a caller's buffer: they write at most @p capacity points to
+ * @p out and return how many points there are, so a call with capacity 0
+ * (out may then be NULL) returns the size to allocate.
+ */
+
+/**
+ * The waypoints of the path: its first and last cells and every cell
+ * where the direction of the next step differs from that of the step
+ * before. Consecutive waypoints are joined by a straight run of
+ * identical steps. 0 for an empty path or NULL. Owner (path). @since 0.2
+ */
+size_t rsr_path_waypoints(const rsr_path *path, rsr_point *out, size_t capacity);
+
+/**
+ * An any-angle path by string pulling over the waypoints: from its first
+ * cell, repeatedly the farthest later waypoint in line of sight, up to the
+ * goal. Points are cell centres. A segment is in line of sight when every
+ * cell whose interior it crosses is free and, where it passes exactly
+ * through a cell corner, the two cells beside that corner are not both
+ * blocked (it never squeezes diagonally between two blocked cells).
+ * *length, when @p length is not NULL, receives its Euclidean length,
+ * never more than rsr_path_cost(). @p map must be the map the path was
+ * found on, unchanged since (else segments are checked against the map as
+ * it is now, and may be fewer than promised). 0 (and length 0) for an
+ * empty path, NULL path or NULL map. Shared (map), owner (path).
+ * @since 0.2
+ */
+size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *out,
+                         size_t capacity, double *length);
+
+/** @} */
+
+/* ---- end of librsr 0.2: waypoints and smoothed paths ---- */
+
+/* ---- librsr 0.2: time-sliced queries (issue 14, item 2) ---- */
+
+/**
+ * @defgroup slicing Time-sliced queries
+ * @{
+ *
+ * A query spread over several frames: rsr_find_path_begin starts it on a
+ * path object, each rsr_find_path_step advances it by at most a given
+ * number of expansions and returns RSR_IN_PROGRESS until it is done, and
+ * rsr_find_path_cancel drops it. The answer is the one rsr_find_path_with
+ * gives for the same query (same search, same path). The map must not
+ * change between the steps: every update, rsr_preprocess that rebuilds
+ * and option change is noticed, and the next step returns
+ * RSR_ERR_MAP_CHANGED (the search is then cancelled; begin again) instead
+ * of a wrong path. The search state lives in the path: a path runs one
+ * search at a time, and any other query on it cancels the one under way.
+ * Every algorithm can be sliced (A*, RSR, JPS); RSR_ALGORITHM_AUTO slices
+ * the search rsr_find_path would run (RSR_MAP_STAT_DEFAULT_ALGORITHM).
+ * Sliced queries are for one-cell agents only: there is no sized variant
+ * (use rsr_find_path_sized one-shot for larger agents). Each step is a
+ * query for the threads rules: shared access to the map, the path owned
+ * by the calling thread.
+ */
+
+/**
+ * Begins a time-sliced search from (sx, sy) to (gx, gy) into @p path,
+ * cancelling any search under way on it. Returns RSR_IN_PROGRESS when it
+ * needs steps (the path is empty meanwhile), or the final answer when none
+ * are needed: RSR_OK (start and goal equal, or in one empty rectangle),
+ * RSR_ERR_NO_PATH between components, and every error of
+ * rsr_find_path_with. Does no expansion. @since 0.2
+ */
+rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                               int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+
+/**
+ * Advances the search under way on @p path by at most @p max_expansions
+ * expansions (nodes taken off the open list). Returns RSR_IN_PROGRESS
+ * when it needs more steps (rsr_path_nodes_expanded counts those so far),
+ * RSR_OK with the path filled, or RSR_ERR_NO_PATH; both end the search.
+ * Errors: RSR_ERR_MAP_CHANGED when @p map is not the map the search
+ * began on, as it was then (the search is cancelled);
+ * RSR_ERR_INVALID_ARGUMENT for NULL, max_expansions 0, or no search
+ * under way on the path. @since 0.2
+ */
+rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path, uint64_t max_expansions);
+
+/**
+ * Cancels the search under way on @p path, if any; the path is left empty.
+ * NULL is fine. Owner (path). @since 0.2
+ */
+void rsr_find_path_cancel(rsr_path *path);
+
+/** @} */
+
+/* ---- end of librsr 0.2: time-sliced queries ---- */
 
 #ifdef __cplusplus
 }

@@ -14,6 +14,7 @@
 #include "find_path.hpp"
 #include "map.hpp"
 #include "parse.hpp"
+#include "smooth.hpp"
 
 using rsr::fail;
 using rsr::guarded;
@@ -67,6 +68,8 @@ RSR_EXPORT const char *rsr_status_string(rsr_status status_arg) {
     case RSR_ERR_IO: return "i/o error";
     case RSR_ERR_NOT_PREPROCESSED: return "map is not preprocessed";
     case RSR_ERR_INTERNAL: return "internal error";
+    case RSR_IN_PROGRESS: return "in progress";
+    case RSR_ERR_MAP_CHANGED: return "map changed since the search began";
     }
     return "unknown status";
 }
@@ -218,6 +221,11 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLE_SLOTS: *value = dec ? dec->rects.size() : 0; return RSR_OK;
     case RSR_MAP_STAT_DEFAULT_ALGORITHM: *value = uint64_t(map->default_algorithm); return RSR_OK;
+    case RSR_MAP_STAT_COMPONENTS:
+        return guarded([&] {
+            *value = map->components.count(map->grid);
+            return RSR_OK;
+        });
     }
     return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_get_stat: unknown statistic %d", int(key));
 }
@@ -295,6 +303,7 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
         if (path) path->result.clear();
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
     }
+    path->slice.active = false; // a one-shot query ends any sliced one
     return rsr::find_path(*map, rsr::Query{sx, sy, gx, gy, algorithm}, path->scratch,
                           path->result);
 }
@@ -326,6 +335,75 @@ RSR_EXPORT size_t rsr_path_memory_bytes(const rsr_path *path) {
     if (!path) return 0;
     return sizeof(*path) + path->scratch.memory_bytes() +
            path->result.points.capacity() * sizeof(rsr_point);
+}
+
+// ---- librsr 0.2: connected components (lib/components.hpp) ----
+
+RSR_EXPORT uint32_t rsr_map_component(const rsr_map *map, int32_t x, int32_t y) {
+    if (!map || !map->grid.inside(x, y)) return 0;
+    uint32_t id = 0;
+    // The labels may need computing; out of memory reads as "no component".
+    guarded([&] {
+        id = map->components.label(map->grid, map->grid.index(x, y));
+        return RSR_OK;
+    });
+    return id;
+}
+
+RSR_EXPORT int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int32_t bx,
+                                 int32_t by) {
+    if (!map || !map->grid.inside(ax, ay) || !map->grid.inside(bx, by)) return 0;
+    const rsr::Grid &g = map->grid;
+    if (!g.free_at(ax, ay) || !g.free_at(bx, by)) return 0;
+    int joined = 0;
+    guarded([&] {
+        joined = map->components.connected(g, g.index(ax, ay), g.index(bx, by));
+        return RSR_OK;
+    });
+    return joined;
+}
+
+// ---- librsr 0.2: waypoints and smoothed paths (lib/smooth.hpp) ----
+
+RSR_EXPORT size_t rsr_path_waypoints(const rsr_path *path, rsr_point *out, size_t capacity) {
+    if (!path) return 0;
+    return rsr::waypoints(path->result.points, out, out ? capacity : 0);
+}
+
+RSR_EXPORT size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *out,
+                                    size_t capacity, double *length) {
+    if (length) *length = 0.0;
+    if (!map || !path) return 0;
+    // A path from another (larger) map would read outside this grid.
+    for (const rsr_point &p : path->result.points)
+        if (!map->grid.inside(p.x, p.y)) return 0;
+    return rsr::smoothed(map->grid, path->result.points, out, out ? capacity : 0, length);
+}
+
+// ---- librsr 0.2: time-sliced queries (lib/slicing.hpp) ----
+
+RSR_EXPORT rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                          int32_t gy, rsr_algorithm algorithm_arg, rsr_path *path) {
+    const int algorithm = as_int(algorithm_arg);
+    if (!map || !path) {
+        if (path) rsr::cancel_search(*path);
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_begin: %s is NULL",
+                    map ? "path" : "map");
+    }
+    return rsr::begin_search(*map, rsr::Query{sx, sy, gx, gy, algorithm}, *path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path,
+                                         uint64_t max_expansions) {
+    if (!map || !path)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: %s is NULL", map ? "path" : "map");
+    if (max_expansions == 0)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: max_expansions is 0");
+    return rsr::step_search(*map, *path, max_expansions);
+}
+
+RSR_EXPORT void rsr_find_path_cancel(rsr_path *path) {
+    if (path) rsr::cancel_search(*path);
 }
 
 } // extern "C"
@@ -381,6 +459,7 @@ RSR_EXPORT rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_sized: %s is NULL",
                     map ? "path" : "map");
     }
+    path->slice.active = false; // a one-shot query ends any sliced one
     rsr::Query q{sx, sy, gx, gy, RSR_ALGORITHM_AUTO};
     q.agent_size = agent_size;
     return rsr::find_path(*map, q, path->scratch, path->result);

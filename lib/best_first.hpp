@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "grid.hpp"
 #include "path.hpp"
@@ -12,36 +13,53 @@
 
 namespace rsr {
 
-// Pops the best open cell, stops at the goal (filling result), and
-// otherwise calls expand(u, ux, uy, g, parent, relax), which generates
-// successors through relax(v, vx, vy, g_v). Records is the table that holds
-// the search's records (PagedRecords or HashedRecords, see scratch.hpp). The
-// heuristic is computed only for a move that improves on what is known: most do not. On 4-connected maps (integer
-// f) the open list is the bucket queue; max_step bounds any one edge's cost
-// there. links says how to unpack the parent links into the path. kEight
-// is grid.eight (see by_neighbourhood). Returns RSR_OK or
-// RSR_ERR_NO_PATH.
-template <bool kEight, class Records, class Expand>
-rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                             SearchScratch &scratch, SearchResult &result, Expand &&expand,
-                             PathLinks links = PathLinks::kInsideRectangle) {
-    // 4-connected costs and heuristics are integers: the bucket queue.
+// No limit on the expansions of a step: a one-shot search.
+constexpr uint64_t kUnlimited = UINT64_MAX;
+
+// Starts a search from start to goal in scratch, through the record table
+// Records (PagedRecords or HashedRecords, see scratch.hpp): the stamps
+// advance and the open list holds the start. On 4-connected maps (integer
+// f) the open list is the bucket queue; max_step bounds any one edge's
+// cost there. kEight is grid.eight (see by_neighbourhood).
+template <bool kEight, class Records>
+void best_first_begin(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
+                      SearchScratch &scratch) {
     constexpr bool kIntegerF = !kEight;
     SearchSpace<Records> space(scratch, grid.cells());
+    scratch.start = start;
+    scratch.goal = goal;
+    scratch.expanded = 0;
+    scratch.generated = 1;
+    const double h0 = grid_distance(grid.x_of(start) - grid.x_of(goal),
+                                    grid.y_of(start) - grid.y_of(goal), kEight);
+    if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
+    space.template update<kIntegerF>(space.record(start), start, 0.0, h0, start);
+}
+
+// The loop of best_first_resume; kBudgeted is false for a one-shot search,
+// whose loop then has no budget test.
+template <bool kEight, class Records, bool kBudgeted, class Expand>
+rsr_status best_first_loop(const Grid &grid, SearchScratch &scratch, SearchResult &result,
+                           uint64_t budget, Expand &expand, PathLinks links) {
+    constexpr bool kIntegerF = !kEight;
+    SearchSpace<Records> space(scratch, ResumeSearch{});
+    const uint32_t goal = scratch.goal;
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    uint64_t expanded = 0, generated = 1;
-    uint32_t u = start;
+    uint64_t expanded = scratch.expanded, generated = scratch.generated;
+    const uint64_t limit = budget >= kUnlimited - expanded ? kUnlimited : expanded + budget;
+    uint32_t u = scratch.start;
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
         NodeRecord &r = space.record(v);
         if (!space.improves(r, g)) return;
         space.template update<kIntegerF>(r, v, g, grid_distance(vx - gx, vy - gy, kEight), u);
         ++generated;
     };
-    const double h0 = grid_distance(grid.x_of(start) - gx, grid.y_of(start) - gy, kEight);
-    if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
-    space.template update<kIntegerF>(space.record(start), start, 0.0, h0, start);
     rsr_status status = RSR_ERR_NO_PATH;
     while (kIntegerF ? !scratch.buckets.empty() : !scratch.open.empty()) {
+        if (kBudgeted && expanded == limit) {
+            status = RSR_IN_PROGRESS;
+            break;
+        }
         NodeRecord *r = space.template pop<kIntegerF>(u);
         if (!r) continue; // a stale bucket entry
         space.close(*r);
@@ -52,10 +70,40 @@ rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, in
         }
         expand(u, grid.x_of(u), grid.y_of(u), r->g, r->parent, relax);
     }
-    result.expanded = expanded;
-    result.generated = generated;
-    if (status == RSR_OK) build_path(grid, start, goal, space, result, links);
+    scratch.expanded = result.expanded = expanded;
+    scratch.generated = result.generated = generated;
+    if (status == RSR_OK) build_path(grid, scratch.start, goal, space, result, links);
     return status;
+}
+
+// Runs the search begun in scratch (same Records) for at most budget more
+// expansions: pops the best open cell, stops at the goal (filling result),
+// and otherwise calls expand(u, ux, uy, g, parent, relax), which generates
+// successors through relax(v, vx, vy, g_v). The heuristic is computed only
+// for a move that improves on what is known: most do not. All the loop's
+// state lives in scratch (its SearchSpace attaches without advancing the
+// stamps), so a later call resumes exactly where this one stopped, and a
+// one-shot search is one call with kUnlimited. links says how to unpack
+// the parent links into the path. Returns RSR_OK, RSR_ERR_NO_PATH, or
+// RSR_IN_PROGRESS when the budget ran out first.
+template <bool kEight, class Records, class Expand>
+rsr_status best_first_resume(const Grid &grid, SearchScratch &scratch, SearchResult &result,
+                             uint64_t budget, Expand &&expand,
+                             PathLinks links = PathLinks::kInsideRectangle) {
+    return budget == kUnlimited
+               ? best_first_loop<kEight, Records, false>(grid, scratch, result, budget, expand, links)
+               : best_first_loop<kEight, Records, true>(grid, scratch, result, budget, expand, links);
+}
+
+// A whole search at once: begin, then resume without a budget. Searches
+// that also run time-sliced (lib/slicing.cpp) call the two halves apart.
+template <bool kEight, class Records, class Expand>
+rsr_status best_first_search(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
+                             SearchScratch &scratch, SearchResult &result, Expand &&expand,
+                             PathLinks links = PathLinks::kInsideRectangle) {
+    best_first_begin<kEight, Records>(grid, start, goal, max_step, scratch);
+    return best_first_resume<kEight, Records>(grid, scratch, result, kUnlimited,
+                                              std::forward<Expand>(expand), links);
 }
 
 // Calls f(std::true_type{}) on 8-connected grids, f(std::false_type{}) on

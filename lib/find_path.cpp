@@ -12,16 +12,14 @@
 
 namespace rsr {
 
-namespace {
-
-rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
-                  SearchResult &result) {
-    int algorithm = q.algorithm;
+rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&view,
+                       int &algorithm) {
+    algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
         algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     // A larger agent searches its size's view, an ordinary map.
-    const rsr_map *view = &whole;
+    view = &whole;
     if (q.agent_size != 1)
         if (rsr_status st = agent_view_for(whole, q.agent_size, q.sx, q.sy, q.gx, q.gy, &view))
             return st;
@@ -40,12 +38,31 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
     if (algorithm == RSR_ALGORITHM_RSR && !map.dec)
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: RSR requested but the map is not preprocessed");
+    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
+    const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
+    // Different components: no search can connect them (lib/components.hpp).
+    // A view's components are those of its own grid, the anchors usable by
+    // its agent size, kept by its own updates.
+    if (!map.components.connected(g, start, goal))
+        return fail(RSR_ERR_NO_PATH, "rsr_find_path: (%d, %d) and (%d, %d) are not connected",
+                    int(q.sx), int(q.sy), int(q.gx), int(q.gy));
+    return RSR_OK;
+}
+
+namespace {
+
+rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
+                  SearchResult &result) {
+    const rsr_map *view;
+    int algorithm;
+    if (rsr_status st = check_query(whole, q, view, algorithm)) return st;
+    const rsr_map &map = *view;
+    const Grid &g = map.grid;
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     if (start == goal) {
         result.points.push_back({q.sx, q.sy});
         return RSR_OK;
     }
-    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
     rsr_status st;
     switch (algorithm) {
     case RSR_ALGORITHM_RSR:

@@ -9,10 +9,12 @@
 #include "map.hpp"
 #include "rsr.h"
 #include "scratch.hpp"
+#include "slicing.hpp"
 
 struct rsr_path {
     rsr::SearchScratch scratch;
     rsr::SearchResult result;
+    rsr::Slice slice; // a time-sliced search under way (lib/slicing.hpp)
 };
 
 namespace rsr {
@@ -22,6 +24,14 @@ struct Query {
     int algorithm; // an rsr_algorithm value, not yet checked
     int agent_size = 1; // the agent's side in cells (lib/agents.hpp), not yet checked
 };
+
+// Checks q against map: the algorithm, the agent size, both cells inside
+// and free, RSR only on a preprocessed map, both cells in one component.
+// Sets view to the map the search runs on (map itself, or the agent
+// size's view) and algorithm to the search that answers it (AUTO resolved
+// to the view's default_algorithm). Returns RSR_OK or the failure
+// (message in rsr_last_error()). May throw bad_alloc.
+rsr_status check_query(const rsr_map &map, const Query &q, const rsr_map *&view, int &algorithm);
 
 // Answers q on map into result, using scratch. On success result holds the
 // path; on RSR_ERR_NO_PATH it is empty but keeps the search's counters;

@@ -17,4 +17,11 @@ namespace rsr {
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
                       SearchScratch &scratch, SearchResult &result);
 
+// The same search in steps (lib/slicing.cpp): jps_begin, then jps_resume
+// with at most budget expansions per call, with bits unchanged, until it
+// returns something other than RSR_IN_PROGRESS.
+void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch);
+rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scratch,
+                      SearchResult &result, uint64_t budget);
+
 } // namespace rsr

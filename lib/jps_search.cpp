@@ -101,21 +101,29 @@ int32_t sign(int32_t v) { return (v > 0) - (v < 0); }
 
 } // namespace
 
-rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
-                      SearchScratch &scratch, SearchResult &result) {
+void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch) {
+    // The costliest link: a run along the map and a scan across it.
+    const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
+    by_neighbourhood(grid, [&](auto eight) {
+        best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
+                                                               scratch);
+    });
+}
+
+rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scratch,
+                      SearchResult &result, uint64_t budget) {
+    const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
     const uint8_t *blocked = grid.blocked.data();
     const int32_t stride = grid.stride;
-    // The costliest link: a run along the map and a scan across it.
-    const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     // Row of a padded index without a division: n * ceil(2^64 / stride)
     // >> 64 is exact for every 32-bit n (the rounding error stays below 1 / stride).
     const uint64_t row_magic = ~uint64_t(0) / uint64_t(grid.stride) + 1;
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
       // Jump points are few and far apart: hashed records.
-      return best_first_search<eight, HashedRecords>(
-        grid, start, goal, max_step, scratch, result,
+      return best_first_resume<eight, HashedRecords>(
+        grid, scratch, result, budget,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
             const int32_t x = ux + 1, y = uy + 1; // padded
             const uint8_t *here = blocked + u;
@@ -211,6 +219,12 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uin
         },
         PathLinks::kJump);
     });
+}
+
+rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
+                      SearchScratch &scratch, SearchResult &result) {
+    jps_begin(grid, start, goal, scratch);
+    return jps_resume(grid, bits, scratch, result, kUnlimited);
 }
 
 } // namespace rsr

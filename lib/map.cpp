@@ -5,14 +5,26 @@
 #include "find_path.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <vector>
 
 using rsr::Decomposition;
 using rsr::Rect;
 
-rsr_map::rsr_map(rsr::Grid g) : grid(std::move(g)), free_cells(grid.count_free()) {
+namespace {
+
+uint64_t next_version() {
+    static std::atomic<uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
+} // namespace
+
+rsr_map::rsr_map(rsr::Grid g)
+    : grid(std::move(g)), free_cells(grid.count_free()), version(next_version()) {
     bits.build(grid);
+    components.build(grid);
 }
 
 rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
@@ -29,6 +41,7 @@ rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
 void rsr_map::install(Fresh &&fresh) noexcept {
     dec = std::move(fresh.dec);
     default_algorithm = fresh.algorithm;
+    version = next_version();
     updates_since_build = 0;
     preprocess_ns = fresh.ns;
 }
@@ -66,6 +79,7 @@ void rsr_map::set_option(int key, bool value) {
         install_agent_views(views);
     }
     *slot = value;
+    version = next_version();
     for (rsr_map &view : agents.views) *view.option(key) = value;
 }
 
@@ -123,6 +137,8 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         bits.set(grid, c, grid.blocked[c]);
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
+    version = next_version();
+    components.after_update(grid, plan.changed);
     if (!dec) return;
     if (plan.local) {
         const uint32_t c = plan.changed[0];
@@ -147,5 +163,6 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
 
 uint64_t rsr_map::memory_bytes() const {
     return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() +
-           (dec ? dec->memory_bytes() : 0) + agents.memory_bytes();
+           (dec ? dec->memory_bytes() : 0) + agents.memory_bytes() +
+           components.memory_bytes();
 }

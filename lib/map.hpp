@@ -8,8 +8,9 @@
 #include <optional>
 #include <vector>
 
-#include "bitgrid.hpp"
 #include "agents.hpp"
+#include "bitgrid.hpp"
+#include "components.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
@@ -50,6 +51,12 @@ struct rsr_map {
     // an rsr_map of its own, kept in step with this one by preprocess(),
     // set_option() and update().
     rsr::AgentViews agents;
+    // Connected components of the free cells (lib/components.hpp).
+    rsr::Components components;
+    // Changes whenever anything a search reads changes (cells, structures,
+    // options); unique across maps, so a copy shares it until either
+    // changes. A time-sliced search checks it between steps.
+    uint64_t version;
 
     explicit rsr_map(rsr::Grid g);
 

@@ -3,6 +3,7 @@ rsr_sources = files(
   'api.cpp',
   'astar.cpp',
   'batch.cpp',
+  'components.cpp',
   'decomposition.cpp',
   'error.cpp',
   'bitgrid.cpp',
@@ -14,6 +15,8 @@ rsr_sources = files(
   'path.cpp',
   'rsr_search.cpp',
   'scratch.cpp',
+  'slicing.cpp',
+  'smooth.cpp',
 )
 rsr_sym = files('librsr.sym')
 rsr_sym_path = meson.current_source_dir() / 'librsr.sym'

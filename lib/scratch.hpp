@@ -126,6 +126,10 @@ struct SearchScratch {
     OpenList open;        // 8-connected maps
     BucketQueue buckets;  // 4-connected maps
     Stamps stamps;
+    // The best-first loop's own state, so that a search can stop after a
+    // number of expansions and resume later (lib/best_first.hpp).
+    uint32_t start = 0, goal = 0;
+    uint64_t expanded = 0, generated = 0;
 
     template <class Records>
     Records &records() {
@@ -138,15 +142,24 @@ struct SearchScratch {
     }
 };
 
+// Tag for the SearchSpace that attaches to the search under way in a
+// scratch (a time-sliced step) instead of starting one: the stamps, the
+// table and the open list stay as the last step left them.
+struct ResumeSearch {};
+
 // One search's view of a scratch through one record table (PagedRecords or
-// HashedRecords). Constructing it starts the search. A reference from
+// HashedRecords). Constructing it with a cell count starts a search; with
+// ResumeSearch{} it continues the one under way. A reference from
 // record() or at() is valid only until the next record() call, which may
 // move the table. The heap names a cell by a handle, the table's cheapest
 // way back to the record: the cell in a paged table, the slot in a hashed
 // one (so sifting does not hash).
+
 template <class Records>
 class SearchSpace {
 public:
+    SearchSpace(SearchScratch &scratch, ResumeSearch)
+        : s_(scratch), records_(scratch.records<Records>()) {}
     SearchSpace(SearchScratch &scratch, size_t cells)
         : s_(scratch), records_(scratch.records<Records>()) {
         if (s_.stamps.advance()) {

@@ -24,6 +24,9 @@ test_programs = {
   'agents' : 'test-agents.c',
   'movingai' : 'test-movingai.c',
   'jps' : 'test-jps.c',
+  'components' : 'test-components.c',
+  'smooth' : 'test-smooth.c',
+  'sliced' : 'test-sliced.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)

@@ -320,6 +320,12 @@ local function read_path(p)
   local out = {cost = C.rsr_path_cost(p), nodes_expanded = tonumber(C.rsr_path_nodes_expanded(p)),
                nodes_generated = tonumber(C.rsr_path_nodes_generated(p))}
   for i = 0, n - 1 do out[i + 1] = {x = pts[i].x, y = pts[i].y} end
+  -- librsr 0.2: where the direction changes, ends included.
+  local nw = tonumber(C.rsr_path_waypoints(p, nil, 0))
+  local buf = ffi.new("rsr_point[?]", math.max(nw, 1))
+  C.rsr_path_waypoints(p, buf, nw)
+  out.waypoints = {}
+  for i = 0, nw - 1 do out.waypoints[i + 1] = {x = buf[i].x, y = buf[i].y} end
   return out
 end
 
@@ -337,6 +343,66 @@ function Map:find_path(sx, sy, gx, gy, algorithm)
   end
   check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, self.scratch))
   return read_path(self.scratch)
+end
+
+-- As find_path, plus `smoothed` (the string-pulled any-angle path over the
+-- waypoints, {x =, y =} cell centres) and `smoothed_length` (Euclidean).
+-- Derived from the optimal grid path: not an optimal any-angle path.
+function Map:find_path_smoothed(sx, sy, gx, gy, algorithm)
+  local out = self:find_path(sx, sy, gx, gy, algorithm)
+  local h = self.handle
+  local ns = tonumber(C.rsr_path_smoothed(h, self.scratch, nil, 0, nil))
+  local buf = ffi.new("rsr_point[?]", math.max(ns, 1))
+  local length = ffi.new("double[1]")
+  C.rsr_path_smoothed(h, self.scratch, buf, ns, length)
+  out.smoothed, out.smoothed_length = {}, length[0]
+  for i = 0, ns - 1 do out.smoothed[i + 1] = {x = buf[i].x, y = buf[i].y} end
+  return out
+end
+
+-- librsr 0.2: time-sliced queries. m:begin_search(sx, sy, gx, gy [, algorithm])
+-- returns a search; s:step(n) advances it by at most n expansions and returns
+-- nil while it needs more steps, the path (as find_path's) when done; it
+-- raises NO_PATH, MAP_CHANGED (the map changed since it began) and the
+-- errors of find_path. s:cancel() drops it.
+local Search = {}
+Search.__index = Search
+
+local function search_result(s, st)
+  st = tonumber(st)
+  if st == M.status.IN_PROGRESS then return nil end
+  s.done = true
+  check(st)
+  s.path = read_path(s.handle)
+  return s.path
+end
+
+function Map:begin_search(sx, sy, gx, gy, algorithm)
+  local h = live(self)
+  sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
+  local alg = key_of(algorithms, algorithm or "auto", "algorithm")
+  local out = ffi.new("rsr_path *[1]")
+  check(C.rsr_path_create(out))
+  local s = setmetatable({map = self, handle = ffi.gc(out[0], C.rsr_path_destroy), done = false}, Search)
+  search_result(s, C.rsr_find_path_begin(h, sx, sy, gx, gy, alg, s.handle))
+  return s
+end
+
+function Search:step(n)
+  if self.done then return self.path end
+  n = int32(n or 100, "max_expansions")
+  if n <= 0 then invalid("max_expansions must be positive") end
+  local ok, result = pcall(search_result, self, C.rsr_find_path_step(live(self.map), self.handle, n))
+  if not ok then
+    self.done = true
+    error(result, 2)
+  end
+  return result
+end
+
+function Search:cancel()
+  C.rsr_find_path_cancel(self.handle)
+  self.done = true
 end
 
 -- Agents of several sizes: a size-k agent is a k x k square named by its
@@ -407,6 +473,20 @@ function Map:find_paths(queries, threads)
     end
   end
   return out
+end
+
+-- librsr 0.2: connected components.
+
+-- Component id of (x, y), or nil for a blocked cell or one outside the map.
+function Map:component(x, y)
+  local id = C.rsr_map_component(live(self), coord(x, "x"), coord(y, "y"))
+  return id ~= 0 and tonumber(id) or nil
+end
+
+-- true when (ax, ay) and (bx, by) are free and joined by a path; O(1).
+function Map:connected(ax, ay, bx, by)
+  return C.rsr_map_connected(live(self), coord(ax, "ax"), coord(ay, "ay"), coord(bx, "bx"),
+                             coord(by, "by")) ~= 0
 end
 
 Map.__tostring = function(self)

@@ -392,6 +392,37 @@ static int m_is_retained(lua_State *L) {
     return 1;
 }
 
+/* ---- librsr 0.2: connected components ---- */
+
+static int m_component(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    const uint32_t id = rsr_map_component(map, coord_arg(L, 2, "x"), coord_arg(L, 3, "y"));
+    if (id == 0) lua_pushnil(L);
+    else lua_pushinteger(L, (lua_Integer)id);
+    return 1;
+}
+
+static int m_connected(lua_State *L) {
+    const rsr_map *map = check_map(L, 1)->map;
+    const int32_t ax = coord_arg(L, 2, "ax"), ay = coord_arg(L, 3, "ay");
+    const int32_t bx = coord_arg(L, 4, "bx"), by = coord_arg(L, 5, "by");
+    lua_pushboolean(L, rsr_map_connected(map, ax, ay, bx, by));
+    return 1;
+}
+
+/* Pushes a table of n {x =, y =} points. */
+static void push_points(lua_State *L, const rsr_point *pts, size_t n) {
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        lua_createtable(L, 0, 2);
+        lua_pushinteger(L, pts[i].x);
+        lua_setfield(L, -2, "x");
+        lua_pushinteger(L, pts[i].y);
+        lua_setfield(L, -2, "y");
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+}
+
 static void push_path(lua_State *L, const rsr_path *p) {
     const size_t n = rsr_path_size(p);
     const rsr_point *pts = rsr_path_points(p);
@@ -410,7 +441,17 @@ static void push_path(lua_State *L, const rsr_path *p) {
     lua_setfield(L, -2, "nodes_expanded");
     lua_pushinteger(L, (lua_Integer)rsr_path_nodes_generated(p));
     lua_setfield(L, -2, "nodes_generated");
+    /* librsr 0.2: the waypoints, in a userdata buffer the GC frees. */
+    const size_t nw = rsr_path_waypoints(p, NULL, 0);
+    rsr_point *wp = lua_newuserdatauv(L, (nw ? nw : 1) * sizeof *wp, 0);
+    rsr_path_waypoints(p, wp, nw);
+    push_points(L, wp, nw);
+    lua_setfield(L, -3, "waypoints");
+    lua_pop(L, 1);
 }
+
+/* As find_path, plus the smoothed path (librsr 0.2). */
+static int m_find_path_smoothed(lua_State *L);
 
 static int m_find_path(lua_State *L) {
     lmap *m = check_map(L, 1);
@@ -422,6 +463,97 @@ static int m_find_path(lua_State *L) {
     push_path(L, m->scratch);
     return 1;
 }
+
+static int m_find_path_smoothed(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    m_find_path(L);
+    const size_t ns = rsr_path_smoothed(m->map, m->scratch, NULL, 0, NULL);
+    rsr_point *pts = lua_newuserdatauv(L, (ns ? ns : 1) * sizeof *pts, 0);
+    double length = 0.0;
+    rsr_path_smoothed(m->map, m->scratch, pts, ns, &length);
+    push_points(L, pts, ns);
+    lua_setfield(L, -3, "smoothed");
+    lua_pop(L, 1);
+    lua_pushnumber(L, length);
+    lua_setfield(L, -2, "smoothed_length");
+    return 1;
+}
+
+/* ---- librsr 0.2: time-sliced queries ---- */
+
+#define SEARCH_META "rsr.Search"
+
+/* A search userdata: its own rsr_path; its user value keeps the map alive. */
+typedef struct lsearch {
+    rsr_path *path;
+    int done;
+} lsearch;
+
+/* Pushes nothing and returns 0 while in progress; else pushes the path
+ * (or raises) and marks the search done. */
+static int search_result(lua_State *L, lsearch *s, rsr_status st) {
+    if (st == RSR_IN_PROGRESS) return 0;
+    s->done = 1;
+    check(L, st);
+    push_path(L, s->path);
+    return 1;
+}
+
+static int m_begin_search(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
+    const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
+    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    lsearch *s = lua_newuserdatauv(L, sizeof *s, 1);
+    s->path = NULL;
+    s->done = 0;
+    luaL_setmetatable(L, SEARCH_META);
+    lua_pushvalue(L, 1);
+    lua_setiuservalue(L, -2, 1);
+    check(L, rsr_path_create(&s->path));
+    const int top = lua_gettop(L);
+    if (search_result(L, s, rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)))
+        lua_pop(L, 1); /* answered at once: step() will return it */
+    lua_settop(L, top);
+    return 1;
+}
+
+static int s_step(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    const int32_t n = lua_isnoneornil(L, 2) ? 100 : size_arg(L, 2, "max_expansions");
+    if (n <= 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be positive");
+    if (s->done) {
+        push_path(L, s->path);
+        return 1;
+    }
+    lua_getiuservalue(L, 1, 1);
+    lmap *m = check_map(L, -1);
+    rsr_status st = rsr_find_path_step(m->map, s->path, (uint64_t)n);
+    if (st != RSR_IN_PROGRESS && st != RSR_OK) s->done = 1;
+    if (search_result(L, s, st)) return 1;
+    lua_pushnil(L);
+    return 1;
+}
+
+static int s_cancel(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    rsr_find_path_cancel(s->path);
+    s->done = 1;
+    return 0;
+}
+
+static int s_gc(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    rsr_path_destroy(s->path);
+    s->path = NULL;
+    return 0;
+}
+
+static const luaL_Reg search_methods[] = {
+    {"step", s_step},
+    {"cancel", s_cancel},
+    {NULL, NULL},
+};
 
 /* Agents of several sizes: as in rsr.lua. */
 static int m_enable_agent_size(lua_State *L) {
@@ -528,6 +660,10 @@ static const luaL_Reg map_methods[] = {
     {"is_retained", m_is_retained},
     {"find_path", m_find_path},
     {"find_paths", m_find_paths},
+    {"component", m_component},
+    {"connected", m_connected},
+    {"find_path_smoothed", m_find_path_smoothed},
+    {"begin_search", m_begin_search},
     {"enable_agent_size", m_enable_agent_size},
     {"disable_agent_size", m_disable_agent_size},
     {"agent_size_enabled", m_agent_size_enabled},
@@ -550,6 +686,13 @@ int luaopen_rsr(lua_State *L) {
     luaL_newmetatable(L, ERROR_META);
     lua_pushcfunction(L, error_tostring);
     lua_setfield(L, -2, "__tostring");
+    lua_pop(L, 1);
+
+    luaL_newmetatable(L, SEARCH_META);
+    luaL_newlib(L, search_methods);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, s_gc);
+    lua_setfield(L, -2, "__gc");
     lua_pop(L, 1);
 
     luaL_newmetatable(L, MAP_META);

@@ -451,6 +451,112 @@ local function read_header()
   return functions, enums
 end
 
+-- librsr 0.2 ------------------------------------------------------------
+
+test("components match Dijkstra, before and after updates (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    for pre = 0, 1 do
+      local rows = random_rows(24, 16, 35)
+      local m = rsr.new(24, 16, rows, nb)
+      if pre == 1 then m:preprocess() end
+      for round = 1, 4 do
+        local seen, ids, count = {}, {}, 0
+        for y = 0, 15 do
+          for x = 0, 23 do
+            if free(rows, x, y) and not seen[y * 24 + x] then
+              count = count + 1
+              local dist = dijkstra(rows, 24, nb == 8, x, y)
+              local id = m:component(x, y)
+              check(id and not ids[id], "a component id shared or missing")
+              ids[id] = true
+              for k in pairs(dist) do
+                seen[k] = true
+                check(m:component(k % 24, math.floor(k / 24)) == id, "label differs from Dijkstra")
+              end
+              if count > 1 then
+                check(not m:connected(0, 0, x, y) or dist[0] ~= nil)
+              end
+            elseif not free(rows, x, y) then
+              check(m:component(x, y) == nil, "blocked cell with a component")
+            end
+          end
+        end
+        check(m:stat("components") == count, "component count")
+        for _ = 1, 10 do
+          local x, y = random(24), random(16)
+          rows[y + 1][x + 1] = 1 - rows[y + 1][x + 1]
+          m:set(x, y, rows[y + 1][x + 1] == 1)
+        end
+      end
+    end
+  end
+  local m = rsr.new(3, 1, {{0, 1, 0}})
+  check(not m:connected(0, 0, 2, 0) and m:connected(0, 0, 0, 0))
+  raises("NO_PATH", m.find_path, m, 0, 0, 2, 0)
+end)
+
+test("waypoints and smoothed paths (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    local rows = random_rows(30, 20, 25)
+    local m = rsr.new(30, 20, rows, nb)
+    for pre = 0, 1 do
+      if pre == 1 then m:preprocess() end
+      local done = 0
+      for _ = 1, 60 do
+        local sx, sy, gx, gy = random(30), random(20), random(30), random(20)
+        if free(rows, sx, sy) and free(rows, gx, gy) and m:connected(sx, sy, gx, gy) then
+          local p = m:find_path_smoothed(sx, sy, gx, gy)
+          local wp, sm = p.waypoints, p.smoothed
+          check(wp[1].x == sx and wp[1].y == sy and wp[#wp].x == gx and wp[#wp].y == gy)
+          check(sm[1].x == sx and sm[#sm].y == gy and #sm <= #wp)
+          local total = 0
+          for i = 2, #sm do
+            total = total + math.sqrt((sm[i].x - sm[i - 1].x) ^ 2 + (sm[i].y - sm[i - 1].y) ^ 2)
+          end
+          check(near(total, p.smoothed_length), "length is the segments' sum")
+          check(p.smoothed_length <= p.cost + 1e-9, "smoothed longer than the grid path")
+          check(#m:find_path(sx, sy, gx, gy).waypoints == #wp)
+          done = done + 1
+        end
+      end
+      check(done > 5)
+    end
+  end
+end)
+
+test("time-sliced queries equal one-shot ones (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    local rows = random_rows(30, 20, 25)
+    local m = rsr.new(30, 20, rows, nb)
+    for pre = 0, 1 do
+      if pre == 1 then m:preprocess() end
+      for _ = 1, 20 do
+        local sx, sy, gx, gy = random(30), random(20), random(30), random(20)
+        if free(rows, sx, sy) and free(rows, gx, gy) and m:connected(sx, sy, gx, gy) then
+          local one = m:find_path(sx, sy, gx, gy)
+          for _, n in ipairs({1, 7, 100}) do
+            local s = m:begin_search(sx, sy, gx, gy)
+            local p = s:step(n)
+            while p == nil do p = s:step(n) end
+            check(p.cost == one.cost and #p == #one, "sliced differs from one-shot")
+            for i = 1, #p do check(p[i].x == one[i].x and p[i].y == one[i].y) end
+          end
+        end
+      end
+    end
+  end
+  local m = rsr.new(40, 1)
+  local s = m:begin_search(0, 0, 39, 0, "astar")
+  check(s:step(1) == nil)
+  m:set(20, 0, false) -- a no-op: not a change
+  check(s:step(1) == nil)
+  m:set(20, 0, true)
+  raises("MAP_CHANGED", s.step, s, 1)
+  s = m:begin_search(0, 0, 5, 0, "astar")
+  s:cancel()
+  raises("NO_PATH", m.begin_search, m, 0, 0, 39, 0)
+end)
+
 test("every enum value of rsr.h reaches the binding by name", function()
   local _, enums = read_header()
   if not enums then return print("  (rsr.h not found: set RSR_HEADER)") end

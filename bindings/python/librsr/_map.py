@@ -9,7 +9,7 @@ import threading
 
 from . import _errors
 from . import _lib
-from ._errors import ClosedError, InvalidArgumentError, OutOfBoundsError, error_for
+from ._errors import ClosedError, InvalidArgumentError, OutOfBoundsError, RsrError, error_for
 
 try:  # NumPy is optional: arrays are accepted when it is there.
     import numpy as _np
@@ -50,6 +50,7 @@ class Stat(enum.IntEnum):
     PREPROCESS_NS = 5
     RECTANGLE_SLOTS = 6
     DEFAULT_ALGORITHM = 7
+    COMPONENTS = 8
 
 
 def _check(lib, status):
@@ -186,6 +187,14 @@ class Path(list):
         self.nodes_expanded = nodes_expanded
         self.nodes_generated = nodes_generated
         self.error = error
+        # librsr 0.2: the cells where the direction changes (ends included),
+        # and, from find_path(..., smooth=True), the string-pulled any-angle
+        # path over them with its Euclidean length. Both are derived from
+        # this optimal grid path; the smoothed one is not an optimal
+        # any-angle path.
+        self.waypoints = []
+        self.smoothed = None
+        self.smoothed_length = None
 
     @property
     def status(self):
@@ -198,15 +207,31 @@ class Path(list):
         return "Path(%d cells, cost=%.6g)" % (len(self), self.cost)
 
 
-def _read_path(lib, handle, with_points=True):
+def _points(buf, n):
+    flat = list(ctypes.cast(buf, ctypes.POINTER(ctypes.c_int32 * (2 * n))).contents)
+    return list(zip(flat[0::2], flat[1::2]))
+
+
+def _read_path(lib, handle, with_points=True, smooth_on=None):
     n = lib.rsr_path_size(handle)
     points = []
     if with_points and n:
-        raw = lib.rsr_path_points(handle)
-        flat = list(ctypes.cast(raw, ctypes.POINTER(ctypes.c_int32 * (2 * n))).contents)
-        points = list(zip(flat[0::2], flat[1::2]))
-    return Path(points, lib.rsr_path_cost(handle), lib.rsr_path_nodes_expanded(handle),
+        points = _points(lib.rsr_path_points(handle), n)
+    path = Path(points, lib.rsr_path_cost(handle), lib.rsr_path_nodes_expanded(handle),
                 lib.rsr_path_nodes_generated(handle))
+    if with_points and n:
+        nw = lib.rsr_path_waypoints(handle, None, 0)
+        buf = (_lib.Point * nw)()
+        lib.rsr_path_waypoints(handle, buf, nw)
+        path.waypoints = _points(buf, nw)
+        if smooth_on is not None:
+            ns = lib.rsr_path_smoothed(smooth_on, handle, None, 0, None)
+            buf = (_lib.Point * ns)()
+            length = ctypes.c_double()
+            lib.rsr_path_smoothed(smooth_on, handle, buf, ns, ctypes.byref(length))
+            path.smoothed = _points(buf, ns)
+            path.smoothed_length = length.value
+    return path
 
 
 class _SharedExclusiveLock:
@@ -533,6 +558,29 @@ class Map:
         with self._reading() as h:
             return bool(self._lib.rsr_map_is_retained(h, x, y))
 
+    # -- connected components (librsr 0.2) ----------------------------------
+
+    component_count = property(lambda self: self.get_stat(Stat.COMPONENTS),
+                               doc="Connected components of the free cells.")
+
+    def component(self, x, y):
+        """Component id of cell (x, y), or None for a blocked cell or one outside the map.
+
+        Two free cells have the same id exactly when a path joins them; ids
+        are arbitrary and change with updates.
+        """
+        x, y = _coord(x, "x"), _coord(y, "y")
+        with self._reading() as h:
+            cid = self._lib.rsr_map_component(h, x, y)
+        return cid or None
+
+    def connected(self, a, b):
+        """True when cells @a and @b, (x, y) pairs, are free and joined by a path. O(1)."""
+        ax, ay = _point(a, "a")
+        bx, by = _point(b, "b")
+        with self._reading() as h:
+            return bool(self._lib.rsr_map_connected(h, ax, ay, bx, by))
+
     # -- queries ------------------------------------------------------------
 
     def _take_scratch(self):
@@ -543,13 +591,15 @@ class Map:
             _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
             return out.value
 
-    def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1):
+    def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1, smooth=False):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
-        @algorithm: "auto" (RSR when preprocessed, else A*), "astar" or "rsr".
+        @algorithm: "auto" (the map's fastest search), "astar", "rsr" or "jps".
         @agent_size: the side of a square agent (enable_agent_size first for
         sizes above 1); start, goal and the path's points are then anchors,
         the agent's top-left cell, and the algorithm must be "auto".
+        The Path carries its waypoints; with @smooth (agent_size 1 only) also
+        the smoothed any-angle path (.smoothed, .smoothed_length).
         Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError,
         InvalidArgumentError (a size out of range or not enabled).
         """
@@ -559,6 +609,9 @@ class Map:
         size = _int32(agent_size, "agent_size")
         if size != 1 and alg != Algorithm.AUTO:
             raise InvalidArgumentError("agent_size %d takes algorithm 'auto'" % size)
+        if size != 1 and smooth:
+            # Smoothing checks line of sight for a one-cell agent.
+            raise InvalidArgumentError("smooth takes agent_size 1, not %d" % size)
         with self._reading() as h:
             scratch = self._take_scratch()
             try:
@@ -567,7 +620,7 @@ class Map:
                 else:
                     st = self._lib.rsr_find_path_sized(h, sx, sy, gx, gy, size, scratch)
                 _check(self._lib, st)
-                return _read_path(self._lib, scratch)
+                return _read_path(self._lib, scratch, smooth_on=h if smooth else None)
             finally:
                 self._scratch.append(scratch)
 
@@ -654,6 +707,17 @@ class Map:
         with self._reading() as h:
             return bool(self._lib.rsr_map_agent_fits(h, x, y, size))
 
+    def begin_search(self, start, goal, algorithm=Algorithm.AUTO):
+        """A time-sliced query (librsr 0.2): a Search to advance with step(n).
+
+        Its answer is find_path's. The map may change between steps; the
+        next step then raises MapChangedError.
+        """
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        alg = _algorithm(algorithm)
+        return Search(self, (sx, sy, gx, gy, alg))
+
     def find_paths(self, queries, threads=0, points=False):
         """Answers many queries at once over @threads C threads (0: one per core).
 
@@ -713,3 +777,66 @@ class Map:
         if paths is not None:
             return _read_path(self._lib, paths[i])
         return Path(cost=costs[i])
+
+
+class Search:
+    """A time-sliced query on a Map (Map.begin_search); owns its own rsr_path.
+
+    step(max_expansions) returns None while the search needs more steps and
+    the Path when it is done; it raises NoPathError, MapChangedError (the map
+    changed since the search began) and the errors of find_path. cancel()
+    drops it; `done` says whether it ended; `nodes_expanded` counts so far.
+    """
+
+    def __init__(self, map_, query):
+        self._map = map_
+        self._lib = map_._lib
+        out = ctypes.c_void_p()
+        _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
+        self._handle = out.value
+        self.done = False
+        self.path = None
+        with map_._reading() as h:
+            st = self._lib.rsr_find_path_begin(h, *query, self._handle)
+            self._finish(h, st)
+
+    def _finish(self, h, st):
+        if st == _errors.IN_PROGRESS:
+            return None
+        self.done = True
+        _check(self._lib, st)
+        self.path = _read_path(self._lib, self._handle)
+        return self.path
+
+    def step(self, max_expansions=100):
+        if self.done:
+            return self.path
+        n = _integer(max_expansions, "max_expansions")
+        if not 0 < n < (1 << 64):
+            raise InvalidArgumentError("max_expansions must be positive")
+        with self._map._reading() as h:
+            try:
+                return self._finish(h, self._lib.rsr_find_path_step(h, self._handle, n))
+            except RsrError:
+                self.done = True
+                raise
+
+    def run(self, max_expansions=100):
+        """Steps until done; returns the Path."""
+        while True:
+            p = self.step(max_expansions)
+            if p is not None:
+                return p
+
+    @property
+    def nodes_expanded(self):
+        return self._lib.rsr_path_nodes_expanded(self._handle)
+
+    def cancel(self):
+        self._lib.rsr_find_path_cancel(self._handle)
+        self.done = True
+
+    def __del__(self):
+        handle, self._handle = getattr(self, "_handle", None), None
+        if handle:
+            self._lib.rsr_path_destroy(handle)
