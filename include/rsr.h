@@ -442,7 +442,8 @@ int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size);
 /**
  * As rsr_find_path for an agent of size @p agent_size, from anchor
  * (sx, sy) to anchor (gx, gy): an optimal path over the anchors usable by
- * that size (RSR on a preprocessed map, A* otherwise); its points are
+ * that size (the size's own default search, chosen as RSR_ALGORITHM_AUTO
+ * chooses for the map); its points are
  * anchors. Size 1 is rsr_find_path. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
  * map or path, size out of range, or a size above 1 not enabled with
  * rsr_map_enable_agent_size), RSR_ERR_OUT_OF_BOUNDS (an anchor outside the
