@@ -65,7 +65,7 @@ struct Decomposition {
     // by column (bit y of column x), so that macro-edge generation scans a
     // side of any orientation a word at a time.
     BitLines retained_rows, retained_cols;
-    // By padded cell index: the legal moves (bits of Move, Grid::legal_moves)
+    // By padded cell index: the legal moves (bits of Move, Grid::for_each_legal_move)
     // from a perimeter cell into another rectangle. Nonzero exactly for
     // entrances; 0 elsewhere.
     std::vector<uint8_t> crossings;

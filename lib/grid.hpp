@@ -92,16 +92,6 @@ struct Grid {
         if (so && w && !b[c + s - 1]) f(kSouthWest);
         if (so && e && !b[c + s + 1]) f(kSouthEast);
     }
-    // The same moves as a mask (bits of Move).
-    template <bool kEight>
-    uint32_t legal_moves(uint32_t c) const {
-        uint32_t moves = 0;
-        for_each_legal_move<kEight>(c, [&](int m) { moves |= 1u << m; });
-        return moves;
-    }
-    uint32_t legal_moves(uint32_t c) const {
-        return eight ? legal_moves<true>(c) : legal_moves<false>(c);
-    }
 };
 
 inline uint64_t Grid::count_free() const {
