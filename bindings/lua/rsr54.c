@@ -424,17 +424,7 @@ static void push_points(lua_State *L, const rsr_point *pts, size_t n) {
 }
 
 static void push_path(lua_State *L, const rsr_path *p) {
-    const size_t n = rsr_path_size(p);
-    const rsr_point *pts = rsr_path_points(p);
-    lua_createtable(L, (int)n, 3);
-    for (size_t i = 0; i < n; ++i) {
-        lua_createtable(L, 0, 2);
-        lua_pushinteger(L, pts[i].x);
-        lua_setfield(L, -2, "x");
-        lua_pushinteger(L, pts[i].y);
-        lua_setfield(L, -2, "y");
-        lua_rawseti(L, -2, (lua_Integer)i + 1);
-    }
+    push_points(L, rsr_path_points(p), rsr_path_size(p));
     lua_pushnumber(L, rsr_path_cost(p));
     lua_setfield(L, -2, "cost");
     lua_pushinteger(L, (lua_Integer)rsr_path_nodes_expanded(p));
