@@ -32,6 +32,7 @@ constexpr Variant kVariants[] = {
     {"err_op", "ERR+OP", false, RSR_ALGORITHM_RSR, false, true, false},
     {"rsr", "RSR", false, RSR_ALGORITHM_RSR, true, true, true},
     {"jps", "JPS", false, RSR_ALGORITHM_JPS, true, true, true},
+    {"jps_plus", "JPS+", false, RSR_ALGORITHM_JPS_PLUS, true, true, true},
     // What rsr_find_path runs on the preprocessed map (RSR_ALGORITHM_AUTO).
     {"default", "default", false, RSR_ALGORITHM_AUTO, true, true, true},
 };

@@ -60,14 +60,15 @@ typedef struct query_case {
 /* Statuses the library may answer without searching, as a bit set by -status. */
 static unsigned early_errors(const mirror *m, const query_case *q) {
     unsigned set = 0;
-    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS)
+    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS_PLUS)
         set |= 1u << -RSR_ERR_INVALID_ARGUMENT;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q->gx : q->sx, y = end ? q->gy : q->sy;
         if (!inside(m, x, y)) set |= 1u << -RSR_ERR_OUT_OF_BOUNDS;
         else if (m->cells[y * m->w + x]) set |= 1u << -RSR_ERR_BLOCKED;
     }
-    if (q->algorithm == RSR_ALGORITHM_RSR && !m->preprocessed)
+    if ((q->algorithm == RSR_ALGORITHM_RSR || q->algorithm == RSR_ALGORITHM_JPS_PLUS) &&
+        !m->preprocessed)
         set |= 1u << -RSR_ERR_NOT_PREPROCESSED;
     return set;
 }

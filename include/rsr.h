@@ -204,7 +204,7 @@ typedef enum rsr_map_stat {
     /**
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
-     * RSR and A* was fastest on probe queries timed there. @since 0.2
+     * JPS+, RSR and A* was fastest on probe queries timed there. @since 0.2
      */
     RSR_MAP_STAT_DEFAULT_ALGORITHM = 7,
     /** connected components of the free cells (see rsr_map_component) @since 0.2 */
@@ -282,7 +282,7 @@ typedef struct rsr_path rsr_path;
 typedef enum rsr_algorithm {
     /**
      * The fastest search this library has for the map: jump point search on
-     * a map never preprocessed; on a preprocessed map, JPS, RSR or A*,
+     * a map never preprocessed; on a preprocessed map, JPS, JPS+, RSR or A*,
      * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
      * (RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
      * either way; code that needs the same cells on every machine (lockstep
@@ -292,7 +292,15 @@ typedef enum rsr_algorithm {
     RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
     RSR_ALGORITHM_RSR = 2,   /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
     /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
-    RSR_ALGORITHM_JPS = 3
+    RSR_ALGORITHM_JPS = 3,
+    /**
+     * Jump point search with how every straight run ends precomputed (four
+     * bits a cell, built by rsr_preprocess and repaired by each update along
+     * the runs it changes), so the runs that die are never scanned: the
+     * same search as RSR_ALGORITHM_JPS, with fewer reads.
+     * RSR_ERR_NOT_PREPROCESSED on a map without rsr_preprocess. @since 0.2
+     */
+    RSR_ALGORITHM_JPS_PLUS = 4
 } rsr_algorithm;
 
 /**

@@ -16,7 +16,8 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
                        int &algorithm) {
     algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
-        algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS)
+        algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS &&
+        algorithm != RSR_ALGORITHM_JPS_PLUS)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     // A larger agent searches its size's view, an ordinary map.
     view = &whole;
@@ -38,6 +39,9 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
     if (algorithm == RSR_ALGORITHM_RSR && !map.dec)
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: RSR requested but the map is not preprocessed");
+    if (algorithm == RSR_ALGORITHM_JPS_PLUS && !map.run_ends.built())
+        return fail(RSR_ERR_NOT_PREPROCESSED,
+                    "rsr_find_path: JPS+ requested but the map is not preprocessed");
     if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     // Different components: no search can connect them (lib/components.hpp).
@@ -68,7 +72,10 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
     case RSR_ALGORITHM_RSR:
         st = rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result);
         break;
-    case RSR_ALGORITHM_JPS: st = jps_search(g, map.bits, start, goal, scratch, result); break;
+    case RSR_ALGORITHM_JPS: st = jps_search(g, map.bits, nullptr, start, goal, scratch, result); break;
+    case RSR_ALGORITHM_JPS_PLUS:
+        st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result);
+        break;
     default: st = astar_search(g, start, goal, scratch, result); break;
     }
     if (st != RSR_OK)
@@ -92,7 +99,7 @@ constexpr int kProbeRounds = 2;
 
 } // namespace
 
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnds &run_ends) {
     const Grid &g = map.grid;
     uint32_t probe[kProbes][2];
     int n = 0;
@@ -113,17 +120,17 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
         if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1]) ++n;
     if (n == 0) return RSR_ALGORITHM_JPS;
 
-    // Candidates: JPS, RSR, and A* (which wins on some 4-connected maps,
-    // such as random ones, where jumps are short). A* is dropped as soon as
-    // its time so far exceeds twice the best candidate's: on large open
-    // maps it is far behind, and its probes would cost what the rest does.
-    enum { kJps, kRsr, kAstar, kCandidates };
+    // Candidates: JPS, JPS+, RSR, and A* (which wins on some 4-connected
+    // maps, such as random ones, where jumps are short). A* is dropped as
+    // soon as its time so far exceeds twice the best candidate's: on large
+    // open maps it is far behind, and its probes would cost what the rest does.
+    enum { kJps, kJpsPlus, kRsr, kAstar, kCandidates };
     SearchScratch scratch;
     SearchResult result;
     uint64_t best[kProbes][kCandidates];
     for (int i = 0; i < n; ++i)
         for (int c = 0; c < kCandidates; ++c) best[i][c] = UINT64_MAX;
-    uint64_t total[kCandidates] = {0, 0, 0};
+    uint64_t total[kCandidates] = {};
     bool astar_in = true;
     for (int round = 0; round < kProbeRounds; ++round)
         for (int i = 0; i < n; ++i)
@@ -136,15 +143,17 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
                 if (c == kRsr)
                     rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1], scratch,
                                result);
-                else if (c == kJps)
-                    jps_search(g, map.bits, probe[i][0], probe[i][1], scratch, result);
+                else if (c == kJps || c == kJpsPlus)
+                    jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
+                               probe[i][1], scratch, result);
                 else
                     astar_search(g, probe[i][0], probe[i][1], scratch, result);
                 const uint64_t t = thread_ns() - t0;
                 if (round == 0) total[c] += t;
                 if (t < best[i][c]) best[i][c] = t;
-                if (round == 0 && c == kAstar && total[kAstar] > 2 * std::min(total[kJps], total[kRsr]) &&
-                    total[kJps] > 0 && total[kRsr] > 0)
+                if (round == 0 && c == kAstar &&
+                    total[kAstar] > 2 * std::min({total[kJps], total[kJpsPlus], total[kRsr]}) &&
+                    total[kJps] > 0 && total[kJpsPlus] > 0 && total[kRsr] > 0)
                     astar_in = false;
             }
     int fastest = kJps;
@@ -155,7 +164,12 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec) {
         for (int i = 0; i < n; ++i) sum += best[i][c];
         if (sum < fastest_sum) fastest_sum = sum, fastest = c;
     }
-    return fastest == kRsr ? RSR_ALGORITHM_RSR : fastest == kAstar ? RSR_ALGORITHM_ASTAR : RSR_ALGORITHM_JPS;
+    switch (fastest) {
+    case kRsr: return RSR_ALGORITHM_RSR;
+    case kAstar: return RSR_ALGORITHM_ASTAR;
+    case kJpsPlus: return RSR_ALGORITHM_JPS_PLUS;
+    default: return RSR_ALGORITHM_JPS;
+    }
 }
 
 rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,

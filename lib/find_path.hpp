@@ -41,10 +41,11 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept;
 
 // The fastest of the searches RSR_ALGORITHM_AUTO may pick on map with the
-// decomposition dec (built for it, not yet installed): JPS, RSR or A*, by
+// decomposition dec and run ends (built for it, not yet installed): JPS,
+// JPS+, RSR or A*, by
 // the CPU time each takes on the same probe queries (deterministic pairs of
 // free cells), the lowest sum of per-query minimums over two rounds. May
 // throw (the probes' scratch); changes nothing.
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec);
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnds &run_ends);
 
 } // namespace rsr

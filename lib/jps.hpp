@@ -8,20 +8,23 @@
 #include "bitgrid.hpp"
 #include "grid.hpp"
 #include "rsr.h"
+#include "run_ends.hpp"
 #include "scratch.hpp"
 
 namespace rsr {
 
 // Assumes validated, free, distinct start and goal cells (padded indices)
-// and bits current with grid; returns RSR_OK or RSR_ERR_NO_PATH.
-rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
-                      SearchScratch &scratch, SearchResult &result);
+// and bits current with grid; returns RSR_OK or RSR_ERR_NO_PATH. With ends
+// (current with grid too) it skips the scans of runs known to die: the
+// same search, the same answer, fewer reads (RSR_ALGORITHM_JPS_PLUS).
+rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
+                      uint32_t goal, SearchScratch &scratch, SearchResult &result);
 
 // The same search in steps (lib/slicing.cpp): jps_begin, then jps_resume
 // with at most budget expansions per call, with bits unchanged, until it
 // returns something other than RSR_IN_PROGRESS.
 void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch);
-rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scratch,
-                      SearchResult &result, uint64_t budget);
+rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
+                      SearchScratch &scratch, SearchResult &result, uint64_t budget);
 
 } // namespace rsr

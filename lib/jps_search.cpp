@@ -63,6 +63,11 @@ public:
         : rows_(bits.rows()), cols_(bits.cols()), gx_(grid.x_of(goal) + 1),
           gy_(grid.y_of(goal) + 1) {}
 
+    // Whether the goal lies ahead of (x, y) on the line of direction (dx, dy).
+    bool goal_ahead(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        return dy == 0 ? y == gy_ && (gx_ - x) * dx > 0 : x == gx_ && (gy_ - y) * dy > 0;
+    }
+
     // Jumps from (x, y) in direction (dx, dy), one of them 0: true with the
     // jump point (or the goal, when the run passes it) in (jx, jy); false
     // when the run dies at an obstacle.
@@ -110,8 +115,14 @@ void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &s
     });
 }
 
-rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scratch,
-                      SearchResult &result, uint64_t budget) {
+namespace {
+
+// kEnds: ends holds the run ends of lib/run_ends.hpp: a straight jump whose
+// run is known to die (with no goal ahead on its line) is not scanned, and
+// a diagonal run reads one byte a step instead of three cells and two scans.
+template <bool kEnds>
+rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const uint8_t *ends,
+                           SearchScratch &scratch, SearchResult &result, uint64_t budget) {
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
     const uint8_t *blocked = grid.blocked.data();
@@ -128,18 +139,47 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scra
             const int32_t x = ux + 1, y = uy + 1; // padded
             const uint8_t *here = blocked + u;
             // A straight jump from (sx, sy), reached at cost g0.
-            auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
+            auto scan = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
                 int32_t jx, jy;
                 if (jump.straight(sx, sy, dx, dy, jx, jy))
                     relax(uint32_t(jy * stride + jx), jx - 1, jy - 1,
                           g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
             };
+            // The same, skipped when the run is known to die short of the goal.
+            auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
+                if constexpr (kEnds) {
+                    if (!(ends[sy * stride + sx] & RunEnds::bit(dx, dy)) &&
+                        !jump.goal_ahead(sx, sy, dx, dy))
+                        return;
+                }
+                scan(sx, sy, dx, dy, g0);
+            };
             // 8-connected: a diagonal run from u, both straight jumps from
             // each of its cells; no corner cutting.
             auto diagonal = [&](int32_t dx, int32_t dy) {
                 const int32_t dv = dy * stride;
-                const uint8_t *c = here;
                 int32_t cx = x, cy = y;
+                if constexpr (kEnds) {
+                    // One byte a step: whether the step is legal and which
+                    // of the two scans from the next cell can find anything.
+                    const uint8_t legal = RunEnds::diagonal_bit(dx, dy);
+                    const uint8_t along_x = RunEnds::bit(dx, 0), along_y = RunEnds::bit(0, dy);
+                    const uint8_t *e = ends + u;
+                    for (int32_t k = 1; *e & legal; ++k) {
+                        e += dv + dx;
+                        cx += dx;
+                        cy += dy;
+                        const double gk = g + double(k) * kSqrt2;
+                        if (e == ends + goal) {
+                            relax(goal, cx - 1, cy - 1, gk);
+                            return;
+                        }
+                        if ((*e & along_x) || jump.goal_ahead(cx, cy, dx, 0)) scan(cx, cy, dx, 0, gk);
+                        if ((*e & along_y) || jump.goal_ahead(cx, cy, 0, dy)) scan(cx, cy, 0, dy, gk);
+                    }
+                    return;
+                }
+                const uint8_t *c = here;
                 for (int32_t k = 1;; ++k) {
                     if (c[dx] | c[dv] | c[dv + dx]) return;
                     c += dv + dx;
@@ -153,8 +193,8 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scra
                     // A scan whose first cell is blocked finds nothing;
                     // either one blocked also ends the run.
                     const bool along_x = !c[dx], along_y = !c[dv];
-                    if (along_x) straight(cx, cy, dx, 0, gk);
-                    if (along_y) straight(cx, cy, 0, dy, gk);
+                    if (along_x) scan(cx, cy, dx, 0, gk);
+                    if (along_y) scan(cx, cy, 0, dy, gk);
                     if (!(along_x && along_y)) return;
                 }
             };
@@ -221,10 +261,18 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, SearchScratch &scra
     });
 }
 
-rsr_status jps_search(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
-                      SearchScratch &scratch, SearchResult &result) {
+} // namespace
+
+rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
+                      SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+    return ends ? jps_resume_with<true>(grid, bits, ends->data(), scratch, result, budget)
+                : jps_resume_with<false>(grid, bits, nullptr, scratch, result, budget);
+}
+
+rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
+                      uint32_t goal, SearchScratch &scratch, SearchResult &result) {
     jps_begin(grid, start, goal, scratch);
-    return jps_resume(grid, bits, scratch, result, kUnlimited);
+    return jps_resume(grid, bits, ends, scratch, result, kUnlimited);
 }
 
 } // namespace rsr

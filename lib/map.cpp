@@ -31,7 +31,8 @@ rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
     Fresh fresh;
     fresh.dec.build(grid, opts);
-    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec);
+    fresh.run_ends.build(grid);
+    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
                             .count());
@@ -40,6 +41,7 @@ rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
 
 void rsr_map::install(Fresh &&fresh) noexcept {
     dec = std::move(fresh.dec);
+    run_ends = std::move(fresh.run_ends);
     default_algorithm = fresh.algorithm;
     version = next_version();
     updates_since_build = 0;
@@ -139,6 +141,15 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
     }
     version = next_version();
     components.after_update(grid, plan.changed);
+    if (run_ends.built()) {
+        const uint32_t stride = uint32_t(grid.stride);
+        uint32_t x0 = UINT32_MAX, y0 = UINT32_MAX, x1 = 0, y1 = 0;
+        for (uint32_t c : plan.changed) {
+            x0 = std::min(x0, c % stride), x1 = std::max(x1, c % stride);
+            y0 = std::min(y0, c / stride), y1 = std::max(y1, c / stride);
+        }
+        run_ends.update(grid, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
+    }
     if (!dec) return;
     if (plan.local) {
         const uint32_t c = plan.changed[0];
@@ -162,7 +173,7 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
 }
 
 uint64_t rsr_map::memory_bytes() const {
-    return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() +
+    return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() + run_ends.memory_bytes() +
            (dec ? dec->memory_bytes() : 0) + agents.memory_bytes() +
            components.memory_bytes();
 }

@@ -14,6 +14,7 @@
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
+#include "run_ends.hpp"
 
 namespace rsr {
 
@@ -29,6 +30,9 @@ struct MapOptions {
 struct rsr_map {
     rsr::Grid grid; // with its neighbourhood
     rsr::BitGrid bits; // the grid as bit lines, for jump point search; kept by update()
+    // How each straight run ends (lib/run_ends.hpp), for RSR_ALGORITHM_JPS_PLUS:
+    // empty until rsr_preprocess, then kept by update().
+    rsr::RunEnds run_ends;
     rsr::MapOptions options;
     uint64_t free_cells = 0;
     uint64_t preprocess_ns = 0;
@@ -109,6 +113,7 @@ struct rsr_map {
     // A decomposition built aside, with its build time.
     struct Fresh {
         rsr::Decomposition dec;
+        rsr::RunEnds run_ends;
         int algorithm = RSR_ALGORITHM_JPS; // what AUTO will run with it
         uint64_t ns = 0;                   // build and probes
     };

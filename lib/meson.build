@@ -14,6 +14,7 @@ rsr_sources = files(
   'parse.cpp',
   'path.cpp',
   'rsr_search.cpp',
+  'run_ends.cpp',
   'scratch.cpp',
   'slicing.cpp',
   'smooth.cpp',

@@ -48,7 +48,8 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
         case RSR_ALGORITHM_RSR:
             begun = rsr_search_begin(g, *view->dec, start, goal, path.scratch, path.result);
             break;
-        case RSR_ALGORITHM_JPS: jps_begin(g, start, goal, path.scratch); break;
+        case RSR_ALGORITHM_JPS:
+        case RSR_ALGORITHM_JPS_PLUS: jps_begin(g, start, goal, path.scratch); break;
         default: astar_begin(g, start, goal, path.scratch); break;
         }
         if (begun == RSR_IN_PROGRESS) path.slice = Slice{true, algorithm, map.version};
@@ -74,7 +75,10 @@ rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget) noex
                                     path.result, budget);
             break;
         case RSR_ALGORITHM_JPS:
-            got = jps_resume(g, map.bits, path.scratch, path.result, budget);
+        case RSR_ALGORITHM_JPS_PLUS:
+            got = jps_resume(g, map.bits,
+                             path.slice.algorithm == RSR_ALGORITHM_JPS ? nullptr : &map.run_ends,
+                             path.scratch, path.result, budget);
             break;
         default: got = astar_resume(g, path.scratch, path.result, budget); break;
         }

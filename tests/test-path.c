@@ -11,8 +11,13 @@
 #include "rsr.h"
 
 static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                           RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS};
+                                           RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS,
+                                           RSR_ALGORITHM_JPS_PLUS};
 #define NALGORITHMS (sizeof algorithms / sizeof algorithms[0])
+
+static int needs_preprocessing(rsr_algorithm a) {
+    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS;
+}
 
 static rsr_path *new_path(void) {
     rsr_path *path = NULL;
@@ -119,7 +124,7 @@ START_TEST(blocked_ends) {
 END_TEST
 
 START_TEST(unknown_algorithm) {
-    const int bad[] = {-1, 4, 5, 100, INT32_MIN}; /* 3 is RSR_ALGORITHM_JPS since 0.2 */
+    const int bad[] = {-1, 5, 6, 100, INT32_MIN}; /* 3 and 4 are the JPS searches of 0.2 */
     rsr_map *map = new_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
     rsr_path *path = new_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -138,6 +143,10 @@ START_TEST(rsr_needs_preprocessing) {
     rsr_path *path = new_path();
     fill(path);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_RSR, path),
+                     RSR_ERR_NOT_PREPROCESSED);
+    assert_empty(path);
+    fill(path);
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_JPS_PLUS, path),
                      RSR_ERR_NOT_PREPROCESSED);
     assert_empty(path);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_AUTO, path), RSR_OK);
@@ -164,7 +173,7 @@ START_TEST(no_path) {
             rsr_path *path = new_path();
             for (int m = 0; m < 2; ++m)
                 for (size_t a = 0; a < NALGORITHMS; ++a) {
-                    if (!pre && algorithms[a] == RSR_ALGORITHM_RSR) continue;
+                    if (!pre && needs_preprocessing(algorithms[a])) continue;
                     fill(path);
                     rsr_status st = rsr_find_path_with(maps[m], 0, 0, goal[m][0], goal[m][1],
                                                        algorithms[a], path);
@@ -186,7 +195,7 @@ START_TEST(start_is_goal) {
             rsr_map *map = new_map(3, 2, b, (rsr_neighborhood)nb, pre);
             rsr_path *path = new_path();
             for (size_t a = 0; a < NALGORITHMS; ++a) {
-                if (!pre && algorithms[a] == RSR_ALGORITHM_RSR) continue;
+                if (!pre && needs_preprocessing(algorithms[a])) continue;
                 ck_assert_int_eq(rsr_find_path_with(map, 2, 0, 2, 0, algorithms[a], path), RSR_OK);
                 ck_assert_uint_eq(rsr_path_size(path), 1);
                 ck_assert_ptr_nonnull(rsr_path_points(path));

@@ -3,7 +3,7 @@
 // preprocessed maps, in both neighbourhoods and under every option
 // combination, each batch followed by (a) the decomposition's invariants,
 // checked white-box against a recomputation, and (b) every query between two
-// free cells, by RSR and by jump point search, compared with an independent
+// free cells, by RSR and by jump point search (JPS+ too), compared with an independent
 // Dijkstra on a mirrored grid, with every path walked.
 #include <check.h>
 
@@ -49,6 +49,9 @@ void check_invariants(const rsr_map *map, const char *what) {
     rsr::BitGrid bits;
     bits.build(g);
     RSR_REQUIRE(bits.same_as(map->bits), "%s: the bit grid differs from a fresh build", what);
+    rsr::RunEnds ends;
+    ends.build(g);
+    RSR_REQUIRE(ends.same_as(map->run_ends), "%s: the run ends differ from a fresh build", what);
     rsr::Decomposition fresh = d;
     fresh.refresh_retained(g, g.bounds());
     RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
@@ -79,6 +82,13 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
                 st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
                 RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): JPS status %d, expected no path",
                             what, s % w, s / w, t % w, t / w, st);
+                if (rsr_map_is_preprocessed(map)) {
+                    st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
+                                            RSR_ALGORITHM_JPS_PLUS, path);
+                    RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                                "%s (%d,%d)->(%d,%d): JPS+ status %d, expected no path", what,
+                                s % w, s / w, t % w, t / w, st);
+                }
                 continue;
             }
             RSR_REQUIRE(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
@@ -90,14 +100,22 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
                                                   rsr_path_points(path), rsr_path_size(path),
                                                   rsr_path_cost(path));
             RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
-            // Jump point search reads the bit grid the updates keep current.
-            st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
-            RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
-                        "%s (%d,%d)->(%d,%d): JPS status %d cost %.6f, optimum %.6f", what, s % w,
-                        s / w, t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
-            fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
-                                      rsr_path_points(path), rsr_path_size(path), rsr_path_cost(path));
-            RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) JPS: %s", what, s % w, s / w, t % w, t / w, fault);
+            // Jump point search reads the bit grid the updates keep current,
+            // JPS+ the run ends too.
+            for (rsr_algorithm jps : {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS}) {
+                if (jps == RSR_ALGORITHM_JPS_PLUS && !rsr_map_is_preprocessed(map)) continue;
+                const char *name = jps == RSR_ALGORITHM_JPS ? "JPS" : "JPS+";
+                st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, jps, path);
+                RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                            "%s (%d,%d)->(%d,%d): %s status %d cost %.6f, optimum %.6f", what,
+                            s % w, s / w, t % w, t / w, name, st, rsr_path_cost(path),
+                            dist[size_t(t)]);
+                fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                          rsr_path_points(path), rsr_path_size(path),
+                                          rsr_path_cost(path));
+                RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) %s: %s", what, s % w, s / w, t % w, t / w,
+                            name, fault);
+            }
         }
     }
     rsr_path_destroy(path);
