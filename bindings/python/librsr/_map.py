@@ -32,6 +32,7 @@ class Algorithm(enum.IntEnum):
     ASTAR = 1
     RSR = 2
     JPS = 3
+    JPS_PLUS = 4
 
 
 class Option(enum.IntEnum):
@@ -96,7 +97,8 @@ def _algorithm(value):
             return Algorithm[value.upper()]
         except KeyError:
             raise InvalidArgumentError(
-                "unknown algorithm %r (use 'auto', 'astar' or 'rsr')" % value) from None
+                "unknown algorithm %r (use 'auto', 'astar', 'rsr', 'jps' or 'jps_plus')"
+                % value) from None
     v = _integer(value, "algorithm")
     try:
         return Algorithm(v)
@@ -594,7 +596,8 @@ class Map:
     def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1, smooth=False):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
-        @algorithm: "auto" (the map's fastest search), "astar", "rsr" or "jps".
+        @algorithm: "auto" (the map's fastest search), "astar", "rsr", "jps" or
+        "jps_plus" (JPS with precomputed run ends; needs preprocess()).
         @agent_size: the side of a square agent (enable_agent_size first for
         sizes above 1); start, goal and the path's points are then anchors,
         the agent's top-left cell, and the algorithm must be "auto".

@@ -201,7 +201,7 @@ def test_sample_maps_optimal(map_path, name):
         m.preprocess()
         assert m.is_preprocessed
         check_optimal(m, rows, True, random.Random(name), sources=2, goals=30,
-                      algorithms=("auto", "rsr", "astar"))
+                      algorithms=("auto", "rsr", "astar", "jps", "jps_plus"))
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -210,9 +210,11 @@ def test_random_maps_optimal(seed, eight):
     rng = random.Random(seed)
     rows = random_rows(rng, 40, 30, 0.25 + 0.05 * seed)
     with librsr.Map(40, 30, rows, neighborhood=8 if eight else 4) as m:
-        check_optimal(m, rows, eight, rng, algorithms=("astar",))
+        check_optimal(m, rows, eight, rng, algorithms=("astar", "jps"))
+        with pytest.raises(librsr.NotPreprocessedError):
+            m.find_path(*free_cells(rows)[:2], algorithm="jps_plus")
         m.preprocess()
-        check_optimal(m, rows, eight, rng, algorithms=("auto", "rsr"))
+        check_optimal(m, rows, eight, rng, algorithms=("auto", "rsr", "jps_plus"))
 
 
 def test_options_keep_optimality():
