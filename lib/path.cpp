@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "path.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace rsr {
@@ -33,16 +34,21 @@ void append_jump_link(const Grid &grid, uint32_t child, uint32_t parent,
     const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
     const int32_t sx = (px > x) - (px < x), sy = (py > y) - (py < y);
     int32_t ax = std::abs(px - x), ay = std::abs(py - y);
+    // Sized once, then written: links are long, and a push_back a cell
+    // was a quarter of a short jump point search.
+    const size_t at = points.size();
+    points.resize(at + size_t(grid.eight ? std::max(ax, ay) : ax + ay));
+    rsr_point *p = points.data() + at;
     // The straight tail first: 8-connected, the excess of the longer axis;
     // 4-connected, the whole vertical part.
     if (grid.eight) {
-        for (; ax > ay; --ax) points.push_back({x += sx, y});
-        for (; ay > ax; --ay) points.push_back({x, y += sy});
-        for (; ax > 0; --ax) points.push_back({x += sx, y += sy});
+        for (; ax > ay; --ax) *p++ = {x += sx, y};
+        for (; ay > ax; --ay) *p++ = {x, y += sy};
+        for (; ax > 0; --ax) *p++ = {x += sx, y += sy};
         return;
     }
-    for (; ay > 0; --ay) points.push_back({x, y += sy});
-    for (; ax > 0; --ax) points.push_back({x += sx, y});
+    for (; ay > 0; --ay) *p++ = {x, y += sy};
+    for (; ax > 0; --ax) *p++ = {x += sx, y};
 }
 
 void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result) {
