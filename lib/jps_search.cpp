@@ -63,6 +63,8 @@ public:
         : rows_(bits.rows()), cols_(bits.cols()), gx_(grid.x_of(goal) + 1),
           gy_(grid.y_of(goal) + 1) {}
 
+    int32_t goal_x() const { return gx_; }
+    int32_t goal_y() const { return gy_; }
     // Whether the goal lies ahead of (x, y) on the line of direction (dx, dy).
     bool goal_ahead(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
         return dy == 0 ? y == gy_ && (gx_ - x) * dx > 0 : x == gx_ && (gy_ - y) * dy > 0;
@@ -162,20 +164,25 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const uint8_t 
                 if constexpr (kEnds) {
                     // One byte a step: whether the step is legal and which
                     // of the two scans from the next cell can find anything.
+                    // Only a cell with a scan to run, or on the goal's row
+                    // or column, costs more than that.
                     const uint8_t legal = RunEnds::diagonal_bit(dx, dy);
                     const uint8_t along_x = RunEnds::bit(dx, 0), along_y = RunEnds::bit(0, dy);
+                    const int32_t k_row = (jump.goal_y() - y) * dy, k_col = (jump.goal_x() - x) * dx;
                     const uint8_t *e = ends + u;
                     for (int32_t k = 1; *e & legal; ++k) {
                         e += dv + dx;
-                        cx += dx;
-                        cy += dy;
+                        const uint8_t b = *e;
+                        if (!(b & (along_x | along_y)) && k != k_row && k != k_col) continue;
+                        cx = x + k * dx;
+                        cy = y + k * dy;
                         const double gk = g + double(k) * kSqrt2;
                         if (e == ends + goal) {
                             relax(goal, cx - 1, cy - 1, gk);
                             return;
                         }
-                        if ((*e & along_x) || jump.goal_ahead(cx, cy, dx, 0)) scan(cx, cy, dx, 0, gk);
-                        if ((*e & along_y) || jump.goal_ahead(cx, cy, 0, dy)) scan(cx, cy, 0, dy, gk);
+                        if ((b & along_x) || k == k_row) scan(cx, cy, dx, 0, gk);
+                        if ((b & along_y) || k == k_col) scan(cx, cy, 0, dy, gk);
                     }
                     return;
                 }
