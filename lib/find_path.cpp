@@ -121,41 +121,51 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     if (n == 0) return RSR_ALGORITHM_JPS;
 
     // Candidates: JPS, JPS+, RSR, and A* (which wins on some 4-connected
-    // maps, such as random ones, where jumps are short). A* is dropped as
-    // soon as its time so far exceeds twice the best candidate's: on large
-    // open maps it is far behind, and its probes would cost what the rest does.
+    // maps, such as random ones, where jumps are short). A* runs after the
+    // others on each probe, in slices, and is dropped as soon as its time
+    // so far exceeds twice the sum of the fastest other on each probe so
+    // far: on large open maps one A* probe would otherwise cost more than
+    // the whole preprocessing.
     enum { kJps, kJpsPlus, kRsr, kAstar, kCandidates };
+    constexpr int kJumpers = kAstar; // the candidates before A*
+    constexpr uint64_t kAstarSlice = 256; // expansions between two looks at the clock
     SearchScratch scratch;
     SearchResult result;
     uint64_t best[kProbes][kCandidates];
     for (int i = 0; i < n; ++i)
         for (int c = 0; c < kCandidates; ++c) best[i][c] = UINT64_MAX;
-    uint64_t total[kCandidates] = {};
     bool astar_in = true;
+    uint64_t astar_total = 0, fastest_total = 0;
     for (int round = 0; round < kProbeRounds; ++round)
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < kCandidates; ++k) {
+        for (int i = 0; i < n; ++i) {
+            uint64_t fastest_here = UINT64_MAX;
+            for (int k = 0; k < kJumpers; ++k) {
                 // Rotate which goes first, so none always runs on a cache
                 // another warmed.
-                const int c = (k + i + round) % kCandidates;
-                if (c == kAstar && !astar_in) continue;
+                const int c = (k + i + round) % kJumpers;
                 const uint64_t t0 = thread_ns();
                 if (c == kRsr)
-                    rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1], scratch,
-                               result);
-                else if (c == kJps || c == kJpsPlus)
+                    rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
+                               scratch, result);
+                else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
                                probe[i][1], scratch, result);
-                else
-                    astar_search(g, probe[i][0], probe[i][1], scratch, result);
                 const uint64_t t = thread_ns() - t0;
-                if (round == 0) total[c] += t;
-                if (t < best[i][c]) best[i][c] = t;
-                if (round == 0 && c == kAstar &&
-                    total[kAstar] > 2 * std::min({total[kJps], total[kJpsPlus], total[kRsr]}) &&
-                    total[kJps] > 0 && total[kJpsPlus] > 0 && total[kRsr] > 0)
-                    astar_in = false;
+                best[i][c] = std::min(best[i][c], t);
+                fastest_here = std::min(fastest_here, t);
             }
+            fastest_total += fastest_here;
+            if (!astar_in) continue;
+            const uint64_t t0 = thread_ns();
+            auto too_slow = [&] { return astar_total + (thread_ns() - t0) > 2 * fastest_total; };
+            astar_begin(g, probe[i][0], probe[i][1], scratch);
+            while (astar_resume(g, scratch, result, kAstarSlice) == RSR_IN_PROGRESS)
+                if (too_slow()) break;
+            if (too_slow()) astar_in = false;
+            const uint64_t t = thread_ns() - t0;
+            astar_total += t;
+            best[i][kAstar] = std::min(best[i][kAstar], t);
+        }
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX;
     for (int c = 0; c < kCandidates; ++c) {
