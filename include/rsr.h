@@ -561,8 +561,8 @@ size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *ou
  * search at a time, and any other query on it cancels the one under way.
  * Every algorithm can be sliced (A*, RSR, JPS); RSR_ALGORITHM_AUTO slices
  * the search rsr_find_path would run (RSR_MAP_STAT_DEFAULT_ALGORITHM).
- * Sliced queries are for one-cell agents only: there is no sized variant
- * (use rsr_find_path_sized one-shot for larger agents). Each step is a
+ * rsr_find_path_begin_sized slices the query of a larger agent, and
+ * rsr_find_path_step_timed also stops at a time budget. Each step is a
  * query for the threads rules: shared access to the map, the path owned
  * by the calling thread.
  */
@@ -599,6 +599,92 @@ void rsr_find_path_cancel(rsr_path *path);
 /** @} */
 
 /* ---- end of librsr 0.2: time-sliced queries ---- */
+
+/* ---- librsr 0.2: nearest reachable goal, step deadlines, sized slicing and
+ * batches (issue 14, items 3, 2 and 5) ---- */
+
+/**
+ * @addtogroup queries
+ * @{
+ */
+
+/**
+ * Finds an optimal path from (sx, sy) towards (gx, gy), also when the goal
+ * cannot be reached. The start must be inside the map and free; the goal
+ * only inside the map (it may be blocked, or in another component).
+ *
+ * When the goal is reachable this is rsr_find_path_with (the same search,
+ * the same path) and *partial is 0. Otherwise the path leads, optimally,
+ * to the reachable cell (one in the start's component, see
+ * rsr_map_component) nearest to the goal: the smallest straight-line
+ * (Euclidean) distance between cells, ties broken by the smaller path
+ * cost, then by the smaller row, then the smaller column, so the answer
+ * is the same on every run and machine for a given map, and *partial is 1.
+ * rsr_path_points() then ends at that cell, not at the goal. The
+ * candidates are found by scanning rings around the goal, outward until no
+ * nearer cell can exist: cheap when a reachable cell is near the goal, up
+ * to one pass over the map when the start's component is far from it.
+ * Then one search per candidate at the nearest distance (usually one);
+ * rsr_path_nodes_expanded counts all of them. For one-cell agents.
+ *
+ * @p partial may be NULL. Errors: RSR_ERR_INVALID_ARGUMENT (NULL map or
+ * path, unknown algorithm), RSR_ERR_OUT_OF_BOUNDS (start or goal outside
+ * the map), RSR_ERR_BLOCKED (a blocked start), RSR_ERR_NOT_PREPROCESSED;
+ * never RSR_ERR_NO_PATH. After a failure the path is empty and *partial 0.
+ * Thread-safe on a shared map with one path per thread. @since 0.2
+ */
+rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                 int32_t gy, rsr_algorithm algorithm, rsr_path *path,
+                                 int *partial);
+
+/**
+ * As rsr_find_paths for agents of size @p agent_size (see
+ * rsr_find_path_sized): every query's start and goal are anchors, answered
+ * as rsr_find_path_sized would. Size 1 is rsr_find_paths. Also
+ * RSR_ERR_INVALID_ARGUMENT, for the whole batch, when @p agent_size is out
+ * of range or not enabled with rsr_map_enable_agent_size. @since 0.2
+ */
+rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries, size_t n,
+                                int agent_size, rsr_path *const *paths, double *costs,
+                                rsr_status *statuses, unsigned threads);
+
+/** @} */
+
+/**
+ * @addtogroup slicing
+ * @{
+ */
+
+/**
+ * As rsr_find_path_step, stopping also once about @p max_ns nanoseconds
+ * (CLOCK_MONOTONIC) have passed since the call. The clock is read after
+ * every 32 expansions, so a step that does not finish makes at least
+ * min(max_expansions, 32) expansions (also with max_ns 0: every step
+ * progresses) and overruns max_ns by at most the time of 32 expansions.
+ * UINT64_MAX for @p max_ns means no time limit, UINT64_MAX for
+ * @p max_expansions no expansion limit. The answer is the same, however
+ * the steps are cut. Errors as rsr_find_path_step. @since 0.2
+ */
+rsr_status rsr_find_path_step_timed(const rsr_map *map, rsr_path *path, uint64_t max_expansions,
+                                    uint64_t max_ns);
+
+/**
+ * As rsr_find_path_begin for an agent of size @p agent_size, from anchor
+ * (sx, sy) to anchor (gx, gy) (see rsr_find_path_sized): the steps then
+ * search that size's view, and the answer is the one
+ * rsr_find_path_sized gives when @p algorithm is RSR_ALGORITHM_AUTO. Size 1
+ * is rsr_find_path_begin. Errors also those of rsr_find_path_sized. A step
+ * returns RSR_ERR_MAP_CHANGED as well when the size was disabled, or
+ * disabled and enabled again, since the search began. @since 0.2
+ */
+rsr_status rsr_find_path_begin_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                     int32_t gy, int agent_size, rsr_algorithm algorithm,
+                                     rsr_path *path);
+
+/** @} */
+
+/* ---- end of librsr 0.2: nearest reachable goal, step deadlines, sized
+ * slicing and batches ---- */
 
 #ifdef __cplusplus
 }

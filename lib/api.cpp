@@ -13,6 +13,7 @@
 #include "export.h"
 #include "find_path.hpp"
 #include "map.hpp"
+#include "nearest.hpp"
 #include "parse.hpp"
 #include "smooth.hpp"
 
@@ -468,3 +469,54 @@ RSR_EXPORT rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_
 } // extern "C"
 
 // ---- end agents of several sizes ---------------------------------------
+
+// ---- librsr 0.2: nearest goal, step deadlines, sized slicing (issue 14) ----
+
+extern "C" {
+
+RSR_EXPORT rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy,
+                                            int32_t gx, int32_t gy, rsr_algorithm algorithm_arg,
+                                            rsr_path *path, int *partial) {
+    const int algorithm = as_int(algorithm_arg);
+    if (partial) *partial = 0;
+    if (!map || !path) {
+        if (path) path->result.clear();
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_nearest: %s is NULL",
+                    map ? "path" : "map");
+    }
+    path->slice.active = false; // a one-shot query ends any sliced one
+    bool cut_short = false;
+    const rsr_status st = rsr::find_path_nearest(*map, rsr::Query{sx, sy, gx, gy, algorithm},
+                                                 path->scratch, path->result, cut_short);
+    if (partial) *partial = cut_short ? 1 : 0;
+    return st;
+}
+
+RSR_EXPORT rsr_status rsr_find_path_step_timed(const rsr_map *map, rsr_path *path,
+                                               uint64_t max_expansions, uint64_t max_ns) {
+    if (!map || !path)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step_timed: %s is NULL",
+                    map ? "path" : "map");
+    if (max_expansions == 0)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step_timed: max_expansions is 0");
+    // UINT64_MAX ns is no deadline at all, as in rsr::step_search.
+    return rsr::step_search(*map, *path, max_expansions, max_ns);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_begin_sized(const rsr_map *map, int32_t sx, int32_t sy,
+                                                int32_t gx, int32_t gy, int agent_size,
+                                                rsr_algorithm algorithm_arg, rsr_path *path) {
+    const int algorithm = as_int(algorithm_arg);
+    if (!map || !path) {
+        if (path) rsr::cancel_search(*path);
+        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_begin_sized: %s is NULL",
+                    map ? "path" : "map");
+    }
+    rsr::Query q{sx, sy, gx, gy, algorithm};
+    q.agent_size = agent_size;
+    return rsr::begin_search(*map, q, *path);
+}
+
+} // extern "C"
+
+// ---- end librsr 0.2: nearest goal, step deadlines, sized slicing ----

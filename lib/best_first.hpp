@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ctime>
 #include <type_traits>
 #include <utility>
 
@@ -15,6 +16,17 @@ namespace rsr {
 
 // No limit on the expansions of a step: a one-shot search.
 constexpr uint64_t kUnlimited = UINT64_MAX;
+
+// A step with a deadline (SearchScratch::deadline_ns) reads the clock once
+// every this many expansions, so that the clock costs little next to them.
+constexpr uint64_t kClockEvery = 32;
+
+// CLOCK_MONOTONIC in ns: what step deadlines are measured on.
+inline uint64_t monotonic_ns() {
+    timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return uint64_t(ts.tv_sec) * 1000000000u + uint64_t(ts.tv_nsec);
+}
 
 // Starts a search from start to goal in scratch, through the record table
 // Records (PagedRecords or HashedRecords, see scratch.hpp): the stamps
@@ -47,6 +59,8 @@ rsr_status best_first_loop(const Grid &grid, SearchScratch &scratch, SearchResul
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
     uint64_t expanded = scratch.expanded, generated = scratch.generated;
     const uint64_t limit = budget >= kUnlimited - expanded ? kUnlimited : expanded + budget;
+    const uint64_t deadline = scratch.deadline_ns; // 0: none
+    uint64_t next_clock = expanded + kClockEvery;
     uint32_t u = scratch.start;
     auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
         NodeRecord &r = space.record(v);
@@ -59,6 +73,13 @@ rsr_status best_first_loop(const Grid &grid, SearchScratch &scratch, SearchResul
         if (kBudgeted && expanded == limit) {
             status = RSR_IN_PROGRESS;
             break;
+        }
+        if (kBudgeted && deadline && expanded == next_clock) {
+            if (monotonic_ns() >= deadline) {
+                status = RSR_IN_PROGRESS;
+                break;
+            }
+            next_clock += kClockEvery;
         }
         NodeRecord *r = space.template pop<kIntegerF>(u);
         if (!r) continue; // a stale bucket entry
@@ -77,7 +98,8 @@ rsr_status best_first_loop(const Grid &grid, SearchScratch &scratch, SearchResul
 }
 
 // Runs the search begun in scratch (same Records) for at most budget more
-// expansions: pops the best open cell, stops at the goal (filling result),
+// expansions (and, when scratch.deadline_ns is set and budget is not
+// kUnlimited, until the clock passes it, read every kClockEvery): pops the best open cell, stops at the goal (filling result),
 // and otherwise calls expand(u, ux, uy, g, parent, relax), which generates
 // successors through relax(v, vx, vy, g_v). The heuristic is computed only
 // for a move that improves on what is known: most do not. All the loop's

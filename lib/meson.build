@@ -10,6 +10,7 @@ rsr_sources = files(
   'find_path.cpp',
   'jps_search.cpp',
   'map.cpp',
+  'nearest.cpp',
   'open_list.cpp',
   'parse.cpp',
   'path.cpp',

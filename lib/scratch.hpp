@@ -130,6 +130,9 @@ struct SearchScratch {
     // number of expansions and resume later (lib/best_first.hpp).
     uint32_t start = 0, goal = 0;
     uint64_t expanded = 0, generated = 0;
+    // A time-sliced step's deadline on CLOCK_MONOTONIC in ns, 0 for none;
+    // set for the one step that has it (lib/slicing.cpp).
+    uint64_t deadline_ns = 0;
 
     template <class Records>
     Records &records() {

@@ -2,6 +2,7 @@
 #include "slicing.hpp"
 
 #include "astar.hpp"
+#include "best_first.hpp"
 #include "error.hpp"
 #include "find_path.hpp"
 #include "jps.hpp"
@@ -32,8 +33,7 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
     path.slice.active = false;
     path.result.clear();
     const rsr_status st = guarded([&] {
-        // The C API slices size-1 queries only (q.agent_size is 1): the
-        // view is the map itself.
+        // A larger agent's search runs on its size's view, an ordinary map.
         const rsr_map *view;
         int algorithm;
         if (rsr_status bad = check_query(map, q, view, algorithm)) return bad;
@@ -51,19 +51,33 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
         case RSR_ALGORITHM_JPS: jps_begin(g, start, goal, path.scratch); break;
         default: astar_begin(g, start, goal, path.scratch); break;
         }
-        if (begun == RSR_IN_PROGRESS) path.slice = Slice{true, algorithm, map.version};
+        if (begun == RSR_IN_PROGRESS)
+            path.slice = Slice{true, algorithm, map.version, q.agent_size, view->version};
         return begun;
     });
     return finish(path, st);
 }
 
-rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget) noexcept {
+rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
+                       uint64_t max_ns) noexcept {
     if (!path.slice.active)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: no search under way on this path");
-    if (map.version != path.slice.version) {
+    // The view the search began on: the map itself for size 1, else a view
+    // with a version of its own (a size disabled and enabled again is a
+    // new view, whose decomposition the search's records do not know).
+    const rsr_map *view = whole.agent_view(path.slice.agent_size);
+    if (whole.version != path.slice.version || !view || view->version != path.slice.view_version) {
         finish(path, RSR_ERR_MAP_CHANGED);
         return fail(RSR_ERR_MAP_CHANGED,
                     "rsr_find_path_step: the map changed since the search began; begin again");
+    }
+    const rsr_map &map = *view;
+    // The deadline is this step's only: the scratch forgets it after.
+    if (max_ns != kNoDeadline) {
+        const uint64_t now = monotonic_ns();
+        path.scratch.deadline_ns = max_ns >= kNoDeadline - now ? kNoDeadline : now + max_ns;
+        // kUnlimited would run the one-shot loop, which has no clock.
+        if (budget == kUnlimited) budget = kUnlimited - 1;
     }
     const rsr_status st = guarded([&] {
         const Grid &g = map.grid;
@@ -81,6 +95,7 @@ rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget) noex
         if (got == RSR_ERR_NO_PATH) got = fail(got, "rsr_find_path_step: no path");
         return got;
     });
+    path.scratch.deadline_ns = 0;
     return finish(path, st);
 }
 

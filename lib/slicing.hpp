@@ -21,6 +21,8 @@ struct Slice {
     bool active = false;
     int algorithm = 0;    // resolved (never AUTO): A*, RSR or JPS
     uint64_t version = 0; // rsr_map::version when it began
+    int agent_size = 1;   // the search runs on that size's view (lib/agents.hpp)
+    uint64_t view_version = 0; // the view's version when it began
 };
 
 // Validates q as rsr_find_path does and starts the search in path.
@@ -28,9 +30,14 @@ struct Slice {
 // (RSR_OK, RSR_ERR_NO_PATH between components, any validation failure).
 rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noexcept;
 
-// Advances the search begun in path by at most budget expansions (> 0).
-// RSR_ERR_MAP_CHANGED when map is not the map it began on as it was then.
-rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget) noexcept;
+// Advances the search begun in path by at most budget expansions (> 0),
+// and when max_ns is not kNoDeadline, for about max_ns nanoseconds at
+// most (the clock is read every kClockEvery expansions, lib/best_first.hpp).
+// RSR_ERR_MAP_CHANGED when map is not the map it began on as it was then
+// (or the agent size's view was rebuilt or disabled).
+constexpr uint64_t kNoDeadline = UINT64_MAX;
+rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget,
+                       uint64_t max_ns = kNoDeadline) noexcept;
 
 // Ends a search under way, if any; the path is left empty.
 void cancel_search(rsr_path &path) noexcept;

@@ -27,6 +27,7 @@ test_programs = {
   'components' : 'test-components.c',
   'smooth' : 'test-smooth.c',
   'sliced' : 'test-sliced.c',
+  'nearest' : 'test-nearest.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
