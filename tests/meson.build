@@ -28,6 +28,7 @@ test_programs = {
   'smooth' : 'test-smooth.c',
   'sliced' : 'test-sliced.c',
   'nearest' : 'test-nearest.c',
+  'sliced-sized' : 'test-sliced-sized.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
