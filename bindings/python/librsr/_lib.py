@@ -86,6 +86,15 @@ SIGNATURES = {
     "rsr_path_waypoints": (ctypes.c_size_t, [_p, ctypes.POINTER(Point), ctypes.c_size_t]),
     "rsr_path_smoothed": (ctypes.c_size_t, [_p, _p, ctypes.POINTER(Point), ctypes.c_size_t,
                                             ctypes.POINTER(ctypes.c_double)]),
+    # issue 14 (0.2): nearest reachable goal, step deadlines, sized slicing and batches
+    "rsr_find_path_nearest": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p,
+                                        ctypes.POINTER(ctypes.c_int)]),
+    "rsr_find_path_step_timed": (_status, [_p, _p, ctypes.c_uint64, ctypes.c_uint64]),
+    "rsr_find_path_begin_sized": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int,
+                                            ctypes.c_int, _p]),
+    "rsr_find_paths_sized": (_status, [_p, ctypes.POINTER(Query), ctypes.c_size_t, ctypes.c_int,
+                                       _pp, ctypes.POINTER(ctypes.c_double),
+                                       ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
 }
 
 _lock = threading.Lock()

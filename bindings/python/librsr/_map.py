@@ -195,6 +195,9 @@ class Path(list):
         self.waypoints = []
         self.smoothed = None
         self.smoothed_length = None
+        # From find_path_nearest: True when the goal could not be reached and
+        # the path ends at the reachable cell nearest to it instead.
+        self.partial = False
 
     @property
     def status(self):
@@ -624,6 +627,30 @@ class Map:
             finally:
                 self._scratch.append(scratch)
 
+    def find_path_nearest(self, start, goal, algorithm=Algorithm.AUTO, smooth=False):
+        """The optimal Path from @start towards @goal, also when the goal is unreachable.
+
+        The goal need only be on the map (it may be blocked or cut off).
+        When it is reachable this is find_path and `.partial` is False;
+        otherwise the Path leads to the reachable cell nearest to the goal
+        (straight-line distance; ties by path cost, then row, then column)
+        and `.partial` is True. Never raises NoPathError. One-cell agents.
+        """
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        alg = _algorithm(algorithm)
+        partial = ctypes.c_int()
+        with self._reading() as h:
+            scratch = self._take_scratch()
+            try:
+                _check(self._lib, self._lib.rsr_find_path_nearest(h, sx, sy, gx, gy, alg, scratch,
+                                                                  ctypes.byref(partial)))
+                path = _read_path(self._lib, scratch, smooth_on=h if smooth else None)
+                path.partial = bool(partial.value)
+                return path
+            finally:
+                self._scratch.append(scratch)
+
     def find_path_array(self, start, goal, algorithm=Algorithm.AUTO):
         """As find_path, for NumPy: (points, cost), points an (n, 2) int32 array of (x, y) rows.
 
@@ -645,8 +672,10 @@ class Map:
             finally:
                 self._scratch.append(scratch)
 
-    def find_paths_array(self, queries, threads=0):
+    def find_paths_array(self, queries, threads=0, agent_size=1):
         """A batch for NumPy: @queries an (n, 4) integer array of (sx, sy, gx, gy) rows.
+
+        @agent_size as in find_paths.
 
         Returns (costs, statuses): an (n,) float64 array of path costs and an
         (n,) int32 array of rsr_status numbers (0 for a path; a failed
@@ -665,12 +694,13 @@ class Map:
         threads = _integer(threads, "threads")
         if not 0 <= threads <= _UINT_MAX:
             raise InvalidArgumentError("threads must be between 0 and %d" % _UINT_MAX)
+        size = _int32(agent_size, "agent_size")
         n = q.shape[0]
         costs = np.zeros(n, dtype=np.float64)
         statuses = np.zeros(n, dtype=np.intc)  # rsr_status is a C int
         with self._reading() as h:
-            _check(self._lib, self._lib.rsr_find_paths(
-                h, q.ctypes.data_as(ctypes.POINTER(_lib.Query)), n, None,
+            _check(self._lib, self._lib.rsr_find_paths_sized(
+                h, q.ctypes.data_as(ctypes.POINTER(_lib.Query)), n, size, None,
                 costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
                 statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), threads))
         return costs, statuses.astype(np.int32, copy=False)
@@ -707,25 +737,30 @@ class Map:
         with self._reading() as h:
             return bool(self._lib.rsr_map_agent_fits(h, x, y, size))
 
-    def begin_search(self, start, goal, algorithm=Algorithm.AUTO):
+    def begin_search(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1):
         """A time-sliced query (librsr 0.2): a Search to advance with step(n).
 
-        Its answer is find_path's. The map may change between steps; the
-        next step then raises MapChangedError.
+        Its answer is find_path's (for @agent_size, find_path(...,
+        agent_size=...)'s with algorithm "auto"). The map may change between
+        steps; the next step then raises MapChangedError.
         """
         sx, sy = _point(start, "start")
         gx, gy = _point(goal, "goal")
         alg = _algorithm(algorithm)
-        return Search(self, (sx, sy, gx, gy, alg))
+        size = _int32(agent_size, "agent_size")
+        return Search(self, (sx, sy, gx, gy, alg), size)
 
-    def find_paths(self, queries, threads=0, points=False):
+    def find_paths(self, queries, threads=0, points=False, agent_size=1):
         """Answers many queries at once over @threads C threads (0: one per core).
 
         @queries: (start, goal) pairs or (sx, sy, gx, gy) tuples. Returns one
         Path per query, failures included as empty Paths with `.error` set;
         with points=False (cheaper) the Paths hold only cost and counters.
+        @agent_size: as in find_path (anchors; enable_agent_size first); a
+        size not enabled raises InvalidArgumentError for the whole batch.
         """
         qs = [self._query(q) for q in queries]
+        size = _int32(agent_size, "agent_size")
         threads = _integer(threads, "threads")
         if not 0 <= threads <= _UINT_MAX:
             raise InvalidArgumentError("threads must be between 0 and %d" % _UINT_MAX)
@@ -736,8 +771,8 @@ class Map:
         with self._reading() as h:
             paths = self._batch_paths(n) if points else None
             try:
-                _check(self._lib, self._lib.rsr_find_paths(h, qarr, n, paths, costs, statuses,
-                                                           threads))
+                _check(self._lib, self._lib.rsr_find_paths_sized(h, qarr, n, size, paths, costs,
+                                                                 statuses, threads))
                 return [self._batch_result(paths, i, costs, statuses) for i in range(n)]
             finally:
                 for p in paths or ():
@@ -782,13 +817,14 @@ class Map:
 class Search:
     """A time-sliced query on a Map (Map.begin_search); owns its own rsr_path.
 
-    step(max_expansions) returns None while the search needs more steps and
-    the Path when it is done; it raises NoPathError, MapChangedError (the map
+    step(max_expansions, max_ns=None) returns None while the search needs
+    more steps and the Path when it is done (with @max_ns, a step also stops
+    after about that many nanoseconds, the clock read every 32 expansions); it raises NoPathError, MapChangedError (the map
     changed since the search began) and the errors of find_path. cancel()
     drops it; `done` says whether it ended; `nodes_expanded` counts so far.
     """
 
-    def __init__(self, map_, query):
+    def __init__(self, map_, query, agent_size=1):
         self._map = map_
         self._lib = map_._lib
         out = ctypes.c_void_p()
@@ -797,7 +833,12 @@ class Search:
         self.done = False
         self.path = None
         with map_._reading() as h:
-            st = self._lib.rsr_find_path_begin(h, *query, self._handle)
+            if agent_size == 1:
+                st = self._lib.rsr_find_path_begin(h, *query, self._handle)
+            else:
+                sx, sy, gx, gy, alg = query
+                st = self._lib.rsr_find_path_begin_sized(h, sx, sy, gx, gy, agent_size, alg,
+                                                         self._handle)
             self._finish(h, st)
 
     def _finish(self, h, st):
@@ -808,23 +849,31 @@ class Search:
         self.path = _read_path(self._lib, self._handle)
         return self.path
 
-    def step(self, max_expansions=100):
+    def step(self, max_expansions=100, max_ns=None):
         if self.done:
             return self.path
         n = _integer(max_expansions, "max_expansions")
         if not 0 < n < (1 << 64):
             raise InvalidArgumentError("max_expansions must be positive")
+        if max_ns is not None:
+            max_ns = _integer(max_ns, "max_ns")
+            if not 0 <= max_ns < (1 << 64):
+                raise InvalidArgumentError("max_ns must be between 0 and 2**64 - 1")
         with self._map._reading() as h:
             try:
-                return self._finish(h, self._lib.rsr_find_path_step(h, self._handle, n))
+                if max_ns is None:
+                    st = self._lib.rsr_find_path_step(h, self._handle, n)
+                else:
+                    st = self._lib.rsr_find_path_step_timed(h, self._handle, n, max_ns)
+                return self._finish(h, st)
             except RsrError:
                 self.done = True
                 raise
 
-    def run(self, max_expansions=100):
+    def run(self, max_expansions=100, max_ns=None):
         """Steps until done; returns the Path."""
         while True:
-            p = self.step(max_expansions)
+            p = self.step(max_expansions, max_ns)
             if p is not None:
                 return p
 

@@ -784,3 +784,104 @@ def test_time_sliced_equals_one_shot(eight, pre):
             m[x, y] = True
             with pytest.raises(librsr.MapChangedError):
                 s.step(1)
+
+
+# -- librsr 0.2: nearest reachable goal, step deadlines, sized slicing --------
+
+def oracle_nearest(rows, dist, goal):
+    """The reachable cell nearest to @goal: squared distance, then cost, then row-major."""
+    gx, gy = goal
+    best = None
+    for y, row in enumerate(rows):
+        for x, _ in enumerate(row):
+            if (x, y) not in dist:
+                continue
+            key = ((x - gx) ** 2 + (y - gy) ** 2, dist[(x, y)])
+            if best is None or key[0] < best[0][0] or (
+                    key[0] == best[0][0] and key[1] < best[0][1] - 1e-9):
+                best = (key, (x, y))
+    return best[1], best[0][1]
+
+
+@pytest.mark.parametrize("eight", [False, True])
+@pytest.mark.parametrize("pre", [False, True])
+def test_nearest_goal_matches_oracle(eight, pre):
+    rng = random.Random(90 + eight + 2 * pre)
+    w, h = 26, 18
+    rows = random_rows(rng, w, h, 0.3)
+    kinds = set()
+    with librsr.Map(w, h, rows, neighborhood=8 if eight else 4) as m:
+        if pre:
+            m.preprocess()
+        for round_ in range(2):
+            cells = free_cells(rows)
+            for _ in range(25):
+                a = rng.choice(cells)
+                b = (rng.randrange(w), rng.randrange(h))
+                dist = dijkstra(rows, a, eight)
+                end, cost = oracle_nearest(rows, dist, b)
+                reachable = b in dist
+                kinds.add("reachable" if reachable else "blocked" if rows[b[1]][b[0]] else "cut off")
+                p = m.find_path_nearest(a, b)
+                assert p.partial == (not reachable)
+                assert p[0] == a and p[-1] == end
+                assert p.cost == pytest.approx(cost, abs=1e-6)
+                assert path_cost(rows, p, eight) == pytest.approx(p.cost, abs=1e-6)
+                if reachable:
+                    assert list(p) == list(m.find_path(a, b))
+            for _ in range(30):
+                x, y = rng.randrange(w), rng.randrange(h)
+                rows[y][x] = 1 - rows[y][x]
+                m[x, y] = bool(rows[y][x])
+        with pytest.raises(librsr.OutOfBoundsError):
+            m.find_path_nearest(free_cells(rows)[0], (w, 0))
+        blocked = next((x, y) for y, row in enumerate(rows) for x, c in enumerate(row) if c)
+        with pytest.raises(librsr.BlockedError):
+            m.find_path_nearest(blocked, free_cells(rows)[0])
+    assert kinds == {"reachable", "blocked", "cut off"}
+
+
+@pytest.mark.parametrize("eight", [False, True])
+def test_timed_steps_and_sized_slicing(eight):
+    rng = random.Random(120 + eight)
+    w, h = 30, 20
+    rows = random_rows(rng, w, h, 0.15)
+    with librsr.Map(w, h, rows, neighborhood=8 if eight else 4) as m:
+        m.enable_agent_size(2)
+        m.preprocess()
+        cells = free_cells(rows)
+        for _ in range(20):
+            a, b = rng.sample(cells, 2)
+            if not m.connected(a, b):
+                continue
+            one = m.find_path(a, b)
+            # A deadline already passed still makes progress (32 expansions a step).
+            for budget in ((1000, 0), (5, 10 ** 6), ((1 << 64) - 1, (1 << 64) - 1)):
+                p = m.begin_search(a, b).run(*budget)
+                assert list(p) == list(one) and p.cost == one.cost
+        anchors = [(x, y) for y in range(h) for x in range(w) if m.agent_fits((x, y), 2)]
+        queries = []
+        for _ in range(20):
+            a, b = rng.sample(anchors, 2)
+            queries.append((a, b))
+            try:
+                one = m.find_path(a, b, agent_size=2)
+            except librsr.NoPathError:
+                with pytest.raises(librsr.NoPathError):
+                    m.begin_search(a, b, agent_size=2).run(7)
+                continue
+            p = m.begin_search(a, b, agent_size=2).run(7, 10 ** 6)
+            assert list(p) == list(one) and p.cost == one.cost
+        batch = m.find_paths(queries, threads=2, points=True, agent_size=2)
+        for (a, b), p in zip(queries, batch):
+            if p.error is None:
+                assert list(p) == list(m.find_path(a, b, agent_size=2))
+            else:
+                assert isinstance(p.error, librsr.NoPathError)
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_paths(queries, agent_size=3)
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.begin_search(anchors[0], anchors[1], agent_size=3)
+        a, b = next((a, b) for a in cells for b in cells[::-1] if a != b and m.connected(a, b))
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.begin_search(a, b, algorithm="astar").step(10, -1)
