@@ -360,8 +360,31 @@ function Map:find_path_smoothed(sx, sy, gx, gy, algorithm)
   return out
 end
 
--- librsr 0.2: time-sliced queries. m:begin_search(sx, sy, gx, gy [, algorithm])
--- returns a search; s:step(n) advances it by at most n expansions and returns
+-- librsr 0.2: the path from (sx, sy) towards (gx, gy), a goal that may be
+-- blocked or cut off (it must be on the map): find_path's answer when the
+-- goal is reachable (partial = false), else the path to the reachable cell
+-- nearest to it (straight-line distance; ties by cost, then row, then
+-- column) with partial = true. Never raises NO_PATH.
+function Map:find_path_nearest(sx, sy, gx, gy, algorithm)
+  local h = live(self)
+  sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
+  local alg = key_of(algorithms, algorithm or "auto", "algorithm")
+  if self.scratch == nil then
+    local out = ffi.new("rsr_path *[1]")
+    check(C.rsr_path_create(out))
+    self.scratch = ffi.gc(out[0], C.rsr_path_destroy)
+  end
+  local partial = ffi.new("int[1]")
+  check(C.rsr_find_path_nearest(h, sx, sy, gx, gy, alg, self.scratch, partial))
+  local out = read_path(self.scratch)
+  out.partial = partial[0] ~= 0
+  return out
+end
+
+-- librsr 0.2: time-sliced queries. m:begin_search(sx, sy, gx, gy [, algorithm
+-- [, agent_size]]) returns a search; s:step(n [, max_ns]) advances it by at
+-- most n expansions (and, given max_ns, for about max_ns nanoseconds, the
+-- clock read every 32 expansions; math.huge is no limit) and returns
 -- nil while it needs more steps, the path (as find_path's) when done; it
 -- raises NO_PATH, MAP_CHANGED (the map changed since it began) and the
 -- errors of find_path. s:cancel() drops it.
@@ -377,22 +400,39 @@ local function search_result(s, st)
   return s.path
 end
 
-function Map:begin_search(sx, sy, gx, gy, algorithm)
+function Map:begin_search(sx, sy, gx, gy, algorithm, agent_size)
   local h = live(self)
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   local alg = key_of(algorithms, algorithm or "auto", "algorithm")
+  local size = int32(agent_size or 1, "agent size")
   local out = ffi.new("rsr_path *[1]")
   check(C.rsr_path_create(out))
   local s = setmetatable({map = self, handle = ffi.gc(out[0], C.rsr_path_destroy), done = false}, Search)
-  search_result(s, C.rsr_find_path_begin(h, sx, sy, gx, gy, alg, s.handle))
+  if size == 1 then
+    search_result(s, C.rsr_find_path_begin(h, sx, sy, gx, gy, alg, s.handle))
+  else
+    search_result(s, C.rsr_find_path_begin_sized(h, sx, sy, gx, gy, size, alg, s.handle))
+  end
   return s
 end
 
-function Search:step(n)
+local NO_DEADLINE = ffi.new("uint64_t", -1)
+
+function Search:step(n, max_ns)
   if self.done then return self.path end
   n = int32(n or 100, "max_expansions")
   if n <= 0 then invalid("max_expansions must be positive") end
-  local ok, result = pcall(search_result, self, C.rsr_find_path_step(live(self.map), self.handle, n))
+  local st
+  if max_ns == nil then
+    st = C.rsr_find_path_step(live(self.map), self.handle, n)
+  else
+    if type(max_ns) ~= "number" or not (max_ns >= 0) then
+      invalid("max_ns must be a number not below 0")
+    end
+    local ns = max_ns >= 2 ^ 63 and NO_DEADLINE or ffi.new("uint64_t", math.floor(max_ns))
+    st = C.rsr_find_path_step_timed(live(self.map), self.handle, n, ns)
+  end
+  local ok, result = pcall(search_result, self, st)
   if not ok then
     self.done = true
     error(result, 2)
@@ -445,13 +485,15 @@ function Map:find_path_sized(sx, sy, gx, gy, k)
 end
 
 -- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per
--- core). Returns one result per query: {cost = c}, or {error = e} with e an
--- error object like those raised (status, name, message).
-function Map:find_paths(queries, threads)
+-- core), for agents of size agent_size (default 1; anchors, as
+-- find_path_sized). Returns one result per query: {cost = c}, or {error = e}
+-- with e an error object like those raised (status, name, message).
+function Map:find_paths(queries, threads, agent_size)
   local h = live(self)
   if type(queries) ~= "table" then invalid("queries must be a table, not " .. type(queries)) end
   threads = int32(threads or 0, "threads")
   if threads < 0 then invalid("threads must not be negative") end
+  local size = int32(agent_size or 1, "agent size")
   local n = #queries
   local qs = ffi.new("rsr_query[?]", math.max(n, 1))
   for i, q in ipairs(queries) do
@@ -461,7 +503,7 @@ function Map:find_paths(queries, threads)
   end
   local costs = ffi.new("double[?]", math.max(n, 1))
   local statuses = ffi.new("rsr_status[?]", math.max(n, 1))
-  check(C.rsr_find_paths(h, qs, n, nil, costs, statuses, threads))
+  check(C.rsr_find_paths_sized(h, qs, n, size, nil, costs, statuses, threads))
   local out = {}
   for i = 0, n - 1 do
     local st = tonumber(statuses[i])

@@ -454,6 +454,22 @@ static int m_find_path(lua_State *L) {
     return 1;
 }
 
+/* librsr 0.2: the path towards a goal that may be unreachable, with
+ * `partial` true when it ends at the reachable cell nearest to the goal. */
+static int m_find_path_nearest(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
+    const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
+    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    if (!m->scratch) check(L, rsr_path_create(&m->scratch));
+    int partial = 0;
+    check(L, rsr_find_path_nearest(m->map, sx, sy, gx, gy, alg, m->scratch, &partial));
+    push_path(L, m->scratch);
+    lua_pushboolean(L, partial);
+    lua_setfield(L, -2, "partial");
+    return 1;
+}
+
 static int m_find_path_smoothed(lua_State *L) {
     lmap *m = check_map(L, 1);
     m_find_path(L);
@@ -494,6 +510,7 @@ static int m_begin_search(lua_State *L) {
     const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
     const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
     const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    const int size = lua_isnoneornil(L, 7) ? 1 : (int)size_arg(L, 7, "agent size");
     lsearch *s = lua_newuserdatauv(L, sizeof *s, 1);
     s->path = NULL;
     s->done = 0;
@@ -502,7 +519,10 @@ static int m_begin_search(lua_State *L) {
     lua_setiuservalue(L, -2, 1);
     check(L, rsr_path_create(&s->path));
     const int top = lua_gettop(L);
-    if (search_result(L, s, rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)))
+    const rsr_status begun =
+        size == 1 ? rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)
+                  : rsr_find_path_begin_sized(m->map, sx, sy, gx, gy, size, alg, s->path);
+    if (search_result(L, s, begun))
         lua_pop(L, 1); /* answered at once: step() will return it */
     lua_settop(L, top);
     return 1;
@@ -512,13 +532,23 @@ static int s_step(lua_State *L) {
     lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
     const int32_t n = lua_isnoneornil(L, 2) ? 100 : size_arg(L, 2, "max_expansions");
     if (n <= 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be positive");
+    /* librsr 0.2: an optional time budget in ns; math.huge is none. */
+    int timed = 0;
+    uint64_t max_ns = UINT64_MAX;
+    if (!lua_isnoneornil(L, 3)) {
+        const lua_Number ns = luaL_checknumber(L, 3);
+        if (!(ns >= 0)) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_ns must not be negative");
+        timed = 1;
+        if (ns < 18446744073709549568.0) max_ns = (uint64_t)ns;
+    }
     if (s->done) {
         push_path(L, s->path);
         return 1;
     }
     lua_getiuservalue(L, 1, 1);
     lmap *m = check_map(L, -1);
-    rsr_status st = rsr_find_path_step(m->map, s->path, (uint64_t)n);
+    rsr_status st = timed ? rsr_find_path_step_timed(m->map, s->path, (uint64_t)n, max_ns)
+                          : rsr_find_path_step(m->map, s->path, (uint64_t)n);
     if (st != RSR_IN_PROGRESS && st != RSR_OK) s->done = 1;
     if (search_result(L, s, st)) return 1;
     lua_pushnil(L);
@@ -604,6 +634,7 @@ static int m_find_paths(lua_State *L) {
         raisef(L, RSR_ERR_INVALID_ARGUMENT, "queries must be a table, not %s", luaL_typename(L, 2));
     const int32_t threads = lua_isnoneornil(L, 3) ? 0 : size_arg(L, 3, "threads");
     if (threads < 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "threads must not be negative");
+    const int size = lua_isnoneornil(L, 4) ? 1 : (int)size_arg(L, 4, "agent size");
     const size_t n = lua_rawlen(L, 2);
     /* One userdata holds the queries, costs and statuses: freed by the GC,
      * also when an error is raised below. */
@@ -613,7 +644,7 @@ static int m_find_paths(lua_State *L) {
     double *costs = (double *)(buf + n * sizeof(rsr_query));
     rsr_status *statuses = (rsr_status *)(buf + n * (sizeof(rsr_query) + sizeof(double)));
     for (size_t i = 0; i < n; ++i) query_arg(L, (lua_Integer)i + 1, &qs[i]);
-    check(L, rsr_find_paths(map, qs, n, NULL, costs, statuses, (unsigned)threads));
+    check(L, rsr_find_paths_sized(map, qs, n, size, NULL, costs, statuses, (unsigned)threads));
     lua_createtable(L, (int)n, 0);
     for (size_t i = 0; i < n; ++i) {
         lua_createtable(L, 0, 1);
@@ -659,6 +690,7 @@ static const luaL_Reg map_methods[] = {
     {"agent_size_enabled", m_agent_size_enabled},
     {"agent_fits", m_agent_fits},
     {"find_path_sized", m_find_path_sized},
+    {"find_path_nearest", m_find_path_nearest},
     {NULL, NULL},
 };
 

@@ -619,6 +619,101 @@ test("missing or wrong library is a clear error", function()
   check(rsr.new(2, 2):find_path(0, 0, 1, 1).cost > 0) -- the loaded library stays
 end)
 
+test("nearest reachable goal matches Dijkstra (0.2)", function()
+  local w, h = 24, 16
+  local kinds = {}
+  for _, nb in ipairs({4, 8}) do
+    for pre = 0, 1 do
+      local rows = random_rows(w, h, 30)
+      local m = rsr.new(w, h, rows, nb)
+      if pre == 1 then m:preprocess() end
+      for round = 1, 2 do
+        local cells = free_cells(rows, w, h)
+        for _ = 1, 15 do
+          local s = cells[random(#cells) + 1]
+          local gx, gy = random(w), random(h)
+          local dist = dijkstra(rows, w, nb == 8, s[1], s[2])
+          -- The oracle: smallest squared distance, then cost, then row-major.
+          local best, bd2, bcost
+          for y = 0, h - 1 do for x = 0, w - 1 do
+            local d = dist[y * w + x]
+            if d then
+              local d2 = (x - gx) ^ 2 + (y - gy) ^ 2
+              if not best or d2 < bd2 or (d2 == bd2 and d < bcost - 1e-9) then
+                best, bd2, bcost = {x, y}, d2, d
+              end
+            end
+          end end
+          local reachable = dist[gy * w + gx] ~= nil
+          kinds[reachable and "reachable" or free(rows, gx, gy) and "cut off" or "blocked"] = true
+          local p = m:find_path_nearest(s[1], s[2], gx, gy)
+          check(p.partial == not reachable, "partial flag")
+          check(p[1].x == s[1] and p[1].y == s[2])
+          check(p[#p].x == best[1] and p[#p].y == best[2],
+                ("ends at (%d, %d), Dijkstra says (%d, %d)"):format(p[#p].x, p[#p].y, best[1], best[2]))
+          check(near(p.cost, bcost) and near(walk_cost(rows, nb == 8, p), p.cost))
+        end
+        for _ = 1, 20 do
+          local x, y = random(w), random(h)
+          rows[y + 1][x + 1] = 1 - rows[y + 1][x + 1]
+          m:set(x, y, rows[y + 1][x + 1] == 1)
+        end
+      end
+      local c = free_cells(rows, w, h)[1]
+      raises("OUT_OF_BOUNDS", m.find_path_nearest, m, c[1], c[2], w, 0)
+    end
+  end
+  check(kinds.reachable and kinds.blocked and kinds["cut off"], "every kind of goal")
+end)
+
+test("timed steps, sized searches and sized batches (0.2)", function()
+  for _, nb in ipairs({4, 8}) do
+    local w, h = 30, 20
+    local rows = random_rows(w, h, 12)
+    local m = rsr.new(w, h, rows, nb)
+    m:enable_agent_size(2)
+    m:preprocess()
+    local queries = {}
+    for _ = 1, 30 do
+      local sx, sy, gx, gy = random(w), random(h), random(w), random(h)
+      if m:connected(sx, sy, gx, gy) then
+        local one = m:find_path(sx, sy, gx, gy)
+        for _, ns in ipairs({0, 1e6, math.huge}) do
+          local s = m:begin_search(sx, sy, gx, gy)
+          local p = s:step(1000, ns)
+          while not p do p = s:step(1000, ns) end
+          check(#p == #one and p.cost == one.cost, "timed steps differ from one-shot")
+        end
+      end
+      if m:agent_fits(sx, sy, 2) and m:agent_fits(gx, gy, 2) then
+        queries[#queries + 1] = {sx, sy, gx, gy}
+        local ok, one = pcall(m.find_path_sized, m, sx, sy, gx, gy, 2)
+        if ok then
+          local s = m:begin_search(sx, sy, gx, gy, "auto", 2)
+          local p = s:step(7)
+          while not p do p = s:step(7) end
+          check(#p == #one and p.cost == one.cost, "sized sliced differs from sized")
+          for i = 1, #p do check(p[i].x == one[i].x and p[i].y == one[i].y) end
+        else
+          raises("NO_PATH", function()
+            local s = m:begin_search(sx, sy, gx, gy, "auto", 2)
+            while not s:step(7) do end
+          end)
+        end
+      end
+    end
+    check(#queries > 0)
+    local got = m:find_paths(queries, 2, 2)
+    for i, q in ipairs(queries) do
+      local ok, one = pcall(m.find_path_sized, m, q[1], q[2], q[3], q[4], 2)
+      if ok then check(got[i].cost == one.cost, "sized batch cost")
+      else check(got[i].error and got[i].error.name == "NO_PATH") end
+    end
+    raises("INVALID_ARGUMENT", m.find_paths, m, queries, 1, 3)
+    raises("INVALID_ARGUMENT", m.begin_search, m, 0, 0, 1, 1, "auto", 3)
+  end
+end)
+
 for _, t in ipairs(tests) do
   local ok, err = pcall(t[2])
   if ok then
