@@ -11,7 +11,8 @@ namespace tools {
 namespace {
 
 const char kPathHelp[] =
-    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps] [--no-pr] [--no-op] [--repeat N]\n"
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps] [--no-pr] [--no-op] [--nearest]\n"
+    "                [--repeat N]\n"
     "\n"
     "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
     "(x is the column, y the row, (0, 0) the top-left cell) and prints its cost,\n"
@@ -23,6 +24,10 @@ const char kPathHelp[] =
     "  --jps       jump point search on the grid (no preprocessing) instead of RSR\n"
     "  --no-pr     RSR without perimeter reduction\n"
     "  --no-op     RSR without online pruning\n"
+    "  --nearest   when the goal is blocked or cannot be reached, the optimal path\n"
+    "              to the reachable cell nearest to it (straight-line distance;\n"
+    "              ties by cost, then row, then column) instead of \"no path\";\n"
+    "              prints \"partial 1\" then, \"partial 0\" when the goal was reached\n"
     "  --repeat N  time the query N more times after the first and print their\n"
     "              median: the first query of a process is cold (it allocates the\n"
     "              search's memory and faults its pages in), the repeats are warm\n"
@@ -38,7 +43,8 @@ int cmd_path(int argc, char **argv) {
         std::fputs(kPathHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--no-pr", "--no-op", "--repeat"});
+    const std::string bad =
+        args.unknown({"--4", "--astar", "--jps", "--no-pr", "--no-op", "--nearest", "--repeat"});
     if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();
     if (pos.size() != 5) return fail("rsr path", "expected MAP SX SY GX GY (see rsr path --help)");
@@ -69,14 +75,20 @@ int cmd_path(int argc, char **argv) {
     } else if (rsr_path_create(&path) != RSR_OK) {
         rc = fail("rsr path", "cannot create a path", true);
     } else {
+        const bool nearest = args.has("--nearest");
+        int partial = 0;
+        auto query = [&] {
+            return nearest ? rsr_find_path_nearest(map, c[0], c[1], c[2], c[3], alg, path, &partial)
+                           : rsr_find_path_with(map, c[0], c[1], c[2], c[3], alg, path);
+        };
         // The first query doubles as the warm-up of the repeats.
         uint64_t t0 = now_ns();
-        const rsr_status st = rsr_find_path_with(map, c[0], c[1], c[2], c[3], alg, path);
+        const rsr_status st = query();
         double us = double(now_ns() - t0) / 1e3;
         std::vector<double> warm;
         for (long i = 0; st == RSR_OK && i < repeat; ++i) {
             t0 = now_ns();
-            rsr_find_path_with(map, c[0], c[1], c[2], c[3], alg, path);
+            query();
             warm.push_back(double(now_ns() - t0) / 1e3);
         }
         if (!warm.empty()) us = median(warm);
@@ -90,6 +102,7 @@ int cmd_path(int argc, char **argv) {
             std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\n",
                         label, rsr_path_cost(path), rsr_path_size(path),
                         (unsigned long long)rsr_path_nodes_expanded(path), us);
+            if (nearest) std::printf("partial %d\n", partial);
             if (warm.empty())
                 std::printf("timed the first query (cold: it allocates the search's memory)\n");
             else

@@ -38,3 +38,8 @@ test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : 
 test('rsr-path-repeat', rsr_tool,
      args : ['path', files('../data/maps/arena2.map'), '91', '2', '279', '207', '--repeat', '3'],
      suite : 'tools')
+# A blocked goal: --nearest answers with the path to the reachable cell
+# nearest to it (exit 0), where plain rsr path fails.
+test('rsr-path-nearest', rsr_tool,
+     args : ['path', files('../data/maps/arena2.map'), '91', '2', '0', '0', '--nearest'],
+     suite : 'tools')
