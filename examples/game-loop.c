@@ -13,8 +13,10 @@
  *
  * librsr 0.2 features on show: plans are time-sliced (a bounded number of
  * expansions per frame), a goal cut off by the door is known unreachable
- * at once from the connected components (no search), and each plan
- * reports its waypoints. SPDX-License-Identifier: MIT
+ * at once from the connected components (no search), an agent so cut off
+ * walks to the reachable cell nearest to its goal and waits there
+ * (rsr_find_path_nearest), and each plan reports its waypoints.
+ * SPDX-License-Identifier: MIT
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,6 +42,7 @@ typedef struct agent {
     size_t len, next; /* route[next] is the cell of the next step */
     size_t waypoints; /* turns of the plan, ends included: what a steering layer would follow */
     int waiting;      /* no way to the goal for now */
+    int partial;      /* the route ends at the reachable cell nearest to the goal */
     int arrived;
     double walked;
 } agent;
@@ -83,24 +86,32 @@ static int in_door(const door *d, rsr_point p) {
 
 static long frames_planning; /* frames spent in sliced searches, for the summary */
 
-/* Plans from the agent's cell to its goal. RSR_ERR_NO_PATH makes it wait.
- * A goal in another component (behind the closed door) is known at once,
- * with no search; otherwise the search runs EXPANSIONS_PER_FRAME at a time.
+/* Plans from the agent's cell to its goal. A goal in another component
+ * (behind the closed door) is known at once, with no search: the agent then
+ * heads for the reachable cell nearest to its goal (one nearest-goal query)
+ * and waits there; otherwise the search runs EXPANSIONS_PER_FRAME at a time.
  * (Here the frames of one plan follow each other; a game would do its other
  * work between the steps, with the map unchanged meanwhile, or get
  * RSR_ERR_MAP_CHANGED and begin again.) */
 static rsr_status plan(const rsr_map *m, rsr_path *path, agent *a) {
     a->len = a->next = 0;
-    a->waiting = !rsr_map_connected(m, a->at.x, a->at.y, a->goal.x, a->goal.y);
-    if (a->waiting) return RSR_OK;
-    rsr_status st = rsr_find_path_begin(m, a->at.x, a->at.y, a->goal.x, a->goal.y,
-                                        RSR_ALGORITHM_AUTO, path);
-    while (st == RSR_IN_PROGRESS) {
-        st = rsr_find_path_step(m, path, EXPANSIONS_PER_FRAME);
-        ++frames_planning;
+    a->partial = !rsr_map_connected(m, a->at.x, a->at.y, a->goal.x, a->goal.y);
+    rsr_status st;
+    if (a->partial) {
+        st = rsr_find_path_nearest(m, a->at.x, a->at.y, a->goal.x, a->goal.y, RSR_ALGORITHM_AUTO,
+                                   path, NULL);
+    } else {
+        st = rsr_find_path_begin(m, a->at.x, a->at.y, a->goal.x, a->goal.y, RSR_ALGORITHM_AUTO,
+                                 path);
+        while (st == RSR_IN_PROGRESS) {
+            st = rsr_find_path_step(m, path, EXPANSIONS_PER_FRAME);
+            ++frames_planning;
+        }
     }
-    a->waiting = st == RSR_ERR_NO_PATH;
-    if (st != RSR_OK) return a->waiting ? RSR_OK : st;
+    /* Already as near as it gets: nothing to walk. */
+    a->waiting = st == RSR_ERR_NO_PATH || (st == RSR_OK && a->partial && rsr_path_size(path) < 2);
+    if (st != RSR_OK) return st == RSR_ERR_NO_PATH ? RSR_OK : st;
+    if (a->waiting) return RSR_OK;
     a->waypoints = rsr_path_waypoints(path, NULL, 0);
     const size_t n = rsr_path_size(path);
     rsr_point *copy = realloc(a->route, n * sizeof *copy);
@@ -159,7 +170,8 @@ static int agents_through(const rsr_map *m, rsr_path *path, const door *d, agent
         agent *a = &agents[found];
         a->at = random_free_near(m, d->x, d->y, NEAR_DOOR, rng);
         a->goal = random_free(m, rng);
-        if (in_door(d, a->at) || in_door(d, a->goal) || plan(m, path, a) != RSR_OK || a->waiting)
+        if (in_door(d, a->at) || in_door(d, a->goal) || plan(m, path, a) != RSR_OK || a->waiting ||
+            a->partial)
             continue;
         for (size_t i = CLOSE_TICK + 5; i < a->len; ++i)
             if (in_door(d, a->route[i])) {
@@ -215,6 +227,11 @@ static void print_plan(int tick, int i, const agent *a, const char *why) {
     if (a->waiting)
         printf("tick %4d: agent %d %s: no way to (%d, %d), waits\n", tick, i, why, (int)a->goal.x,
                (int)a->goal.y);
+    else if (a->partial)
+        printf("tick %4d: agent %d %s: no way to (%d, %d), walks %zu cells to (%d, %d), the "
+               "nearest cell it can reach\n",
+               tick, i, why, (int)a->goal.x, (int)a->goal.y, a->len - 1,
+               (int)a->route[a->len - 1].x, (int)a->route[a->len - 1].y);
     else
         printf("tick %4d: agent %d %s: %zu cells to go, %zu waypoints\n", tick, i, why,
                a->len - 1, a->waypoints);
@@ -268,7 +285,10 @@ static int walk(const rsr_map *m, agent *agents, int tick, int *arrived) {
         }
         a->walked += step_cost(a->at, to);
         a->at = to;
-        if (a->next == a->len) {
+        if (a->next == a->len && a->partial) {
+            a->waiting = 1; /* as near as it gets while the door is shut */
+            printf("tick %4d: agent %d waits at (%d, %d)\n", tick, i, (int)to.x, (int)to.y);
+        } else if (a->next == a->len) {
             a->arrived = 1;
             ++*arrived;
             printf("tick %4d: agent %d arrives at (%d, %d) after %.2f\n", tick, i, (int)to.x,
@@ -323,6 +343,20 @@ int main(int argc, char **argv) {
             has_door = st == RSR_OK && door_on_route(map, &agents[0], &d);
             printf("%s: no doorway that trips go through; %s\n", file,
                    has_door ? "the door stands in agent 0's way" : "agents walk without a door");
+        }
+        /* The last agent is sent to the doorway itself. While the door is
+         * shut its goal is a blocked cell: it walks to the reachable cell
+         * nearest to it (rsr_find_path_nearest) and waits there. (Not when
+         * it would arrive before the door closes: it would stand in it.) */
+        if (has_door && st == RSR_OK) {
+            agent *a = &agents[AGENTS - 1];
+            const rsr_point goal = a->goal;
+            a->goal.x = d.x + (d.w > 1), a->goal.y = d.y + (d.h > 1);
+            st = plan(map, path, a);
+            if (st == RSR_OK && (a->waiting || a->partial || a->len <= CLOSE_TICK + 5)) {
+                a->goal = goal;
+                st = plan(map, path, a);
+            }
         }
         for (int i = 0; i < AGENTS; ++i)
             printf("agent %d: (%d, %d) -> (%d, %d)\n", i, (int)agents[i].at.x, (int)agents[i].at.y,
