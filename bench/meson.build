@@ -19,3 +19,5 @@ rsr_bench = executable('rsr-bench',
 # no-path query, and of a time-sliced query against a one-shot one.
 executable('bench-nopath', 'bench_nopath.c', dependencies : rsr_dep, install : false)
 executable('bench-sliced', 'bench_sliced.c', dependencies : rsr_dep, install : false)
+# A nearest-goal query against a plain one (blocked, cut-off and reachable goals).
+executable('bench-nearest', 'bench_nearest.c', dependencies : rsr_dep, install : false)

@@ -85,23 +85,56 @@ rsr_status nearest(const rsr_map &map, const Query &q, SearchScratch &scratch,
     if (tied.empty())
         return fail(RSR_ERR_INTERNAL, "rsr_find_path_nearest: the start's component has no cell");
 
-    // Row-major first, so that among equal costs the first one wins.
-    std::sort(tied.begin(), tied.end(), [](const rsr_point &a, const rsr_point &b) {
+    // One search per tied candidate, cheapest lower bound (the octile or
+    // Manhattan distance from the start, exact like the costs) first: once
+    // a path found costs less than a candidate's bound, that candidate and
+    // every later one cannot win, so on open ground usually one search is
+    // enough.
+    struct Candidate {
+        rsr_point at;
+        MoveCounts bound;
+    };
+    std::vector<Candidate> order;
+    order.reserve(tied.size());
+    for (const rsr_point &c : tied) {
+        const int64_t dx = std::llabs(int64_t(c.x) - q.sx), dy = std::llabs(int64_t(c.y) - q.sy);
+        MoveCounts bound;
+        if (g.eight) bound.diagonal = std::min(dx, dy), bound.straight = std::max(dx, dy) - bound.diagonal;
+        else bound.straight = dx + dy;
+        order.push_back({c, bound});
+    }
+    auto row_major_before = [](const rsr_point &a, const rsr_point &b) {
         return a.y != b.y ? a.y < b.y : a.x < b.x;
+    };
+    std::sort(order.begin(), order.end(), [&](const Candidate &a, const Candidate &b) {
+        if (cheaper(a.bound, b.bound)) return true;
+        if (cheaper(b.bound, a.bound)) return false;
+        return row_major_before(a.at, b.at);
     });
     SearchResult candidate;
     MoveCounts best_moves;
+    rsr_point best_at{};
+    bool found = false;
     uint64_t expanded = 0, generated = 0;
-    for (size_t i = 0; i < tied.size(); ++i) {
+    for (const Candidate &c : order) {
+        if (found) {
+            // Its cost is at least its bound: it wins only below the best
+            // cost, or at it from an earlier cell in row-major order.
+            if (cheaper(best_moves, c.bound)) break;
+            if (!cheaper(c.bound, best_moves) && !row_major_before(c.at, best_at)) continue;
+        }
         Query to = q;
-        to.gx = tied[i].x;
-        to.gy = tied[i].y;
+        to.gx = c.at.x;
+        to.gy = c.at.y;
         if (rsr_status st = find_path(map, to, scratch, candidate)) return st;
         expanded += candidate.expanded;
         generated += candidate.generated;
         const MoveCounts moves = count_moves(candidate.points);
-        if (i == 0 || cheaper(moves, best_moves)) {
+        const bool same = !cheaper(moves, best_moves) && !cheaper(best_moves, moves);
+        if (!found || cheaper(moves, best_moves) || (same && row_major_before(c.at, best_at))) {
+            found = true;
             best_moves = moves;
+            best_at = c.at;
             std::swap(result, candidate);
         }
     }

@@ -14,9 +14,11 @@ namespace rsr {
 // (smallest y, then smallest x), and result holds the optimal path to it
 // (partial true). Candidates come from rings of growing Chebyshev radius r
 // around the goal (a cell on ring r is at squared distance r^2 .. 2r^2),
-// scanned until r^2 exceeds the best squared distance found; each tied
-// candidate's path comes from find_path. result's counters add up every
-// search run. Never throws.
+// scanned until r^2 exceeds the best squared distance found. The tied
+// candidates' paths come from find_path, cheapest lower bound first,
+// skipping those whose octile (Manhattan) distance from the start already
+// exceeds the best cost found. result's counters add up every search run.
+// Never throws.
 rsr_status find_path_nearest(const rsr_map &map, const Query &q, SearchScratch &scratch,
                              SearchResult &result, bool &partial) noexcept;
 
