@@ -2,8 +2,9 @@
  * The cost of a time-sliced query against a one-shot one: every query of a
  * Moving AI scenario, answered by rsr_find_path_with and by
  * rsr_find_path_begin + rsr_find_path_step(N) until done, alternately,
- * several rounds; prints the total time of each and the overhead.
- *   bench-sliced MAP SCEN [N=100] [ROUNDS=20] */
+ * several rounds; prints the total time of each and the overhead. With
+ * NS, the steps are rsr_find_path_step_timed(N, NS) instead.
+ *   bench-sliced MAP SCEN [N=100] [ROUNDS=20] [NS] */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +22,8 @@ int main(int argc, char **argv) {
     if (argc < 3) return fprintf(stderr, "usage: bench-sliced MAP SCEN [N] [ROUNDS]\n"), 2;
     const uint64_t n = argc > 3 ? strtoull(argv[3], NULL, 10) : 100;
     const int rounds = argc > 4 ? atoi(argv[4]) : 20;
+    const int timed = argc > 5;
+    const uint64_t max_ns = timed ? strtoull(argv[5], NULL, 10) : 0;
     FILE *f = fopen(argv[2], "r");
     if (!f) return perror(argv[2]), 1;
     static rsr_query q[20000];
@@ -54,7 +57,8 @@ int main(int argc, char **argv) {
                     rsr_status st = rsr_find_path_begin(map, q[i].sx, q[i].sy, q[i].gx, q[i].gy,
                                                         (rsr_algorithm)alg, path);
                     while (st == RSR_IN_PROGRESS) {
-                        st = rsr_find_path_step(map, path, n);
+                        st = timed ? rsr_find_path_step_timed(map, path, n, max_ns)
+                                   : rsr_find_path_step(map, path, n);
                         ++steps;
                     }
                     sum2 += rsr_path_cost(path);
@@ -63,6 +67,7 @@ int main(int argc, char **argv) {
                 one += t1 - t0;
                 sliced += t2 - t1;
             }
+            if (timed) printf("[timed steps, %llu ns] ", (unsigned long long)max_ns);
             printf("%d-connected %s: %zu queries x %d: one-shot %.2f ms, sliced by %llu %.2f ms "
                    "(%.1f steps per query), overhead %+.1f%%%s\n",
                    nb, alg == 1 ? "A*" : "RSR", nq, rounds, one / 1e6 / rounds,
