@@ -61,9 +61,11 @@ START_TEST(timed_steps_equal_one_shot) {
         rsr_map *map = random_map(&rng, m % ORACLE_KINDS, eight, pre, b);
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 8; ++q) {
-                int s, g;
+                int s, g, tries = 0;
                 do s = oracle_below(&rng, W * H); while (b[s]);
-                do g = oracle_below(&rng, W * H); while (b[g]);
+                /* Mostly a goal that needs a search (joined to the start). */
+                do g = oracle_below(&rng, W * H);
+                while (b[g] || (++tries < 200 && !rsr_map_connected(map, s % W, s / W, g % W, g / W)));
                 const rsr_algorithm algs[4] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
                                                RSR_ALGORITHM_JPS, RSR_ALGORITHM_RSR};
                 for (int a = 0; a < (pre ? 4 : 3); ++a) {
