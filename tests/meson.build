@@ -27,6 +27,8 @@ test_programs = {
   'components' : 'test-components.c',
   'smooth' : 'test-smooth.c',
   'sliced' : 'test-sliced.c',
+  'nearest' : 'test-nearest.c',
+  'sliced-sized' : 'test-sliced-sized.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
