@@ -64,9 +64,10 @@ START_TEST(nearest_matches_oracle) {
                 cut_off_goals += !b[g] && dist[g] < 0;
                 reachable_goals += reachable;
                 RSR_REQUIRE(want >= 0, "the oracle finds no cell (the start is one)");
-                const rsr_algorithm algs[4] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                               RSR_ALGORITHM_JPS, RSR_ALGORITHM_RSR};
-                for (int a = 0; a < (pre ? 4 : 3); ++a) {
+                const rsr_algorithm algs[5] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
+                                               RSR_ALGORITHM_JPS, RSR_ALGORITHM_RSR,
+                                               RSR_ALGORITHM_JPS_PLUS};
+                for (int a = 0; a < (pre ? 5 : 3); ++a) {
                     int partial = -1;
                     const rsr_status st =
                         rsr_find_path_nearest(map, sx, sy, gx, gy, algs[a], path, &partial);
