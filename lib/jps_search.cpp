@@ -123,8 +123,9 @@ namespace {
 // run is known to die (with no goal ahead on its line) is not scanned, and
 // a diagonal run reads one byte a step instead of three cells and two scans.
 template <bool kEnds>
-rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const uint8_t *ends,
+rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
                            SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+    const uint8_t *ends = kEnds ? run_ends->data() : nullptr;
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
     const uint8_t *blocked = grid.blocked.data();
@@ -162,29 +163,32 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const uint8_t 
                 const int32_t dv = dy * stride;
                 int32_t cx = x, cy = y;
                 if constexpr (kEnds) {
-                    // One byte a step: whether the step is legal and which
-                    // of the two scans from the next cell can find anything.
-                    // Only a cell with a scan to run, or on the goal's row
-                    // or column, costs more than that.
+                    // Hops from stop to stop (RunEnds::steps_to_stop): the
+                    // cells between are quiet, no scan from them finds
+                    // anything and the run steps on. The goal's row and
+                    // column are stops too: a scan from there may find it.
                     const uint8_t legal = RunEnds::diagonal_bit(dx, dy);
                     const uint8_t along_x = RunEnds::bit(dx, 0), along_y = RunEnds::bit(0, dy);
                     const int32_t k_row = (jump.goal_y() - y) * dy, k_col = (jump.goal_x() - x) * dx;
-                    const uint8_t *e = ends + u;
-                    for (int32_t k = 1; *e & legal; ++k) {
-                        e += dv + dx;
-                        const uint8_t b = *e;
-                        if (!(b & (along_x | along_y)) && k != k_row && k != k_col) continue;
+                    if (!(*(ends + u) & legal)) return;
+                    for (int32_t k = 0;;) {
+                        int32_t next = k + run_ends->steps_to_stop(cx, cy, dx, dy);
+                        if (k_row > k && k_row < next) next = k_row;
+                        if (k_col > k && k_col < next) next = k_col;
+                        k = next;
                         cx = x + k * dx;
                         cy = y + k * dy;
+                        const uint32_t c = uint32_t(cy * stride + cx);
+                        const uint8_t b = ends[c];
                         const double gk = g + double(k) * kSqrt2;
-                        if (e == ends + goal) {
+                        if (c == goal) {
                             relax(goal, cx - 1, cy - 1, gk);
                             return;
                         }
                         if ((b & along_x) || k == k_row) scan(cx, cy, dx, 0, gk);
                         if ((b & along_y) || k == k_col) scan(cx, cy, 0, dy, gk);
+                        if (!(b & legal)) return;
                     }
-                    return;
                 }
                 const uint8_t *c = here;
                 for (int32_t k = 1;; ++k) {
@@ -272,7 +276,7 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const uint8_t 
 
 rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
                       SearchScratch &scratch, SearchResult &result, uint64_t budget) {
-    return ends ? jps_resume_with<true>(grid, bits, ends->data(), scratch, result, budget)
+    return ends ? jps_resume_with<true>(grid, bits, ends, scratch, result, budget)
                 : jps_resume_with<false>(grid, bits, nullptr, scratch, result, budget);
 }
 

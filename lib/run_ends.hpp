@@ -43,11 +43,56 @@ public:
     // Bits of padded cell c, as bit() names them.
     const uint8_t *data() const { return bits_.data(); }
     bool built() const { return !bits_.empty(); }
-    bool same_as(const RunEnds &o) const { return bits_ == o.bits_; }
-    size_t memory_bytes() const { return bits_.capacity(); }
+    bool same_as(const RunEnds &o) const { return bits_ == o.bits_ && stops_ == o.stops_; }
+    size_t memory_bytes() const { return bits_.capacity() + stops_.capacity() * sizeof(uint64_t); }
+
+    // The diagonal steps from padded cell (x, y) in direction (dx, dy) to
+    // the first cell of the run where anything happens: a straight scan
+    // from it can find a jump point, or the run cannot step on from it.
+    // Every cell before it is quiet, so a diagonal run hops there in one go,
+    // 64 cells a word (the stop lines below). The blocked border is a stop,
+    // so there always is one.
+    int32_t steps_to_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        const uint64_t *line = stops_.data() + line_offset(x, y, dx, dy);
+        uint32_t q = uint32_t(x + dx) + kLead;
+        size_t j = q >> 6;
+        if (dx > 0) {
+            uint64_t w = line[j] & (~uint64_t(0) << (q & 63));
+            while (!w) w = line[++j];
+            return int32_t(j * 64 + size_t(__builtin_ctzll(w))) - int32_t(kLead) - x;
+        }
+        uint64_t w = line[j] & (~uint64_t(0) >> (63 - (q & 63)));
+        while (!w) w = line[--j];
+        return x - (int32_t(j * 64 + 63 - size_t(__builtin_clzll(w))) - int32_t(kLead));
+    }
 
 private:
+    // Stop lines: per diagonal direction, one bit line per diagonal of the
+    // padded grid (x + y constant for north-east and south-west runs,
+    // x - y for the other two), a bit per column x, set where a run in that
+    // direction stops (positions off the grid too); a lead word and a slack
+    // word either side, as in the bit grid, so hops never test bounds.
+    static constexpr uint32_t kLead = 64;
+    static int family(int32_t dx, int32_t dy) { return (dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0); }
+    size_t line_offset(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        const int32_t diagonal = dx == -dy ? x + y : x - y + rows_ - 1;
+        return (size_t(family(dx, dy)) * lines_ + size_t(diagonal)) * per_line_;
+    }
+    void set_stop(int32_t x, int32_t y, int32_t dx, int32_t dy, bool stop) {
+        const uint32_t p = uint32_t(x) + kLead;
+        uint64_t &w = stops_[line_offset(x, y, dx, dy) + (p >> 6)];
+        const uint64_t b = uint64_t(1) << (p & 63);
+        w = stop ? (w | b) : (w & ~b);
+    }
+    // Writes cell c's byte and its four stop bits.
+    void put(uint32_t c, uint8_t byte);
+    void refresh(const uint8_t *blocked, uint32_t from, int32_t s, int32_t perp, uint8_t bit,
+                 int64_t forced, int64_t n);
+
     std::vector<uint8_t> bits_;
+    std::vector<uint64_t> stops_;
+    int32_t stride_ = 0, rows_ = 0;
+    size_t lines_ = 0, per_line_ = 0;
 };
 
 } // namespace rsr
