@@ -11,7 +11,7 @@ namespace tools {
 namespace {
 
 const char kPathHelp[] =
-    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps] [--no-pr] [--no-op] [--nearest]\n"
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps | --jps-plus] [--no-pr] [--no-op] [--nearest]\n"
     "                [--repeat N]\n"
     "\n"
     "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
@@ -22,6 +22,7 @@ const char kPathHelp[] =
     "  --4         4-connected moves only (default: 8-connected, no corner cutting)\n"
     "  --astar     plain A* on the grid instead of RSR\n"
     "  --jps       jump point search on the grid (no preprocessing) instead of RSR\n"
+    "  --jps-plus  jump point search with the run ends rsr_preprocess builds\n"
     "  --no-pr     RSR without perimeter reduction\n"
     "  --no-op     RSR without online pruning\n"
     "  --nearest   when the goal is blocked or cannot be reached, the optimal path\n"
@@ -44,7 +45,7 @@ int cmd_path(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad =
-        args.unknown({"--4", "--astar", "--jps", "--no-pr", "--no-op", "--nearest", "--repeat"});
+        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--no-pr", "--no-op", "--nearest", "--repeat"});
     if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();
     if (pos.size() != 5) return fail("rsr path", "expected MAP SX SY GX GY (see rsr path --help)");
@@ -57,20 +58,19 @@ int cmd_path(int argc, char **argv) {
     if (!ok || repeat > 1000000)
         return fail("rsr path", "--repeat needs an integer from 0 to 1000000");
 
-    if (args.has("--astar") && args.has("--jps"))
-        return fail("rsr path", "--astar and --jps exclude each other");
-    const rsr_algorithm alg = args.has("--astar") ? RSR_ALGORITHM_ASTAR
-                              : args.has("--jps") ? RSR_ALGORITHM_JPS
-                                                  : RSR_ALGORITHM_RSR;
-    const char *label = alg == RSR_ALGORITHM_ASTAR ? "A*" : alg == RSR_ALGORITHM_JPS ? "JPS" : "RSR";
+    rsr_algorithm alg;
+    std::string error;
+    if (!algorithm_flag(args, alg, error)) return fail("rsr path", error);
+    const char *label = algorithm_label(alg);
     rsr_map *map = nullptr;
     rsr_path *path = nullptr;
     int rc = kExitOk;
     const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
     if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("rsr path", "cannot load map", true);
-    if (alg == RSR_ALGORITHM_RSR && (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
-                   rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, !args.has("--no-op")) ||
-                   rsr_preprocess(map))) {
+    if (needs_preprocess(alg) &&
+        (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
+         rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, !args.has("--no-op")) ||
+         rsr_preprocess(map))) {
         rc = fail("rsr path", "cannot preprocess the map", true);
     } else if (rsr_path_create(&path) != RSR_OK) {
         rc = fail("rsr path", "cannot create a path", true);

@@ -12,7 +12,7 @@ namespace tools {
 namespace {
 
 const char kScenHelp[] =
-    "usage: rsr scen FILE... [--4] [--astar | --jps] [--maps DIR] [--every N]\n"
+    "usage: rsr scen FILE... [--4] [--astar | --jps | --jps-plus] [--maps DIR] [--every N]\n"
     "\n"
     "Runs every row of the Moving AI .scen files FILE... (or HOG .scenario\n"
     "files) and checks each answer: 8-connected against the published optimum\n"
@@ -24,6 +24,7 @@ const char kScenHelp[] =
     "  --4        4-connected moves only\n"
     "  --astar    answer with plain A* instead of RSR\n"
     "  --jps      answer with jump point search (no preprocessing) instead of RSR\n"
+    "  --jps-plus answer with jump point search and the run ends rsr_preprocess builds\n"
     "  --maps DIR folder holding the maps\n"
     "  --every N  run rows 0, N, 2N, ... of each file only (default 1: all)\n"
     "\n"
@@ -82,18 +83,16 @@ int cmd_scen(int argc, char **argv) {
         std::fputs(kScenHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--maps", "--every"});
+    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--maps", "--every"});
     if (!bad.empty()) return fail("rsr scen", "unknown option " + bad + " (see rsr scen --help)");
     if (args.positional().empty()) return fail("rsr scen", "no scenario file (see rsr scen --help)");
     bool ok = true;
     const long every = args.get_long("--every", 1, ok);
     if (!ok || every < 1) return fail("rsr scen", "--every needs a positive integer");
     const bool eight = !args.has("--4");
-    if (args.has("--astar") && args.has("--jps"))
-        return fail("rsr scen", "--astar and --jps exclude each other");
-    const rsr_algorithm alg = args.has("--astar") ? RSR_ALGORITHM_ASTAR
-                              : args.has("--jps") ? RSR_ALGORITHM_JPS
-                                                  : RSR_ALGORITHM_RSR;
+    rsr_algorithm alg;
+    std::string error;
+    if (!algorithm_flag(args, alg, error)) return fail("rsr scen", error);
     const rsr_neighborhood nb = eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
 
     rsr_path *path = nullptr, *check = nullptr;
@@ -106,9 +105,9 @@ int cmd_scen(int argc, char **argv) {
     int rc = kExitOk, total = 0, wrong = 0;
     for (const std::string &file : args.positional()) {
         std::vector<MapQueries> maps;
-        std::string error;
-        if (!read_scenarios(file, int(every), maps, error)) {
-            rc = fail("rsr scen", error);
+        std::string read_error;
+        if (!read_scenarios(file, int(every), maps, read_error)) {
+            rc = fail("rsr scen", read_error);
             break;
         }
         for (const MapQueries &mq : maps) {
@@ -119,7 +118,7 @@ int cmd_scen(int argc, char **argv) {
                 break;
             }
             const uint64_t t0 = now_ns();
-            if (alg == RSR_ALGORITHM_RSR && rsr_preprocess(map) != RSR_OK) {
+            if (needs_preprocess(alg) && rsr_preprocess(map) != RSR_OK) {
                 rsr_map_destroy(map);
                 rc = fail("rsr scen", "cannot preprocess " + map_path, true);
                 break;

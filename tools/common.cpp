@@ -206,4 +206,34 @@ double percentile(std::vector<double> values, double p) {
 
 double median(std::vector<double> values) { return percentile(std::move(values), 50.0); }
 
+bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error) {
+    const struct {
+        const char *flag;
+        rsr_algorithm algorithm;
+    } flags[] = {{"--astar", RSR_ALGORITHM_ASTAR},
+                 {"--jps", RSR_ALGORITHM_JPS},
+                 {"--jps-plus", RSR_ALGORITHM_JPS_PLUS}};
+    const char *seen = nullptr;
+    out = RSR_ALGORITHM_RSR;
+    for (const auto &f : flags) {
+        if (!args.has(f.flag)) continue;
+        if (seen) {
+            error = std::string(seen) + " and " + f.flag + " exclude each other";
+            return false;
+        }
+        seen = f.flag;
+        out = f.algorithm;
+    }
+    return true;
+}
+
+const char *algorithm_label(rsr_algorithm algorithm) {
+    switch (algorithm) {
+    case RSR_ALGORITHM_ASTAR: return "A*";
+    case RSR_ALGORITHM_JPS: return "JPS";
+    case RSR_ALGORITHM_JPS_PLUS: return "JPS+";
+    default: return "RSR";
+    }
+}
+
 } // namespace tools

@@ -33,6 +33,10 @@ test('rsr-scen-samples-astar', rsr_tool, args : ['scen', '--astar', sample_scen]
 test('rsr-scen-samples-jps', rsr_tool, args : ['scen', '--jps', sample_scen], suite : 'tools')
 test('rsr-scen-samples-jps-4', rsr_tool, args : ['scen', '--jps', '--4', sample_scen],
      suite : 'tools')
+test('rsr-scen-samples-jps-plus', rsr_tool, args : ['scen', '--jps-plus', sample_scen],
+     suite : 'tools')
+test('rsr-scen-samples-jps-plus-4', rsr_tool,
+     args : ['scen', '--jps-plus', '--4', sample_scen], suite : 'tools')
 test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : true,
      suite : 'tools')
 test('rsr-path-repeat', rsr_tool,
