@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "bench.hpp"
 #include "instances.hpp"
@@ -153,11 +154,34 @@ int wrong_answer(const Where &w, const Query &q, const std::string &who, double 
     return bench::wrong_answer(what, q, got, want);
 }
 
+// Writes more memory than the caches hold, so that the next variant's block
+// starts cold instead of inheriting the map's data the previous one warmed.
+void evict_caches() {
+    static std::vector<uint8_t> junk(size_t(64) << 20);
+    static uint8_t round = 0;
+    std::memset(junk.data(), ++round, junk.size());
+}
+
+// The cyclic order the variants run in (rotated from map to map). Two rows
+// that run the same search must not follow each other: the second meets
+// branch predictors trained on the very same queries and ran 30-40% faster
+// than the first however the caches were flushed. The default (JPS+ on
+// most maps) therefore follows the textbook A*, not JPS+.
+constexpr std::array<size_t, kNumVariants> run_order() {
+    std::array<size_t, kNumVariants> order{};
+    size_t n = 0;
+    order[n++] = variant_index("textbook");
+    order[n++] = variant_index("default");
+    for (size_t v = 0; v < kNumVariants; ++v)
+        if (v != order[0] && v != order[1]) order[n++] = v;
+    return order;
+}
+
 // Every variant's answer to every query of a map. Interleaved: each query
 // by every variant in turn (starting with a different variant each time,
 // so no variant always meets warm or cold caches). Otherwise in blocks:
-// each variant answers all the queries in a row, the order of the variants
-// rotated from map to map for the same reason.
+// each variant answers all the queries in a row, from cold caches, in
+// run_order() rotated from map to map.
 std::vector<std::array<Answer, kNumVariants>> answer_all(const std::vector<Query> &qs,
                                                          const Prepared &p, const Cells &cells,
                                                          bool eight, PathPtr *paths,
@@ -171,8 +195,10 @@ std::vector<std::array<Answer, kNumVariants>> answer_all(const std::vector<Query
             }
         return ans;
     }
+    constexpr std::array<size_t, kNumVariants> order = run_order();
     for (size_t k = 0; k < kNumVariants; ++k) {
-        const size_t v = (map_index + k) % kNumVariants;
+        const size_t v = order[(map_index + k) % kNumVariants];
+        evict_caches();
         for (size_t qi = 0; qi < qs.size(); ++qi)
             ans[qi][v] = run_variant(v, p, cells, eight, qs[qi], paths[v].get());
     }
