@@ -23,16 +23,18 @@ ninja -C "$build" tools/rsr | tail -n 1
 rsr=$build/tools/rsr
 
 echo
-echo "== Long queries on $map (281x209): jump point search, RSR and plain A*"
+echo "== Long queries on $map (281x209): jump point search (plain, and JPS+ with the run ends"
+echo "   preprocessing builds), RSR and plain A*"
 echo "   time_us: the median of $repeat warm runs of the query (rsr path --repeat $repeat),"
 echo "   by the wall clock, after one untimed run that allocates the search's memory"
 printf '%-26s %-6s %10s %7s %9s %9s\n' query algo cost cells expanded time_us
 # The last (longest) scenario rows of the map: start and goal columns 5-8.
 awk 'NF == 9' "$scen" | tail -n 4 | while read -r _ _ _ _ sx sy gx gy optimum; do
-    for algo in JPS RSR A*; do
+    for algo in JPS JPS+ RSR A*; do
         flag=()
         [ "$algo" = "A*" ] && flag=(--astar)
         [ "$algo" = "JPS" ] && flag=(--jps)
+        [ "$algo" = "JPS+" ] && flag=(--jps-plus)
         "$rsr" path "$map" "$sx" "$sy" "$gx" "$gy" --repeat "$repeat" "${flag[@]}" |
             awk -v q="($sx,$sy)->($gx,$gy)" -v a="$algo" '
             $1 == "cost" { c = $2 } $1 == "length" { l = $2 } $1 == "expanded" { e = $2 }
@@ -50,6 +52,9 @@ echo "   for all rows (only the first row pays for allocating the search's memor
 echo
 echo "== The same rows: jump point search (no preprocessing)"
 "$rsr" scen --jps "$scen"
+echo
+echo "== The same rows: JPS+ (jump point search with the run ends preprocessing builds)"
+"$rsr" scen --jps-plus "$scen"
 echo
 echo "== The same rows: plain A*"
 "$rsr" scen --astar "$scen"
