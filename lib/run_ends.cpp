@@ -46,6 +46,7 @@ inline bool stops_at(uint8_t byte, int32_t dx, int32_t dy) {
 
 void RunEnds::put(uint32_t c, uint8_t byte) {
     bits_[c] = byte;
+    if (stops_.empty()) return; // a 4-connected map
     const int32_t x = int32_t(c % uint32_t(stride_)), y = int32_t(c / uint32_t(stride_));
     for (int32_t dy = -1; dy <= 1; dy += 2)
         for (int32_t dx = -1; dx <= 1; dx += 2) set_stop(x, y, dx, dy, stops_at(byte, dx, dy));
@@ -109,7 +110,10 @@ void RunEnds::build(const Grid &grid) {
             if (interior) cell[x] |= diagonal_bits(blocked, c, stride);
         }
     }
-    // The stop lines: every position a stop, then the quiet free cells cleared.
+    // The stop lines, for the diagonal runs of 8-connected maps only: every
+    // position a stop, then the quiet free cells cleared.
+    stops_.clear();
+    if (!grid.eight) return;
     stride_ = stride;
     rows_ = rows;
     lines_ = size_t(stride) + size_t(rows) - 1;

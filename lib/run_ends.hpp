@@ -50,8 +50,8 @@ public:
     // the first cell of the run where anything happens: a straight scan
     // from it can find a jump point, or the run cannot step on from it.
     // Every cell before it is quiet, so a diagonal run hops there in one go,
-    // 64 cells a word (the stop lines below). The blocked border is a stop,
-    // so there always is one.
+    // 64 cells a word (the stop lines below, built on 8-connected maps
+    // only). The blocked border is a stop, so there always is one.
     int32_t steps_to_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
         const uint64_t *line = stops_.data() + line_offset(x, y, dx, dy);
         uint32_t q = uint32_t(x + dx) + kLead;
