@@ -116,8 +116,9 @@ void RunEnds::build(const Grid &grid) {
     if (!grid.eight) return;
     stride_ = stride;
     rows_ = rows;
+    by_y_ = rows < stride;
     lines_ = size_t(stride) + size_t(rows) - 1;
-    per_line_ = (size_t(stride) + 63) / 64 + 2;
+    per_line_ = (size_t(by_y_ ? rows : stride) + 63) / 64 + 2;
     stops_.assign(4 * lines_ * per_line_, ~uint64_t(0));
     // In bands of 64 rows, line by line within a band: a line's piece of
     // the band is read down its diagonal and written into one or two words,
@@ -125,37 +126,45 @@ void RunEnds::build(const Grid &grid) {
     // across rows, the writes were a miss each; line by line across the
     // whole map, the reads were).
     constexpr int32_t kBand = 64;
+    const int32_t width = grid.width;
     for (int32_t top = 1; top <= grid.height; top += kBand) {
         const int32_t bottom = std::min(grid.height, top + kBand - 1);
         // The two directions along a line share its cells: NE and SW the
         // anti-diagonals (x + y constant), SE and NW the diagonals.
         for (int anti = 0; anti < 2; ++anti) {
             const int32_t dx = 1, dy = anti ? -1 : 1; // and (-dx, -dy)
-            const int32_t step = dx + dy * stride;    // x + 1 along the line
+            // One position further along the line: x + 1 (y - 1 or y + 1),
+            // or y + 1 (x - 1 or x + 1).
+            const int32_t step = by_y_ ? (anti ? stride - 1 : stride + 1) : dx + dy * stride;
             for (size_t l = 0; l < lines_; ++l) {
                 const int32_t line = int32_t(l);
-                // The band's interior cells of the line: y = line - x or
-                // y = x - line + rows - 1, within top..bottom, x within
-                // 1..width.
-                int32_t x0, x1;
-                if (anti) x0 = line - bottom, x1 = line - top;
-                else x0 = line - rows + 1 + top, x1 = line - rows + 1 + bottom;
-                x0 = std::max(1, x0);
-                x1 = std::min(grid.width, x1);
-                if (x0 > x1) continue;
-                const int32_t y0 = anti ? line - x0 : x0 - line + rows - 1;
+                // The band's interior cells of the line (top..bottom,
+                // x within 1..width), as a range of positions; y = line - x
+                // or y = x - line + rows - 1.
+                const int32_t shift = line - rows + 1; // x - y on a diagonal
+                int32_t p0, p1;
+                if (!by_y_) {
+                    p0 = std::max(1, anti ? line - bottom : shift + top);
+                    p1 = std::min(width, anti ? line - top : shift + bottom);
+                } else {
+                    p0 = std::max(top, anti ? line - width : 1 - shift);
+                    p1 = std::min(bottom, anti ? line - 1 : width - shift);
+                }
+                if (p0 > p1) continue;
+                const int32_t x0 = by_y_ ? (anti ? line - p0 : p0 + shift) : p0;
+                const int32_t y0 = by_y_ ? p0 : (anti ? line - p0 : p0 - shift);
                 uint64_t *ahead = stops_.data() + line_offset(x0, y0, dx, dy);
                 uint64_t *back = stops_.data() + line_offset(x0, y0, -dx, -dy);
                 const uint8_t *cell = bits + uint32_t(y0) * uint32_t(stride) + uint32_t(x0);
                 // Quiet bits gathered in registers a word at a time (a
                 // read-modify-write per cell would chain every cell of a
                 // word through the store buffer).
-                for (int32_t x = x0; x <= x1;) {
-                    const uint32_t word = (uint32_t(x) + kLead) >> 6;
-                    const int32_t last = std::min(x1, int32_t(word * 64 + 63 - kLead));
+                for (int32_t p = p0; p <= p1;) {
+                    const uint32_t word = (uint32_t(p) + kLead) >> 6;
+                    const int32_t last = std::min(p1, int32_t(word * 64 + 63 - kLead));
                     uint64_t quiet_ahead = 0, quiet_back = 0;
-                    for (; x <= last; ++x, cell += step) {
-                        const uint64_t b = uint64_t(1) << ((uint32_t(x) + kLead) & 63);
+                    for (; p <= last; ++p, cell += step) {
+                        const uint64_t b = uint64_t(1) << ((uint32_t(p) + kLead) & 63);
                         quiet_ahead |= stops_at(*cell, dx, dy) ? 0 : b;
                         quiet_back |= stops_at(*cell, -dx, -dy) ? 0 : b;
                     }

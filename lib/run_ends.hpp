@@ -54,24 +54,28 @@ public:
     // only). The blocked border is a stop, so there always is one.
     int32_t steps_to_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
         const uint64_t *line = stops_.data() + line_offset(x, y, dx, dy);
-        uint32_t q = uint32_t(x + dx) + kLead;
+        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx;
+        const uint32_t q = uint32_t(p + dp) + kLead;
         size_t j = q >> 6;
-        if (dx > 0) {
+        if (dp > 0) {
             uint64_t w = line[j] & (~uint64_t(0) << (q & 63));
             while (!w) w = line[++j];
-            return int32_t(j * 64 + size_t(__builtin_ctzll(w))) - int32_t(kLead) - x;
+            return int32_t(j * 64 + size_t(__builtin_ctzll(w))) - int32_t(kLead) - p;
         }
         uint64_t w = line[j] & (~uint64_t(0) >> (63 - (q & 63)));
         while (!w) w = line[--j];
-        return x - (int32_t(j * 64 + 63 - size_t(__builtin_clzll(w))) - int32_t(kLead));
+        return p - (int32_t(j * 64 + 63 - size_t(__builtin_clzll(w))) - int32_t(kLead));
     }
 
 private:
     // Stop lines: per diagonal direction, one bit line per diagonal of the
     // padded grid (x + y constant for north-east and south-west runs,
-    // x - y for the other two), a bit per column x, set where a run in that
-    // direction stops (positions off the grid too); a lead word and a slack
-    // word either side, as in the bit grid, so hops never test bounds.
+    // x - y for the other two), a bit per cell set where a run in that
+    // direction stops (positions off the grid too), positions numbered by
+    // the grid's shorter side (x on a tall map, y on a wide one) so that
+    // lines are no longer than needed: (width + height) x min(width,
+    // height) bits a direction. A lead word and a slack word either side,
+    // as in the bit grid, so hops never test bounds.
     static constexpr uint32_t kLead = 64;
     static int family(int32_t dx, int32_t dy) { return (dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0); }
     size_t line_offset(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
@@ -79,7 +83,7 @@ private:
         return (size_t(family(dx, dy)) * lines_ + size_t(diagonal)) * per_line_;
     }
     void set_stop(int32_t x, int32_t y, int32_t dx, int32_t dy, bool stop) {
-        const uint32_t p = uint32_t(x) + kLead;
+        const uint32_t p = uint32_t(by_y_ ? y : x) + kLead;
         uint64_t &w = stops_[line_offset(x, y, dx, dy) + (p >> 6)];
         const uint64_t b = uint64_t(1) << (p & 63);
         w = stop ? (w | b) : (w & ~b);
@@ -92,6 +96,7 @@ private:
     std::vector<uint8_t> bits_;
     std::vector<uint64_t> stops_;
     int32_t stride_ = 0, rows_ = 0;
+    bool by_y_ = false; // positions along a line are rows, not columns
     size_t lines_ = 0, per_line_ = 0;
 };
 
