@@ -49,7 +49,26 @@ struct UpdateRow {
     double prep_ms = 0;
     uint64_t retained_churned = 0, retained_fresh = 0, rects_churned = 0, rects_fresh = 0;
     Timed astar, churned, fresh;
+    // The default search (RSR_ALGORITHM_AUTO) on both maps.
+    Timed churned_default, fresh_default;
 };
+
+// The slower of churned against fresh, as a ratio of average query times
+// (1.10 = churned 10% slower); both timed twice, alternating, best kept, so
+// that a noisy neighbour on the machine does not decide it.
+bool time_pair(const rsr_map *churned, const rsr_map *fresh, const std::vector<Query> &qs,
+               rsr_algorithm alg, rsr_path *path, std::vector<double> &costs,
+               const std::string &what, Timed &out_churned, Timed &out_fresh) {
+    for (int round = 0; round < 2; ++round) {
+        Timed c, f;
+        if (!time_queries(churned, qs, alg, path, costs, true, what + " after churn", c) ||
+            !time_queries(fresh, qs, alg, path, costs, true, what + " fresh", f))
+            return false;
+        if (round == 0 || c.avg_us < out_churned.avg_us) out_churned = c;
+        if (round == 0 || f.avg_us < out_fresh.avg_us) out_fresh = f;
+    }
+    return true;
+}
 
 // Toggles random cells of `map` (mirrored in `cells`), timing each update.
 bool churn(rsr_map *map, Cells &cells, int toggles, uint64_t seed, UpdateRow &row) {
@@ -92,30 +111,35 @@ int update_map(const BenchOptions &opts, const std::string &what, Cells cells, r
     std::vector<double> costs;
     const bool ok =
         time_queries(fresh.get(), qs, RSR_ALGORITHM_ASTAR, path, costs, false, what, row.astar) &&
-        time_queries(map.get(), qs, RSR_ALGORITHM_RSR, path, costs, true, what + " after churn",
-                     row.churned) &&
-        time_queries(fresh.get(), qs, RSR_ALGORITHM_RSR, path, costs, true, what + " fresh",
-                     row.fresh);
+        time_pair(map.get(), fresh.get(), qs, RSR_ALGORITHM_RSR, path, costs, what, row.churned,
+                  row.fresh) &&
+        time_pair(map.get(), fresh.get(), qs, RSR_ALGORITHM_AUTO, path, costs, what + " default",
+                  row.churned_default, row.fresh_default);
     return ok ? kExitOk : kExitMismatch;
 }
 
 void print_update_row(const std::string &set, const std::string &map, int nb, const UpdateRow &r,
                       FILE *csv) {
     const double med = median(r.all_us), p99 = percentile(r.all_us, 99.0);
-    std::printf("%-8s %-22s %2d %9.2f %9.2f %9.2f %9.2f %10.3f %9.0fx %8llu %8llu %8.2f %8.2f\n",
+    std::printf("%-8s %-22s %2d %9.2f %9.2f %9.2f %9.2f %10.3f %9.0fx %8llu %8llu %8.2f %8.2f "
+                "%7.3f %7.3f %7.3f\n",
                 set.c_str(), map.c_str(), nb, med, p99, median(r.block_us), median(r.free_us),
                 r.prep_ms, med > 0 ? r.prep_ms * 1e3 / med : 0.0,
                 (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
-                r.astar.avg_us / r.churned.avg_us, r.astar.avg_us / r.fresh.avg_us);
+                r.astar.avg_us / r.churned.avg_us, r.astar.avg_us / r.fresh.avg_us,
+                r.churned.avg_us / r.fresh.avg_us,
+                r.fresh.expanded > 0 ? r.churned.expanded / r.fresh.expanded : 0.0,
+                r.churned_default.avg_us / r.fresh_default.avg_us);
     std::fflush(stdout);
     if (!csv) return;
     std::fprintf(csv, "%s,%s,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%llu,%llu,%llu,%llu,%.3f,%.3f,"
-                      "%.3f\n",
+                      "%.3f,%.3f,%.3f\n",
                  set.c_str(), map.c_str(), nb, r.all_us.size(), med, p99,
                  median(r.block_us), median(r.free_us), mean(r.all_us), r.prep_ms,
                  (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
                  (unsigned long long)r.rects_churned, (unsigned long long)r.rects_fresh,
-                 r.astar.avg_us, r.churned.avg_us, r.fresh.avg_us);
+                 r.astar.avg_us, r.churned.avg_us, r.fresh.avg_us, r.churned_default.avg_us,
+                 r.fresh_default.avg_us);
 }
 
 } // namespace
@@ -137,7 +161,8 @@ int bench_updates(const BenchOptions &options) {
     if (csv)
         std::fprintf(csv, "set,map,nb,updates,median_us,p99_us,median_block_us,median_free_us,"
                           "mean_us,preprocess_ms,retained_churned,retained_fresh,rects_churned,"
-                          "rects_fresh,astar_us,rsr_churned_us,rsr_fresh_us\n");
+                          "rects_fresh,astar_us,rsr_churned_us,rsr_fresh_us,default_churned_us,"
+                          "default_fresh_us\n");
     for (auto &j : jobs) j = maps_near_512(std::move(j), size_t(opts.max_maps));
     double total = 0;
     for (const auto &j : jobs) total += double(j.size());
@@ -145,9 +170,11 @@ int bench_updates(const BenchOptions &options) {
     std::printf("%d random toggles per map; query speedups over librsr's A* on %d random "
                 "instances after the churn\n",
                 opts.toggles, opts.instances);
-    std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s\n", "set", "map", "nb",
-                "med_us", "p99_us", "block_us", "free_us", "prep_ms", "prep/upd", "ret_chn",
-                "ret_new", "spd_chn", "spd_new");
+    std::printf("drift: churned over fresh query time, RSR (time, nodes expanded) and the "
+                "default search\n");
+    std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s %7s %7s %7s\n", "set",
+                "map", "nb", "med_us", "p99_us", "block_us", "free_us", "prep_ms", "prep/upd",
+                "ret_chn", "ret_new", "spd_chn", "spd_new", "drift", "dr_exp", "dr_dflt");
     const PathPtr path = new_path();
     if (!path) return fail(kProgram, "rsr_path_create", true);
     int rc = kExitOk;

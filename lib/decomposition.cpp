@@ -292,6 +292,19 @@ void Decomposition::prepare_cell() {
     if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
 }
 
+namespace {
+
+// The cells of r on its perimeter: after a split, the pieces' perimeters
+// beyond r's own are the cut, and every cell of a cut is retained (the
+// piece across it is free). A one-wide piece is all perimeter.
+size_t perimeter_cells(const Rect &r) {
+    if (!r.live()) return 0;
+    if (r.width() == 1 || r.height() == 1) return r.cells();
+    return 2 * size_t(r.width()) + 2 * size_t(r.height()) - 4;
+}
+
+} // namespace
+
 void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     const uint32_t c = grid.index(x, y);
     const int32_t id = rect_of[c];
@@ -301,23 +314,60 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         return;
     }
     const Rect r = rects[size_t(id)];
-    // Full-width bands above and below with the row's two stubs, or
-    // full-height bands left and right with the column's two stubs.
-    const Rect rows[4] = {{r.x0, r.y0, r.x1, y - 1}, {r.x0, y + 1, r.x1, r.y1},
-                          {r.x0, y, x - 1, y}, {x + 1, y, r.x1, y}};
-    const Rect cols[4] = {{r.x0, r.y0, x - 1, r.y1}, {x + 1, r.y0, r.x1, r.y1},
-                          {x, r.y0, x, y - 1}, {x, y + 1, x, r.y1}};
-    // The largest piece keeps the id; the others are relabelled.
-    auto largest = [](const Rect *p) {
-        int best = 0;
-        for (int k = 1; k < 4; ++k)
-            if (p[k].cells() > p[best].cells()) best = k;
-        return best;
+    const int32_t x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1, X = x, Y = y;
+    // Ways to cut r minus the cell into at most four rectangles (empty
+    // pieces are skipped): two full bands with the cell's row (or column)
+    // in two stubs; a full band on one side and the rest in three (one
+    // stub running to the nearer edge, as a fresh cover cuts a room with
+    // one blocked cell); a full band and an L; the two pinwheels. The cut
+    // with the fewest perimeter cells retains the fewest nodes: always
+    // taking the two stubs retained about a third more than a fresh build
+    // after a thousand random blocks.
+    const Rect cuts[][4] = {
+        // two bands and two stubs
+        {{x0, y0, x1, Y - 1}, {x0, Y + 1, x1, y1}, {x0, Y, X - 1, Y}, {X + 1, Y, x1, Y}},
+        {{x0, y0, X - 1, y1}, {X + 1, y0, x1, y1}, {X, y0, X, Y - 1}, {X, Y + 1, X, y1}},
+        // one band, two blocks and a stub to the far edge
+        {{x0, y0, x1, Y - 1}, {x0, Y, X - 1, y1}, {X + 1, Y, x1, y1}, {X, Y + 1, X, y1}},
+        {{x0, Y + 1, x1, y1}, {x0, y0, X - 1, Y}, {X + 1, y0, x1, Y}, {X, y0, X, Y - 1}},
+        {{x0, y0, X - 1, y1}, {X, y0, x1, Y - 1}, {X, Y + 1, x1, y1}, {X + 1, Y, x1, Y}},
+        {{X + 1, y0, x1, y1}, {x0, y0, X, Y - 1}, {x0, Y + 1, X, y1}, {x0, Y, X - 1, Y}},
+        // one band, a stub and an L of two blocks
+        {{x0, y0, x1, Y - 1}, {x0, Y, X - 1, Y}, {x0, Y + 1, X, y1}, {X + 1, Y, x1, y1}},
+        {{x0, y0, x1, Y - 1}, {X + 1, Y, x1, Y}, {X, Y + 1, x1, y1}, {x0, Y, X - 1, y1}},
+        {{x0, Y + 1, x1, y1}, {x0, Y, X - 1, Y}, {x0, y0, X, Y - 1}, {X + 1, y0, x1, Y}},
+        {{x0, Y + 1, x1, y1}, {X + 1, Y, x1, Y}, {X, y0, x1, Y - 1}, {x0, y0, X - 1, Y}},
+        {{x0, y0, X - 1, y1}, {X, y0, X, Y - 1}, {X + 1, y0, x1, Y}, {X, Y + 1, x1, y1}},
+        {{x0, y0, X - 1, y1}, {X, Y + 1, X, y1}, {X + 1, Y, x1, y1}, {X, y0, x1, Y - 1}},
+        {{X + 1, y0, x1, y1}, {X, y0, X, Y - 1}, {x0, y0, X - 1, Y}, {x0, Y + 1, X, y1}},
+        {{X + 1, y0, x1, y1}, {X, Y + 1, X, y1}, {x0, Y, X - 1, y1}, {x0, y0, X, Y - 1}},
+        // pinwheels
+        {{x0, y0, X, Y - 1}, {X + 1, y0, x1, Y}, {X, Y + 1, x1, y1}, {x0, Y, X - 1, y1}},
+        {{X, y0, x1, Y - 1}, {X + 1, Y, x1, y1}, {x0, Y + 1, X, y1}, {x0, y0, X - 1, Y}},
     };
-    const int kr = largest(rows), kc = largest(cols);
-    const bool by_rows = rows[kr].cells() >= cols[kc].cells();
-    const Rect *piece = by_rows ? rows : cols;
-    const int keep = by_rows ? kr : kc;
+    // The fewest perimeter cells; among those, the largest piece kept (it
+    // keeps the id, and the others are relabelled).
+    int best = -1, keep = 0;
+    size_t best_perimeter = 0, best_kept = 0;
+    for (int k = 0; k < int(sizeof cuts / sizeof cuts[0]); ++k) {
+        size_t perimeter = 0, kept = 0;
+        int largest = 0;
+        for (int i = 0; i < 4; ++i) {
+            perimeter += perimeter_cells(cuts[k][i]);
+            if (cuts[k][i].cells() > kept) {
+                kept = cuts[k][i].cells();
+                largest = i;
+            }
+        }
+        if (best < 0 || perimeter < best_perimeter ||
+            (perimeter == best_perimeter && kept > best_kept)) {
+            best = k;
+            keep = largest;
+            best_perimeter = perimeter;
+            best_kept = kept;
+        }
+    }
+    const Rect *piece = cuts[best];
     if (!piece[keep].live()) {
         remove_rect(grid, id); // r was the cell alone
     } else {
@@ -326,9 +376,19 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         for (int k = 0; k < 4; ++k)
             if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
     }
-    // The cut lines and their neighbours, which hold every cell around c.
-    refresh_retained(grid, by_rows ? Rect{r.x0 - 1, y - 1, r.x1 + 1, y + 1}
-                                   : Rect{x - 1, r.y0 - 1, x + 1, r.y1 + 1});
+    // The moves around c changed; elsewhere only cells on a cut can change
+    // (a cell outside r sees other rectangles across r's sides as before, and
+    // a piece's cells off the cut keep their neighbours). A side of a piece
+    // that is not on r's own side lies on a cut.
+    refresh_retained(grid, cell.grown(1));
+    for (int k = 0; k < 4; ++k) {
+        const Rect &p = piece[k];
+        if (!p.live()) continue;
+        if (p.y0 != y0) refresh_retained(grid, Rect{p.x0, p.y0, p.x1, p.y0});
+        if (p.y1 != y1) refresh_retained(grid, Rect{p.x0, p.y1, p.x1, p.y1});
+        if (p.x0 != x0) refresh_retained(grid, Rect{p.x0, p.y0, p.x0, p.y1});
+        if (p.x1 != x1) refresh_retained(grid, Rect{p.x1, p.y0, p.x1, p.y1});
+    }
 }
 
 void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {

@@ -270,6 +270,47 @@ START_TEST(churn_split_merge) {
 }
 END_TEST
 
+// A blocked cell in a room is cut around in the way with the fewest
+// perimeter cells (two bands and stubs, a band and a stub to the nearer
+// edge, a band and an L, a pinwheel): every cell of open rooms of several
+// shapes blocked alone, then a second cell blocked in one of the pieces,
+// then both freed (the merges), each step against a fresh recomputation and
+// Dijkstra.
+START_TEST(churn_block_every_cell) {
+    const int shapes[][2] = {{9, 7}, {7, 9}, {8, 3}, {1, 6}, {5, 5}};
+    for (const auto &shape : shapes)
+        for (int eight = 0; eight < 2; ++eight)
+            for (int merge = 0; merge < 2; ++merge) {
+                const int w = shape[0], h = shape[1];
+                std::vector<uint8_t> b(size_t(w * h), 0);
+                rsr_map *map;
+                ck_assert_int_eq(rsr_map_create(w, h, b.data(),
+                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                                 RSR_OK);
+                rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
+                map->recover_cells = 0; // force the split, however small the room
+                ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+                for (int c = 0; c < w * h; ++c) {
+                    const int second = (c * 7 + 3) % (w * h);
+                    const int steps[4][2] = {{c, 1}, {second, 1}, {c, 0}, {second, 0}};
+                    for (const auto &step : steps) {
+                        const size_t i = size_t(step[0]);
+                        if (b[i] == step[1]) continue;
+                        b[i] = uint8_t(step[1]);
+                        ck_assert_int_eq(rsr_update_cell(map, step[0] % w, step[0] / w, step[1]),
+                                         RSR_OK);
+                        char what[96];
+                        std::snprintf(what, sizeof what, "%dx%d %d-conn merge %d: (%d,%d) set %d", w,
+                                      h, eight ? 8 : 4, merge, step[0] % w, step[0] / w, step[1]);
+                        check_invariants(map, what);
+                        check_queries(map, b.data(), w, h, eight, what);
+                    }
+                }
+                rsr_map_destroy(map);
+            }
+}
+END_TEST
+
 // Fresh builds of maps large enough for the cover's later rectangles to
 // open corners whose bound exceeds the bucket being scanned (lost seeds
 // left free cells uncovered, and RSR then detoured around them): the
@@ -354,6 +395,7 @@ Suite *churn_suite() {
     tcase_add_loop_test(tc, churn_random, 0, 16);
     tcase_add_test(tc, churn_start_goal);
     tcase_add_test(tc, churn_split_merge);
+    tcase_add_test(tc, churn_block_every_cell);
     tcase_add_loop_test(tc, churn_random_local, 0, 8);
     suite_add_tcase(s, tc);
     TCase *fresh = tcase_create("fresh");
