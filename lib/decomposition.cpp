@@ -82,7 +82,9 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
     cover(grid, box, scratch);
-    if (options.merge) box = merge(grid, box, scratch.ids.data());
+    if (options.merge) merge(grid, box, scratch.ids.data(), true);
+    // The cover changed cells in the box only (every removed rectangle was
+    // inside it); merge refreshed its own seams.
     refresh_retained(grid, box.grown(1));
 }
 
@@ -215,9 +217,14 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
 }
 
 // Merges rectangles that share a whole side, starting from those that
-// intersect the box; returns the box grown over every merged rectangle.
-// ids holds at least box.cells() entries (one per rectangle it can meet).
-Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
+// intersect the box. ids holds at least box.cells() entries (one per
+// rectangle it can meet). A repair (in_place) keeps the larger of two
+// rectangles' id and relabels the smaller, and refreshes the retained flags
+// around each seam as it goes: merging the re-covered cells into the room
+// beside them relabelled and refreshed the whole room, which was the
+// slowest one in a hundred updates on large maps. A build refreshes
+// everything afterwards.
+void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)
@@ -231,19 +238,16 @@ Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
 
     // Absorbs rectangle `other` into `id` and relabels its cells.
     auto absorb = [&](int32_t id, int32_t other) {
-        Rect o = rects[size_t(other)];
-        remove_rect(grid, other);
-        Rect &r = rects[size_t(id)];
-        r = hull(r, o);
-        for (int32_t y = o.y0; y <= o.y1; ++y) {
-            int32_t *row = &rect_of[grid.index(0, y)];
-            std::fill(row + o.x0, row + o.x1 + 1, id);
-        }
+        const Rect o = rects[size_t(other)];
+        retire(other);
+        rects[size_t(id)] = hull(rects[size_t(id)], o);
+        relabel(grid, o, id);
+        if (in_place) refresh_ring(grid, o);
     };
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
 
     for (size_t k = 0; k < count; ++k) {
-        const int32_t id = ids[k];
+        int32_t id = ids[k];
         if (!rects[size_t(id)].live()) continue;
         for (bool merged = true; merged;) {
             merged = false;
@@ -258,13 +262,23 @@ Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
                 bool fits = side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1)
                                      : (q.y0 == r.y0 && q.y1 == r.y1);
                 if (!fits) continue;
-                absorb(id, o);
+                if (in_place && q.cells() > r.cells()) {
+                    absorb(o, id);
+                    id = o;
+                } else {
+                    absorb(id, o);
+                }
                 merged = true;
             }
         }
-        box = hull(box, rects[size_t(id)]);
     }
-    return box;
+}
+
+// Frees id without touching its cells (the caller relabels them).
+void Decomposition::retire(int32_t id) noexcept {
+    rects[size_t(id)] = Rect::empty();
+    free_ids.push_back(id);
+    --live_rects;
 }
 
 void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
@@ -417,7 +431,7 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
         if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
         const Rect s = rects[size_t(small)];
         const Rect joined = hull(r, rects[size_t(other)]);
-        remove_rect(grid, small);
+        retire(small);
         rects[size_t(big)] = joined;
         relabel(grid, s, big);
         refresh_ring(grid, s);
@@ -493,7 +507,7 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
         cover(grid, Rect{0, y0, grid.width - 1, std::min(grid.height - 1, y0 + band - 1)}, scratch);
     if (options.merge) {
         std::vector<int32_t> ids(rects.size()); // each rectangle at most once
-        merge(grid, all, ids.data());
+        merge(grid, all, ids.data(), false);
     }
     refresh_retained(grid, all);
     // The cover reserved a slot per cell; keep what the map really uses.

@@ -118,7 +118,8 @@ private:
     template <bool kEight>
     void refresh_box(const Grid &grid, Rect b) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
-    Rect merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
+    void merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept;
+    void retire(int32_t id) noexcept;
     void relabel(const Grid &grid, Rect r, int32_t id) noexcept;
     void refresh_ring(const Grid &grid, Rect r) noexcept;
 };

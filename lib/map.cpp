@@ -106,25 +106,41 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
         }
     if (changed.empty()) return false;
     if (!d) return true;
-    // Which rectangles a re-cover would remove, and the box it covers.
-    std::vector<int32_t> &doomed = plan.doomed;
-    for (uint32_t c : changed) {
-        const Rect near = grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
-                                        .grown(kRepairMargin));
-        for (int32_t yy = near.y0; yy <= near.y1; ++yy)
-            for (int32_t xx = near.x0; xx <= near.x1; ++xx) {
-                const int32_t id = d->rect_of[grid.index(xx, yy)];
-                if (id >= 0) doomed.push_back(id);
-            }
-    }
-    std::sort(doomed.begin(), doomed.end());
-    doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
     plan.box = Rect{x, y, x + width - 1, y + height - 1};
-    for (int32_t id : doomed) plan.box = hull(plan.box, d->rects[size_t(id)]);
     // One cell among large rectangles: split or merge around it, at a cost
     // that does not grow with the rectangles it touches. Otherwise (a block
-    // of cells, or small rectangles) re-cover the box.
-    plan.local = changed.size() == 1 && plan.box.cells() > recover_cells;
+    // of cells, or small rectangles) re-cover the box. The box is grown
+    // first without collecting the rectangles, and stops growing once it is
+    // too large to re-cover: that scan was a seventh of a local update.
+    auto near = [&](uint32_t c) {
+        return grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
+                             .grown(kRepairMargin));
+    };
+    if (changed.size() == 1) {
+        const Rect n = near(changed[0]);
+        Rect box = plan.box;
+        for (int32_t yy = n.y0; yy <= n.y1 && box.cells() <= recover_cells; ++yy)
+            for (int32_t xx = n.x0; xx <= n.x1; ++xx) {
+                const int32_t id = d->rect_of[grid.index(xx, yy)];
+                if (id >= 0) box = hull(box, d->rects[size_t(id)]);
+            }
+        plan.local = box.cells() > recover_cells;
+    }
+    if (!plan.local) {
+        // Which rectangles the re-cover removes, and the box it covers.
+        std::vector<int32_t> &doomed = plan.doomed;
+        for (uint32_t c : changed) {
+            const Rect n = near(c);
+            for (int32_t yy = n.y0; yy <= n.y1; ++yy)
+                for (int32_t xx = n.x0; xx <= n.x1; ++xx) {
+                    const int32_t id = d->rect_of[grid.index(xx, yy)];
+                    if (id >= 0) doomed.push_back(id);
+                }
+        }
+        std::sort(doomed.begin(), doomed.end());
+        doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+        for (int32_t id : doomed) plan.box = hull(plan.box, d->rects[size_t(id)]);
+    }
     // Reserves room in the decomposition too: a capacity, not a change.
     if (plan.local) d->prepare_cell();
     else d->prepare_repair(plan.box, plan.scratch);
