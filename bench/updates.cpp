@@ -51,6 +51,9 @@ struct UpdateRow {
     Timed astar, churned, fresh;
     // The default search (RSR_ALGORITHM_AUTO) on both maps.
     Timed churned_default, fresh_default;
+    // What RSR_ALGORITHM_AUTO runs on each (probed by rsr_preprocess: the
+    // churned map's was chosen before the churn).
+    uint64_t default_churned = 0, default_fresh = 0;
 };
 
 // The slower of churned against fresh, as a ratio of average query times
@@ -106,6 +109,8 @@ int update_map(const BenchOptions &opts, const std::string &what, Cells cells, r
     row.retained_fresh = map_stat(fresh.get(), RSR_MAP_STAT_RETAINED);
     row.rects_churned = map_stat(map.get(), RSR_MAP_STAT_RECTANGLES);
     row.rects_fresh = map_stat(fresh.get(), RSR_MAP_STAT_RECTANGLES);
+    row.default_churned = map_stat(map.get(), RSR_MAP_STAT_DEFAULT_ALGORITHM);
+    row.default_fresh = map_stat(fresh.get(), RSR_MAP_STAT_DEFAULT_ALGORITHM);
     const std::vector<Query> qs =
         random_instances(cells, size_t(opts.instances), opts.seed ^ hash_string(what + "/q"));
     std::vector<double> costs;
@@ -118,18 +123,28 @@ int update_map(const BenchOptions &opts, const std::string &what, Cells cells, r
     return ok ? kExitOk : kExitMismatch;
 }
 
+char algorithm_letter(uint64_t a) {
+    switch (a) {
+    case RSR_ALGORITHM_ASTAR: return 'A';
+    case RSR_ALGORITHM_RSR: return 'R';
+    case RSR_ALGORITHM_JPS: return 'J';
+    }
+    return '?';
+}
+
 void print_update_row(const std::string &set, const std::string &map, int nb, const UpdateRow &r,
                       FILE *csv) {
     const double med = median(r.all_us), p99 = percentile(r.all_us, 99.0);
     std::printf("%-8s %-22s %2d %9.2f %9.2f %9.2f %9.2f %10.3f %9.0fx %8llu %8llu %8.2f %8.2f "
-                "%7.3f %7.3f %7.3f\n",
+                "%7.3f %7.3f %7.3f %c/%c\n",
                 set.c_str(), map.c_str(), nb, med, p99, median(r.block_us), median(r.free_us),
                 r.prep_ms, med > 0 ? r.prep_ms * 1e3 / med : 0.0,
                 (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
                 r.astar.avg_us / r.churned.avg_us, r.astar.avg_us / r.fresh.avg_us,
                 r.churned.avg_us / r.fresh.avg_us,
                 r.fresh.expanded > 0 ? r.churned.expanded / r.fresh.expanded : 0.0,
-                r.churned_default.avg_us / r.fresh_default.avg_us);
+                r.churned_default.avg_us / r.fresh_default.avg_us, algorithm_letter(r.default_churned),
+                algorithm_letter(r.default_fresh));
     std::fflush(stdout);
     if (!csv) return;
     std::fprintf(csv, "%s,%s,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%llu,%llu,%llu,%llu,%.3f,%.3f,"
@@ -171,10 +186,11 @@ int bench_updates(const BenchOptions &options) {
                 "instances after the churn\n",
                 opts.toggles, opts.instances);
     std::printf("drift: churned over fresh query time, RSR (time, nodes expanded) and the "
-                "default search\n");
-    std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s %7s %7s %7s\n", "set",
+                "default search (dflt: what it runs, churned/fresh: A*, RSR, JPS)\n");
+    std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s %7s %7s %7s %s\n", "set",
                 "map", "nb", "med_us", "p99_us", "block_us", "free_us", "prep_ms", "prep/upd",
-                "ret_chn", "ret_new", "spd_chn", "spd_new", "drift", "dr_exp", "dr_dflt");
+                "ret_chn", "ret_new", "spd_chn", "spd_new", "drift", "dr_exp", "dr_dflt",
+                "dflt");
     const PathPtr path = new_path();
     if (!path) return fail(kProgram, "rsr_path_create", true);
     int rc = kExitOk;

@@ -398,10 +398,13 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
     for (int k = 0; k < 4; ++k) {
         const Rect &p = piece[k];
         if (!p.live()) continue;
-        if (p.y0 != y0) refresh_retained(grid, Rect{p.x0, p.y0, p.x1, p.y0});
-        if (p.y1 != y1) refresh_retained(grid, Rect{p.x0, p.y1, p.x1, p.y1});
-        if (p.x0 != x0) refresh_retained(grid, Rect{p.x0, p.y0, p.x0, p.y1});
-        if (p.x1 != x1) refresh_retained(grid, Rect{p.x1, p.y0, p.x1, p.y1});
+        // A one-wide piece's two sides are one line: refreshed once.
+        const bool top = p.y0 != y0, bottom = p.y1 != y1 && (p.y1 != p.y0 || !top);
+        const bool left = p.x0 != x0, right = p.x1 != x1 && (p.x1 != p.x0 || !left);
+        if (top) refresh_retained(grid, Rect{p.x0, p.y0, p.x1, p.y0});
+        if (bottom) refresh_retained(grid, Rect{p.x0, p.y1, p.x1, p.y1});
+        if (left) refresh_retained(grid, Rect{p.x0, p.y0, p.x0, p.y1});
+        if (right) refresh_retained(grid, Rect{p.x1, p.y0, p.x1, p.y1});
     }
 }
 
