@@ -51,24 +51,6 @@ private:
     size_t size_ = 0;
 };
 
-// An allocator for the per-cell tables, through allocate_scratch: on a
-// large map they are advised as huge pages before they are touched. A
-// repair reads and writes them a row apart down every vertical cut, and on
-// 4 KiB pages each of those cells was a TLB miss in every table.
-template <class T>
-struct CellAllocator {
-    using value_type = T;
-    CellAllocator() = default;
-    template <class U>
-    CellAllocator(const CellAllocator<U> &) noexcept {}
-    T *allocate(size_t n) { return static_cast<T *>(allocate_scratch(n * sizeof(T))); }
-    void deallocate(T *p, size_t n) noexcept { release_scratch(p, n * sizeof(T)); }
-    friend bool operator==(const CellAllocator &, const CellAllocator &) { return true; }
-    friend bool operator!=(const CellAllocator &, const CellAllocator &) { return false; }
-};
-template <class T>
-using CellTable = std::vector<T, CellAllocator<T>>;
-
 struct CoverScratch {
     ScratchArray<int32_t> right, down, bound;
     ScratchArray<uint32_t> next, bucket;
@@ -78,7 +60,7 @@ struct CoverScratch {
 struct Decomposition {
     DecompositionOptions options;
     bool eight = true; // the neighbourhood of the grid it was built for
-    CellTable<int32_t> rect_of;     // by padded cell index; -1 for blocked cells and the border
+    std::vector<int32_t> rect_of;   // by padded cell index; -1 for blocked cells and the border
     // Retained flags in map coordinates, twice: by row (bit x of row y) and
     // by column (bit y of column x), so that macro-edge generation scans a
     // side of any orientation a word at a time.
@@ -86,7 +68,7 @@ struct Decomposition {
     // By padded cell index: the legal moves (bits of Move, Grid::for_each_legal_move)
     // from a perimeter cell into another rectangle. Nonzero exactly for
     // entrances; 0 elsewhere.
-    CellTable<uint8_t> crossings;
+    std::vector<uint8_t> crossings;
     std::vector<Rect> rects;        // by id
     std::vector<int32_t> free_ids;  // unused ids, reused by later rectangles
     uint64_t live_rects = 0;
