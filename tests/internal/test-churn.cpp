@@ -311,6 +311,67 @@ START_TEST(churn_block_every_cell) {
 }
 END_TEST
 
+// Every single-cell update re-covered (rsr_map::recover_cells forced up)
+// around the doors of a wall between two rooms: the merge after each
+// re-cover keeps the larger rectangle's id and refreshes only its seams.
+// Random toggles near the doors, each followed by the invariants and RSR
+// against Dijkstra from a few sources.
+START_TEST(churn_recover_beside_rooms) {
+    const int w = 40, h = 24;
+    oracle_rng rng = {0x7ec0ULL + uint64_t(_i)};
+    const int eight = _i & 1;
+    std::vector<uint8_t> b(size_t(w * h), 0);
+    for (int y = 0; y < h; ++y) b[size_t(y * w + 20)] = y != 5 && y != 17; // a wall, two doors
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                                    &map),
+                     RSR_OK);
+    rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, 1);
+    map->recover_cells = UINT64_MAX; // every single-cell update re-covers and merges
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    std::vector<double> dist(size_t(w * h));
+    for (int step = 0; step < 60; ++step) {
+        const int door = oracle_below(&rng, 2) ? 5 : 17;
+        const int x = 20 - 3 + oracle_below(&rng, 7), y = door - 3 + oracle_below(&rng, 7);
+        const size_t i = size_t(y * w + x);
+        b[i] = !b[i];
+        ck_assert_int_eq(rsr_update_cell(map, x, y, b[i]), RSR_OK);
+        char what[96];
+        std::snprintf(what, sizeof what, "recover %d-conn step %d (%d,%d) set %d", eight ? 8 : 4,
+                      step, x, y, int(b[i]));
+        check_invariants(map, what);
+        for (int k = 0; k < 3; ++k) {
+            const int s = oracle_below(&rng, w * h);
+            if (b[size_t(s)]) continue;
+            oracle_dijkstra(b.data(), w, h, eight, s % w, s / w, dist.data());
+            for (int q = 0; q < 40; ++q) {
+                const int t = oracle_below(&rng, w * h);
+                if (b[size_t(t)]) continue;
+                const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
+                                                         RSR_ALGORITHM_RSR, path);
+                if (dist[size_t(t)] < 0) {
+                    RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, no path",
+                                what, s % w, s / w, t % w, t / w, st);
+                    continue;
+                }
+                RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                            "%s (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f", what, s % w,
+                            s / w, t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
+                const char *fault = oracle_check_walk(b.data(), w, h, eight, s % w, s / w, t % w,
+                                                      t / w, rsr_path_points(path),
+                                                      rsr_path_size(path), rsr_path_cost(path));
+                RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w,
+                            fault);
+            }
+        }
+    }
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+}
+END_TEST
+
 // Fresh builds of maps large enough for the cover's later rectangles to
 // open corners whose bound exceeds the bucket being scanned (lost seeds
 // left free cells uncovered, and RSR then detoured around them): the
@@ -396,6 +457,7 @@ Suite *churn_suite() {
     tcase_add_test(tc, churn_start_goal);
     tcase_add_test(tc, churn_split_merge);
     tcase_add_test(tc, churn_block_every_cell);
+    tcase_add_loop_test(tc, churn_recover_beside_rooms, 0, 4);
     tcase_add_loop_test(tc, churn_random_local, 0, 8);
     suite_add_tcase(s, tc);
     TCase *fresh = tcase_create("fresh");
