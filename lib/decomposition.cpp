@@ -82,7 +82,9 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
     cover(grid, box, scratch);
-    if (options.merge) box = merge(grid, box, scratch.ids.data());
+    if (options.merge) merge(grid, box, scratch.ids.data(), true);
+    // The cover changed cells in the box only (every removed rectangle was
+    // inside it); merge refreshed its own seams.
     refresh_retained(grid, box.grown(1));
 }
 
@@ -215,9 +217,14 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
 }
 
 // Merges rectangles that share a whole side, starting from those that
-// intersect the box; returns the box grown over every merged rectangle.
-// ids holds at least box.cells() entries (one per rectangle it can meet).
-Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
+// intersect the box. ids holds at least box.cells() entries (one per
+// rectangle it can meet). A repair (in_place) keeps the larger of two
+// rectangles' id and relabels the smaller, and refreshes the retained flags
+// around each seam as it goes: merging the re-covered cells into the room
+// beside them relabelled and refreshed the whole room, which was the
+// slowest one in a hundred updates on large maps. A build refreshes
+// everything afterwards.
+void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)
@@ -231,19 +238,16 @@ Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
 
     // Absorbs rectangle `other` into `id` and relabels its cells.
     auto absorb = [&](int32_t id, int32_t other) {
-        Rect o = rects[size_t(other)];
-        remove_rect(grid, other);
-        Rect &r = rects[size_t(id)];
-        r = hull(r, o);
-        for (int32_t y = o.y0; y <= o.y1; ++y) {
-            int32_t *row = &rect_of[grid.index(0, y)];
-            std::fill(row + o.x0, row + o.x1 + 1, id);
-        }
+        const Rect o = rects[size_t(other)];
+        retire(other);
+        rects[size_t(id)] = hull(rects[size_t(id)], o);
+        relabel(grid, o, id);
+        if (in_place) refresh_ring(grid, o);
     };
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
 
     for (size_t k = 0; k < count; ++k) {
-        const int32_t id = ids[k];
+        int32_t id = ids[k];
         if (!rects[size_t(id)].live()) continue;
         for (bool merged = true; merged;) {
             merged = false;
@@ -258,13 +262,23 @@ Rect Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
                 bool fits = side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1)
                                      : (q.y0 == r.y0 && q.y1 == r.y1);
                 if (!fits) continue;
-                absorb(id, o);
+                if (in_place && q.cells() > r.cells()) {
+                    absorb(o, id);
+                    id = o;
+                } else {
+                    absorb(id, o);
+                }
                 merged = true;
             }
         }
-        box = hull(box, rects[size_t(id)]);
     }
-    return box;
+}
+
+// Frees id without touching its cells (the caller relabels them).
+void Decomposition::retire(int32_t id) noexcept {
+    rects[size_t(id)] = Rect::empty();
+    free_ids.push_back(id);
+    --live_rects;
 }
 
 void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
@@ -292,6 +306,19 @@ void Decomposition::prepare_cell() {
     if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
 }
 
+namespace {
+
+// The cells of r on its perimeter: after a split, the pieces' perimeters
+// beyond r's own are the cut, and every cell of a cut is retained (the
+// piece across it is free). A one-wide piece is all perimeter.
+size_t perimeter_cells(const Rect &r) {
+    if (!r.live()) return 0;
+    if (r.width() == 1 || r.height() == 1) return r.cells();
+    return 2 * size_t(r.width()) + 2 * size_t(r.height()) - 4;
+}
+
+} // namespace
+
 void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     const uint32_t c = grid.index(x, y);
     const int32_t id = rect_of[c];
@@ -301,23 +328,60 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         return;
     }
     const Rect r = rects[size_t(id)];
-    // Full-width bands above and below with the row's two stubs, or
-    // full-height bands left and right with the column's two stubs.
-    const Rect rows[4] = {{r.x0, r.y0, r.x1, y - 1}, {r.x0, y + 1, r.x1, r.y1},
-                          {r.x0, y, x - 1, y}, {x + 1, y, r.x1, y}};
-    const Rect cols[4] = {{r.x0, r.y0, x - 1, r.y1}, {x + 1, r.y0, r.x1, r.y1},
-                          {x, r.y0, x, y - 1}, {x, y + 1, x, r.y1}};
-    // The largest piece keeps the id; the others are relabelled.
-    auto largest = [](const Rect *p) {
-        int best = 0;
-        for (int k = 1; k < 4; ++k)
-            if (p[k].cells() > p[best].cells()) best = k;
-        return best;
+    const int32_t x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1, X = x, Y = y;
+    // Ways to cut r minus the cell into at most four rectangles (empty
+    // pieces are skipped): two full bands with the cell's row (or column)
+    // in two stubs; a full band on one side and the rest in three (one
+    // stub running to the nearer edge, as a fresh cover cuts a room with
+    // one blocked cell); a full band and an L; the two pinwheels. The cut
+    // with the fewest perimeter cells retains the fewest nodes: always
+    // taking the two stubs retained about a third more than a fresh build
+    // after a thousand random blocks.
+    const Rect cuts[][4] = {
+        // two bands and two stubs
+        {{x0, y0, x1, Y - 1}, {x0, Y + 1, x1, y1}, {x0, Y, X - 1, Y}, {X + 1, Y, x1, Y}},
+        {{x0, y0, X - 1, y1}, {X + 1, y0, x1, y1}, {X, y0, X, Y - 1}, {X, Y + 1, X, y1}},
+        // one band, two blocks and a stub to the far edge
+        {{x0, y0, x1, Y - 1}, {x0, Y, X - 1, y1}, {X + 1, Y, x1, y1}, {X, Y + 1, X, y1}},
+        {{x0, Y + 1, x1, y1}, {x0, y0, X - 1, Y}, {X + 1, y0, x1, Y}, {X, y0, X, Y - 1}},
+        {{x0, y0, X - 1, y1}, {X, y0, x1, Y - 1}, {X, Y + 1, x1, y1}, {X + 1, Y, x1, Y}},
+        {{X + 1, y0, x1, y1}, {x0, y0, X, Y - 1}, {x0, Y + 1, X, y1}, {x0, Y, X - 1, Y}},
+        // one band, a stub and an L of two blocks
+        {{x0, y0, x1, Y - 1}, {x0, Y, X - 1, Y}, {x0, Y + 1, X, y1}, {X + 1, Y, x1, y1}},
+        {{x0, y0, x1, Y - 1}, {X + 1, Y, x1, Y}, {X, Y + 1, x1, y1}, {x0, Y, X - 1, y1}},
+        {{x0, Y + 1, x1, y1}, {x0, Y, X - 1, Y}, {x0, y0, X, Y - 1}, {X + 1, y0, x1, Y}},
+        {{x0, Y + 1, x1, y1}, {X + 1, Y, x1, Y}, {X, y0, x1, Y - 1}, {x0, y0, X - 1, Y}},
+        {{x0, y0, X - 1, y1}, {X, y0, X, Y - 1}, {X + 1, y0, x1, Y}, {X, Y + 1, x1, y1}},
+        {{x0, y0, X - 1, y1}, {X, Y + 1, X, y1}, {X + 1, Y, x1, y1}, {X, y0, x1, Y - 1}},
+        {{X + 1, y0, x1, y1}, {X, y0, X, Y - 1}, {x0, y0, X - 1, Y}, {x0, Y + 1, X, y1}},
+        {{X + 1, y0, x1, y1}, {X, Y + 1, X, y1}, {x0, Y, X - 1, y1}, {x0, y0, X, Y - 1}},
+        // pinwheels
+        {{x0, y0, X, Y - 1}, {X + 1, y0, x1, Y}, {X, Y + 1, x1, y1}, {x0, Y, X - 1, y1}},
+        {{X, y0, x1, Y - 1}, {X + 1, Y, x1, y1}, {x0, Y + 1, X, y1}, {x0, y0, X - 1, Y}},
     };
-    const int kr = largest(rows), kc = largest(cols);
-    const bool by_rows = rows[kr].cells() >= cols[kc].cells();
-    const Rect *piece = by_rows ? rows : cols;
-    const int keep = by_rows ? kr : kc;
+    // The fewest perimeter cells; among those, the largest piece kept (it
+    // keeps the id, and the others are relabelled).
+    int best = -1, keep = 0;
+    size_t best_perimeter = 0, best_kept = 0;
+    for (int k = 0; k < int(sizeof cuts / sizeof cuts[0]); ++k) {
+        size_t perimeter = 0, kept = 0;
+        int largest = 0;
+        for (int i = 0; i < 4; ++i) {
+            perimeter += perimeter_cells(cuts[k][i]);
+            if (cuts[k][i].cells() > kept) {
+                kept = cuts[k][i].cells();
+                largest = i;
+            }
+        }
+        if (best < 0 || perimeter < best_perimeter ||
+            (perimeter == best_perimeter && kept > best_kept)) {
+            best = k;
+            keep = largest;
+            best_perimeter = perimeter;
+            best_kept = kept;
+        }
+    }
+    const Rect *piece = cuts[best];
     if (!piece[keep].live()) {
         remove_rect(grid, id); // r was the cell alone
     } else {
@@ -326,9 +390,22 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         for (int k = 0; k < 4; ++k)
             if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
     }
-    // The cut lines and their neighbours, which hold every cell around c.
-    refresh_retained(grid, by_rows ? Rect{r.x0 - 1, y - 1, r.x1 + 1, y + 1}
-                                   : Rect{x - 1, r.y0 - 1, x + 1, r.y1 + 1});
+    // The moves around c changed; elsewhere only cells on a cut can change
+    // (a cell outside r sees other rectangles across r's sides as before, and
+    // a piece's cells off the cut keep their neighbours). A side of a piece
+    // that is not on r's own side lies on a cut.
+    refresh_retained(grid, cell.grown(1));
+    for (int k = 0; k < 4; ++k) {
+        const Rect &p = piece[k];
+        if (!p.live()) continue;
+        // A one-wide piece's two sides are one line: refreshed once.
+        const bool top = p.y0 != y0, bottom = p.y1 != y1 && (p.y1 != p.y0 || !top);
+        const bool left = p.x0 != x0, right = p.x1 != x1 && (p.x1 != p.x0 || !left);
+        if (top) refresh_retained(grid, Rect{p.x0, p.y0, p.x1, p.y0});
+        if (bottom) refresh_retained(grid, Rect{p.x0, p.y1, p.x1, p.y1});
+        if (left) refresh_retained(grid, Rect{p.x0, p.y0, p.x0, p.y1});
+        if (right) refresh_retained(grid, Rect{p.x1, p.y0, p.x1, p.y1});
+    }
 }
 
 void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
@@ -357,7 +434,7 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
         if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
         const Rect s = rects[size_t(small)];
         const Rect joined = hull(r, rects[size_t(other)]);
-        remove_rect(grid, small);
+        retire(small);
         rects[size_t(big)] = joined;
         relabel(grid, s, big);
         refresh_ring(grid, s);
@@ -433,7 +510,7 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
         cover(grid, Rect{0, y0, grid.width - 1, std::min(grid.height - 1, y0 + band - 1)}, scratch);
     if (options.merge) {
         std::vector<int32_t> ids(rects.size()); // each rectangle at most once
-        merge(grid, all, ids.data());
+        merge(grid, all, ids.data(), false);
     }
     refresh_retained(grid, all);
     // The cover reserved a slot per cell; keep what the map really uses.
