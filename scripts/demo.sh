@@ -15,7 +15,7 @@ repeat=20
 bash scripts/install-deps.sh
 if [ ! -f "$build/build.ninja" ]; then
     meson setup "$build" --buildtype=release >/dev/null
-elif ! meson introspect "$build" --buildoptions | grep -q '"name": "buildtype", "value": "release"'; then
+elif ! meson introspect "$build" --buildoptions | grep '"name": "buildtype", "value": "release"' >/dev/null; then
     meson configure "$build" -Dbuildtype=release >/dev/null
 fi
 echo "demo: building $build/tools/rsr (release)"

@@ -11,7 +11,7 @@ cd "$(dirname "$0")/../.."
 bash scripts/install-deps.sh
 missing=()
 for p in clang libclang-rt-14-dev libfuzzer-14-dev; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep 'install ok installed' >/dev/null || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
     apt-get install -y --no-install-recommends "${missing[@]}" ||

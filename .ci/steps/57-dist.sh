@@ -17,7 +17,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tar -C "$work" -xf "$tarball"
 tree=$(echo "$work"/librsr-*)
-if [ -e "$tree/.git" ] || find "$tree" -maxdepth 1 -name 'build*' | grep -q .; then
+if [ -e "$tree/.git" ] || find "$tree" -maxdepth 1 -name 'build*' | grep . >/dev/null; then
     echo "57-dist: $tarball holds a .git or build directory" >&2
     exit 1
 fi

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 bash scripts/install-deps.sh
-if ! dpkg-query -W -f='${Status}' abigail-tools 2>/dev/null | grep -q 'install ok installed'; then
+if ! dpkg-query -W -f='${Status}' abigail-tools 2>/dev/null | grep 'install ok installed' >/dev/null; then
     apt-get install -y --no-install-recommends abigail-tools ||
         { apt-get update && apt-get install -y --no-install-recommends abigail-tools; }
 fi

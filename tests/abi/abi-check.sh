@@ -29,7 +29,7 @@ for tool in abidw abidiff readelf; do
         exit 77
     fi
 done
-if ! readelf -S "$lib" | grep -q '\.debug_info'; then
+if ! readelf -S "$lib" | grep '\.debug_info' >/dev/null; then
     echo "$lib has no debug info (build with -g, e.g. --buildtype=debug): skipping"
     exit 77
 fi
@@ -67,11 +67,11 @@ if [ $((rc & 8)) -ne 0 ]; then
     exit 1
 fi
 # Bit 4 only: compatible if every summary line removes and changes nothing.
-if grep -E 'changes summary: ' "$tmp/report" | grep -qvE ': 0 Removed(,| )'; then
+if grep -E 'changes summary: ' "$tmp/report" | grep -vE ': 0 Removed(,| )' >/dev/null; then
     echo "ABI change removes symbols against $baseline (abidiff exit $rc)" >&2
     exit 1
 fi
-if grep -E 'changes summary: ' "$tmp/report" | grep -E ' Changed' | grep -qvE ', 0 Changed'; then
+if grep -E 'changes summary: ' "$tmp/report" | grep -E ' Changed' | grep -vE ', 0 Changed' >/dev/null; then
     echo "ABI change alters existing functions or variables against $baseline (abidiff exit $rc)" >&2
     exit 1
 fi

@@ -30,9 +30,9 @@ for mode in shared static; do
         { cat "$work/setup.log"; fail "meson setup ($mode)"; }
     ninja -C "$out" -j2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "ninja ($mode)"; }
     if [ "$mode" = shared ]; then
-        ldd "$out/consumer" | grep -q "$out/subprojects/librsr/lib/librsr.so.1" ||
+        ldd "$out/consumer" | grep "$out/subprojects/librsr/lib/librsr.so.1" >/dev/null ||
             { ldd "$out/consumer"; fail "the shared consumer does not load the subproject's librsr.so.1"; }
-    elif readelf -d "$out/consumer" | grep -q 'librsr\.so'; then
+    elif readelf -d "$out/consumer" | grep 'librsr\.so' >/dev/null; then
         fail "the static consumer still needs librsr.so"
     fi
     "$out/consumer" || fail "consumer ($mode) exited non-zero"

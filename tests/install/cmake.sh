@@ -33,7 +33,7 @@ loaded=$(ldd "$dest/cmake-build/consumer" | awk '$1 == "librsr.so.1" { print $3 
 "$dest/cmake-build/consumer" || fail "consumer (rsr::rsr) exited non-zero"
 if [ -f "$libdir/librsr.a" ]; then
     [ -x "$dest/cmake-build/consumer-static" ] || fail "rsr::rsr_static missing though librsr.a is installed"
-    if ldd "$dest/cmake-build/consumer-static" | grep -q librsr; then
+    if ldd "$dest/cmake-build/consumer-static" | grep librsr >/dev/null; then
         fail "consumer-static still loads librsr.so"
     fi
     "$dest/cmake-build/consumer-static" || fail "consumer-static (rsr::rsr_static) exited non-zero"

@@ -29,7 +29,7 @@ done
 read -r -a flags <<<"$(pkg-config --cflags rsr) $libs"
 ${CC:-cc} -std=c99 -Wall -Wextra -Werror -static -o "$dest/consumer" "$src/tests/install/consumer.c" "${flags[@]}" ||
     fail "static link with: ${flags[*]}"
-if readelf -d "$dest/consumer" | grep -q NEEDED; then
+if readelf -d "$dest/consumer" | grep NEEDED >/dev/null; then
     readelf -d "$dest/consumer" | grep NEEDED
     fail "the static consumer still needs shared libraries"
 fi
