@@ -161,7 +161,18 @@ typedef enum rsr_option {
     /** 1 (default): inside a rectangle, skip macro edges a neighbour already offers. */
     RSR_OPTION_ONLINE_PRUNING = 2,
     /** 1 (default): merge rectangles that share a whole side after the greedy pass. */
-    RSR_OPTION_MERGE_RECTANGLES = 3
+    RSR_OPTION_MERGE_RECTANGLES = 3,
+    /**
+     * 1 (default): rsr_preprocess also builds the run ends of
+     * RSR_ALGORITHM_JPS_PLUS (about 2.5 bytes a cell) and every update
+     * repairs them along the runs it changes, which on large open maps is
+     * most of an update's time (a median update of 16room_000 scaled to
+     * 4096^2: 9 us without, 19-25 us with). 0 for maps that change more
+     * than they are queried: no run ends, JPS+ answers
+     * RSR_ERR_NOT_PREPROCESSED, the default is chosen among JPS, RSR and
+     * A*. Changing it on a preprocessed map rebuilds. @since 0.2
+     */
+    RSR_OPTION_RUN_ENDS = 4
 } rsr_option;
 
 /**
@@ -179,8 +190,8 @@ int rsr_map_is_preprocessed(const rsr_map *map);
 
 /**
  * Sets option @p key to @p value (0 or 1). Takes effect at once: changing
- * perimeter reduction or merging on a preprocessed map rebuilds what
- * depends on it. Errors: RSR_ERR_INVALID_ARGUMENT (NULL map, unknown key,
+ * perimeter reduction, merging or run ends on a preprocessed map rebuilds
+ * what depends on it. Errors: RSR_ERR_INVALID_ARGUMENT (NULL map, unknown key,
  * value not 0 or 1), RSR_ERR_OUT_OF_MEMORY when the rebuild fails (option
  * and structures then unchanged). Exclusive access. @since 0.1
  */

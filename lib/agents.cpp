@@ -123,7 +123,7 @@ void rsr_map::enable_agent_size(int k) {
                     &inflated.blocked[inflated.index(0, y)]);
     rsr_map view(std::move(inflated));
     view.options = options;
-    if (dec) view.install(view.build_aside(decomposition_options()));
+    if (dec) view.install(view.build_aside(build_options()));
     // Room first, so that the insertions below cannot fail.
     agents.sizes.reserve(agents.sizes.size() + 1);
     agents.views.reserve(agents.views.size() + 1);
@@ -146,7 +146,7 @@ const rsr_map *rsr_map::agent_view(int k) const {
 }
 
 std::vector<std::optional<rsr_map::Fresh>>
-rsr_map::build_agent_views(rsr::DecompositionOptions opts, bool all) const {
+rsr_map::build_agent_views(rsr::BuildOptions opts, bool all) const {
     std::vector<std::optional<Fresh>> fresh(agents.views.size());
     for (size_t i = 0; i < fresh.size(); ++i)
         if (all || agents.views[i].needs_build()) fresh[i] = agents.views[i].build_aside(opts);

@@ -41,7 +41,8 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
                     "rsr_find_path: RSR requested but the map is not preprocessed");
     if (algorithm == RSR_ALGORITHM_JPS_PLUS && !map.run_ends.built())
         return fail(RSR_ERR_NOT_PREPROCESSED,
-                    "rsr_find_path: JPS+ requested but the map is not preprocessed");
+                    "rsr_find_path: JPS+ requested but the map has no run ends (rsr_preprocess "
+                    "builds them while RSR_OPTION_RUN_ENDS is on)");
     if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     // Different components: no search can connect them (lib/components.hpp).
@@ -143,6 +144,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
                 // Rotate which goes first, so none always runs on a cache
                 // another warmed.
                 const int c = (k + i + round) % kJumpers;
+                if (c == kJpsPlus && !run_ends.built()) continue; // RSR_OPTION_RUN_ENDS off
                 const uint64_t t0 = thread_ns();
                 if (c == kRsr)
                     rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
@@ -169,7 +171,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX;
     for (int c = 0; c < kCandidates; ++c) {
-        if (c == kAstar && !astar_in) continue;
+        if ((c == kAstar && !astar_in) || (c == kJpsPlus && !run_ends.built())) continue;
         uint64_t sum = 0;
         for (int i = 0; i < n; ++i) sum += best[i][c];
         if (sum < fastest_sum) fastest_sum = sum, fastest = c;

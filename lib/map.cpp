@@ -27,11 +27,11 @@ rsr_map::rsr_map(rsr::Grid g)
     components.build(grid);
 }
 
-rsr_map::Fresh rsr_map::build_aside(rsr::DecompositionOptions opts) const {
+rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
     Fresh fresh;
-    fresh.dec.build(grid, opts);
-    fresh.run_ends.build(grid);
+    fresh.dec.build(grid, opts.dec);
+    if (opts.run_ends) fresh.run_ends.build(grid);
     fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
@@ -53,8 +53,8 @@ void rsr_map::preprocess() {
     // rebuilds from scratch to undo the drift of local repairs. Everything
     // (the agent views too) is built aside before anything is installed.
     std::optional<Fresh> mine;
-    if (needs_build()) mine = build_aside(decomposition_options());
-    std::vector<std::optional<Fresh>> views = build_agent_views(decomposition_options(), false);
+    if (needs_build()) mine = build_aside(build_options());
+    std::vector<std::optional<Fresh>> views = build_agent_views(build_options(), false);
     if (mine) install(std::move(*mine));
     install_agent_views(views);
 }
@@ -64,6 +64,7 @@ bool *rsr_map::option(int key) {
     case RSR_OPTION_PERIMETER_REDUCTION: return &options.perimeter_reduction;
     case RSR_OPTION_ONLINE_PRUNING: return &options.online_pruning;
     case RSR_OPTION_MERGE_RECTANGLES: return &options.merge;
+    case RSR_OPTION_RUN_ENDS: return &options.run_ends;
     }
     return nullptr;
 }
@@ -72,9 +73,11 @@ void rsr_map::set_option(int key, bool value) {
     bool *slot = option(key);
     if (*slot == value) return;
     if (key != RSR_OPTION_ONLINE_PRUNING && dec) {
-        // The decomposition depends on this option.
-        rsr::DecompositionOptions opts = decomposition_options();
-        (key == RSR_OPTION_PERIMETER_REDUCTION ? opts.perimeter_reduction : opts.merge) = value;
+        // What preprocessing builds depends on this option.
+        rsr::BuildOptions opts = build_options();
+        if (key == RSR_OPTION_PERIMETER_REDUCTION) opts.dec.perimeter_reduction = value;
+        else if (key == RSR_OPTION_MERGE_RECTANGLES) opts.dec.merge = value;
+        else opts.run_ends = value;
         Fresh mine = build_aside(opts);
         std::vector<std::optional<Fresh>> views = build_agent_views(opts, true);
         install(std::move(mine));

@@ -23,6 +23,13 @@ struct MapOptions {
     bool perimeter_reduction = true;
     bool online_pruning = true;
     bool merge = true;
+    bool run_ends = true; // RSR_OPTION_RUN_ENDS: rsr_preprocess builds them (JPS+)
+};
+
+// What rsr_preprocess builds: the decomposition, and the run ends or not.
+struct BuildOptions {
+    DecompositionOptions dec;
+    bool run_ends;
 };
 
 } // namespace rsr
@@ -119,14 +126,14 @@ struct rsr_map {
     };
 
 private:
-    rsr::DecompositionOptions decomposition_options() const {
-        return {options.perimeter_reduction, options.merge};
+    rsr::BuildOptions build_options() const {
+        return {{options.perimeter_reduction, options.merge}, options.run_ends};
     }
     bool needs_build() const { return !dec || updates_since_build != 0; }
-    Fresh build_aside(rsr::DecompositionOptions opts) const;
+    Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;
     // The views' halves of preprocess/set_option and update (lib/agents.cpp).
-    std::vector<std::optional<Fresh>> build_agent_views(rsr::DecompositionOptions opts,
+    std::vector<std::optional<Fresh>> build_agent_views(rsr::BuildOptions opts,
                                                         bool all) const;
     void install_agent_views(std::vector<std::optional<Fresh>> &fresh) noexcept;
     std::vector<UpdatePlan> plan_agent_updates(int32_t x, int32_t y, int32_t width,

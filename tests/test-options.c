@@ -12,7 +12,8 @@
 #include "rsr.h"
 
 static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING,
-                                     RSR_OPTION_MERGE_RECTANGLES};
+                                     RSR_OPTION_MERGE_RECTANGLES, RSR_OPTION_RUN_ENDS};
+#define NOPTIONS (sizeof options / sizeof options[0])
 
 static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb) {
     rsr_map *map = NULL;
@@ -28,14 +29,14 @@ static uint64_t map_stat(const rsr_map *map, rsr_map_stat key) {
 
 START_TEST(option_defaults_and_round_trip) {
     rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
-    for (size_t i = 0; i < 3; ++i) {
+    for (size_t i = 0; i < NOPTIONS; ++i) {
         int v = -1;
         ck_assert_int_eq(rsr_map_get_option(map, options[i], &v), RSR_OK);
         ck_assert_int_eq(v, 1);
     }
     for (int pre = 0; pre < 2; ++pre) {
         if (pre) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-        for (size_t i = 0; i < 3; ++i)
+        for (size_t i = 0; i < NOPTIONS; ++i)
             for (int value = 0; value < 2; ++value) {
                 ck_assert_int_eq(rsr_map_set_option(map, options[i], value), RSR_OK);
                 ck_assert_int_eq(rsr_map_set_option(map, options[i], value), RSR_OK); /* again */
@@ -56,7 +57,7 @@ START_TEST(option_errors) {
     ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_option(map, RSR_OPTION_ONLINE_PRUNING, NULL),
                      RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, 4, -1, 1000};
+    const int bad_keys[] = {0, 5, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_int_eq(rsr_map_get_option(map, (rsr_option)bad_keys[i], &v),
@@ -64,7 +65,7 @@ START_TEST(option_errors) {
         ck_assert_int_eq(v, 7);
     }
     const int bad_values[] = {2, -1, 100};
-    for (size_t i = 0; i < 3; ++i)
+    for (size_t i = 0; i < NOPTIONS; ++i)
         for (size_t j = 0; j < sizeof bad_values / sizeof bad_values[0]; ++j) {
             ck_assert_int_eq(rsr_map_set_option(map, options[i], bad_values[j]),
                              RSR_ERR_INVALID_ARGUMENT);
@@ -109,6 +110,45 @@ START_TEST(stats_before_preprocessing) {
 }
 END_TEST
 
+/* RSR_OPTION_RUN_ENDS off: no run ends, JPS+ refused, the default one of
+ * the others, every search still optimal, before and after updates; back on:
+ * JPS+ answers again. */
+START_TEST(run_ends_option) {
+    uint8_t b[12 * 9] = {0};
+    for (int y = 1; y < 9; ++y) b[y * 12 + 5] = 1; /* a wall with a gap at the top */
+    rsr_map *map = new_map(12, 9, b, RSR_NEIGHBORHOOD_8);
+    rsr_path *path, *check;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    ck_assert_int_eq(rsr_path_create(&check), RSR_OK);
+    ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RUN_ENDS, 0), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    const uint64_t small = map_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    for (int round = 0; round < 2; ++round) {
+        ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_JPS_PLUS, path),
+                         RSR_ERR_NOT_PREPROCESSED);
+        ck_assert_ptr_nonnull(strstr(rsr_last_error(), "RSR_OPTION_RUN_ENDS"));
+        ck_assert_uint_ne(map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS_PLUS);
+        ck_assert_int_eq(rsr_find_path(map, 0, 8, 11, 8, path), RSR_OK);
+        ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_ASTAR, check), RSR_OK);
+        ck_assert_double_eq_tol(rsr_path_cost(path), rsr_path_cost(check), 1e-9);
+        ck_assert_int_eq(rsr_update_cell(map, 5, 0, 1), RSR_OK); /* shut the gap */
+        ck_assert_int_eq(rsr_find_path(map, 0, 8, 11, 8, path), RSR_ERR_NO_PATH);
+        ck_assert_int_eq(rsr_update_cell(map, 5, 0, 0), RSR_OK); /* and open it again */
+    }
+    ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RUN_ENDS, 1), RSR_OK);
+    ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
+    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), small);
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_JPS_PLUS, path), RSR_OK);
+    ck_assert_double_eq_tol(rsr_path_cost(path), rsr_path_cost(check), 1e-9);
+    ck_assert_int_eq(rsr_update_cell(map, 5, 0, 1), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_JPS_PLUS, path),
+                     RSR_ERR_NO_PATH);
+    rsr_path_destroy(path);
+    rsr_path_destroy(check);
+    rsr_map_destroy(map);
+}
+END_TEST
+
 START_TEST(rectangle_accessor_errors) {
     const uint8_t b[6] = {1, 0, 0, 0, 1, 1};
     rsr_map *map = new_map(3, 2, b, RSR_NEIGHBORHOOD_8);
@@ -133,10 +173,10 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
     ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
-    /* Preprocessed: whichever of JPS, RSR and A* the probes found fastest. */
+    /* Preprocessed: whichever of JPS, JPS+, RSR and A* the probes found fastest. */
     const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
-    ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_RSR ||
-              chosen == RSR_ALGORITHM_ASTAR);
+    ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_JPS_PLUS ||
+              chosen == RSR_ALGORITHM_RSR || chosen == RSR_ALGORITHM_ASTAR);
     rsr_map_destroy(map);
     ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
 }
@@ -291,6 +331,7 @@ static Suite *options_suite(void) {
     TCase *tc = tcase_create("api");
     tcase_add_test(tc, option_defaults_and_round_trip);
     tcase_add_test(tc, option_errors);
+    tcase_add_test(tc, run_ends_option);
     tcase_add_test(tc, stat_errors);
     tcase_add_test(tc, stats_before_preprocessing);
     tcase_add_test(tc, rectangle_accessor_errors);

@@ -40,6 +40,7 @@ class Option(enum.IntEnum):
     PERIMETER_REDUCTION = 1
     ONLINE_PRUNING = 2
     MERGE_RECTANGLES = 3
+    RUN_ENDS = 4
 
 
 class Stat(enum.IntEnum):
@@ -503,6 +504,8 @@ class Map:
         Option.ONLINE_PRUNING, "Skip macro edges a neighbour already offers.")
     merge_rectangles = _option_property(
         Option.MERGE_RECTANGLES, "Merge rectangles sharing a whole side.")
+    run_ends = _option_property(
+        Option.RUN_ENDS, "Build the run ends of JPS+ at preprocess and repair them on updates.")
     del _option_property
 
     def get_stat(self, key):

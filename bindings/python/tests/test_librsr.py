@@ -887,3 +887,17 @@ def test_timed_steps_and_sized_slicing(eight):
         a, b = next((a, b) for a in cells for b in cells[::-1] if a != b and m.connected(a, b))
         with pytest.raises(librsr.InvalidArgumentError):
             m.begin_search(a, b, algorithm="astar").step(10, -1)
+
+
+def test_run_ends_option():
+    rows = [[0] * 8 for _ in range(6)]
+    with librsr.Map(8, 6, rows) as m:
+        assert m.run_ends
+        m.run_ends = False
+        m.preprocess()
+        with pytest.raises(librsr.NotPreprocessedError):
+            m.find_path((0, 0), (7, 5), algorithm="jps_plus")
+        assert m.find_path((0, 0), (7, 5)).cost == pytest.approx(5 * 2 ** 0.5 + 2)
+        m.run_ends = True
+        assert m.find_path((0, 0), (7, 5), algorithm="jps_plus").cost == pytest.approx(
+            5 * 2 ** 0.5 + 2)
