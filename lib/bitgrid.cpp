@@ -16,8 +16,8 @@ void BitGrid::build(const Grid &grid) {
     row_words_ = words_for(int32_t(w));
     col_words_ = words_for(int32_t(h));
     // Everything starts blocked (the slack included); free cells are cleared.
-    rows_.assign(size_t(h) * row_words_, ~uint64_t(0));
-    cols_.assign(size_t(w) * col_words_, ~uint64_t(0));
+    assign_cells(rows_, size_t(h) * row_words_, ~uint64_t(0));
+    assign_cells(cols_, size_t(w) * col_words_, ~uint64_t(0));
     for (uint32_t y = 0; y < h; ++y)
         for (uint32_t x = 0; x < w; ++x)
             if (!grid.blocked[size_t(y) * w + x]) {

@@ -7,13 +7,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 namespace rsr {
 
 class BitLines {
 public:
     void reset(int32_t lines, int32_t length) {
         words_per_line_ = (size_t(length) + 63) / 64;
-        words_.assign(size_t(lines) * words_per_line_, 0);
+        assign_cells(words_, size_t(lines) * words_per_line_, uint64_t(0));
     }
     bool get(int32_t line, int32_t pos) const {
         return (word(line, pos) >> (pos & 63)) & 1u;

@@ -90,7 +90,8 @@ void Components::relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t t
 
 void Components::recompute(const Grid &grid) const {
     // Built aside, so that a failed allocation leaves the old (stale) ones.
-    std::vector<uint32_t> fresh(grid.cells(), 0);
+    std::vector<uint32_t> fresh;
+    assign_cells(fresh, grid.cells(), uint32_t(0));
     std::vector<uint32_t> sizes(1, 0); // label 0: blocked
     stack_.reserve(1024);
     labels_.swap(fresh);

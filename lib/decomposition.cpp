@@ -5,36 +5,13 @@
 #include "decomposition.hpp"
 
 #include <algorithm>
-#include <new>
-
-#include <sys/mman.h>
 
 namespace rsr {
 
 namespace {
-constexpr size_t kHugePage = size_t(2) << 20;
 // A build covers bands of at least this many rows, or cells.
 constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 } // namespace
-
-void *allocate_scratch(size_t bytes) {
-    if (bytes < 2 * kHugePage) return ::operator new(bytes);
-    bytes = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void *p = ::operator new(bytes, std::align_val_t(kHugePage));
-#ifdef MADV_HUGEPAGE
-    madvise(p, bytes, MADV_HUGEPAGE); // advice only: no huge pages is fine
-#endif
-    return p;
-}
-
-// The same size test as allocate_scratch picks the matching delete.
-void release_scratch(void *p, size_t bytes) noexcept {
-    if (!p) return;
-    if (bytes < 2 * kHugePage)
-        ::operator delete(p);
-    else
-        ::operator delete(p, std::align_val_t(kHugePage));
-}
 
 // Callers reserve rects beforehand (prepare_repair), so push_back here
 // never reallocates.
@@ -486,8 +463,8 @@ void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     options = opts;
     eight = grid.eight;
-    rect_of.assign(grid.cells(), -1);
-    crossings.assign(grid.cells(), 0);
+    assign_cells(rect_of, grid.cells(), int32_t(-1));
+    assign_cells(crossings, grid.cells(), uint8_t(0));
     retained_rows.reset(grid.height, grid.width);
     retained_cols.reset(grid.width, grid.height);
     rects.clear();

@@ -23,10 +23,8 @@ struct DecompositionOptions {
 // decomposition is touched so that a repair cannot fail half-way.
 // Its arrays are left uninitialised: every one is written before it is read,
 // and zeroing them first cost as much as the cover itself on large maps.
-// Large ones are aligned to and advised as huge pages (where the system has
-// them): faulting in 4 KiB pages was a third of a large build.
-void *allocate_scratch(size_t bytes);
-void release_scratch(void *p, size_t bytes) noexcept;
+// Large ones are aligned to and advised as huge pages (lib/huge_pages.hpp):
+// faulting in 4 KiB pages was a third of a large build.
 
 template <class T>
 class ScratchArray {

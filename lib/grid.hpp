@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 #include "geometry.hpp"
 
 namespace rsr {
@@ -50,8 +52,9 @@ struct Grid {
     std::vector<uint8_t> blocked;
 
     Grid() = default;
-    Grid(int32_t w, int32_t h) : width(w), height(h), stride(w + 2),
-        blocked(size_t(w + 2) * size_t(h + 2), 1) {}
+    Grid(int32_t w, int32_t h) : width(w), height(h), stride(w + 2) {
+        assign_cells(blocked, size_t(w + 2) * size_t(h + 2), uint8_t(1));
+    }
 
     uint32_t index(int32_t x, int32_t y) const {
         return uint32_t(y + 1) * uint32_t(stride) + uint32_t(x + 1);

@@ -8,6 +8,7 @@ rsr_sources = files(
   'error.cpp',
   'bitgrid.cpp',
   'find_path.cpp',
+  'huge_pages.cpp',
   'jps_search.cpp',
   'map.cpp',
   'nearest.cpp',

@@ -20,6 +20,67 @@ extern "C" {
 
 namespace {
 
+// The run ends read back against their definitions, every free cell walked
+// cell by cell: a straight run lives when it meets a forced neighbour (a
+// side cell blocked where the run is and free where it steps) before a
+// wall; a diagonal step is legal when its four cells are free; a diagonal
+// run hops to the first cell where it cannot step on or a straight run
+// lives.
+void check_run_ends(const rsr_map *map, const char *what) {
+    const rsr::Grid &g = map->grid;
+    const rsr::RunEnds &e = map->run_ends;
+    if (!e.built()) return;
+    auto blocked = [&](int32_t x, int32_t y) { // padded coordinates
+        return g.blocked[size_t(y) * size_t(g.stride) + size_t(x)] != 0;
+    };
+    auto live = [&](int32_t x, int32_t y, int32_t dx, int32_t dy) {
+        const int32_t ox = dy != 0, oy = dx != 0; // towards the side lines
+        for (;; x += dx, y += dy) {
+            if (blocked(x + dx, y + dy)) return false;
+            for (int32_t s = -1; s <= 1; s += 2)
+                if (blocked(x + s * ox, y + s * oy) && !blocked(x + dx + s * ox, y + dy + s * oy))
+                    return true;
+        }
+    };
+    auto legal = [&](int32_t x, int32_t y, int32_t dx, int32_t dy) {
+        return !blocked(x, y) && !blocked(x + dx, y) && !blocked(x, y + dy) &&
+               !blocked(x + dx, y + dy);
+    };
+    for (int32_t y = 1; y <= g.height; ++y)
+        for (int32_t x = 1; x <= g.width; ++x) {
+            if (blocked(x, y)) continue;
+            for (int32_t d = -1; d <= 1; d += 2) {
+                RSR_REQUIRE(e.live(x, y, d, 0) == live(x, y, d, 0), "%s: (%d,%d) run %+d,0", what,
+                            x - 1, y - 1, d);
+                RSR_REQUIRE(e.live(x, y, 0, d) == live(x, y, 0, d), "%s: (%d,%d) run 0,%+d", what,
+                            x - 1, y - 1, d);
+            }
+            if (!g.eight) continue;
+            for (int32_t dy = -1; dy <= 1; dy += 2)
+                for (int32_t dx = -1; dx <= 1; dx += 2) {
+                    RSR_REQUIRE(e.legal(x, y, dx, dy) == legal(x, y, dx, dy),
+                                "%s: (%d,%d) step %+d,%+d", what, x - 1, y - 1, dx, dy);
+                    int32_t k = 1;
+                    for (;; ++k) {
+                        const int32_t cx = x + k * dx, cy = y + k * dy;
+                        if (!legal(cx, cy, dx, dy) || live(cx, cy, dx, 0) || live(cx, cy, 0, dy))
+                            break;
+                    }
+                    unsigned why = 0;
+                    const int32_t steps = e.steps_to_stop(x, y, dx, dy, why);
+                    RSR_REQUIRE(steps == k,
+                                "%s: (%d,%d) diagonal %+d,%+d stops after %d steps, not %d", what,
+                                x - 1, y - 1, dx, dy, steps, k);
+                    const int32_t cx = x + k * dx, cy = y + k * dy;
+                    const unsigned want =
+                        (!legal(cx, cy, dx, dy) || live(cx, cy, dx, 0) ? rsr::RunEnds::kStopsAcross : 0) |
+                        (!blocked(cx, cy) && live(cx, cy, 0, dy) ? rsr::RunEnds::kStopsDown : 0);
+                    RSR_REQUIRE(why == want, "%s: (%d,%d) diagonal %+d,%+d stops for %u, not %u",
+                                what, x - 1, y - 1, dx, dy, why, want);
+                }
+        }
+}
+
 // Every free cell in exactly one live rectangle, every live rectangle free
 // and labelled, retained flags and counts equal to a fresh recomputation.
 void check_invariants(const rsr_map *map, const char *what) {
@@ -50,8 +111,9 @@ void check_invariants(const rsr_map *map, const char *what) {
     bits.build(g);
     RSR_REQUIRE(bits.same_as(map->bits), "%s: the bit grid differs from a fresh build", what);
     rsr::RunEnds ends;
-    ends.build(g);
+    ends.build(g, bits);
     RSR_REQUIRE(ends.same_as(map->run_ends), "%s: the run ends differ from a fresh build", what);
+    check_run_ends(map, what);
     rsr::Decomposition fresh = d;
     fresh.refresh_retained(g, g.bounds());
     RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
