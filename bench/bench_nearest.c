@@ -15,13 +15,9 @@
 
 #include <rsr.h>
 
-enum { N = 512 };
+#include "walled_map.h"
 
-static double now_ns(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
-}
+enum { N = 512 };
 
 typedef struct query {
     int sx, sy, gx, gy, ex, ey; /* (ex, ey): where the nearest-goal path ends */
@@ -35,11 +31,7 @@ int main(int argc, char **argv) {
     if (!qs) return 1;
     const char *kinds[3] = {"reachable", "blocked", "cut off"};
     for (int density = 50; density > 0; density -= 45) { /* out of 256 */
-    for (int i = 0; i < N * N; ++i) {
-        s = s * 1664525u + 1013904223u;
-        b[i] = (s >> 24) < (unsigned)density;
-    }
-    for (int y = 0; y < N; ++y) b[y * N + N / 2] = 1; /* the wall */
+    walled_map(b, N, (unsigned)density, &s);
     for (int nb = 4; nb <= 8; nb += 4)
         for (int pre = 0; pre < 2; ++pre) {
             rsr_map *map = NULL;
@@ -50,9 +42,9 @@ int main(int argc, char **argv) {
             for (int kind = 0; kind < 3; ++kind) {
                 long n = 0;
                 while (n < queries) {
-                    s = s * 1664525u + 1013904223u;
+                    s = next_seed(s);
                     query q = {(int)((s >> 8) % (N / 2)), (int)((s >> 4) % N), 0, 0, 0, 0};
-                    s = s * 1664525u + 1013904223u;
+                    s = next_seed(s);
                     q.gx = kind == 2 ? N / 2 + 1 + (int)((s >> 8) % (N / 2 - 1)) : (int)((s >> 8) % (N / 2));
                     q.gy = (int)((s >> 4) % N);
                     if (b[q.sy * N + q.sx]) continue;

@@ -10,23 +10,15 @@
 
 #include <rsr.h>
 
-enum { N = 512 };
+#include "walled_map.h"
 
-static double now_ns(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
-}
+enum { N = 512 };
 
 int main(int argc, char **argv) {
     const long queries = argc > 1 ? atol(argv[1]) : 200000;
     static uint8_t b[N * N];
     unsigned s = 7;
-    for (int i = 0; i < N * N; ++i) {
-        s = s * 1664525u + 1013904223u;
-        b[i] = (s >> 24) < 50; /* ~20% random obstacles */
-    }
-    for (int y = 0; y < N; ++y) b[y * N + N / 2] = 1; /* the wall */
+    walled_map(b, N, 50, &s); /* ~20% random obstacles */
     for (int nb = 4; nb <= 8; nb += 4)
         for (int pre = 0; pre < 2; ++pre) {
             rsr_map *map = NULL;
@@ -37,7 +29,7 @@ int main(int argc, char **argv) {
             long n = 0, nopath = 0;
             const double t0 = now_ns();
             for (long q = 0; q < queries; ++q) {
-                s = s * 1664525u + 1013904223u;
+                s = next_seed(s);
                 const int sx = (int)((s >> 8) % (N / 2)), sy = (int)((s >> 4) % N);
                 const int gx = N / 2 + 1 + (int)((s >> 12) % (N / 2 - 1)), gy = (int)((s >> 16) % N);
                 if (b[sy * N + sx] || b[gy * N + gx]) continue;

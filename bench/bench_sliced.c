@@ -12,11 +12,7 @@
 
 #include <rsr.h>
 
-static double now_ns(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
-}
+#include "walled_map.h"
 
 int main(int argc, char **argv) {
     if (argc < 3) return fprintf(stderr, "usage: bench-sliced MAP SCEN [N] [ROUNDS]\n"), 2;

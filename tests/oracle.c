@@ -167,3 +167,28 @@ void oracle_fill(oracle_rng *rng, int kind, int w, int h, uint8_t *b) {
     }
     }
 }
+
+rsr_map *oracle_random_map(oracle_rng *rng, int kind, int width, int height, int eight,
+                           int preprocess, uint8_t *blocked) {
+    oracle_fill(rng, kind, width, height, blocked);
+    rsr_map *map = NULL;
+    if (rsr_map_create(width, height, blocked, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                       &map) != RSR_OK)
+        return NULL;
+    if (preprocess && rsr_preprocess(map) != RSR_OK) {
+        rsr_map_destroy(map);
+        return NULL;
+    }
+    return map;
+}
+
+rsr_status oracle_toggle_cells(oracle_rng *rng, rsr_map *map, int width, int height, int n,
+                               uint8_t *blocked) {
+    for (int u = 0; u < n; ++u) {
+        const int c = oracle_below(rng, width * height);
+        blocked[c] = !blocked[c];
+        const rsr_status st = rsr_update_cell(map, c % width, c / width, blocked[c]);
+        if (st != RSR_OK) return st;
+    }
+    return RSR_OK;
+}

@@ -43,4 +43,14 @@ enum oracle_map_kind {
 };
 void oracle_fill(oracle_rng *rng, int kind, int width, int height, uint8_t *blocked);
 
+/* Set-up the tests share, through the library's public API: a map of one
+ * kind (filled into blocked, which goes on describing it), in 8- or
+ * 4-connected form, preprocessed when asked (NULL if the library refuses
+ * either step); and n random cells toggled in the map and in blocked alike
+ * (the first status other than RSR_OK, else RSR_OK). */
+rsr_map *oracle_random_map(oracle_rng *rng, int kind, int width, int height, int eight,
+                           int preprocess, uint8_t *blocked);
+rsr_status oracle_toggle_cells(oracle_rng *rng, rsr_map *map, int width, int height, int n,
+                               uint8_t *blocked);
+
 #endif

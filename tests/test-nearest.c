@@ -44,11 +44,8 @@ START_TEST(nearest_matches_oracle) {
     const int maps = (int)(60 * test_scale()) + 1;
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
-        oracle_fill(&rng, m % ORACLE_KINDS, W, H, b);
-        rsr_map *map = NULL;
-        ck_assert_int_eq(rsr_map_create(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
-        if (pre) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        rsr_map *map = oracle_random_map(&rng, m % ORACLE_KINDS, W, H, eight, pre, b);
+        ck_assert_ptr_nonnull(map);
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 10; ++q) {
                 int s, tries = 0;
@@ -97,11 +94,7 @@ START_TEST(nearest_matches_oracle) {
                     }
                 }
             }
-            for (int u = 0; u < 40; ++u) {
-                const int c = oracle_below(&rng, W * H);
-                b[c] = !b[c];
-                ck_assert_int_eq(rsr_update_cell(map, c % W, c / W, b[c]), RSR_OK);
-            }
+            ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 40, b), RSR_OK);
         }
         rsr_map_destroy(map);
     }

@@ -26,20 +26,13 @@ static void require_same(const rsr_path *a, const rsr_path *b) {
 }
 
 static rsr_map *random_map(oracle_rng *rng, int kind, int eight, int pre, uint8_t *b) {
-    oracle_fill(rng, kind, W, H, b);
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                     RSR_OK);
-    if (pre) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    rsr_map *map = oracle_random_map(rng, kind, W, H, eight, pre, b);
+    ck_assert_ptr_nonnull(map);
     return map;
 }
 
 static void random_updates(oracle_rng *rng, rsr_map *map, uint8_t *b) {
-    for (int u = 0; u < 30; ++u) {
-        const int c = oracle_below(rng, W * H);
-        b[c] = !b[c];
-        ck_assert_int_eq(rsr_update_cell(map, c % W, c / W, b[c]), RSR_OK);
-    }
+    ck_assert_int_eq(oracle_toggle_cells(rng, map, W, H, 30, b), RSR_OK);
 }
 
 /* Steps cut by expansions, by the clock, or both. */

@@ -43,11 +43,8 @@ START_TEST(sliced_equals_one_shot) {
     const int maps = (int)(8 * test_scale()) + 1;
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
-        oracle_fill(&rng, m % ORACLE_KINDS, W, H, b);
-        rsr_map *map = NULL;
-        ck_assert_int_eq(rsr_map_create(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
-        if (pre) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        rsr_map *map = oracle_random_map(&rng, m % ORACLE_KINDS, W, H, eight, pre, b);
+        ck_assert_ptr_nonnull(map);
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 12; ++q) {
                 int s, g;
@@ -99,11 +96,7 @@ START_TEST(sliced_equals_one_shot) {
                     }
                 }
             }
-            for (int u = 0; u < 30; ++u) {
-                const int c = oracle_below(&rng, W * H);
-                b[c] = !b[c];
-                ck_assert_int_eq(rsr_update_cell(map, c % W, c / W, b[c]), RSR_OK);
-            }
+            ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 30, b), RSR_OK);
         }
         rsr_map_destroy(map);
     }

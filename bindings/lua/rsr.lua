@@ -329,6 +329,17 @@ local function read_path(p)
   return out
 end
 
+-- The map's own rsr_path, made on first use and reused by every query
+-- (so a query allocates nothing once the path has grown to fit).
+local function scratch_path(map)
+  if map.scratch == nil then
+    local out = ffi.new("rsr_path *[1]")
+    check(C.rsr_path_create(out))
+    map.scratch = ffi.gc(out[0], C.rsr_path_destroy)
+  end
+  return map.scratch
+end
+
 -- The optimal path from (sx, sy) to (gx, gy): an array of {x =, y =} with
 -- fields cost, nodes_expanded, nodes_generated. algorithm: "auto" (default),
 -- "astar" or "rsr".
@@ -336,13 +347,9 @@ function Map:find_path(sx, sy, gx, gy, algorithm)
   local h = live(self)
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   local alg = key_of(algorithms, algorithm or "auto", "algorithm")
-  if self.scratch == nil then
-    local out = ffi.new("rsr_path *[1]")
-    check(C.rsr_path_create(out))
-    self.scratch = ffi.gc(out[0], C.rsr_path_destroy)
-  end
-  check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, self.scratch))
-  return read_path(self.scratch)
+  local scratch = scratch_path(self)
+  check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
+  return read_path(scratch)
 end
 
 -- As find_path, plus `smoothed` (the string-pulled any-angle path over the
@@ -369,14 +376,10 @@ function Map:find_path_nearest(sx, sy, gx, gy, algorithm)
   local h = live(self)
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   local alg = key_of(algorithms, algorithm or "auto", "algorithm")
-  if self.scratch == nil then
-    local out = ffi.new("rsr_path *[1]")
-    check(C.rsr_path_create(out))
-    self.scratch = ffi.gc(out[0], C.rsr_path_destroy)
-  end
+  local scratch = scratch_path(self)
   local partial = ffi.new("int[1]")
-  check(C.rsr_find_path_nearest(h, sx, sy, gx, gy, alg, self.scratch, partial))
-  local out = read_path(self.scratch)
+  check(C.rsr_find_path_nearest(h, sx, sy, gx, gy, alg, scratch, partial))
+  local out = read_path(scratch)
   out.partial = partial[0] ~= 0
   return out
 end
@@ -475,13 +478,9 @@ function Map:find_path_sized(sx, sy, gx, gy, k)
   local h = live(self)
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   k = int32(k, "agent size")
-  if self.scratch == nil then
-    local out = ffi.new("rsr_path *[1]")
-    check(C.rsr_path_create(out))
-    self.scratch = ffi.gc(out[0], C.rsr_path_destroy)
-  end
-  check(C.rsr_find_path_sized(h, sx, sy, gx, gy, k, self.scratch))
-  return read_path(self.scratch)
+  local scratch = scratch_path(self)
+  check(C.rsr_find_path_sized(h, sx, sy, gx, gy, k, scratch))
+  return read_path(scratch)
 end
 
 -- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per
