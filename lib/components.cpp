@@ -149,43 +149,142 @@ void Components::join_freed(const Grid &grid, uint32_t c) {
     }
 }
 
-// Whether the free cells of the 3x3 block around c (now blocked) are
-// connected by legal moves among themselves. Every move that blocking c
-// removed joins two of them (or touches c), so then no component split.
-bool Components::ring_stays_connected(const Grid &grid, uint32_t c) const {
+// The pieces the free cells of the 3x3 block around c (now blocked) fall
+// into, by legal moves among themselves. Every move that blocking c
+// removed joins two of them (or touches c), so one piece means no split.
+int Components::ring_pieces(const Grid &grid, uint32_t c, uint32_t piece[8]) const {
     const int32_t s = grid.stride;
     const int32_t offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
     uint32_t ring[8];
     int n = 0;
     for (int32_t o : offsets)
         if (!grid.blocked[c + uint32_t(o)]) ring[n++] = c + uint32_t(o);
-    if (n <= 1) return true;
-    bool seen[8] = {true};
-    int work[8] = {0}, top = 1, reached = 1;
-    while (top > 0) {
-        const uint32_t u = ring[work[--top]];
-        auto visit = [&](int m) {
-            const uint32_t v = u + uint32_t(grid.offset(m));
-            for (int i = 0; i < n; ++i)
-                if (ring[i] == v && !seen[i]) {
-                    seen[i] = true;
-                    work[top++] = i;
-                    ++reached;
-                }
-        };
-        if (grid.eight) grid.for_each_legal_move<true>(u, visit);
-        else grid.for_each_legal_move<false>(u, visit);
+    bool seen[8] = {};
+    int pieces = 0;
+    for (int first = 0; first < n; ++first) {
+        if (seen[first]) continue;
+        piece[pieces++] = ring[first];
+        seen[first] = true;
+        int work[8] = {first}, top = 1;
+        while (top > 0) {
+            const uint32_t u = ring[work[--top]];
+            auto visit = [&](int m) {
+                const uint32_t v = u + uint32_t(grid.offset(m));
+                for (int i = 0; i < n; ++i)
+                    if (ring[i] == v && !seen[i]) {
+                        seen[i] = true;
+                        work[top++] = i;
+                    }
+            };
+            if (grid.eight) grid.for_each_legal_move<true>(u, visit);
+            else grid.for_each_legal_move<false>(u, visit);
+        }
     }
-    return reached == n;
+    return pieces;
+}
+
+// Blocking c left the cells of component `from` around it in several
+// pieces. A flood from each piece takes one cell in turn, labelling what
+// it reaches with a label of its own; floods that reach each other's
+// cells join (their pieces are still one component). A group of joined
+// floods that all run dry while another group remains is cut off: it keeps
+// one of its labels, and the rest of the map is none of its business. Once
+// one group is left, its cells take `from` back. False (labels half done:
+// the caller marks them stale) past kSplitBudget cells.
+template <bool kEight> bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
+    uint32_t ring[8], piece[8];
+    const int n = ring_pieces(grid, c, ring);
+    int k = 0;
+    for (int i = 0; i < n; ++i) // a diagonal cell past a corner may be another component's
+        if (labels_[ring[i]] == from) piece[k++] = ring[i];
+    if (k <= 1) return true;
+    uint32_t label[8], group[8];
+    size_t head[8];
+    bool dry[8] = {}, retired[8] = {};
+    for (int i = 0; i < k; ++i) {
+        label[i] = new_label();
+        group[i] = uint32_t(i);
+        head[i] = 0;
+        floods_[i].clear();
+        floods_[i].push_back(piece[i]);
+        labels_[piece[i]] = label[i];
+    }
+    auto root = [&](int i) {
+        while (group[i] != uint32_t(i)) i = int(group[i]);
+        return i;
+    };
+    auto flood_of = [&](uint32_t l) {
+        for (int i = 0; i < k; ++i)
+            if (label[i] == l) return i;
+        return -1;
+    };
+    int groups = k;
+    size_t labelled = size_t(k);
+    while (groups > 1) {
+        for (int i = 0; i < k && groups > 1; ++i) {
+            if (dry[i]) continue;
+            std::vector<uint32_t> &f = floods_[i];
+            const uint32_t u = f[head[i]++];
+            grid.for_each_legal_move<kEight>(u, [&](int m) {
+                const uint32_t v = u + uint32_t(grid.offset(m));
+                const uint32_t l = labels_[v];
+                if (l == from) {
+                    labels_[v] = label[i];
+                    f.push_back(v);
+                    ++labelled;
+                    return;
+                }
+                const int j = l == label[i] ? -1 : flood_of(l);
+                if (j < 0) return;
+                const int a = root(i), b = root(j);
+                if (a != b) {
+                    group[a] = uint32_t(b);
+                    --groups;
+                }
+            });
+            if (labelled > kSplitBudget) return false;
+            if (head[i] < f.size()) continue;
+            dry[i] = true;
+            // Cut off once every flood of its group is dry.
+            const int g = root(i);
+            bool closed = true;
+            for (int j = 0; j < k; ++j)
+                if (root(j) == g && !dry[j]) closed = false;
+            if (!closed || groups == 1) continue;
+            uint32_t cells = 0;
+            for (int j = 0; j < k; ++j) {
+                if (root(j) != g) continue;
+                for (uint32_t v : floods_[j]) labels_[v] = label[g];
+                cells += uint32_t(floods_[j].size());
+                if (j != g) {
+                    unused_.push_back(label[j]);
+                    --live_;
+                }
+            }
+            sizes_[label[g]] = cells;
+            sizes_[from] -= cells;
+            retired[g] = true;
+            --groups;
+        }
+    }
+    // The one group left is what remains of `from`.
+    for (int i = 0; i < k; ++i) {
+        if (retired[root(i)]) continue;
+        for (uint32_t v : floods_[i]) labels_[v] = from;
+        unused_.push_back(label[i]);
+        --live_;
+    }
+    return true;
 }
 
 void Components::after_update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept {
     if (stale_.load(std::memory_order_relaxed)) return; // recomputed when next read
     try {
         size_t blocked = 0;
+        uint32_t from = 0; // the component of the (last) cell blocked
         for (uint32_t c : changed) {
             if (!grid.blocked[c]) continue;
-            const uint32_t l = labels_[c];
+            const uint32_t l = from = labels_[c];
             labels_[c] = 0;
             if (--sizes_[l] == 0) {
                 unused_.push_back(l);
@@ -193,11 +292,17 @@ void Components::after_update(const Grid &grid, const std::vector<uint32_t> &cha
             }
             ++blocked;
         }
-        // One blocked cell whose surroundings stay connected splits nothing;
-        // any other blocking may split (a corridor closed from both ends).
-        if (blocked > 1 || (blocked == 1 && (changed.size() > 1 ||
-                                             !ring_stays_connected(grid, changed[0])))) {
+        // One blocked cell is split locally (or found to split nothing);
+        // several may split in ways no local flood settles (a corridor
+        // closed from both ends).
+        if (blocked > 1 || (blocked == 1 && changed.size() > 1)) {
             stale_.store(true, std::memory_order_release);
+            return;
+        }
+        if (blocked == 1) {
+            const uint32_t c = changed[0];
+            const bool done = grid.eight ? split<true>(grid, c, from) : split<false>(grid, c, from);
+            if (!done) stale_.store(true, std::memory_order_release);
             return;
         }
         for (uint32_t c : changed)

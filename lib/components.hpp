@@ -13,9 +13,14 @@
 //   relabelled into it (cost: the cells of the smaller components);
 // - blocking a cell can split a component. When the free cells around it
 //   stay connected among themselves (the common case) nothing can split
-//   and nothing is done; otherwise the labels are marked stale, and the
-//   next reader recomputes all of them (one flood fill of the map) under a
-//   mutex, with an atomic flag so that readers of fresh labels never lock.
+//   and nothing is done. Otherwise floods from each piece of its
+//   surroundings, a cell each in turn, find out whether the pieces still
+//   meet, and relabel a piece whose floods run dry first (cost: about the
+//   cells of the smaller side, times the pieces); past kSplitBudget cells,
+//   or when several cells were blocked at once, the labels are marked
+//   stale instead, and the next reader recomputes all of them (one flood
+//   fill of the map) under a mutex, with an atomic flag so that readers of
+//   fresh labels never lock.
 // A new map is labelled when it is created (one flood fill), so that no
 // query of an unchanged map ever allocates or recomputes.
 #pragma once
@@ -81,13 +86,19 @@ private:
     void relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t to) const;
     uint32_t new_label() const;
     void join_freed(const Grid &grid, uint32_t c);
-    bool ring_stays_connected(const Grid &grid, uint32_t c) const;
+    // The pieces the free cells of the 3x3 block around c fall into (by
+    // legal moves among themselves), one cell of each in `piece`.
+    int ring_pieces(const Grid &grid, uint32_t c, uint32_t piece[8]) const;
+    template <bool kEight> bool split(const Grid &grid, uint32_t c, uint32_t from);
+    // The most cells the floods of one split may label before giving up.
+    static constexpr size_t kSplitBudget = size_t(1) << 20;
 
     // Written by a const reader only under mutex_ while stale_ is set.
     mutable std::vector<uint32_t> labels_; // per padded cell; 0 = blocked
     mutable std::vector<uint32_t> sizes_;  // cells per label; 0 = unused label
     mutable std::vector<uint32_t> unused_; // labels free for reuse
     mutable std::vector<uint32_t> stack_;  // flood-fill work list
+    std::vector<uint32_t> floods_[8];      // a split's floods: every cell each labelled
     mutable uint64_t live_ = 0;            // labels in use
     mutable std::atomic<bool> stale_{true};
     mutable std::mutex mutex_;

@@ -105,7 +105,7 @@ START_TEST(labels_match_oracle_under_updates) {
                     }
                 ck_assert_int_eq(rsr_update_region(map, x, y, rw, rh, cells), RSR_OK);
             }
-            if (round % 3 == 2) check_against_oracle(map, b, eight, path);
+            check_against_oracle(map, b, eight, path);
         }
         /* A copy keeps the labels and then lives its own life. */
         rsr_map *copy = NULL;
@@ -207,6 +207,48 @@ START_TEST(concurrent_readers_recompute_once) {
 }
 END_TEST
 
+/* A wall with one gap, closed and opened again: the two sides split and
+ * rejoin. Small sides are relabelled by the update's own floods, sides
+ * of a million cells and more by the fallback (labels marked stale and
+ * recomputed at the next read); the answers are the same. */
+START_TEST(a_closed_gap_splits_and_rejoins) {
+    const int eight = _i & 1, big = _i >> 1;
+    const int w = big ? 2048 : 64, h = big ? 1100 : 40, wall = big ? 1024 : 50;
+    uint8_t *b = calloc((size_t)w * (size_t)h, 1);
+    ck_assert_ptr_nonnull(b);
+    for (int y = 0; y < h; ++y) b[(size_t)y * (size_t)w + (size_t)wall] = 1;
+    const int gap = h / 3;
+    b[(size_t)gap * (size_t)w + (size_t)wall] = 0;
+    rsr_map *map = NULL;
+    ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                     RSR_OK);
+    uint64_t count = 0;
+    for (int round = 0; round < 2; ++round) {
+        ck_assert_int_eq(rsr_update_cell(map, wall, gap, 1), RSR_OK);
+        ck_assert_int_eq(rsr_map_connected(map, 0, 0, w - 1, h - 1), 0);
+        ck_assert_int_eq(rsr_map_connected(map, 0, 0, wall - 1, h - 1), 1);
+        ck_assert_int_eq(rsr_map_connected(map, wall + 1, 0, w - 1, h - 1), 1);
+        ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+        ck_assert_uint_eq(count, 2);
+        ck_assert_uint_ne(rsr_map_component(map, 0, gap), rsr_map_component(map, w - 1, gap));
+        ck_assert_int_eq(rsr_update_cell(map, wall, gap, 0), RSR_OK);
+        ck_assert_int_eq(rsr_map_connected(map, 0, 0, w - 1, h - 1), 1);
+        ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+        ck_assert_uint_eq(count, 1);
+    }
+    /* A cell blocked beside the gap splits nothing; the gap's own cell
+     * then does. */
+    ck_assert_int_eq(rsr_update_cell(map, wall - 1, gap + 1, 1), RSR_OK);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    ck_assert_uint_eq(count, 1);
+    ck_assert_int_eq(rsr_update_cell(map, wall, gap, 1), RSR_OK);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    ck_assert_uint_eq(count, 2);
+    rsr_map_destroy(map);
+    free(b);
+}
+END_TEST
+
 static Suite *components_suite(void) {
     Suite *s = suite_create("components");
     TCase *tc = tcase_create("components");
@@ -214,6 +256,7 @@ static Suite *components_suite(void) {
     tcase_add_loop_test(tc, labels_match_oracle_under_updates, 0, 4);
     tcase_add_loop_test(tc, arguments_and_blocked_cells, 0, 4);
     tcase_add_test(tc, diagonal_past_corner_joins_nothing);
+    tcase_add_loop_test(tc, a_closed_gap_splits_and_rejoins, 0, 4);
     tcase_add_loop_test(tc, concurrent_readers_recompute_once, 0, 4);
     suite_add_tcase(s, tc);
     return s;
