@@ -489,12 +489,14 @@ rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32
  * between cells of different components with RSR_ERR_NO_PATH in O(1),
  * without searching. The labels are computed when the map is created
  * (one pass over it), kept current by updates that free cells
- * (at the cost of relabelling the smaller components they join), and
- * recomputed by the first query after an update that may split one (a
- * blocked cell whose neighbours do not stay connected around it, or a
- * region that blocks more than one cell): that query pays one pass over
- * the map. Concurrent queries on one map remain safe (a recomputation is
- * serialised inside librsr).
+ * (at the cost of relabelling the smaller components they join) and by
+ * updates that block one cell (when its neighbours do not stay connected
+ * around it, floods from each side find out whether the sides still meet
+ * and relabel a side cut off: about the cells of the smaller side). They
+ * are recomputed by the first query after an update that
+ * blocks more than one cell (a region) or whose floods would pass 2^20
+ * cells: that query pays one pass over the map. Concurrent queries on one
+ * map remain safe (a recomputation is serialised inside librsr).
  */
 
 /**
