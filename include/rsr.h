@@ -295,7 +295,8 @@ typedef enum rsr_algorithm {
      * The fastest search this library has for the map: jump point search on
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, RSR or A*,
      * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
-     * (RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
+     * (16 pairs of cells in one component, each candidate answering all of
+     * them in a row, twice; RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
      * either way; code that needs the same cells on every machine (lockstep
      * games) names an algorithm with rsr_find_path_with instead.
      */

@@ -117,16 +117,22 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
         }
         return false;
     };
-    for (int i = 0; i < kProbes; ++i)
-        if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1]) ++n;
+    // Pairs in one component only: a query between components never
+    // searches (the labels answer it), and a probe that searched a whole
+    // component would weigh what no query does (on dao maps of many
+    // islands it picked JPS where JPS+ answers 10% faster).
+    for (int i = 0, tries = 0; i < kProbes && tries < 4 * kProbes; ++tries)
+        if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1] &&
+            map.components.connected(g, probe[n][0], probe[n][1]))
+            ++n, ++i;
     if (n == 0) return RSR_ALGORITHM_JPS;
 
     // Candidates: JPS, JPS+, RSR, and A* (which wins on some 4-connected
     // maps, such as random ones, where jumps are short). A* runs after the
-    // others on each probe, in slices, and is dropped as soon as its time
-    // so far exceeds twice the sum of the fastest other on each probe so
-    // far: on large open maps one A* probe would otherwise cost more than
-    // the whole preprocessing.
+    // others, in slices, and is dropped as soon as its time in the round
+    // exceeds twice the fastest other's on all the probes: on large open
+    // maps one A* probe would otherwise cost more than the whole
+    // preprocessing.
     enum { kJps, kJpsPlus, kRsr, kAstar, kCandidates };
     constexpr int kJumpers = kAstar; // the candidates before A*
     constexpr uint64_t kAstarSlice = 256; // expansions between two looks at the clock
@@ -135,16 +141,17 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     uint64_t best[kProbes][kCandidates];
     for (int i = 0; i < n; ++i)
         for (int c = 0; c < kCandidates; ++c) best[i][c] = UINT64_MAX;
+    // Each candidate answers every probe in a row, as the chosen one will
+    // answer every query, so that each is timed on its own working set:
+    // probe by probe, a candidate ran on caches the previous one had
+    // filled with its own data, which cost JPS+ (more to read than JPS)
+    // 10-20% on dao maps where it answers their queries 15-25% faster.
     bool astar_in = true;
-    uint64_t astar_total = 0, fastest_total = 0;
-    for (int round = 0; round < kProbeRounds; ++round)
-        for (int i = 0; i < n; ++i) {
-            uint64_t fastest_here = UINT64_MAX;
-            for (int k = 0; k < kJumpers; ++k) {
-                // Rotate which goes first, so none always runs on a cache
-                // another warmed.
-                const int c = (k + i + round) % kJumpers;
-                if (c == kJpsPlus && !run_ends.built()) continue; // RSR_OPTION_RUN_ENDS off
+    uint64_t astar_total = 0;
+    for (int round = 0; round < kProbeRounds; ++round) {
+        for (int c = 0; c < kJumpers; ++c) {
+            if (c == kJpsPlus && !run_ends.built()) continue; // RSR_OPTION_RUN_ENDS off
+            for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
                 if (c == kRsr)
                     rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
@@ -152,12 +159,18 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
                 else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
                                probe[i][1], scratch, result);
-                const uint64_t t = thread_ns() - t0;
-                best[i][c] = std::min(best[i][c], t);
-                fastest_here = std::min(fastest_here, t);
+                best[i][c] = std::min(best[i][c], thread_ns() - t0);
             }
+        }
+        if (!astar_in) continue;
+        uint64_t fastest_total = 0; // the fastest jumper's, probe by probe
+        for (int i = 0; i < n; ++i) {
+            uint64_t fastest_here = UINT64_MAX;
+            for (int c = 0; c < kJumpers; ++c) fastest_here = std::min(fastest_here, best[i][c]);
             fastest_total += fastest_here;
-            if (!astar_in) continue;
+        }
+        astar_total = 0;
+        for (int i = 0; i < n && astar_in; ++i) {
             const uint64_t t0 = thread_ns();
             auto too_slow = [&] { return astar_total + (thread_ns() - t0) > 2 * fastest_total; };
             astar_begin(g, probe[i][0], probe[i][1], scratch);
@@ -168,6 +181,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
             astar_total += t;
             best[i][kAstar] = std::min(best[i][kAstar], t);
         }
+    }
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX;
     for (int c = 0; c < kCandidates; ++c) {
