@@ -125,6 +125,7 @@ namespace {
 template <bool kEnds>
 rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
                            SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+    const uint8_t *ends = kEnds ? run_ends->data() : nullptr;
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
     const uint8_t *blocked = grid.blocked.data();
@@ -150,7 +151,8 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
             // The same, skipped when the run is known to die short of the goal.
             auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
                 if constexpr (kEnds) {
-                    if (!run_ends->live(sx, sy, dx, dy) && !jump.goal_ahead(sx, sy, dx, dy))
+                    if (!(ends[sy * stride + sx] & RunEnds::bit(dx, dy)) &&
+                        !jump.goal_ahead(sx, sy, dx, dy))
                         return;
                 }
                 scan(sx, sy, dx, dy, g0);
@@ -165,39 +167,27 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                     // cells between are quiet, no scan from them finds
                     // anything and the run steps on. The goal's row and
                     // column are stops too: a scan from there may find it.
+                    const uint8_t legal = RunEnds::diagonal_bit(dx, dy);
+                    const uint8_t along_x = RunEnds::bit(dx, 0), along_y = RunEnds::bit(0, dy);
                     const int32_t k_row = (jump.goal_y() - y) * dy, k_col = (jump.goal_x() - x) * dx;
-                    if (here[dx] | here[dv] | here[dv + dx]) return; // hot: u was just read
+                    if (!(*(ends + u) & legal)) return;
                     for (int32_t k = 0;;) {
-                        unsigned why;
-                        int32_t next = k + run_ends->steps_to_stop(cx, cy, dx, dy, why);
-                        // A goal line before the stop: nothing known there.
-                        if (k_row > k && k_row < next) next = k_row, why = ~0u;
-                        if (k_col > k && k_col < next) next = k_col, why = ~0u;
+                        int32_t next = k + run_ends->steps_to_stop(cx, cy, dx, dy);
+                        if (k_row > k && k_row < next) next = k_row;
+                        if (k_col > k && k_col < next) next = k_col;
                         k = next;
                         cx = x + k * dx;
                         cy = y + k * dy;
                         const uint32_t c = uint32_t(cy * stride + cx);
+                        const uint8_t b = ends[c];
                         const double gk = g + double(k) * kSqrt2;
                         if (c == goal) {
                             relax(goal, cx - 1, cy - 1, gk);
                             return;
                         }
-                        // The stop's parts say most of it: no horizontal
-                        // part, the run steps on and scans nothing across;
-                        // a horizontal part at a legal step is a live scan.
-                        bool along_x = false, step_on = true;
-                        if (why & RunEnds::kStopsAcross) {
-                            step_on = run_ends->legal(cx, cy, dx, dy);
-                            along_x = step_on || run_ends->live(cx, cy, dx, 0);
-                        }
-                        bool along_y = why & RunEnds::kStopsDown;
-                        if (why == ~0u) {
-                            along_x = run_ends->live(cx, cy, dx, 0);
-                            along_y = run_ends->live(cx, cy, 0, dy);
-                        }
-                        if (along_x || k == k_row) scan(cx, cy, dx, 0, gk);
-                        if (along_y || k == k_col) scan(cx, cy, 0, dy, gk);
-                        if (!step_on) return;
+                        if ((b & along_x) || k == k_row) scan(cx, cy, dx, 0, gk);
+                        if ((b & along_y) || k == k_col) scan(cx, cy, 0, dy, gk);
+                        if (!(b & legal)) return;
                     }
                 }
                 const uint8_t *c = here;

@@ -31,7 +31,7 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
     Fresh fresh;
     fresh.dec.build(grid, opts.dec);
-    if (opts.run_ends) fresh.run_ends.build(grid, bits);
+    if (opts.run_ends) fresh.run_ends.build(grid);
     fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
@@ -167,7 +167,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
             x0 = std::min(x0, c % stride), x1 = std::max(x1, c % stride);
             y0 = std::min(y0, c / stride), y1 = std::max(y1, c / stride);
         }
-        run_ends.update(grid, bits, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
+        run_ends.update(grid, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
     if (!dec) return;
     if (plan.local) {

@@ -30,6 +30,9 @@ void check_run_ends(const rsr_map *map, const char *what) {
     const rsr::Grid &g = map->grid;
     const rsr::RunEnds &e = map->run_ends;
     if (!e.built()) return;
+    auto bit = [&](int32_t x, int32_t y, uint8_t b) {
+        return (e.data()[size_t(y) * size_t(g.stride) + size_t(x)] & b) != 0;
+    };
     auto blocked = [&](int32_t x, int32_t y) { // padded coordinates
         return g.blocked[size_t(y) * size_t(g.stride) + size_t(x)] != 0;
     };
@@ -50,15 +53,15 @@ void check_run_ends(const rsr_map *map, const char *what) {
         for (int32_t x = 1; x <= g.width; ++x) {
             if (blocked(x, y)) continue;
             for (int32_t d = -1; d <= 1; d += 2) {
-                RSR_REQUIRE(e.live(x, y, d, 0) == live(x, y, d, 0), "%s: (%d,%d) run %+d,0", what,
-                            x - 1, y - 1, d);
-                RSR_REQUIRE(e.live(x, y, 0, d) == live(x, y, 0, d), "%s: (%d,%d) run 0,%+d", what,
-                            x - 1, y - 1, d);
+                RSR_REQUIRE(bit(x, y, rsr::RunEnds::bit(d, 0)) == live(x, y, d, 0),
+                            "%s: (%d,%d) run %+d,0", what, x - 1, y - 1, d);
+                RSR_REQUIRE(bit(x, y, rsr::RunEnds::bit(0, d)) == live(x, y, 0, d),
+                            "%s: (%d,%d) run 0,%+d", what, x - 1, y - 1, d);
             }
             if (!g.eight) continue;
             for (int32_t dy = -1; dy <= 1; dy += 2)
                 for (int32_t dx = -1; dx <= 1; dx += 2) {
-                    RSR_REQUIRE(e.legal(x, y, dx, dy) == legal(x, y, dx, dy),
+                    RSR_REQUIRE(bit(x, y, rsr::RunEnds::diagonal_bit(dx, dy)) == legal(x, y, dx, dy),
                                 "%s: (%d,%d) step %+d,%+d", what, x - 1, y - 1, dx, dy);
                     int32_t k = 1;
                     for (;; ++k) {
@@ -66,17 +69,10 @@ void check_run_ends(const rsr_map *map, const char *what) {
                         if (!legal(cx, cy, dx, dy) || live(cx, cy, dx, 0) || live(cx, cy, 0, dy))
                             break;
                     }
-                    unsigned why = 0;
-                    const int32_t steps = e.steps_to_stop(x, y, dx, dy, why);
+                    const int32_t steps = e.steps_to_stop(x, y, dx, dy);
                     RSR_REQUIRE(steps == k,
                                 "%s: (%d,%d) diagonal %+d,%+d stops after %d steps, not %d", what,
                                 x - 1, y - 1, dx, dy, steps, k);
-                    const int32_t cx = x + k * dx, cy = y + k * dy;
-                    const unsigned want =
-                        (!legal(cx, cy, dx, dy) || live(cx, cy, dx, 0) ? rsr::RunEnds::kStopsAcross : 0) |
-                        (!blocked(cx, cy) && live(cx, cy, 0, dy) ? rsr::RunEnds::kStopsDown : 0);
-                    RSR_REQUIRE(why == want, "%s: (%d,%d) diagonal %+d,%+d stops for %u, not %u",
-                                what, x - 1, y - 1, dx, dy, why, want);
                 }
         }
 }
@@ -111,7 +107,7 @@ void check_invariants(const rsr_map *map, const char *what) {
     bits.build(g);
     RSR_REQUIRE(bits.same_as(map->bits), "%s: the bit grid differs from a fresh build", what);
     rsr::RunEnds ends;
-    ends.build(g, bits);
+    ends.build(g);
     RSR_REQUIRE(ends.same_as(map->run_ends), "%s: the run ends differ from a fresh build", what);
     check_run_ends(map, what);
     rsr::Decomposition fresh = d;
