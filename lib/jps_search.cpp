@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Jump point search on the raw grid, block-based: straight jumps read 64
-// cells of a line (and of its two neighbour lines) per step from the bit
-// grid, and only straight jump points become search nodes (Harabor and
-// Grastien's 2014 improvement): a diagonal run, or on 4-connected maps a
-// horizontal run, generates the jump points its straight scans find
-// directly, with the run's cell in the cost and the run's origin as parent.
+// Jump point search on the raw grid, block-based: straight jumps read the
+// stops of 64 cells of a line per step from the bit grid, and only straight
+// jump points become search nodes (Harabor and Grastien's 2014
+// improvement): a diagonal run, or on 4-connected maps a horizontal run,
+// generates the jump points its straight scans find directly, with the
+// run's cell in the cost and the run's origin as parent.
 // The rules and their optimality argument are in doc/design.md, "Jump point search".
 #include <cstdlib>
 
@@ -17,43 +17,29 @@ namespace rsr {
 namespace {
 
 // The first position after `from` along `line`, in direction kDir, where a
-// straight run stops: the line is blocked there (dead = true), or a side
-// line changes from blocked to free (a forced neighbour, dead = false).
-// Reads aligned words, 64 cells of the three lines per step; the grid's
-// blocked border guarantees a stop before the line ends.
+// straight run stops (JumpLines): the line is blocked there (dead = true),
+// or it is the run's jump point (dead = false). One word per 64 cells, the
+// blocked word beside it in the same block; the grid's blocked border
+// guarantees a stop before the line ends.
 template <int kDir>
-int32_t scan_line(const uint64_t *side_a, const uint64_t *line, const uint64_t *side_b,
-                  int32_t from, bool &dead) {
+int32_t scan_line(const uint64_t *line, int32_t from, bool &dead) {
+    constexpr size_t kStops = kDir > 0 ? JumpLines::kAhead : JumpLines::kBack;
     const uint32_t q = uint32_t(from + kDir) + JumpLines::kLead; // stored bit of the first cell
     size_t j = q >> 6;
+    const uint64_t *b = line + j * JumpLines::kWords;
+    int k;
     if (kDir > 0) {
-        uint64_t mask = ~uint64_t(0) << (q & 63);
-        for (;; ++j, mask = ~uint64_t(0)) {
-            const uint64_t wall = line[j], a = side_a[j], b = side_b[j];
-            // A side cell's predecessor along the run: one bit lower.
-            const uint64_t pa = (a << 1) | (side_a[j - 1] >> 63);
-            const uint64_t pb = (b << 1) | (side_b[j - 1] >> 63);
-            const uint64_t stop = (wall | (pa & ~a) | (pb & ~b)) & mask;
-            if (stop) {
-                const int k = __builtin_ctzll(stop);
-                dead = (wall >> k) & 1;
-                return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
-            }
-        }
+        uint64_t stop = b[kStops] & (~uint64_t(0) << (q & 63));
+        while (!stop) stop = (b += JumpLines::kWords)[kStops];
+        k = __builtin_ctzll(stop);
+    } else {
+        uint64_t stop = b[kStops] & (~uint64_t(0) >> (63 - (q & 63)));
+        while (!stop) stop = (b -= JumpLines::kWords)[kStops];
+        k = 63 - __builtin_clzll(stop);
     }
-    uint64_t mask = ~uint64_t(0) >> (63 - (q & 63));
-    for (;; --j, mask = ~uint64_t(0)) {
-        const uint64_t wall = line[j], a = side_a[j], b = side_b[j];
-        // Running backwards, the predecessor is one bit higher.
-        const uint64_t pa = (a >> 1) | (side_a[j + 1] << 63);
-        const uint64_t pb = (b >> 1) | (side_b[j + 1] << 63);
-        const uint64_t stop = (wall | (pa & ~a) | (pb & ~b)) & mask;
-        if (stop) {
-            const int k = 63 - __builtin_clzll(stop);
-            dead = (wall >> k) & 1;
-            return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
-        }
-    }
+    dead = (b[JumpLines::kWall] >> k) & 1;
+    j = size_t(b - line) / JumpLines::kWords;
+    return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
 }
 
 // Straight jumps on one map towards one goal, in padded coordinates.
@@ -97,8 +83,8 @@ public:
 
 private:
     static int32_t run(const JumpLines &lines, int32_t l, int32_t from, int32_t dir, bool &dead) {
-        const uint64_t *a = lines.line(l - 1), *m = a + lines.per_line, *b = m + lines.per_line;
-        return dir > 0 ? scan_line<1>(a, m, b, from, dead) : scan_line<-1>(a, m, b, from, dead);
+        const uint64_t *line = lines.line(l);
+        return dir > 0 ? scan_line<1>(line, from, dead) : scan_line<-1>(line, from, dead);
     }
     JumpLines rows_, cols_;
     int32_t gx_, gy_;
