@@ -33,7 +33,7 @@ typedef struct mirror {
     int eight;
     uint8_t cells[MAX_SIDE * MAX_SIDE];
     int preprocessed;
-    int options[5]; /* by rsr_option; [0] unused */
+    int options[6]; /* by rsr_option; [0] unused */
 } mirror;
 
 static int inside(const mirror *m, int64_t x, int64_t y) {
@@ -176,16 +176,16 @@ static void op_preprocess(mirror *m, rsr_map *map) {
 }
 
 static void op_option(input *in, mirror *m, rsr_map *map) {
-    /* Keys 1..4 and values 0..1 are valid; the rest, any int. */
-    static const int bad_keys[] = {0, 5, -1, INT32_MIN, INT32_MAX};
-    const uint8_t k9 = take(in) % 9;
-    const int key = k9 < 4 ? k9 + 1 : bad_keys[k9 - 4], value = take(in) % 3;
+    /* Keys 1..5 and values 0..1 are valid; the rest, any int. */
+    static const int bad_keys[] = {0, 6, -1, INT32_MIN, INT32_MAX};
+    const uint8_t k10 = take(in) % 10;
+    const int key = k10 < 5 ? k10 + 1 : bad_keys[k10 - 5], value = take(in) % 3;
     const rsr_status st = rsr_map_set_option(map, (rsr_option)key, value);
-    const int valid = key >= 1 && key <= 4 && value <= 1;
+    const int valid = key >= 1 && key <= 5 && value <= 1;
     FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "set_option(%d, %d): status %d",
                key, value, (int)st);
     if (valid) m->options[key] = value;
-    for (int k = 1; k <= 4; ++k) {
+    for (int k = 1; k <= 5; ++k) {
         int got = -1;
         FUZZ_CHECK(rsr_map_get_option(map, (rsr_option)k, &got) == RSR_OK && got == m->options[k],
                    "option %d reads %d, expected %d", k, got, m->options[k]);
@@ -323,7 +323,7 @@ static rsr_map *make_map(input *in, mirror *m) {
     m->w = 1 + shape % MAX_SIDE;
     m->h = 1 + take(in) % MAX_SIDE;
     m->eight = !(shape & 0x80);
-    m->options[1] = m->options[2] = m->options[3] = m->options[4] = 1;
+    m->options[1] = m->options[2] = m->options[3] = m->options[4] = m->options[5] = 1;
     const int all_free = (shape & 0x70) == 0x70;
     uint8_t bits = 0;
     for (int32_t i = 0; i < m->w * m->h; ++i) {

@@ -172,7 +172,18 @@ typedef enum rsr_option {
      * RSR_ERR_NOT_PREPROCESSED, the default is chosen among JPS, RSR and
      * A*. Changing it on a preprocessed map rebuilds. @since 0.2
      */
-    RSR_OPTION_RUN_ENDS = 4
+    RSR_OPTION_RUN_ENDS = 4,
+    /**
+     * 1 (default): on maps of at least 2^20 cells, rsr_preprocess (and a
+     * rebuild by rsr_map_set_option) builds the run ends on a second thread
+     * while the calling thread builds the decomposition, and joins it
+     * before returning (16room_000 scaled to 8192^2 preprocesses about
+     * 1.8x faster in wall time on two cores). 0: everything
+     * on the calling thread, for callers that budget their own threads.
+     * Nothing else in librsr starts a thread but rsr_find_paths, which is
+     * told how many. Changing it rebuilds nothing. @since 0.2
+     */
+    RSR_OPTION_PARALLEL_PREPROCESS = 5
 } rsr_option;
 
 /**

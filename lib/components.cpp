@@ -89,28 +89,75 @@ void Components::relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t t
 }
 
 void Components::recompute(const Grid &grid) const {
+    // Run by run, not cell by cell: a flood fill visits the cells in the
+    // order of a depth-first walk, a cache miss each on a large map (it
+    // took 1.6 s of the 2.4 s creation of an 8192^2 map); this reads and
+    // writes the labels in row order. With no corner cutting, two cells
+    // that touch diagonally are joined exactly when a cell beside both is
+    // free, so in either neighbourhood the components are those of
+    // 4-connectivity: a run of free cells along a row is joined with every
+    // run of the row above that it overlaps.
+    //
     // Built aside, so that a failed allocation leaves the old (stale) ones.
+    stack_.reserve(1024); // for later repairs
     std::vector<uint32_t> fresh;
     assign_cells(fresh, grid.cells(), uint32_t(0));
+    // A provisional id per run, linked to the smallest id of its component
+    // (union by smaller root: a root never has an id above its members'),
+    // and stored in the cells as id + 1 until the final labels replace it.
+    std::vector<uint32_t> parent;
+    auto root = [&](uint32_t i) {
+        uint32_t r = i;
+        while (parent[r] != r) r = parent[r];
+        while (parent[i] != r) {
+            const uint32_t next = parent[i];
+            parent[i] = r;
+            i = next;
+        }
+        return r;
+    };
+    const uint32_t stride = uint32_t(grid.stride);
+    const uint8_t *blocked = grid.blocked.data();
+    for (int32_t y = 0; y < grid.height; ++y) {
+        const uint32_t row = grid.index(0, y);
+        for (uint32_t c = row, end = row + uint32_t(grid.width); c < end; ++c) {
+            if (blocked[c]) continue;
+            const uint32_t id = uint32_t(parent.size());
+            parent.push_back(id);
+            uint32_t joined = UINT32_MAX; // the last run above already joined
+            for (; c < end && !blocked[c]; ++c) {
+                fresh[c] = id + 1;
+                const uint32_t above = fresh[c - stride];
+                if (above == 0 || above - 1 == joined) continue;
+                joined = above - 1;
+                const uint32_t a = root(joined), b = root(id);
+                if (a != b) parent[std::max(a, b)] = std::min(a, b);
+            }
+        }
+    }
+    // Final labels 1, 2, ... by root, in id order (a root comes before its
+    // members), and the cells rewritten with them.
+    std::vector<uint32_t> label(parent.size());
     std::vector<uint32_t> sizes(1, 0); // label 0: blocked
-    stack_.reserve(1024);
+    for (uint32_t i = 0; i < uint32_t(parent.size()); ++i) {
+        const uint32_t r = root(i);
+        if (r == i) {
+            label[i] = uint32_t(sizes.size());
+            sizes.push_back(0);
+        } else {
+            label[i] = label[r];
+        }
+    }
+    for (int32_t y = 0; y < grid.height; ++y)
+        for (uint32_t c = grid.index(0, y), end = c + uint32_t(grid.width); c < end; ++c)
+            if (fresh[c]) {
+                fresh[c] = label[fresh[c] - 1];
+                ++sizes[fresh[c]];
+            }
     labels_.swap(fresh);
     sizes_.swap(sizes);
     unused_.clear();
-    live_ = 0;
-    // Unvisited free cells are marked with a label no component has.
-    const uint32_t unvisited = UINT32_MAX;
-    for (int32_t y = 0; y < grid.height; ++y)
-        for (int32_t x = 0; x < grid.width; ++x)
-            if (grid.free_at(x, y)) labels_[grid.index(x, y)] = unvisited;
-    for (int32_t y = 0; y < grid.height; ++y)
-        for (int32_t x = 0; x < grid.width; ++x) {
-            const uint32_t c = grid.index(x, y);
-            if (labels_[c] != unvisited) continue;
-            const uint32_t id = new_label();
-            if (grid.eight) relabel<true>(grid, c, unvisited, id);
-            else relabel<false>(grid, c, unvisited, id);
-        }
+    live_ = sizes_.size() - 1;
 }
 
 // A freed cell joins the components of its legal neighbours: it takes the

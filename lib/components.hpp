@@ -18,10 +18,10 @@
 //   meet, and relabel a piece whose floods run dry first (cost: about the
 //   cells of the smaller side, times the pieces); past kSplitBudget cells,
 //   or when several cells were blocked at once, the labels are marked
-//   stale instead, and the next reader recomputes all of them (one flood
-//   fill of the map) under a mutex, with an atomic flag so that readers of
-//   fresh labels never lock.
-// A new map is labelled when it is created (one flood fill), so that no
+//   stale instead, and the next reader recomputes all of them (one pass
+//   over the map's rows, joining runs of free cells) under a mutex, with
+//   an atomic flag so that readers of fresh labels never lock.
+// A new map is labelled when it is created (the same pass), so that no
 // query of an unchanged map ever allocates or recomputes.
 #pragma once
 

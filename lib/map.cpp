@@ -2,6 +2,7 @@
 // What a map does: construction, preprocessing, options, updates.
 #include "map.hpp"
 
+#include "beside.hpp"
 #include "find_path.hpp"
 
 #include <algorithm>
@@ -30,8 +31,13 @@ rsr_map::rsr_map(rsr::Grid g)
 rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
     Fresh fresh;
-    fresh.dec.build(grid, opts.dec);
-    if (opts.run_ends) fresh.run_ends.build(grid);
+    // The run ends and the decomposition read only the grid.
+    rsr::run_beside(
+        opts.parallel && opts.run_ends && grid.cells() >= rsr::kParallelCells,
+        [&] {
+            if (opts.run_ends) fresh.run_ends.build(grid);
+        },
+        [&] { fresh.dec.build(grid, opts.dec); });
     fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
@@ -65,6 +71,7 @@ bool *rsr_map::option(int key) {
     case RSR_OPTION_ONLINE_PRUNING: return &options.online_pruning;
     case RSR_OPTION_MERGE_RECTANGLES: return &options.merge;
     case RSR_OPTION_RUN_ENDS: return &options.run_ends;
+    case RSR_OPTION_PARALLEL_PREPROCESS: return &options.parallel_preprocess;
     }
     return nullptr;
 }
@@ -72,7 +79,8 @@ bool *rsr_map::option(int key) {
 void rsr_map::set_option(int key, bool value) {
     bool *slot = option(key);
     if (*slot == value) return;
-    if (key != RSR_OPTION_ONLINE_PRUNING && dec) {
+    const bool shapes_build = key != RSR_OPTION_ONLINE_PRUNING && key != RSR_OPTION_PARALLEL_PREPROCESS;
+    if (shapes_build && dec) {
         // What preprocessing builds depends on this option.
         rsr::BuildOptions opts = build_options();
         if (key == RSR_OPTION_PERIMETER_REDUCTION) opts.dec.perimeter_reduction = value;

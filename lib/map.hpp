@@ -24,12 +24,14 @@ struct MapOptions {
     bool online_pruning = true;
     bool merge = true;
     bool run_ends = true; // RSR_OPTION_RUN_ENDS: rsr_preprocess builds them (JPS+)
+    bool parallel_preprocess = true; // RSR_OPTION_PARALLEL_PREPROCESS
 };
 
 // What rsr_preprocess builds: the decomposition, and the run ends or not.
 struct BuildOptions {
     DecompositionOptions dec;
     bool run_ends;
+    bool parallel; // may use a second thread (large maps only)
 };
 
 } // namespace rsr
@@ -127,7 +129,8 @@ struct rsr_map {
 
 private:
     rsr::BuildOptions build_options() const {
-        return {{options.perimeter_reduction, options.merge}, options.run_ends};
+        return {{options.perimeter_reduction, options.merge}, options.run_ends,
+                options.parallel_preprocess};
     }
     bool needs_build() const { return !dec || updates_since_build != 0; }
     Fresh build_aside(rsr::BuildOptions opts) const;

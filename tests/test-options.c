@@ -12,7 +12,8 @@
 #include "rsr.h"
 
 static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING,
-                                     RSR_OPTION_MERGE_RECTANGLES, RSR_OPTION_RUN_ENDS};
+                                     RSR_OPTION_MERGE_RECTANGLES, RSR_OPTION_RUN_ENDS,
+                                     RSR_OPTION_PARALLEL_PREPROCESS};
 #define NOPTIONS (sizeof options / sizeof options[0])
 
 static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb) {
@@ -57,7 +58,7 @@ START_TEST(option_errors) {
     ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_option(map, RSR_OPTION_ONLINE_PRUNING, NULL),
                      RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, 5, -1, 1000};
+    const int bad_keys[] = {0, 6, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_int_eq(rsr_map_get_option(map, (rsr_option)bad_keys[i], &v),
@@ -326,6 +327,64 @@ START_TEST(stats_of_a_preprocessed_map) {
 }
 END_TEST
 
+/* RSR_OPTION_PARALLEL_PREPROCESS: a map large enough to build on two
+ * threads (2^20 cells and more) gets the same decomposition, the same
+ * retained cells and the same answers with the option on (the default) and
+ * off, and the option changes nothing that is already built. */
+START_TEST(parallel_preprocess_option) {
+    enum { W = 1030, H = 1030 };
+    uint8_t *blocked = malloc((size_t)W * H);
+    ck_assert_ptr_nonnull(blocked);
+    oracle_rng rng = {2026};
+    oracle_fill(&rng, ORACLE_ROOMS, W, H, blocked);
+    rsr_map *two = new_map(W, H, blocked, RSR_NEIGHBORHOOD_8);
+    rsr_map *one = new_map(W, H, blocked, RSR_NEIGHBORHOOD_8);
+    int v = -1;
+    ck_assert_int_eq(rsr_map_get_option(two, RSR_OPTION_PARALLEL_PREPROCESS, &v), RSR_OK);
+    ck_assert_int_eq(v, 1);
+    ck_assert_int_eq(rsr_map_set_option(one, RSR_OPTION_PARALLEL_PREPROCESS, 0), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(two), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(one), RSR_OK);
+    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_RECTANGLES), map_stat(one, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_RETAINED), map_stat(one, RSR_MAP_STAT_RETAINED));
+    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_MEMORY_BYTES),
+                      map_stat(one, RSR_MAP_STAT_MEMORY_BYTES));
+    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_COMPONENTS), map_stat(one, RSR_MAP_STAT_COMPONENTS));
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            ck_assert_int_eq(rsr_map_rectangle_at(two, x, y), rsr_map_rectangle_at(one, x, y));
+            ck_assert_int_eq(rsr_map_is_retained(two, x, y), rsr_map_is_retained(one, x, y));
+        }
+    /* The option changes no structure: nothing rebuilt, nothing different. */
+    ck_assert_int_eq(rsr_map_set_option(two, RSR_OPTION_PARALLEL_PREPROCESS, 0), RSR_OK);
+    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_RECTANGLES), map_stat(one, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_int_eq(rsr_map_set_option(two, RSR_OPTION_PARALLEL_PREPROCESS, 1), RSR_OK);
+    rsr_path *a, *b;
+    ck_assert_int_eq(rsr_path_create(&a), RSR_OK);
+    ck_assert_int_eq(rsr_path_create(&b), RSR_OK);
+    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_RSR};
+    for (int q = 0; q < 40; ++q) {
+        int sx, sy, gx, gy;
+        do {
+            sx = (int)(oracle_next(&rng) % W), sy = (int)(oracle_next(&rng) % H);
+            gx = (int)(oracle_next(&rng) % W), gy = (int)(oracle_next(&rng) % H);
+        } while (blocked[sy * W + sx] || blocked[gy * W + gx]);
+        ck_assert_int_eq(rsr_map_component(two, sx, sy) == rsr_map_component(two, gx, gy),
+                         rsr_map_component(one, sx, sy) == rsr_map_component(one, gx, gy));
+        for (size_t i = 0; i < sizeof algorithms / sizeof algorithms[0]; ++i) {
+            const rsr_status st = rsr_find_path_with(two, sx, sy, gx, gy, algorithms[i], a);
+            ck_assert_int_eq(st, rsr_find_path_with(one, sx, sy, gx, gy, algorithms[i], b));
+            if (st == RSR_OK) ck_assert_double_eq_tol(rsr_path_cost(a), rsr_path_cost(b), 1e-9);
+        }
+    }
+    rsr_path_destroy(a);
+    rsr_path_destroy(b);
+    rsr_map_destroy(two);
+    rsr_map_destroy(one);
+    free(blocked);
+}
+END_TEST
+
 static Suite *options_suite(void) {
     Suite *s = suite_create("options");
     TCase *tc = tcase_create("api");
@@ -342,6 +401,7 @@ static Suite *options_suite(void) {
     tcase_add_test(tc, perimeter_reduction_retains_fewer);
     tcase_add_test(tc, preprocess_is_idempotent);
     tcase_add_test(tc, stats_of_a_preprocessed_map);
+    tcase_add_test(tc, parallel_preprocess_option);
     suite_add_tcase(s, tc);
     return s;
 }

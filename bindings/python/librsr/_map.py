@@ -41,6 +41,7 @@ class Option(enum.IntEnum):
     ONLINE_PRUNING = 2
     MERGE_RECTANGLES = 3
     RUN_ENDS = 4
+    PARALLEL_PREPROCESS = 5
 
 
 class Stat(enum.IntEnum):
@@ -506,6 +507,9 @@ class Map:
         Option.MERGE_RECTANGLES, "Merge rectangles sharing a whole side.")
     run_ends = _option_property(
         Option.RUN_ENDS, "Build the run ends of JPS+ at preprocess and repair them on updates.")
+    parallel_preprocess = _option_property(
+        Option.PARALLEL_PREPROCESS,
+        "On maps of 2^20 cells and more, build the run ends on a second thread.")
     del _option_property
 
     def get_stat(self, key):
