@@ -16,6 +16,7 @@ namespace bench {
 struct BenchOptions {
     std::string data;        // folder holding movingai/ and rsr2011/ (main.cpp finds it)
     std::string out;         // results folder ("" = none)
+    std::string scen_out;    // folder for each map's instances as .map + .scen ("" = none)
     std::vector<std::string> sets; // --sets; empty: each mode's own list
     int every = 20;          // Moving AI scenario rows: keep every Nth
     int maps_every = 1;      // keep every Nth map of a set

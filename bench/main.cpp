@@ -54,6 +54,10 @@ const char kBenchHelp[] =
     "  --interleave      run every variant on each instance in turn (default: each\n"
     "                    variant answers all of a map's instances in a row)\n"
     "  --out DIR         write CSV results into DIR (for bench/plot/all.sh)\n"
+    "  --scen-out DIR    also write every 8-connected map as it was searched\n"
+    "                    (scaled) and its instances, with librsr A*'s costs, as\n"
+    "                    Moving AI .map and .scen files under DIR/SET/, so that\n"
+    "                    another library can answer the same queries\n"
     "\n"
     "Progress goes to stderr, tables to stdout. Exit status: 0 done, 1 a wrong\n"
     "answer, 2 usage error or missing data.\n";
@@ -127,12 +131,13 @@ std::string parse_options(const Args &args, BenchOptions &opts) {
     const std::string bad = args.unknown({"--scaling", "--updates", "--threads", "--data", "--sets",
                                           "--scale", "--every", "--instances", "--maps-every",
                                           "--max-maps", "--scales", "--4", "--8", "--seed",
-                                          "--quick", "--out", "--toggles", "--clock",
+                                          "--quick", "--out", "--scen-out", "--toggles", "--clock",
                                           "--interleave"});
     if (!bad.empty()) return "unknown option " + bad + " (see rsr-bench --help)";
     if (!args.positional().empty())
         return "unexpected argument '" + args.positional()[0] + "' (see rsr-bench --help)";
     opts.out = args.get("--out", "");
+    opts.scen_out = args.get("--scen-out", "");
     opts.quick = args.has("--quick");
     opts.interleave = args.has("--interleave");
     if (opts.quick) {

@@ -21,3 +21,10 @@ executable('bench-nopath', 'bench_nopath.c', dependencies : rsr_dep, install : f
 executable('bench-sliced', 'bench_sliced.c', dependencies : rsr_dep, install : false)
 # A nearest-goal query against a plain one (blocked, cut-off and reachable goals).
 executable('bench-nearest', 'bench_nearest.c', dependencies : rsr_dep, install : false)
+# Two builds of the library on the same queries in one process
+# (bench/compare_builds.c: what a change did, without the noise between
+# two programs). Loads the builds with dlopen: no link to librsr.
+executable('rsr-compare-builds', 'compare_builds.c',
+  dependencies : [meson.get_compiler('c').find_library('dl', required : false),
+                  meson.get_compiler('c').find_library('m', required : false)],
+  install : false)

@@ -4,9 +4,12 @@
 // 8-connected, with every cost checked against librsr's A*.
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+
+#include <sys/stat.h>
 
 #include "bench.hpp"
 #include "instances.hpp"
@@ -346,6 +349,56 @@ double job_work(const MapJob &job, const BenchOptions &opts, int scale) {
     return n * std::max(job.cells, 1.0) * double(scale) * double(scale);
 }
 
+// mkdir -p of a folder and its parent.
+bool make_dirs(const std::string &folder) {
+    const size_t slash = folder.find_last_of('/');
+    if (slash != std::string::npos && slash > 0) {
+        const std::string parent = folder.substr(0, slash);
+        if (mkdir(parent.c_str(), 0777) != 0 && errno != EEXIST) return false;
+    }
+    return mkdir(folder.c_str(), 0777) == 0 || errno == EEXIST;
+}
+
+// --scen-out: the map as searched (scaled) and its instances with the
+// baseline's costs, as Moving AI files, under dir/<set>/ (':' in a set's
+// name becomes '_').
+bool write_instances(const std::string &dir, const BenchSet &set, const MapJob &job,
+                     const Cells &cells, const std::vector<Query> &queries,
+                     const std::vector<std::array<Answer, kNumVariants>> &answers,
+                     std::string &error) {
+    std::string name = set.name;
+    std::replace(name.begin(), name.end(), ':', '_');
+    std::replace(name.begin(), name.end(), '/', '_');
+    const std::string folder = dir + "/" + name;
+    if (!make_dirs(folder)) {
+        error = "--scen-out: cannot create " + folder;
+        return false;
+    }
+    const std::string map_path = folder + "/" + job.name;
+    std::FILE *m = std::fopen(map_path.c_str(), "w");
+    std::FILE *s = std::fopen((map_path + ".scen").c_str(), "w");
+    bool ok = m && s;
+    if (ok) {
+        std::fprintf(m, "type octile\nheight %d\nwidth %d\nmap\n", cells.height, cells.width);
+        std::string row(size_t(cells.width) + 1, '\n');
+        for (int32_t y = 0; y < cells.height && ok; ++y) {
+            for (int32_t x = 0; x < cells.width; ++x) row[size_t(x)] = cells.at(x, y) ? '@' : '.';
+            ok = std::fwrite(row.data(), 1, row.size(), m) == row.size();
+        }
+        std::fprintf(s, "version 1\n");
+        for (size_t qi = 0; qi < queries.size() && ok; ++qi) {
+            const Query &q = queries[qi];
+            ok = std::fprintf(s, "0\t%s\t%d\t%d\t%d\t%d\t%d\t%d\t%.8f\n", job.name.c_str(),
+                              cells.width, cells.height, q.sx, q.sy, q.gx, q.gy,
+                              answers[qi][kBaseline].cost) > 0;
+        }
+    }
+    if (m && std::fclose(m) != 0) ok = false;
+    if (s && std::fclose(s) != 0) ok = false;
+    if (!ok) error = "--scen-out: cannot write " + map_path + " and its .scen";
+    return ok;
+}
+
 } // namespace
 
 int bench_paper(const BenchOptions &options) {
@@ -388,6 +441,9 @@ int bench_paper(const BenchOptions &options) {
                     if (record_query(where, queries[qi], answers[qi], p, tally[e],
                                      out.instances) != kExitOk)
                         return kExitMismatch;
+                if (eight && !opts.scen_out.empty() &&
+                    !write_instances(opts.scen_out, set, job, cells, queries, answers, error))
+                    return fail(kProgram, error);
                 progress.add(job_work(job, opts, set.scale));
                 progress.report(set.name + (eight ? " 8-conn" : " 4-conn") + ": map " +
                                 std::to_string(mi + 1) + "/" + std::to_string(jobs[si].size()) +
