@@ -14,10 +14,10 @@ namespace {
 bool g_wall = false;
 double g_overhead_us = 0.0;
 
-uint64_t read_clock() {
+uint64_t read_clock(clockid_t cpu = CLOCK_THREAD_CPUTIME_ID) {
     if (g_wall) return now_ns();
     timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    clock_gettime(cpu, &ts);
     return uint64_t(ts.tv_sec) * 1000000000ULL + uint64_t(ts.tv_nsec);
 }
 
@@ -43,6 +43,12 @@ uint64_t bench_now() { return read_clock(); }
 double bench_us(uint64_t t0) {
     const double us = double(read_clock() - t0) / 1e3 - g_overhead_us;
     return us > 0.0 ? us : 0.0;
+}
+
+uint64_t bench_build_now() { return read_clock(CLOCK_PROCESS_CPUTIME_ID); }
+
+double bench_build_us(uint64_t t0) {
+    return double(read_clock(CLOCK_PROCESS_CPUTIME_ID) - t0) / 1e3;
 }
 
 double mean(const std::vector<double> &values) {

@@ -27,6 +27,11 @@ bool bench_clock_is_wall();
 uint64_t bench_now();
 // Microseconds from `t0` (a bench_now() value) to now, minus the clock cost.
 double bench_us(uint64_t t0);
+// The same for rsr_preprocess, which may build on a second thread
+// (RSR_OPTION_PARALLEL_PREPROCESS): the process's CPU time, all threads,
+// instead of the calling thread's (or wall time, as above).
+uint64_t bench_build_now();
+double bench_build_us(uint64_t t0);
 
 double mean(const std::vector<double> &values);
 

@@ -73,12 +73,12 @@ bool prepare(const Cells &cells, rsr_neighborhood nb, Prepared &p, Tally &t, std
         return false;
     }
     const uint64_t grid_memory = map_stat(base.get(), RSR_MAP_STAT_MEMORY_BYTES);
-    const uint64_t t0 = bench_now();
+    const uint64_t t0 = bench_build_now();
     if (rsr_preprocess(base.get()) != RSR_OK) {
         error = std::string("rsr_preprocess: ") + rsr_last_error();
         return false;
     }
-    p.prep_ms = bench_us(t0) / 1e3;
+    p.prep_ms = bench_build_us(t0) / 1e3;
     for (size_t v = 0; v < kNumVariants; ++v) {
         if (on_base_map(kVariants[v])) continue;
         rsr_map *copy = nullptr;

@@ -20,9 +20,9 @@ int scaling_row(const std::string &set, const std::string &map_name, int k, bool
     MapPtr map(make_map(cells, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4));
     if (!map) return fail(kProgram, "rsr_map_create", true);
     const uint64_t grid_mem = map_stat(map.get(), RSR_MAP_STAT_MEMORY_BYTES);
-    const uint64_t t0 = bench_now();
+    const uint64_t t0 = bench_build_now();
     if (rsr_preprocess(map.get()) != RSR_OK) return fail(kProgram, "rsr_preprocess", true);
-    const double prep_ms = bench_us(t0) / 1e3;
+    const double prep_ms = bench_build_us(t0) / 1e3;
     const std::string what =
         set + " " + map_name + " x" + std::to_string(k) + (eight ? " 8-conn" : " 4-conn");
     // The baseline first: it records the costs the others are checked against.

@@ -36,9 +36,9 @@ double fresh_preprocess_ms(const Cells &cells, rsr_neighborhood nb, int reps) {
     for (int i = 0; i < reps; ++i) {
         const MapPtr m(make_map(cells, nb));
         if (!m) return -1;
-        const uint64_t t0 = bench_now();
+        const uint64_t t0 = bench_build_now();
         const rsr_status st = rsr_preprocess(m.get());
-        ms.push_back(bench_us(t0) / 1e3);
+        ms.push_back(bench_build_us(t0) / 1e3);
         if (st != RSR_OK) return -1;
     }
     return median(ms);
