@@ -186,7 +186,8 @@ int main(int argc, char **argv) {
     using namespace bench;
     const Args args(argc - 1, argv + 1,
                     {"--data", "--sets", "--scale", "--every", "--instances", "--maps-every",
-                     "--max-maps", "--scales", "--seed", "--out", "--toggles", "--clock"});
+                     "--max-maps", "--scales", "--seed", "--out", "--scen-out", "--toggles",
+                     "--clock"});
     if (args.has("--help")) {
         std::fputs(kBenchHelp, stdout);
         return kExitOk;
