@@ -79,7 +79,8 @@ bool *rsr_map::option(int key) {
 void rsr_map::set_option(int key, bool value) {
     bool *slot = option(key);
     if (*slot == value) return;
-    const bool shapes_build = key != RSR_OPTION_ONLINE_PRUNING && key != RSR_OPTION_PARALLEL_PREPROCESS;
+    const bool shapes_build =
+        key != RSR_OPTION_ONLINE_PRUNING && key != RSR_OPTION_PARALLEL_PREPROCESS;
     if (shapes_build && dec) {
         // What preprocessing builds depends on this option.
         rsr::BuildOptions opts = build_options();

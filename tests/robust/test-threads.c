@@ -3,7 +3,8 @@
  * its own rsr_path, and every answer (status, cost, every cell of the path,
  * the thread-local error message) must equal the single-threaded one. Also
  * rsr_find_paths with several thread counts, several batches at once, and
- * copies made while others query. Run under ThreadSanitizer in CI
+ * copies made while others query, and a map large enough to be built on
+ * two threads. Run under ThreadSanitizer in CI
  * (.ci/steps/40-sanitizers.sh).
  *
  * Usage: test-threads MAP_FILE (meson passes data/maps/arena2.map). */
@@ -332,12 +333,32 @@ START_TEST(random_maps) {
 }
 END_TEST
 
+/* A map large enough for rsr_preprocess to build on two threads
+ * (RSR_OPTION_PARALLEL_PREPROCESS, from 2^20 cells): under ThreadSanitizer
+ * this is the check that the run ends and the decomposition share nothing
+ * they write; then the same queries as above. */
+START_TEST(two_thread_build) {
+    enum { W = 1030, H = 1030 };
+    oracle_rng rng = {0xb1d};
+    uint8_t *b = malloc((size_t)W * H);
+    ck_assert_ptr_nonnull(b);
+    oracle_fill(&rng, ORACLE_ROOMS, W, H, b);
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(W, H, b, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    exercise(map, 0xb1du, scaled(8), 1);
+    rsr_map_destroy(map);
+    free(b);
+}
+END_TEST
+
 static Suite *threads_suite(void) {
     Suite *s = suite_create("threads");
     TCase *tc = tcase_create("concurrent queries");
     tcase_set_timeout(tc, 600);
     tcase_add_test(tc, real_map);
     tcase_add_test(tc, random_maps);
+    tcase_add_test(tc, two_thread_build);
     suite_add_tcase(s, tc);
     return s;
 }
