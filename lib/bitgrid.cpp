@@ -24,10 +24,11 @@ void refresh_stops(std::vector<uint64_t> &w, size_t per_line, size_t l, size_t j
     const uint64_t wall = here[kW], sa = a[kW], sb = b[kW];
     // Ahead, a side cell's predecessor is one bit lower; back, one higher.
     // The first and last blocks see blocked positions beyond them.
-    const uint64_t a_lo = j ? a[kW - JumpLines::kWords] : ~uint64_t(0);
-    const uint64_t b_lo = j ? b[kW - JumpLines::kWords] : ~uint64_t(0);
-    const uint64_t a_hi = j + 1 < per_line ? a[kW + JumpLines::kWords] : ~uint64_t(0);
-    const uint64_t b_hi = j + 1 < per_line ? b[kW + JumpLines::kWords] : ~uint64_t(0);
+    constexpr size_t kStep = JumpLines::kWords; // to the next block
+    const uint64_t a_lo = j ? (a - kStep)[kW] : ~uint64_t(0);
+    const uint64_t b_lo = j ? (b - kStep)[kW] : ~uint64_t(0);
+    const uint64_t a_hi = j + 1 < per_line ? (a + kStep)[kW] : ~uint64_t(0);
+    const uint64_t b_hi = j + 1 < per_line ? (b + kStep)[kW] : ~uint64_t(0);
     const uint64_t pa = (sa << 1) | (a_lo >> 63), pb = (sb << 1) | (b_lo >> 63);
     here[JumpLines::kAhead] = wall | (pa & ~sa) | (pb & ~sb);
     const uint64_t qa = (sa >> 1) | (a_hi << 63), qb = (sb >> 1) | (b_hi << 63);
