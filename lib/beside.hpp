@@ -17,8 +17,8 @@ constexpr size_t kParallelCells = size_t(1) << 20;
 
 // Runs first() on a thread of its own and second() on this one when
 // `parallel`, else both here in turn (also when no thread can be started).
-// Returns when both are done, rethrowing what first() threw, else what
-// second() threw. The two must not share anything they write.
+// Returns when both are done, rethrowing what second() threw, else what
+// first() threw. The two must not share anything they write.
 template <class First, class Second>
 void run_beside(bool parallel, First &&first, Second &&second) {
     std::exception_ptr failure;
