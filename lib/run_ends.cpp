@@ -44,12 +44,17 @@ inline bool stops_at(uint8_t byte, int32_t dx, int32_t dy) {
 
 } // namespace
 
-void RunEnds::put(uint32_t c, uint8_t byte) {
+void RunEnds::put(uint32_t c, uint8_t byte, uint8_t changed) {
     bits_[c] = byte;
     if (stops_.empty()) return; // a 4-connected map
     const int32_t x = int32_t(c % uint32_t(stride_)), y = int32_t(c / uint32_t(stride_));
+    // A diagonal family reads its own diagonal bit and the straight bits of
+    // its two components: the others' stop lines cannot change (each line
+    // written is a cache line of its own, most of a long run's repair).
     for (int32_t dy = -1; dy <= 1; dy += 2)
-        for (int32_t dx = -1; dx <= 1; dx += 2) set_stop(x, y, dx, dy, stops_at(byte, dx, dy));
+        for (int32_t dx = -1; dx <= 1; dx += 2)
+            if (changed & (diagonal_bit(dx, dy) | bit(dx, 0) | bit(0, dy)))
+                set_stop(x, y, dx, dy, stops_at(byte, dx, dy));
 }
 
 // Recomputes the bit of direction s for the cells from, from - s, from - 2s,
@@ -62,8 +67,11 @@ void RunEnds::refresh(const uint8_t *blocked, uint32_t from, int32_t s, int32_t 
     for (int64_t k = 0; k < n; ++k, c -= uint32_t(s)) {
         const uint8_t now =
             uint8_t(live_from(blocked, c, s, perp, (bits_[c + uint32_t(s)] & bit) != 0) * bit);
-        if (k >= forced && (bits_[c] & bit) == now) return;
-        put(c, uint8_t((bits_[c] & ~bit) | now));
+        if ((bits_[c] & bit) == now) {
+            if (k >= forced) return;
+            continue;
+        }
+        put(c, uint8_t((bits_[c] & ~bit) | now), bit);
     }
 }
 
@@ -120,58 +128,50 @@ void RunEnds::build(const Grid &grid) {
     lines_ = size_t(stride) + size_t(rows) - 1;
     per_line_ = (size_t(by_y_ ? rows : stride) + 63) / 64 + 2;
     assign_cells(stops_, 4 * lines_ * per_line_, ~uint64_t(0));
-    // In bands of 64 rows, line by line within a band: a line's piece of
-    // the band is read down its diagonal and written into one or two words,
-    // and the band's rows stay in the caches and the TLB (cell by cell
-    // across rows, the writes were a miss each; line by line across the
-    // whole map, the reads were).
-    constexpr int32_t kBand = 64;
-    const int32_t width = grid.width;
-    for (int32_t top = 1; top <= grid.height; top += kBand) {
-        const int32_t bottom = std::min(grid.height, top + kBand - 1);
-        // The two directions along a line share its cells: NE and SW the
-        // anti-diagonals (x + y constant), SE and NW the diagonals.
-        for (int anti = 0; anti < 2; ++anti) {
-            const int32_t dx = 1, dy = anti ? -1 : 1; // and (-dx, -dy)
-            // One position further along the line: x + 1 (y - 1 or y + 1),
-            // or y + 1 (x - 1 or x + 1).
-            const int32_t step = by_y_ ? (anti ? stride - 1 : stride + 1) : dx + dy * stride;
-            for (size_t l = 0; l < lines_; ++l) {
-                const int32_t line = int32_t(l);
-                // The band's interior cells of the line (top..bottom,
-                // x within 1..width), as a range of positions; y = line - x
-                // or y = x - line + rows - 1.
-                const int32_t shift = line - rows + 1; // x - y on a diagonal
-                int32_t p0, p1;
-                if (!by_y_) {
-                    p0 = std::max(1, anti ? line - bottom : shift + top);
-                    p1 = std::min(width, anti ? line - top : shift + bottom);
-                } else {
-                    p0 = std::max(top, anti ? line - width : 1 - shift);
-                    p1 = std::min(bottom, anti ? line - 1 : width - shift);
-                }
-                if (p0 > p1) continue;
-                const int32_t x0 = by_y_ ? (anti ? line - p0 : p0 + shift) : p0;
-                const int32_t y0 = by_y_ ? p0 : (anti ? line - p0 : p0 - shift);
-                uint64_t *ahead = stops_.data() + line_offset(x0, y0, dx, dy);
-                uint64_t *back = stops_.data() + line_offset(x0, y0, -dx, -dy);
-                const uint8_t *cell = bits + uint32_t(y0) * uint32_t(stride) + uint32_t(x0);
-                // Quiet bits gathered in registers a word at a time (a
-                // read-modify-write per cell would chain every cell of a
-                // word through the store buffer).
-                for (int32_t p = p0; p <= p1;) {
-                    const uint32_t word = (uint32_t(p) + kLead) >> 6;
-                    const int32_t last = std::min(p1, int32_t(word * 64 + 63 - kLead));
-                    uint64_t quiet_ahead = 0, quiet_back = 0;
-                    for (; p <= last; ++p, cell += step) {
-                        const uint64_t b = uint64_t(1) << ((uint32_t(p) + kLead) & 63);
-                        quiet_ahead |= stops_at(*cell, dx, dy) ? 0 : b;
-                        quiet_back |= stops_at(*cell, -dx, -dy) ? 0 : b;
-                    }
-                    ahead[word] &= ~quiet_ahead;
-                    back[word] &= ~quiet_back;
+    // In tiles 64 positions across (one stop word of each line through the
+    // tile) and 512 cells along the other axis, read row by row while the
+    // tile's quiet bits gather in accumulators on the stack, one word per
+    // line and direction; then each word is written once. Line by line down
+    // the diagonals, each cell read was an L1 miss (the rows of a band map
+    // to a few cache sets), and each band of 64 rows wrote every line's
+    // word again, a miss each: 1.6 s for an 8192^2 map, two thirds of it here.
+    constexpr int32_t kAcross = 64, kAlong = 512, kTileLines = kAcross + kAlong - 1;
+    uint64_t quiet[4][kTileLines]; // NE, SW (x + y), SE, NW (x - y), by line - first line
+    const int32_t width = grid.width, height = grid.height;
+    const int32_t positions = by_y_ ? height : width, others = by_y_ ? width : height;
+    for (int32_t o0 = 1; o0 <= others; o0 += kAlong) {
+        const int32_t o1 = std::min(others, o0 + kAlong - 1);
+        // Padded positions p0..p0 + 63 share word (p0 + kLead) / 64 of a line.
+        for (int32_t p0 = 0; p0 <= positions; p0 += kAcross) {
+            const int32_t pa = std::max(1, p0), pb = std::min(positions, p0 + kAcross - 1);
+            const int32_t xa = by_y_ ? o0 : pa, xb = by_y_ ? o1 : pb;
+            const int32_t ya = by_y_ ? pa : o0, yb = by_y_ ? pb : o1;
+            const int32_t anti0 = xa + ya, diag0 = xa - yb + rows - 1;
+            const int32_t anti_n = xb + yb - anti0 + 1, diag_n = xb - ya + rows - 1 - diag0 + 1;
+            for (int f = 0; f < 4; ++f) std::fill_n(quiet[f], f < 2 ? anti_n : diag_n, uint64_t(0));
+            for (int32_t y = ya; y <= yb; ++y) {
+                const uint8_t *row = bits + uint32_t(y) * uint32_t(stride);
+                for (int32_t x = xa; x <= xb; ++x) {
+                    const uint8_t byte = row[x];
+                    const uint64_t b = uint64_t(1) << ((uint32_t(by_y_ ? y : x) + kLead) & 63);
+                    const int32_t a = x + y - anti0, d = x - y + rows - 1 - diag0;
+                    quiet[0][a] |= stops_at(byte, 1, -1) ? 0 : b;
+                    quiet[1][a] |= stops_at(byte, -1, 1) ? 0 : b;
+                    quiet[2][d] |= stops_at(byte, 1, 1) ? 0 : b;
+                    quiet[3][d] |= stops_at(byte, -1, -1) ? 0 : b;
                 }
             }
+            const size_t word = (uint32_t(p0) + kLead) >> 6;
+            auto clear = [&](int32_t dx, int32_t dy, const uint64_t *q, int32_t first, int32_t n) {
+                uint64_t *w = stops_.data() + (size_t(family(dx, dy)) * lines_ + size_t(first)) *
+                                                  per_line_ + word;
+                for (int32_t k = 0; k < n; ++k, w += per_line_)
+                    if (q[k]) *w &= ~q[k];
+            };
+            clear(1, -1, quiet[0], anti0, anti_n);
+            clear(-1, 1, quiet[1], anti0, anti_n);
+            clear(1, 1, quiet[2], diag0, diag_n);
+            clear(-1, -1, quiet[3], diag0, diag_n);
         }
     }
 }
@@ -200,7 +200,8 @@ void RunEnds::update(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32
     for (int32_t y = std::max(y0 - 1, 1); y <= std::min(y1 + 1, grid.height); ++y)
         for (int32_t x = std::max(x0 - 1, 1); x <= std::min(x1 + 1, grid.width); ++x) {
             const uint32_t c = at(x, y);
-            put(c, uint8_t((bits_[c] & ~kDiagonalBits) | diagonal_bits(blocked, c, stride)));
+            put(c, uint8_t((bits_[c] & ~kDiagonalBits) | diagonal_bits(blocked, c, stride)),
+                kDiagonalBits);
         }
 }
 

@@ -88,8 +88,9 @@ private:
         const uint64_t b = uint64_t(1) << (p & 63);
         w = stop ? (w | b) : (w & ~b);
     }
-    // Writes cell c's byte and its four stop bits.
-    void put(uint32_t c, uint8_t byte);
+    // Writes cell c's byte and the stop bits of the diagonal directions
+    // that read a bit of `changed` (the bits that may differ from before).
+    void put(uint32_t c, uint8_t byte, uint8_t changed);
     void refresh(const uint8_t *blocked, uint32_t from, int32_t s, int32_t perp, uint8_t bit,
                  int64_t forced, int64_t n);
 

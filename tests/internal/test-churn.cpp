@@ -525,6 +525,24 @@ START_TEST(fresh_structured) {
 }
 END_TEST
 
+// Maps longer than one tile of the run ends' build (64 positions across,
+// 512 cells along) in both directions, wide and tall: the stop lines come
+// out of several tiles, each line's word from more than one.
+START_TEST(fresh_tiles) {
+    const int shapes[2][2] = {{600, 131}, {131, 600}};
+    const int w = shapes[_i & 1][0], h = shapes[_i & 1][1];
+    oracle_rng rng = {0x711e5ULL + uint64_t(_i)};
+    std::vector<uint8_t> b(size_t(w * h));
+    const int kinds[] = {ORACLE_NOISE, ORACLE_ROOMS, ORACLE_MAZE};
+    for (int kind : kinds) {
+        oracle_fill(&rng, kind, w, h, b.data());
+        char what[96];
+        std::snprintf(what, sizeof what, "fresh %dx%d kind %d, 8-conn", w, h, kind);
+        check_fresh(b.data(), w, h, 1, 1, &rng, what);
+    }
+}
+END_TEST
+
 Suite *churn_suite() {
     Suite *s = suite_create("churn");
     TCase *tc = tcase_create("updates");
@@ -540,6 +558,7 @@ Suite *churn_suite() {
     tcase_set_timeout(fresh, 600);
     tcase_add_loop_test(fresh, fresh_noise, 0, 4);
     tcase_add_loop_test(fresh, fresh_structured, 0, 4);
+    tcase_add_loop_test(fresh, fresh_tiles, 0, 2);
     suite_add_tcase(s, fresh);
     return s;
 }
