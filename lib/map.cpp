@@ -31,11 +31,11 @@ rsr_map::rsr_map(rsr::Grid g)
 rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     const auto t0 = std::chrono::steady_clock::now();
     Fresh fresh;
-    // The run ends and the decomposition read only the grid.
+    // The run ends and the decomposition read only the grid (and the bit grid).
     rsr::run_beside(
         opts.parallel && opts.run_ends && grid.cells() >= rsr::kParallelCells,
         [&] {
-            if (opts.run_ends) fresh.run_ends.build(grid);
+            if (opts.run_ends) fresh.run_ends.build(grid, bits);
         },
         [&] { fresh.dec.build(grid, opts.dec); });
     fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);

@@ -2,6 +2,7 @@
 #include "run_ends.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace rsr {
 
@@ -21,19 +22,42 @@ inline uint8_t live_from(const uint8_t *blocked, uint32_t c, int32_t s, int32_t 
     return uint8_t((blocked[p] ^ 1) & (forced | live_next) & 1);
 }
 
-// The diagonal bits of cell c: none when it is blocked.
-inline uint8_t diagonal_bits(const uint8_t *blocked, uint32_t c, int32_t stride) {
-    const uint32_t n = c - uint32_t(stride), s = c + uint32_t(stride);
-    const uint8_t here = blocked[c];
-    const uint8_t west = here | blocked[c - 1], east = here | blocked[c + 1];
+// live_from for a run across rows: cell x of row `here` stepping to cell x
+// of row `next`, the side lines being the cells beside it in the row.
+inline uint8_t live_across(const uint8_t *here, const uint8_t *next, int32_t x,
+                           uint8_t live_next) {
+    const uint8_t forced =
+        uint8_t((here[x + 1] & ~next[x + 1]) | (here[x - 1] & ~next[x - 1]));
+    return uint8_t((next[x] ^ 1) & (forced | (live_next != 0)) & 1);
+}
+
+// The diagonal bits of cell x of row `here` (rows north and south of it
+// beside): none when it is blocked.
+inline uint8_t diagonal_bits_at(const uint8_t *north, const uint8_t *here, const uint8_t *south,
+                                int32_t x) {
+    const uint8_t west = here[x] | here[x - 1], east = here[x] | here[x + 1];
     auto legal = [](uint32_t any_blocked) { return (any_blocked ^ 1) & 1; };
-    return uint8_t(legal(west | blocked[n] | blocked[n - 1]) * RunEnds::diagonal_bit(-1, -1) |
-                   legal(east | blocked[n] | blocked[n + 1]) * RunEnds::diagonal_bit(1, -1) |
-                   legal(west | blocked[s] | blocked[s - 1]) * RunEnds::diagonal_bit(-1, 1) |
-                   legal(east | blocked[s] | blocked[s + 1]) * RunEnds::diagonal_bit(1, 1));
+    return uint8_t(legal(west | north[x] | north[x - 1]) * RunEnds::diagonal_bit(-1, -1) |
+                   legal(east | north[x] | north[x + 1]) * RunEnds::diagonal_bit(1, -1) |
+                   legal(west | south[x] | south[x - 1]) * RunEnds::diagonal_bit(-1, 1) |
+                   legal(east | south[x] | south[x + 1]) * RunEnds::diagonal_bit(1, 1));
+}
+
+// The diagonal bits of padded cell c.
+inline uint8_t diagonal_bits(const uint8_t *blocked, uint32_t c, int32_t stride) {
+    const uint8_t *here = blocked + (c - c % uint32_t(stride));
+    const int32_t x = int32_t(c % uint32_t(stride));
+    return diagonal_bits_at(here - stride, here, here + stride, x);
 }
 
 constexpr uint8_t kDiagonalBits = 0xf0;
+
+inline uint64_t reverse_bits(uint64_t v) {
+    v = ((v >> 1) & 0x5555555555555555u) | ((v & 0x5555555555555555u) << 1);
+    v = ((v >> 2) & 0x3333333333333333u) | ((v & 0x3333333333333333u) << 2);
+    v = ((v >> 4) & 0x0f0f0f0f0f0f0f0fu) | ((v & 0x0f0f0f0f0f0f0f0fu) << 4);
+    return __builtin_bswap64(v);
+}
 
 // Whether a diagonal run in direction (dx, dy) stops at a cell with this
 // byte: it cannot step on, or a straight scan from it can find something.
@@ -41,6 +65,18 @@ inline bool stops_at(uint8_t byte, int32_t dx, int32_t dy) {
     return !(byte & RunEnds::diagonal_bit(dx, dy)) ||
            (byte & (RunEnds::bit(dx, 0) | RunEnds::bit(0, dy)));
 }
+
+// Per byte of a cell, the diagonal directions whose runs do not stop
+// there (bit 0 north-east, 1 south-west, 2 south-east, 3 north-west).
+const std::array<uint8_t, 256> kQuiet = [] {
+    constexpr int32_t kDirections[4][2] = {{1, -1}, {-1, 1}, {1, 1}, {-1, -1}};
+    std::array<uint8_t, 256> t{};
+    for (int b = 0; b < 256; ++b)
+        for (int k = 0; k < 4; ++k)
+            if (!stops_at(uint8_t(b), kDirections[k][0], kDirections[k][1]))
+                t[size_t(b)] |= uint8_t(1u << k);
+    return t;
+}();
 
 } // namespace
 
@@ -75,51 +111,79 @@ void RunEnds::refresh(const uint8_t *blocked, uint32_t from, int32_t s, int32_t 
     }
 }
 
-void RunEnds::build(const Grid &grid) {
+void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     const int32_t stride = grid.stride, rows = grid.height + 2;
     const uint8_t *blocked = grid.blocked.data();
     assign_cells(bits_, size_t(stride) * size_t(rows), uint8_t(0));
     uint8_t *bits = bits_.data();
-    // Rows: east runs swept from the east, west runs from the west. The
-    // border cells keep 0 (their runs leave the map) and no search reads them.
+    // Rows, 64 cells a step from the bit grid's row lines. A run west from
+    // x lives exactly when the first stop back of x (a wall, or a free
+    // cell with a forced neighbour: the same rule as live_from) is free:
+    // live(x) = G(x - 1) | P(x - 1) & live(x - 1), with G the free stops and
+    // P the cells that are no stop. That is the carry of a binary addition
+    // whose generate bits are G and propagate bits P, so one add gives 64
+    // cells, the carry going on into the next block. East runs the same
+    // towards lower positions: on bit-reversed words. Positions outside
+    // 0..stride - 1 (the lead block and the slack) are walls and come out 0.
     const uint8_t east = bit(1, 0), west = bit(-1, 0), south = bit(0, 1), north = bit(0, -1);
-    for (int32_t y = 1; y <= grid.height; ++y) {
-        const uint32_t row = uint32_t(y) * uint32_t(stride);
-        uint8_t live = 0;
-        for (int32_t x = stride - 2; x >= 0; --x) {
-            live = live_from(blocked, row + uint32_t(x), 1, stride, live);
-            bits[row + uint32_t(x)] = uint8_t(live * east);
+    const JumpLines row_lines = lines.rows();
+    auto live_words = [](uint64_t stops, uint64_t walls, uint64_t &carry) {
+        const uint64_t g = stops & ~walls, a = ~(stops & walls); // a = G | P, b = G
+        uint64_t partial, sum;
+        const bool out = __builtin_add_overflow(a, g, &partial);
+        carry = uint64_t(out | __builtin_add_overflow(partial, carry, &sum));
+        return sum ^ a ^ g; // the carry into each bit
+    };
+    // Bit i of `live` into cells 64 (j - 1) + i of the row (only those on
+    // it: the block's first cell may be before the row, its last after).
+    auto spread = [&](uint8_t *row, size_t j, uint64_t live, uint8_t bit) {
+        if (!live) return;
+        for (int32_t i = 0; i < 64; ++i) {
+            const int32_t x = int32_t(j) * 64 - int32_t(JumpLines::kLead) + i;
+            if ((live >> i) & 1 && x >= 0 && x < stride) row[x] |= bit;
         }
-        live = 0;
-        for (int32_t x = 1; x < stride; ++x) {
-            live = live_from(blocked, row + uint32_t(x), -1, stride, live);
-            bits[row + uint32_t(x)] |= uint8_t(live * west);
+    };
+    for (int32_t y = 1; y <= grid.height; ++y) {
+        const uint64_t *line = row_lines.line(y);
+        uint8_t *row = bits + size_t(y) * size_t(stride);
+        uint64_t carry = 0;
+        for (size_t j = 0; j < row_lines.per_line; ++j) {
+            const uint64_t *b = line + j * JumpLines::kWords;
+            spread(row, j, live_words(b[JumpLines::kBack], b[JumpLines::kWall], carry), west);
+        }
+        carry = 0;
+        for (size_t j = row_lines.per_line; j-- > 0;) {
+            const uint64_t *b = line + j * JumpLines::kWords;
+            const uint64_t live = live_words(reverse_bits(b[JumpLines::kAhead]),
+                                             reverse_bits(b[JumpLines::kWall]), carry);
+            spread(row, j, reverse_bits(live), east);
         }
     }
     // Columns, a row at a time so the sweeps read memory in order (and
     // vectorise: a cell's bit depends on the row before, not the cell
     // before): south runs from the south edge up, north runs from the north
-    // edge down, with the diagonal bits on the way.
+    // edge down, with the diagonal bits on the way. Through row pointers
+    // and int indices: with the unsigned cell indices of live_from, which
+    // may wrap, the compiler could not vectorise and the two sweeps took
+    // half of a build.
     for (int32_t y = grid.height; y >= 0; --y) {
-        uint8_t *cell = bits + uint32_t(y) * uint32_t(stride);
+        uint8_t *cell = bits + size_t(y) * size_t(stride);
         const uint8_t *below = cell + stride;
-        for (int32_t x = 1; x < stride - 1; ++x) {
-            const uint32_t c = uint32_t(y) * uint32_t(stride) + uint32_t(x);
-            cell[x] |= uint8_t(live_from(blocked, c, stride, 1, (below[x] & south) != 0) * south);
-        }
+        const uint8_t *here = blocked + size_t(y) * size_t(stride), *next = here + stride;
+        for (int32_t x = 1; x < stride - 1; ++x)
+            cell[x] |= uint8_t(live_across(here, next, x, below[x] & south) * south);
     }
     for (int32_t y = 1; y < rows; ++y) {
-        uint8_t *cell = bits + uint32_t(y) * uint32_t(stride);
+        uint8_t *cell = bits + size_t(y) * size_t(stride);
         const uint8_t *above = cell - stride;
-        const bool interior = y <= grid.height;
-        for (int32_t x = 1; x < stride - 1; ++x) {
-            const uint32_t c = uint32_t(y) * uint32_t(stride) + uint32_t(x);
-            cell[x] |= uint8_t(live_from(blocked, c, -stride, 1, (above[x] & north) != 0) * north);
-            if (interior) cell[x] |= diagonal_bits(blocked, c, stride);
-        }
+        const uint8_t *here = blocked + size_t(y) * size_t(stride), *next = here - stride;
+        for (int32_t x = 1; x < stride - 1; ++x)
+            cell[x] |= uint8_t(live_across(here, next, x, above[x] & north) * north);
+        if (y > grid.height) continue;
+        const uint8_t *south_row = here + stride;
+        for (int32_t x = 1; x < stride - 1; ++x)
+            cell[x] |= diagonal_bits_at(next, here, south_row, x);
     }
-    // The stop lines, for the diagonal runs of 8-connected maps only: every
-    // position a stop, then the quiet free cells cleared.
     stops_.clear();
     if (!grid.eight) return;
     stride_ = stride;
@@ -150,15 +214,18 @@ void RunEnds::build(const Grid &grid) {
             const int32_t anti_n = xb + yb - anti0 + 1, diag_n = xb - ya + rows - 1 - diag0 + 1;
             for (int f = 0; f < 4; ++f) std::fill_n(quiet[f], f < 2 ? anti_n : diag_n, uint64_t(0));
             for (int32_t y = ya; y <= yb; ++y) {
-                const uint8_t *row = bits + uint32_t(y) * uint32_t(stride);
-                for (int32_t x = xa; x <= xb; ++x) {
-                    const uint8_t byte = row[x];
-                    const uint64_t b = uint64_t(1) << ((uint32_t(by_y_ ? y : x) + kLead) & 63);
-                    const int32_t a = x + y - anti0, d = x - y + rows - 1 - diag0;
-                    quiet[0][a] |= stops_at(byte, 1, -1) ? 0 : b;
-                    quiet[1][a] |= stops_at(byte, -1, 1) ? 0 : b;
-                    quiet[2][d] |= stops_at(byte, 1, 1) ? 0 : b;
-                    quiet[3][d] |= stops_at(byte, -1, -1) ? 0 : b;
+                const uint8_t *row = bits + size_t(y) * size_t(stride) + xa;
+                uint64_t *ne = quiet[0] + (xa + y - anti0), *sw = quiet[1] + (xa + y - anti0);
+                uint64_t *se = quiet[2] + (xa - y + rows - 1 - diag0);
+                uint64_t *nw = quiet[3] + (xa - y + rows - 1 - diag0);
+                const uint32_t row_shift = (uint32_t(y) + kLead) & 63;
+                for (int32_t k = 0; k <= xb - xa; ++k) {
+                    const uint32_t q = kQuiet[row[k]];
+                    const uint32_t shift = by_y_ ? row_shift : (uint32_t(xa + k) + kLead) & 63;
+                    ne[k] |= uint64_t(q & 1) << shift;
+                    sw[k] |= uint64_t((q >> 1) & 1) << shift;
+                    se[k] |= uint64_t((q >> 2) & 1) << shift;
+                    nw[k] |= uint64_t((q >> 3) & 1) << shift;
                 }
             }
             const size_t word = (uint32_t(p0) + kLead) >> 6;

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bitgrid.hpp"
 #include "grid.hpp"
 
 namespace rsr {
@@ -31,8 +32,9 @@ public:
         return uint8_t(16u << ((dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0)));
     }
 
-    // Every cell of the padded grid: four sweeps, O(cells).
-    void build(const Grid &grid);
+    // Every cell of the padded grid: four sweeps, O(cells). `lines` is the
+    // grid's bit grid, current (the row sweeps read its stops).
+    void build(const Grid &grid, const BitGrid &lines);
     // Cells of the box x0..x1, y0..y1 (padded coordinates) changed, and
     // grid already holds their new state: recomputes the runs that can
     // end differently, the lines through the box and its two neighbour

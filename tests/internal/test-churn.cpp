@@ -107,7 +107,7 @@ void check_invariants(const rsr_map *map, const char *what) {
     bits.build(g);
     RSR_REQUIRE(bits.same_as(map->bits), "%s: the bit grid differs from a fresh build", what);
     rsr::RunEnds ends;
-    ends.build(g);
+    ends.build(g, map->bits);
     RSR_REQUIRE(ends.same_as(map->run_ends), "%s: the run ends differ from a fresh build", what);
     check_run_ends(map, what);
     rsr::Decomposition fresh = d;
