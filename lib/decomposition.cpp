@@ -3,6 +3,7 @@
 // largest clearance square from a seed, extend it along one axis, take the
 // largest first), followed by merging rectangles that share a whole side.
 #include "decomposition.hpp"
+#include "beside.hpp"
 
 #include <algorithm>
 
@@ -433,7 +434,8 @@ uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) co
 }
 
 template <bool kEight>
-void Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
+int64_t Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
+    int64_t change = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y) {
         const uint32_t row = grid.index(0, y);
         for (int32_t x = b.x0; x <= b.x1; ++x) {
@@ -445,22 +447,21 @@ void Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
             const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
             const bool was = is_retained(x, y);
             if (keep == was) continue;
-            retained_count += keep ? 1 : uint64_t(-1);
+            change += keep ? 1 : -1;
             set_retained(x, y, keep);
         }
     }
+    return change;
 }
 
 void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
     const Rect b = grid.clip(box);
     if (!b.live()) return;
-    if (grid.eight)
-        refresh_box<true>(grid, b);
-    else
-        refresh_box<false>(grid, b);
+    const int64_t change = grid.eight ? refresh_box<true>(grid, b) : refresh_box<false>(grid, b);
+    retained_count += uint64_t(change);
 }
 
-void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
+void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool parallel) {
     options = opts;
     eight = grid.eight;
     assign_cells(rect_of, grid.cells(), int32_t(-1));
@@ -489,7 +490,26 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
         std::vector<int32_t> ids(rects.size()); // each rectangle at most once
         merge(grid, all, ids.data(), false);
     }
-    refresh_retained(grid, all);
+    if (parallel && grid.cells() >= kParallelCells && grid.height >= 128) {
+        // The two halves write disjoint words of both retained bitsets (a
+        // column's words hold 64 rows: the halves meet on a multiple of 64)
+        // and read only what the cover wrote.
+        const int32_t mid = (grid.height / 2) & ~int32_t(63);
+        int64_t above = 0, below = 0;
+        run_beside(
+            true,
+            [&] {
+                below = grid.eight ? refresh_box<true>(grid, Rect{0, mid, all.x1, all.y1})
+                                   : refresh_box<false>(grid, Rect{0, mid, all.x1, all.y1});
+            },
+            [&] {
+                above = grid.eight ? refresh_box<true>(grid, Rect{0, 0, all.x1, mid - 1})
+                                   : refresh_box<false>(grid, Rect{0, 0, all.x1, mid - 1});
+            });
+        retained_count += uint64_t(above + below);
+    } else {
+        refresh_retained(grid, all);
+    }
     // The cover reserved a slot per cell; keep what the map really uses.
     rects.shrink_to_fit();
     free_ids.shrink_to_fit();

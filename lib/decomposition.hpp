@@ -72,8 +72,9 @@ struct Decomposition {
     uint64_t live_rects = 0;
     uint64_t retained_count = 0;
 
-    // Decomposes the whole grid from scratch.
-    void build(const Grid &grid, DecompositionOptions opts);
+    // Decomposes the whole grid from scratch; `parallel`: a large map may
+    // compute its retained flags on two threads (lib/beside.hpp).
+    void build(const Grid &grid, DecompositionOptions opts, bool parallel = false);
 
     // Repairing a box: prepare_repair allocates everything (it may throw,
     // and changes nothing visible); then remove_rect and repair never
@@ -113,8 +114,9 @@ private:
     int32_t new_rect(const Grid &grid, Rect r) noexcept;
     template <bool kEight>
     uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
+    // Returns the change in the count of retained cells.
     template <bool kEight>
-    void refresh_box(const Grid &grid, Rect b) noexcept;
+    int64_t refresh_box(const Grid &grid, Rect b) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
     void merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept;
     void retire(int32_t id) noexcept;

@@ -330,15 +330,17 @@ END_TEST
 /* RSR_OPTION_PARALLEL_PREPROCESS: a map large enough to build on two
  * threads (2^20 cells and more) gets the same decomposition, the same
  * retained cells and the same answers with the option on (the default) and
- * off, and the option changes nothing that is already built. */
+ * off, and the option changes nothing that is already built; in both
+ * neighbourhoods (_i), since the retained flags are computed in two halves. */
 START_TEST(parallel_preprocess_option) {
     enum { W = 1030, H = 1030 };
     uint8_t *blocked = malloc((size_t)W * H);
     ck_assert_ptr_nonnull(blocked);
     oracle_rng rng = {2026};
     oracle_fill(&rng, ORACLE_ROOMS, W, H, blocked);
-    rsr_map *two = new_map(W, H, blocked, RSR_NEIGHBORHOOD_8);
-    rsr_map *one = new_map(W, H, blocked, RSR_NEIGHBORHOOD_8);
+    const rsr_neighborhood nb = _i ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
+    rsr_map *two = new_map(W, H, blocked, nb);
+    rsr_map *one = new_map(W, H, blocked, nb);
     int v = -1;
     ck_assert_int_eq(rsr_map_get_option(two, RSR_OPTION_PARALLEL_PREPROCESS, &v), RSR_OK);
     ck_assert_int_eq(v, 1);
@@ -401,7 +403,7 @@ static Suite *options_suite(void) {
     tcase_add_test(tc, perimeter_reduction_retains_fewer);
     tcase_add_test(tc, preprocess_is_idempotent);
     tcase_add_test(tc, stats_of_a_preprocessed_map);
-    tcase_add_test(tc, parallel_preprocess_option);
+    tcase_add_loop_test(tc, parallel_preprocess_option, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }
