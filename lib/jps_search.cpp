@@ -157,14 +157,20 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                     const uint8_t along_x = RunEnds::bit(dx, 0), along_y = RunEnds::bit(0, dy);
                     const int32_t k_row = (jump.goal_y() - y) * dy, k_col = (jump.goal_x() - x) * dx;
                     if (!(*(ends + u) & legal)) return;
+                    int32_t hop = run_ends->steps_to_stop(cx, cy, dx, dy);
                     for (int32_t k = 0;;) {
-                        int32_t next = k + run_ends->steps_to_stop(cx, cy, dx, dy);
+                        int32_t next = k + hop;
                         if (k_row > k && k_row < next) next = k_row;
                         if (k_col > k && k_col < next) next = k_col;
                         k = next;
                         cx = x + k * dx;
                         cy = y + k * dy;
                         const uint32_t c = uint32_t(cy * stride + cx);
+                        // The hop after this stop reads only the stop line
+                        // (in the cache): known now, the next stop's byte
+                        // is fetched while this one's scans run.
+                        hop = run_ends->steps_to_stop(cx, cy, dx, dy);
+                        __builtin_prefetch(ends + c + hop * (dy * stride + dx));
                         const uint8_t b = ends[c];
                         const double gk = g + double(k) * kSqrt2;
                         if (c == goal) {
