@@ -33,7 +33,7 @@ typedef struct mirror {
     int eight;
     uint8_t cells[MAX_SIDE * MAX_SIDE];
     int preprocessed;
-    int options[6]; /* by rsr_option; [0] unused */
+    int options[7]; /* by rsr_option; [0] unused */
 } mirror;
 
 static int inside(const mirror *m, int64_t x, int64_t y) {
@@ -67,8 +67,10 @@ static unsigned early_errors(const mirror *m, const query_case *q) {
         if (!inside(m, x, y)) set |= 1u << -RSR_ERR_OUT_OF_BOUNDS;
         else if (m->cells[y * m->w + x]) set |= 1u << -RSR_ERR_BLOCKED;
     }
-    /* JPS+ needs the run ends, built while RSR_OPTION_RUN_ENDS is on. */
-    if ((q->algorithm == RSR_ALGORITHM_RSR && !m->preprocessed) ||
+    /* JPS+ needs the run ends, built while RSR_OPTION_RUN_ENDS is on; RSR
+     * the rectangles, while RSR_OPTION_RECTANGLES is. */
+    if ((q->algorithm == RSR_ALGORITHM_RSR &&
+         !(m->preprocessed && m->options[RSR_OPTION_RECTANGLES])) ||
         (q->algorithm == RSR_ALGORITHM_JPS_PLUS &&
          !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS])))
         set |= 1u << -RSR_ERR_NOT_PREPROCESSED;
@@ -176,16 +178,16 @@ static void op_preprocess(mirror *m, rsr_map *map) {
 }
 
 static void op_option(input *in, mirror *m, rsr_map *map) {
-    /* Keys 1..5 and values 0..1 are valid; the rest, any int. */
-    static const int bad_keys[] = {0, 6, -1, INT32_MIN, INT32_MAX};
-    const uint8_t k10 = take(in) % 10;
-    const int key = k10 < 5 ? k10 + 1 : bad_keys[k10 - 5], value = take(in) % 3;
+    /* Keys 1..6 and values 0..1 are valid; the rest, any int. */
+    static const int bad_keys[] = {0, 7, -1, INT32_MIN, INT32_MAX};
+    const uint8_t k11 = take(in) % 11;
+    const int key = k11 < 6 ? k11 + 1 : bad_keys[k11 - 6], value = take(in) % 3;
     const rsr_status st = rsr_map_set_option(map, (rsr_option)key, value);
-    const int valid = key >= 1 && key <= 5 && value <= 1;
+    const int valid = key >= 1 && key <= 6 && value <= 1;
     FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "set_option(%d, %d): status %d",
                key, value, (int)st);
     if (valid) m->options[key] = value;
-    for (int k = 1; k <= 5; ++k) {
+    for (int k = 1; k <= 6; ++k) {
         int got = -1;
         FUZZ_CHECK(rsr_map_get_option(map, (rsr_option)k, &got) == RSR_OK && got == m->options[k],
                    "option %d reads %d, expected %d", k, got, m->options[k]);
@@ -246,6 +248,18 @@ static void op_invariants(const mirror *m, const rsr_map *map) {
     FUZZ_CHECK(rsr_map_is_preprocessed(map) == m->preprocessed, "preprocessed flag %d",
                rsr_map_is_preprocessed(map));
     if (!m->preprocessed) return;
+    if (!m->options[RSR_OPTION_RECTANGLES]) { /* none, and says so */
+        int32_t x, y, w, h;
+        for (int32_t i = 0; i < m->w * m->h; ++i)
+            FUZZ_CHECK(rsr_map_rectangle_at(map, i % m->w, i / m->w) == -1 &&
+                           !rsr_map_is_retained(map, i % m->w, i / m->w),
+                       "a rectangle at (%d, %d) with RSR_OPTION_RECTANGLES off", (int)(i % m->w),
+                       (int)(i / m->w));
+        FUZZ_CHECK(rsr_map_get_stat(map, RSR_MAP_STAT_RECTANGLES, &stat) == RSR_OK && stat == 0 &&
+                       rsr_map_rectangle(map, 0, &x, &y, &w, &h) == RSR_ERR_NOT_PREPROCESSED,
+                   "rectangles reported with RSR_OPTION_RECTANGLES off");
+        return;
+    }
     uint64_t retained = 0, rect_cells = 0, rects = 0;
     for (int32_t y = 0; y < m->h; ++y)
         for (int32_t x = 0; x < m->w; ++x) {
@@ -323,7 +337,7 @@ static rsr_map *make_map(input *in, mirror *m) {
     m->w = 1 + shape % MAX_SIDE;
     m->h = 1 + take(in) % MAX_SIDE;
     m->eight = !(shape & 0x80);
-    m->options[1] = m->options[2] = m->options[3] = m->options[4] = m->options[5] = 1;
+    for (int k = 1; k <= 6; ++k) m->options[k] = 1;
     const int all_free = (shape & 0x70) == 0x70;
     uint8_t bits = 0;
     for (int32_t i = 0; i < m->w * m->h; ++i) {

@@ -183,7 +183,20 @@ typedef enum rsr_option {
      * Nothing else in librsr starts a thread but rsr_find_paths, which is
      * told how many. Changing it rebuilds nothing. @since 0.2
      */
-    RSR_OPTION_PARALLEL_PREPROCESS = 5
+    RSR_OPTION_PARALLEL_PREPROCESS = 5,
+    /**
+     * 1 (default): rsr_preprocess builds the rectangle decomposition that
+     * RSR_ALGORITHM_RSR searches, and every update repairs it. 0 for maps
+     * whose default search is not RSR (RSR_MAP_STAT_DEFAULT_ALGORITHM: on
+     * most game maps it is JPS+): rsr_preprocess builds only the run ends
+     * and the probes choose among JPS, JPS+ and A*, so preprocessing,
+     * memory (about 6 bytes a cell) and a large map's updates cost what
+     * those need; RSR_ALGORITHM_RSR then answers RSR_ERR_NOT_PREPROCESSED,
+     * the rectangle statistics and accessors report none, and
+     * rsr_map_is_preprocessed is still 1. Changing it on a preprocessed
+     * map rebuilds. @since 0.2
+     */
+    RSR_OPTION_RECTANGLES = 6
 } rsr_option;
 
 /**
@@ -241,15 +254,16 @@ rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key, uint64_t *valu
 
 /**
  * Id of the rectangle holding (x, y), in [0, number of rectangle slots), or
- * -1 when the cell is blocked, outside, or the map is not preprocessed.
- * @since 0.1
+ * -1 when the cell is blocked, outside, or the map has no rectangles (not
+ * preprocessed, or RSR_OPTION_RECTANGLES off). @since 0.1
  */
 int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);
 
 /**
  * Bounds of rectangle @p id: top-left cell and size. Errors:
  * RSR_ERR_OUT_OF_BOUNDS for an id that names no rectangle,
- * RSR_ERR_NOT_PREPROCESSED, RSR_ERR_INVALID_ARGUMENT for NULL outputs. Ids
+ * RSR_ERR_NOT_PREPROCESSED (also with RSR_OPTION_RECTANGLES off),
+ * RSR_ERR_INVALID_ARGUMENT for NULL outputs. Ids
  * are below RSR_MAP_STAT_RECTANGLE_SLOTS and stable until the next update or
  * preprocess; after updates some ids in the range may be unused. @since 0.1
  */

@@ -232,7 +232,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
 }
 
 RSR_EXPORT int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y) {
-    if (!map || !map->dec || !map->grid.inside(x, y)) return -1;
+    if (!map || !map->rectangles() || !map->grid.inside(x, y)) return -1;
     return map->dec->rect_of[map->grid.index(x, y)];
 }
 
@@ -240,7 +240,10 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
                                         int32_t *width, int32_t *height) {
     if (!map || !x || !y || !width || !height)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_rectangle: NULL argument");
-    if (!map->dec) return fail(RSR_ERR_NOT_PREPROCESSED, "rsr_map_rectangle: map is not preprocessed");
+    if (!map->rectangles())
+        return fail(RSR_ERR_NOT_PREPROCESSED, map->dec ? "rsr_map_rectangle: the map has no "
+                                                         "rectangles (RSR_OPTION_RECTANGLES is off)"
+                                                       : "rsr_map_rectangle: map is not preprocessed");
     if (id < 0 || size_t(id) >= map->dec->rects.size() || !map->dec->rects[size_t(id)].live())
         return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_map_rectangle: no rectangle has id %d", int(id));
     const rsr::Rect &r = map->dec->rects[size_t(id)];
@@ -252,7 +255,7 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
 }
 
 RSR_EXPORT int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y) {
-    if (!map || !map->dec || !map->grid.inside(x, y)) return 0;
+    if (!map || !map->rectangles() || !map->grid.inside(x, y)) return 0;
     return map->dec->is_retained(x, y) ? 1 : 0;
 }
 

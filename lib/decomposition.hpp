@@ -72,6 +72,9 @@ struct Decomposition {
     uint64_t live_rects = 0;
     uint64_t retained_count = 0;
 
+    // Whether build ran (RSR_OPTION_RECTANGLES was on).
+    bool built() const { return !rect_of.empty(); }
+
     // Decomposes the whole grid from scratch; `parallel`: a large map may
     // compute its retained flags on two threads (lib/beside.hpp).
     void build(const Grid &grid, DecompositionOptions opts, bool parallel = false);

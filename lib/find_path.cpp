@@ -36,9 +36,11 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
             return fail(RSR_ERR_BLOCKED, "rsr_find_path: %s (%d, %d) is blocked", what, int(x),
                         int(y));
     }
-    if (algorithm == RSR_ALGORITHM_RSR && !map.dec)
+    if (algorithm == RSR_ALGORITHM_RSR && !map.rectangles())
         return fail(RSR_ERR_NOT_PREPROCESSED,
-                    "rsr_find_path: RSR requested but the map is not preprocessed");
+                    map.dec ? "rsr_find_path: RSR requested but the map has no rectangles "
+                              "(rsr_preprocess builds them while RSR_OPTION_RECTANGLES is on)"
+                            : "rsr_find_path: RSR requested but the map is not preprocessed");
     if (algorithm == RSR_ALGORITHM_JPS_PLUS && !map.run_ends.built())
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: JPS+ requested but the map has no run ends (rsr_preprocess "
@@ -151,6 +153,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     for (int round = 0; round < kProbeRounds; ++round) {
         for (int c = 0; c < kJumpers; ++c) {
             if (c == kJpsPlus && !run_ends.built()) continue; // RSR_OPTION_RUN_ENDS off
+            if (c == kRsr && !dec.built()) continue;          // RSR_OPTION_RECTANGLES off
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
                 if (c == kRsr)
@@ -185,7 +188,9 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX;
     for (int c = 0; c < kCandidates; ++c) {
-        if ((c == kAstar && !astar_in) || (c == kJpsPlus && !run_ends.built())) continue;
+        if ((c == kAstar && !astar_in) || (c == kJpsPlus && !run_ends.built()) ||
+            (c == kRsr && !dec.built()))
+            continue;
         uint64_t sum = 0;
         for (int i = 0; i < n; ++i) sum += best[i][c];
         if (sum < fastest_sum) fastest_sum = sum, fastest = c;

@@ -33,11 +33,13 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     Fresh fresh;
     // The run ends and the decomposition read only the grid (and the bit grid).
     rsr::run_beside(
-        opts.parallel && opts.run_ends && grid.cells() >= rsr::kParallelCells,
+        opts.parallel && opts.run_ends && opts.rectangles && grid.cells() >= rsr::kParallelCells,
         [&] {
             if (opts.run_ends) fresh.run_ends.build(grid, bits);
         },
-        [&] { fresh.dec.build(grid, opts.dec, opts.parallel); });
+        [&] {
+            if (opts.rectangles) fresh.dec.build(grid, opts.dec, opts.parallel);
+        });
     fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
@@ -72,6 +74,7 @@ bool *rsr_map::option(int key) {
     case RSR_OPTION_MERGE_RECTANGLES: return &options.merge;
     case RSR_OPTION_RUN_ENDS: return &options.run_ends;
     case RSR_OPTION_PARALLEL_PREPROCESS: return &options.parallel_preprocess;
+    case RSR_OPTION_RECTANGLES: return &options.rectangles;
     }
     return nullptr;
 }
@@ -86,6 +89,7 @@ void rsr_map::set_option(int key, bool value) {
         rsr::BuildOptions opts = build_options();
         if (key == RSR_OPTION_PERIMETER_REDUCTION) opts.dec.perimeter_reduction = value;
         else if (key == RSR_OPTION_MERGE_RECTANGLES) opts.dec.merge = value;
+        else if (key == RSR_OPTION_RECTANGLES) opts.rectangles = value;
         else opts.run_ends = value;
         Fresh mine = build_aside(opts);
         std::vector<std::optional<Fresh>> views = build_agent_views(opts, true);
@@ -109,7 +113,7 @@ constexpr int32_t kRepairMargin = 4;
 
 bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
                           const uint8_t *blocked, UpdatePlan &plan) {
-    Decomposition *d = dec ? &*dec : nullptr;
+    Decomposition *d = rectangles() ? &*dec : nullptr;
     // Which cells change.
     std::vector<uint32_t> &changed = plan.changed;
     for (int32_t j = 0; j < height; ++j)
@@ -178,7 +182,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         }
         run_ends.update(grid, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
-    if (!dec) return;
+    if (!rectangles()) return;
     if (plan.local) {
         const uint32_t c = plan.changed[0];
         if (grid.blocked[c]) dec->block_cell(grid, grid.x_of(c), grid.y_of(c));

@@ -25,13 +25,15 @@ struct MapOptions {
     bool merge = true;
     bool run_ends = true; // RSR_OPTION_RUN_ENDS: rsr_preprocess builds them (JPS+)
     bool parallel_preprocess = true; // RSR_OPTION_PARALLEL_PREPROCESS
+    bool rectangles = true; // RSR_OPTION_RECTANGLES: rsr_preprocess decomposes (RSR)
 };
 
-// What rsr_preprocess builds: the decomposition, and the run ends or not.
+// What rsr_preprocess builds: the decomposition or not, the run ends or not.
 struct BuildOptions {
     DecompositionOptions dec;
     bool run_ends;
     bool parallel; // may use a second thread (large maps only)
+    bool rectangles;
 };
 
 } // namespace rsr
@@ -54,8 +56,12 @@ struct rsr_map {
     // decomposition close to a fresh one. Beyond it, split or merge.
     // (A field so that tests can force either path.)
     uint64_t recover_cells = 256;
-    // Empty until rsr_preprocess; queries then search the reduced graph.
+    // Empty until rsr_preprocess (which engages it: the map is then
+    // preprocessed); built unless RSR_OPTION_RECTANGLES is off, and RSR
+    // then searches the reduced graph.
     std::optional<rsr::Decomposition> dec;
+    // The decomposition RSR searches and updates repair, or nullptr.
+    const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
     // then whichever of JPS, RSR and A* answered probe queries fastest
     // (rsr::fastest_algorithm in lib/find_path.cpp).
@@ -130,7 +136,7 @@ struct rsr_map {
 private:
     rsr::BuildOptions build_options() const {
         return {{options.perimeter_reduction, options.merge}, options.run_ends,
-                options.parallel_preprocess};
+                options.parallel_preprocess, options.rectangles};
     }
     bool needs_build() const { return !dec || updates_since_build != 0; }
     Fresh build_aside(rsr::BuildOptions opts) const;

@@ -13,7 +13,7 @@
 
 static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING,
                                      RSR_OPTION_MERGE_RECTANGLES, RSR_OPTION_RUN_ENDS,
-                                     RSR_OPTION_PARALLEL_PREPROCESS};
+                                     RSR_OPTION_PARALLEL_PREPROCESS, RSR_OPTION_RECTANGLES};
 #define NOPTIONS (sizeof options / sizeof options[0])
 
 static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb) {
@@ -58,7 +58,7 @@ START_TEST(option_errors) {
     ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_option(map, RSR_OPTION_ONLINE_PRUNING, NULL),
                      RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, 6, -1, 1000};
+    const int bad_keys[] = {0, 7, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_int_eq(rsr_map_get_option(map, (rsr_option)bad_keys[i], &v),
@@ -146,6 +146,81 @@ START_TEST(run_ends_option) {
                      RSR_ERR_NO_PATH);
     rsr_path_destroy(path);
     rsr_path_destroy(check);
+    rsr_map_destroy(map);
+}
+END_TEST
+
+/* RSR_OPTION_RECTANGLES off: preprocessing builds no rectangles, RSR says
+ * so, the accessors report none, the map is smaller, and every other search
+ * stays optimal through updates (against Dijkstra, every pair, both
+ * neighbourhoods); turned on again, RSR answers. */
+START_TEST(rectangles_option) {
+    enum { W = 14, H = 11 };
+    oracle_rng rng = {77 + (uint64_t)_i};
+    const int eight = _i & 1;
+    uint8_t blocked[W * H];
+    rsr_map *map = oracle_random_map(&rng, (_i >> 1) % ORACLE_KINDS, W, H, eight, 0, blocked);
+    ck_assert_ptr_nonnull(map);
+    rsr_map *full = NULL;
+    ck_assert_int_eq(rsr_map_copy(map, &full), RSR_OK);
+    ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RECTANGLES, 0), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(full), RSR_OK);
+    ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
+    ck_assert_uint_lt(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES),
+                      map_stat(full, RSR_MAP_STAT_MEMORY_BYTES));
+    ck_assert_uint_ne(map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_RSR);
+    int32_t x, y, w, h;
+    ck_assert_int_eq(rsr_map_rectangle(map, 0, &x, &y, &w, &h), RSR_ERR_NOT_PREPROCESSED);
+    ck_assert_ptr_nonnull(strstr(rsr_last_error(), "RSR_OPTION_RECTANGLES"));
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    double dist[W * H];
+    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_JPS,
+                                        RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_ASTAR};
+    for (int round = 0; round < 4; ++round) {
+        if (round) ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, blocked), RSR_OK);
+        for (int s = 0; s < W * H; ++s) {
+            if (blocked[s]) continue;
+            ck_assert_int_eq(rsr_map_rectangle_at(map, s % W, s / W), -1);
+            ck_assert_int_eq(rsr_map_is_retained(map, s % W, s / W), 0);
+            oracle_dijkstra(blocked, W, H, eight, s % W, s / W, dist);
+            for (int t = 0; t < W * H; ++t) {
+                if (blocked[t]) continue;
+                ck_assert_int_eq(rsr_find_path_with(map, s % W, s / W, t % W, t / W,
+                                                    RSR_ALGORITHM_RSR, path),
+                                 RSR_ERR_NOT_PREPROCESSED);
+                for (size_t a = 0; a < sizeof algorithms / sizeof algorithms[0]; ++a) {
+                    const rsr_status st =
+                        rsr_find_path_with(map, s % W, s / W, t % W, t / W, algorithms[a], path);
+                    if (dist[t] < 0) {
+                        ck_assert_int_eq(st, RSR_ERR_NO_PATH);
+                        continue;
+                    }
+                    ck_assert_int_eq(st, RSR_OK);
+                    ck_assert_double_eq_tol(rsr_path_cost(path), dist[t], 1e-6);
+                    ck_assert_ptr_null(oracle_check_walk(blocked, W, H, eight, s % W, s / W,
+                                                         t % W, t / W, rsr_path_points(path),
+                                                         rsr_path_size(path), rsr_path_cost(path)));
+                }
+            }
+        }
+    }
+    /* On again: the rectangles are built, and RSR answers. */
+    ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RECTANGLES, 1), RSR_OK);
+    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    for (int s = 0; s < W * H; ++s)
+        if (!blocked[s]) {
+            ck_assert_int_ge(rsr_map_rectangle_at(map, s % W, s / W), 0);
+            const rsr_status st = rsr_find_path_with(map, s % W, s / W, s % W, s / W,
+                                                     RSR_ALGORITHM_RSR, path);
+            ck_assert_int_eq(st, RSR_OK);
+        }
+    rsr_path_destroy(path);
+    rsr_map_destroy(full);
     rsr_map_destroy(map);
 }
 END_TEST
@@ -393,6 +468,7 @@ static Suite *options_suite(void) {
     tcase_add_test(tc, option_defaults_and_round_trip);
     tcase_add_test(tc, option_errors);
     tcase_add_test(tc, run_ends_option);
+    tcase_add_loop_test(tc, rectangles_option, 0, 2 * ORACLE_KINDS);
     tcase_add_test(tc, stat_errors);
     tcase_add_test(tc, stats_before_preprocessing);
     tcase_add_test(tc, rectangle_accessor_errors);

@@ -42,6 +42,7 @@ class Option(enum.IntEnum):
     MERGE_RECTANGLES = 3
     RUN_ENDS = 4
     PARALLEL_PREPROCESS = 5
+    RECTANGLES = 6
 
 
 class Stat(enum.IntEnum):
@@ -510,6 +511,9 @@ class Map:
     parallel_preprocess = _option_property(
         Option.PARALLEL_PREPROCESS,
         "On maps of 2^20 cells and more, build the run ends on a second thread.")
+    rectangles = _option_property(
+        Option.RECTANGLES,
+        "Build the rectangle decomposition RSR searches (off: JPS, JPS+ and A* only).")
     del _option_property
 
     def get_stat(self, key):
