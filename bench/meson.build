@@ -21,6 +21,11 @@ executable('bench-nopath', 'bench_nopath.c', dependencies : rsr_dep, install : f
 executable('bench-sliced', 'bench_sliced.c', dependencies : rsr_dep, install : false)
 # A nearest-goal query against a plain one (blocked, cut-off and reachable goals).
 executable('bench-nearest', 'bench_nearest.c', dependencies : rsr_dep, install : false)
+# A large map with and without RSR_OPTION_RECTANGLES: build, memory,
+# updates and queries (issue 13's table; not in CI's quick mode).
+executable('bench-large', 'bench_large.c',
+  dependencies : [rsr_dep, meson.get_compiler('c').find_library('m', required : false)],
+  install : false)
 # Two builds of the library on the same queries in one process
 # (bench/compare_builds.c: what a change did, without the noise between
 # two programs). Loads the builds with dlopen: no link to librsr.

@@ -1,0 +1,135 @@
+/* SPDX-License-Identifier: MIT
+ * A large map with and without the rectangle decomposition
+ * (RSR_OPTION_RECTANGLES), in one process: a Moving AI map scaled so that
+ * each cell becomes K x K, then for each setting, twice and alternated:
+ * rsr_map_create and rsr_preprocess (wall time; the preprocess also by the
+ * process's CPU time, which counts the second thread of a large build),
+ * bytes per cell, the default search, random toggles (each a random cell
+ * set to its opposite state, as rsr-bench --updates does; median and 99th
+ * percentile by thread CPU time) and random queries between cells of one
+ * component after them (mean by thread CPU time; both settings must agree
+ * on every cost).
+ *   bench-large MAP K [TOGGLES [QUERIES]]   (default 1000 toggles, 100 queries) */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <rsr.h>
+
+static double clock_us(clockid_t id) {
+    struct timespec t;
+    clock_gettime(id, &t);
+    return (double)t.tv_sec * 1e6 + (double)t.tv_nsec / 1e3;
+}
+
+static uint64_t rng_state;
+static uint32_t rng_below(uint32_t n) {
+    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
+    return (uint32_t)((rng_state >> 33) % n);
+}
+
+static int by_value(const void *a, const void *b) {
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static int fail(const char *what) {
+    fprintf(stderr, "bench-large: %s: %s\n", what, rsr_last_error());
+    return 1;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 3) {
+        fprintf(stderr, "usage: bench-large MAP K [TOGGLES [QUERIES]]\n");
+        return 2;
+    }
+    const int k = atoi(argv[2]);
+    const int toggles = argc > 3 ? atoi(argv[3]) : 1000, queries = argc > 4 ? atoi(argv[4]) : 100;
+    if (k < 1 || toggles < 1 || queries < 1) {
+        fprintf(stderr, "bench-large: K, TOGGLES and QUERIES must be positive\n");
+        return 2;
+    }
+    rsr_map *small = NULL;
+    if (rsr_map_load(argv[1], RSR_NEIGHBORHOOD_8, &small) != RSR_OK) return fail(argv[1]);
+    const int32_t w = rsr_map_width(small) * k, h = rsr_map_height(small) * k;
+    const size_t cells = (size_t)w * (size_t)h;
+    uint8_t *base = malloc(cells), *now = malloc(cells);
+    double *update_us = malloc(sizeof(double) * (size_t)toggles);
+    double *costs = malloc(sizeof(double) * (size_t)queries);
+    if (!base || !now || !update_us || !costs) return 2;
+    for (int32_t y = 0; y < h; ++y)
+        for (int32_t x = 0; x < w; ++x)
+            base[(size_t)y * (size_t)w + (size_t)x] = (uint8_t)rsr_map_is_blocked(small, x / k, y / k);
+    rsr_map_destroy(small);
+    printf("%s x%d (%dx%d), %d toggles, %d queries after them\n", argv[1], k, w, h, toggles,
+           queries);
+    printf("%-10s %9s %9s %9s %8s %5s %9s %9s %10s\n", "rectangles", "create_s", "prep_s",
+           "prep_cpu", "B/cell", "dflt", "upd_med", "upd_p99", "query_us");
+    int have_costs = 0;
+    for (int round = 0; round < 4; ++round) {
+        const int rectangles = round % 2 == 0; /* on, off, on, off */
+        memcpy(now, base, cells);
+        rsr_map *map = NULL;
+        rsr_path *path = NULL;
+        const double c0 = clock_us(CLOCK_MONOTONIC);
+        if (rsr_map_create(w, h, now, RSR_NEIGHBORHOOD_8, &map) != RSR_OK) return fail("create");
+        const double c1 = clock_us(CLOCK_MONOTONIC);
+        if (rsr_map_set_option(map, RSR_OPTION_RECTANGLES, rectangles) != RSR_OK)
+            return fail("option");
+        const double p0 = clock_us(CLOCK_MONOTONIC), q0 = clock_us(CLOCK_PROCESS_CPUTIME_ID);
+        if (rsr_preprocess(map) != RSR_OK) return fail("preprocess");
+        const double p1 = clock_us(CLOCK_MONOTONIC), q1 = clock_us(CLOCK_PROCESS_CPUTIME_ID);
+        uint64_t bytes = 0, algorithm = 0;
+        rsr_map_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES, &bytes);
+        rsr_map_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM, &algorithm);
+        rng_state = 2011;
+        for (int i = 0; i < toggles; ++i) {
+            const uint32_t x = rng_below((uint32_t)w), y = rng_below((uint32_t)h);
+            uint8_t *cell = &now[(size_t)y * (size_t)w + x];
+            const double t0 = clock_us(CLOCK_THREAD_CPUTIME_ID);
+            if (rsr_update_cell(map, (int32_t)x, (int32_t)y, !*cell) != RSR_OK) return fail("update");
+            update_us[i] = clock_us(CLOCK_THREAD_CPUTIME_ID) - t0;
+            *cell = !*cell;
+        }
+        qsort(update_us, (size_t)toggles, sizeof(double), by_value);
+        if (rsr_path_create(&path) != RSR_OK) return fail("path");
+        double query_us = 0;
+        for (int i = 0; i < queries; ++i) {
+            uint32_t sx, sy, gx, gy;
+            do {
+                sx = rng_below((uint32_t)w), sy = rng_below((uint32_t)h);
+                gx = rng_below((uint32_t)w), gy = rng_below((uint32_t)h);
+            } while (now[(size_t)sy * (size_t)w + sx] || now[(size_t)gy * (size_t)w + gx] ||
+                     rsr_map_component(map, (int32_t)sx, (int32_t)sy) !=
+                         rsr_map_component(map, (int32_t)gx, (int32_t)gy));
+            const double t0 = clock_us(CLOCK_THREAD_CPUTIME_ID);
+            const rsr_status st =
+                rsr_find_path(map, (int32_t)sx, (int32_t)sy, (int32_t)gx, (int32_t)gy, path);
+            query_us += clock_us(CLOCK_THREAD_CPUTIME_ID) - t0;
+            if (st != RSR_OK) return fail("query");
+            if (have_costs && fabs(rsr_path_cost(path) - costs[i]) > 1e-6) {
+                fprintf(stderr, "bench-large: query %d costs %.6f, %.6f before\n", i,
+                        rsr_path_cost(path), costs[i]);
+                return 1;
+            }
+            costs[i] = rsr_path_cost(path);
+        }
+        have_costs = 1;
+        printf("%-10s %9.2f %9.2f %9.2f %8.2f %5llu %9.2f %9.2f %10.1f\n", rectangles ? "on" : "off",
+               (c1 - c0) / 1e6, (p1 - p0) / 1e6, (q1 - q0) / 1e6, (double)bytes / (double)cells,
+               (unsigned long long)algorithm, update_us[toggles / 2],
+               update_us[(size_t)((double)toggles * 0.99)], query_us / queries);
+        fflush(stdout);
+        rsr_path_destroy(path);
+        rsr_map_destroy(map);
+    }
+    free(base);
+    free(now);
+    free(update_us);
+    free(costs);
+    return 0;
+}
