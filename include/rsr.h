@@ -176,8 +176,9 @@ typedef enum rsr_option {
     /**
      * 1 (default): on maps of at least 2^20 cells, rsr_preprocess (and a
      * rebuild by rsr_map_set_option) builds the run ends on a second thread
-     * while the calling thread builds the decomposition, and joins it
-     * before returning (16room_000 scaled to 8192^2 preprocesses about
+     * while the calling thread builds the decomposition, then computes the
+     * retained flags in two halves on two threads, joining each thread
+     * before going on (16room_000 scaled to 8192^2 preprocesses about
      * 1.8x faster in wall time on two cores). 0: everything
      * on the calling thread, for callers that budget their own threads.
      * Nothing else in librsr starts a thread but rsr_find_paths, which is

@@ -63,7 +63,7 @@ struct rsr_map {
     // The decomposition RSR searches and updates repair, or nullptr.
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
-    // then whichever of JPS, RSR and A* answered probe queries fastest
+    // then whichever of JPS, JPS+, RSR and A* answered probe queries fastest
     // (rsr::fastest_algorithm in lib/find_path.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
     // The views for agents larger than one cell (lib/agents.cpp): each one
