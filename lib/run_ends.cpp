@@ -8,27 +8,18 @@ namespace rsr {
 
 namespace {
 
-// Whether the straight run from cell c, one cell per step s, stops at a
-// jump point: the same rule as the bit scan of lib/jps_search.cpp. The next
-// cell p is a wall (the run dies), or a side line (perp either side)
-// changes from blocked at c to free at p (a forced neighbour: the run
-// stops at p), or the run goes on from p and ends as p's does.
-inline uint8_t live_from(const uint8_t *blocked, uint32_t c, int32_t s, int32_t perp,
-                         uint8_t live_next) {
-    // Branch-free on 0/1 bytes: the build sweeps every cell of the map.
-    const uint32_t p = c + uint32_t(s), up = uint32_t(perp);
-    const uint8_t forced = uint8_t((blocked[c + up] & ~blocked[p + up]) |
-                                   (blocked[c - up] & ~blocked[p - up]));
-    return uint8_t((blocked[p] ^ 1) & (forced | live_next) & 1);
-}
-
-// live_from for a run across rows: cell x of row `here` stepping to cell x
-// of row `next`, the side lines being the cells beside it in the row.
-inline uint8_t live_across(const uint8_t *here, const uint8_t *next, int32_t x,
-                           uint8_t live_next) {
-    const uint8_t forced =
-        uint8_t((here[x + 1] & ~next[x + 1]) | (here[x - 1] & ~next[x - 1]));
-    return uint8_t((next[x] ^ 1) & (forced | (live_next != 0)) & 1);
+// Whether the straight run from the cell at `c` (its blocked byte), one
+// cell per step s, stops at a jump point: the same rule as the bit scan of
+// lib/jps_search.cpp. The next cell p is a wall (the run dies), or a side
+// line (perp either side) changes from blocked at c to free at p (a forced
+// neighbour: the run stops at p), or the run goes on from p and ends as
+// p's does (live_next). Branch-free on 0/1 bytes, and on a pointer with
+// signed offsets, so that the build's sweeps across rows vectorise (with
+// unsigned cell indices, which may wrap, the compiler could not).
+inline uint8_t live_from(const uint8_t *c, ptrdiff_t s, ptrdiff_t perp, bool live_next) {
+    const uint8_t *p = c + s;
+    const uint8_t forced = uint8_t((c[perp] & ~p[perp]) | (c[-perp] & ~p[-perp]));
+    return uint8_t((*p ^ 1) & (forced | uint8_t(live_next)) & 1);
 }
 
 // The diagonal bits of cell x of row `here` (rows north and south of it
@@ -102,7 +93,7 @@ void RunEnds::refresh(const uint8_t *blocked, uint32_t from, int32_t s, int32_t 
     uint32_t c = from;
     for (int64_t k = 0; k < n; ++k, c -= uint32_t(s)) {
         const uint8_t now =
-            uint8_t(live_from(blocked, c, s, perp, (bits_[c + uint32_t(s)] & bit) != 0) * bit);
+            uint8_t(live_from(blocked + c, s, perp, (bits_[c + uint32_t(s)] & bit) != 0) * bit);
         if ((bits_[c] & bit) == now) {
             if (k >= forced) return;
             continue;
@@ -162,27 +153,25 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     // Columns, a row at a time so the sweeps read memory in order (and
     // vectorise: a cell's bit depends on the row before, not the cell
     // before): south runs from the south edge up, north runs from the north
-    // edge down, with the diagonal bits on the way. Through row pointers
-    // and int indices: with the unsigned cell indices of live_from, which
-    // may wrap, the compiler could not vectorise and the two sweeps took
-    // half of a build.
+    // edge down, with the diagonal bits on the way. (Cell by cell through
+    // unsigned indices these two sweeps were half of a large map's build.)
     for (int32_t y = grid.height; y >= 0; --y) {
         uint8_t *cell = bits + size_t(y) * size_t(stride);
         const uint8_t *below = cell + stride;
-        const uint8_t *here = blocked + size_t(y) * size_t(stride), *next = here + stride;
+        const uint8_t *here = blocked + size_t(y) * size_t(stride);
         for (int32_t x = 1; x < stride - 1; ++x)
-            cell[x] |= uint8_t(live_across(here, next, x, below[x] & south) * south);
+            cell[x] |= uint8_t(live_from(here + x, stride, 1, below[x] & south) * south);
     }
     for (int32_t y = 1; y < rows; ++y) {
         uint8_t *cell = bits + size_t(y) * size_t(stride);
         const uint8_t *above = cell - stride;
-        const uint8_t *here = blocked + size_t(y) * size_t(stride), *next = here - stride;
+        const uint8_t *here = blocked + size_t(y) * size_t(stride);
         for (int32_t x = 1; x < stride - 1; ++x)
-            cell[x] |= uint8_t(live_across(here, next, x, above[x] & north) * north);
+            cell[x] |= uint8_t(live_from(here + x, -stride, 1, above[x] & north) * north);
         if (y > grid.height) continue;
-        const uint8_t *south_row = here + stride;
+        const uint8_t *north_row = here - stride, *south_row = here + stride;
         for (int32_t x = 1; x < stride - 1; ++x)
-            cell[x] |= diagonal_bits_at(next, here, south_row, x);
+            cell[x] |= diagonal_bits_at(north_row, here, south_row, x);
     }
     stops_.clear();
     if (!grid.eight) return;
