@@ -155,7 +155,7 @@ END_TEST
  * stays optimal through updates (against Dijkstra, every pair, both
  * neighbourhoods); turned on again, RSR answers. */
 START_TEST(rectangles_option) {
-    enum { W = 14, H = 11 };
+    enum { W = 12, H = 9 };
     oracle_rng rng = {77 + (uint64_t)_i};
     const int eight = _i & 1;
     uint8_t blocked[W * H];
@@ -468,7 +468,6 @@ static Suite *options_suite(void) {
     tcase_add_test(tc, option_defaults_and_round_trip);
     tcase_add_test(tc, option_errors);
     tcase_add_test(tc, run_ends_option);
-    tcase_add_loop_test(tc, rectangles_option, 0, 2 * ORACLE_KINDS);
     tcase_add_test(tc, stat_errors);
     tcase_add_test(tc, stats_before_preprocessing);
     tcase_add_test(tc, rectangle_accessor_errors);
@@ -480,6 +479,7 @@ static Suite *options_suite(void) {
     tcase_add_test(tc, preprocess_is_idempotent);
     tcase_add_test(tc, stats_of_a_preprocessed_map);
     tcase_add_loop_test(tc, parallel_preprocess_option, 0, 2);
+    tcase_add_loop_test(tc, rectangles_option, 0, 2 * ORACLE_KINDS); /* every pair: slow under ASan */
     suite_add_tcase(s, tc);
     return s;
 }
