@@ -454,11 +454,14 @@ int64_t Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
     return change;
 }
 
-void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
+int64_t Decomposition::refresh_counted(const Grid &grid, Rect box) noexcept {
     const Rect b = grid.clip(box);
-    if (!b.live()) return;
-    const int64_t change = grid.eight ? refresh_box<true>(grid, b) : refresh_box<false>(grid, b);
-    retained_count += uint64_t(change);
+    if (!b.live()) return 0;
+    return grid.eight ? refresh_box<true>(grid, b) : refresh_box<false>(grid, b);
+}
+
+void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
+    retained_count += uint64_t(refresh_counted(grid, box));
 }
 
 void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool parallel) {
@@ -497,15 +500,8 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool para
         const int32_t mid = (grid.height / 2) & ~int32_t(63);
         int64_t above = 0, below = 0;
         run_beside(
-            true,
-            [&] {
-                below = grid.eight ? refresh_box<true>(grid, Rect{0, mid, all.x1, all.y1})
-                                   : refresh_box<false>(grid, Rect{0, mid, all.x1, all.y1});
-            },
-            [&] {
-                above = grid.eight ? refresh_box<true>(grid, Rect{0, 0, all.x1, mid - 1})
-                                   : refresh_box<false>(grid, Rect{0, 0, all.x1, mid - 1});
-            });
+            true, [&] { below = refresh_counted(grid, Rect{0, mid, all.x1, all.y1}); },
+            [&] { above = refresh_counted(grid, Rect{0, 0, all.x1, mid - 1}); });
         retained_count += uint64_t(above + below);
     } else {
         refresh_retained(grid, all);

@@ -120,6 +120,9 @@ private:
     // Returns the change in the count of retained cells.
     template <bool kEight>
     int64_t refresh_box(const Grid &grid, Rect b) noexcept;
+    // refresh_retained returning the change in the count instead of
+    // applying it (two halves of a box may run at once, lib/beside.hpp).
+    int64_t refresh_counted(const Grid &grid, Rect box) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
     void merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept;
     void retire(int32_t id) noexcept;

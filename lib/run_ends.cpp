@@ -173,6 +173,8 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
         for (int32_t x = 1; x < stride - 1; ++x)
             cell[x] |= diagonal_bits_at(north_row, here, south_row, x);
     }
+    // The stop lines, for the diagonal runs of 8-connected maps only: every
+    // position a stop, then the quiet free cells cleared.
     stops_.clear();
     if (!grid.eight) return;
     stride_ = stride;
