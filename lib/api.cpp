@@ -246,7 +246,7 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
                                                        : "rsr_map_rectangle: map is not preprocessed");
     if (id < 0 || size_t(id) >= map->dec->rects.size() || !map->dec->rects[size_t(id)].live())
         return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_map_rectangle: no rectangle has id %d", int(id));
-    const rsr::Rect &r = map->dec->rects[size_t(id)];
+    const rsr::Rect r = map->dec->rects[size_t(id)];
     *x = r.x0;
     *y = r.y0;
     *width = r.width();

@@ -14,18 +14,10 @@ namespace {
 constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 } // namespace
 
-// Callers reserve rects beforehand (prepare_repair), so push_back here
-// never reallocates.
+// Callers reserve rects beforehand (prepare_repair), so this never
+// allocates.
 int32_t Decomposition::new_rect(const Grid &grid, Rect r) noexcept {
-    int32_t id;
-    if (!free_ids.empty()) {
-        id = free_ids.back();
-        free_ids.pop_back();
-        rects[size_t(id)] = r;
-    } else {
-        id = int32_t(rects.size());
-        rects.push_back(r);
-    }
+    const int32_t id = rects.add(r);
     for (int32_t y = r.y0; y <= r.y1; ++y) {
         int32_t *row = &rect_of[grid.index(0, y)];
         std::fill(row + r.x0, row + r.x1 + 1, id);
@@ -35,14 +27,12 @@ int32_t Decomposition::new_rect(const Grid &grid, Rect r) noexcept {
 }
 
 void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
-    Rect &r = rects[size_t(id)];
+    const Rect r = rects[size_t(id)];
     for (int32_t y = r.y0; y <= r.y1; ++y) {
         int32_t *row = &rect_of[grid.index(0, y)];
         std::fill(row + r.x0, row + r.x1 + 1, -1);
     }
-    r = Rect::empty();
-    free_ids.push_back(id);
-    --live_rects;
+    retire(id);
 }
 
 void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
@@ -50,12 +40,7 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
     for (auto *v : {&scratch.right, &scratch.down, &scratch.bound, &scratch.ids}) v->ensure(n);
     scratch.next.ensure(n);
     scratch.bucket.ensure(n + 1);
-    // At most one new rectangle per cell; every id is live or free. Grown
-    // geometrically, so a stream of small updates does not copy the table
-    // each time.
-    if (rects.capacity() < rects.size() + n)
-        rects.reserve(std::max(rects.size() + n, 2 * rects.capacity()));
-    if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
+    rects.reserve_more(n); // at most one new rectangle per cell
 }
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
@@ -210,7 +195,7 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
             const int32_t id = rect_of[grid.index(x, y)];
             if (id < 0) continue;
             // Collect each rectangle once: where it first enters the box.
-            const Rect &r = rects[size_t(id)];
+            const Rect r = rects[size_t(id)];
             if (x == std::max(r.x0, b.x0) && y == std::max(r.y0, b.y0)) ids[count++] = id;
         }
 
@@ -218,7 +203,7 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
     auto absorb = [&](int32_t id, int32_t other) {
         const Rect o = rects[size_t(other)];
         retire(other);
-        rects[size_t(id)] = hull(rects[size_t(id)], o);
+        rects.set(size_t(id), hull(rects[size_t(id)], o));
         relabel(grid, o, id);
         if (in_place) refresh_ring(grid, o);
     };
@@ -236,7 +221,7 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
             for (int side = 0; side < 4 && !merged; ++side) {
                 const int32_t o = cand[side];
                 if (o < 0 || o == id) continue;
-                const Rect &q = rects[size_t(o)];
+                const Rect q = rects[size_t(o)];
                 bool fits = side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1)
                                      : (q.y0 == r.y0 && q.y1 == r.y1);
                 if (!fits) continue;
@@ -254,8 +239,7 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
 
 // Frees id without touching its cells (the caller relabels them).
 void Decomposition::retire(int32_t id) noexcept {
-    rects[size_t(id)] = Rect::empty();
-    free_ids.push_back(id);
+    rects.remove(id);
     --live_rects;
 }
 
@@ -277,11 +261,7 @@ void Decomposition::refresh_ring(const Grid &grid, Rect r) noexcept {
 }
 
 void Decomposition::prepare_cell() {
-    // Up to three new ids for a split, one for a freed cell; every id is
-    // live or free. Grown geometrically, as in prepare_repair.
-    if (rects.capacity() < rects.size() + 4)
-        rects.reserve(std::max(rects.size() + 4, 2 * rects.capacity()));
-    if (free_ids.capacity() < rects.capacity()) free_ids.reserve(rects.capacity());
+    rects.reserve_more(4); // up to three new ids for a split, one for a freed cell
 }
 
 namespace {
@@ -364,7 +344,7 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         remove_rect(grid, id); // r was the cell alone
     } else {
         rect_of[c] = -1;
-        rects[size_t(id)] = piece[keep];
+        rects.set(size_t(id), piece[keep]);
         for (int k = 0; k < 4; ++k)
             if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
     }
@@ -401,7 +381,7 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
         for (int side = 0; side < 4 && other < 0; ++side) {
             const int32_t o = cand[side];
             if (o < 0 || o == id) continue;
-            const Rect &q = rects[size_t(o)];
+            const Rect q = rects[size_t(o)];
             if (side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1) : (q.y0 == r.y0 && q.y1 == r.y1))
                 other = o;
         }
@@ -413,7 +393,7 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
         const Rect s = rects[size_t(small)];
         const Rect joined = hull(r, rects[size_t(other)]);
         retire(small);
-        rects[size_t(big)] = joined;
+        rects.set(size_t(big), joined);
         relabel(grid, s, big);
         refresh_ring(grid, s);
         id = big;
@@ -472,7 +452,6 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool para
     retained_rows.reset(grid.height, grid.width);
     retained_cols.reset(grid.width, grid.height);
     rects.clear();
-    free_ids.clear();
     live_rects = 0;
     retained_count = 0;
     const Rect all = grid.bounds();
@@ -486,7 +465,7 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool para
         size_t(grid.height), std::max<size_t>(kBandRows, kBandCells / size_t(grid.width))));
     CoverScratch scratch;
     prepare_repair(Rect{0, 0, grid.width - 1, band - 1}, scratch);
-    if (rects.capacity() < all.cells()) rects.reserve(all.cells());
+    rects.reserve_more(all.cells());
     for (int32_t y0 = 0; y0 < grid.height; y0 += band)
         cover(grid, Rect{0, y0, grid.width - 1, std::min(grid.height - 1, y0 + band - 1)}, scratch);
     if (options.merge) {
@@ -508,13 +487,12 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool para
     }
     // The cover reserved a slot per cell; keep what the map really uses.
     rects.shrink_to_fit();
-    free_ids.shrink_to_fit();
 }
 
 size_t Decomposition::memory_bytes() const {
     return rect_of.capacity() * sizeof(int32_t) + retained_rows.memory_bytes() +
            retained_cols.memory_bytes() + crossings.capacity() +
-           rects.capacity() * sizeof(Rect) + free_ids.capacity() * sizeof(int32_t);
+           rects.memory_bytes();
 }
 
 } // namespace rsr

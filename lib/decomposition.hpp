@@ -55,6 +55,63 @@ struct CoverScratch {
     ScratchArray<int32_t> ids; // the rectangles merge starts from
 };
 
+// The rectangles by id, 8 bytes each (16 as Rects: on a maze, a rectangle
+// for every three free cells, that was 2.3 bytes a cell of the map). A map
+// side is at most RSR_MAX_SIDE = 65536 cells, so a coordinate fits 16 bits.
+// An unused id's slot is empty (x0 > x1) and holds the next unused id: the
+// free list needs no memory of its own, and reuses the latest id first.
+class RectTable {
+public:
+    Rect operator[](size_t id) const {
+        const Slot &s = slots_[id];
+        return Rect{s.x0, s.y0, s.x1, s.y1};
+    }
+    void set(size_t id, Rect r) noexcept { slots_[id] = pack(r); }
+    // Slots, live or free (ids are below this).
+    size_t size() const { return slots_.size(); }
+    // Room for n more rectangles, so that add never allocates: grown by a
+    // quarter at least, so a stream of updates does not copy the table each
+    // time, nor double it at the first one.
+    void reserve_more(size_t n) {
+        const size_t need = slots_.size() + n;
+        if (slots_.capacity() < need)
+            slots_.reserve(std::max(need, slots_.capacity() + slots_.capacity() / 4));
+    }
+    // A new id for r, the latest freed one if any. Needs reserve_more.
+    int32_t add(Rect r) noexcept {
+        int32_t id = free_;
+        if (id >= 0) {
+            free_ = next_free(slots_[size_t(id)]);
+            slots_[size_t(id)] = pack(r);
+        } else {
+            id = int32_t(slots_.size());
+            slots_.push_back(pack(r));
+        }
+        return id;
+    }
+    void remove(int32_t id) noexcept {
+        slots_[size_t(id)] = Slot{1, uint16_t(uint32_t(free_)), 0, uint16_t(uint32_t(free_) >> 16)};
+        free_ = id;
+    }
+    void clear() {
+        slots_.clear();
+        free_ = -1;
+    }
+    void shrink_to_fit() { slots_.shrink_to_fit(); }
+    size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+private:
+    struct Slot {
+        uint16_t x0, y0, x1, y1;
+    };
+    static Slot pack(Rect r) {
+        return Slot{uint16_t(r.x0), uint16_t(r.y0), uint16_t(r.x1), uint16_t(r.y1)};
+    }
+    static int32_t next_free(Slot s) { return int32_t(uint32_t(s.y0) | uint32_t(s.y1) << 16); }
+    std::vector<Slot> slots_;
+    int32_t free_ = -1; // the latest unused id, or -1
+};
+
 struct Decomposition {
     DecompositionOptions options;
     bool eight = true; // the neighbourhood of the grid it was built for
@@ -67,8 +124,7 @@ struct Decomposition {
     // from a perimeter cell into another rectangle. Nonzero exactly for
     // entrances; 0 elsewhere.
     std::vector<uint8_t> crossings;
-    std::vector<Rect> rects;        // by id
-    std::vector<int32_t> free_ids;  // unused ids, reused by later rectangles
+    RectTable rects;
     uint64_t live_rects = 0;
     uint64_t retained_count = 0;
 

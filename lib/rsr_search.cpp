@@ -115,7 +115,7 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
         grid, scratch, result, budget,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
             const int32_t id = rect_of[u];
-            const Rect &r = dec.rects[size_t(id)];
+            const Rect r = dec.rects[size_t(id)];
             const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
             // Entered from another rectangle (or the start): all of E(u).
             const bool entrance = u == start || !r.contains(px, py);
@@ -129,7 +129,7 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
                 macro = !(eight && narrow_wedge_is_empty(r, px, py, ux, uy));
                 moves = drop_diagonals_back(moves, px, py, ux, uy);
             } else if (pruning) {
-                const Rect &pr = dec.rects[size_t(rect_of[parent])];
+                const Rect pr = dec.rects[size_t(rect_of[parent])];
                 const uint32_t parent_moves = dec.crossings[parent];
                 moves = moves_past_parent(moves, pr, parent_moves, px, py, ux, uy);
                 if (eight)

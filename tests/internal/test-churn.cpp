@@ -190,7 +190,7 @@ void interesting_cell(const rsr_map *map, oracle_rng *rng, int *x, int *y) {
         return;
     }
     const auto &rects = map->dec->rects;
-    if (rects.empty() || !rects[size_t(oracle_below(rng, int(rects.size())))].live()) {
+    if (rects.size() == 0 || !rects[size_t(oracle_below(rng, int(rects.size())))].live()) {
         *x = oracle_below(rng, g.width);
         *y = oracle_below(rng, g.height);
         return;

@@ -66,7 +66,9 @@ void make(Fixture &f, int w, int h, int density, unsigned &seed) {
     f.dec.rect_of.assign(f.grid.cells(), -1);
     f.dec.retained_rows.reset(f.grid.height, f.grid.width);
     f.dec.retained_cols.reset(f.grid.width, f.grid.height);
-    f.dec.rects.assign(1, f.r);
+    f.dec.rects.clear();
+    f.dec.rects.reserve_more(1);
+    f.dec.rects.add(f.r);
     for (int y = 1; y <= h; ++y)
         for (int x = 1; x <= w; ++x) {
             uint32_t c = f.grid.index(x, y);
