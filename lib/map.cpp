@@ -180,7 +180,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
             x0 = std::min(x0, c % stride), x1 = std::max(x1, c % stride);
             y0 = std::min(y0, c / stride), y1 = std::max(y1, c / stride);
         }
-        run_ends.update(grid, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
+        run_ends.update(grid, bits, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
     if (!rectangles()) return;
     if (plan.local) {

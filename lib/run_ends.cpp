@@ -50,6 +50,25 @@ inline uint64_t reverse_bits(uint64_t v) {
     return __builtin_bswap64(v);
 }
 
+// The runs of 64 positions of a line (bit i position i), towards lower
+// positions, as the carry of a binary addition: a run from position p
+// lives exactly when the first stop before p is free, live(p) = G(p - 1) |
+// P(p - 1) & live(p - 1), with G the free stops and P the positions that
+// are no stop: the carry into bit p of a + g, with a = G | P and g = G.
+// `carry` is the carry into bit 0 and comes out as the carry out of bit 63.
+inline uint64_t carry_into(uint64_t a, uint64_t g, uint64_t &carry) {
+    uint64_t partial, sum;
+    const bool out = __builtin_add_overflow(a, g, &partial);
+    carry = uint64_t(out | __builtin_add_overflow(partial, carry, &sum));
+    return sum ^ a ^ g;
+}
+
+// The same from a block of the bit grid's stop (ahead or back) and wall
+// words, walls and stops whose runs die.
+inline uint64_t live_words(uint64_t stops, uint64_t walls, uint64_t &carry) {
+    return carry_into(~(stops & walls), stops & ~walls, carry);
+}
+
 // Whether a diagonal run in direction (dx, dy) stops at a cell with this
 // byte: it cannot step on, or a straight scan from it can find something.
 inline bool stops_at(uint8_t byte, int32_t dx, int32_t dy) {
@@ -71,34 +90,93 @@ const std::array<uint8_t, 256> kQuiet = [] {
 
 } // namespace
 
-void RunEnds::put(uint32_t c, uint8_t byte, uint8_t changed) {
+void RunEnds::put(uint32_t c, int32_t x, int32_t y, uint8_t byte, uint8_t changed) {
     bits_[c] = byte;
     if (stops_.empty()) return; // a 4-connected map
-    const int32_t x = int32_t(c % uint32_t(stride_)), y = int32_t(c / uint32_t(stride_));
     // A diagonal family reads its own diagonal bit and the straight bits of
-    // its two components: the others' stop lines cannot change (each line
-    // written is a cache line of its own, most of a long run's repair).
+    // its two components: the others' stop lines cannot change.
     for (int32_t dy = -1; dy <= 1; dy += 2)
         for (int32_t dx = -1; dx <= 1; dx += 2)
             if (changed & (diagonal_bit(dx, dy) | bit(dx, 0) | bit(0, dy)))
                 set_stop(x, y, dx, dy, stops_at(byte, dx, dy));
 }
 
-// Recomputes the bit of direction s for the cells from, from - s, from - 2s,
-// ... (against the run, so that each one's successor is already current):
-// at most n cells, the first `forced` of them whatever they held, the rest
-// until one comes out as it was (every cell behind it then would too).
-void RunEnds::refresh(const uint8_t *blocked, uint32_t from, int32_t s, int32_t perp, uint8_t bit,
-                      int64_t forced, int64_t n) {
-    uint32_t c = from;
-    for (int64_t k = 0; k < n; ++k, c -= uint32_t(s)) {
-        const uint8_t now =
-            uint8_t(live_from(blocked + c, s, perp, (bits_[c + uint32_t(s)] & bit) != 0) * bit);
-        if ((bits_[c] & bit) == now) {
-            if (k >= forced) return;
-            continue;
+// Recomputes the bit of the straight runs along line l (row l, or column l
+// when kColumn) towards higher positions (`ahead`) or lower ones, for the
+// positions from `from` against the run (each one's successor is current
+// before it): the first `forced` of them whatever they held, then up to the
+// first one whose inputs are unchanged and whose run's next cell is a stop,
+// which comes out as it was (and every one behind it too). 64 positions at
+// a time, as the build does (the carry chain over the bit grid's stop
+// words); only the cells whose bit flips are written. Cell by cell down a
+// column each step was a row of its own, a cache miss on the grid and on
+// the bytes in a chain of dependent steps: most of an update on a large
+// open map.
+template <bool kColumn>
+void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool ahead,
+                           int32_t forced) noexcept {
+    const uint8_t b = kColumn ? bit(0, ahead ? 1 : -1) : bit(ahead ? 1 : -1, 0);
+    const size_t stop_word = ahead ? JumpLines::kAhead : JumpLines::kBack;
+    const uint64_t *line = lines.line(l);
+    const int32_t last = ahead ? 0 : (kColumn ? rows_ : stride_) - 1; // the line's end cell
+    auto cell = [&](int32_t p) {
+        return kColumn ? uint32_t(p) * uint32_t(stride_) + uint32_t(l)
+                       : uint32_t(l) * uint32_t(stride_) + uint32_t(p);
+    };
+    // Positions in visiting order: visit v is bit v % 64 of oriented word
+    // v / 64, words and bits reversed for runs ahead (visited downwards).
+    const size_t blocks = lines.per_line;
+    auto word = [&](size_t k, size_t which) {
+        const uint64_t w = line[(ahead ? blocks - 1 - k : k) * JumpLines::kWords + which];
+        return ahead ? reverse_bits(w) : w;
+    };
+    auto visit_of = [&](int32_t p) {
+        const size_t q = size_t(p + int32_t(JumpLines::kLead));
+        return ahead ? (blocks - 1 - q / 64) * 64 + (63 - q % 64) : q;
+    };
+    auto position = [&](size_t v) {
+        const size_t k = v / 64, i = v % 64;
+        return ahead ? int32_t((blocks - 1 - k) * 64 + 63 - i) - int32_t(JumpLines::kLead)
+                     : int32_t(v) - int32_t(JumpLines::kLead);
+    };
+    const size_t v0 = visit_of(from);
+    // The end: one past the first stop at or after the last forced visit
+    // (the border is a stop, so there is one on the line).
+    size_t end;
+    {
+        const size_t s0 = v0 + size_t(forced) - 1;
+        size_t k = s0 / 64;
+        uint64_t w = word(k, stop_word) & (~uint64_t(0) << (s0 % 64));
+        while (!w) w = word(++k, stop_word);
+        end = std::min(k * 64 + size_t(__builtin_ctzll(w)), visit_of(last)) + 1;
+    }
+    // The chain starts at the visit before v0, the cell before it, whose
+    // bit stays: it is the carry into that visit's bit.
+    const size_t m = v0 - 1;
+    uint64_t carry = (bits_[cell(position(m))] & b) != 0;
+    for (size_t k = m / 64; k * 64 < end; ++k) {
+        const size_t lo = k * 64 < v0 ? v0 - k * 64 : 0, hi = std::min<size_t>(64, end - k * 64);
+        const uint64_t stops = word(k, stop_word), walls = word(k, JumpLines::kWall);
+        uint64_t a = ~(stops & walls), g = stops & ~walls;
+        if (k == m / 64 && m % 64 > 0) { // bit m - 1 generates the carry into m
+            const uint64_t keep = ~uint64_t(0) << (m % 64), at = carry << (m % 64 - 1);
+            a = (a & keep) | at;
+            g = (g & keep) | at;
+            carry = 0;
         }
-        put(c, uint8_t((bits_[c] & ~bit) | now), bit);
+        const uint64_t live = carry_into(a, g, carry);
+        // Down a column each cell is a row of its own, a cache miss the
+        // hardware does not see coming: all asked for at once, they overlap.
+        if (kColumn)
+            for (size_t i = lo; i < hi; ++i)
+                __builtin_prefetch(bits_.data() + cell(position(k * 64 + i)), 1);
+        for (size_t i = lo; i < hi; ++i) {
+            const int32_t p = position(k * 64 + i);
+            const uint32_t c = cell(p);
+            const uint8_t now = uint8_t(((live >> i) & 1) * b);
+            if ((bits_[c] & b) == now) continue;
+            put(c, kColumn ? l : p, kColumn ? p : l, uint8_t(bits_[c] ^ b), b);
+        }
     }
 }
 
@@ -118,13 +196,6 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     // 0..stride - 1 (the lead block and the slack) are walls and come out 0.
     const uint8_t east = bit(1, 0), west = bit(-1, 0), south = bit(0, 1), north = bit(0, -1);
     const JumpLines row_lines = lines.rows();
-    auto live_words = [](uint64_t stops, uint64_t walls, uint64_t &carry) {
-        const uint64_t g = stops & ~walls, a = ~(stops & walls); // a = G | P, b = G
-        uint64_t partial, sum;
-        const bool out = __builtin_add_overflow(a, g, &partial);
-        carry = uint64_t(out | __builtin_add_overflow(partial, carry, &sum));
-        return sum ^ a ^ g; // the carry into each bit
-    };
     // Bit i of `live` into cells 64 (j - 1) + i of the row (only those on
     // it: the block's first cell may be before the row, its last after).
     auto spread = [&](uint8_t *row, size_t j, uint64_t live, uint8_t bit) {
@@ -175,10 +246,10 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     }
     // The stop lines, for the diagonal runs of 8-connected maps only: every
     // position a stop, then the quiet free cells cleared.
-    stops_.clear();
-    if (!grid.eight) return;
     stride_ = stride;
     rows_ = rows;
+    stops_.clear();
+    if (!grid.eight) return;
     by_y_ = rows < stride;
     lines_ = size_t(stride) + size_t(rows) - 1;
     per_line_ = (size_t(by_y_ ? rows : stride) + 63) / 64 + 2;
@@ -221,10 +292,9 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
             }
             const size_t word = (uint32_t(p0) + kLead) >> 6;
             auto clear = [&](int32_t dx, int32_t dy, const uint64_t *q, int32_t first, int32_t n) {
-                uint64_t *w = stops_.data() + (size_t(family(dx, dy)) * lines_ + size_t(first)) *
-                                                  per_line_ + word;
-                for (int32_t k = 0; k < n; ++k, w += per_line_)
-                    if (q[k]) *w &= ~q[k];
+                uint64_t *w = stops_.data() + (size_t(family(dx, dy)) * per_line_ + word) * lines_ +
+                              size_t(first);
+                for (int32_t k = 0; k < n; ++k) w[k] &= ~q[k];
             };
             clear(1, -1, quiet[0], anti0, anti_n);
             clear(-1, 1, quiet[1], anti0, anti_n);
@@ -234,8 +304,9 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     }
 }
 
-void RunEnds::update(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32_t y1) noexcept {
-    const int32_t stride = grid.stride, rows = grid.height + 2;
+void RunEnds::update(const Grid &grid, const BitGrid &lines, int32_t x0, int32_t y0, int32_t x1,
+                     int32_t y1) noexcept {
+    const int32_t stride = grid.stride;
     const uint8_t *blocked = grid.blocked.data();
     auto at = [&](int32_t x, int32_t y) { return uint32_t(y) * uint32_t(stride) + uint32_t(x); };
     // A run from x' reads the cells at x' and x' + 1 of its line and of the
@@ -244,21 +315,20 @@ void RunEnds::update(const Grid &grid, int32_t x0, int32_t y0, int32_t x1, int32
     // further back a run changes only through the run after it.
     for (int32_t y = y0 - 1; y <= y1 + 1; ++y) {
         if (y < 1 || y > grid.height) continue;
-        // East runs: from x1 westwards (x1 - x0 + 2 forced), down to x = 0.
-        refresh(blocked, at(x1, y), 1, stride, bit(1, 0), x1 - x0 + 2, x1 + 1);
-        // West runs: from x0 eastwards, up to x = stride - 1.
-        refresh(blocked, at(x0, y), -1, stride, bit(-1, 0), x1 - x0 + 2, stride - x0);
+        // East runs: from x1 westwards (x1 - x0 + 2 forced); west runs from x0 eastwards.
+        refresh_line<false>(lines.rows(), y, x1, true, x1 - x0 + 2);
+        refresh_line<false>(lines.rows(), y, x0, false, x1 - x0 + 2);
     }
     for (int32_t x = x0 - 1; x <= x1 + 1; ++x) {
         if (x < 1 || x > stride - 2) continue;
-        refresh(blocked, at(x, y1), stride, 1, bit(0, 1), y1 - y0 + 2, y1 + 1);
-        refresh(blocked, at(x, y0), -stride, 1, bit(0, -1), y1 - y0 + 2, rows - y0);
+        refresh_line<true>(lines.cols(), x, y1, true, y1 - y0 + 2);
+        refresh_line<true>(lines.cols(), x, y0, false, y1 - y0 + 2);
     }
     // A diagonal step reads the cell and its eight neighbours.
     for (int32_t y = std::max(y0 - 1, 1); y <= std::min(y1 + 1, grid.height); ++y)
         for (int32_t x = std::max(x0 - 1, 1); x <= std::min(x1 + 1, grid.width); ++x) {
             const uint32_t c = at(x, y);
-            put(c, uint8_t((bits_[c] & ~kDiagonalBits) | diagonal_bits(blocked, c, stride)),
+            put(c, x, y, uint8_t((bits_[c] & ~kDiagonalBits) | diagonal_bits(blocked, c, stride)),
                 kDiagonalBits);
         }
 }
