@@ -105,13 +105,14 @@ void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &s
 
 namespace {
 
-// kEnds: ends holds the run ends of lib/run_ends.hpp: a straight jump whose
-// run is known to die (with no goal ahead on its line) is not scanned, and
-// a diagonal run reads one byte a step instead of three cells and two scans.
+// kEnds: run_ends holds the run ends of lib/run_ends.hpp: a straight jump
+// whose run is known to die (with no goal ahead on its line) is not
+// scanned, and a diagonal run hops from stop to stop instead of reading
+// three cells and scanning twice a step.
 template <bool kEnds>
 rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
                            SearchScratch &scratch, SearchResult &result, uint64_t budget) {
-    const uint8_t *ends = kEnds ? run_ends->data() : nullptr;
+    const uint8_t *ends = kEnds ? run_ends->bytes() : nullptr; // 4-connected
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
     const uint8_t *blocked = grid.blocked.data();
@@ -137,9 +138,9 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
             // The same, skipped when the run is known to die short of the goal.
             auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
                 if constexpr (kEnds) {
-                    if (!(ends[sy * stride + sx] & RunEnds::bit(dx, dy)) &&
-                        !jump.goal_ahead(sx, sy, dx, dy))
-                        return;
+                    const bool lives = eight ? run_ends->live(sx, sy, dx, dy)
+                                             : (ends[sy * stride + sx] & RunEnds::bit(dx, dy)) != 0;
+                    if (!lives && !jump.goal_ahead(sx, sy, dx, dy)) return;
                 }
                 scan(sx, sy, dx, dy, g0);
             };
@@ -149,37 +150,30 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                 const int32_t dv = dy * stride;
                 int32_t cx = x, cy = y;
                 if constexpr (kEnds) {
-                    // Hops from stop to stop (RunEnds::steps_to_stop): the
+                    // Hops from stop to stop (RunEnds::next_stop): the
                     // cells between are quiet, no scan from them finds
                     // anything and the run steps on. The goal's row and
-                    // column are stops too: a scan from there may find it.
-                    const uint8_t legal = RunEnds::diagonal_bit(dx, dy);
-                    const uint8_t along_x = RunEnds::bit(dx, 0), along_y = RunEnds::bit(0, dy);
+                    // column are stops too: a scan from there may find it
+                    // (and the cells before the next stop are quiet).
                     const int32_t k_row = (jump.goal_y() - y) * dy, k_col = (jump.goal_x() - x) * dx;
-                    if (!(*(ends + u) & legal)) return;
-                    int32_t hop = run_ends->steps_to_stop(cx, cy, dx, dy);
+                    if (!run_ends->legal(x, y, dx, dy)) return;
                     for (int32_t k = 0;;) {
-                        int32_t next = k + hop;
-                        if (k_row > k && k_row < next) next = k_row;
-                        if (k_col > k && k_col < next) next = k_col;
+                        RunEnds::Stop stop = run_ends->next_stop(cx, cy, dx, dy);
+                        int32_t next = k + stop.steps;
+                        if (k_row > k && k_row < next) next = k_row, stop.what = 0;
+                        if (k_col > k && k_col < next) next = k_col, stop.what = 0;
                         k = next;
                         cx = x + k * dx;
                         cy = y + k * dy;
                         const uint32_t c = uint32_t(cy * stride + cx);
-                        // The hop after this stop reads only the stop line
-                        // (in the cache): known now, the next stop's byte
-                        // is fetched while this one's scans run.
-                        hop = run_ends->steps_to_stop(cx, cy, dx, dy);
-                        __builtin_prefetch(ends + c + hop * (dy * stride + dx));
-                        const uint8_t b = ends[c];
                         const double gk = g + double(k) * kSqrt2;
                         if (c == goal) {
                             relax(goal, cx - 1, cy - 1, gk);
                             return;
                         }
-                        if ((b & along_x) || k == k_row) scan(cx, cy, dx, 0, gk);
-                        if ((b & along_y) || k == k_col) scan(cx, cy, 0, dy, gk);
-                        if (!(b & legal)) return;
+                        if ((stop.what & RunEnds::kAlongX) || k == k_row) scan(cx, cy, dx, 0, gk);
+                        if ((stop.what & RunEnds::kAlongY) || k == k_col) scan(cx, cy, 0, dy, gk);
+                        if (stop.what & RunEnds::kEnd) return;
                     }
                 }
                 const uint8_t *c = here;

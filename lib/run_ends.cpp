@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 
 namespace rsr {
 
@@ -41,7 +42,6 @@ inline uint8_t diagonal_bits(const uint8_t *blocked, uint32_t c, int32_t stride)
     return diagonal_bits_at(here - stride, here, here + stride, x);
 }
 
-constexpr uint8_t kDiagonalBits = 0xf0;
 
 inline uint64_t reverse_bits(uint64_t v) {
     v = ((v >> 1) & 0x5555555555555555u) | ((v & 0x5555555555555555u) << 1);
@@ -69,37 +69,25 @@ inline uint64_t live_words(uint64_t stops, uint64_t walls, uint64_t &carry) {
     return carry_into(~(stops & walls), stops & ~walls, carry);
 }
 
-// Whether a diagonal run in direction (dx, dy) stops at a cell with this
-// byte: it cannot step on, or a straight scan from it can find something.
-inline bool stops_at(uint8_t byte, int32_t dx, int32_t dy) {
-    return !(byte & RunEnds::diagonal_bit(dx, dy)) ||
-           (byte & (RunEnds::bit(dx, 0) | RunEnds::bit(0, dy)));
-}
-
-// Per byte of a cell, the diagonal directions whose runs do not stop
-// there (bit 0 north-east, 1 south-west, 2 south-east, 3 north-west).
-const std::array<uint8_t, 256> kQuiet = [] {
-    constexpr int32_t kDirections[4][2] = {{1, -1}, {-1, 1}, {1, 1}, {-1, -1}};
-    std::array<uint8_t, 256> t{};
+// Per byte of a cell, what the runs of each diagonal direction find
+// there, three bits a direction (the tile order of the build: north-east,
+// south-west, south-east, north-west): the straight run along x lives, the
+// straight run along y lives, the diagonal step is not legal (an end).
+constexpr int32_t kFamilies[4][2] = {{1, -1}, {-1, 1}, {1, 1}, {-1, -1}};
+const std::array<uint16_t, 256> kEventBits = [] {
+    std::array<uint16_t, 256> t{};
     for (int b = 0; b < 256; ++b)
-        for (int k = 0; k < 4; ++k)
-            if (!stops_at(uint8_t(b), kDirections[k][0], kDirections[k][1]))
-                t[size_t(b)] |= uint8_t(1u << k);
+        for (int k = 0; k < 4; ++k) {
+            const int32_t dx = kFamilies[k][0], dy = kFamilies[k][1];
+            t[size_t(b)] |= uint16_t((((b & RunEnds::bit(dx, 0)) != 0) |
+                                      ((b & RunEnds::bit(0, dy)) != 0) << 1 |
+                                      ((b & RunEnds::diagonal_bit(dx, dy)) == 0) << 2)
+                                     << (3 * k));
+        }
     return t;
 }();
 
 } // namespace
-
-void RunEnds::put(uint32_t c, int32_t x, int32_t y, uint8_t byte, uint8_t changed) {
-    bits_[c] = byte;
-    if (stops_.empty()) return; // a 4-connected map
-    // A diagonal family reads its own diagonal bit and the straight bits of
-    // its two components: the others' stop lines cannot change.
-    for (int32_t dy = -1; dy <= 1; dy += 2)
-        for (int32_t dx = -1; dx <= 1; dx += 2)
-            if (changed & (diagonal_bit(dx, dy) | bit(dx, 0) | bit(0, dy)))
-                set_stop(x, y, dx, dy, stops_at(byte, dx, dy));
-}
 
 // Recomputes the bit of the straight runs along line l (row l, or column l
 // when kColumn) towards higher positions (`ahead`) or lower ones, for the
@@ -115,10 +103,18 @@ void RunEnds::put(uint32_t c, int32_t x, int32_t y, uint8_t byte, uint8_t change
 template <bool kColumn>
 void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool ahead,
                            int32_t forced) noexcept {
-    const uint8_t b = kColumn ? bit(0, ahead ? 1 : -1) : bit(ahead ? 1 : -1, 0);
+    const int32_t dx = kColumn ? 0 : (ahead ? 1 : -1), dy = kColumn ? (ahead ? 1 : -1) : 0;
     const size_t stop_word = ahead ? JumpLines::kAhead : JumpLines::kBack;
     const uint64_t *line = lines.line(l);
-    const int32_t last = ahead ? 0 : (kColumn ? rows_ : stride_) - 1; // the line's end cell
+    const int32_t length = kColumn ? rows_ : stride_;
+    const int32_t last = ahead ? 0 : length - 1; // the line's end cell
+    // 8-connected, the directions whose event lines hold this run's bit
+    // (the first group of each), and its kind.
+    const bool events = !events_.empty();
+    const int32_t anti_dx = dy == 0 ? dx : -dy, main_dx = dy == 0 ? dx : dy;
+    const size_t anti_first = size_t(family(anti_dx, -anti_dx)) * groups_;
+    const size_t main_first = size_t(family(main_dx, main_dx)) * groups_;
+    const size_t kind = kind_index(dy == 0 ? kAlongX : kAlongY);
     auto cell = [&](int32_t p) {
         return kColumn ? uint32_t(p) * uint32_t(stride_) + uint32_t(l)
                        : uint32_t(l) * uint32_t(stride_) + uint32_t(p);
@@ -153,7 +149,9 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
     // The chain starts at the visit before v0, the cell before it, whose
     // bit stays: it is the carry into that visit's bit.
     const size_t m = v0 - 1;
-    uint64_t carry = (bits_[cell(position(m))] & b) != 0;
+    const int32_t pm = position(m);
+    const int32_t xm = kColumn ? l : pm, ym = kColumn ? pm : l;
+    uint64_t carry = events ? live(xm, ym, dx, dy) : (bytes_[cell(pm)] & bit(dx, dy)) != 0;
     for (size_t k = m / 64; k * 64 < end; ++k) {
         const size_t lo = k * 64 < v0 ? v0 - k * 64 : 0, hi = std::min<size_t>(64, end - k * 64);
         const uint64_t stops = word(k, stop_word), walls = word(k, JumpLines::kWall);
@@ -165,17 +163,33 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
             carry = 0;
         }
         const uint64_t live = carry_into(a, g, carry);
-        // Down a column each cell is a row of its own, a cache miss the
-        // hardware does not see coming: all asked for at once, they overlap.
+        if (events) {
+            // The bit sits in two directions' lines, one of x + y lines
+            // (anti), one of x - y: the same bit r of a word each.
+            for (size_t i = lo; i < hi; ++i) {
+                if ((walls >> i) & 1) continue; // blocked cells hold nothing
+                const int32_t p = position(k * 64 + i);
+                const int32_t x = kColumn ? l : p, y = kColumn ? p : l;
+                const int32_t pe = by_y_ ? y : x, o = by_y_ ? x : y, r = pe & 63;
+                const size_t j = size_t(pe) >> 6;
+                uint64_t &on_anti = events_[((anti_first + j) * span_ + size_t(o + r)) * kKinds + kind];
+                const uint64_t mask = uint64_t(1) << r;
+                if (((on_anti & mask) != 0) == bool((live >> i) & 1)) continue;
+                on_anti ^= mask;
+                events_[((main_first + j) * span_ + size_t(o - r + 63)) * kKinds + kind] ^= mask;
+            }
+            continue;
+        }
+        // Down a column of bytes each cell is a row of its own, a cache
+        // miss the hardware does not see coming: all asked for at once,
+        // they overlap.
         if (kColumn)
             for (size_t i = lo; i < hi; ++i)
-                __builtin_prefetch(bits_.data() + cell(position(k * 64 + i)), 1);
+                __builtin_prefetch(bytes_.data() + cell(position(k * 64 + i)), 1);
+        const uint8_t b = bit(dx, dy);
         for (size_t i = lo; i < hi; ++i) {
-            const int32_t p = position(k * 64 + i);
-            const uint32_t c = cell(p);
-            const uint8_t now = uint8_t(((live >> i) & 1) * b);
-            if ((bits_[c] & b) == now) continue;
-            put(c, kColumn ? l : p, kColumn ? p : l, uint8_t(bits_[c] ^ b), b);
+            uint8_t &byte = bytes_[cell(position(k * 64 + i))];
+            if (((byte & b) != 0) != bool((live >> i) & 1)) byte ^= b;
         }
     }
 }
@@ -183,8 +197,14 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
 void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     const int32_t stride = grid.stride, rows = grid.height + 2;
     const uint8_t *blocked = grid.blocked.data();
-    assign_cells(bits_, size_t(stride) * size_t(rows), uint8_t(0));
-    uint8_t *bits = bits_.data();
+    // The bytes first (a 4-connected map keeps them; an 8-connected one
+    // spreads them into its event lines, then lets them go).
+    bytes_.clear();
+    events_.clear();
+    std::vector<uint8_t> spread_out;
+    std::vector<uint8_t> &all = grid.eight ? spread_out : bytes_;
+    assign_cells(all, size_t(stride) * size_t(rows), uint8_t(0));
+    uint8_t *bits = all.data();
     // Rows, 64 cells a step from the bit grid's row lines. A run west from
     // x lives exactly when the first stop back of x (a wall, or a free
     // cell with a forced neighbour: the same rule as live_from) is free:
@@ -239,67 +259,77 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
         const uint8_t *here = blocked + size_t(y) * size_t(stride);
         for (int32_t x = 1; x < stride - 1; ++x)
             cell[x] |= uint8_t(live_from(here + x, -stride, 1, above[x] & north) * north);
-        if (y > grid.height) continue;
+        if (y > grid.height || !grid.eight) continue;
         const uint8_t *north_row = here - stride, *south_row = here + stride;
         for (int32_t x = 1; x < stride - 1; ++x)
             cell[x] |= diagonal_bits_at(north_row, here, south_row, x);
     }
-    // The stop lines, for the diagonal runs of 8-connected maps only: every
-    // position a stop, then the quiet free cells cleared.
+    // The event lines, for the diagonal runs of 8-connected maps only:
+    // every position an end, then each cell's events set.
     stride_ = stride;
     rows_ = rows;
-    stops_.clear();
     if (!grid.eight) return;
     by_y_ = rows < stride;
-    lines_ = size_t(stride) + size_t(rows) - 1;
-    per_line_ = (size_t(by_y_ ? rows : stride) + 63) / 64 + 2;
-    assign_cells(stops_, 4 * lines_ * per_line_, ~uint64_t(0));
-    // In tiles 64 positions across (one stop word of each line through the
-    // tile) and 512 cells along the other axis, read row by row while the
-    // tile's quiet bits gather in accumulators on the stack, one word per
-    // line and direction; then each word is written once. Line by line down
-    // the diagonals, each cell read was an L1 miss (the rows of a band map
-    // to a few cache sets), and each band of 64 rows wrote every line's
-    // word again, a miss each: 1.6 s for an 8192^2 map, two thirds of it here.
-    constexpr int32_t kAcross = 64, kAlong = 512, kTileLines = kAcross + kAlong - 1;
-    uint64_t quiet[4][kTileLines]; // NE, SW (x + y), SE, NW (x - y), by line - first line
-    const int32_t width = grid.width, height = grid.height;
-    const int32_t positions = by_y_ ? height : width, others = by_y_ ? width : height;
-    for (int32_t o0 = 1; o0 <= others; o0 += kAlong) {
-        const int32_t o1 = std::min(others, o0 + kAlong - 1);
-        // Padded positions p0..p0 + 63 share word (p0 + kLead) / 64 of a line.
-        for (int32_t p0 = 0; p0 <= positions; p0 += kAcross) {
-            const int32_t pa = std::max(1, p0), pb = std::min(positions, p0 + kAcross - 1);
-            const int32_t xa = by_y_ ? o0 : pa, xb = by_y_ ? o1 : pb;
-            const int32_t ya = by_y_ ? pa : o0, yb = by_y_ ? pb : o1;
-            const int32_t anti0 = xa + ya, diag0 = xa - yb + rows - 1;
-            const int32_t anti_n = xb + yb - anti0 + 1, diag_n = xb - ya + rows - 1 - diag0 + 1;
-            for (int f = 0; f < 4; ++f) std::fill_n(quiet[f], f < 2 ? anti_n : diag_n, uint64_t(0));
-            for (int32_t y = ya; y <= yb; ++y) {
-                const uint8_t *row = bits + size_t(y) * size_t(stride) + xa;
-                uint64_t *ne = quiet[0] + (xa + y - anti0), *sw = quiet[1] + (xa + y - anti0);
-                uint64_t *se = quiet[2] + (xa - y + rows - 1 - diag0);
-                uint64_t *nw = quiet[3] + (xa - y + rows - 1 - diag0);
-                const uint32_t row_shift = (uint32_t(y) + kLead) & 63;
-                for (int32_t k = 0; k <= xb - xa; ++k) {
-                    const uint32_t q = kQuiet[row[k]];
-                    const uint32_t shift = by_y_ ? row_shift : (uint32_t(xa + k) + kLead) & 63;
-                    ne[k] |= uint64_t(q & 1) << shift;
-                    sw[k] |= uint64_t((q >> 1) & 1) << shift;
-                    se[k] |= uint64_t((q >> 2) & 1) << shift;
-                    nw[k] |= uint64_t((q >> 3) & 1) << shift;
+    const int32_t positions = by_y_ ? rows : stride, others = by_y_ ? stride : rows;
+    groups_ = (size_t(positions) + 63) / 64;
+    span_ = size_t(others) + 63;
+    assign_cells(events_, 4 * groups_ * span_ * kKinds, uint64_t(0));
+    // In tiles of one group (64 positions) by 512 cells along the other
+    // axis, read row by row while the tile's events gather in
+    // accumulators, three words per line and direction; then each word is
+    // written once. Line by line down the diagonals, each cell read was an
+    // L1 miss (the rows of a band map to a few cache sets), and each band of
+    // 64 rows wrote every line's words again, a miss each: 1.6 s for an
+    // 8192^2 map, two thirds of it here. Quiet cells (most of an open map)
+    // have no event to gather, blocked ones none stored (a diagonal run
+    // never reaches them: the step into one is not legal): skipped eight
+    // at a time.
+    constexpr int32_t kAlong = 512, kTileLines = kAlong + 63;
+    // By direction (the order of kFamilies), line index in the group less
+    // o0 (o + r or o - r + 63: 0..kTileLines - 1), kind.
+    std::vector<uint64_t> tile(4 * size_t(kTileLines) * kKinds);
+    constexpr uint64_t kQuietEight = 0xf0f0f0f0f0f0f0f0u, kBlockedEight = 0x0101010101010101u;
+    for (int32_t o0 = 1; o0 <= others - 2; o0 += kAlong) {
+        const int32_t o1 = std::min(others - 2, o0 + kAlong - 1);
+        for (size_t j = 0; j < groups_; ++j) {
+            const int32_t p0 = int32_t(j * 64);
+            const int32_t pa = std::max(1, p0), pb = std::min(positions - 2, p0 + 63);
+            if (pa > pb) continue;
+            std::fill(tile.begin(), tile.end(), uint64_t(0));
+            for (int32_t y = by_y_ ? pa : o0; y <= (by_y_ ? pb : o1); ++y) {
+                const uint8_t *row = bits + size_t(y) * size_t(stride);
+                const uint8_t *walls = blocked + size_t(y) * size_t(stride);
+                const int32_t x1 = by_y_ ? o1 : pb;
+                for (int32_t x = by_y_ ? o0 : pa; x <= x1; ++x) {
+                    for (uint64_t ends, wall; x + 8 <= x1 + 1; x += 8) {
+                        std::memcpy(&ends, row + x, 8);
+                        std::memcpy(&wall, walls + x, 8);
+                        if (ends != kQuietEight && wall != kBlockedEight) break;
+                    }
+                    if (x > x1) break;
+                    if (walls[x]) continue;
+                    const uint32_t e = kEventBits[row[x]];
+                    if (!e) continue;
+                    const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - p0;
+                    const size_t up = size_t(o - o0 + r) * kKinds, down = size_t(o - o0 - r + 63) * kKinds;
+                    uint64_t *at[4] = {tile.data() + up, tile.data() + kTileLines * kKinds + up,
+                                       tile.data() + 2 * kTileLines * kKinds + down,
+                                       tile.data() + 3 * kTileLines * kKinds + down};
+                    for (int d = 0; d < 4; ++d) {
+                        at[d][0] |= uint64_t((e >> (3 * d)) & 1) << r;
+                        at[d][1] |= uint64_t((e >> (3 * d + 1)) & 1) << r;
+                        at[d][2] |= uint64_t((e >> (3 * d + 2)) & 1) << r;
+                    }
                 }
             }
-            const size_t word = (uint32_t(p0) + kLead) >> 6;
-            auto clear = [&](int32_t dx, int32_t dy, const uint64_t *q, int32_t first, int32_t n) {
-                uint64_t *w = stops_.data() + (size_t(family(dx, dy)) * per_line_ + word) * lines_ +
-                              size_t(first);
-                for (int32_t k = 0; k < n; ++k) w[k] &= ~q[k];
-            };
-            clear(1, -1, quiet[0], anti0, anti_n);
-            clear(-1, 1, quiet[1], anti0, anti_n);
-            clear(1, 1, quiet[2], diag0, diag_n);
-            clear(-1, -1, quiet[3], diag0, diag_n);
+            const size_t n = size_t(o1 - o0) + 64; // lines the tile crosses
+            for (int d = 0; d < 4; ++d) {
+                const uint64_t *acc = tile.data() + size_t(d) * kTileLines * kKinds;
+                uint64_t *w = events_.data() +
+                              ((size_t(family(kFamilies[d][0], kFamilies[d][1])) * groups_ + j) *
+                                   span_ + size_t(o0)) * kKinds;
+                for (size_t k = 0; k < n * kKinds; ++k) w[k] |= acc[k];
+            }
         }
     }
 }
@@ -325,11 +355,17 @@ void RunEnds::update(const Grid &grid, const BitGrid &lines, int32_t x0, int32_t
         refresh_line<true>(lines.cols(), x, y0, false, y1 - y0 + 2);
     }
     // A diagonal step reads the cell and its eight neighbours.
+    if (events_.empty()) return; // 4-connected: no diagonal steps
     for (int32_t y = std::max(y0 - 1, 1); y <= std::min(y1 + 1, grid.height); ++y)
         for (int32_t x = std::max(x0 - 1, 1); x <= std::min(x1 + 1, grid.width); ++x) {
             const uint32_t c = at(x, y);
-            put(c, x, y, uint8_t((bits_[c] & ~kDiagonalBits) | diagonal_bits(blocked, c, stride)),
-                kDiagonalBits);
+            const uint8_t legal = diagonal_bits(blocked, c, stride);
+            for (const auto &d : kFamilies) {
+                set_event(x, y, d[0], d[1], kEnd, !blocked[c] && !(legal & diagonal_bit(d[0], d[1])));
+                if (!blocked[c]) continue; // a blocked cell holds nothing
+                set_event(x, y, d[0], d[1], kAlongX, false);
+                set_event(x, y, d[0], d[1], kAlongY, false);
+            }
         }
 }
 

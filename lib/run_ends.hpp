@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // How every straight run of jump point search ends, precomputed: for each
-// cell and each of the four straight directions, one bit saying whether the
-// run from that cell stops at a jump point (a forced neighbour) rather than
-// at a wall; and four bits for the diagonal steps it may take. The JPS+
-// idea reduced to a byte a cell: a search that knows a run dies skips its
-// scan, and most runs of a diagonal (8-connected) or horizontal
-// (4-connected) sweep die. doc/design.md, "Jump point search
-// with run ends", has the rule and why repairs stay local.
+// cell and each of the four straight directions, whether the run from that
+// cell stops at a jump point (a forced neighbour) rather than at a wall;
+// and whether each diagonal step from it is legal. The JPS+ idea reduced
+// to a few bits a cell: a search that knows a run dies skips its scan, and
+// most runs of a diagonal (8-connected) or horizontal (4-connected) sweep
+// die. doc/design.md, "Jump point search with run ends", has the rule and
+// why repairs stay local.
 #pragma once
 
 #include <cstddef>
@@ -20,14 +20,15 @@ namespace rsr {
 
 class RunEnds {
 public:
-    // The bit of the run in direction (dx, dy), one of them 0.
+    // A cell's bits as a byte (a 4-connected map stores this byte a cell;
+    // the build computes it for every map): the bit of the straight run in
+    // direction (dx, dy), one of them 0...
     static constexpr uint8_t bit(int32_t dx, int32_t dy) {
         return dy == 0 ? (dx > 0 ? 1 : 2) : (dy > 0 ? 4 : 8);
     }
-    // The bit saying that the diagonal step (dx, dy) from a free cell is
-    // legal: the cell it reaches and both it passes beside are free (no
-    // corner cutting). With the four above, a diagonal run of 8-connected
-    // jump point search reads one byte a step.
+    // ... and, 8-connected, the bit saying that the diagonal step (dx, dy)
+    // from a free cell is legal: the cell it reaches and both it passes
+    // beside are free (no corner cutting).
     static constexpr uint8_t diagonal_bit(int32_t dx, int32_t dy) {
         return uint8_t(16u << ((dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0)));
     }
@@ -43,78 +44,127 @@ public:
     void update(const Grid &grid, const BitGrid &lines, int32_t x0, int32_t y0, int32_t x1,
                 int32_t y1) noexcept;
 
-    // Bits of padded cell c, as bit() names them.
-    const uint8_t *data() const { return bits_.data(); }
-    bool built() const { return !bits_.empty(); }
-    bool same_as(const RunEnds &o) const { return bits_ == o.bits_ && stops_ == o.stops_; }
-    size_t memory_bytes() const { return bits_.capacity() + stops_.capacity() * sizeof(uint64_t); }
+    bool built() const { return !bytes_.empty() || !events_.empty(); }
+    bool same_as(const RunEnds &o) const { return bytes_ == o.bytes_ && events_ == o.events_; }
+    size_t memory_bytes() const {
+        return bytes_.capacity() + events_.capacity() * sizeof(uint64_t);
+    }
 
-    // The diagonal steps from padded cell (x, y) in direction (dx, dy) to
-    // the first cell of the run where anything happens: a straight scan
-    // from it can find a jump point, or the run cannot step on from it.
-    // Every cell before it is quiet, so a diagonal run hops there in one go,
-    // 64 cells a word (the stop lines below, built on 8-connected maps
-    // only). The blocked border is a stop, so there always is one.
-    int32_t steps_to_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
-        const size_t step = lines_; // from a word of a line to its next
-        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx;
-        const uint32_t q = uint32_t(p + dp) + kLead;
-        size_t j = q >> 6;
-        const uint64_t *w = stops_.data() + word_index(x, y, dx, dy, j);
+    // 4-connected maps: the byte of each padded cell.
+    const uint8_t *bytes() const { return bytes_.data(); }
+    // 8-connected maps: whether the straight run from padded cell (x, y) in
+    // direction (dx, dy), one of them 0, ends at a jump point...
+    bool live(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        return dy == 0 ? event(x, y, dx, -1, kAlongX) : event(x, y, 1, dy, kAlongY);
+    }
+    // ... and whether the diagonal step (dx, dy) from it is legal.
+    bool legal(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        return !event(x, y, dx, dy, kEnd);
+    }
+
+    // What a diagonal run finds at a stop: the straight run along x, or
+    // along y, lives there (a scan from it can find a jump point); the run
+    // cannot step on from it.
+    static constexpr uint32_t kAlongX = 1, kAlongY = 2, kEnd = 4;
+    struct Stop {
+        int32_t steps;
+        uint32_t what; // kAlongX | kAlongY | kEnd, at least one
+    };
+    // 8-connected: the diagonal steps from padded cell (x, y) in direction
+    // (dx, dy), a legal step, to the first cell of the run where anything
+    // happens, and what. Every cell before it is quiet, so a diagonal run
+    // hops there in one go, 64 cells a word. The run cannot leave the map,
+    // so there always is one.
+    Stop next_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        // From the next cell on: its group, then groups further along.
+        const int32_t nx = x + dx, ny = y + dy;
+        const int32_t q = by_y_ ? ny : nx, dp = by_y_ ? dy : dx;
+        size_t j = size_t(q) >> 6;
+        const uint64_t *w = events_.data() + group(nx, ny, dx, dy, j);
+        const ptrdiff_t step = line_step(dx, dy);
+        int32_t i;
         if (dp > 0) {
-            uint64_t bits = *w & (~uint64_t(0) << (q & 63));
-            for (; !bits; bits = *w) w += step, ++j;
-            return int32_t(j * 64 + size_t(__builtin_ctzll(bits))) - int32_t(kLead) - p;
+            uint64_t any = (w[0] | w[1] | w[2]) & (~uint64_t(0) << (q & 63));
+            for (; !any; any = w[0] | w[1] | w[2]) w += step, ++j;
+            i = __builtin_ctzll(any);
+        } else {
+            uint64_t any = (w[0] | w[1] | w[2]) & (~uint64_t(0) >> (63 - (q & 63)));
+            for (; !any; any = w[0] | w[1] | w[2]) w -= step, --j;
+            i = 63 - __builtin_clzll(any);
         }
-        uint64_t bits = *w & (~uint64_t(0) >> (63 - (q & 63)));
-        for (; !bits; bits = *w) w -= step, --j;
-        return p - (int32_t(j * 64 + 63 - size_t(__builtin_clzll(bits))) - int32_t(kLead));
+        const uint32_t what = uint32_t((w[0] >> i) & 1) | uint32_t((w[1] >> i) & 1) << 1 |
+                              uint32_t((w[2] >> i) & 1) << 2;
+        const int32_t at = int32_t(j * 64) + i, p = by_y_ ? y : x;
+        return {dp > 0 ? at - p : p - at, what};
     }
 
 private:
-    // Stop lines: per diagonal direction, one bit line per diagonal of the
-    // padded grid (x + y constant for north-east and south-west runs,
-    // x - y for the other two), a bit per cell set where a run in that
-    // direction stops (positions off the grid too), positions numbered by
-    // the grid's shorter side (x on a tall map, y on a wide one) so that
-    // lines are no longer than needed: (width + height) x min(width,
-    // height) bits a direction. A lead word and a slack word either side,
-    // as in the bit grid, so hops never test bounds.
+    // Event lines, 8-connected: per diagonal direction, one line per
+    // diagonal of the padded grid (x + y constant for north-east and
+    // south-west runs, x - y for the other two), three bits per cell (what
+    // a run in that direction finds there: kAlongX, kAlongY, kEnd).
+    // Positions along a line are numbered by the grid's shorter side (x on
+    // a tall map, y on a wide one), the other coordinate o is the offset.
+    // Blocked cells (the border too) hold nothing: a diagonal run never
+    // reaches one, since the step into it is not legal, so a hop stops
+    // before any and needs no bounds test.
     //
-    // Stored word-major: word j of every line of a direction, then word
-    // j + 1. Cells of one row or one column lie on consecutive diagonals at
-    // nearby positions, so the stop bits a straight run's repair rewrites
-    // share cache lines, eight lines a cache line (line-major, each was a
-    // cache line of its own: most of an update on a large open map). A hop
-    // rarely leaves its first word, so it pays little for the stride.
-    static constexpr uint32_t kLead = 64;
+    // Stored in groups: the three words of 64 positions side by side (a
+    // hop reads one cache line), group j of every line crossing positions
+    // 64 j..64 j + 63 together (others + 63 lines, `span_`), then group j +
+    // 1: only lines that cross the group's band are stored in it, so the
+    // lines take a bit a cell and kind, not twice that for the corners the
+    // diagonals of a square spend off the grid. Cells of one row or one
+    // column lie on consecutive lines of a group, so the bits a straight
+    // run's repair rewrites share cache lines. Each straight bit is stored
+    // in the two directions that read it (the run east in north-east's and
+    // south-east's lines), a cell's events in the lines themselves: a hop
+    // learns what its stop holds without reading a byte there, and a
+    // repair down a column writes bits a few to a cache line, not a byte a
+    // row (a cache miss each: most of an update on a large open map).
+    static constexpr size_t kKinds = 3; // words of a group: along x, along y, end
+    static size_t kind_index(uint32_t kind) { return kind == kAlongX ? 0 : kind == kAlongY ? 1 : 2; }
     static int family(int32_t dx, int32_t dy) { return (dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0); }
-    static size_t diagonal_of(int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t rows) {
-        return size_t(dx == -dy ? x + y : x - y + rows - 1);
+    // x + y constant along the line (north-east, south-west) or x - y.
+    static bool anti(int32_t dx, int32_t dy) { return dx == -dy; }
+    // The first word of group j (that of the cell's position) of the line
+    // through (x, y) in direction (dx, dy). In a group, a line's index is
+    // o + r (x + y lines) or o - r + 63, r its position less 64 j: the same
+    // for every cell of the line, from 0 to span_ - 1.
+    size_t group(int32_t x, int32_t y, int32_t dx, int32_t dy, size_t j) const {
+        const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - int32_t(j * 64);
+        const int32_t in = anti(dx, dy) ? o + r : o - r + 63;
+        return ((size_t(family(dx, dy)) * groups_ + j) * span_ + size_t(in)) * kKinds;
     }
-    // Word j of the line through (x, y) in direction (dx, dy).
-    size_t word_index(int32_t x, int32_t y, int32_t dx, int32_t dy, size_t j) const {
-        return (size_t(family(dx, dy)) * per_line_ + j) * lines_ + diagonal_of(x, y, dx, dy, rows_);
+    // Words from a line's group j to its group j + 1 (positions 64 on,
+    // where o has moved 64 along the line).
+    ptrdiff_t line_step(int32_t dx, int32_t dy) const {
+        return ptrdiff_t(span_ + (anti(dx, dy) ? -64 : 64)) * ptrdiff_t(kKinds);
     }
-    void set_stop(int32_t x, int32_t y, int32_t dx, int32_t dy, bool stop) {
-        const uint32_t p = uint32_t(by_y_ ? y : x) + kLead;
-        uint64_t &w = stops_[word_index(x, y, dx, dy, p >> 6)];
-        const uint64_t b = uint64_t(1) << (p & 63);
-        w = stop ? (w | b) : (w & ~b);
+    uint64_t &event_word(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind,
+                         uint64_t &mask) {
+        const uint32_t p = uint32_t(by_y_ ? y : x);
+        mask = uint64_t(1) << (p & 63);
+        return events_[group(x, y, dx, dy, p >> 6) + kind_index(kind)];
     }
-    // Writes the byte of cell c, at (x, y), and the stop bits of the
-    // diagonal directions that read a bit of `changed` (the bits that may
-    // differ from before).
-    void put(uint32_t c, int32_t x, int32_t y, uint8_t byte, uint8_t changed);
+    bool event(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind) const {
+        const uint32_t p = uint32_t(by_y_ ? y : x);
+        return (events_[group(x, y, dx, dy, p >> 6) + kind_index(kind)] >> (p & 63)) & 1;
+    }
+    void set_event(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind, bool on) {
+        uint64_t mask;
+        uint64_t &w = event_word(x, y, dx, dy, kind, mask);
+        w = on ? (w | mask) : (w & ~mask);
+    }
     template <bool kColumn>
     void refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool ahead,
                       int32_t forced) noexcept;
 
-    std::vector<uint8_t> bits_;
-    std::vector<uint64_t> stops_;
+    std::vector<uint8_t> bytes_;   // 4-connected maps only
+    std::vector<uint64_t> events_; // 8-connected maps only
     int32_t stride_ = 0, rows_ = 0;
     bool by_y_ = false; // positions along a line are rows, not columns
-    size_t lines_ = 0, per_line_ = 0;
+    size_t groups_ = 0, span_ = 0; // groups of 64 positions; lines a group
 };
 
 } // namespace rsr

@@ -30,8 +30,9 @@ void check_run_ends(const rsr_map *map, const char *what) {
     const rsr::Grid &g = map->grid;
     const rsr::RunEnds &e = map->run_ends;
     if (!e.built()) return;
-    auto bit = [&](int32_t x, int32_t y, uint8_t b) {
-        return (e.data()[size_t(y) * size_t(g.stride) + size_t(x)] & b) != 0;
+    auto stored_live = [&](int32_t x, int32_t y, int32_t dx, int32_t dy) {
+        if (g.eight) return e.live(x, y, dx, dy);
+        return (e.bytes()[size_t(y) * size_t(g.stride) + size_t(x)] & rsr::RunEnds::bit(dx, dy)) != 0;
     };
     auto blocked = [&](int32_t x, int32_t y) { // padded coordinates
         return g.blocked[size_t(y) * size_t(g.stride) + size_t(x)] != 0;
@@ -53,26 +54,36 @@ void check_run_ends(const rsr_map *map, const char *what) {
         for (int32_t x = 1; x <= g.width; ++x) {
             if (blocked(x, y)) continue;
             for (int32_t d = -1; d <= 1; d += 2) {
-                RSR_REQUIRE(bit(x, y, rsr::RunEnds::bit(d, 0)) == live(x, y, d, 0),
+                RSR_REQUIRE(stored_live(x, y, d, 0) == live(x, y, d, 0),
                             "%s: (%d,%d) run %+d,0", what, x - 1, y - 1, d);
-                RSR_REQUIRE(bit(x, y, rsr::RunEnds::bit(0, d)) == live(x, y, 0, d),
+                RSR_REQUIRE(stored_live(x, y, 0, d) == live(x, y, 0, d),
                             "%s: (%d,%d) run 0,%+d", what, x - 1, y - 1, d);
             }
             if (!g.eight) continue;
             for (int32_t dy = -1; dy <= 1; dy += 2)
                 for (int32_t dx = -1; dx <= 1; dx += 2) {
-                    RSR_REQUIRE(bit(x, y, rsr::RunEnds::diagonal_bit(dx, dy)) == legal(x, y, dx, dy),
+                    RSR_REQUIRE(e.legal(x, y, dx, dy) == legal(x, y, dx, dy),
                                 "%s: (%d,%d) step %+d,%+d", what, x - 1, y - 1, dx, dy);
+                    if (!legal(x, y, dx, dy)) continue; // no run: next_stop is not asked
                     int32_t k = 1;
                     for (;; ++k) {
                         const int32_t cx = x + k * dx, cy = y + k * dy;
                         if (!legal(cx, cy, dx, dy) || live(cx, cy, dx, 0) || live(cx, cy, 0, dy))
                             break;
                     }
-                    const int32_t steps = e.steps_to_stop(x, y, dx, dy);
-                    RSR_REQUIRE(steps == k,
+                    const rsr::RunEnds::Stop stop = e.next_stop(x, y, dx, dy);
+                    RSR_REQUIRE(stop.steps == k,
                                 "%s: (%d,%d) diagonal %+d,%+d stops after %d steps, not %d", what,
-                                x - 1, y - 1, dx, dy, steps, k);
+                                x - 1, y - 1, dx, dy, stop.steps, k);
+                    // What the run finds there (a run reaches only free stops).
+                    const int32_t sx = x + k * dx, sy = y + k * dy;
+                    if (blocked(sx, sy)) continue;
+                    const uint32_t found = (live(sx, sy, dx, 0) ? rsr::RunEnds::kAlongX : 0) |
+                                           (live(sx, sy, 0, dy) ? rsr::RunEnds::kAlongY : 0) |
+                                           (legal(sx, sy, dx, dy) ? 0 : rsr::RunEnds::kEnd);
+                    RSR_REQUIRE(stop.what == found,
+                                "%s: (%d,%d) diagonal %+d,%+d finds %u at its stop, not %u", what,
+                                x - 1, y - 1, dx, dy, stop.what, found);
                 }
         }
 }
