@@ -164,10 +164,10 @@ typedef enum rsr_option {
     RSR_OPTION_MERGE_RECTANGLES = 3,
     /**
      * 1 (default): rsr_preprocess also builds the run ends of
-     * RSR_ALGORITHM_JPS_PLUS (about 2.5 bytes a cell) and every update
-     * repairs them along the runs it changes, which on large open maps is
-     * most of an update's time (a median update of 16room_000 scaled to
-     * 4096^2: 9 us without, 19-25 us with). 0 for maps that change more
+     * RSR_ALGORITHM_JPS_PLUS (about 1.5 bytes a cell) and every update
+     * repairs them along the runs it changes, which on large open maps
+     * without rectangles is most of an update's time (a median update of
+     * 16room_000 scaled to 4096^2 without rectangles: 6-10 us). 0 for maps that change more
      * than they are queried: no run ends, JPS+ answers
      * RSR_ERR_NOT_PREPROCESSED, the default is chosen among JPS, RSR and
      * A*. Changing it on a preprocessed map rebuilds. @since 0.2
@@ -332,9 +332,10 @@ typedef enum rsr_algorithm {
     /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
     RSR_ALGORITHM_JPS = 3,
     /**
-     * Jump point search with how every straight run ends precomputed (four
-     * bits a cell, built by rsr_preprocess and repaired by each update along
-     * the runs it changes), so the runs that die are never scanned: the
+     * Jump point search with how every straight run ends precomputed (12
+     * bits a cell, a byte on 4-connected maps; built by rsr_preprocess and
+     * repaired by each update along the runs it changes), so the runs that
+     * die are never scanned and a diagonal run hops 64 cells a word: the
      * same search as RSR_ALGORITHM_JPS, with fewer reads.
      * RSR_ERR_NOT_PREPROCESSED on a map without rsr_preprocess. @since 0.2
      */

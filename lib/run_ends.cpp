@@ -176,7 +176,7 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
                 const uint64_t mask = uint64_t(1) << r;
                 if (((on_anti & mask) != 0) == bool((live >> i) & 1)) continue;
                 on_anti ^= mask;
-                events_[((main_first + j) * span_ + size_t(o - r + 63)) * kKinds + kind] ^= mask;
+                events_[((main_first + j) * span_ + size_t(o - r + reach_)) * kKinds + kind] ^= mask;
             }
             continue;
         }
@@ -272,7 +272,8 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     by_y_ = rows < stride;
     const int32_t positions = by_y_ ? rows : stride, others = by_y_ ? stride : rows;
     groups_ = (size_t(positions) + 63) / 64;
-    span_ = size_t(others) + 63;
+    reach_ = std::min(63, positions - 1);
+    span_ = size_t(others) + size_t(reach_);
     assign_cells(events_, 4 * groups_ * span_ * kKinds, uint64_t(0));
     // In tiles of one group (64 positions) by 512 cells along the other
     // axis, read row by row while the tile's events gather in
@@ -286,7 +287,7 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     // at a time.
     constexpr int32_t kAlong = 512, kTileLines = kAlong + 63;
     // By direction (the order of kFamilies), line index in the group less
-    // o0 (o + r or o - r + 63: 0..kTileLines - 1), kind.
+    // o0 (o + r or o - r + reach_: 0..kTileLines - 1), kind.
     std::vector<uint64_t> tile(4 * size_t(kTileLines) * kKinds);
     constexpr uint64_t kQuietEight = 0xf0f0f0f0f0f0f0f0u, kBlockedEight = 0x0101010101010101u;
     for (int32_t o0 = 1; o0 <= others - 2; o0 += kAlong) {
@@ -311,7 +312,7 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
                     const uint32_t e = kEventBits[row[x]];
                     if (!e) continue;
                     const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - p0;
-                    const size_t up = size_t(o - o0 + r) * kKinds, down = size_t(o - o0 - r + 63) * kKinds;
+                    const size_t up = size_t(o - o0 + r) * kKinds, down = size_t(o - o0 - r + reach_) * kKinds;
                     uint64_t *at[4] = {tile.data() + up, tile.data() + kTileLines * kKinds + up,
                                        tile.data() + 2 * kTileLines * kKinds + down,
                                        tile.data() + 3 * kTileLines * kKinds + down};
@@ -322,7 +323,7 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
                     }
                 }
             }
-            const size_t n = size_t(o1 - o0) + 64; // lines the tile crosses
+            const size_t n = size_t(o1 - o0 + reach_) + 1; // lines the tile crosses
             for (int d = 0; d < 4; ++d) {
                 const uint64_t *acc = tile.data() + size_t(d) * kTileLines * kKinds;
                 uint64_t *w = events_.data() +

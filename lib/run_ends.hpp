@@ -111,7 +111,8 @@ private:
     //
     // Stored in groups: the three words of 64 positions side by side (a
     // hop reads one cache line), group j of every line crossing positions
-    // 64 j..64 j + 63 together (others + 63 lines, `span_`), then group j +
+    // 64 j..64 j + 63 together (others + reach_ lines, `span_`, reach_ = 63
+    // unless the map is narrower than a group), then group j +
     // 1: only lines that cross the group's band are stored in it, so the
     // lines take a bit a cell and kind, not twice that for the corners the
     // diagonals of a square spend off the grid. Cells of one row or one
@@ -129,11 +130,11 @@ private:
     static bool anti(int32_t dx, int32_t dy) { return dx == -dy; }
     // The first word of group j (that of the cell's position) of the line
     // through (x, y) in direction (dx, dy). In a group, a line's index is
-    // o + r (x + y lines) or o - r + 63, r its position less 64 j: the same
+    // o + r (x + y lines) or o - r + reach_, r its position less 64 j: the same
     // for every cell of the line, from 0 to span_ - 1.
     size_t group(int32_t x, int32_t y, int32_t dx, int32_t dy, size_t j) const {
         const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - int32_t(j * 64);
-        const int32_t in = anti(dx, dy) ? o + r : o - r + 63;
+        const int32_t in = anti(dx, dy) ? o + r : o - r + reach_;
         return ((size_t(family(dx, dy)) * groups_ + j) * span_ + size_t(in)) * kKinds;
     }
     // Words from a line's group j to its group j + 1 (positions 64 on,
@@ -165,6 +166,7 @@ private:
     int32_t stride_ = 0, rows_ = 0;
     bool by_y_ = false; // positions along a line are rows, not columns
     size_t groups_ = 0, span_ = 0; // groups of 64 positions; lines a group
+    int32_t reach_ = 0;            // the last r of a group: min(63, positions - 1)
 };
 
 } // namespace rsr
