@@ -132,9 +132,14 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     // Candidates: JPS, JPS+, RSR, and A* (which wins on some 4-connected
     // maps, such as random ones, where jumps are short). A* runs after the
     // others, in slices, and is dropped as soon as its time in the round
-    // exceeds twice the fastest other's on all the probes: on large open
-    // maps one A* probe would otherwise cost more than the whole
-    // preprocessing.
+    // exceeds twice the fastest other's on all the probes (eight times in
+    // a 4-connected map's first round): on large open maps one A* probe
+    // would otherwise cost more than the whole preprocessing. The first
+    // round is cold for A*, and the first map a process preprocessed lost
+    // A* there: random512-10-0, 4-connected, went to JPS+, which answers it
+    // half as fast. On 8-connected maps, where A* never came within 2x of
+    // JPS on any benchmark set, the leniency only cost preprocessing time
+    // (8% on bg512 and dao).
     enum { kJps, kJpsPlus, kRsr, kAstar, kCandidates };
     constexpr int kJumpers = kAstar; // the candidates before A*
     constexpr uint64_t kAstarSlice = 256; // expansions between two looks at the clock
@@ -175,7 +180,8 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
         astar_total = 0;
         for (int i = 0; i < n && astar_in; ++i) {
             const uint64_t t0 = thread_ns();
-            auto too_slow = [&] { return astar_total + (thread_ns() - t0) > 2 * fastest_total; };
+            const uint64_t limit = (round == 0 && !g.eight ? 8 : 2) * fastest_total;
+            auto too_slow = [&] { return astar_total + (thread_ns() - t0) > limit; };
             astar_begin(g, probe[i][0], probe[i][1], scratch);
             while (astar_resume(g, scratch, result, kAstarSlice) == RSR_IN_PROGRESS)
                 if (too_slow()) break;
