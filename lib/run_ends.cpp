@@ -108,8 +108,8 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
     const uint64_t *line = lines.line(l);
     const int32_t length = kColumn ? rows_ : stride_;
     const int32_t last = ahead ? 0 : length - 1; // the line's end cell
-    // 8-connected, the directions whose event lines hold this run's bit
-    // (the first group of each), and its kind.
+    // 8-connected, the two directions whose event lines hold this run's
+    // bit (one of x + y lines, one of x - y), and its kind.
     const bool events = !events_.empty();
     const int32_t anti_dx = dy == 0 ? dx : -dy, main_dx = dy == 0 ? dx : dy;
     const size_t anti_first = size_t(family(anti_dx, -anti_dx)) * groups_;
@@ -164,19 +164,16 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
         }
         const uint64_t live = carry_into(a, g, carry);
         if (events) {
-            // The bit sits in two directions' lines, one of x + y lines
-            // (anti), one of x - y: the same bit r of a word each.
             for (size_t i = lo; i < hi; ++i) {
                 if ((walls >> i) & 1) continue; // blocked cells hold nothing
                 const int32_t p = position(k * 64 + i);
                 const int32_t x = kColumn ? l : p, y = kColumn ? p : l;
-                const int32_t pe = by_y_ ? y : x, o = by_y_ ? x : y, r = pe & 63;
-                const size_t j = size_t(pe) >> 6;
-                uint64_t &on_anti = events_[((anti_first + j) * span_ + size_t(o + r)) * kKinds + kind];
-                const uint64_t mask = uint64_t(1) << r;
-                if (((on_anti & mask) != 0) == bool((live >> i) & 1)) continue;
-                on_anti ^= mask;
-                events_[((main_first + j) * span_ + size_t(o - r + reach_)) * kKinds + kind] ^= mask;
+                const uint32_t pe = uint32_t(by_y_ ? y : x);
+                const uint64_t mask = uint64_t(1) << (pe & 63);
+                uint64_t &first = events_[group_of(anti_first, true, x, y, pe >> 6) + kind];
+                if (((first & mask) != 0) == bool((live >> i) & 1)) continue;
+                first ^= mask;
+                events_[group_of(main_first, false, x, y, pe >> 6) + kind] ^= mask;
             }
             continue;
         }

@@ -133,9 +133,14 @@ private:
     // o + r (x + y lines) or o - r + reach_, r its position less 64 j: the same
     // for every cell of the line, from 0 to span_ - 1.
     size_t group(int32_t x, int32_t y, int32_t dx, int32_t dy, size_t j) const {
+        return group_of(size_t(family(dx, dy)) * groups_, anti(dx, dy), x, y, j);
+    }
+    // The same from the direction's first group and whether its lines are
+    // x + y lines (the repair's inner loop, with both known beforehand).
+    size_t group_of(size_t first, bool x_plus_y, int32_t x, int32_t y, size_t j) const {
         const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - int32_t(j * 64);
-        const int32_t in = anti(dx, dy) ? o + r : o - r + reach_;
-        return ((size_t(family(dx, dy)) * groups_ + j) * span_ + size_t(in)) * kKinds;
+        const int32_t in = x_plus_y ? o + r : o - r + reach_;
+        return ((first + j) * span_ + size_t(in)) * kKinds;
     }
     // Words from a line's group j to its group j + 1 (positions 64 on,
     // where o has moved 64 along the line).
