@@ -42,7 +42,6 @@ inline uint8_t diagonal_bits(const uint8_t *blocked, uint32_t c, int32_t stride)
     return diagonal_bits_at(here - stride, here, here + stride, x);
 }
 
-
 inline uint64_t reverse_bits(uint64_t v) {
     v = ((v >> 1) & 0x5555555555555555u) | ((v & 0x5555555555555555u) << 1);
     v = ((v >> 2) & 0x3333333333333333u) | ((v & 0x3333333333333333u) << 2);
@@ -262,7 +261,7 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
             cell[x] |= diagonal_bits_at(north_row, here, south_row, x);
     }
     // The event lines, for the diagonal runs of 8-connected maps only:
-    // every position an end, then each cell's events set.
+    // zero, then each free cell's events set.
     stride_ = stride;
     rows_ = rows;
     if (!grid.eight) return;
@@ -309,7 +308,8 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
                     const uint32_t e = kEventBits[row[x]];
                     if (!e) continue;
                     const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - p0;
-                    const size_t up = size_t(o - o0 + r) * kKinds, down = size_t(o - o0 - r + reach_) * kKinds;
+                    const size_t up = size_t(line_in_group(true, o - o0, r)) * kKinds;
+                    const size_t down = size_t(line_in_group(false, o - o0, r)) * kKinds;
                     uint64_t *at[4] = {tile.data() + up, tile.data() + kTileLines * kKinds + up,
                                        tile.data() + 2 * kTileLines * kKinds + down,
                                        tile.data() + 3 * kTileLines * kKinds + down};
@@ -323,9 +323,8 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
             const size_t n = size_t(o1 - o0 + reach_) + 1; // lines the tile crosses
             for (int d = 0; d < 4; ++d) {
                 const uint64_t *acc = tile.data() + size_t(d) * kTileLines * kKinds;
-                uint64_t *w = events_.data() +
-                              ((size_t(family(kFamilies[d][0], kFamilies[d][1])) * groups_ + j) *
-                                   span_ + size_t(o0)) * kKinds;
+                const size_t first = size_t(family(kFamilies[d][0], kFamilies[d][1])) * groups_;
+                uint64_t *w = events_.data() + line_word(first, j, size_t(o0));
                 for (size_t k = 0; k < n * kKinds; ++k) w[k] |= acc[k];
             }
         }

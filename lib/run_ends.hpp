@@ -129,37 +129,45 @@ private:
     // x + y constant along the line (north-east, south-west) or x - y.
     static bool anti(int32_t dx, int32_t dy) { return dx == -dy; }
     // The first word of group j (that of the cell's position) of the line
-    // through (x, y) in direction (dx, dy). In a group, a line's index is
-    // o + r (x + y lines) or o - r + reach_, r its position less 64 j: the same
-    // for every cell of the line, from 0 to span_ - 1.
+    // through (x, y) in direction (dx, dy).
     size_t group(int32_t x, int32_t y, int32_t dx, int32_t dy, size_t j) const {
         return group_of(size_t(family(dx, dy)) * groups_, anti(dx, dy), x, y, j);
     }
     // The same from the direction's first group and whether its lines are
     // x + y lines (the repair's inner loop, with both known beforehand).
     size_t group_of(size_t first, bool x_plus_y, int32_t x, int32_t y, size_t j) const {
-        const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y, r = p - int32_t(j * 64);
-        const int32_t in = x_plus_y ? o + r : o - r + reach_;
-        return ((first + j) * span_ + size_t(in)) * kKinds;
+        const int32_t p = by_y_ ? y : x, o = by_y_ ? x : y;
+        return line_word(first, j, line_in_group(x_plus_y, o, p - int32_t(j * 64)));
+    }
+    // In a group, the index of the line through the cell at offset o and
+    // position 64 j + r: the same for every cell of the line, 0 to span_ - 1.
+    int32_t line_in_group(bool x_plus_y, int32_t o, int32_t r) const {
+        return x_plus_y ? o + r : o - r + reach_;
+    }
+    // The first word of line `in` of group j of the direction whose first
+    // group is `first`.
+    size_t line_word(size_t first, size_t j, size_t in) const {
+        return ((first + j) * span_ + in) * kKinds;
     }
     // Words from a line's group j to its group j + 1 (positions 64 on,
     // where o has moved 64 along the line).
     ptrdiff_t line_step(int32_t dx, int32_t dy) const {
         return ptrdiff_t(span_ + (anti(dx, dy) ? -64 : 64)) * ptrdiff_t(kKinds);
     }
-    uint64_t &event_word(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind,
-                         uint64_t &mask) {
-        const uint32_t p = uint32_t(by_y_ ? y : x);
-        mask = uint64_t(1) << (p & 63);
-        return events_[group(x, y, dx, dy, p >> 6) + kind_index(kind)];
+    // The word holding (x, y)'s bit of `kind` in direction (dx, dy), and
+    // the bit.
+    size_t event_index(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind) const {
+        return group(x, y, dx, dy, uint32_t(by_y_ ? y : x) >> 6) + kind_index(kind);
+    }
+    uint64_t event_mask(int32_t x, int32_t y) const {
+        return uint64_t(1) << (uint32_t(by_y_ ? y : x) & 63);
     }
     bool event(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind) const {
-        const uint32_t p = uint32_t(by_y_ ? y : x);
-        return (events_[group(x, y, dx, dy, p >> 6) + kind_index(kind)] >> (p & 63)) & 1;
+        return (events_[event_index(x, y, dx, dy, kind)] & event_mask(x, y)) != 0;
     }
     void set_event(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind, bool on) {
-        uint64_t mask;
-        uint64_t &w = event_word(x, y, dx, dy, kind, mask);
+        uint64_t &w = events_[event_index(x, y, dx, dy, kind)];
+        const uint64_t mask = event_mask(x, y);
         w = on ? (w | mask) : (w & ~mask);
     }
     template <bool kColumn>
