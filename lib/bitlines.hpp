@@ -3,6 +3,7 @@
 // so that the next set bit along a line is found a word at a time.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -54,6 +55,19 @@ public:
             if (--wi < (to >> 6)) return -1;
             w = base[wi];
         }
+    }
+    // Sets positions [from, to] of a line to `on`; returns how many of them
+    // were set before.
+    uint64_t assign(int32_t line, int32_t from, int32_t to, bool on) {
+        uint64_t *base = &words_[size_t(line) * words_per_line_];
+        uint64_t before = 0;
+        for (int32_t wi = from >> 6; wi <= (to >> 6); ++wi) {
+            const int32_t lo = std::max(from, wi << 6) & 63, hi = std::min(to, (wi << 6) + 63) & 63;
+            const uint64_t mask = (~uint64_t(0) << lo) & (~uint64_t(0) >> (63 - hi));
+            before += uint64_t(__builtin_popcountll(base[wi] & mask));
+            base[wi] = on ? (base[wi] | mask) : (base[wi] & ~mask);
+        }
+        return before;
     }
     size_t memory_bytes() const { return words_.capacity() * sizeof(uint64_t); }
 

@@ -205,7 +205,7 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
         retire(other);
         rects.set(size_t(id), hull(rects[size_t(id)], o));
         relabel(grid, o, id);
-        if (in_place) refresh_ring(grid, o);
+        if (in_place) refresh_seam(grid, rects[size_t(id)], o);
     };
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
 
@@ -250,14 +250,83 @@ void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
     }
 }
 
-// The cells on r's boundary and those just outside it: the only ones whose
-// retained flag can change when r is joined to or cut from a neighbour
-// (inside, interior cells stay interior).
-void Decomposition::refresh_ring(const Grid &grid, Rect r) noexcept {
-    refresh_retained(grid, Rect{r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y0});
-    refresh_retained(grid, Rect{r.x0 - 1, r.y1, r.x1 + 1, r.y1 + 1});
-    refresh_retained(grid, Rect{r.x0 - 1, r.y0 - 1, r.x0, r.y1 + 1});
-    refresh_retained(grid, Rect{r.x1, r.y0 - 1, r.x1 + 1, r.y1 + 1});
+namespace {
+// A hole argument for refresh_line when every cell of `known` is free: more
+// than a cell away from any line.
+constexpr int32_t kNoHole = -8;
+} // namespace
+
+void Decomposition::refresh_seam(const Grid &grid, Rect joined, Rect part) noexcept {
+    Rect a, b; // the lines either side of the seam
+    if (part.y0 > joined.y0) {
+        a = Rect{joined.x0, part.y0 - 1, joined.x1, part.y0 - 1};
+        b = Rect{joined.x0, part.y0, joined.x1, part.y0};
+    } else if (part.y1 < joined.y1) {
+        a = Rect{joined.x0, part.y1, joined.x1, part.y1};
+        b = Rect{joined.x0, part.y1 + 1, joined.x1, part.y1 + 1};
+    } else if (part.x0 > joined.x0) {
+        a = Rect{part.x0 - 1, joined.y0, part.x0 - 1, joined.y1};
+        b = Rect{part.x0, joined.y0, part.x0, joined.y1};
+    } else {
+        a = Rect{part.x1, joined.y0, part.x1, joined.y1};
+        b = Rect{part.x1 + 1, joined.y0, part.x1 + 1, joined.y1};
+    }
+    refresh_line(grid, a, joined, kNoHole, kNoHole);
+    refresh_line(grid, b, joined, kNoHole, kNoHole);
+}
+
+void Decomposition::refresh_line(const Grid &grid, Rect line, Rect known, int32_t hx,
+                                 int32_t hy) noexcept {
+    retained_count += uint64_t(grid.eight ? refresh_side<true>(grid, line, known, hx, hy)
+                                          : refresh_side<false>(grid, line, known, hx, hy));
+}
+
+template <bool kEight>
+int64_t Decomposition::refresh_side(const Grid &grid, Rect line, Rect known, int32_t hx,
+                                    int32_t hy) noexcept {
+    // Positions t = a..b along the line; k is the line's own coordinate.
+    const bool row = line.y0 == line.y1;
+    const int32_t a = row ? line.x0 : line.y0, b = row ? line.x1 : line.y1;
+    const int32_t k = row ? line.y0 : line.x0;
+    auto box = [&](int32_t t0, int32_t t1) { return row ? Rect{t0, k, t1, k} : Rect{k, t0, k, t1}; };
+    auto general = [&](int32_t t0, int32_t t1) {
+        return t0 <= t1 ? refresh_box<kEight>(grid, box(t0, t1)) : int64_t(0);
+    };
+    const uint32_t first = grid.index(line.x0, line.y0);
+    const int32_t id = rect_of[first];
+    const Rect r = id >= 0 ? rects[size_t(id)] : Rect{};
+    const bool spans = id >= 0 && (row ? r.x0 == a && r.x1 == b : r.y0 == a && r.y1 == b);
+    const bool inside = row ? known.x0 <= a && b <= known.x1 && known.y0 <= k - 1 && k + 1 <= known.y1
+                            : known.y0 <= a && b <= known.y1 && known.x0 <= k - 1 && k + 1 <= known.x1;
+    if (!spans || !inside || b - a < 2) return general(a, b);
+
+    const int32_t step = row ? 1 : grid.stride;
+    BitLines &along = row ? retained_rows : retained_cols; // the line's own bits, a word at a time
+    BitLines &across = row ? retained_cols : retained_rows; // a bit in each crossing line
+    // Cells a+1 .. b-1 away from the hole: all eight neighbours free, those
+    // in r exactly the ones on lines inside r.
+    auto uniform = [&](int32_t t0, int32_t t1) -> int64_t {
+        if (t0 > t1) return 0;
+        const uint32_t c0 = first + uint32_t((t0 - a) * step);
+        const bool perimeter = row ? r.on_perimeter(t0, k) : r.on_perimeter(k, t0);
+        const uint8_t moves = perimeter ? crossings_of<kEight>(grid, c0, id) : 0;
+        const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
+        for (int32_t t = t0; t <= t1; ++t) crossings[c0 + uint32_t((t - t0) * step)] = moves;
+        const int64_t n = t1 - t0 + 1;
+        const int64_t before = int64_t(along.assign(k, t0, t1, keep));
+        if (before == (keep ? n : 0)) return 0;
+        for (int32_t t = t0; t <= t1; ++t) across.set(t, k, keep);
+        return keep ? n - before : -before;
+    };
+    int64_t change = general(a, a) + general(b, b);
+    const int32_t h = row ? hx : hy, hk = row ? hy : hx;
+    if (hk >= k - 1 && hk <= k + 1 && h + 1 >= a + 1 && h - 1 <= b - 1) {
+        change += uniform(a + 1, h - 2) + general(std::max(a + 1, h - 1), std::min(b - 1, h + 1)) +
+                  uniform(h + 2, b - 1);
+    } else {
+        change += uniform(a + 1, b - 1);
+    }
+    return change;
 }
 
 void Decomposition::prepare_cell() {
@@ -359,10 +428,10 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         // A one-wide piece's two sides are one line: refreshed once.
         const bool top = p.y0 != y0, bottom = p.y1 != y1 && (p.y1 != p.y0 || !top);
         const bool left = p.x0 != x0, right = p.x1 != x1 && (p.x1 != p.x0 || !left);
-        if (top) refresh_retained(grid, Rect{p.x0, p.y0, p.x1, p.y0});
-        if (bottom) refresh_retained(grid, Rect{p.x0, p.y1, p.x1, p.y1});
-        if (left) refresh_retained(grid, Rect{p.x0, p.y0, p.x0, p.y1});
-        if (right) refresh_retained(grid, Rect{p.x1, p.y0, p.x1, p.y1});
+        if (top) refresh_line(grid, Rect{p.x0, p.y0, p.x1, p.y0}, r, X, Y);
+        if (bottom) refresh_line(grid, Rect{p.x0, p.y1, p.x1, p.y1}, r, X, Y);
+        if (left) refresh_line(grid, Rect{p.x0, p.y0, p.x0, p.y1}, r, X, Y);
+        if (right) refresh_line(grid, Rect{p.x1, p.y0, p.x1, p.y1}, r, X, Y);
     }
 }
 
@@ -395,7 +464,7 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
         retire(small);
         rects.set(size_t(big), joined);
         relabel(grid, s, big);
-        refresh_ring(grid, s);
+        refresh_seam(grid, joined, s);
         id = big;
     }
 }

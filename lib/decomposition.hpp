@@ -183,7 +183,23 @@ private:
     void merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept;
     void retire(int32_t id) noexcept;
     void relabel(const Grid &grid, Rect r, int32_t id) noexcept;
-    void refresh_ring(const Grid &grid, Rect r) noexcept;
+    // Refreshes `line`, one row or one column of cells that spans the
+    // rectangle holding it from side to side, knowing that every cell of
+    // `known` but (hx, hy) is free, and that `known` holds the line and the
+    // lines either side of it. Then the cells of the line between its ends
+    // and away from (hx, hy) all see the same neighbourhood, so one of them
+    // is computed and the rest written a word or a byte at a time: a cut
+    // or a seam across a large room is as long as its side, and computing
+    // each of its cells (nine cells of three arrays around each) was most
+    // of an update there. Elsewhere it falls back to refresh_box.
+    template <bool kEight>
+    int64_t refresh_side(const Grid &grid, Rect line, Rect known, int32_t hx,
+                         int32_t hy) noexcept;
+    void refresh_line(const Grid &grid, Rect line, Rect known, int32_t hx, int32_t hy) noexcept;
+    // After `part` was joined to its neighbour into `joined`: only the two
+    // lines either side of the seam change (elsewhere a cell sees the same
+    // cells free and in another rectangle or its own as before).
+    void refresh_seam(const Grid &grid, Rect joined, Rect part) noexcept;
 };
 
 } // namespace rsr

@@ -128,7 +128,8 @@ void check_invariants(const rsr_map *map, const char *what) {
     for (int32_t y = 0; y < g.height; ++y)
         for (int32_t x = 0; x < g.width; ++x)
             RSR_REQUIRE(fresh.is_retained(x, y) == d.is_retained(x, y) &&
-                            fresh.crossings[g.index(x, y)] == d.crossings[g.index(x, y)],
+                            fresh.crossings[g.index(x, y)] == d.crossings[g.index(x, y)] &&
+                            d.retained_cols.get(x, y) == d.is_retained(x, y),
                         "%s: stale retained flag or crossings at (%d,%d)", what, x, y);
 }
 
