@@ -147,6 +147,11 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
     }
     // The chain starts at the visit before v0, the cell before it, whose
     // bit stays: it is the carry into that visit's bit.
+    // Past the forced visits the stops are as they were, so the visits up
+    // to the end lie in one segment between stops before and after the
+    // change: their runs all meet the same stop ahead, and they all keep
+    // their bit or all flip. The first that keeps it ends the repair.
+    const size_t settled = v0 + size_t(forced);
     const size_t m = v0 - 1;
     const int32_t pm = position(m);
     const int32_t xm = kColumn ? l : pm, ym = kColumn ? pm : l;
@@ -170,7 +175,10 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
                 const uint32_t pe = uint32_t(by_y_ ? y : x);
                 const uint64_t mask = uint64_t(1) << (pe & 63);
                 uint64_t &first = events_[group_of(anti_first, true, x, y, pe >> 6) + kind];
-                if (((first & mask) != 0) == bool((live >> i) & 1)) continue;
+                if (((first & mask) != 0) == bool((live >> i) & 1)) {
+                    if (k * 64 + i >= settled) return;
+                    continue;
+                }
                 first ^= mask;
                 events_[group_of(main_first, false, x, y, pe >> 6) + kind] ^= mask;
             }
@@ -185,7 +193,11 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
         const uint8_t b = bit(dx, dy);
         for (size_t i = lo; i < hi; ++i) {
             uint8_t &byte = bytes_[cell(position(k * 64 + i))];
-            if (((byte & b) != 0) != bool((live >> i) & 1)) byte ^= b;
+            if (((byte & b) != 0) != bool((live >> i) & 1)) {
+                byte ^= b;
+            } else if (k * 64 + i >= settled) {
+                return;
+            }
         }
     }
 }
