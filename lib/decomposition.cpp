@@ -321,8 +321,7 @@ int64_t Decomposition::refresh_side(const Grid &grid, Rect line, Rect known, int
     int64_t change = general(a, a) + general(b, b);
     const int32_t h = row ? hx : hy, hk = row ? hy : hx;
     if (hk >= k - 1 && hk <= k + 1 && h + 1 >= a + 1 && h - 1 <= b - 1) {
-        change += uniform(a + 1, h - 2) + general(std::max(a + 1, h - 1), std::min(b - 1, h + 1)) +
-                  uniform(h + 2, b - 1);
+        change += uniform(a + 1, h - 2) + uniform(h + 2, b - 1); // the caller refreshes the block
     } else {
         change += uniform(a + 1, b - 1);
     }

@@ -186,8 +186,9 @@ private:
     // Refreshes `line`, one row or one column of cells that spans the
     // rectangle holding it from side to side, knowing that every cell of
     // `known` but (hx, hy) is free, and that `known` holds the line and the
-    // lines either side of it. Then the cells of the line between its ends
-    // and away from (hx, hy) all see the same neighbourhood, so one of them
+    // lines either side of it; the caller refreshes the 3x3 block around
+    // (hx, hy) itself. Then the cells of the line between its ends and
+    // outside that block all see the same neighbourhood, so one of them
     // is computed and the rest written a word or a byte at a time: a cut
     // or a seam across a large room is as long as its side, and computing
     // each of its cells (nine cells of three arrays around each) was most
