@@ -18,7 +18,7 @@ struct MoveCounts {
     int64_t straight = 0, diagonal = 0;
 };
 
-MoveCounts count_moves(const std::vector<rsr_point> &points) {
+MoveCounts count_moves(const PointList &points) {
     MoveCounts m;
     for (size_t i = 1; i < points.size(); ++i) {
         const int64_t dx = std::llabs(int64_t(points[i].x) - points[i - 1].x);

@@ -4,18 +4,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "grid.hpp"
 #include "scratch.hpp"
 
 namespace rsr {
-
-// Appends the cells of a straight-line-optimal walk from a to b that stays
-// inside their bounding box (diagonal steps first on 8-connected maps),
-// excluding a, including b. Legal whenever the box is free, as inside one
-// rectangle of the decomposition.
-void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point> &points);
 
 // What a parent link stands for: a grid move or a macro edge inside one
 // empty rectangle (any straight-line-optimal walk will do), or a jump link
@@ -24,29 +19,41 @@ void append_walk(const Grid &grid, uint32_t a, uint32_t b, std::vector<rsr_point
 // first, then vertical (4-connected).
 enum class PathLinks { kInsideRectangle, kJump };
 
-// Appends the cells of the jump link parent -> child walked backwards, from
-// child to parent (excluding child, including parent): the straight
-// (vertical) part first.
-void append_jump_link(const Grid &grid, uint32_t child, uint32_t parent,
-                      std::vector<rsr_point> &points);
+// The grid steps of a link from a to b: a straight-line-optimal walk's.
+inline size_t link_steps(const Grid &grid, uint32_t a, uint32_t b) {
+    const int32_t ax = std::abs(grid.x_of(a) - grid.x_of(b)), ay = std::abs(grid.y_of(a) - grid.y_of(b));
+    return size_t(grid.eight ? std::max(ax, ay) : ax + ay);
+}
+
+// Write the cells of the link parent -> child backwards below `end` (child
+// at end - 1, down to the cell after parent) and return the new end.
+// write_walk walks from the child, diagonal steps first on 8-connected
+// maps, staying inside the link's bounding box: legal whenever the box is
+// free, as inside one rectangle of the decomposition. write_jump_link
+// walks the link as the search made it.
+rsr_point *write_walk(const Grid &grid, uint32_t child, uint32_t parent, rsr_point *end);
+rsr_point *write_jump_link(const Grid &grid, uint32_t child, uint32_t parent, rsr_point *end);
 
 // Fills result.points and result.cost from the parent links of a finished
-// search (space: a SearchSpace), unpacking each link into grid steps.
-// Walks from goal to start, then reverses: result.points keeps its capacity
-// across queries, so nothing is allocated once it has held the longest path.
-// (Each link inside a rectangle is walked child to parent; reversed, that is
-// another optimal walk inside the same rectangle. A jump link is walked as
-// the search made it.)
+// search (space: a SearchSpace), unpacking each link into grid steps. The
+// links are walked twice, from goal to start: once to size the path, once
+// to write it back to front, so that it is neither zeroed nor reversed,
+// and result.points keeps its capacity across queries: nothing is
+// allocated once it has held the longest path. (A link inside a rectangle
+// is walked from the child; in the path's order that is another optimal
+// walk inside the same rectangle.)
 template <class Space>
 void build_path(const Grid &grid, uint32_t start, uint32_t goal, const Space &space,
                 SearchResult &result, PathLinks links = PathLinks::kInsideRectangle) {
+    size_t cells = 1; // the start
+    for (uint32_t c = goal; c != start; c = space.parent(c)) cells += link_steps(grid, c, space.parent(c));
     result.points.clear();
-    result.points.push_back({grid.x_of(goal), grid.y_of(goal)});
-    for (uint32_t c = goal; c != start; c = space.parent(c)) {
-        if (links == PathLinks::kJump) append_jump_link(grid, c, space.parent(c), result.points);
-        else append_walk(grid, c, space.parent(c), result.points);
-    }
-    std::reverse(result.points.begin(), result.points.end());
+    result.points.resize(cells);
+    rsr_point *end = result.points.data() + cells;
+    for (uint32_t c = goal; c != start; c = space.parent(c))
+        end = links == PathLinks::kJump ? write_jump_link(grid, c, space.parent(c), end)
+                                        : write_walk(grid, c, space.parent(c), end);
+    *--end = {grid.x_of(start), grid.y_of(start)};
     result.cost = space.g(goal);
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "open_list.hpp"
+#include "points.hpp"
 #include "rsr.h"
 
 namespace rsr {
@@ -227,7 +228,7 @@ private:
 // A query's answer. On failure the points are empty; the counters say what
 // the search did.
 struct SearchResult {
-    std::vector<rsr_point> points;
+    PointList points;
     double cost = 0.0;
     uint64_t expanded = 0;
     uint64_t generated = 0;

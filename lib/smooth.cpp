@@ -40,12 +40,12 @@ bool line_of_sight(const Grid &grid, int32_t ax, int32_t ay, int32_t bx, int32_t
 namespace {
 
 // Whether points[i] (0 < i < n - 1) is where the direction changes.
-bool turns_at(const std::vector<rsr_point> &p, size_t i) {
+bool turns_at(const PointList &p, size_t i) {
     return p[i].x - p[i - 1].x != p[i + 1].x - p[i].x || p[i].y - p[i - 1].y != p[i + 1].y - p[i].y;
 }
 
 // The index of the waypoint after the one at index i (< n - 1).
-size_t next_waypoint(const std::vector<rsr_point> &p, size_t i) {
+size_t next_waypoint(const PointList &p, size_t i) {
     size_t k = i + 1;
     while (k + 1 < p.size() && !turns_at(p, k)) ++k;
     return k;
@@ -57,7 +57,7 @@ void put(rsr_point *out, size_t capacity, size_t n, rsr_point p) {
 
 } // namespace
 
-size_t waypoints(const std::vector<rsr_point> &points, rsr_point *out, size_t capacity) {
+size_t waypoints(const PointList &points, rsr_point *out, size_t capacity) {
     if (points.empty()) return 0;
     size_t n = 0;
     put(out, capacity, n++, points[0]);
@@ -68,7 +68,7 @@ size_t waypoints(const std::vector<rsr_point> &points, rsr_point *out, size_t ca
     return n;
 }
 
-size_t smoothed(const Grid &grid, const std::vector<rsr_point> &points, rsr_point *out,
+size_t smoothed(const Grid &grid, const PointList &points, rsr_point *out,
                 size_t capacity, double *length) {
     double total = 0.0;
     size_t n = 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "grid.hpp"
+#include "points.hpp"
 #include "rsr.h"
 
 namespace rsr {
@@ -21,14 +22,14 @@ bool line_of_sight(const Grid &grid, int32_t ax, int32_t ay, int32_t bx, int32_t
 // The cells of points where the direction changes, the first and last
 // included; writes up to capacity of them to out and returns how many
 // there are.
-size_t waypoints(const std::vector<rsr_point> &points, rsr_point *out, size_t capacity);
+size_t waypoints(const PointList &points, rsr_point *out, size_t capacity);
 
 // String pulling over the waypoints: from each kept point, the farthest
 // later waypoint in line of sight (consecutive waypoints always are, on
 // the map the path was found on). Writes up to capacity points, returns
 // how many there are, and sets *length (if not null) to the Euclidean
 // length of the polyline, at most the grid path's cost.
-size_t smoothed(const Grid &grid, const std::vector<rsr_point> &points, rsr_point *out,
+size_t smoothed(const Grid &grid, const PointList &points, rsr_point *out,
                 size_t capacity, double *length);
 
 } // namespace rsr
