@@ -460,6 +460,74 @@ START_TEST(churn_recover_beside_rooms) {
 }
 END_TEST
 
+// Updates on maps longer than a group of the run ends' event lines (64
+// positions) both ways, in rooms large enough that a split cuts across
+// dozens of cells: the busy bits a diagonal hop skips groups by, and the
+// cut and seam lines written a word at a time, must stay as a fresh build
+// has them. The invariants after every toggle, then RSR and JPS+ against
+// Dijkstra from a few sources.
+START_TEST(churn_large_rooms) {
+    const int w = _i & 1 ? 131 : 197, h = _i & 1 ? 197 : 131;
+    oracle_rng rng = {0x1a76e00ULL + uint64_t(_i)};
+    const int eight = _i < 2;
+    std::vector<uint8_t> b(size_t(w * h), 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const bool wall = (x % 48 == 47 && y % 24 != 11) || (y % 40 == 39 && x % 30 != 7);
+            b[size_t(y * w + x)] = wall || oracle_below(&rng, 200) == 0;
+        }
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                                    &map),
+                     RSR_OK);
+    map->recover_cells = 0; // split and merge, however small the room
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    std::vector<double> dist(size_t(w * h));
+    const int steps = std::max(4, int(40 * test_scale()));
+    for (int step = 0; step < steps; ++step) {
+        const int x = oracle_below(&rng, w), y = oracle_below(&rng, h);
+        const size_t i = size_t(y * w + x);
+        b[i] = !b[i];
+        ck_assert_int_eq(rsr_update_cell(map, x, y, b[i]), RSR_OK);
+        char what[96];
+        std::snprintf(what, sizeof what, "large rooms %dx%d %d-conn step %d (%d,%d) set %d", w, h,
+                      eight ? 8 : 4, step, x, y, int(b[i]));
+        check_invariants(map, what);
+        for (int k = 0; k < 2; ++k) {
+            const int src = oracle_below(&rng, w * h);
+            if (b[size_t(src)]) continue;
+            oracle_dijkstra(b.data(), w, h, eight, src % w, src / w, dist.data());
+            for (int q = 0; q < 25; ++q) {
+                const int t = oracle_below(&rng, w * h);
+                if (b[size_t(t)]) continue;
+                for (rsr_algorithm alg : {RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS}) {
+                    const rsr_status st =
+                        rsr_find_path_with(map, src % w, src / w, t % w, t / w, alg, path);
+                    if (dist[size_t(t)] < 0) {
+                        RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d) alg %d: status %d, no path",
+                                    what, src % w, src / w, t % w, t / w, int(alg), st);
+                        continue;
+                    }
+                    RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                                "%s (%d,%d)->(%d,%d) alg %d: status %d cost %.6f, optimum %.6f", what,
+                                src % w, src / w, t % w, t / w, int(alg), st, rsr_path_cost(path),
+                                dist[size_t(t)]);
+                    const char *fault = oracle_check_walk(b.data(), w, h, eight, src % w, src / w,
+                                                          t % w, t / w, rsr_path_points(path),
+                                                          rsr_path_size(path), rsr_path_cost(path));
+                    RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) alg %d: %s", what, src % w, src / w,
+                                t % w, t / w, int(alg), fault);
+                }
+            }
+        }
+    }
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+}
+END_TEST
+
 // Fresh builds of maps large enough for the cover's later rectangles to
 // open corners whose bound exceeds the bucket being scanned (lost seeds
 // left free cells uncovered, and RSR then detoured around them): the
@@ -565,6 +633,7 @@ Suite *churn_suite() {
     tcase_add_test(tc, churn_block_every_cell);
     tcase_add_loop_test(tc, churn_recover_beside_rooms, 0, 4);
     tcase_add_loop_test(tc, churn_random_local, 0, 8);
+    tcase_add_loop_test(tc, churn_large_rooms, 0, 4);
     suite_add_tcase(s, tc);
     TCase *fresh = tcase_create("fresh");
     tcase_set_timeout(fresh, 600);
