@@ -385,25 +385,34 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         {{x0, y0, X, Y - 1}, {X + 1, y0, x1, Y}, {X, Y + 1, x1, y1}, {x0, Y, X - 1, y1}},
         {{X, y0, x1, Y - 1}, {X + 1, Y, x1, y1}, {x0, Y + 1, X, y1}, {x0, y0, X - 1, Y}},
     };
-    // The fewest perimeter cells; among those, the largest piece kept (it
-    // keeps the id, and the others are relabelled).
+    // The fewest perimeter cells; among those (a square room cuts as well
+    // across as down), the fewest cells on cuts that run down a column,
+    // each a row's cache line for its flags and crossings where a cut
+    // along a row writes them a word at a time, and whose pieces relabel
+    // short rows; then the largest piece kept (it keeps the id, and the
+    // others are relabelled).
     int best = -1, keep = 0;
-    size_t best_perimeter = 0, best_kept = 0;
+    size_t best_perimeter = 0, best_down = 0, best_kept = 0;
     for (int k = 0; k < int(sizeof cuts / sizeof cuts[0]); ++k) {
-        size_t perimeter = 0, kept = 0;
+        size_t perimeter = 0, down = 0, kept = 0;
         int largest = 0;
         for (int i = 0; i < 4; ++i) {
-            perimeter += perimeter_cells(cuts[k][i]);
-            if (cuts[k][i].cells() > kept) {
-                kept = cuts[k][i].cells();
+            const Rect &p = cuts[k][i];
+            perimeter += perimeter_cells(p);
+            if (p.live()) down += size_t(p.height()) * ((p.x0 != x0) + (p.x1 != x1));
+            if (p.cells() > kept) {
+                kept = p.cells();
                 largest = i;
             }
         }
-        if (best < 0 || perimeter < best_perimeter ||
-            (perimeter == best_perimeter && kept > best_kept)) {
+        const bool better = best < 0 || perimeter < best_perimeter ||
+                            (perimeter == best_perimeter &&
+                             (down < best_down || (down == best_down && kept > best_kept)));
+        if (better) {
             best = k;
             keep = largest;
             best_perimeter = perimeter;
+            best_down = down;
             best_kept = kept;
         }
     }
