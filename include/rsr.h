@@ -167,7 +167,7 @@ typedef enum rsr_option {
      * RSR_ALGORITHM_JPS_PLUS (about 1.5 bytes a cell) and every update
      * repairs them along the runs it changes, which on large open maps
      * without rectangles is most of an update's time (a median update of
-     * 16room_000 scaled to 4096^2 without rectangles: 6-12 us). 0 for maps that change more
+     * 16room_000 scaled to 4096^2 without rectangles: 5-12 us). 0 for maps that change more
      * than they are queried: no run ends, JPS+ answers
      * RSR_ERR_NOT_PREPROCESSED, the default is chosen among JPS, RSR and
      * A*. Changing it on a preprocessed map rebuilds. @since 0.2
