@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <vector>
 
 extern "C" {
@@ -402,6 +403,41 @@ END_TEST
 // Every single-cell update re-covered (rsr_map::recover_cells forced up)
 // around the doors of a wall between two rooms: the merge after each
 // re-cover keeps the larger rectangle's id and refreshes only its seams.
+// From `sources` random cells (the free ones), to `targets` random cells
+// each: every search in algs against Dijkstra on b, every path walked.
+void check_sampled_queries(const rsr_map *map, rsr_path *path, const std::vector<uint8_t> &b,
+                           int w, int h, int eight, oracle_rng *rng, int sources, int targets,
+                           std::initializer_list<rsr_algorithm> algs, const char *what) {
+    std::vector<double> dist(size_t(w * h));
+    for (int k = 0; k < sources; ++k) {
+        const int s = oracle_below(rng, w * h);
+        if (b[size_t(s)]) continue;
+        oracle_dijkstra(b.data(), w, h, eight, s % w, s / w, dist.data());
+        for (int q = 0; q < targets; ++q) {
+            const int t = oracle_below(rng, w * h);
+            if (b[size_t(t)]) continue;
+            for (rsr_algorithm alg : algs) {
+                const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, alg, path);
+                if (dist[size_t(t)] < 0) {
+                    RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                                "%s (%d,%d)->(%d,%d) alg %d: status %d, no path", what, s % w,
+                                s / w, t % w, t / w, int(alg), st);
+                    continue;
+                }
+                RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
+                            "%s (%d,%d)->(%d,%d) alg %d: status %d cost %.6f, optimum %.6f", what,
+                            s % w, s / w, t % w, t / w, int(alg), st, rsr_path_cost(path),
+                            dist[size_t(t)]);
+                const char *fault = oracle_check_walk(b.data(), w, h, eight, s % w, s / w, t % w,
+                                                      t / w, rsr_path_points(path),
+                                                      rsr_path_size(path), rsr_path_cost(path));
+                RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) alg %d: %s", what, s % w, s / w, t % w,
+                            t / w, int(alg), fault);
+            }
+        }
+    }
+}
+
 // Random toggles near the doors, each followed by the invariants and RSR
 // against Dijkstra from a few sources.
 START_TEST(churn_recover_beside_rooms) {
@@ -419,7 +455,6 @@ START_TEST(churn_recover_beside_rooms) {
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    std::vector<double> dist(size_t(w * h));
     for (int step = 0; step < 60; ++step) {
         const int door = oracle_below(&rng, 2) ? 5 : 17;
         const int x = 20 - 3 + oracle_below(&rng, 7), y = door - 3 + oracle_below(&rng, 7);
@@ -430,30 +465,7 @@ START_TEST(churn_recover_beside_rooms) {
         std::snprintf(what, sizeof what, "recover %d-conn step %d (%d,%d) set %d", eight ? 8 : 4,
                       step, x, y, int(b[i]));
         check_invariants(map, what);
-        for (int k = 0; k < 3; ++k) {
-            const int s = oracle_below(&rng, w * h);
-            if (b[size_t(s)]) continue;
-            oracle_dijkstra(b.data(), w, h, eight, s % w, s / w, dist.data());
-            for (int q = 0; q < 40; ++q) {
-                const int t = oracle_below(&rng, w * h);
-                if (b[size_t(t)]) continue;
-                const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
-                                                         RSR_ALGORITHM_RSR, path);
-                if (dist[size_t(t)] < 0) {
-                    RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, no path",
-                                what, s % w, s / w, t % w, t / w, st);
-                    continue;
-                }
-                RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
-                            "%s (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f", what, s % w,
-                            s / w, t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
-                const char *fault = oracle_check_walk(b.data(), w, h, eight, s % w, s / w, t % w,
-                                                      t / w, rsr_path_points(path),
-                                                      rsr_path_size(path), rsr_path_cost(path));
-                RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w,
-                            fault);
-            }
-        }
+        check_sampled_queries(map, path, b, w, h, eight, &rng, 3, 40, {RSR_ALGORITHM_RSR}, what);
     }
     rsr_path_destroy(path);
     rsr_map_destroy(map);
@@ -484,7 +496,6 @@ START_TEST(churn_large_rooms) {
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    std::vector<double> dist(size_t(w * h));
     const int steps = std::max(4, int(40 * test_scale()));
     for (int step = 0; step < steps; ++step) {
         const int x = oracle_below(&rng, w), y = oracle_below(&rng, h);
@@ -495,33 +506,8 @@ START_TEST(churn_large_rooms) {
         std::snprintf(what, sizeof what, "large rooms %dx%d %d-conn step %d (%d,%d) set %d", w, h,
                       eight ? 8 : 4, step, x, y, int(b[i]));
         check_invariants(map, what);
-        for (int k = 0; k < 2; ++k) {
-            const int src = oracle_below(&rng, w * h);
-            if (b[size_t(src)]) continue;
-            oracle_dijkstra(b.data(), w, h, eight, src % w, src / w, dist.data());
-            for (int q = 0; q < 25; ++q) {
-                const int t = oracle_below(&rng, w * h);
-                if (b[size_t(t)]) continue;
-                for (rsr_algorithm alg : {RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS}) {
-                    const rsr_status st =
-                        rsr_find_path_with(map, src % w, src / w, t % w, t / w, alg, path);
-                    if (dist[size_t(t)] < 0) {
-                        RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d) alg %d: status %d, no path",
-                                    what, src % w, src / w, t % w, t / w, int(alg), st);
-                        continue;
-                    }
-                    RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
-                                "%s (%d,%d)->(%d,%d) alg %d: status %d cost %.6f, optimum %.6f", what,
-                                src % w, src / w, t % w, t / w, int(alg), st, rsr_path_cost(path),
-                                dist[size_t(t)]);
-                    const char *fault = oracle_check_walk(b.data(), w, h, eight, src % w, src / w,
-                                                          t % w, t / w, rsr_path_points(path),
-                                                          rsr_path_size(path), rsr_path_cost(path));
-                    RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d) alg %d: %s", what, src % w, src / w,
-                                t % w, t / w, int(alg), fault);
-                }
-            }
-        }
+        check_sampled_queries(map, path, b, w, h, eight, &rng, 2, 25,
+                              {RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS}, what);
     }
     rsr_path_destroy(path);
     rsr_map_destroy(map);
