@@ -149,10 +149,11 @@ struct Decomposition {
     // visible), then block_cell or free_cell, called after the grid cell
     // changed, never allocate. A newly blocked cell splits only its own
     // rectangle, into at most four pieces (the cut with the fewest
-    // perimeter cells; the largest piece keeps the id); a freed cell
-    // becomes a 1x1 rectangle merged with neighbours that share a whole
-    // side with it (the smaller of two is relabelled). Retained flags are
-    // refreshed along the cuts and seams only.
+    // perimeter cells, then the fewest down a column; the largest piece
+    // keeps the id); a freed cell becomes a 1x1 rectangle merged with
+    // neighbours that share a whole side with it (the smaller of two is
+    // relabelled). Retained flags are refreshed along the cuts and seams
+    // only, a word at a time where a line crosses a room (refresh_line).
     void prepare_cell();
     void block_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
     void free_cell(const Grid &grid, int32_t x, int32_t y) noexcept;

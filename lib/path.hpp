@@ -25,8 +25,8 @@ inline size_t link_steps(const Grid &grid, uint32_t a, uint32_t b) {
     return size_t(grid.eight ? std::max(ax, ay) : ax + ay);
 }
 
-// Write the cells of the link parent -> child backwards below `end` (child
-// at end - 1, down to the cell after parent) and return the new end.
+// Writes the cells of the link parent -> child backwards below `end` (child
+// at end - 1, down to the cell after parent) and returns the new end.
 // write_walk walks from the child, diagonal steps first on 8-connected
 // maps, staying inside the link's bounding box: legal whenever the box is
 // free, as inside one rectangle of the decomposition. write_jump_link
@@ -46,7 +46,8 @@ template <class Space>
 void build_path(const Grid &grid, uint32_t start, uint32_t goal, const Space &space,
                 SearchResult &result, PathLinks links = PathLinks::kInsideRectangle) {
     size_t cells = 1; // the start
-    for (uint32_t c = goal; c != start; c = space.parent(c)) cells += link_steps(grid, c, space.parent(c));
+    for (uint32_t c = goal; c != start; c = space.parent(c))
+        cells += link_steps(grid, c, space.parent(c));
     result.points.clear();
     result.points.resize(cells);
     rsr_point *end = result.points.data() + cells;

@@ -145,13 +145,13 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
         while (!w) w = word(++k, stop_word);
         end = std::min(k * 64 + size_t(__builtin_ctzll(w)), visit_of(last)) + 1;
     }
-    // The chain starts at the visit before v0, the cell before it, whose
-    // bit stays: it is the carry into that visit's bit.
     // Past the forced visits the stops are as they were, so the visits up
     // to the end lie in one segment between stops before and after the
     // change: their runs all meet the same stop ahead, and they all keep
     // their bit or all flip. The first that keeps it ends the repair.
     const size_t settled = v0 + size_t(forced);
+    // The chain starts at the visit before v0, the cell before it, whose
+    // bit stays: it is the carry into that visit's bit.
     const size_t m = v0 - 1;
     const int32_t pm = position(m);
     const int32_t xm = kColumn ? l : pm, ym = kColumn ? pm : l;
