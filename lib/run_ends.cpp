@@ -168,19 +168,32 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
         }
         const uint64_t live = carry_into(a, g, carry);
         if (events) {
-            for (size_t i = lo; i < hi; ++i) {
+            // The cell's bit in the two event lines that hold it: a step
+            // along the line moves to the next event line of the group
+            // (kKinds words on), and, when the line runs along the event
+            // lines' positions, moves the bit too (a block of visits is one
+            // group of positions, the lead being a group). Computed once a
+            // block, not a cell: the index arithmetic was most of the time
+            // a long flipping stretch took.
+            const int32_t p0 = position(k * 64 + lo);
+            const int32_t x0 = kColumn ? l : p0, y0 = kColumn ? p0 : l;
+            const uint32_t pe = uint32_t(by_y_ ? y0 : x0);
+            const bool along = kColumn == by_y_;
+            const ptrdiff_t dp = ahead ? -1 : 1, words = ptrdiff_t(kKinds);
+            const ptrdiff_t anti_step = words * dp, main_step = along ? -words * dp : words * dp;
+            ptrdiff_t anti = ptrdiff_t(group_of(anti_first, true, x0, y0, pe >> 6) + kind);
+            ptrdiff_t main = ptrdiff_t(group_of(main_first, false, x0, y0, pe >> 6) + kind);
+            uint64_t mask = uint64_t(1) << (pe & 63);
+            for (size_t i = lo; i < hi; ++i, anti += anti_step, main += main_step,
+                        mask = !along ? mask : ahead ? mask >> 1 : mask << 1) {
                 if ((walls >> i) & 1) continue; // blocked cells hold nothing
-                const int32_t p = position(k * 64 + i);
-                const int32_t x = kColumn ? l : p, y = kColumn ? p : l;
-                const uint32_t pe = uint32_t(by_y_ ? y : x);
-                const uint64_t mask = uint64_t(1) << (pe & 63);
-                uint64_t &first = events_[group_of(anti_first, true, x, y, pe >> 6) + kind];
+                uint64_t &first = events_[size_t(anti)];
                 if (((first & mask) != 0) == bool((live >> i) & 1)) {
                     if (k * 64 + i >= settled) return;
                     continue;
                 }
                 first ^= mask;
-                events_[group_of(main_first, false, x, y, pe >> 6) + kind] ^= mask;
+                events_[size_t(main)] ^= mask;
             }
             continue;
         }
