@@ -232,7 +232,8 @@ rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
 typedef enum rsr_map_stat {
     RSR_MAP_STAT_FREE_CELLS = 1,   /**< free cells of the grid */
     RSR_MAP_STAT_RECTANGLES = 2,   /**< rectangles of the decomposition (0 if not preprocessed) */
-    RSR_MAP_STAT_RETAINED = 3,     /**< retained perimeter nodes (0 if not preprocessed) */
+    /** retained perimeter nodes (0 if not preprocessed); counted when asked, O(rectangles) */
+    RSR_MAP_STAT_RETAINED = 3,
     RSR_MAP_STAT_MEMORY_BYTES = 4, /**< bytes the map holds, grid and RSR structures */
     RSR_MAP_STAT_PREPROCESS_NS = 5, /**< wall time of the last full rsr_preprocess, in ns */
     /** rectangle ids in use or free: every id is below this (0 if not preprocessed) */

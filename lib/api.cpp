@@ -13,6 +13,7 @@
 #include "export.h"
 #include "find_path.hpp"
 #include "map.hpp"
+#include "retained.hpp"
 #include "nearest.hpp"
 #include "parse.hpp"
 #include "smooth.hpp"
@@ -215,7 +216,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
     switch (key) {
     case RSR_MAP_STAT_FREE_CELLS: *value = map->free_cells; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLES: *value = dec ? dec->live_rects : 0; return RSR_OK;
-    case RSR_MAP_STAT_RETAINED: *value = dec ? dec->retained_count : 0; return RSR_OK;
+    case RSR_MAP_STAT_RETAINED: *value = dec ? dec->count_retained(map->bits) : 0; return RSR_OK;
     case RSR_MAP_STAT_MEMORY_BYTES:
         *value = map->memory_bytes();
         return RSR_OK;
@@ -256,7 +257,12 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
 
 RSR_EXPORT int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y) {
     if (!map || !map->rectangles() || !map->grid.inside(x, y)) return 0;
-    return map->dec->is_retained(x, y) ? 1 : 0;
+    const int32_t id = map->dec->rect_of[map->grid.index(x, y)];
+    if (id < 0) return 0;
+    return rsr::is_retained(map->grid, map->dec->options.perimeter_reduction,
+                            map->dec->rects[size_t(id)], x, y)
+               ? 1
+               : 0;
 }
 
 RSR_EXPORT rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked) {

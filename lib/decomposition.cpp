@@ -3,7 +3,7 @@
 // largest clearance square from a seed, extend it along one axis, take the
 // largest first), followed by merging rectangles that share a whole side.
 #include "decomposition.hpp"
-#include "beside.hpp"
+#include "retained.hpp"
 
 #include <algorithm>
 
@@ -45,10 +45,7 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
     cover(grid, box, scratch);
-    if (options.merge) merge(grid, box, scratch.ids.data(), true);
-    // The cover changed cells in the box only (every removed rectangle was
-    // inside it); merge refreshed its own seams.
-    refresh_retained(grid, box.grown(1));
+    if (options.merge) merge(grid, box, scratch.ids.data());
 }
 
 void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
@@ -181,13 +178,10 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
 
 // Merges rectangles that share a whole side, starting from those that
 // intersect the box. ids holds at least box.cells() entries (one per
-// rectangle it can meet). A repair (in_place) keeps the larger of two
-// rectangles' id and relabels the smaller, and refreshes the retained flags
-// around each seam as it goes: merging the re-covered cells into the room
-// beside them relabelled and refreshed the whole room, which was the
-// slowest one in a hundred updates on large maps. A build refreshes
-// everything afterwards.
-void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept {
+// rectangle it can meet). The larger of two rectangles keeps its id and the
+// smaller is relabelled: merging the re-covered cells of a repair into the
+// room beside them would otherwise relabel the whole room.
+void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
     for (int32_t y = b.y0; y <= b.y1; ++y)
@@ -205,7 +199,6 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
         retire(other);
         rects.set(size_t(id), hull(rects[size_t(id)], o));
         relabel(grid, o, id);
-        if (in_place) refresh_seam(grid, rects[size_t(id)], o);
     };
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
 
@@ -225,7 +218,7 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids, bool in_plac
                 bool fits = side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1)
                                      : (q.y0 == r.y0 && q.y1 == r.y1);
                 if (!fits) continue;
-                if (in_place && q.cells() > r.cells()) {
+                if (q.cells() > r.cells()) {
                     absorb(o, id);
                     id = o;
                 } else {
@@ -250,84 +243,6 @@ void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
     }
 }
 
-namespace {
-// A hole argument for refresh_line when every cell of `known` is free: more
-// than a cell away from any line.
-constexpr int32_t kNoHole = -8;
-} // namespace
-
-void Decomposition::refresh_seam(const Grid &grid, Rect joined, Rect part) noexcept {
-    Rect a, b; // the lines either side of the seam
-    if (part.y0 > joined.y0) {
-        a = Rect{joined.x0, part.y0 - 1, joined.x1, part.y0 - 1};
-        b = Rect{joined.x0, part.y0, joined.x1, part.y0};
-    } else if (part.y1 < joined.y1) {
-        a = Rect{joined.x0, part.y1, joined.x1, part.y1};
-        b = Rect{joined.x0, part.y1 + 1, joined.x1, part.y1 + 1};
-    } else if (part.x0 > joined.x0) {
-        a = Rect{part.x0 - 1, joined.y0, part.x0 - 1, joined.y1};
-        b = Rect{part.x0, joined.y0, part.x0, joined.y1};
-    } else {
-        a = Rect{part.x1, joined.y0, part.x1, joined.y1};
-        b = Rect{part.x1 + 1, joined.y0, part.x1 + 1, joined.y1};
-    }
-    refresh_line(grid, a, joined, kNoHole, kNoHole);
-    refresh_line(grid, b, joined, kNoHole, kNoHole);
-}
-
-void Decomposition::refresh_line(const Grid &grid, Rect line, Rect known, int32_t hx,
-                                 int32_t hy) noexcept {
-    retained_count += uint64_t(grid.eight ? refresh_side<true>(grid, line, known, hx, hy)
-                                          : refresh_side<false>(grid, line, known, hx, hy));
-}
-
-template <bool kEight>
-int64_t Decomposition::refresh_side(const Grid &grid, Rect line, Rect known, int32_t hx,
-                                    int32_t hy) noexcept {
-    // Positions t = a..b along the line; k is the line's own coordinate.
-    const bool row = line.y0 == line.y1;
-    const int32_t a = row ? line.x0 : line.y0, b = row ? line.x1 : line.y1;
-    const int32_t k = row ? line.y0 : line.x0;
-    auto box = [&](int32_t t0, int32_t t1) { return row ? Rect{t0, k, t1, k} : Rect{k, t0, k, t1}; };
-    auto general = [&](int32_t t0, int32_t t1) {
-        return t0 <= t1 ? refresh_box<kEight>(grid, box(t0, t1)) : int64_t(0);
-    };
-    const uint32_t first = grid.index(line.x0, line.y0);
-    const int32_t id = rect_of[first];
-    const Rect r = id >= 0 ? rects[size_t(id)] : Rect{};
-    const bool spans = id >= 0 && (row ? r.x0 == a && r.x1 == b : r.y0 == a && r.y1 == b);
-    const bool inside = row ? known.x0 <= a && b <= known.x1 && known.y0 <= k - 1 && k + 1 <= known.y1
-                            : known.y0 <= a && b <= known.y1 && known.x0 <= k - 1 && k + 1 <= known.x1;
-    if (!spans || !inside || b - a < 2) return general(a, b);
-
-    const int32_t step = row ? 1 : grid.stride;
-    BitLines &along = row ? retained_rows : retained_cols; // the line's own bits, a word at a time
-    BitLines &across = row ? retained_cols : retained_rows; // a bit in each crossing line
-    // Cells a+1 .. b-1 away from the hole: all eight neighbours free, those
-    // in r exactly the ones on lines inside r.
-    auto uniform = [&](int32_t t0, int32_t t1) -> int64_t {
-        if (t0 > t1) return 0;
-        const uint32_t c0 = first + uint32_t((t0 - a) * step);
-        const bool perimeter = row ? r.on_perimeter(t0, k) : r.on_perimeter(k, t0);
-        const uint8_t moves = perimeter ? crossings_of<kEight>(grid, c0, id) : 0;
-        const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
-        for (int32_t t = t0; t <= t1; ++t) crossings[c0 + uint32_t((t - t0) * step)] = moves;
-        const int64_t n = t1 - t0 + 1;
-        const int64_t before = int64_t(along.assign(k, t0, t1, keep));
-        if (before == (keep ? n : 0)) return 0;
-        for (int32_t t = t0; t <= t1; ++t) across.set(t, k, keep);
-        return keep ? n - before : -before;
-    };
-    int64_t change = general(a, a) + general(b, b);
-    const int32_t h = row ? hx : hy, hk = row ? hy : hx;
-    if (hk >= k - 1 && hk <= k + 1 && h + 1 >= a + 1 && h - 1 <= b - 1) {
-        change += uniform(a + 1, h - 2) + uniform(h + 2, b - 1); // the caller refreshes the block
-    } else {
-        change += uniform(a + 1, b - 1);
-    }
-    return change;
-}
-
 void Decomposition::prepare_cell() {
     rects.reserve_more(4); // up to three new ids for a split, one for a freed cell
 }
@@ -348,11 +263,7 @@ size_t perimeter_cells(const Rect &r) {
 void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     const uint32_t c = grid.index(x, y);
     const int32_t id = rect_of[c];
-    const Rect cell{x, y, x, y};
-    if (id < 0) { // not covered (cannot happen on a built decomposition)
-        refresh_retained(grid, cell.grown(1));
-        return;
-    }
+    if (id < 0) return; // not covered (cannot happen on a built decomposition)
     const Rect r = rects[size_t(id)];
     const int32_t x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1, X = x, Y = y;
     // Ways to cut r minus the cell into at most four rectangles (empty
@@ -386,34 +297,34 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         {{X, y0, x1, Y - 1}, {X + 1, Y, x1, y1}, {x0, Y + 1, X, y1}, {x0, y0, X - 1, Y}},
     };
     // The fewest perimeter cells; among those (a square room cuts as well
-    // across as down), the fewest cells on cuts that run down a column,
-    // each a row's cache line for its flags and crossings where a cut
-    // along a row writes them a word at a time, and whose pieces relabel
-    // short rows; then the largest piece kept (it keeps the id, and the
-    // others are relabelled).
+    // across as down), the least relabelling: the piece that keeps the id
+    // is the one whose relabelling would cost most, its cells and a cache
+    // line for each of its rows (a row of labels is written in one go).
+    constexpr size_t kRowCost = 16; // labels in a cache line
+    auto relabel_cost = [](const Rect &p) {
+        return p.live() ? p.cells() + kRowCost * size_t(p.height()) : 0;
+    };
     int best = -1, keep = 0;
-    size_t best_perimeter = 0, best_down = 0, best_kept = 0;
+    size_t best_perimeter = 0, best_cost = 0;
     for (int k = 0; k < int(sizeof cuts / sizeof cuts[0]); ++k) {
-        size_t perimeter = 0, down = 0, kept = 0;
+        size_t perimeter = 0, cost = 0, kept = 0;
         int largest = 0;
         for (int i = 0; i < 4; ++i) {
             const Rect &p = cuts[k][i];
             perimeter += perimeter_cells(p);
-            if (p.live()) down += size_t(p.height()) * ((p.x0 != x0) + (p.x1 != x1));
-            if (p.cells() > kept) {
-                kept = p.cells();
+            cost += relabel_cost(p);
+            if (relabel_cost(p) > kept) {
+                kept = relabel_cost(p);
                 largest = i;
             }
         }
-        const bool better = best < 0 || perimeter < best_perimeter ||
-                            (perimeter == best_perimeter &&
-                             (down < best_down || (down == best_down && kept > best_kept)));
-        if (better) {
+        cost -= kept;
+        if (best < 0 || perimeter < best_perimeter ||
+            (perimeter == best_perimeter && cost < best_cost)) {
             best = k;
             keep = largest;
             best_perimeter = perimeter;
-            best_down = down;
-            best_kept = kept;
+            best_cost = cost;
         }
     }
     const Rect *piece = cuts[best];
@@ -425,29 +336,11 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         for (int k = 0; k < 4; ++k)
             if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
     }
-    // The moves around c changed; elsewhere only cells on a cut can change
-    // (a cell outside r sees other rectangles across r's sides as before, and
-    // a piece's cells off the cut keep their neighbours). A side of a piece
-    // that is not on r's own side lies on a cut.
-    refresh_retained(grid, cell.grown(1));
-    for (int k = 0; k < 4; ++k) {
-        const Rect &p = piece[k];
-        if (!p.live()) continue;
-        // A one-wide piece's two sides are one line: refreshed once.
-        const bool top = p.y0 != y0, bottom = p.y1 != y1 && (p.y1 != p.y0 || !top);
-        const bool left = p.x0 != x0, right = p.x1 != x1 && (p.x1 != p.x0 || !left);
-        if (top) refresh_line(grid, Rect{p.x0, p.y0, p.x1, p.y0}, r, X, Y);
-        if (bottom) refresh_line(grid, Rect{p.x0, p.y1, p.x1, p.y1}, r, X, Y);
-        if (left) refresh_line(grid, Rect{p.x0, p.y0, p.x0, p.y1}, r, X, Y);
-        if (right) refresh_line(grid, Rect{p.x1, p.y0, p.x1, p.y1}, r, X, Y);
-    }
 }
 
 void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     const Rect cell{x, y, x, y};
     int32_t id = new_rect(grid, cell);
-    // The moves around the cell changed, and its own rectangle is new.
-    refresh_retained(grid, cell.grown(1));
     if (!options.merge) return;
     auto at = [&](int32_t xx, int32_t yy) { return rect_of[grid.index(xx, yy)]; };
     for (;;) {
@@ -472,65 +365,16 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
         retire(small);
         rects.set(size_t(big), joined);
         relabel(grid, s, big);
-        refresh_seam(grid, joined, s);
         id = big;
     }
 }
 
-// The legal moves from perimeter cell c of rectangle id into another
-// rectangle. Templated on the neighbourhood like the searches: this is the
-// inner loop of every refresh, so of a build and of an update.
-template <bool kEight>
-uint8_t Decomposition::crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept {
-    uint32_t moves = 0;
-    grid.for_each_legal_move<kEight>(c, [&](int m) {
-        const int32_t other = rect_of[c + uint32_t(grid.offset(m))];
-        if (other >= 0 && other != id) moves |= 1u << m;
-    });
-    return uint8_t(moves);
-}
-
-template <bool kEight>
-int64_t Decomposition::refresh_box(const Grid &grid, Rect b) noexcept {
-    int64_t change = 0;
-    for (int32_t y = b.y0; y <= b.y1; ++y) {
-        const uint32_t row = grid.index(0, y);
-        for (int32_t x = b.x0; x <= b.x1; ++x) {
-            const uint32_t c = row + uint32_t(x);
-            const int32_t id = rect_of[c];
-            const bool perimeter = id >= 0 && rects[size_t(id)].on_perimeter(x, y);
-            const uint8_t moves = perimeter ? crossings_of<kEight>(grid, c, id) : 0;
-            crossings[c] = moves;
-            const bool keep = perimeter && (moves != 0 || !options.perimeter_reduction);
-            const bool was = is_retained(x, y);
-            if (keep == was) continue;
-            change += keep ? 1 : -1;
-            set_retained(x, y, keep);
-        }
-    }
-    return change;
-}
-
-int64_t Decomposition::refresh_counted(const Grid &grid, Rect box) noexcept {
-    const Rect b = grid.clip(box);
-    if (!b.live()) return 0;
-    return grid.eight ? refresh_box<true>(grid, b) : refresh_box<false>(grid, b);
-}
-
-void Decomposition::refresh_retained(const Grid &grid, Rect box) noexcept {
-    retained_count += uint64_t(refresh_counted(grid, box));
-}
-
-void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool parallel) {
+void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     options = opts;
     eight = grid.eight;
     assign_cells(rect_of, grid.cells(), int32_t(-1));
-    assign_cells(crossings, grid.cells(), uint8_t(0));
-    retained_rows.reset(grid.height, grid.width);
-    retained_cols.reset(grid.width, grid.height);
     rects.clear();
     live_rects = 0;
-    retained_count = 0;
     const Rect all = grid.bounds();
     // Covered in bands of whole rows, so that the cover's working memory
     // (20 bytes a cell) is one band's, faulted in once and reused: zeroing
@@ -547,29 +391,36 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts, bool para
         cover(grid, Rect{0, y0, grid.width - 1, std::min(grid.height - 1, y0 + band - 1)}, scratch);
     if (options.merge) {
         std::vector<int32_t> ids(rects.size()); // each rectangle at most once
-        merge(grid, all, ids.data(), false);
-    }
-    if (parallel && grid.cells() >= kParallelCells && grid.height >= 128) {
-        // The two halves write disjoint words of both retained bitsets (a
-        // column's words hold 64 rows: the halves meet on a multiple of 64)
-        // and read only what the cover wrote.
-        const int32_t mid = (grid.height / 2) & ~int32_t(63);
-        int64_t above = 0, below = 0;
-        run_beside(
-            true, [&] { below = refresh_counted(grid, Rect{0, mid, all.x1, all.y1}); },
-            [&] { above = refresh_counted(grid, Rect{0, 0, all.x1, mid - 1}); });
-        retained_count += uint64_t(above + below);
-    } else {
-        refresh_retained(grid, all);
+        merge(grid, all, ids.data());
     }
     // The cover reserved a slot per cell; keep what the map really uses.
     rects.shrink_to_fit();
 }
 
+uint64_t Decomposition::count_retained(const BitGrid &bits) const {
+    const bool reduce = options.perimeter_reduction;
+    uint64_t n = 0;
+    for (size_t id = 0; id < rects.size(); ++id) {
+        const Rect r = rects[id];
+        if (!r.live()) continue;
+        // Each perimeter cell once: a line is all one side; otherwise the
+        // top and bottom sides whole, the left and right between corners.
+        if (r.height() == 1) {
+            n += SideBits(bits, reduce, r, kTop).count(r.x0, r.x1);
+        } else if (r.width() == 1) {
+            n += SideBits(bits, reduce, r, kLeft).count(r.y0, r.y1);
+        } else {
+            n += SideBits(bits, reduce, r, kTop).count(r.x0, r.x1) +
+                 SideBits(bits, reduce, r, kBottom).count(r.x0, r.x1) +
+                 SideBits(bits, reduce, r, kLeft).count(r.y0 + 1, r.y1 - 1) +
+                 SideBits(bits, reduce, r, kRight).count(r.y0 + 1, r.y1 - 1);
+        }
+    }
+    return n;
+}
+
 size_t Decomposition::memory_bytes() const {
-    return rect_of.capacity() * sizeof(int32_t) + retained_rows.memory_bytes() +
-           retained_cols.memory_bytes() + crossings.capacity() +
-           rects.memory_bytes();
+    return rect_of.capacity() * sizeof(int32_t) + rects.memory_bytes();
 }
 
 } // namespace rsr

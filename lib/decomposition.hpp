@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "bitlines.hpp"
+#include "bitgrid.hpp"
 #include "geometry.hpp"
 #include "grid.hpp"
 
@@ -112,34 +112,28 @@ private:
     int32_t free_ = -1; // the latest unused id, or -1
 };
 
+// The free space as disjoint empty rectangles: which rectangle holds each
+// cell, and each rectangle's bounds. Which of their perimeter cells the
+// reduced graph retains, and the moves across, are not stored: they are
+// read off the grid (lib/retained.hpp), so a change of the map repairs the
+// labels and nothing else.
 struct Decomposition {
     DecompositionOptions options;
     bool eight = true; // the neighbourhood of the grid it was built for
     std::vector<int32_t> rect_of;   // by padded cell index; -1 for blocked cells and the border
-    // Retained flags in map coordinates, twice: by row (bit x of row y) and
-    // by column (bit y of column x), so that macro-edge generation scans a
-    // side of any orientation a word at a time.
-    BitLines retained_rows, retained_cols;
-    // By padded cell index: the legal moves (bits of Move, Grid::for_each_legal_move)
-    // from a perimeter cell into another rectangle. Nonzero exactly for
-    // entrances; 0 elsewhere.
-    std::vector<uint8_t> crossings;
     RectTable rects;
     uint64_t live_rects = 0;
-    uint64_t retained_count = 0;
 
     // Whether build ran (RSR_OPTION_RECTANGLES was on).
     bool built() const { return !rect_of.empty(); }
 
-    // Decomposes the whole grid from scratch; `parallel`: a large map may
-    // compute its retained flags on two threads (lib/beside.hpp).
-    void build(const Grid &grid, DecompositionOptions opts, bool parallel = false);
+    // Decomposes the whole grid from scratch.
+    void build(const Grid &grid, DecompositionOptions opts);
 
     // Repairing a box: prepare_repair allocates everything (it may throw,
     // and changes nothing visible); then remove_rect and repair never
     // allocate. repair covers every free, unassigned cell inside the box
-    // with new rectangles, merges (if enabled) and refreshes the retained
-    // flags in and one cell around everything it changed.
+    // with new rectangles and merges them (if enabled).
     void prepare_repair(Rect box, CoverScratch &scratch);
     void remove_rect(const Grid &grid, int32_t id) noexcept;
     void repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
@@ -149,59 +143,26 @@ struct Decomposition {
     // visible), then block_cell or free_cell, called after the grid cell
     // changed, never allocate. A newly blocked cell splits only its own
     // rectangle, into at most four pieces (the cut with the fewest
-    // perimeter cells, then the fewest down a column; the largest piece
-    // keeps the id); a freed cell becomes a 1x1 rectangle merged with
-    // neighbours that share a whole side with it (the smaller of two is
-    // relabelled). Retained flags are refreshed along the cuts and seams
-    // only, a word at a time where a line crosses a room (refresh_line).
+    // perimeter cells, then the largest piece kept: it keeps the id, and
+    // the others are relabelled); a freed cell becomes a 1x1 rectangle
+    // merged with neighbours that share a whole side with it (the smaller
+    // of two is relabelled).
     void prepare_cell();
     void block_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
     void free_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
 
-    // Recomputes the crossings and the retained flag of every cell in the
-    // box (clipped to the map), keeping retained_count right.
-    void refresh_retained(const Grid &grid, Rect box) noexcept;
-
-    bool is_retained(int32_t x, int32_t y) const { return retained_rows.get(y, x); }
-    void set_retained(int32_t x, int32_t y, bool on) {
-        retained_rows.set(y, x, on);
-        retained_cols.set(x, y, on);
-    }
+    // The retained cells of every rectangle, counted from the grid's bit
+    // lines: O(rectangles), a few words each.
+    uint64_t count_retained(const BitGrid &bits) const;
 
     size_t memory_bytes() const;
 
 private:
     int32_t new_rect(const Grid &grid, Rect r) noexcept;
-    template <bool kEight>
-    uint8_t crossings_of(const Grid &grid, uint32_t c, int32_t id) const noexcept;
-    // Returns the change in the count of retained cells.
-    template <bool kEight>
-    int64_t refresh_box(const Grid &grid, Rect b) noexcept;
-    // refresh_retained returning the change in the count instead of
-    // applying it (two halves of a box may run at once, lib/beside.hpp).
-    int64_t refresh_counted(const Grid &grid, Rect box) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
-    void merge(const Grid &grid, Rect box, int32_t *ids, bool in_place) noexcept;
+    void merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
     void retire(int32_t id) noexcept;
     void relabel(const Grid &grid, Rect r, int32_t id) noexcept;
-    // Refreshes `line`, one row or one column of cells that spans the
-    // rectangle holding it from side to side, knowing that every cell of
-    // `known` but (hx, hy) is free, and that `known` holds the line and the
-    // lines either side of it; the caller refreshes the 3x3 block around
-    // (hx, hy) itself. Then the cells of the line between its ends and
-    // outside that block all see the same neighbourhood, so one of them
-    // is computed and the rest written a word or a byte at a time: a cut
-    // or a seam across a large room is as long as its side, and computing
-    // each of its cells (nine cells of three arrays around each) was most
-    // of an update there. Elsewhere it falls back to refresh_box.
-    template <bool kEight>
-    int64_t refresh_side(const Grid &grid, Rect line, Rect known, int32_t hx,
-                         int32_t hy) noexcept;
-    void refresh_line(const Grid &grid, Rect line, Rect known, int32_t hx, int32_t hy) noexcept;
-    // After `part` was joined to its neighbour into `joined`: only the two
-    // lines either side of the seam change (elsewhere a cell sees the same
-    // cells free and in another rectangle or its own as before).
-    void refresh_seam(const Grid &grid, Rect joined, Rect part) noexcept;
 };
 
 } // namespace rsr

@@ -73,7 +73,7 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
     rsr_status st;
     switch (algorithm) {
     case RSR_ALGORITHM_RSR:
-        st = rsr_search(g, *map.dec, {map.options.online_pruning}, start, goal, scratch, result);
+        st = rsr_search(g, map.bits, *map.dec, {map.options.online_pruning}, start, goal, scratch, result);
         break;
     case RSR_ALGORITHM_JPS: st = jps_search(g, map.bits, nullptr, start, goal, scratch, result); break;
     case RSR_ALGORITHM_JPS_PLUS:
@@ -162,7 +162,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
                 if (c == kRsr)
-                    rsr_search(g, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
+                    rsr_search(g, map.bits, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
                                scratch, result);
                 else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],

@@ -38,7 +38,7 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
             if (opts.run_ends) fresh.run_ends.build(grid, bits);
         },
         [&] {
-            if (opts.rectangles) fresh.dec.build(grid, opts.dec, opts.parallel);
+            if (opts.rectangles) fresh.dec.build(grid, opts.dec);
         });
     fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(

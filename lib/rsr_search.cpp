@@ -102,8 +102,9 @@ rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t
     return RSR_IN_PROGRESS;
 }
 
-rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
-                             SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomposition &dec,
+                             RsrSearchOptions options, SearchScratch &scratch,
+                             SearchResult &result, uint64_t budget) {
     const uint32_t start = scratch.start, goal = scratch.goal;
     const int32_t goal_rect = dec.rect_of[goal];
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
@@ -121,7 +122,7 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
             const bool entrance = u == start || !r.contains(px, py);
             const bool pruning = options.online_pruning && u != start;
 
-            uint32_t moves = dec.crossings[u];
+            uint32_t moves = moves_out<eight>(grid, u, ux, uy, r);
             Rect keep = r;
             bool macro = true;
             if (pruning && !entrance) {
@@ -130,13 +131,13 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
                 moves = drop_diagonals_back(moves, px, py, ux, uy);
             } else if (pruning) {
                 const Rect pr = dec.rects[size_t(rect_of[parent])];
-                const uint32_t parent_moves = dec.crossings[parent];
+                const uint32_t parent_moves = moves_out<eight>(grid, parent, px, py, pr);
                 moves = moves_past_parent(moves, pr, parent_moves, px, py, ux, uy);
                 if (eight)
                     keep = leave_to_neighbouring_entrances(keep, r, parent_moves, px, py, ux, uy);
             }
 
-            // Grid moves into other rectangles, precomputed per entrance.
+            // Grid moves into other rectangles.
             for (; moves != 0; moves &= moves - 1) {
                 const int bit = __builtin_ctz(moves);
                 const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
@@ -147,7 +148,7 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
             // Macro edges; P1, primary edges only: a node entered from
             // inside its rectangle generates no secondary ones.
             if (macro)
-                for_each_macro_edge(dec, r, keep, ux, uy, /*primary_only=*/pruning && !entrance,
+                for_each_macro_edge(dec, bits, r, keep, ux, uy, /*primary_only=*/pruning && !entrance,
                                     [&](int32_t x, int32_t y, bool) {
                                         relax(grid.index(x, y), x, y,
                                               g + grid_distance(x - ux, y - uy, eight));
@@ -156,11 +157,12 @@ rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSear
     });
 }
 
-rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
-                      uint32_t start, uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+rsr_status rsr_search(const Grid &grid, const BitGrid &bits, const Decomposition &dec,
+                      RsrSearchOptions options, uint32_t start, uint32_t goal,
+                      SearchScratch &scratch, SearchResult &result) {
     const rsr_status st = rsr_search_begin(grid, dec, start, goal, scratch, result);
     if (st != RSR_IN_PROGRESS) return st;
-    return rsr_search_resume(grid, dec, options, scratch, result, kUnlimited);
+    return rsr_search_resume(grid, bits, dec, options, scratch, result, kUnlimited);
 }
 
 } // namespace rsr

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "bitgrid.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
@@ -19,9 +20,11 @@ struct RsrSearchOptions {
 // macro edges inside them, with the start and goal inserted for this query
 // only (in the scratch, never in the shared map). Assumes validated, free,
 // distinct start and goal cells (padded indices); returns RSR_OK or
-// RSR_ERR_NO_PATH.
-rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
-                      uint32_t start, uint32_t goal, SearchScratch &scratch, SearchResult &result);
+// RSR_ERR_NO_PATH. `bits` is the grid's bit lines, which say which cells
+// are retained (lib/retained.hpp).
+rsr_status rsr_search(const Grid &grid, const BitGrid &bits, const Decomposition &dec,
+                      RsrSearchOptions options, uint32_t start, uint32_t goal,
+                      SearchScratch &scratch, SearchResult &result);
 
 // The same search in steps (lib/slicing.cpp). rsr_search_begin returns
 // RSR_OK when it answered at once (start and goal in one rectangle: the
@@ -30,7 +33,8 @@ rsr_status rsr_search(const Grid &grid, const Decomposition &dec, RsrSearchOptio
 // returns something other than RSR_IN_PROGRESS.
 rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t start,
                             uint32_t goal, SearchScratch &scratch, SearchResult &result);
-rsr_status rsr_search_resume(const Grid &grid, const Decomposition &dec, RsrSearchOptions options,
-                             SearchScratch &scratch, SearchResult &result, uint64_t budget);
+rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomposition &dec,
+                             RsrSearchOptions options, SearchScratch &scratch,
+                             SearchResult &result, uint64_t budget);
 
 } // namespace rsr

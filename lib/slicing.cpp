@@ -85,7 +85,7 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
         rsr_status got;
         switch (path.slice.algorithm) {
         case RSR_ALGORITHM_RSR:
-            got = rsr_search_resume(g, *map.dec, {map.options.online_pruning}, path.scratch,
+            got = rsr_search_resume(g, map.bits, *map.dec, {map.options.online_pruning}, path.scratch,
                                     path.result, budget);
             break;
         case RSR_ALGORITHM_JPS:

@@ -18,6 +18,7 @@ extern "C" {
 }
 #include "check-main.h"
 #include "map.hpp"
+#include "retained.hpp"
 
 namespace {
 
@@ -89,8 +90,68 @@ void check_run_ends(const rsr_map *map, const char *what) {
         }
 }
 
+// The retained cells read off the bit lines (lib/retained.hpp) against
+// their definition, cell by cell: a perimeter cell is retained when a legal
+// move leaves its rectangle (every perimeter cell without perimeter
+// reduction). Each side's get, next, prev and count, and the map's count.
+void check_retained(const rsr::Grid &g, const rsr::BitGrid &bits, const rsr::Decomposition &d,
+                    const char *what) {
+    const bool reduce = d.options.perimeter_reduction;
+    auto defined = [&](const rsr::Rect &r, int32_t x, int32_t y) {
+        if (!reduce) return true;
+        bool out = false;
+        auto leaves = [&](int m) {
+            if (!r.contains(x + rsr::kMoveDx[m], y + rsr::kMoveDy[m])) out = true;
+        };
+        if (g.eight) g.for_each_legal_move<true>(g.index(x, y), leaves);
+        else g.for_each_legal_move<false>(g.index(x, y), leaves);
+        return out;
+    };
+    uint64_t count = 0;
+    for (size_t id = 0; id < d.rects.size(); ++id) {
+        const rsr::Rect r = d.rects[id];
+        if (!r.live()) continue;
+        for (int32_t y = r.y0; y <= r.y1; ++y)
+            for (int32_t x = r.x0; x <= r.x1; ++x)
+                count += r.on_perimeter(x, y) && defined(r, x, y);
+        for (int s = 0; s < 4; ++s) {
+            const rsr::SideBits side(bits, reduce, r, s);
+            const bool horizontal = s == rsr::kTop || s == rsr::kBottom;
+            const int32_t fixed = s == rsr::kTop ? r.y0 : s == rsr::kBottom ? r.y1
+                                : s == rsr::kLeft ? r.x0 : r.x1;
+            const int32_t lo = horizontal ? r.x0 : r.y0, hi = horizontal ? r.x1 : r.y1;
+            std::vector<int> want(size_t(hi - lo + 1));
+            uint32_t on = 0;
+            for (int32_t v = lo; v <= hi; ++v) {
+                const int32_t x = horizontal ? v : fixed, y = horizontal ? fixed : v;
+                want[size_t(v - lo)] = defined(r, x, y);
+                on += uint32_t(want[size_t(v - lo)]);
+                RSR_REQUIRE(side.get(v) == bool(want[size_t(v - lo)]),
+                            "%s: (%d,%d) on side %d of rectangle %zu: retained %d, defined %d",
+                            what, x, y, s, id, int(side.get(v)), want[size_t(v - lo)]);
+            }
+            RSR_REQUIRE(side.count(lo, hi) == on, "%s: side %d of rectangle %zu counts %u, not %u",
+                        what, s, id, side.count(lo, hi), on);
+            for (int32_t v = lo; v <= hi; ++v) {
+                int32_t next = -1, prev = -1;
+                for (int32_t u = v; u <= hi && next < 0; ++u)
+                    if (want[size_t(u - lo)]) next = u;
+                for (int32_t u = v; u >= lo && prev < 0; --u)
+                    if (want[size_t(u - lo)]) prev = u;
+                RSR_REQUIRE(side.next(v, hi) == next && side.prev(v, lo) == prev,
+                            "%s: side %d of rectangle %zu from %d: next %d (want %d), prev %d "
+                            "(want %d)",
+                            what, s, id, v, side.next(v, hi), next, side.prev(v, lo), prev);
+            }
+        }
+    }
+    RSR_REQUIRE(d.count_retained(bits) == count, "%s: %llu retained cells counted, %llu defined",
+                what, (unsigned long long)d.count_retained(bits), (unsigned long long)count);
+}
+
 // Every free cell in exactly one live rectangle, every live rectangle free
-// and labelled, retained flags and counts equal to a fresh recomputation.
+// and labelled, the bit grid and run ends equal to a fresh build, and the
+// retained cells as defined.
 void check_invariants(const rsr_map *map, const char *what) {
     const rsr::Grid &g = map->grid;
     const rsr::Decomposition &d = *map->dec;
@@ -122,16 +183,7 @@ void check_invariants(const rsr_map *map, const char *what) {
     ends.build(g, map->bits);
     RSR_REQUIRE(ends.same_as(map->run_ends), "%s: the run ends differ from a fresh build", what);
     check_run_ends(map, what);
-    rsr::Decomposition fresh = d;
-    fresh.refresh_retained(g, g.bounds());
-    RSR_REQUIRE(fresh.retained_count == d.retained_count, "%s: retained count %llu, recomputed %llu",
-                  what, (unsigned long long)d.retained_count, (unsigned long long)fresh.retained_count);
-    for (int32_t y = 0; y < g.height; ++y)
-        for (int32_t x = 0; x < g.width; ++x)
-            RSR_REQUIRE(fresh.is_retained(x, y) == d.is_retained(x, y) &&
-                            fresh.crossings[g.index(x, y)] == d.crossings[g.index(x, y)] &&
-                            d.retained_cols.get(x, y) == d.is_retained(x, y),
-                        "%s: stale retained flag or crossings at (%d,%d)", what, x, y);
+    check_retained(g, map->bits, d, what);
 }
 
 void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight, const char *what) {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The fast macro-edge generator (lib/macro_edges.hpp) against E(m) computed
 // straight from its definition (doc/design.md, "The macro edges E(m)"),
-// on random rectangles with random retained cells: the generator must
+// on random rectangles with random retained cells (made by freeing random
+// cells of the ring around the rectangle, since the retained cells are read
+// off the grid): the generator must
 // yield a superset of E(m), only retained cells of the rectangle other than
 // m, and the right primary flag for each; clipped to a box around m, it
 // must yield exactly its unclipped candidates inside the box.
@@ -54,36 +56,53 @@ bool secondary(const Rect &r, Cell u, Cell n) {
 
 struct Fixture {
     rsr::Grid grid;
+    rsr::BitGrid bits;
     rsr::Decomposition dec;
     Rect r;
 };
 
-// A grid holding exactly one free rectangle r, its perimeter cells retained
-// with probability density/100 (every cell when density is 100).
-void make(Fixture &f, int w, int h, int density, unsigned &seed) {
+// A grid holding one free rectangle r inside a ring of cells each free with
+// probability density/100 (every one when density is 100); the grid's
+// neighbourhood is set before the bit lines are built.
+void make(Fixture &f, int w, int h, int density, bool eight, unsigned &seed) {
     f.grid = rsr::Grid(w + 2, h + 2);
+    f.grid.eight = f.dec.eight = eight;
     f.r = Rect{1, 1, w, h};
     f.dec.rect_of.assign(f.grid.cells(), -1);
-    f.dec.retained_rows.reset(f.grid.height, f.grid.width);
-    f.dec.retained_cols.reset(f.grid.width, f.grid.height);
     f.dec.rects.clear();
     f.dec.rects.reserve_more(1);
     f.dec.rects.add(f.r);
-    for (int y = 1; y <= h; ++y)
-        for (int x = 1; x <= w; ++x) {
+    for (int y = 0; y <= h + 1; ++y)
+        for (int x = 0; x <= w + 1; ++x) {
             uint32_t c = f.grid.index(x, y);
-            f.grid.blocked[c] = 0;
-            f.dec.rect_of[c] = 0;
+            if (f.r.contains(x, y)) {
+                f.grid.blocked[c] = 0;
+                f.dec.rect_of[c] = 0;
+                continue;
+            }
             seed = seed * 1103515245u + 12345u;
-            if (f.r.on_perimeter(x, y) && int((seed >> 16) % 100u) < density) f.dec.set_retained(x, y, true);
+            f.grid.blocked[c] = int((seed >> 16) % 100u) < density ? 0 : 1;
         }
+    f.bits.build(f.grid);
+}
+
+// The definition: a perimeter cell from which a legal move leaves r.
+bool retained(const Fixture &f, int x, int y) {
+    if (!f.r.contains(x, y) || !f.r.on_perimeter(x, y)) return false;
+    bool out = false;
+    auto leaves = [&](int m) {
+        if (!f.r.contains(x + rsr::kMoveDx[m], y + rsr::kMoveDy[m])) out = true;
+    };
+    if (f.grid.eight) f.grid.for_each_legal_move<true>(f.grid.index(x, y), leaves);
+    else f.grid.for_each_legal_move<false>(f.grid.index(x, y), leaves);
+    return out;
 }
 
 std::set<Cell> definition(const Fixture &f, Cell m, bool eight) {
     std::vector<Cell> kept;
     for (int y = f.r.y0; y <= f.r.y1; ++y)
         for (int x = f.r.x0; x <= f.r.x1; ++x)
-            if (f.dec.is_retained(x, y)) kept.push_back({x, y});
+            if (retained(f, x, y)) kept.push_back({x, y});
     std::set<Cell> e;
     for (Cell n : kept) {
         if (n == m) continue;
@@ -112,17 +131,16 @@ void check_rectangles(bool eight, int rounds) {
         seed = seed * 1103515245u + 12345u;
         int density = (seed >> 16) % 4u == 0 ? 100 : int((seed >> 16) % 70u);
         Fixture f;
-        make(f, w, h, density, seed);
-        f.grid.eight = f.dec.eight = eight;
+        make(f, w, h, density, eight, seed);
         for (int my = f.r.y0; my <= f.r.y1; ++my)
             for (int mx = f.r.x0; mx <= f.r.x1; ++mx) {
                 Cell m{mx, my};
                 std::set<Cell> want = definition(f, m, eight);
                 std::set<Cell> got;
                 rsr::for_each_macro_edge(
-                    f.dec, f.r, mx, my, false, [&](int32_t x, int32_t y, bool primary) {
+                    f.dec, f.bits, f.r, mx, my, false, [&](int32_t x, int32_t y, bool primary) {
                         Cell n{x, y};
-                        RSR_REQUIRE(f.dec.is_retained(x, y),
+                        RSR_REQUIRE(retained(f, x, y),
                                       "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
                                       my, x, y);
                         RSR_REQUIRE(!(n == m), "%dx%d m=(%d,%d): emitted m itself", w, h, mx, my);
@@ -134,7 +152,7 @@ void check_rectangles(bool eight, int rounds) {
                     });
                 // primary_only: every primary member of E(m) still comes.
                 std::set<Cell> got_primary;
-                rsr::for_each_macro_edge(f.dec, f.r, mx, my, true,
+                rsr::for_each_macro_edge(f.dec, f.bits, f.r, mx, my, true,
                                          [&](int32_t x, int32_t y, bool primary) {
                                              RSR_REQUIRE(primary, "primary_only emitted a secondary edge");
                                              got_primary.insert(Cell{x, y});
@@ -159,11 +177,11 @@ void check_rectangles(bool eight, int rounds) {
                     };
                     for (bool primary_only : {false, true}) {
                         std::multiset<Cell> full, clipped;
-                        rsr::for_each_macro_edge(f.dec, f.r, mx, my, primary_only,
+                        rsr::for_each_macro_edge(f.dec, f.bits, f.r, mx, my, primary_only,
                                                  [&](int32_t x, int32_t y, bool) {
                                                      if (inside(Cell{x, y})) full.insert(Cell{x, y});
                                                  });
-                        rsr::for_each_macro_edge(f.dec, f.r, keep, mx, my, primary_only,
+                        rsr::for_each_macro_edge(f.dec, f.bits, f.r, keep, mx, my, primary_only,
                                                  [&](int32_t x, int32_t y, bool) {
                                                      clipped.insert(Cell{x, y});
                                                  });
