@@ -18,10 +18,7 @@ constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 // allocates.
 int32_t Decomposition::new_rect(const Grid &grid, Rect r) noexcept {
     const int32_t id = rects.add(r);
-    for (int32_t y = r.y0; y <= r.y1; ++y) {
-        int32_t *row = &rect_of[grid.index(0, y)];
-        std::fill(row + r.x0, row + r.x1 + 1, id);
-    }
+    relabel(grid, r, id);
     ++live_rects;
     return id;
 }
