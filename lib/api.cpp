@@ -234,7 +234,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
 
 RSR_EXPORT int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y) {
     if (!map || !map->rectangles() || !map->grid.inside(x, y)) return -1;
-    return map->dec->rect_of[map->grid.index(x, y)];
+    return map->dec->owner(map->grid, x, y);
 }
 
 RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y,
@@ -257,7 +257,7 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
 
 RSR_EXPORT int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y) {
     if (!map || !map->rectangles() || !map->grid.inside(x, y)) return 0;
-    const int32_t id = map->dec->rect_of[map->grid.index(x, y)];
+    const int32_t id = map->dec->owner(map->grid, x, y);
     if (id < 0) return 0;
     return rsr::is_retained(map->grid, map->dec->options.perimeter_reduction,
                             map->dec->rects[size_t(id)], x, y)

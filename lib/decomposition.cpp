@@ -16,19 +16,35 @@ constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 
 // Callers reserve rects beforehand (prepare_repair), so this never
 // allocates.
-int32_t Decomposition::new_rect(const Grid &grid, Rect r) noexcept {
+int32_t Decomposition::new_rect(const Grid &grid, Rect r, bool whole) noexcept {
     const int32_t id = rects.add(r);
-    relabel(grid, r, id);
+    if (whole) fill_labels(grid, r, id);
+    else label_perimeter(grid, r, id);
     ++live_rects;
     return id;
 }
 
-void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
-    const Rect r = rects[size_t(id)];
+void Decomposition::fill_labels(const Grid &grid, Rect r, int32_t id) noexcept {
     for (int32_t y = r.y0; y <= r.y1; ++y) {
         int32_t *row = &rect_of[grid.index(0, y)];
-        std::fill(row + r.x0, row + r.x1 + 1, -1);
+        std::fill(row + r.x0, row + r.x1 + 1, id);
     }
+}
+
+void Decomposition::label_perimeter(const Grid &grid, Rect r, int32_t id) noexcept {
+    if (r.height() <= 2 || r.width() <= 2) {
+        fill_labels(grid, r, id); // no interior
+        return;
+    }
+    fill_labels(grid, Rect{r.x0, r.y0, r.x1, r.y0}, id);
+    fill_labels(grid, Rect{r.x0, r.y1, r.x1, r.y1}, id);
+    const size_t stride = size_t(grid.stride), width = size_t(r.width() - 1);
+    int32_t *left = &rect_of[grid.index(r.x0, r.y0 + 1)];
+    for (int32_t y = r.y0 + 1; y < r.y1; ++y, left += stride) left[0] = left[width] = id;
+}
+
+void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
+    fill_labels(grid, rects[size_t(id)], -1);
     retire(id);
 }
 
@@ -144,7 +160,7 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
             push(a, i);
             continue;
         }
-        new_rect(grid, Rect{b.x0 + r.x0, b.y0 + r.y0, b.x0 + r.x1, b.y0 + r.y1});
+        new_rect(grid, Rect{b.x0 + r.x0, b.y0 + r.y0, b.x0 + r.x1, b.y0 + r.y1}, true);
         // Take its cells, and shorten the runs that reached into it.
         // Row by row: zeroing down column by column missed the cache on
         // every cell and was most of a large build.
@@ -176,26 +192,29 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
 // Merges rectangles that share a whole side, starting from those that
 // intersect the box. ids holds at least box.cells() entries (one per
 // rectangle it can meet). The larger of two rectangles keeps its id and the
-// smaller is relabelled: merging the re-covered cells of a repair into the
-// room beside them would otherwise relabel the whole room.
+// smaller's perimeter is relabelled (the joined perimeter lies on the two
+// perimeters).
 void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
+    // Each rectangle once, where it first enters the box; a row's cells
+    // rectangle by rectangle.
     for (int32_t y = b.y0; y <= b.y1; ++y)
         for (int32_t x = b.x0; x <= b.x1; ++x) {
-            const int32_t id = rect_of[grid.index(x, y)];
+            const int32_t id = owner(grid, x, y);
             if (id < 0) continue;
-            // Collect each rectangle once: where it first enters the box.
             const Rect r = rects[size_t(id)];
             if (x == std::max(r.x0, b.x0) && y == std::max(r.y0, b.y0)) ids[count++] = id;
+            x = std::min(r.x1, b.x1);
         }
 
-    // Absorbs rectangle `other` into `id` and relabels its cells.
+    // Absorbs rectangle `other` into `id`. The cells across a side are on
+    // the perimeter of their rectangle, so their labels are exact.
     auto absorb = [&](int32_t id, int32_t other) {
         const Rect o = rects[size_t(other)];
         retire(other);
         rects.set(size_t(id), hull(rects[size_t(id)], o));
-        relabel(grid, o, id);
+        label_perimeter(grid, o, id);
     };
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
 
@@ -233,13 +252,6 @@ void Decomposition::retire(int32_t id) noexcept {
     --live_rects;
 }
 
-void Decomposition::relabel(const Grid &grid, Rect r, int32_t id) noexcept {
-    for (int32_t y = r.y0; y <= r.y1; ++y) {
-        int32_t *row = &rect_of[grid.index(0, y)];
-        std::fill(row + r.x0, row + r.x1 + 1, id);
-    }
-}
-
 void Decomposition::prepare_cell() {
     rects.reserve_more(4); // up to three new ids for a split, one for a freed cell
 }
@@ -259,7 +271,7 @@ size_t perimeter_cells(const Rect &r) {
 
 void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     const uint32_t c = grid.index(x, y);
-    const int32_t id = rect_of[c];
+    const int32_t id = owner(grid, x, y);
     if (id < 0) return; // not covered (cannot happen on a built decomposition)
     const Rect r = rects[size_t(id)];
     const int32_t x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1, X = x, Y = y;
@@ -295,11 +307,12 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
     };
     // The fewest perimeter cells; among those (a square room cuts as well
     // across as down), the least relabelling: the piece that keeps the id
-    // is the one whose relabelling would cost most, its cells and a cache
-    // line for each of its rows (a row of labels is written in one go).
+    // is the one whose relabelling would cost most. A new piece's
+    // perimeter is labelled: two rows, and a cache line for each row of its
+    // two columns.
     constexpr size_t kRowCost = 16; // labels in a cache line
     auto relabel_cost = [](const Rect &p) {
-        return p.live() ? p.cells() + kRowCost * size_t(p.height()) : 0;
+        return p.live() ? 2 * size_t(p.width()) + 2 * kRowCost * size_t(p.height()) : 0;
     };
     int best = -1, keep = 0;
     size_t best_perimeter = 0, best_cost = 0;
@@ -329,15 +342,22 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
         remove_rect(grid, id); // r was the cell alone
     } else {
         rect_of[c] = -1;
-        rects.set(size_t(id), piece[keep]);
+        const Rect &kept = piece[keep];
+        rects.set(size_t(id), kept);
+        // The kept piece's sides that are cuts ran through r's interior,
+        // whose labels may be older than id; its other sides are r's own.
+        if (kept.y0 != y0) fill_labels(grid, Rect{kept.x0, kept.y0, kept.x1, kept.y0}, id);
+        if (kept.y1 != y1) fill_labels(grid, Rect{kept.x0, kept.y1, kept.x1, kept.y1}, id);
+        if (kept.x0 != x0) fill_labels(grid, Rect{kept.x0, kept.y0, kept.x0, kept.y1}, id);
+        if (kept.x1 != x1) fill_labels(grid, Rect{kept.x1, kept.y0, kept.x1, kept.y1}, id);
         for (int k = 0; k < 4; ++k)
-            if (k != keep && piece[k].live()) new_rect(grid, piece[k]);
+            if (k != keep && piece[k].live()) new_rect(grid, piece[k], false);
     }
 }
 
 void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
     const Rect cell{x, y, x, y};
-    int32_t id = new_rect(grid, cell);
+    int32_t id = new_rect(grid, cell, true);
     if (!options.merge) return;
     auto at = [&](int32_t xx, int32_t yy) { return rect_of[grid.index(xx, yy)]; };
     for (;;) {
@@ -353,15 +373,16 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
                 other = o;
         }
         if (other < 0) return;
-        // Relabel the smaller of the two, so that a cell freed beside a
-        // large room costs the size of its own side of the seam.
+        // Relabel the smaller of the two (its perimeter), so that a cell
+        // freed beside a large room costs the size of its own side of the
+        // seam.
         int32_t big = id, small = other;
         if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
         const Rect s = rects[size_t(small)];
         const Rect joined = hull(r, rects[size_t(other)]);
         retire(small);
         rects.set(size_t(big), joined);
-        relabel(grid, s, big);
+        label_perimeter(grid, s, big);
         id = big;
     }
 }

@@ -120,9 +120,31 @@ private:
 struct Decomposition {
     DecompositionOptions options;
     bool eight = true; // the neighbourhood of the grid it was built for
-    std::vector<int32_t> rect_of;   // by padded cell index; -1 for blocked cells and the border
+    // By padded cell index: -1 for blocked cells and the border, else a
+    // label. A perimeter cell's label is its rectangle's id. An interior
+    // cell's may be an older id: a split or a merge writes the labels of
+    // the pieces' perimeters only, since writing their areas was most of an
+    // update in a large room. `owner` finds the rectangle.
+    std::vector<int32_t> rect_of;
     RectTable rects;
     uint64_t live_rects = 0;
+
+    // The id of the rectangle holding map cell (x, y), -1 when the cell is
+    // blocked. When the label is not the rectangle's (it does not contain
+    // the cell), the row leads back to the rectangle's left side, whose
+    // label is exact: the first label on the way whose rectangle contains
+    // the cell is the one (rectangles are disjoint, and an unused id's slot
+    // contains nothing). O(1) for perimeter cells, which are every node a
+    // search expands but its start.
+    int32_t owner(const Grid &grid, int32_t x, int32_t y) const {
+        const int32_t *row = &rect_of[grid.index(0, y)];
+        for (int32_t at = x; at >= 0; --at) {
+            const int32_t id = row[at];
+            if (id < 0) return -1; // blocked (at == x); before the side, a broken label
+            if (rects[size_t(id)].contains(x, y)) return id;
+        }
+        return -1;
+    }
 
     // Whether build ran (RSR_OPTION_RECTANGLES was on).
     bool built() const { return !rect_of.empty(); }
@@ -158,11 +180,16 @@ struct Decomposition {
     size_t memory_bytes() const;
 
 private:
-    int32_t new_rect(const Grid &grid, Rect r) noexcept;
+    // A new id for r. Its cells are labelled: all of them (`whole`, when
+    // they are not labelled yet), or the perimeter only (they are labelled,
+    // interior labels may stay stale).
+    int32_t new_rect(const Grid &grid, Rect r, bool whole) noexcept;
+    // Writes `id` into r's cells: every one, or the perimeter only.
+    void fill_labels(const Grid &grid, Rect r, int32_t id) noexcept;
+    void label_perimeter(const Grid &grid, Rect r, int32_t id) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
     void merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
     void retire(int32_t id) noexcept;
-    void relabel(const Grid &grid, Rect r, int32_t id) noexcept;
 };
 
 } // namespace rsr

@@ -139,8 +139,11 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
         Rect box = plan.box;
         for (int32_t yy = n.y0; yy <= n.y1 && box.cells() <= recover_cells; ++yy)
             for (int32_t xx = n.x0; xx <= n.x1; ++xx) {
-                const int32_t id = d->rect_of[grid.index(xx, yy)];
-                if (id >= 0) box = hull(box, d->rects[size_t(id)]);
+                const int32_t id = d->owner(grid, xx, yy); // then on past its rectangle
+                if (id < 0) continue;
+                const Rect r = d->rects[size_t(id)];
+                box = hull(box, r);
+                xx = r.x1;
             }
         plan.local = box.cells() > recover_cells;
     }
@@ -151,8 +154,10 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
             const Rect n = near(c);
             for (int32_t yy = n.y0; yy <= n.y1; ++yy)
                 for (int32_t xx = n.x0; xx <= n.x1; ++xx) {
-                    const int32_t id = d->rect_of[grid.index(xx, yy)];
-                    if (id >= 0) doomed.push_back(id);
+                    const int32_t id = d->owner(grid, xx, yy);
+                    if (id < 0) continue;
+                    doomed.push_back(id);
+                    xx = d->rects[size_t(id)].x1;
                 }
         }
         std::sort(doomed.begin(), doomed.end());

@@ -87,7 +87,8 @@ Rect leave_to_neighbouring_entrances(Rect keep, const Rect &r, uint32_t parent_m
 
 rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t start,
                             uint32_t goal, SearchScratch &scratch, SearchResult &result) {
-    if (dec.rect_of[start] == dec.rect_of[goal]) {
+    if (dec.owner(grid, grid.x_of(start), grid.y_of(start)) ==
+        dec.owner(grid, grid.x_of(goal), grid.y_of(goal))) {
         // An empty rectangle holds a straight-line-optimal walk: no search.
         straight_path(grid, start, goal, result);
         return RSR_OK;
@@ -106,7 +107,7 @@ rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomp
                              RsrSearchOptions options, SearchScratch &scratch,
                              SearchResult &result, uint64_t budget) {
     const uint32_t start = scratch.start, goal = scratch.goal;
-    const int32_t goal_rect = dec.rect_of[goal];
+    const int32_t goal_rect = dec.owner(grid, grid.x_of(goal), grid.y_of(goal));
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
     const int32_t *rect_of = dec.rect_of.data();
     return by_neighbourhood(grid, [&](auto neighbourhood) {
@@ -115,7 +116,9 @@ rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomp
       return best_first_resume<eight, HashedRecords>(
         grid, scratch, result, budget,
         [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
-            const int32_t id = rect_of[u];
+            // Exact on the perimeter; the start may be inside.
+            int32_t id = rect_of[u];
+            if (!dec.rects[size_t(id)].contains(ux, uy)) id = dec.owner(grid, ux, uy);
             const Rect r = dec.rects[size_t(id)];
             const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
             // Entered from another rectangle (or the start): all of E(u).
@@ -130,7 +133,7 @@ rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomp
                 macro = !(eight && narrow_wedge_is_empty(r, px, py, ux, uy));
                 moves = drop_diagonals_back(moves, px, py, ux, uy);
             } else if (pruning) {
-                const Rect pr = dec.rects[size_t(rect_of[parent])];
+                const Rect pr = dec.rects[size_t(dec.owner(grid, px, py))];
                 const uint32_t parent_moves = moves_out<eight>(grid, parent, px, py, pr);
                 moves = moves_past_parent(moves, pr, parent_moves, px, py, ux, uy);
                 if (eight)

@@ -150,7 +150,7 @@ void check_retained(const rsr::Grid &g, const rsr::BitGrid &bits, const rsr::Dec
 }
 
 // Every free cell in exactly one live rectangle, every live rectangle free
-// and labelled, the bit grid and run ends equal to a fresh build, and the
+// and found from its cells (its perimeter labelled exactly), the bit grid and run ends equal to a fresh build, and the
 // retained cells as defined.
 void check_invariants(const rsr_map *map, const char *what) {
     const rsr::Grid &g = map->grid;
@@ -163,9 +163,13 @@ void check_invariants(const rsr_map *map, const char *what) {
         for (int32_t y = r.y0; y <= r.y1; ++y)
             for (int32_t x = r.x0; x <= r.x1; ++x) {
                 RSR_REQUIRE(g.free_at(x, y), "%s: rectangle %zu covers blocked (%d,%d)", what, id, x, y);
-                RSR_REQUIRE(d.rect_of[g.index(x, y)] == int32_t(id),
-                              "%s: (%d,%d) in rectangle %zu is labelled %d", what, x, y, id,
-                              d.rect_of[g.index(x, y)]);
+                RSR_REQUIRE(d.owner(g, x, y) == int32_t(id),
+                            "%s: (%d,%d) in rectangle %zu is found in %d", what, x, y, id,
+                            d.owner(g, x, y));
+                // A perimeter cell's label is exact (an interior one may be older).
+                RSR_REQUIRE(!r.on_perimeter(x, y) || d.rect_of[g.index(x, y)] == int32_t(id),
+                            "%s: (%d,%d) on rectangle %zu's perimeter is labelled %d", what, x,
+                            y, id, d.rect_of[g.index(x, y)]);
             }
     }
     RSR_REQUIRE(live == d.live_rects, "%s: %llu live rectangles, counted %llu", what,
