@@ -13,9 +13,9 @@
 #include "export.h"
 #include "find_path.hpp"
 #include "map.hpp"
-#include "retained.hpp"
 #include "nearest.hpp"
 #include "parse.hpp"
+#include "retained.hpp"
 #include "smooth.hpp"
 
 using rsr::fail;

@@ -3,9 +3,10 @@
 // largest clearance square from a seed, extend it along one axis, take the
 // largest first), followed by merging rectangles that share a whole side.
 #include "decomposition.hpp"
-#include "retained.hpp"
 
 #include <algorithm>
+
+#include "retained.hpp"
 
 namespace rsr {
 

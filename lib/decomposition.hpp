@@ -165,10 +165,10 @@ struct Decomposition {
     // visible), then block_cell or free_cell, called after the grid cell
     // changed, never allocate. A newly blocked cell splits only its own
     // rectangle, into at most four pieces (the cut with the fewest
-    // perimeter cells, then the largest piece kept: it keeps the id, and
-    // the others are relabelled); a freed cell becomes a 1x1 rectangle
-    // merged with neighbours that share a whole side with it (the smaller
-    // of two is relabelled).
+    // perimeter cells, then the least relabelling: the piece dearest to
+    // relabel keeps the id, the others get their perimeters labelled); a
+    // freed cell becomes a 1x1 rectangle merged with neighbours that share a
+    // whole side with it (the smaller of two has its perimeter relabelled).
     void prepare_cell();
     void block_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
     void free_cell(const Grid &grid, int32_t x, int32_t y) noexcept;
