@@ -19,7 +19,8 @@ enum Side { kTop = 0, kBottom = 1, kLeft = 2, kRight = 3 };
 // Every free cell lies in some rectangle, so these are the moves into
 // another one: the grid moves of an RSR node.
 template <bool kEight>
-[[gnu::always_inline]] inline uint8_t moves_out(const Grid &grid, uint32_t c, int32_t x, int32_t y, const Rect &r) {
+[[gnu::always_inline]] inline uint8_t moves_out(const Grid &grid, uint32_t c, int32_t x, int32_t y,
+                                               const Rect &r) {
     const bool n = y == r.y0, s = y == r.y1, w = x == r.x0, e = x == r.x1;
     if (!(n | s | w | e)) return 0; // inside: every move stays in r
     uint32_t out = uint32_t(n) << kNorth | uint32_t(s) << kSouth | uint32_t(w) << kWest |
@@ -61,9 +62,6 @@ public:
         other_ = first == last ? lines.line(beyond + 1) + JumpLines::kWall : across_;
         side_line_ = lines.line(own + 1) + JumpLines::kWall;
     }
-
-    int32_t lo() const { return lo_; }
-    int32_t hi() const { return hi_; }
 
     [[gnu::always_inline]] bool get(int32_t v) const {
         if (v < lo_ || v > hi_) return false;
