@@ -18,6 +18,7 @@ extern "C" {
 }
 #include "check-main.h"
 #include "map.hpp"
+#include "retained-rule.hpp"
 #include "retained.hpp"
 
 namespace {
@@ -98,14 +99,7 @@ void check_retained(const rsr::Grid &g, const rsr::BitGrid &bits, const rsr::Dec
                     const char *what) {
     const bool reduce = d.options.perimeter_reduction;
     auto defined = [&](const rsr::Rect &r, int32_t x, int32_t y) {
-        if (!reduce) return true;
-        bool out = false;
-        auto leaves = [&](int m) {
-            if (!r.contains(x + rsr::kMoveDx[m], y + rsr::kMoveDy[m])) out = true;
-        };
-        if (g.eight) g.for_each_legal_move<true>(g.index(x, y), leaves);
-        else g.for_each_legal_move<false>(g.index(x, y), leaves);
-        return out;
+        return retained_by_definition(g, reduce, r, x, y);
     };
     uint64_t count = 0;
     for (size_t id = 0; id < d.rects.size(); ++id) {
@@ -113,7 +107,7 @@ void check_retained(const rsr::Grid &g, const rsr::BitGrid &bits, const rsr::Dec
         if (!r.live()) continue;
         for (int32_t y = r.y0; y <= r.y1; ++y)
             for (int32_t x = r.x0; x <= r.x1; ++x)
-                count += r.on_perimeter(x, y) && defined(r, x, y);
+                count += defined(r, x, y);
         for (int s = 0; s < 4; ++s) {
             const rsr::SideBits side(bits, reduce, r, s);
             const bool horizontal = s == rsr::kTop || s == rsr::kBottom;

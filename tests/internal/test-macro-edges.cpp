@@ -18,6 +18,7 @@
 #include "check-main.h"
 #include "decomposition.hpp"
 #include "macro_edges.hpp"
+#include "retained-rule.hpp"
 
 namespace {
 
@@ -86,16 +87,8 @@ void make(Fixture &f, int w, int h, int density, bool eight, unsigned &seed) {
     f.bits.build(f.grid);
 }
 
-// The definition: a perimeter cell from which a legal move leaves r.
 bool retained(const Fixture &f, int x, int y) {
-    if (!f.r.contains(x, y) || !f.r.on_perimeter(x, y)) return false;
-    bool out = false;
-    auto leaves = [&](int m) {
-        if (!f.r.contains(x + rsr::kMoveDx[m], y + rsr::kMoveDy[m])) out = true;
-    };
-    if (f.grid.eight) f.grid.for_each_legal_move<true>(f.grid.index(x, y), leaves);
-    else f.grid.for_each_legal_move<false>(f.grid.index(x, y), leaves);
-    return out;
+    return retained_by_definition(f.grid, true, f.r, x, y);
 }
 
 std::set<Cell> definition(const Fixture &f, Cell m, bool eight) {
