@@ -192,9 +192,7 @@ void Decomposition::cover(const Grid &grid, Rect box, CoverScratch &scratch) noe
 
 // Merges rectangles that share a whole side, starting from those that
 // intersect the box. ids holds at least box.cells() entries (one per
-// rectangle it can meet). The larger of two rectangles keeps its id and the
-// smaller's perimeter is relabelled (the joined perimeter lies on the two
-// perimeters).
+// rectangle it can meet).
 void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
     const Rect b = grid.clip(box);
     size_t count = 0;
@@ -208,42 +206,39 @@ void Decomposition::merge(const Grid &grid, Rect box, int32_t *ids) noexcept {
             if (x == std::max(r.x0, b.x0) && y == std::max(r.y0, b.y0)) ids[count++] = id;
             x = std::min(r.x1, b.x1);
         }
+    for (size_t k = 0; k < count; ++k)
+        if (rects[size_t(ids[k])].live()) merge_around(grid, ids[k]);
+}
 
-    // Absorbs rectangle `other` into `id`. The cells across a side are on
-    // the perimeter of their rectangle, so their labels are exact.
-    auto absorb = [&](int32_t id, int32_t other) {
-        const Rect o = rects[size_t(other)];
-        retire(other);
-        rects.set(size_t(id), hull(rects[size_t(id)], o));
-        label_perimeter(grid, o, id);
-    };
+// The larger of two rectangles keeps its id and the smaller's perimeter is
+// relabelled (the joined perimeter lies on the two perimeters): a cell
+// freed beside a large room, or re-covered cells beside it, cost the size
+// of their own side of the seam. The cells across a side are on the
+// perimeter of their rectangle, so their labels are exact.
+void Decomposition::merge_around(const Grid &grid, int32_t id) noexcept {
     auto at = [&](int32_t x, int32_t y) { return rect_of[grid.index(x, y)]; };
-
-    for (size_t k = 0; k < count; ++k) {
-        int32_t id = ids[k];
-        if (!rects[size_t(id)].live()) continue;
-        for (bool merged = true; merged;) {
-            merged = false;
-            const Rect r = rects[size_t(id)];
-            // The neighbour across each side, when it spans exactly that side.
-            const int32_t cand[4] = {at(r.x0, r.y1 + 1), at(r.x0, r.y0 - 1), at(r.x1 + 1, r.y0),
-                                     at(r.x0 - 1, r.y0)};
-            for (int side = 0; side < 4 && !merged; ++side) {
-                const int32_t o = cand[side];
-                if (o < 0 || o == id) continue;
-                const Rect q = rects[size_t(o)];
-                bool fits = side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1)
-                                     : (q.y0 == r.y0 && q.y1 == r.y1);
-                if (!fits) continue;
-                if (q.cells() > r.cells()) {
-                    absorb(o, id);
-                    id = o;
-                } else {
-                    absorb(id, o);
-                }
-                merged = true;
-            }
+    for (;;) {
+        const Rect r = rects[size_t(id)];
+        // The neighbour across each side, when it spans exactly that side.
+        const int32_t cand[4] = {at(r.x0, r.y1 + 1), at(r.x0, r.y0 - 1), at(r.x1 + 1, r.y0),
+                                 at(r.x0 - 1, r.y0)};
+        int32_t other = -1;
+        for (int side = 0; side < 4 && other < 0; ++side) {
+            const int32_t o = cand[side];
+            if (o < 0 || o == id) continue;
+            const Rect q = rects[size_t(o)];
+            if (side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1) : (q.y0 == r.y0 && q.y1 == r.y1))
+                other = o;
         }
+        if (other < 0) return;
+        int32_t big = id, small = other;
+        if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
+        const Rect s = rects[size_t(small)];
+        const Rect joined = hull(r, rects[size_t(other)]);
+        retire(small);
+        rects.set(size_t(big), joined);
+        label_perimeter(grid, s, big);
+        id = big;
     }
 }
 
@@ -357,35 +352,8 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
 }
 
 void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
-    const Rect cell{x, y, x, y};
-    int32_t id = new_rect(grid, cell, true);
-    if (!options.merge) return;
-    auto at = [&](int32_t xx, int32_t yy) { return rect_of[grid.index(xx, yy)]; };
-    for (;;) {
-        const Rect r = rects[size_t(id)];
-        const int32_t cand[4] = {at(r.x0, r.y1 + 1), at(r.x0, r.y0 - 1), at(r.x1 + 1, r.y0),
-                                 at(r.x0 - 1, r.y0)};
-        int32_t other = -1;
-        for (int side = 0; side < 4 && other < 0; ++side) {
-            const int32_t o = cand[side];
-            if (o < 0 || o == id) continue;
-            const Rect q = rects[size_t(o)];
-            if (side < 2 ? (q.x0 == r.x0 && q.x1 == r.x1) : (q.y0 == r.y0 && q.y1 == r.y1))
-                other = o;
-        }
-        if (other < 0) return;
-        // Relabel the smaller of the two (its perimeter), so that a cell
-        // freed beside a large room costs the size of its own side of the
-        // seam.
-        int32_t big = id, small = other;
-        if (rects[size_t(other)].cells() > r.cells()) std::swap(big, small);
-        const Rect s = rects[size_t(small)];
-        const Rect joined = hull(r, rects[size_t(other)]);
-        retire(small);
-        rects.set(size_t(big), joined);
-        label_perimeter(grid, s, big);
-        id = big;
-    }
+    const int32_t id = new_rect(grid, Rect{x, y, x, y}, true);
+    if (options.merge) merge_around(grid, id);
 }
 
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {

@@ -189,6 +189,9 @@ private:
     void label_perimeter(const Grid &grid, Rect r, int32_t id) noexcept;
     void cover(const Grid &grid, Rect box, CoverScratch &scratch) noexcept;
     void merge(const Grid &grid, Rect box, int32_t *ids) noexcept;
+    // Merges rectangle id with neighbours that share a whole side with it,
+    // one after another, until none does.
+    void merge_around(const Grid &grid, int32_t id) noexcept;
     void retire(int32_t id) noexcept;
 };
 
