@@ -20,10 +20,13 @@ namespace rsr {
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
                       uint32_t goal, SearchScratch &scratch, SearchResult &result);
 
-// The same search in steps (lib/slicing.cpp): jps_begin, then jps_resume
-// with at most budget expansions per call, with bits unchanged, until it
-// returns something other than RSR_IN_PROGRESS.
-void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch);
+// The same search in steps (lib/slicing.cpp): jps_begin, then, while it
+// or the last call returned RSR_IN_PROGRESS, jps_resume with at most budget
+// expansions per call, with bits unchanged. jps_begin answers at once
+// (RSR_OK, the path in result, no expansion) when a walk as short as on an
+// empty grid is free.
+rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
+                     uint32_t goal, SearchScratch &scratch, SearchResult &result);
 rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
                       SearchScratch &scratch, SearchResult &result, uint64_t budget);
 

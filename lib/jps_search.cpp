@@ -16,30 +16,46 @@ namespace rsr {
 
 namespace {
 
-// The first position after `from` along `line`, in direction kDir, where a
-// straight run stops (JumpLines): the line is blocked there (dead = true),
-// or it is the run's jump point (dead = false). One word per 64 cells, the
-// blocked word beside it in the same block; the grid's blocked border
-// guarantees a stop before the line ends.
-template <int kDir>
-int32_t scan_line(const uint64_t *line, int32_t from, bool &dead) {
-    constexpr size_t kStops = kDir > 0 ? JumpLines::kAhead : JumpLines::kBack;
+// The first position after `from` along `line`, in direction kDir, whose
+// bit in word kWord of its block (JumpLines) is set, and that block in
+// `at`. One word per 64 cells; the grid's blocked border guarantees a set
+// bit (a wall, which is also a stop) before the line ends.
+template <int kDir, size_t kWord>
+int32_t next_bit(const uint64_t *line, int32_t from, const uint64_t *&at) {
     const uint32_t q = uint32_t(from + kDir) + JumpLines::kLead; // stored bit of the first cell
-    size_t j = q >> 6;
-    const uint64_t *b = line + j * JumpLines::kWords;
+    const uint64_t *b = line + (q >> 6) * JumpLines::kWords;
     int k;
     if (kDir > 0) {
-        uint64_t stop = b[kStops] & (~uint64_t(0) << (q & 63));
-        while (!stop) stop = (b += JumpLines::kWords)[kStops];
-        k = __builtin_ctzll(stop);
+        uint64_t bits = b[kWord] & (~uint64_t(0) << (q & 63));
+        while (!bits) bits = (b += JumpLines::kWords)[kWord];
+        k = __builtin_ctzll(bits);
     } else {
-        uint64_t stop = b[kStops] & (~uint64_t(0) >> (63 - (q & 63)));
-        while (!stop) stop = (b -= JumpLines::kWords)[kStops];
-        k = 63 - __builtin_clzll(stop);
+        uint64_t bits = b[kWord] & (~uint64_t(0) >> (63 - (q & 63)));
+        while (!bits) bits = (b -= JumpLines::kWords)[kWord];
+        k = 63 - __builtin_clzll(bits);
     }
-    dead = (b[JumpLines::kWall] >> k) & 1;
-    j = size_t(b - line) / JumpLines::kWords;
+    at = b;
+    const size_t j = size_t(b - line) / JumpLines::kWords;
     return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
+}
+
+// The first position after `from` along `line`, in direction kDir, where a
+// straight run stops (JumpLines): the line is blocked there (dead = true),
+// or it is the run's jump point (dead = false).
+template <int kDir>
+int32_t scan_line(const uint64_t *line, int32_t from, bool &dead) {
+    const uint64_t *b;
+    constexpr size_t kStops = kDir > 0 ? JumpLines::kAhead : JumpLines::kBack;
+    const int32_t p = next_bit<kDir, kStops>(line, from, b);
+    dead = (b[JumpLines::kWall] >> ((uint32_t(p) + JumpLines::kLead) & 63)) & 1;
+    return p;
+}
+
+// The first blocked position after `from` along `line` in direction dir.
+int32_t next_wall(const uint64_t *line, int32_t from, int32_t dir) {
+    const uint64_t *b;
+    return dir > 0 ? next_bit<1, JumpLines::kWall>(line, from, b)
+                   : next_bit<-1, JumpLines::kWall>(line, from, b);
 }
 
 // Straight jumps on one map towards one goal, in padded coordinates.
@@ -92,15 +108,73 @@ private:
 
 int32_t sign(int32_t v) { return (v > 0) - (v < 0); }
 
+
+// Whether a walk from start to goal as short as on an empty grid is free,
+// and which: the shape a jump link has (8-connected: the diagonal steps,
+// then the straight rest; 4-connected: horizontal, then vertical) or the
+// other way round (straight first: what write_walk gives from the goal).
+// Such a walk is optimal: no path is shorter than the grid distance.
+// Straight parts read the bit grid's blocked words, 64 cells a word; the
+// diagonal part reads the run ends' legal-step words when there are any,
+// and the grid cell by cell when not.
+bool direct_walk(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
+                 uint32_t goal, PathLinks &shape) {
+    const int32_t sx = grid.x_of(start) + 1, sy = grid.y_of(start) + 1; // padded
+    const int32_t gx = grid.x_of(goal) + 1, gy = grid.y_of(goal) + 1;
+    const int32_t ux = sign(gx - sx), uy = sign(gy - sy);
+    const int32_t ax = std::abs(gx - sx), ay = std::abs(gy - sy);
+    const JumpLines rows = bits.rows(), cols = bits.cols();
+    // The n cells after (x, y) in direction (dx, dy), one of them 0, are free.
+    auto straight_free = [&](int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t n) {
+        if (n == 0) return true;
+        if (dy == 0) return (next_wall(rows.line(y), x, dx) - x) * dx > n;
+        return (next_wall(cols.line(x), y, dy) - y) * dy > n;
+    };
+    if (!grid.eight) {
+        // Along the start's row, then the goal's column; or the start's
+        // column, then the goal's row.
+        shape = PathLinks::kJump;
+        if (straight_free(sx, sy, ux, 0, ax) && straight_free(gx, sy, 0, uy, ay)) return true;
+        shape = PathLinks::kInsideRectangle;
+        return straight_free(sx, sy, 0, uy, ay) && straight_free(sx, gy, ux, 0, ax);
+    }
+    // n legal diagonal steps (ux, uy) from (x, y), a free cell.
+    auto diagonal_free = [&](int32_t x, int32_t y, int32_t n) {
+        if (n == 0) return true;
+        if (ends) return ends->legal_steps(x, y, ux, uy) >= n;
+        const uint8_t *c = grid.blocked.data() + y * grid.stride + x;
+        const int32_t dv = uy * grid.stride;
+        for (int32_t k = 0; k < n; ++k, c += dv + ux)
+            if (c[ux] | c[dv] | c[dv + ux]) return false;
+        return true;
+    };
+    const int32_t d = std::min(ax, ay), rest = std::abs(ax - ay);
+    const int32_t tx = ax > ay ? ux : 0, ty = ax > ay ? 0 : uy; // the straight part's step
+    // The straight parts first: a word tells more than a diagonal step.
+    shape = PathLinks::kJump;
+    if (straight_free(sx + d * ux, sy + d * uy, tx, ty, rest) && diagonal_free(sx, sy, d))
+        return true;
+    shape = PathLinks::kInsideRectangle;
+    return rest > 0 && d > 0 && straight_free(sx, sy, tx, ty, rest) &&
+           diagonal_free(sx + rest * tx, sy + rest * ty, d);
+}
+
 } // namespace
 
-void jps_begin(const Grid &grid, uint32_t start, uint32_t goal, SearchScratch &scratch) {
+rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
+                     uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+    PathLinks shape;
+    if (direct_walk(grid, bits, ends, start, goal, shape)) {
+        straight_path(grid, start, goal, result, shape);
+        return RSR_OK;
+    }
     // The costliest link: a run along the map and a scan across it.
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     by_neighbourhood(grid, [&](auto eight) {
         best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
                                                                scratch);
     });
+    return RSR_IN_PROGRESS;
 }
 
 namespace {
@@ -268,7 +342,8 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends
 
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
                       uint32_t goal, SearchScratch &scratch, SearchResult &result) {
-    jps_begin(grid, start, goal, scratch);
+    const rsr_status begun = jps_begin(grid, bits, ends, start, goal, scratch, result);
+    if (begun != RSR_IN_PROGRESS) return begun;
     return jps_resume(grid, bits, ends, scratch, result, kUnlimited);
 }
 

@@ -55,11 +55,14 @@ rsr_point *write_jump_link(const Grid &grid, uint32_t child, uint32_t parent, rs
     return write_run(end, x, y + ay * sy, sx, 0, ax);
 }
 
-void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result) {
+void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result,
+                   PathLinks shape) {
     const size_t cells = 1 + link_steps(grid, start, goal);
     result.points.clear();
     result.points.resize(cells);
-    rsr_point *end = write_walk(grid, goal, start, result.points.data() + cells);
+    rsr_point *const last = result.points.data() + cells;
+    rsr_point *end = shape == PathLinks::kJump ? write_jump_link(grid, goal, start, last)
+                                               : write_walk(grid, goal, start, last);
     *--end = {grid.x_of(start), grid.y_of(start)};
     result.cost = grid.distance(grid.x_of(goal) - grid.x_of(start), grid.y_of(goal) - grid.y_of(start));
     result.expanded = 0;

@@ -58,8 +58,11 @@ void build_path(const Grid &grid, uint32_t start, uint32_t goal, const Space &sp
     result.cost = space.g(goal);
 }
 
-// The answer when start and goal share an empty rectangle (or are one
-// cell): the straight-line-optimal walk, no search.
-void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result);
+// The answer when a straight-line-optimal walk from start to goal is free
+// (as when they share an empty rectangle), no search: the walk shaped as
+// `shape` says, kInsideRectangle the one write_walk takes from the goal,
+// kJump a jump link's from the start.
+void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult &result,
+                   PathLinks shape = PathLinks::kInsideRectangle);
 
 } // namespace rsr

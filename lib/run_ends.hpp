@@ -76,26 +76,21 @@ public:
     // hops there in one go, 64 cells a word. The run cannot leave the map,
     // so there always is one.
     Stop next_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
-        // From the next cell on: its group, then groups further along.
-        const int32_t nx = x + dx, ny = y + dy;
-        const int32_t q = by_y_ ? ny : nx, dp = by_y_ ? dy : dx;
-        size_t j = size_t(q) >> 6;
-        const uint64_t *w = events_.data() + group(nx, ny, dx, dy, j);
-        const ptrdiff_t step = line_step(dx, dy);
-        int32_t i;
-        if (dp > 0) {
-            uint64_t any = (w[0] | w[1] | w[2]) & (~uint64_t(0) << (q & 63));
-            for (; !any; any = w[0] | w[1] | w[2]) w += step, ++j;
-            i = __builtin_ctzll(any);
-        } else {
-            uint64_t any = (w[0] | w[1] | w[2]) & (~uint64_t(0) >> (63 - (q & 63)));
-            for (; !any; any = w[0] | w[1] | w[2]) w -= step, --j;
-            i = 63 - __builtin_clzll(any);
-        }
+        int32_t at;
+        const uint64_t *w = first_event<false>(x + dx, y + dy, dx, dy, at);
+        const int i = at & 63;
         const uint32_t what = uint32_t((w[0] >> i) & 1) | uint32_t((w[1] >> i) & 1) << 1 |
                               uint32_t((w[2] >> i) & 1) << 2;
-        const int32_t at = int32_t(j * 64) + i, p = by_y_ ? y : x;
+        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx;
         return {dp > 0 ? at - p : p - at, what};
+    }
+    // 8-connected: how many legal diagonal steps (dx, dy) a run from the
+    // free padded cell (x, y) can take in a row, 64 cells a word.
+    int32_t legal_steps(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        int32_t at;
+        first_event<true>(x, y, dx, dy, at);
+        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx;
+        return dp > 0 ? at - p : p - at;
     }
 
 private:
@@ -153,6 +148,30 @@ private:
     // where o has moved 64 along the line).
     ptrdiff_t line_step(int32_t dx, int32_t dy) const {
         return ptrdiff_t(span_ + (anti(dx, dy) ? -64 : 64)) * ptrdiff_t(kKinds);
+    }
+    // The first cell from the free padded cell (x, y) on, itself included,
+    // along its line in direction (dx, dy) where a run finds an event (of
+    // any kind, or kEnd only): its position in `at`, the first of its
+    // group's words returned. A run's last cell holds kEnd, so there is one.
+    template <bool kEndOnly>
+    const uint64_t *first_event(int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t &at) const {
+        const int32_t q = by_y_ ? y : x, dp = by_y_ ? dy : dx;
+        size_t j = size_t(q) >> 6;
+        const uint64_t *w = events_.data() + group(x, y, dx, dy, j);
+        const ptrdiff_t step = line_step(dx, dy);
+        auto events = [](const uint64_t *g) { return kEndOnly ? g[2] : g[0] | g[1] | g[2]; };
+        int32_t i;
+        if (dp > 0) {
+            uint64_t any = events(w) & (~uint64_t(0) << (q & 63));
+            for (; !any; any = events(w)) w += step, ++j;
+            i = __builtin_ctzll(any);
+        } else {
+            uint64_t any = events(w) & (~uint64_t(0) >> (63 - (q & 63)));
+            for (; !any; any = events(w)) w -= step, --j;
+            i = 63 - __builtin_clzll(any);
+        }
+        at = int32_t(j * 64) + i;
+        return w;
     }
     // The word holding (x, y)'s bit of `kind` in direction (dx, dy), and
     // the bit.

@@ -49,7 +49,10 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
             begun = rsr_search_begin(g, *view->dec, start, goal, path.scratch, path.result);
             break;
         case RSR_ALGORITHM_JPS:
-        case RSR_ALGORITHM_JPS_PLUS: jps_begin(g, start, goal, path.scratch); break;
+        case RSR_ALGORITHM_JPS_PLUS:
+            begun = jps_begin(g, view->bits, algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends,
+                              start, goal, path.scratch, path.result);
+            break;
         default: astar_begin(g, start, goal, path.scratch); break;
         }
         if (begun == RSR_IN_PROGRESS)

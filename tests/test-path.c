@@ -251,13 +251,15 @@ START_TEST(statistics_after_search) {
             ck_assert_uint_gt(rsr_path_nodes_expanded(path), 0);
             ck_assert_uint_gt(rsr_path_nodes_generated(path), 0);
         }
-        /* One empty rectangle: A* searches, RSR walks it without a search. */
+        /* An open map: a walk as short as the grid distance is free, so
+         * the default answers it without a search; A* searches. */
         rsr_map *open = new_map(50, 50, NULL, RSR_NEIGHBORHOOD_4, pre);
         ck_assert_int_eq(rsr_find_path(open, 0, 0, 49, 49, path), RSR_OK);
-        if (!pre) {
-            ck_assert_uint_gt(rsr_path_nodes_expanded(path), 0);
-            ck_assert_uint_gt(rsr_path_nodes_generated(path), 0);
-        }
+        ck_assert_uint_eq(rsr_path_nodes_expanded(path), 0);
+        ck_assert_uint_eq(rsr_path_nodes_generated(path), 0);
+        ck_assert_int_eq(rsr_find_path_with(open, 0, 0, 49, 49, RSR_ALGORITHM_ASTAR, path), RSR_OK);
+        ck_assert_uint_gt(rsr_path_nodes_expanded(path), 0);
+        ck_assert_uint_gt(rsr_path_nodes_generated(path), 0);
         /* A failure resets the statistics to the failed query's. */
         ck_assert_int_eq(rsr_find_path(open, -1, 0, 49, 49, path), RSR_ERR_OUT_OF_BOUNDS);
         ck_assert_uint_eq(rsr_path_nodes_expanded(path), 0);

@@ -244,8 +244,9 @@ START_TEST(sized_errors_and_changes) {
         ck_assert_uint_eq(rsr_path_size(path), 0);
         if (!again) ck_assert_int_eq(rsr_map_enable_agent_size(map, 3), RSR_OK);
     }
-    /* An update of the map is a change for a sized search too. */
-    ck_assert_int_eq(rsr_find_path_begin_sized(map, 0, 0, W - 3, H - 3, 3, RSR_ALGORITHM_AUTO, path),
+    /* An update of the map is a change for a sized search too. (A*: on
+     * this open map the default walks straight there, with no search.) */
+    ck_assert_int_eq(rsr_find_path_begin_sized(map, 0, 0, W - 3, H - 3, 3, RSR_ALGORITHM_ASTAR, path),
                      RSR_IN_PROGRESS);
     ck_assert_int_eq(rsr_update_cell(map, 10, 10, 1), RSR_OK);
     ck_assert_int_eq(rsr_find_path_step(map, path, 2), RSR_ERR_MAP_CHANGED);
