@@ -129,6 +129,7 @@ char algorithm_letter(uint64_t a) {
     case RSR_ALGORITHM_RSR: return 'R';
     case RSR_ALGORITHM_JPS: return 'J';
     case RSR_ALGORITHM_JPS_PLUS: return 'P';
+    case RSR_ALGORITHM_JPS_PRUNED: return 'B'; // pruned by the block tree
     }
     return '?';
 }
@@ -187,7 +188,8 @@ int bench_updates(const BenchOptions &options) {
                 "instances after the churn\n",
                 opts.toggles, opts.instances);
     std::printf("drift: churned over fresh query time, RSR (time, nodes expanded) and the "
-                "default search (dflt: what it runs, churned/fresh: A*, RSR, JPS, P = JPS+)\n");
+                "default search (dflt: what it runs, churned/fresh: A*, RSR, JPS, P = JPS+,\n"
+                "B = JPS pruned by the block tree)\n");
     std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s %7s %7s %7s %s\n", "set",
                 "map", "nb", "med_us", "p99_us", "block_us", "free_us", "prep_ms", "prep/upd",
                 "ret_chn", "ret_new", "spd_chn", "spd_new", "drift", "dr_exp", "dr_dflt",

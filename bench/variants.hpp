@@ -33,6 +33,7 @@ constexpr Variant kVariants[] = {
     {"rsr", "RSR", false, RSR_ALGORITHM_RSR, true, true, true},
     {"jps", "JPS", false, RSR_ALGORITHM_JPS, true, true, true},
     {"jps_plus", "JPS+", false, RSR_ALGORITHM_JPS_PLUS, true, true, true},
+    {"jps_pruned", "JPS pruned", false, RSR_ALGORITHM_JPS_PRUNED, true, true, true},
     // What rsr_find_path runs on the preprocessed map (RSR_ALGORITHM_AUTO).
     {"default", "default", false, RSR_ALGORITHM_AUTO, true, true, true},
 };

@@ -60,7 +60,7 @@ typedef struct query_case {
 /* Statuses the library may answer without searching, as a bit set by -status. */
 static unsigned early_errors(const mirror *m, const query_case *q) {
     unsigned set = 0;
-    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS_PLUS)
+    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS_PRUNED)
         set |= 1u << -RSR_ERR_INVALID_ARGUMENT;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q->gx : q->sx, y = end ? q->gy : q->sy;
@@ -68,11 +68,14 @@ static unsigned early_errors(const mirror *m, const query_case *q) {
         else if (m->cells[y * m->w + x]) set |= 1u << -RSR_ERR_BLOCKED;
     }
     /* JPS+ needs the run ends, built while RSR_OPTION_RUN_ENDS is on; RSR
-     * the rectangles, while RSR_OPTION_RECTANGLES is. */
+     * the rectangles, while RSR_OPTION_RECTANGLES is; JPS pruned both. */
     if ((q->algorithm == RSR_ALGORITHM_RSR &&
          !(m->preprocessed && m->options[RSR_OPTION_RECTANGLES])) ||
         (q->algorithm == RSR_ALGORITHM_JPS_PLUS &&
-         !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS])))
+         !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS])) ||
+        (q->algorithm == RSR_ALGORITHM_JPS_PRUNED &&
+         !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS] &&
+           m->options[RSR_OPTION_RECTANGLES])))
         set |= 1u << -RSR_ERR_NOT_PREPROCESSED;
     return set;
 }
@@ -126,8 +129,9 @@ static query_case read_query(input *in, const mirror *m) {
     q.gy = coordinate(in, m->h);
     /* Mostly valid algorithms; otherwise any int, far outside the enum too
      * (lib/ reads enum arguments as plain integers). */
-    static const int bad[] = {3, -1, 99, INT32_MIN, INT32_MAX};
-    const uint8_t a = take(in) % 11;
+    static const int bad[] = {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED,
+                              -1, 99, INT32_MIN, INT32_MAX};
+    const uint8_t a = take(in) % 13;
     q.algorithm = a < 6 ? a % 3 : bad[a - 6];
     return q;
 }

@@ -240,12 +240,20 @@ typedef enum rsr_map_stat {
     RSR_MAP_STAT_RECTANGLE_SLOTS = 6,
     /**
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
-     * map: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
-     * JPS+, RSR and A* was fastest on probe queries timed there. @since 0.2
+     * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
+     * JPS+, JPS pruned, RSR and A* was fastest on probe queries timed there
+     * (JPS+ in place of JPS pruned after an update, until the next
+     * rsr_preprocess). @since 0.2
      */
     RSR_MAP_STAT_DEFAULT_ALGORITHM = 7,
     /** connected components of the free cells (see rsr_map_component) @since 0.2 */
-    RSR_MAP_STAT_COMPONENTS = 8
+    RSR_MAP_STAT_COMPONENTS = 8,
+    /**
+     * 1 while the block tree of RSR_ALGORITHM_JPS_PRUNED is current: from
+     * rsr_preprocess (with run ends and rectangles) to the next update;
+     * else 0. @since 0.2
+     */
+    RSR_MAP_STAT_BLOCK_TREE = 9
 } rsr_map_stat;
 
 /**
@@ -320,7 +328,8 @@ typedef struct rsr_path rsr_path;
 typedef enum rsr_algorithm {
     /**
      * The fastest search this library has for the map: jump point search on
-     * a map never preprocessed; on a preprocessed map, JPS, JPS+, RSR or A*,
+     * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
+     * pruned, RSR or A*,
      * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
      * (16 pairs of cells in one component, each candidate answering all of
      * them in a row, twice; RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
@@ -340,7 +349,20 @@ typedef enum rsr_algorithm {
      * same search as RSR_ALGORITHM_JPS, with fewer reads.
      * RSR_ERR_NOT_PREPROCESSED on a map without rsr_preprocess. @since 0.2
      */
-    RSR_ALGORITHM_JPS_PLUS = 4
+    RSR_ALGORITHM_JPS_PLUS = 4,
+    /**
+     * RSR_ALGORITHM_JPS_PLUS generating no node in a rectangle that no
+     * shortest path from start to goal can cross: rsr_preprocess joins the
+     * rectangles a legal move connects into a graph and builds its block
+     * tree (biconnected components), and a query keeps the blocks on the
+     * tree's path between the start's and the goal's rectangles, which
+     * prunes dead-end rooms and side branches (about 2 bytes a rectangle
+     * more). RSR_ERR_NOT_PREPROCESSED on a map without run ends or
+     * rectangles. Any update leaves the block tree stale: until the next
+     * rsr_preprocess (which rebuilds everything) this answers as
+     * RSR_ALGORITHM_JPS_PLUS, and RSR_MAP_STAT_BLOCK_TREE is 0. @since 0.2
+     */
+    RSR_ALGORITHM_JPS_PRUNED = 5
 } rsr_algorithm;
 
 /**

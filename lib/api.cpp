@@ -222,7 +222,10 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
         return RSR_OK;
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLE_SLOTS: *value = dec ? dec->rects.size() : 0; return RSR_OK;
-    case RSR_MAP_STAT_DEFAULT_ALGORITHM: *value = uint64_t(map->default_algorithm); return RSR_OK;
+    case RSR_MAP_STAT_DEFAULT_ALGORITHM:
+        *value = uint64_t(map->resolve(RSR_ALGORITHM_AUTO));
+        return RSR_OK;
+    case RSR_MAP_STAT_BLOCK_TREE: *value = map->blocks.built(); return RSR_OK;
     case RSR_MAP_STAT_COMPONENTS:
         return guarded([&] {
             *value = map->components.count(map->grid);

@@ -17,7 +17,7 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
     algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
         algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS &&
-        algorithm != RSR_ALGORITHM_JPS_PLUS)
+        algorithm != RSR_ALGORITHM_JPS_PLUS && algorithm != RSR_ALGORITHM_JPS_PRUNED)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     // A larger agent searches its size's view, an ordinary map.
     view = &whole;
@@ -45,7 +45,13 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: JPS+ requested but the map has no run ends (rsr_preprocess "
                     "builds them while RSR_OPTION_RUN_ENDS is on)");
-    if (algorithm == RSR_ALGORITHM_AUTO) algorithm = map.default_algorithm;
+    if (algorithm == RSR_ALGORITHM_JPS_PRUNED && (!map.run_ends.built() || !map.rectangles()))
+        return fail(RSR_ERR_NOT_PREPROCESSED,
+                    "rsr_find_path: JPS pruned requested but the map has no %s (rsr_preprocess "
+                    "builds them while RSR_OPTION_%s is on)",
+                    map.run_ends.built() ? "rectangles" : "run ends",
+                    map.run_ends.built() ? "RECTANGLES" : "RUN_ENDS");
+    algorithm = map.resolve(algorithm);
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     // Different components: no search can connect them (lib/components.hpp).
     // A view's components are those of its own grid, the anchors usable by
@@ -79,6 +85,11 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
     case RSR_ALGORITHM_JPS_PLUS:
         st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result);
         break;
+    case RSR_ALGORITHM_JPS_PRUNED: {
+        const BlockPruning prune{&*map.dec, &map.blocks};
+        st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result, &prune);
+        break;
+    }
     default: st = astar_search(g, start, goal, scratch, result); break;
     }
     if (st != RSR_OK)
@@ -102,7 +113,8 @@ constexpr int kProbeRounds = 2;
 
 } // namespace
 
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnds &run_ends) {
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockTree &blocks,
+                      const RunEnds &run_ends) {
     const Grid &g = map.grid;
     uint32_t probe[kProbes][2];
     int n = 0;
@@ -140,7 +152,16 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     // half as fast. On 8-connected maps, where A* never came within 2x of
     // JPS on any benchmark set, the leniency only cost preprocessing time
     // (8% on bg512 and dao).
-    enum { kJps, kJpsPlus, kRsr, kAstar, kCandidates };
+    enum { kJps, kJpsPlus, kJpsPruned, kRsr, kAstar, kCandidates };
+    // Whether a candidate has what it needs (the options may have left
+    // out the run ends or the rectangles).
+    auto available = [&](int c) {
+        if (c == kJpsPlus) return run_ends.built();
+        if (c == kJpsPruned) return run_ends.built() && blocks.built();
+        if (c == kRsr) return dec.built();
+        return true;
+    };
+    const BlockPruning prune{&dec, &blocks};
     constexpr int kJumpers = kAstar; // the candidates before A*
     constexpr uint64_t kAstarSlice = 256; // expansions between two looks at the clock
     SearchScratch scratch;
@@ -157,8 +178,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     uint64_t astar_total = 0;
     for (int round = 0; round < kProbeRounds; ++round) {
         for (int c = 0; c < kJumpers; ++c) {
-            if (c == kJpsPlus && !run_ends.built()) continue; // RSR_OPTION_RUN_ENDS off
-            if (c == kRsr && !dec.built()) continue;          // RSR_OPTION_RECTANGLES off
+            if (!available(c)) continue;
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
                 if (c == kRsr)
@@ -166,7 +186,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
                                scratch, result);
                 else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
-                               probe[i][1], scratch, result);
+                               probe[i][1], scratch, result, c == kJpsPruned ? &prune : nullptr);
                 best[i][c] = std::min(best[i][c], thread_ns() - t0);
             }
         }
@@ -194,9 +214,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX;
     for (int c = 0; c < kCandidates; ++c) {
-        if ((c == kAstar && !astar_in) || (c == kJpsPlus && !run_ends.built()) ||
-            (c == kRsr && !dec.built()))
-            continue;
+        if ((c == kAstar && !astar_in) || !available(c)) continue;
         uint64_t sum = 0;
         for (int i = 0; i < n; ++i) sum += best[i][c];
         if (sum < fastest_sum) fastest_sum = sum, fastest = c;
@@ -205,6 +223,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnd
     case kRsr: return RSR_ALGORITHM_RSR;
     case kAstar: return RSR_ALGORITHM_ASTAR;
     case kJpsPlus: return RSR_ALGORITHM_JPS_PLUS;
+    case kJpsPruned: return RSR_ALGORITHM_JPS_PRUNED;
     default: return RSR_ALGORITHM_JPS;
     }
 }

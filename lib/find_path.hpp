@@ -41,11 +41,12 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept;
 
 // The fastest of the searches RSR_ALGORITHM_AUTO may pick on map with the
-// decomposition dec and run ends (built for it, not yet installed): JPS,
-// JPS+, RSR or A*, by
+// decomposition dec, its block tree and run ends (built for it, not yet
+// installed): JPS, JPS+, JPS pruned by the block tree, RSR or A*, by
 // the CPU time each takes on the same probe queries (deterministic pairs of
 // free cells), the lowest sum of per-query minimums over two rounds. May
 // throw (the probes' scratch); changes nothing.
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const RunEnds &run_ends);
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockTree &blocks,
+                      const RunEnds &run_ends);
 
 } // namespace rsr

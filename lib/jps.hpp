@@ -6,6 +6,8 @@
 #include <cstdint>
 
 #include "bitgrid.hpp"
+#include "blocks.hpp"
+#include "decomposition.hpp"
 #include "grid.hpp"
 #include "rsr.h"
 #include "run_ends.hpp"
@@ -13,12 +15,23 @@
 
 namespace rsr {
 
+// What a jump search pruned by the block tree reads besides the grid: the
+// decomposition (a node's rectangle) and its block tree, both current.
+struct BlockPruning {
+    const Decomposition *dec;
+    const BlockTree *tree;
+};
+
 // Assumes validated, free, distinct start and goal cells (padded indices)
 // and bits current with grid; returns RSR_OK or RSR_ERR_NO_PATH. With ends
 // (current with grid too) it skips the scans of runs known to die: the
-// same search, the same answer, fewer reads (RSR_ALGORITHM_JPS_PLUS).
+// same search, the same answer, fewer reads (RSR_ALGORITHM_JPS_PLUS). With
+// ends and prune (RSR_ALGORITHM_JPS_PRUNED) it also generates no node in a
+// rectangle the block tree rules out between start and goal: an optimal
+// answer from fewer expansions.
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
-                      uint32_t goal, SearchScratch &scratch, SearchResult &result);
+                      uint32_t goal, SearchScratch &scratch, SearchResult &result,
+                      const BlockPruning *prune = nullptr);
 
 // The same search in steps (lib/slicing.cpp): jps_begin, then, while it
 // or the last call returned RSR_IN_PROGRESS, jps_resume with at most budget
@@ -28,6 +41,7 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends
 rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
                      uint32_t goal, SearchScratch &scratch, SearchResult &result);
 rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
-                      SearchScratch &scratch, SearchResult &result, uint64_t budget);
+                      SearchScratch &scratch, SearchResult &result, uint64_t budget,
+                      const BlockPruning *prune = nullptr);
 
 } // namespace rsr

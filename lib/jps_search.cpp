@@ -182,10 +182,16 @@ namespace {
 // kEnds: run_ends holds the run ends of lib/run_ends.hpp: a straight jump
 // whose run is known to die (with no goal ahead on its line) is not
 // scanned, and a diagonal run hops from stop to stop instead of reading
-// three cells and scanning twice a step.
-template <bool kEnds>
+// three cells and scanning twice a step. kPrune: prune and corridor say
+// which rectangles may hold a node (lib/blocks.hpp); a jump point found in
+// another is dropped, the goal never. A jump point has a blocked cell
+// beside it, so it lies on its rectangle's perimeter, where the label
+// names the rectangle at once.
+template <bool kEnds, bool kPrune = false>
 rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
-                           SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+                           SearchScratch &scratch, SearchResult &result, uint64_t budget,
+                           const BlockPruning *prune = nullptr,
+                           const BlockTree::Corridor *corridor = nullptr) {
     const uint8_t *ends = kEnds ? run_ends->bytes() : nullptr; // 4-connected
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
@@ -202,12 +208,17 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
         [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
             const int32_t x = ux + 1, y = uy + 1; // padded
             const uint8_t *here = blocked + u;
-            // A straight jump from (sx, sy), reached at cost g0.
+            // A straight jump from (sx, sy), reached at cost g0: its jump
+            // point or the goal relaxed.
             auto scan = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
                 int32_t jx, jy;
-                if (jump.straight(sx, sy, dx, dy, jx, jy))
-                    relax(uint32_t(jy * stride + jx), jx - 1, jy - 1,
-                          g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
+                if (!jump.straight(sx, sy, dx, dy, jx, jy)) return;
+                const uint32_t v = uint32_t(jy * stride + jx);
+                if constexpr (kPrune)
+                    if (v != goal &&
+                        !prune->tree->allowed(*corridor, prune->dec->owner(grid, jx - 1, jy - 1)))
+                        return;
+                relax(v, jx - 1, jy - 1, g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
             };
             // The same, skipped when the run is known to die short of the goal.
             auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
@@ -335,16 +346,27 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
 } // namespace
 
 rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
-                      SearchScratch &scratch, SearchResult &result, uint64_t budget) {
+                      SearchScratch &scratch, SearchResult &result, uint64_t budget,
+                      const BlockPruning *prune) {
+    if (ends && prune) {
+        // The corridor of this search's ends: a walk up the tree, cheap
+        // beside a step, so a resumed search finds it again.
+        auto rect = [&](uint32_t c) { return prune->dec->owner(grid, grid.x_of(c), grid.y_of(c)); };
+        const BlockTree::Corridor corridor =
+            prune->tree->corridor(rect(scratch.start), rect(scratch.goal));
+        return jps_resume_with<true, true>(grid, bits, ends, scratch, result, budget, prune,
+                                           &corridor);
+    }
     return ends ? jps_resume_with<true>(grid, bits, ends, scratch, result, budget)
                 : jps_resume_with<false>(grid, bits, nullptr, scratch, result, budget);
 }
 
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
-                      uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+                      uint32_t goal, SearchScratch &scratch, SearchResult &result,
+                      const BlockPruning *prune) {
     const rsr_status begun = jps_begin(grid, bits, ends, start, goal, scratch, result);
     if (begun != RSR_IN_PROGRESS) return begun;
-    return jps_resume(grid, bits, ends, scratch, result, kUnlimited);
+    return jps_resume(grid, bits, ends, scratch, result, kUnlimited, prune);
 }
 
 } // namespace rsr

@@ -38,9 +38,12 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
             if (opts.run_ends) fresh.run_ends.build(grid, bits);
         },
         [&] {
-            if (opts.rectangles) fresh.dec.build(grid, opts.dec);
+            if (opts.rectangles) {
+                fresh.dec.build(grid, opts.dec);
+                fresh.blocks.build(grid, fresh.dec);
+            }
         });
-    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.run_ends);
+    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
                             .count());
@@ -49,6 +52,7 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
 
 void rsr_map::install(Fresh &&fresh) noexcept {
     dec = std::move(fresh.dec);
+    blocks = std::move(fresh.blocks);
     run_ends = std::move(fresh.run_ends);
     default_algorithm = fresh.algorithm;
     version = next_version();
@@ -188,6 +192,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         run_ends.update(grid, bits, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
     if (!rectangles()) return;
+    blocks.clear();
     if (plan.local) {
         const uint32_t c = plan.changed[0];
         if (grid.blocked[c]) dec->block_cell(grid, grid.x_of(c), grid.y_of(c));
@@ -211,6 +216,6 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
 
 uint64_t rsr_map::memory_bytes() const {
     return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() + run_ends.memory_bytes() +
-           (dec ? dec->memory_bytes() : 0) + agents.memory_bytes() +
+           (dec ? dec->memory_bytes() : 0) + blocks.memory_bytes() + agents.memory_bytes() +
            components.memory_bytes();
 }

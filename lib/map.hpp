@@ -10,6 +10,7 @@
 
 #include "agents.hpp"
 #include "bitgrid.hpp"
+#include "blocks.hpp"
 #include "components.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
@@ -60,12 +61,23 @@ struct rsr_map {
     // preprocessed); built unless RSR_OPTION_RECTANGLES is off, and RSR
     // then searches the reduced graph.
     std::optional<rsr::Decomposition> dec;
+    // The decomposition's block tree (lib/blocks.hpp), built with it; any
+    // update leaves it stale (cleared) until rsr_preprocess builds again.
+    rsr::BlockTree blocks;
     // The decomposition RSR searches and updates repair, or nullptr.
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
     // then whichever of JPS, JPS+, RSR and A* answered probe queries fastest
     // (rsr::fastest_algorithm in lib/find_path.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
+    // What a query asking for `algorithm` runs now: AUTO the default, and
+    // JPS pruned JPS+ while the block tree is stale (since an update, until
+    // the next rsr_preprocess).
+    int resolve(int algorithm) const {
+        if (algorithm == RSR_ALGORITHM_AUTO) algorithm = default_algorithm;
+        if (algorithm == RSR_ALGORITHM_JPS_PRUNED && !blocks.built()) return RSR_ALGORITHM_JPS_PLUS;
+        return algorithm;
+    }
     // The views for agents larger than one cell (lib/agents.cpp): each one
     // an rsr_map of its own, kept in step with this one by preprocess(),
     // set_option() and update().
@@ -128,6 +140,7 @@ struct rsr_map {
     // A decomposition built aside, with its build time.
     struct Fresh {
         rsr::Decomposition dec;
+        rsr::BlockTree blocks;
         rsr::RunEnds run_ends;
         int algorithm = RSR_ALGORITHM_JPS; // what AUTO will run with it
         uint64_t ns = 0;                   // build and probes

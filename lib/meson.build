@@ -7,6 +7,7 @@ rsr_sources = files(
   'decomposition.cpp',
   'error.cpp',
   'bitgrid.cpp',
+  'blocks.cpp',
   'find_path.cpp',
   'huge_pages.cpp',
   'jps_search.cpp',

@@ -50,6 +50,7 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
             break;
         case RSR_ALGORITHM_JPS:
         case RSR_ALGORITHM_JPS_PLUS:
+        case RSR_ALGORITHM_JPS_PRUNED:
             begun = jps_begin(g, view->bits, algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends,
                               start, goal, path.scratch, path.result);
             break;
@@ -97,6 +98,13 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
                              path.slice.algorithm == RSR_ALGORITHM_JPS ? nullptr : &map.run_ends,
                              path.scratch, path.result, budget);
             break;
+        case RSR_ALGORITHM_JPS_PRUNED: {
+            // The block tree is as the search began: any update since is a
+            // version change, caught above.
+            const BlockPruning prune{&*map.dec, &map.blocks};
+            got = jps_resume(g, map.bits, &map.run_ends, path.scratch, path.result, budget, &prune);
+            break;
+        }
         default: got = astar_resume(g, path.scratch, path.result, budget); break;
         }
         if (got == RSR_ERR_NO_PATH) got = fail(got, "rsr_find_path_step: no path");

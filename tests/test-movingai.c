@@ -134,21 +134,22 @@ static void unload(loaded *m) {
     free(m->cells);
 }
 
-/* One row, by A* and JPS on the plain map and RSR on the preprocessed one. */
+/* One row, by A* and JPS on the plain map and RSR, JPS+ and JPS pruned on the preprocessed one. */
 static void check_row(const loaded *m, rsr_path *path, const scen_file *s, size_t i) {
     const scen_row *r = &s->rows[i];
     const struct {
         const rsr_map *map;
         rsr_algorithm algorithm;
         const char *name;
-    } runs[4] = {{m->plain, RSR_ALGORITHM_ASTAR, "A*"},
+    } runs[5] = {{m->plain, RSR_ALGORITHM_ASTAR, "A*"},
                  {m->reduced, RSR_ALGORITHM_RSR, "RSR"},
                  {m->plain, RSR_ALGORITHM_JPS, "JPS"},
-                 {m->reduced, RSR_ALGORITHM_JPS_PLUS, "JPS+"}};
+                 {m->reduced, RSR_ALGORITHM_JPS_PLUS, "JPS+"},
+                 {m->reduced, RSR_ALGORITHM_JPS_PRUNED, "JPS pruned"}};
     /* Some dao files list start/goal pairs in different components with
      * length 0 (173 rows, all bucket 0): the answer there is "no path". */
     const int unreachable = r->optimum == 0 && (r->sx != r->gx || r->sy != r->gy);
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 5; ++k) {
         rsr_status st = rsr_find_path_with(runs[k].map, r->sx, r->sy, r->gx, r->gy, runs[k].algorithm,
                                            path);
         if (unreachable) {

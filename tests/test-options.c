@@ -83,7 +83,7 @@ START_TEST(stat_errors) {
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, RSR_MAP_STAT_COMPONENTS + 1, -1, 1000};
+    const int bad_keys[] = {0, RSR_MAP_STAT_BLOCK_TREE + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_uint_eq(v, 99);
@@ -249,10 +249,11 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
     ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
-    /* Preprocessed: whichever of JPS, JPS+, RSR and A* the probes found fastest. */
+    /* Preprocessed: whichever of JPS, JPS+, JPS pruned, RSR and A* the probes found fastest. */
     const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
     ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_JPS_PLUS ||
-              chosen == RSR_ALGORITHM_RSR || chosen == RSR_ALGORITHM_ASTAR);
+              chosen == RSR_ALGORITHM_JPS_PRUNED || chosen == RSR_ALGORITHM_RSR ||
+              chosen == RSR_ALGORITHM_ASTAR);
     rsr_map_destroy(map);
     ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
 }

@@ -29,6 +29,7 @@ static const variant variants[] = {
     {"RSR-nomerge", 1, 1, 1, 0, RSR_ALGORITHM_RSR},
     {"JPS", 0, 0, 0, 0, RSR_ALGORITHM_JPS},
     {"JPS+", 1, 1, 1, 1, RSR_ALGORITHM_JPS_PLUS},
+    {"JPS pruned", 1, 1, 1, 1, RSR_ALGORITHM_JPS_PRUNED},
     {"default (preprocessed)", 1, 1, 1, 1, RSR_ALGORITHM_AUTO},
     {"default (plain)", 0, 0, 0, 0, RSR_ALGORITHM_AUTO},
 };

@@ -12,11 +12,11 @@
 
 static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
                                            RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS,
-                                           RSR_ALGORITHM_JPS_PLUS};
+                                           RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED};
 #define NALGORITHMS (sizeof algorithms / sizeof algorithms[0])
 
 static int needs_preprocessing(rsr_algorithm a) {
-    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS;
+    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS || a == RSR_ALGORITHM_JPS_PRUNED;
 }
 
 static rsr_path *new_path(void) {
@@ -124,7 +124,7 @@ START_TEST(blocked_ends) {
 END_TEST
 
 START_TEST(unknown_algorithm) {
-    const int bad[] = {-1, 5, 6, 100, INT32_MIN}; /* 3 and 4 are the JPS searches of 0.2 */
+    const int bad[] = {-1, 6, 7, 100, INT32_MIN}; /* 3 to 5 are the JPS searches of 0.2 */
     rsr_map *map = new_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
     rsr_path *path = new_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {

@@ -59,10 +59,10 @@ START_TEST(timed_steps_equal_one_shot) {
                 /* Mostly a goal that needs a search (joined to the start). */
                 do g = oracle_below(&rng, W * H);
                 while (b[g] || (++tries < 200 && !rsr_map_connected(map, s % W, s / W, g % W, g / W)));
-                const rsr_algorithm algs[5] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
+                const rsr_algorithm algs[6] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
                                                RSR_ALGORITHM_JPS, RSR_ALGORITHM_RSR,
-                                               RSR_ALGORITHM_JPS_PLUS};
-                for (int a = 0; a < (pre ? 5 : 3); ++a) {
+                                               RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED};
+                for (int a = 0; a < (pre ? 6 : 3); ++a) {
                     rsr_algorithm alg = algs[a];
                     if (alg == RSR_ALGORITHM_AUTO) {
                         /* Compare with the search AUTO resolves to. */

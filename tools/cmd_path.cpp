@@ -11,8 +11,8 @@ namespace tools {
 namespace {
 
 const char kPathHelp[] =
-    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps | --jps-plus] [--no-pr] [--no-op] [--nearest]\n"
-    "                [--repeat N]\n"
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps | --jps-plus | --jps-pruned] [--no-pr]\n"
+    "                [--no-op] [--nearest] [--repeat N]\n"
     "\n"
     "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
     "(x is the column, y the row, (0, 0) the top-left cell) and prints its cost,\n"
@@ -23,6 +23,7 @@ const char kPathHelp[] =
     "  --astar     plain A* on the grid instead of RSR\n"
     "  --jps       jump point search on the grid (no preprocessing) instead of RSR\n"
     "  --jps-plus  jump point search with the run ends rsr_preprocess builds\n"
+    "  --jps-pruned  JPS+ generating no node in a rectangle off every shortest path\n"
     "  --no-pr     RSR without perimeter reduction\n"
     "  --no-op     RSR without online pruning\n"
     "  --nearest   when the goal is blocked or cannot be reached, the optimal path\n"
@@ -45,7 +46,8 @@ int cmd_path(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad =
-        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--no-pr", "--no-op", "--nearest", "--repeat"});
+        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--no-pr", "--no-op",
+                      "--nearest", "--repeat"});
     if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();
     if (pos.size() != 5) return fail("rsr path", "expected MAP SX SY GX GY (see rsr path --help)");

@@ -212,7 +212,8 @@ bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error) {
         rsr_algorithm algorithm;
     } flags[] = {{"--astar", RSR_ALGORITHM_ASTAR},
                  {"--jps", RSR_ALGORITHM_JPS},
-                 {"--jps-plus", RSR_ALGORITHM_JPS_PLUS}};
+                 {"--jps-plus", RSR_ALGORITHM_JPS_PLUS},
+                 {"--jps-pruned", RSR_ALGORITHM_JPS_PRUNED}};
     const char *seen = nullptr;
     out = RSR_ALGORITHM_RSR;
     for (const auto &f : flags) {
@@ -232,6 +233,7 @@ const char *algorithm_label(rsr_algorithm algorithm) {
     case RSR_ALGORITHM_ASTAR: return "A*";
     case RSR_ALGORITHM_JPS: return "JPS";
     case RSR_ALGORITHM_JPS_PLUS: return "JPS+";
+    case RSR_ALGORITHM_JPS_PRUNED: return "JPS pruned";
     default: return "RSR";
     }
 }

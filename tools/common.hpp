@@ -44,14 +44,14 @@ private:
     std::vector<std::string> positional_;
 };
 
-// The search flags of rsr path and rsr scen: --astar, --jps or --jps-plus
+// The search flags of rsr path and rsr scen: --astar, --jps, --jps-plus or --jps-pruned
 // (at most one; RSR without any). False, with `error` set, for two at once.
 bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error);
 // What the commands print for an algorithm.
 const char *algorithm_label(rsr_algorithm algorithm);
 // Whether the algorithm needs rsr_preprocess.
 inline bool needs_preprocess(rsr_algorithm a) {
-    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS;
+    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS || a == RSR_ALGORITHM_JPS_PRUNED;
 }
 
 // Parses a whole decimal int32; false on junk or overflow.

@@ -37,6 +37,10 @@ test('rsr-scen-samples-jps-plus', rsr_tool, args : ['scen', '--jps-plus', sample
      suite : 'tools')
 test('rsr-scen-samples-jps-plus-4', rsr_tool,
      args : ['scen', '--jps-plus', '--4', sample_scen], suite : 'tools')
+test('rsr-scen-samples-jps-pruned', rsr_tool, args : ['scen', '--jps-pruned', sample_scen],
+     suite : 'tools')
+test('rsr-scen-samples-jps-pruned-4', rsr_tool,
+     args : ['scen', '--jps-pruned', '--4', sample_scen], suite : 'tools')
 test('rsr-usage-error', rsr_tool, args : ['path', 'no-such.map'], should_fail : true,
      suite : 'tools')
 test('rsr-path-repeat', rsr_tool,

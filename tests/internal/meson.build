@@ -2,6 +2,7 @@
 internal_tests = {
   'macro-edges' : 'test-macro-edges.cpp',
   'churn' : 'test-churn.cpp',
+  'blocks' : 'test-blocks.cpp',
 }
 foreach name, src : internal_tests
   exe = executable('test-internal-' + name, src,

@@ -222,10 +222,14 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
                                                   rsr_path_cost(path));
             RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
             // Jump point search reads the bit grid the updates keep current,
-            // JPS+ the run ends too.
-            for (rsr_algorithm jps : {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS}) {
-                if (jps == RSR_ALGORITHM_JPS_PLUS && !rsr_map_is_preprocessed(map)) continue;
-                const char *name = jps == RSR_ALGORITHM_JPS ? "JPS" : "JPS+";
+            // JPS+ the run ends too, and JPS pruned the block tree (stale
+            // since an update, when it answers as JPS+).
+            for (rsr_algorithm jps :
+                 {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED}) {
+                if (jps != RSR_ALGORITHM_JPS && !rsr_map_is_preprocessed(map)) continue;
+                const char *name = jps == RSR_ALGORITHM_JPS        ? "JPS"
+                                   : jps == RSR_ALGORITHM_JPS_PLUS ? "JPS+"
+                                                                   : "JPS pruned";
                 st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, jps, path);
                 RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
                             "%s (%d,%d)->(%d,%d): %s status %d cost %.6f, optimum %.6f", what,
@@ -327,6 +331,11 @@ void churn(int seed, int maps, bool local = false) {
             check_invariants(map, what);
             check_queries(map, b.data(), w, h, eight, what);
         }
+        // Built again from scratch on the churned grid: the block tree is
+        // current, and JPS pruned prunes.
+        ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        RSR_REQUIRE(map->blocks.built(), "seed %d map %d: no block tree after rsr_preprocess", seed, m);
+        check_queries(map, b.data(), w, h, eight, "after the churn, preprocessed again");
         rsr_map_destroy(map);
     }
 }

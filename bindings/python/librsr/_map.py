@@ -33,6 +33,7 @@ class Algorithm(enum.IntEnum):
     RSR = 2
     JPS = 3
     JPS_PLUS = 4
+    JPS_PRUNED = 5
 
 
 class Option(enum.IntEnum):
@@ -55,6 +56,7 @@ class Stat(enum.IntEnum):
     RECTANGLE_SLOTS = 6
     DEFAULT_ALGORITHM = 7
     COMPONENTS = 8
+    BLOCK_TREE = 9
 
 
 def _check(lib, status):
@@ -100,7 +102,8 @@ def _algorithm(value):
             return Algorithm[value.upper()]
         except KeyError:
             raise InvalidArgumentError(
-                "unknown algorithm %r (use 'auto', 'astar', 'rsr', 'jps' or 'jps_plus')"
+                "unknown algorithm %r (use 'auto', 'astar', 'rsr', 'jps', 'jps_plus' or "
+                "'jps_pruned')"
                 % value) from None
     v = _integer(value, "algorithm")
     try:
@@ -610,8 +613,11 @@ class Map:
     def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1, smooth=False):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
-        @algorithm: "auto" (the map's fastest search), "astar", "rsr", "jps" or
-        "jps_plus" (JPS with precomputed run ends; needs preprocess()).
+        @algorithm: "auto" (the map's fastest search), "astar", "rsr", "jps",
+        "jps_plus" (JPS with precomputed run ends; needs preprocess()) or
+        "jps_pruned" (JPS+ skipping rectangles off every shortest path;
+        needs preprocess(), and answers as "jps_plus" after an update until
+        the next preprocess()).
         @agent_size: the side of a square agent (enable_agent_size first for
         sizes above 1); start, goal and the path's points are then anchors,
         the agent's top-left cell, and the algorithm must be "auto".

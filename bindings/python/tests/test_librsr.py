@@ -201,7 +201,7 @@ def test_sample_maps_optimal(map_path, name):
         m.preprocess()
         assert m.is_preprocessed
         check_optimal(m, rows, True, random.Random(name), sources=2, goals=30,
-                      algorithms=("auto", "rsr", "astar", "jps", "jps_plus"))
+                      algorithms=("auto", "rsr", "astar", "jps", "jps_plus", "jps_pruned"))
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -214,7 +214,7 @@ def test_random_maps_optimal(seed, eight):
         with pytest.raises(librsr.NotPreprocessedError):
             m.find_path(*free_cells(rows)[:2], algorithm="jps_plus")
         m.preprocess()
-        check_optimal(m, rows, eight, rng, algorithms=("auto", "rsr", "jps_plus"))
+        check_optimal(m, rows, eight, rng, algorithms=("auto", "rsr", "jps_plus", "jps_pruned"))
 
 
 def test_options_keep_optimality():

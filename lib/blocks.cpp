@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: MIT
+#include "blocks.hpp"
+
+#include <algorithm>
+
+#include "retained.hpp"
+
+namespace rsr {
+
+namespace {
+
+// Adjacency lists by vertex (compressed rows): neighbours of v are
+// to[first[v]] .. to[first[v + 1] - 1].
+struct Adjacency {
+    std::vector<uint32_t> first, to;
+    void from_pairs(size_t vertices, std::vector<uint64_t> &pairs) {
+        std::sort(pairs.begin(), pairs.end());
+        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+        first.assign(vertices + 1, 0);
+        for (uint64_t p : pairs) ++first[size_t(p >> 32) + 1];
+        for (size_t v = 0; v < vertices; ++v) first[v + 1] += first[v];
+        to.resize(pairs.size());
+        for (size_t i = 0; i < pairs.size(); ++i) to[i] = uint32_t(pairs[i]);
+    }
+};
+
+// Both directions of every pair of rectangles a straight move joins, found
+// from the moves out of each rectangle's perimeter cells (a cell beside
+// another rectangle is on its perimeter, where its label is exact). The
+// diagonal moves add no edge that changes a block: a diagonal from p in A
+// to q in B passes two free cells, whose rectangles C and D differ (one
+// rectangle holding both would hold p and q) and each join A and B by
+// straight moves, so A, C, B, D is a cycle and A and B share a block
+// already.
+void rectangle_edges(const Grid &grid, const Decomposition &dec, std::vector<uint64_t> &pairs) {
+    for (size_t id = 0; id < dec.rects.size(); ++id) {
+        const Rect r = dec.rects[id];
+        if (!r.live()) continue;
+        auto cell = [&](int32_t x, int32_t y) {
+            const uint8_t out = moves_out<false>(grid, grid.index(x, y), x, y, r);
+            for (int m = 0; m < 4; ++m)
+                if ((out >> m) & 1) {
+                    const int32_t other = dec.owner(grid, x + kMoveDx[m], y + kMoveDy[m]);
+                    pairs.push_back(uint64_t(id) << 32 | uint32_t(other));
+                }
+        };
+        for (int32_t x = r.x0; x <= r.x1; ++x) {
+            cell(x, r.y0);
+            if (r.y1 != r.y0) cell(x, r.y1);
+        }
+        for (int32_t y = r.y0 + 1; y < r.y1; ++y) {
+            cell(r.x0, y);
+            if (r.x1 != r.x0) cell(r.x1, y);
+        }
+    }
+}
+
+} // namespace
+
+void BlockTree::clear() noexcept {
+    // The memory too: a stale tree is of no use until the next build.
+    std::vector<uint32_t>().swap(node_of_);
+    std::vector<uint32_t>().swap(up_);
+    std::vector<uint32_t>().swap(end_);
+    built_ = false;
+}
+
+void BlockTree::build(const Grid &grid, const Decomposition &dec) {
+    clear();
+    const size_t n = dec.rects.size();
+    Adjacency graph;
+    {
+        std::vector<uint64_t> pairs;
+        rectangle_edges(grid, dec, pairs);
+        graph.from_pairs(n, pairs);
+    }
+    // Biconnected components (Tarjan), iteratively: each block's vertices
+    // in a row of `members`.
+    std::vector<uint32_t> disc(n, 0), low(n, 0), next(n, 0), parent(n, 0);
+    std::vector<uint32_t> call, stack, block_first{0}, members;
+    uint32_t timer = 0;
+    for (uint32_t root = 0; root < n; ++root) {
+        if (disc[root] || !dec.rects[root].live()) continue;
+        disc[root] = low[root] = ++timer;
+        next[root] = graph.first[root];
+        call.push_back(root);
+        stack.push_back(root);
+        bool children = false;
+        while (!call.empty()) {
+            const uint32_t v = call.back();
+            if (next[v] < graph.first[v + 1]) {
+                const uint32_t w = graph.to[next[v]++];
+                if (!disc[w]) {
+                    disc[w] = low[w] = ++timer;
+                    parent[w] = v;
+                    next[w] = graph.first[w];
+                    call.push_back(w);
+                    stack.push_back(w);
+                } else if (w != parent[v] || v == root) {
+                    low[v] = std::min(low[v], disc[w]);
+                }
+                continue;
+            }
+            call.pop_back();
+            if (call.empty()) break;
+            const uint32_t u = call.back();
+            low[u] = std::min(low[u], low[v]);
+            if (low[v] >= disc[u]) { // u separates v's subtree: a block
+                if (u == root) children = true;
+                uint32_t x;
+                do {
+                    x = stack.back();
+                    stack.pop_back();
+                    members.push_back(x);
+                } while (x != v);
+                members.push_back(u);
+                block_first.push_back(uint32_t(members.size()));
+            }
+        }
+        stack.pop_back(); // the root
+        if (!children) { // alone: a block of its own
+            members.push_back(root);
+            block_first.push_back(uint32_t(members.size()));
+        }
+    }
+    const size_t blocks = block_first.size() - 1;
+    // A rectangle in two blocks or more is a cut: a node of its own,
+    // joined to each of its blocks. Nodes: the blocks, then the cuts.
+    std::vector<uint32_t> count(n, 0), node(n, UINT32_MAX);
+    for (uint32_t x : members) ++count[x];
+    size_t nodes = blocks;
+    for (size_t v = 0; v < n; ++v)
+        if (count[v] > 1) node[v] = uint32_t(nodes++);
+    std::vector<uint64_t> tree_pairs;
+    for (size_t b = 0; b < blocks; ++b)
+        for (uint32_t i = block_first[b]; i < block_first[b + 1]; ++i) {
+            const uint32_t x = members[i];
+            if (count[x] > 1) {
+                tree_pairs.push_back(uint64_t(b) << 32 | node[x]);
+                tree_pairs.push_back(uint64_t(node[x]) << 32 | b);
+            } else {
+                node[x] = uint32_t(b);
+            }
+        }
+    Adjacency tree;
+    tree.from_pairs(nodes, tree_pairs);
+    // Number the forest's nodes in preorder (each subtree a range), each
+    // tree from its largest block: usually the map's core, so that the
+    // walk from a query's rectangle up to the corridor's top is short.
+    std::vector<uint32_t> roots(blocks);
+    for (uint32_t b = 0; b < blocks; ++b) roots[b] = b;
+    std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) {
+        return block_first[a + 1] - block_first[a] > block_first[b + 1] - block_first[b];
+    });
+    std::vector<uint32_t> order(nodes, UINT32_MAX), up(nodes, 0);
+    up_.assign(nodes, 0);
+    end_.assign(nodes, 0);
+    uint32_t number = 0;
+    std::vector<uint32_t> walk, cursor; // the walk down, each node's next edge
+    for (uint32_t root : roots) {
+        if (order[root] != UINT32_MAX) continue;
+        order[root] = number++;
+        up[root] = root;
+        walk.push_back(root);
+        cursor.push_back(tree.first[root]);
+        while (!walk.empty()) {
+            const uint32_t v = walk.back();
+            uint32_t &at = cursor.back();
+            if (at < tree.first[v + 1]) {
+                const uint32_t w = tree.to[at++];
+                if (order[w] != UINT32_MAX) continue;
+                order[w] = number++;
+                up[w] = v;
+                walk.push_back(w);
+                cursor.push_back(tree.first[w]);
+                continue;
+            }
+            end_[order[v]] = number;
+            walk.pop_back();
+            cursor.pop_back();
+        }
+    }
+    for (uint32_t v = 0; v < nodes; ++v) up_[order[v]] = order[up[v]] | (v >= blocks ? kCut : 0);
+    node_of_.assign(n, UINT32_MAX);
+    for (size_t v = 0; v < n; ++v)
+        if (node[v] != UINT32_MAX) node_of_[v] = order[node[v]];
+    built_ = true;
+}
+
+BlockTree::Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
+    Corridor c;
+    if (!built() || from_rect < 0 || to_rect < 0) return c;
+    c.u = node_of_[size_t(from_rect)];
+    c.w = node_of_[size_t(to_rect)];
+    uint32_t x = c.u;
+    while (!ancestor(x, c.w)) {
+        if (parent(x) == x) return c; // different trees
+        x = parent(x);
+    }
+    c.lca = x;
+    c.all = false;
+    return c;
+}
+
+} // namespace rsr
