@@ -356,8 +356,9 @@ typedef enum rsr_algorithm {
      * rectangles a legal move connects into a graph and builds its block
      * tree (biconnected components), and a query keeps the blocks on the
      * tree's path between the start's and the goal's rectangles, which
-     * prunes dead-end rooms and side branches (about 2 bytes a rectangle
-     * more). RSR_ERR_NOT_PREPROCESSED on a map without run ends or
+     * prunes dead-end rooms and side branches (the tree: about 12 bytes a
+     * rectangle, 0.01-0.14 bytes a cell on game maps, up to 2.7 on mazes).
+     * RSR_ERR_NOT_PREPROCESSED on a map without run ends or
      * rectangles. Any update leaves the block tree stale: until the next
      * rsr_preprocess (which rebuilds everything) this answers as
      * RSR_ALGORITHM_JPS_PLUS, and RSR_MAP_STAT_BLOCK_TREE is 0. @since 0.2
