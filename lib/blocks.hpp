@@ -45,7 +45,7 @@ public:
     bool allowed(const Corridor &c, int32_t rect) const {
         if (c.all) return true;
         const uint32_t x = node_of_[size_t(rect)];
-        if (on_path(c, x)) return true;
+        if (x == c.u || x == c.w || on_path(c, x)) return true; // the ends' own first: most nodes
         // A cut rectangle is also in its parent block and in its child
         // blocks: allowed when the path crosses one of them. A child block
         // on the path with x off it is the path's top, the lca.

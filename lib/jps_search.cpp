@@ -185,8 +185,9 @@ namespace {
 // three cells and scanning twice a step. kPrune: prune and corridor say
 // which rectangles may hold a node (lib/blocks.hpp); a jump point found in
 // another is dropped, the goal never. A jump point has a blocked cell
-// beside it, so it lies on its rectangle's perimeter, where the label
-// names the rectangle at once.
+// beside it (diagonally behind it: that is its forced neighbour), so it
+// lies on its rectangle's perimeter, whose labels are exact
+// (Decomposition::rect_of): its label is its rectangle, with no walk.
 template <bool kEnds, bool kPrune = false>
 rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
                            SearchScratch &scratch, SearchResult &result, uint64_t budget,
@@ -215,8 +216,7 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                 if (!jump.straight(sx, sy, dx, dy, jx, jy)) return;
                 const uint32_t v = uint32_t(jy * stride + jx);
                 if constexpr (kPrune)
-                    if (v != goal &&
-                        !prune->tree->allowed(*corridor, prune->dec->owner(grid, jx - 1, jy - 1)))
+                    if (v != goal && !prune->tree->allowed(*corridor, prune->dec->rect_of[v]))
                         return;
                 relax(v, jx - 1, jy - 1, g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
             };
