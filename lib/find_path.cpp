@@ -212,13 +212,18 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
         }
     }
     int fastest = kJps;
-    uint64_t fastest_sum = UINT64_MAX;
+    uint64_t fastest_sum = UINT64_MAX, sums[kCandidates] = {};
     for (int c = 0; c < kCandidates; ++c) {
         if ((c == kAstar && !astar_in) || !available(c)) continue;
-        uint64_t sum = 0;
-        for (int i = 0; i < n; ++i) sum += best[i][c];
-        if (sum < fastest_sum) fastest_sum = sum, fastest = c;
+        for (int i = 0; i < n; ++i) sums[c] += best[i][c];
+        if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;
     }
+    // JPS pruned is JPS+ less the nodes off the corridor, plus a test per
+    // jump point: within 5% of JPS+ on the probes is within their noise,
+    // and it keeps the pruned search. (dao, every 20th row: on the maps the
+    // plain comparison gave JPS+, JPS pruned answered 4% faster.)
+    if (fastest == kJpsPlus && available(kJpsPruned) && sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
+        fastest = kJpsPruned;
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;
     case kAstar: return RSR_ALGORITHM_ASTAR;
