@@ -332,8 +332,9 @@ typedef enum rsr_algorithm {
      * pruned, RSR or A*,
      * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
      * (16 pairs of cells in one component, each candidate answering all of
-     * them in a row, twice; JPS pruned rather than JPS+ unless JPS+ was
-     * more than 5% faster; RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
+     * them in a row, twice; JPS pruned rather than JPS+ when it expanded 5%
+     * fewer nodes and was at most 5% slower; RSR_MAP_STAT_DEFAULT_ALGORITHM
+     * says which). Every answer is optimal
      * either way; code that needs the same cells on every machine (lockstep
      * games) names an algorithm with rsr_find_path_with instead.
      */

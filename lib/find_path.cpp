@@ -176,6 +176,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
     // 10-20% on dao maps where it answers their queries 15-25% faster.
     bool astar_in = true;
     uint64_t astar_total = 0;
+    uint64_t expanded[kCandidates] = {}; // over the probes, each round alike
     for (int round = 0; round < kProbeRounds; ++round) {
         for (int c = 0; c < kJumpers; ++c) {
             if (!available(c)) continue;
@@ -188,6 +189,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
                                probe[i][1], scratch, result, c == kJpsPruned ? &prune : nullptr);
                 best[i][c] = std::min(best[i][c], thread_ns() - t0);
+                if (round == 0) expanded[c] += result.expanded;
             }
         }
         if (!astar_in) continue;
@@ -219,10 +221,15 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
         if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;
     }
     // JPS pruned is JPS+ less the nodes off the corridor, plus a test per
-    // jump point: within 5% of JPS+ on the probes is within their noise,
-    // and it keeps the pruned search. (dao, every 20th row: on the maps the
-    // plain comparison gave JPS+, JPS pruned answered 4% faster.)
-    if (fastest == kJpsPlus && available(kJpsPruned) && sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
+    // jump point. Where it prunes (5% fewer expansions on the probes or
+    // more), within 5% of JPS+'s time is within the probes' noise, and it
+    // keeps the pruned search: on dao, every 20th row, it answered 4%
+    // faster on the maps the plain comparison gave JPS+. Where it prunes
+    // nothing (rooms of several doors each, one block) the tests are all it
+    // adds, and the faster wins.
+    if (fastest == kJpsPlus && available(kJpsPruned) &&
+        expanded[kJpsPruned] * 20 <= expanded[kJpsPlus] * 19 &&
+        sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
         fastest = kJpsPruned;
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;

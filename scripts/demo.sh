@@ -23,23 +23,24 @@ ninja -C "$build" tools/rsr | tail -n 1
 rsr=$build/tools/rsr
 
 echo
-echo "== Long queries on $map (281x209): jump point search (plain, and JPS+ with the run ends"
-echo "   preprocessing builds), RSR and plain A*"
+echo "== Long queries on $map (281x209): jump point search (plain, JPS+ with the run ends"
+echo "   preprocessing builds, and JPS pruned by the rectangles' block tree), RSR and plain A*"
 echo "   time_us: the median of $repeat warm runs of the query (rsr path --repeat $repeat),"
 echo "   by the wall clock, after one untimed run that allocates the search's memory"
-printf '%-26s %-6s %10s %7s %9s %9s\n' query algo cost cells expanded time_us
+printf '%-26s %-10s %10s %7s %9s %9s\n' query algo cost cells expanded time_us
 # The last (longest) scenario rows of the map: start and goal columns 5-8.
 awk 'NF == 9' "$scen" | tail -n 4 | while read -r _ _ _ _ sx sy gx gy optimum; do
-    for algo in JPS JPS+ RSR A*; do
+    for algo in JPS JPS+ JPS-pruned RSR A*; do
         flag=()
         [ "$algo" = "A*" ] && flag=(--astar)
         [ "$algo" = "JPS" ] && flag=(--jps)
         [ "$algo" = "JPS+" ] && flag=(--jps-plus)
+        [ "$algo" = "JPS-pruned" ] && flag=(--jps-pruned)
         "$rsr" path "$map" "$sx" "$sy" "$gx" "$gy" --repeat "$repeat" "${flag[@]}" |
             awk -v q="($sx,$sy)->($gx,$gy)" -v a="$algo" '
             $1 == "cost" { c = $2 } $1 == "length" { l = $2 } $1 == "expanded" { e = $2 }
             $1 == "time_us" { t = $2 }
-            END { printf "%-26s %-6s %10s %7s %9s %9s\n", q, a, c, l, e, t }'
+            END { printf "%-26s %-10s %10s %7s %9s %9s\n", q, a, c, l, e, t }'
     done
     echo "                           published optimum $optimum"
 done
@@ -55,6 +56,9 @@ echo "== The same rows: jump point search (no preprocessing)"
 echo
 echo "== The same rows: JPS+ (jump point search with the run ends preprocessing builds)"
 "$rsr" scen --jps-plus "$scen"
+echo
+echo "== The same rows: JPS pruned (JPS+ with no node in a rectangle off every shortest path)"
+"$rsr" scen --jps-pruned "$scen"
 echo
 echo "== The same rows: plain A*"
 "$rsr" scen --astar "$scen"
