@@ -176,7 +176,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
     // 10-20% on dao maps where it answers their queries 15-25% faster.
     bool astar_in = true;
     uint64_t astar_total = 0;
-    uint64_t expanded[kCandidates] = {}; // over the probes, each round alike
+    uint64_t expanded[kCandidates] = {}; // over the first round's probes (every round's alike)
     for (int round = 0; round < kProbeRounds; ++round) {
         for (int c = 0; c < kJumpers; ++c) {
             if (!available(c)) continue;

@@ -108,7 +108,6 @@ private:
 
 int32_t sign(int32_t v) { return (v > 0) - (v < 0); }
 
-
 // Whether a walk from start to goal as short as on an empty grid is free,
 // and which: the shape a jump link has (8-connected: the diagonal steps,
 // then the straight rest; 4-connected: horizontal, then vertical) or the

@@ -67,8 +67,8 @@ struct rsr_map {
     // The decomposition RSR searches and updates repair, or nullptr.
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
-    // then whichever of JPS, JPS+, RSR and A* answered probe queries fastest
-    // (rsr::fastest_algorithm in lib/find_path.cpp).
+    // then whichever of JPS, JPS+, JPS pruned, RSR and A* answered probe
+    // queries fastest (rsr::fastest_algorithm in lib/find_path.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
     // What a query asking for `algorithm` runs now: AUTO the default, and
     // JPS pruned JPS+ while the block tree is stale (since an update, until

@@ -50,10 +50,11 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
             break;
         case RSR_ALGORITHM_JPS:
         case RSR_ALGORITHM_JPS_PLUS:
-        case RSR_ALGORITHM_JPS_PRUNED:
-            begun = jps_begin(g, view->bits, algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends,
-                              start, goal, path.scratch, path.result);
+        case RSR_ALGORITHM_JPS_PRUNED: {
+            const RunEnds *ends = algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends;
+            begun = jps_begin(g, view->bits, ends, start, goal, path.scratch, path.result);
             break;
+        }
         default: astar_begin(g, start, goal, path.scratch); break;
         }
         if (begun == RSR_IN_PROGRESS)
