@@ -131,6 +131,7 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
     size_t nodes = blocks;
     for (size_t v = 0; v < n; ++v)
         if (count[v] > 1) node[v] = uint32_t(nodes++);
+    if (nodes > kIndex) return; // beyond any map's limits: no tree, nothing pruned
     std::vector<uint64_t> tree_pairs;
     for (size_t b = 0; b < blocks; ++b)
         for (uint32_t i = block_first[b]; i < block_first[b + 1]; ++i) {
@@ -180,7 +181,7 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
             cursor.pop_back();
         }
     }
-    for (uint32_t v = 0; v < nodes; ++v) up_[order[v]] = order[up[v]] | (v >= blocks ? kCut : 0);
+    for (uint32_t v = 0; v < nodes; ++v) up_[order[v]] = order[up[v]] | (v >= blocks ? uint32_t(kCut) : 0u);
     node_of_.assign(n, UINT32_MAX);
     for (size_t v = 0; v < n; ++v)
         if (node[v] != UINT32_MAX) node_of_[v] = order[node[v]];
@@ -190,16 +191,119 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
 BlockTree::Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
     Corridor c;
     if (!built() || from_rect < 0 || to_rect < 0) return c;
-    c.u = node_of_[size_t(from_rect)];
-    c.w = node_of_[size_t(to_rect)];
+    c.u = find(node_of_[size_t(from_rect)]);
+    c.w = find(node_of_[size_t(to_rect)]);
     uint32_t x = c.u;
     while (!ancestor(x, c.w)) {
-        if (parent(x) == x) return c; // different trees
-        x = parent(x);
+        const uint32_t up = find(parent(x));
+        if (up == x) return c; // different trees
+        x = up;
     }
     c.lca = x;
+    c.above = find(parent(x));
     c.all = false;
     return c;
+}
+
+void BlockTree::prepare_repair(size_t rect_slots) {
+    if (!built_) return;
+    node_of_.reserve(rect_slots);
+    // Room for one more node (a rectangle with no neighbour is a tree of
+    // its own), grown by a quarter so that a stream of updates does not
+    // copy the arrays each time.
+    if (up_.size() == up_.capacity()) up_.reserve(up_.size() + up_.size() / 4 + 8);
+    if (end_.size() == end_.capacity()) end_.reserve(end_.size() + end_.size() / 4 + 8);
+}
+
+uint32_t BlockTree::find_and_shorten(uint32_t x) noexcept {
+    uint32_t top = x;
+    while (up_[top] & kAlias) top = up_[top] & kIndex;
+    while (up_[x] & kAlias) { // every member on the way points at the top
+        const uint32_t next = up_[x] & kIndex;
+        up_[x] = (up_[x] & kCut) | kAlias | top;
+        x = next;
+    }
+    return top;
+}
+
+uint32_t BlockTree::join(uint32_t a, uint32_t b) noexcept {
+    if (a == b) return a;
+    auto absorb = [&](uint32_t x, uint32_t into) { up_[x] = (up_[x] & kCut) | kAlias | into; };
+    uint32_t top = a;
+    while (!ancestor(top, b)) {
+        const uint32_t up = find_and_shorten(parent(top));
+        if (up == top) {
+            // Two trees: the smaller joins the other's set whole (its
+            // nodes are a range), which is coarser than a path and as sound.
+            uint32_t other = b;
+            for (uint32_t p; (p = find_and_shorten(parent(other))) != other;) other = p;
+            const bool keep_a = end_[top] - top >= end_[other] - other;
+            const uint32_t root = keep_a ? other : top, into = keep_a ? a : b;
+            for (uint32_t v = root; v < end_[root]; ++v) absorb(v, into);
+            up_[into] |= kMerged;
+            return into;
+        }
+        top = up;
+    }
+    for (uint32_t x : {a, b})
+        while (x != top) {
+            const uint32_t next = find_and_shorten(parent(x));
+            absorb(x, top);
+            x = next;
+        }
+    up_[top] |= kMerged;
+    return top;
+}
+
+void BlockTree::repair(const Decomposition &dec, const ChangeLog &changes,
+                       const std::vector<int32_t> &beside) noexcept {
+    if (!built_) return;
+    if (changes.overflow || dec.rects.size() > node_of_.capacity()) {
+        clear();
+        return;
+    }
+    const size_t before = node_of_.size();
+    bool reshaped = false; // any rectangle to label
+    for (int32_t id : changes.ids) reshaped |= dec.rects[size_t(id)].live();
+    uint32_t label = kNone;
+    if (reshaped) {
+        // Every rectangle the update left as it was and that now touches a
+        // new or reshaped one shares a block with a rectangle the update
+        // changed (across the changed cells: the changed rectangle's block;
+        // across a freed cell: its own node, in `beside`). Merging the
+        // tree's path between all of those makes one block that holds
+        // every new cycle, so the new rectangles can all be labelled with it.
+        auto add = [&](uint32_t x) {
+            if (x == kNone) return;
+            x = find_and_shorten(x);
+            label = label == kNone ? x : join(label, x);
+        };
+        for (int32_t id : changes.ids) {
+            if (size_t(id) >= before) continue;
+            const uint32_t x = node_of_[size_t(id)]; // its node before the update
+            if (x == kNone) continue;
+            const bool top = !(up_[x] & kAlias); // else its parent is in its set
+            add(x);
+            if (!(up_[x] & kCut)) continue;
+            // A cut is in its parent block and in its children's.
+            if (top) add(parent(x));
+            for (uint32_t child = x + 1; child < end_[x]; child = end_[child]) add(child);
+        }
+        for (int32_t id : beside)
+            if (id >= 0 && size_t(id) < before) add(node_of_[size_t(id)]);
+        if (label == kNone) { // nothing beside: a tree of its own
+            if (up_.size() == up_.capacity() || end_.size() == end_.capacity() ||
+                up_.size() >= kIndex) {
+                clear();
+                return;
+            }
+            label = uint32_t(up_.size());
+            up_.push_back(label);
+            end_.push_back(label + 1);
+        }
+    }
+    node_of_.resize(dec.rects.size(), kNone); // within the capacity reserved
+    for (int32_t id : changes.ids) node_of_[size_t(id)] = dec.rects[size_t(id)].live() ? label : kNone;
 }
 
 } // namespace rsr

@@ -26,17 +26,30 @@ public:
     // perimeters + rectangles).
     void build(const Grid &grid, const Decomposition &dec);
     bool built() const { return built_; }
-    // Forgets the tree (an update made it stale), memory and all.
+    // Forgets the tree, memory and all.
     void clear() noexcept;
     size_t memory_bytes() const {
         return (node_of_.capacity() + up_.capacity() + end_.capacity()) * sizeof(uint32_t);
     }
 
+    // Repairing the tree after the decomposition's repair, in two halves
+    // like the map's update: prepare_repair reserves (it may throw), then
+    // repair never allocates. `changes` lists the ids the decomposition's
+    // repair created, reshaped or retired; `beside` the rectangles, before
+    // the update, beside each cell it frees. The repaired tree is coarser
+    // than a fresh build (some blocks merged), never wrong: doc/design.md,
+    // "Pruning by the block tree", has the argument. Without room (the
+    // change log overflowed) the tree is cleared instead, and a query pruned
+    // by it answers as JPS+ until rsr_preprocess.
+    void prepare_repair(size_t rect_slots);
+    void repair(const Decomposition &dec, const ChangeLog &changes,
+                const std::vector<int32_t> &beside) noexcept;
+
     // The part of the tree between the nodes of two rectangles: the tree
-    // path from u to w, and lca their lowest common ancestor. `all` when
-    // the two are not in one tree (nothing is pruned).
+    // path from u to w, lca their lowest common ancestor and above its
+    // parent. `all` when the two are not in one tree (nothing is pruned).
     struct Corridor {
-        uint32_t u = 0, w = 0, lca = 0;
+        uint32_t u = 0, w = 0, lca = 0, above = 0;
         bool all = true;
     };
     Corridor corridor(int32_t from_rect, int32_t to_rect) const;
@@ -44,26 +57,53 @@ public:
     // the corridor's two ends.
     bool allowed(const Corridor &c, int32_t rect) const {
         if (c.all) return true;
-        const uint32_t x = node_of_[size_t(rect)];
+        const uint32_t x = find(node_of_[size_t(rect)]);
         if (x == c.u || x == c.w || on_path(c, x)) return true; // the ends' own first: most nodes
         // A cut rectangle is also in its parent block and in its child
         // blocks: allowed when the path crosses one of them. A child block
-        // on the path with x off it is the path's top, the lca.
-        return cut(x) && (on_path(c, parent(x)) || parent(c.lca) == x);
+        // on the path with x off it is the path's top, the lca. A merged
+        // node holds cuts too, and is treated as one.
+        return shared(x) && (on_path(c, find(parent(x))) || c.above == x);
     }
 
 private:
-    // Nodes are numbered in preorder, so a subtree is a range.
+    // Nodes are numbered in preorder, so a subtree is a range. A repair
+    // merges nodes: each merged set is a connected part of the tree, named
+    // by its top node, and every other member points (kAlias) towards it.
+    // The sets form the tree with each set contracted, and since a set's
+    // top is its highest node, one set lies above another exactly when its
+    // top is an ancestor of the other's: the preorder test still holds on
+    // tops.
+    // (An enum: constants that never become objects, so never symbols.)
+    enum : uint32_t {
+        kCut = uint32_t(1) << 31,    // a cut rectangle's node (not a block)
+        kAlias = uint32_t(1) << 30,  // merged: the rest points upwards
+        kMerged = uint32_t(1) << 29, // the top of a merged set
+        kIndex = kMerged - 1,
+        kNone = UINT32_MAX, // an unused rectangle id's node
+    };
     bool ancestor(uint32_t a, uint32_t b) const { return a <= b && b < end_[a]; }
-    static constexpr uint32_t kCut = uint32_t(1) << 31;
-    uint32_t parent(uint32_t x) const { return up_[x] & ~kCut; }
-    bool cut(uint32_t x) const { return (up_[x] & kCut) != 0; }
+    uint32_t parent(uint32_t x) const { return up_[x] & kIndex; }
+    // In another set's block as well as its own: a cut, or a merged set
+    // (which may hold cuts).
+    bool shared(uint32_t x) const { return (up_[x] & (kCut | kMerged)) != 0; }
+    // The top of x's set.
+    uint32_t find(uint32_t x) const {
+        while (up_[x] & kAlias) x = up_[x] & kIndex;
+        return x;
+    }
     bool on_path(const Corridor &c, uint32_t x) const {
         return (ancestor(x, c.u) || ancestor(x, c.w)) && ancestor(c.lca, x);
     }
+    // Repair's steps: the set of x's top, shortening the way there; the
+    // tops of a and b's sets joined with every set between them (or a
+    // whole smaller tree joined to the other), its top returned.
+    uint32_t find_and_shorten(uint32_t x) noexcept;
+    uint32_t join(uint32_t a, uint32_t b) noexcept;
     std::vector<uint32_t> node_of_; // by rectangle id: its block, or its own node if it is a cut
-    // By node: the parent (a root its own), with kCut set for a cut
-    // rectangle's node (not a block); one past the last node of its subtree.
+    // By node: the parent (a root its own) or, with kAlias, a node of its
+    // set nearer the top, with kCut and kMerged as above; one past the last
+    // node of its subtree.
     std::vector<uint32_t> up_, end_;
     bool built_ = false; // a map without free cells has a tree of no node
 };

@@ -49,6 +49,18 @@ private:
     size_t size_ = 0;
 };
 
+// The ids a repair created, reshaped or retired, in order, for the block
+// tree's repair (lib/blocks.hpp). Room is reserved before the repair, so
+// noting never allocates; a repair that needs more sets `overflow` instead.
+struct ChangeLog {
+    std::vector<int32_t> ids;
+    bool overflow = false;
+    void note(int32_t id) noexcept {
+        if (ids.size() < ids.capacity()) ids.push_back(id);
+        else overflow = true;
+    }
+};
+
 struct CoverScratch {
     ScratchArray<int32_t> right, down, bound;
     ScratchArray<uint32_t> next, bucket;
@@ -69,6 +81,8 @@ public:
     void set(size_t id, Rect r) noexcept { slots_[id] = pack(r); }
     // Slots, live or free (ids are below this).
     size_t size() const { return slots_.size(); }
+    // Slots add can fill without allocating (see reserve_more).
+    size_t capacity() const { return slots_.capacity(); }
     // Room for n more rectangles, so that add never allocates: grown by a
     // quarter at least, so a stream of updates does not copy the table each
     // time, nor double it at the first one.
@@ -128,6 +142,9 @@ struct Decomposition {
     std::vector<int32_t> rect_of;
     RectTable rects;
     uint64_t live_rects = 0;
+    // While set (by an update), every id created, reshaped or retired is
+    // noted in it.
+    ChangeLog *log = nullptr;
 
     // The id of the rectangle holding map cell (x, y), -1 when the cell is
     // blocked. When the label is not the rectangle's (it does not contain
@@ -193,6 +210,9 @@ private:
     // one after another, until none does.
     void merge_around(const Grid &grid, int32_t id) noexcept;
     void retire(int32_t id) noexcept;
+    void note(int32_t id) noexcept {
+        if (log) log->note(id);
+    }
 };
 
 } // namespace rsr

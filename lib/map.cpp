@@ -171,6 +171,20 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
     // Reserves room in the decomposition too: a capacity, not a change.
     if (plan.local) d->prepare_cell();
     else d->prepare_repair(plan.box, plan.scratch);
+    if (blocks.built()) {
+        // A split notes at most five ids, a merge two; a chain of merges
+        // longer than the room left clears the tree rather than allocate.
+        plan.changes.ids.reserve(plan.local ? 64 : 4 * plan.box.cells() + 64);
+        for (uint32_t c : changed) {
+            if (!grid.blocked[c]) continue; // blocked by the update
+            for (int m = 0; m < 4; ++m) {
+                const int32_t id =
+                    d->owner(grid, grid.x_of(c) + rsr::kMoveDx[m], grid.y_of(c) + rsr::kMoveDy[m]);
+                if (id >= 0) plan.beside.push_back(id);
+            }
+        }
+        blocks.prepare_repair(d->rects.capacity());
+    }
     return true;
 }
 
@@ -192,7 +206,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         run_ends.update(grid, bits, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
     if (!rectangles()) return;
-    blocks.clear();
+    if (blocks.built()) dec->log = &plan.changes;
     if (plan.local) {
         const uint32_t c = plan.changed[0];
         if (grid.blocked[c]) dec->block_cell(grid, grid.x_of(c), grid.y_of(c));
@@ -201,6 +215,8 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         for (int32_t id : plan.doomed) dec->remove_rect(grid, id);
         dec->repair(grid, plan.box, plan.scratch);
     }
+    dec->log = nullptr;
+    blocks.repair(*dec, plan.changes, plan.beside);
     ++updates_since_build;
 }
 

@@ -61,8 +61,8 @@ struct rsr_map {
     // preprocessed); built unless RSR_OPTION_RECTANGLES is off, and RSR
     // then searches the reduced graph.
     std::optional<rsr::Decomposition> dec;
-    // The decomposition's block tree (lib/blocks.hpp), built with it; any
-    // update leaves it stale (cleared) until rsr_preprocess builds again.
+    // The decomposition's block tree (lib/blocks.hpp), built with it and
+    // repaired with it by every update.
     rsr::BlockTree blocks;
     // The decomposition RSR searches and updates repair, or nullptr.
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
@@ -71,8 +71,8 @@ struct rsr_map {
     // queries fastest (rsr::fastest_algorithm in lib/find_path.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
     // What a query asking for `algorithm` runs now: AUTO the default, and
-    // JPS pruned JPS+ while the block tree is stale (since an update, until
-    // the next rsr_preprocess).
+    // JPS pruned JPS+ while there is no block tree (an update whose change
+    // log overflowed cleared it, until the next rsr_preprocess).
     int resolve(int algorithm) const {
         if (algorithm == RSR_ALGORITHM_AUTO) algorithm = default_algorithm;
         if (algorithm == RSR_ALGORITHM_JPS_PRUNED && !blocks.built()) return RSR_ALGORITHM_JPS_PLUS;
@@ -131,6 +131,10 @@ struct rsr_map {
         rsr::Rect box;
         bool local = false; // one cell split or merged in place, no re-cover
         rsr::CoverScratch scratch;
+        // For the block tree's repair: what the decomposition's repair
+        // changed, and the rectangles beside each cell it frees.
+        rsr::ChangeLog changes;
+        std::vector<int32_t> beside;
     };
     // False when no cell changes (the plan is then empty).
     bool plan_update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked,

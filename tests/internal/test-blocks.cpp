@@ -9,6 +9,7 @@
 #include <check.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 extern "C" {
@@ -21,6 +22,48 @@ namespace {
 
 constexpr int W = 23, H = 17;
 
+// Checks the promise for every pair of connected cells of map (whose grid
+// is b), exhaustively; counts the cells pruned and the cells checked.
+void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, long &pruned,
+                   long &checked) {
+    RSR_REQUIRE(map->blocks.built(), "%s: no block tree", what);
+    const rsr::Grid &g = map->grid;
+    const rsr::Decomposition &dec = *map->dec;
+    std::vector<std::vector<double>> dist(W * H);
+    for (int c = 0; c < W * H; ++c)
+        if (!b[c]) {
+            dist[size_t(c)].resize(W * H);
+            oracle_dijkstra(b, W, H, eight, c % W, c / W, dist[size_t(c)].data());
+        }
+    std::vector<int32_t> rect(W * H, -1);
+    for (int c = 0; c < W * H; ++c)
+        if (!b[c]) rect[size_t(c)] = dec.owner(g, c % W, c / W);
+    for (int s = 0; s < W * H; ++s) {
+        if (b[s]) continue;
+        for (int t = 0; t < W * H; ++t) {
+            if (b[t] || t == s || dist[size_t(s)][size_t(t)] < 0) continue;
+            const rsr::BlockTree::Corridor corridor =
+                map->blocks.corridor(rect[size_t(s)], rect[size_t(t)]);
+            RSR_REQUIRE(!corridor.all, "%s: (%d,%d) and (%d,%d) in different trees", what, s % W,
+                        s / W, t % W, t / W);
+            const double d = dist[size_t(s)][size_t(t)];
+            for (int c = 0; c < W * H; ++c) {
+                if (b[c] || dist[size_t(s)][size_t(c)] < 0) continue;
+                const bool allowed = map->blocks.allowed(corridor, rect[size_t(c)]);
+                pruned += !allowed;
+                const double via = dist[size_t(s)][size_t(c)] + dist[size_t(t)][size_t(c)];
+                if (std::fabs(via - d) > 1e-9) continue;
+                ++checked;
+                RSR_REQUIRE(allowed,
+                            "%s, %d-connected: (%d,%d) lies on a shortest path from "
+                            "(%d,%d) to (%d,%d) but its rectangle %d is pruned",
+                            what, eight ? 8 : 4, c % W, c / W, s % W, s / W, t % W, t / W,
+                            rect[size_t(c)]);
+            }
+        }
+    }
+}
+
 START_TEST(every_shortest_path_cell_is_allowed) {
     const int eight = _i & 1;
     oracle_rng rng = {9100 + uint64_t(_i)};
@@ -31,39 +74,50 @@ START_TEST(every_shortest_path_cell_is_allowed) {
         uint8_t b[W * H];
         rsr_map *map = oracle_random_map(&rng, kind, W, H, eight, 1, b);
         ck_assert_ptr_nonnull(map);
-        RSR_REQUIRE(map->blocks.built(), "no block tree after rsr_preprocess");
-        const rsr::Grid &g = map->grid;
-        const rsr::Decomposition &dec = *map->dec;
-        std::vector<std::vector<double>> dist(W * H);
-        for (int c = 0; c < W * H; ++c)
-            if (!b[c]) {
-                dist[size_t(c)].resize(W * H);
-                oracle_dijkstra(b, W, H, eight, c % W, c / W, dist[size_t(c)].data());
+        char what[32];
+        snprintf(what, sizeof what, "kind %d", kind);
+        check_promise(map, b, eight, what, pruned, checked);
+        rsr_map_destroy(map);
+    }
+    ck_assert_int_gt(checked, 0);
+    ck_assert_int_gt(pruned, 0);
+}
+END_TEST
+
+// The same promise after updates, which repair the tree in place: cells
+// and regions blocked and freed one round after another, through both of
+// the decomposition's repairs (a split or merge in place, and a re-cover),
+// the tree checked after every round. And it must still prune.
+START_TEST(the_promise_holds_after_updates) {
+    const int eight = _i & 1, in_place = (_i >> 1) & 1;
+    oracle_rng rng = {9300 + uint64_t(_i)};
+    // In place, a cut's split can need a detour through its child blocks,
+    // which few maps show: more of them there.
+    const int maps = int((in_place ? 10 : 6) * test_scale()) + 2, rounds = 6;
+    long pruned = 0, checked = 0;
+    for (int m = 0; m < maps; ++m) {
+        const int kind = m % ORACLE_KINDS;
+        uint8_t b[W * H];
+        rsr_map *map = oracle_random_map(&rng, kind, W, H, eight, 1, b);
+        ck_assert_ptr_nonnull(map);
+        map->recover_cells = in_place ? 0 : 1 << 20;
+        for (int round = 0; round < rounds; ++round) {
+            if (round % 3 == 2) { // a region: always a re-cover
+                const int x = int(oracle_below(&rng, W - 2)), y = int(oracle_below(&rng, H - 2));
+                const int w = 1 + int(oracle_below(&rng, 3)), h = 1 + int(oracle_below(&rng, 3));
+                uint8_t cells[9];
+                for (int j = 0; j < h; ++j)
+                    for (int i = 0; i < w; ++i) {
+                        cells[j * w + i] = uint8_t(oracle_below(&rng, 2));
+                        b[(y + j) * W + x + i] = cells[j * w + i];
+                    }
+                ck_assert_int_eq(rsr_update_region(map, x, y, w, h, cells), RSR_OK);
+            } else {
+                ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 1 + round, b), RSR_OK);
             }
-        for (int s = 0; s < W * H; ++s) {
-            if (b[s]) continue;
-            for (int t = 0; t < W * H; ++t) {
-                if (b[t] || t == s || dist[size_t(s)][size_t(t)] < 0) continue;
-                const rsr::BlockTree::Corridor corridor = map->blocks.corridor(
-                    dec.owner(g, s % W, s / W), dec.owner(g, t % W, t / W));
-                RSR_REQUIRE(!corridor.all, "kind %d: (%d,%d) and (%d,%d) in different trees",
-                            kind, s % W, s / W, t % W, t / W);
-                const double d = dist[size_t(s)][size_t(t)];
-                for (int c = 0; c < W * H; ++c) {
-                    if (b[c] || dist[size_t(s)][size_t(c)] < 0) continue;
-                    const bool allowed =
-                        map->blocks.allowed(corridor, dec.owner(g, c % W, c / W));
-                    pruned += !allowed;
-                    const double via = dist[size_t(s)][size_t(c)] + dist[size_t(t)][size_t(c)];
-                    if (std::fabs(via - d) > 1e-9) continue;
-                    ++checked;
-                    RSR_REQUIRE(allowed,
-                                "kind %d, %d-connected: (%d,%d) lies on a shortest path from "
-                                "(%d,%d) to (%d,%d) but its rectangle %d is pruned",
-                                kind, eight ? 8 : 4, c % W, c / W, s % W, s / W, t % W, t / W,
-                                dec.owner(g, c % W, c / W));
-                }
-            }
+            char what[64];
+            snprintf(what, sizeof what, "kind %d, map %d, round %d", kind, m, round);
+            check_promise(map, b, eight, what, pruned, checked);
         }
         rsr_map_destroy(map);
     }
@@ -72,26 +126,25 @@ START_TEST(every_shortest_path_cell_is_allowed) {
 }
 END_TEST
 
-// An update leaves the tree stale: the pruned search answers as JPS+
-// (still optimal), the statistic says so, and rsr_preprocess builds it again.
-START_TEST(an_update_leaves_the_tree_stale) {
+// An update keeps the tree (the pruned search stays the default), and
+// without rectangles there is none: the pruned search refuses.
+START_TEST(an_update_keeps_the_tree) {
     oracle_rng rng = {9200};
     uint8_t b[W * H];
     rsr_map *map = oracle_random_map(&rng, ORACLE_ROOMS, W, H, 1, 1, b);
     ck_assert_ptr_nonnull(map);
-    uint64_t v = 0;
+    uint64_t v = 0, before = 0;
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_BLOCK_TREE, &v), RSR_OK);
     ck_assert_uint_eq(v, 1);
-    ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 1, b), RSR_OK);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM, &before), RSR_OK);
+    ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 20, b), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_BLOCK_TREE, &v), RSR_OK);
-    ck_assert_uint_eq(v, 0);
-    ck_assert(!map->blocks.built());
+    ck_assert_uint_eq(v, 1);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM, &v), RSR_OK);
-    ck_assert_uint_ne(v, RSR_ALGORITHM_JPS_PRUNED);
+    ck_assert_uint_eq(v, before);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_BLOCK_TREE, &v), RSR_OK);
     ck_assert_uint_eq(v, 1);
-    // Without rectangles there is no tree, and the pruned search refuses.
     ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RECTANGLES, 0), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_BLOCK_TREE, &v), RSR_OK);
     ck_assert_uint_eq(v, 0);
@@ -113,7 +166,8 @@ Suite *blocks_suite() {
     TCase *tc = tcase_create("blocks");
     tcase_set_timeout(tc, 600);
     tcase_add_loop_test(tc, every_shortest_path_cell_is_allowed, 0, 2);
-    tcase_add_test(tc, an_update_leaves_the_tree_stale);
+    tcase_add_loop_test(tc, the_promise_holds_after_updates, 0, 4);
+    tcase_add_test(tc, an_update_keeps_the_tree);
     suite_add_tcase(s, tc);
     return s;
 }
