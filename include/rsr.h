@@ -242,16 +242,17 @@ typedef enum rsr_map_stat {
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
      * JPS+, JPS pruned, RSR and A* was fastest on probe queries timed there
-     * (JPS+ in place of JPS pruned after an update, until the next
-     * rsr_preprocess). @since 0.2
+     * (JPS+ in place of JPS pruned while there is no block tree, see
+     * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
      */
     RSR_MAP_STAT_DEFAULT_ALGORITHM = 7,
     /** connected components of the free cells (see rsr_map_component) @since 0.2 */
     RSR_MAP_STAT_COMPONENTS = 8,
     /**
-     * 1 while the block tree of RSR_ALGORITHM_JPS_PRUNED is current: from
-     * rsr_preprocess (with run ends and rectangles) to the next update;
-     * else 0. @since 0.2
+     * 1 while the map has the block tree of RSR_ALGORITHM_JPS_PRUNED: from
+     * rsr_preprocess (with run ends and rectangles) on, repaired by every
+     * update; 0 without one (and after the rare update too large for the
+     * repair's reserved room, until the next rsr_preprocess). @since 0.2
      */
     RSR_MAP_STAT_BLOCK_TREE = 9
 } rsr_map_stat;
@@ -361,9 +362,11 @@ typedef enum rsr_algorithm {
      * prunes dead-end rooms and side branches (the tree: about 12 bytes a
      * rectangle, 0.01-0.14 bytes a cell on game maps, up to 2.7 on mazes).
      * RSR_ERR_NOT_PREPROCESSED on a map without run ends or
-     * rectangles. Any update leaves the block tree stale: until the next
-     * rsr_preprocess (which rebuilds everything) this answers as
-     * RSR_ALGORITHM_JPS_PLUS, and RSR_MAP_STAT_BLOCK_TREE is 0. @since 0.2
+     * rectangles. Updates repair the tree in place, never wrong but
+     * coarser (it merges blocks, never splits one), so it prunes less after
+     * many updates until rsr_preprocess builds it fresh; without a tree
+     * (RSR_MAP_STAT_BLOCK_TREE 0) this answers as RSR_ALGORITHM_JPS_PLUS.
+     * @since 0.2
      */
     RSR_ALGORITHM_JPS_PRUNED = 5
 } rsr_algorithm;

@@ -2,6 +2,7 @@
 #include "blocks.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include "retained.hpp"
 
@@ -200,7 +201,7 @@ BlockTree::Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) cons
         x = up;
     }
     c.lca = x;
-    c.above = find(parent(x));
+    if (parent(x) != x && (up_[parent(x)] & kCut)) c.above = find(parent(x));
     c.all = false;
     return c;
 }
@@ -240,7 +241,6 @@ uint32_t BlockTree::join(uint32_t a, uint32_t b) noexcept {
             const bool keep_a = end_[top] - top >= end_[other] - other;
             const uint32_t root = keep_a ? other : top, into = keep_a ? a : b;
             for (uint32_t v = root; v < end_[root]; ++v) absorb(v, into);
-            up_[into] |= kMerged;
             return into;
         }
         top = up;
@@ -251,59 +251,138 @@ uint32_t BlockTree::join(uint32_t a, uint32_t b) noexcept {
             absorb(x, top);
             x = next;
         }
-    up_[top] |= kMerged;
     return top;
 }
 
-void BlockTree::repair(const Decomposition &dec, const ChangeLog &changes,
-                       const std::vector<int32_t> &beside) noexcept {
+void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
     if (!built_) return;
-    if (changes.overflow || dec.rects.size() > node_of_.capacity()) {
+    if (log.overflow || dec.rects.size() > node_of_.capacity()) {
         clear();
         return;
     }
-    const size_t before = node_of_.size();
-    bool reshaped = false; // any rectangle to label
-    for (int32_t id : changes.ids) reshaped |= dec.rects[size_t(id)].live();
-    uint32_t label = kNone;
-    if (reshaped) {
-        // Every rectangle the update left as it was and that now touches a
-        // new or reshaped one shares a block with a rectangle the update
-        // changed (across the changed cells: the changed rectangle's block;
-        // across a freed cell: its own node, in `beside`). Merging the
-        // tree's path between all of those makes one block that holds
-        // every new cycle, so the new rectangles can all be labelled with it.
-        auto add = [&](uint32_t x) {
-            if (x == kNone) return;
-            x = find_and_shorten(x);
-            label = label == kNone ? x : join(label, x);
-        };
-        for (int32_t id : changes.ids) {
-            if (size_t(id) >= before) continue;
-            const uint32_t x = node_of_[size_t(id)]; // its node before the update
-            if (x == kNone) continue;
-            const bool top = !(up_[x] & kAlias); // else its parent is in its set
-            add(x);
-            if (!(up_[x] & kCut)) continue;
-            // A cut is in its parent block and in its children's.
-            if (top) add(parent(x));
-            for (uint32_t child = x + 1; child < end_[x]; child = end_[child]) add(child);
+    // Reads first, while node_of_ still holds the nodes from before the
+    // update; writes last.
+    using Change = ChangeLog::Change;
+    const size_t slots = node_of_.size();
+    std::vector<Change> &changes = log.changes, &before = log.before, &now = log.now;
+    std::sort(changes.begin(), changes.end(), [](const Change &a, const Change &b) {
+        return a.id != b.id ? a.id < b.id : a.order < b.order;
+    });
+    before.clear();
+    now.clear();
+    for (size_t i = 0; i < changes.size();) {
+        const int32_t id = changes[i].id;
+        // An id's first change tells what it held before the update: a
+        // rectangle (reshaped or retired), or nothing (created).
+        if (changes[i].was.live() && size_t(id) < slots) {
+            before.push_back(changes[i]);
+            before.back().node = node_of_[size_t(id)];
         }
-        for (int32_t id : beside)
-            if (id >= 0 && size_t(id) < before) add(node_of_[size_t(id)]);
-        if (label == kNone) { // nothing beside: a tree of its own
+        if (dec.rects[size_t(id)].live()) now.push_back(Change{id, 0, dec.rects[size_t(id)], kNone});
+        while (i < changes.size() && changes[i].id == id) ++i;
+    }
+    // A rectangle covered again exactly as before (a re-cover rebuilds
+    // every rectangle near the change, most of them unchanged) keeps its
+    // node: it is no change at all.
+    auto bounds = [](const Rect &r) { return std::make_tuple(r.x0, r.y0, r.x1, r.y1); };
+    auto by_bounds = [&](const Change &a, const Change &b) { return bounds(a.was) < bounds(b.was); };
+    std::sort(before.begin(), before.end(), by_bounds);
+    constexpr uint32_t kTaken = UINT32_MAX;
+    for (Change &r : now) {
+        auto it = std::lower_bound(before.begin(), before.end(), r, by_bounds);
+        while (it != before.end() && bounds(it->was) == bounds(r.was) && it->order == kTaken) ++it;
+        if (it != before.end() && bounds(it->was) == bounds(r.was)) {
+            it->order = kTaken;
+            r.node = it->node;
+        }
+    }
+    // The rest, new or reshaped, first; in groups of rectangles that touch
+    // (a union-find in `order`), each group to get one label.
+    const size_t fresh = size_t(
+        std::partition(now.begin(), now.end(), [](const Change &r) { return r.node == kNone; }) -
+        now.begin());
+    auto group = [&](uint32_t i) {
+        while (now[i].order != i) i = now[i].order = now[now[i].order].order;
+        return i;
+    };
+    for (size_t i = 0; i < fresh; ++i) now[i].order = uint32_t(i);
+    // Pairs of rectangles: few, as a repair is local; a larger one is one group.
+    constexpr size_t kPairwise = 64;
+    auto touch = [](const Rect &a, const Rect &b) {
+        const bool rows = a.y0 <= b.y1 && b.y0 <= a.y1, columns = a.x0 <= b.x1 && b.x0 <= a.x1;
+        return (rows && (a.x1 + 1 == b.x0 || b.x1 + 1 == a.x0)) ||
+               (columns && (a.y1 + 1 == b.y0 || b.y1 + 1 == a.y0));
+    };
+    for (size_t i = 1; i < fresh; ++i)
+        if (fresh > kPairwise) {
+            now[i].order = 0;
+        } else {
+            for (size_t j = 0; j < i; ++j)
+                if (touch(now[i].was, now[j].was)) now[group(uint32_t(i))].order = group(uint32_t(j));
+        }
+    // Each group's label: the tree's path between the blocks of every
+    // rectangle the update left as it was and that now touches the group,
+    // merged. Such a rectangle touches it across a cell the update changed
+    // (and shares a block with the changed rectangle that held the cell:
+    // its block, or a cut's parent or child block) or across a freed cell
+    // (its own node, from `beside`). doc/design.md, "Pruning by the block
+    // tree", has why one node for the group is then sound.
+    auto add = [&](uint32_t g, uint32_t x) {
+        if (x == kNone) return;
+        x = find_and_shorten(x);
+        uint32_t &label = now[g].node;
+        label = label == kNone ? x : join(find_and_shorten(label), x);
+    };
+    for (const Change &r : before) {
+        if (r.order == kTaken || r.node == kNone) continue;
+        const uint32_t x = r.node;
+        bool first = true;
+        for (size_t i = 0; i < fresh; ++i) {
+            if (fresh <= kPairwise && !intersection(r.was, now[i].was).live()) continue;
+            const uint32_t g = group(uint32_t(i));
+            add(g, x);
+            if (first && (up_[x] & kCut)) { // a cut is in its parent block and its children's
+                if (!(up_[x] & kAlias)) add(g, parent(x)); // else its parent is in its set
+                for (uint32_t child = x + 1; child < end_[x]; child = end_[child]) add(g, child);
+            }
+            first = false;
+            if (fresh > kPairwise) break;
+        }
+    }
+    for (const ChangeLog::Beside &b : log.beside) {
+        if (b.id < 0 || size_t(b.id) >= slots) continue;
+        for (size_t i = 0; i < fresh; ++i)
+            if (fresh > kPairwise || now[i].was.contains(b.x, b.y)) {
+                add(group(uint32_t(i)), node_of_[size_t(b.id)]);
+                break;
+            }
+    }
+    // Groups with nothing beside (cells freed among walls) share a new
+    // node, a tree of its own: they touch nothing, so not each other.
+    uint32_t alone = kNone;
+    for (size_t i = 0; i < fresh; ++i) {
+        if (group(uint32_t(i)) != i) continue;
+        uint32_t &label = now[i].node;
+        if (label != kNone) {
+            label = find_and_shorten(label);
+            continue;
+        }
+        if (alone == kNone) {
             if (up_.size() == up_.capacity() || end_.size() == end_.capacity() ||
                 up_.size() >= kIndex) {
                 clear();
                 return;
             }
-            label = uint32_t(up_.size());
-            up_.push_back(label);
-            end_.push_back(label + 1);
+            alone = uint32_t(up_.size());
+            up_.push_back(alone);
+            end_.push_back(alone + 1);
         }
+        label = alone;
     }
+    for (size_t i = 0; i < fresh; ++i) now[i].node = now[group(uint32_t(i))].node;
     node_of_.resize(dec.rects.size(), kNone); // within the capacity reserved
-    for (int32_t id : changes.ids) node_of_[size_t(id)] = dec.rects[size_t(id)].live() ? label : kNone;
+    for (const Change &c : changes) node_of_[size_t(c.id)] = kNone;
+    for (const Change &r : now) node_of_[size_t(r.id)] = r.node;
 }
 
 } // namespace rsr

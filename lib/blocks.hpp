@@ -34,22 +34,23 @@ public:
 
     // Repairing the tree after the decomposition's repair, in two halves
     // like the map's update: prepare_repair reserves (it may throw), then
-    // repair never allocates. `changes` lists the ids the decomposition's
-    // repair created, reshaped or retired; `beside` the rectangles, before
-    // the update, beside each cell it frees. The repaired tree is coarser
+    // repair never allocates. The log lists what the decomposition's repair
+    // created, reshaped or retired, and the rectangles beside each cell the
+    // update frees; repair uses its working room. The repaired tree is coarser
     // than a fresh build (some blocks merged), never wrong: doc/design.md,
     // "Pruning by the block tree", has the argument. Without room (the
     // change log overflowed) the tree is cleared instead, and a query pruned
     // by it answers as JPS+ until rsr_preprocess.
     void prepare_repair(size_t rect_slots);
-    void repair(const Decomposition &dec, const ChangeLog &changes,
-                const std::vector<int32_t> &beside) noexcept;
+    void repair(const Decomposition &dec, ChangeLog &log) noexcept;
 
     // The part of the tree between the nodes of two rectangles: the tree
-    // path from u to w, lca their lowest common ancestor and above its
-    // parent. `all` when the two are not in one tree (nothing is pruned).
+    // path from u to w, and lca their lowest common ancestor. `all` when
+    // the two are not in one tree (nothing is pruned). `above`: the set
+    // above the lca when the lca hangs from a cut there, whose rectangle is
+    // then in the lca's block (else kNone).
     struct Corridor {
-        uint32_t u = 0, w = 0, lca = 0, above = 0;
+        uint32_t u = 0, w = 0, lca = 0, above = kNone;
         bool all = true;
     };
     Corridor corridor(int32_t from_rect, int32_t to_rect) const;
@@ -62,8 +63,10 @@ public:
         // A cut rectangle is also in its parent block and in its child
         // blocks: allowed when the path crosses one of them. A child block
         // on the path with x off it is the path's top, the lca. A merged
-        // node holds cuts too, and is treated as one.
-        return shared(x) && (on_path(c, find(parent(x))) || c.above == x);
+        // set counts as its top for the first (the rest of it lies in its
+        // own blocks and its children's) and whole for the second (the
+        // cut above the lca may be any of its members).
+        return ((up_[x] & kCut) && on_path(c, find(parent(x)))) || x == c.above;
     }
 
 private:
@@ -76,17 +79,13 @@ private:
     // tops.
     // (An enum: constants that never become objects, so never symbols.)
     enum : uint32_t {
-        kCut = uint32_t(1) << 31,    // a cut rectangle's node (not a block)
-        kAlias = uint32_t(1) << 30,  // merged: the rest points upwards
-        kMerged = uint32_t(1) << 29, // the top of a merged set
-        kIndex = kMerged - 1,
-        kNone = UINT32_MAX, // an unused rectangle id's node
+        kCut = uint32_t(1) << 31,   // a cut rectangle's node (not a block)
+        kAlias = uint32_t(1) << 30, // merged: the rest points upwards
+        kIndex = kAlias - 1,
+        kNone = UINT32_MAX, // an unused rectangle id's node; no node
     };
     bool ancestor(uint32_t a, uint32_t b) const { return a <= b && b < end_[a]; }
     uint32_t parent(uint32_t x) const { return up_[x] & kIndex; }
-    // In another set's block as well as its own: a cut, or a merged set
-    // (which may hold cuts).
-    bool shared(uint32_t x) const { return (up_[x] & (kCut | kMerged)) != 0; }
     // The top of x's set.
     uint32_t find(uint32_t x) const {
         while (up_[x] & kAlias) x = up_[x] & kIndex;
@@ -102,7 +101,7 @@ private:
     uint32_t join(uint32_t a, uint32_t b) noexcept;
     std::vector<uint32_t> node_of_; // by rectangle id: its block, or its own node if it is a cut
     // By node: the parent (a root its own) or, with kAlias, a node of its
-    // set nearer the top, with kCut and kMerged as above; one past the last
+    // set nearer the top, with kCut as above; one past the last
     // node of its subtree.
     std::vector<uint32_t> up_, end_;
     bool built_ = false; // a map without free cells has a tree of no node

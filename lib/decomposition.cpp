@@ -19,7 +19,7 @@ constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 // allocates.
 int32_t Decomposition::new_rect(const Grid &grid, Rect r, bool whole) noexcept {
     const int32_t id = rects.add(r);
-    note(id);
+    note_new(id);
     if (whole) fill_labels(grid, r, id);
     else label_perimeter(grid, r, id);
     ++live_rects;
@@ -237,8 +237,8 @@ void Decomposition::merge_around(const Grid &grid, int32_t id) noexcept {
         const Rect s = rects[size_t(small)];
         const Rect joined = hull(r, rects[size_t(other)]);
         retire(small);
+        note_change(big);
         rects.set(size_t(big), joined);
-        note(big);
         label_perimeter(grid, s, big);
         id = big;
     }
@@ -246,8 +246,8 @@ void Decomposition::merge_around(const Grid &grid, int32_t id) noexcept {
 
 // Frees id without touching its cells (the caller relabels them).
 void Decomposition::retire(int32_t id) noexcept {
+    note_change(id);
     rects.remove(id);
-    note(id);
     --live_rects;
 }
 
@@ -342,8 +342,8 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
     } else {
         rect_of[c] = -1;
         const Rect &kept = piece[keep];
+        note_change(id);
         rects.set(size_t(id), kept);
-        note(id);
         // The kept piece's sides that are cuts ran through r's interior,
         // whose labels may be older than id; its other sides are r's own.
         if (kept.y0 != y0) fill_labels(grid, Rect{kept.x0, kept.y0, kept.x1, kept.y0}, id);

@@ -49,14 +49,34 @@ private:
     size_t size_ = 0;
 };
 
-// The ids a repair created, reshaped or retired, in order, for the block
-// tree's repair (lib/blocks.hpp). Room is reserved before the repair, so
-// noting never allocates; a repair that needs more sets `overflow` instead.
+// What a repair did, id by id, for the block tree's repair
+// (lib/blocks.hpp): each rectangle created (`was` empty), and each one
+// reshaped or retired with its bounds before, in order. Room is reserved
+// before the repair, so noting never allocates; a repair that needs more
+// sets `overflow` instead. The tree's repair sorts it.
 struct ChangeLog {
-    std::vector<int32_t> ids;
+    struct Change {
+        int32_t id;
+        uint32_t order;
+        Rect was;
+        uint32_t node; // the tree's: its node before the update
+    };
+    std::vector<Change> changes, before, now; // before, now: the tree's working room
+    // Filled by the map before the update: each rectangle beside a cell
+    // the update frees, with that cell.
+    struct Beside {
+        int32_t x, y, id;
+    };
+    std::vector<Beside> beside;
     bool overflow = false;
-    void note(int32_t id) noexcept {
-        if (ids.size() < ids.capacity()) ids.push_back(id);
+    void reserve(size_t n) {
+        changes.reserve(n);
+        before.reserve(n);
+        now.reserve(n);
+    }
+    void note(int32_t id, Rect was) noexcept {
+        if (changes.size() < changes.capacity())
+            changes.push_back(Change{id, uint32_t(changes.size()), was, 0});
         else overflow = true;
     }
 };
@@ -210,8 +230,12 @@ private:
     // one after another, until none does.
     void merge_around(const Grid &grid, int32_t id) noexcept;
     void retire(int32_t id) noexcept;
-    void note(int32_t id) noexcept {
-        if (log) log->note(id);
+    // For the log: a new id, and an id about to be reshaped or retired.
+    void note_new(int32_t id) noexcept {
+        if (log) log->note(id, Rect::empty());
+    }
+    void note_change(int32_t id) noexcept {
+        if (log) log->note(id, rects[size_t(id)]);
     }
 };
 

@@ -174,13 +174,13 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
     if (blocks.built()) {
         // A split notes at most five ids, a merge two; a chain of merges
         // longer than the room left clears the tree rather than allocate.
-        plan.changes.ids.reserve(plan.local ? 64 : 4 * plan.box.cells() + 64);
+        plan.changes.reserve(plan.local ? 64 : 4 * plan.box.cells() + 64);
         for (uint32_t c : changed) {
             if (!grid.blocked[c]) continue; // blocked by the update
+            const int32_t cx = grid.x_of(c), cy = grid.y_of(c);
             for (int m = 0; m < 4; ++m) {
-                const int32_t id =
-                    d->owner(grid, grid.x_of(c) + rsr::kMoveDx[m], grid.y_of(c) + rsr::kMoveDy[m]);
-                if (id >= 0) plan.beside.push_back(id);
+                const int32_t id = d->owner(grid, cx + rsr::kMoveDx[m], cy + rsr::kMoveDy[m]);
+                if (id >= 0) plan.changes.beside.push_back({cx, cy, id});
             }
         }
         blocks.prepare_repair(d->rects.capacity());
@@ -216,7 +216,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         dec->repair(grid, plan.box, plan.scratch);
     }
     dec->log = nullptr;
-    blocks.repair(*dec, plan.changes, plan.beside);
+    blocks.repair(*dec, plan.changes);
     ++updates_since_build;
 }
 

@@ -134,7 +134,6 @@ struct rsr_map {
         // For the block tree's repair: what the decomposition's repair
         // changed, and the rectangles beside each cell it frees.
         rsr::ChangeLog changes;
-        std::vector<int32_t> beside;
     };
     // False when no cell changes (the plan is then empty).
     bool plan_update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked,

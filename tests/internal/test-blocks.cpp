@@ -93,7 +93,7 @@ START_TEST(the_promise_holds_after_updates) {
     oracle_rng rng = {9300 + uint64_t(_i)};
     // In place, a cut's split can need a detour through its child blocks,
     // which few maps show: more of them there.
-    const int maps = int((in_place ? 10 : 6) * test_scale()) + 2, rounds = 6;
+    const int maps = int((in_place ? 10 : 6) * test_scale()) + 2, rounds = 8;
     long pruned = 0, checked = 0;
     for (int m = 0; m < maps; ++m) {
         const int kind = m % ORACLE_KINDS;
@@ -102,7 +102,7 @@ START_TEST(the_promise_holds_after_updates) {
         ck_assert_ptr_nonnull(map);
         map->recover_cells = in_place ? 0 : 1 << 20;
         for (int round = 0; round < rounds; ++round) {
-            if (round % 3 == 2) { // a region: always a re-cover
+            if (round % 2 == 1) { // a region: always a re-cover
                 const int x = int(oracle_below(&rng, W - 2)), y = int(oracle_below(&rng, H - 2));
                 const int w = 1 + int(oracle_below(&rng, 3)), h = 1 + int(oracle_below(&rng, 3));
                 uint8_t cells[9];
