@@ -2,7 +2,6 @@
 #include "blocks.hpp"
 
 #include <algorithm>
-#include <tuple>
 
 #include "retained.hpp"
 
@@ -265,13 +264,24 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
     using Change = ChangeLog::Change;
     const size_t slots = node_of_.size();
     std::vector<Change> &changes = log.changes, &before = log.before, &now = log.now;
-    std::sort(changes.begin(), changes.end(), [](const Change &a, const Change &b) {
-        return a.id != b.id ? a.id < b.id : a.order < b.order;
-    });
+    // A repair changes a handful of rectangles, so small logs are scanned
+    // pair by pair (cheaper than sorting them); large ones are sorted.
+    const bool scan = changes.size() <= scan_limit;
+    if (!scan)
+        std::sort(changes.begin(), changes.end(), [](const Change &a, const Change &b) {
+            return (uint64_t(uint32_t(a.id)) << 32 | a.order) <
+                   (uint64_t(uint32_t(b.id)) << 32 | b.order);
+        });
     before.clear();
     now.clear();
-    for (size_t i = 0; i < changes.size();) {
+    for (size_t i = 0; i < changes.size(); ++i) {
         const int32_t id = changes[i].id;
+        bool seen = false; // the id's first change only
+        if (scan)
+            for (size_t j = 0; j < i && !seen; ++j) seen = changes[j].id == id;
+        else
+            seen = i > 0 && changes[i - 1].id == id;
+        if (seen) continue;
         // An id's first change tells what it held before the update: a
         // rectangle (reshaped or retired), or nothing (created).
         if (changes[i].was.live() && size_t(id) < slots) {
@@ -279,19 +289,29 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
             before.back().node = node_of_[size_t(id)];
         }
         if (dec.rects[size_t(id)].live()) now.push_back(Change{id, 0, dec.rects[size_t(id)], kNone});
-        while (i < changes.size() && changes[i].id == id) ++i;
     }
     // A rectangle covered again exactly as before (a re-cover rebuilds
     // every rectangle near the change, most of them unchanged) keeps its
-    // node: it is no change at all.
-    auto bounds = [](const Rect &r) { return std::make_tuple(r.x0, r.y0, r.x1, r.y1); };
+    // node: it is no change at all. Bounds as one number (a side is at most
+    // 65536 cells: 16 bits a coordinate).
+    auto bounds = [](const Rect &r) {
+        return uint64_t(uint16_t(r.x0)) << 48 | uint64_t(uint16_t(r.y0)) << 32 |
+               uint64_t(uint16_t(r.x1)) << 16 | uint64_t(uint16_t(r.y1));
+    };
     auto by_bounds = [&](const Change &a, const Change &b) { return bounds(a.was) < bounds(b.was); };
-    std::sort(before.begin(), before.end(), by_bounds);
+    if (!scan) std::sort(before.begin(), before.end(), by_bounds);
     constexpr uint32_t kTaken = UINT32_MAX;
     for (Change &r : now) {
-        auto it = std::lower_bound(before.begin(), before.end(), r, by_bounds);
-        while (it != before.end() && bounds(it->was) == bounds(r.was) && it->order == kTaken) ++it;
-        if (it != before.end() && bounds(it->was) == bounds(r.was)) {
+        const uint64_t key = bounds(r.was);
+        auto it = scan ? before.begin() : std::lower_bound(before.begin(), before.end(), r, by_bounds);
+        for (; it != before.end(); ++it) {
+            if (bounds(it->was) == key && it->order != kTaken) break;
+            if (!scan && bounds(it->was) != key) {
+                it = before.end();
+                break;
+            }
+        }
+        if (it != before.end()) {
             it->order = kTaken;
             r.node = it->node;
         }

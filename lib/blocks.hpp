@@ -43,6 +43,9 @@ public:
     // by it answers as JPS+ until rsr_preprocess.
     void prepare_repair(size_t rect_slots);
     void repair(const Decomposition &dec, ChangeLog &log) noexcept;
+    // Logs of at most this many changes are matched pair by pair, longer
+    // ones sorted. (A field so that tests can force either way.)
+    size_t scan_limit = 48;
 
     // The part of the tree between the nodes of two rectangles: the tree
     // path from u to w, and lca their lowest common ancestor. `all` when

@@ -69,10 +69,19 @@ struct ChangeLog {
     };
     std::vector<Beside> beside;
     bool overflow = false;
-    void reserve(size_t n) {
+    // Empty, with room for n changes (kept from update to update: only a
+    // larger update allocates).
+    void start(size_t n) {
+        changes.clear();
+        beside.clear();
+        overflow = false;
         changes.reserve(n);
         before.reserve(n);
         now.reserve(n);
+    }
+    size_t memory_bytes() const {
+        return (changes.capacity() + before.capacity() + now.capacity()) * sizeof(Change) +
+               beside.capacity() * sizeof(Beside);
     }
     void note(int32_t id, Rect was) noexcept {
         if (changes.size() < changes.capacity())

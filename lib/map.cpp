@@ -174,13 +174,13 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
     if (blocks.built()) {
         // A split notes at most five ids, a merge two; a chain of merges
         // longer than the room left clears the tree rather than allocate.
-        plan.changes.reserve(plan.local ? 64 : 4 * plan.box.cells() + 64);
+        tree_log.start(plan.local ? 64 : 4 * plan.box.cells() + 64);
         for (uint32_t c : changed) {
             if (!grid.blocked[c]) continue; // blocked by the update
             const int32_t cx = grid.x_of(c), cy = grid.y_of(c);
             for (int m = 0; m < 4; ++m) {
                 const int32_t id = d->owner(grid, cx + rsr::kMoveDx[m], cy + rsr::kMoveDy[m]);
-                if (id >= 0) plan.changes.beside.push_back({cx, cy, id});
+                if (id >= 0) tree_log.beside.push_back({cx, cy, id});
             }
         }
         blocks.prepare_repair(d->rects.capacity());
@@ -206,7 +206,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         run_ends.update(grid, bits, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
     if (!rectangles()) return;
-    if (blocks.built()) dec->log = &plan.changes;
+    if (blocks.built()) dec->log = &tree_log;
     if (plan.local) {
         const uint32_t c = plan.changed[0];
         if (grid.blocked[c]) dec->block_cell(grid, grid.x_of(c), grid.y_of(c));
@@ -216,7 +216,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         dec->repair(grid, plan.box, plan.scratch);
     }
     dec->log = nullptr;
-    blocks.repair(*dec, plan.changes);
+    blocks.repair(*dec, tree_log);
     ++updates_since_build;
 }
 
@@ -232,6 +232,7 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
 
 uint64_t rsr_map::memory_bytes() const {
     return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() + run_ends.memory_bytes() +
-           (dec ? dec->memory_bytes() : 0) + blocks.memory_bytes() + agents.memory_bytes() +
+           (dec ? dec->memory_bytes() : 0) + blocks.memory_bytes() + tree_log.memory_bytes() +
+           agents.memory_bytes() +
            components.memory_bytes();
 }

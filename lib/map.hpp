@@ -131,10 +131,11 @@ struct rsr_map {
         rsr::Rect box;
         bool local = false; // one cell split or merged in place, no re-cover
         rsr::CoverScratch scratch;
-        // For the block tree's repair: what the decomposition's repair
-        // changed, and the rectangles beside each cell it frees.
-        rsr::ChangeLog changes;
     };
+    // For the block tree's repair: what an update's repair of the
+    // decomposition changed, and the rectangles beside each cell it frees.
+    // Filled by plan_update, used by apply_update, kept between updates.
+    rsr::ChangeLog tree_log;
     // False when no cell changes (the plan is then empty).
     bool plan_update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked,
                      UpdatePlan &plan);

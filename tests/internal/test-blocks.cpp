@@ -101,6 +101,7 @@ START_TEST(the_promise_holds_after_updates) {
         rsr_map *map = oracle_random_map(&rng, kind, W, H, eight, 1, b);
         ck_assert_ptr_nonnull(map);
         map->recover_cells = in_place ? 0 : 1 << 20;
+        if (m % 2) map->blocks.scan_limit = 0; // the repair's sorted way
         for (int round = 0; round < rounds; ++round) {
             if (round % 2 == 1) { // a region: always a re-cover
                 const int x = int(oracle_below(&rng, W - 2)), y = int(oracle_below(&rng, H - 2));
