@@ -53,7 +53,7 @@ private:
 // (lib/blocks.hpp): each rectangle created (`was` empty), and each one
 // reshaped or retired with its bounds before, in order. Room is reserved
 // before the repair, so noting never allocates; a repair that needs more
-// sets `overflow` instead. The tree's repair sorts it.
+// sets `overflow` instead. The tree's repair may reorder it.
 struct ChangeLog {
     struct Change {
         int32_t id;
