@@ -64,18 +64,23 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
     }
 }
 
+// Map m of a test's run of random maps (kinds in turn); b gets its grid.
+rsr_map *nth_random_map(oracle_rng &rng, int m, int eight, uint8_t *b) {
+    rsr_map *map = oracle_random_map(&rng, m % ORACLE_KINDS, W, H, eight, 1, b);
+    ck_assert_ptr_nonnull(map);
+    return map;
+}
+
 START_TEST(every_shortest_path_cell_is_allowed) {
     const int eight = _i & 1;
     oracle_rng rng = {9100 + uint64_t(_i)};
     const int maps = int(10 * test_scale()) + 2;
     long pruned = 0, checked = 0;
     for (int m = 0; m < maps; ++m) {
-        const int kind = m % ORACLE_KINDS;
         uint8_t b[W * H];
-        rsr_map *map = oracle_random_map(&rng, kind, W, H, eight, 1, b);
-        ck_assert_ptr_nonnull(map);
+        rsr_map *map = nth_random_map(rng, m, eight, b);
         char what[32];
-        snprintf(what, sizeof what, "kind %d", kind);
+        snprintf(what, sizeof what, "kind %d", m % ORACLE_KINDS);
         check_promise(map, b, eight, what, pruned, checked);
         rsr_map_destroy(map);
     }
@@ -96,10 +101,8 @@ START_TEST(the_promise_holds_after_updates) {
     const int maps = int((in_place ? 10 : 6) * test_scale()) + 2, rounds = 8;
     long pruned = 0, checked = 0;
     for (int m = 0; m < maps; ++m) {
-        const int kind = m % ORACLE_KINDS;
         uint8_t b[W * H];
-        rsr_map *map = oracle_random_map(&rng, kind, W, H, eight, 1, b);
-        ck_assert_ptr_nonnull(map);
+        rsr_map *map = nth_random_map(rng, m, eight, b);
         map->recover_cells = in_place ? 0 : 1 << 20;
         if (m % 2) map->blocks.scan_limit = 0; // the repair's sorted way
         for (int round = 0; round < rounds; ++round) {
@@ -117,7 +120,7 @@ START_TEST(the_promise_holds_after_updates) {
                 ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 1 + round, b), RSR_OK);
             }
             char what[64];
-            snprintf(what, sizeof what, "kind %d, map %d, round %d", kind, m, round);
+            snprintf(what, sizeof what, "kind %d, map %d, round %d", m % ORACLE_KINDS, m, round);
             check_promise(map, b, eight, what, pruned, checked);
         }
         rsr_map_destroy(map);
