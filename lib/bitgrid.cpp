@@ -7,9 +7,8 @@ namespace rsr {
 
 namespace {
 
-// Blocks per line of `length` positions: the leading block, the positions,
-// and a block of slack for the backward look at the block above.
-size_t blocks_for(int32_t length) { return (size_t(length) + 63) / 64 + 2; }
+// Blocks per line of `length` positions.
+size_t blocks_for(int32_t length) { return (size_t(length) + 63) / 64; }
 
 uint64_t *block(std::vector<uint64_t> &w, size_t per_line, size_t line, size_t j) {
     return w.data() + (line * per_line + j) * JumpLines::kWords;
@@ -36,8 +35,8 @@ void refresh_stops(std::vector<uint64_t> &w, size_t per_line, size_t l, size_t j
 }
 
 void put_wall(std::vector<uint64_t> &w, size_t per_line, uint32_t line, uint32_t pos, bool on) {
-    uint64_t &word = block(w, per_line, line, (pos + JumpLines::kLead) >> 6)[JumpLines::kWall];
-    const uint64_t bit = uint64_t(1) << ((pos + JumpLines::kLead) & 63);
+    uint64_t &word = block(w, per_line, line, pos >> 6)[JumpLines::kWall];
+    const uint64_t bit = uint64_t(1) << (pos & 63);
     word = on ? (word | bit) : (word & ~bit);
 }
 
@@ -59,7 +58,7 @@ void build_stops(std::vector<uint64_t> &w, size_t per_line, size_t lines) {
 // the lines beside it, and at pos of its own line.
 void refresh_around(std::vector<uint64_t> &w, size_t per_line, size_t lines, uint32_t line,
                     uint32_t pos) {
-    const size_t j_lo = (pos - 1 + JumpLines::kLead) >> 6, j_hi = (pos + 1 + JumpLines::kLead) >> 6;
+    const size_t j_lo = (pos - 1) >> 6, j_hi = (pos + 1) >> 6;
     for (size_t l = line - 1; l <= size_t(line) + 1; ++l) {
         if (l == 0 || l + 1 >= lines) continue;
         for (size_t j = j_lo; j <= j_hi; ++j) refresh_stops(w, per_line, l, j);
@@ -72,7 +71,8 @@ void BitGrid::build(const Grid &grid) {
     const uint32_t w = uint32_t(grid.stride), h = uint32_t(grid.height + 2);
     row_blocks_ = blocks_for(int32_t(w));
     col_blocks_ = blocks_for(int32_t(h));
-    // Everything starts blocked (the slack included); free cells are cleared.
+    // Everything starts blocked (the last block's tail too); free cells are
+    // cleared.
     assign_cells(rows_, size_t(h) * row_blocks_ * JumpLines::kWords, ~uint64_t(0));
     assign_cells(cols_, size_t(w) * col_blocks_ * JumpLines::kWords, ~uint64_t(0));
     for (uint32_t y = 0; y < h; ++y)

@@ -20,12 +20,13 @@ namespace rsr {
 // ahead (towards higher positions) and the stops back. A position stops a
 // straight run passing along the line when it is blocked (the run dies
 // there) or when a line beside it is blocked just before it and free at it
-// (a forced neighbour: the run's jump point). Every line carries a block of
-// blocked positions before position 0 and slack after its end, so a scan
-// never tests bounds; the grid's own blocked border stops every scan
-// before the line ends.
+// (a forced neighbour: the run's jump point). The grid's own blocked border
+// (positions 0 and length - 1) stops every scan before the line ends, so a
+// scan never tests bounds; the last block's positions past the end are
+// blocked too. Nothing pads a line beyond its last block: on a small map
+// padding was most of the map's memory (a line of 24 cells took three
+// blocks, 72 bytes, for 6 bytes of bits).
 struct JumpLines {
-    static constexpr uint32_t kLead = 64; // position p is stored bit p + kLead
     static constexpr size_t kWall = 0, kAhead = 1, kBack = 2, kWords = 3;
     const uint64_t *words = nullptr;
     size_t per_line = 0; // blocks

@@ -22,7 +22,7 @@ namespace {
 // bit (a wall, which is also a stop) before the line ends.
 template <int kDir, size_t kWord>
 int32_t next_bit(const uint64_t *line, int32_t from, const uint64_t *&at) {
-    const uint32_t q = uint32_t(from + kDir) + JumpLines::kLead; // stored bit of the first cell
+    const uint32_t q = uint32_t(from + kDir); // stored bit of the first cell
     const uint64_t *b = line + (q >> 6) * JumpLines::kWords;
     int k;
     if (kDir > 0) {
@@ -36,7 +36,7 @@ int32_t next_bit(const uint64_t *line, int32_t from, const uint64_t *&at) {
     }
     at = b;
     const size_t j = size_t(b - line) / JumpLines::kWords;
-    return int32_t(j * 64 + size_t(k)) - int32_t(JumpLines::kLead);
+    return int32_t(j * 64 + size_t(k));
 }
 
 // The first position after `from` along `line`, in direction kDir, where a
@@ -47,7 +47,7 @@ int32_t scan_line(const uint64_t *line, int32_t from, bool &dead) {
     const uint64_t *b;
     constexpr size_t kStops = kDir > 0 ? JumpLines::kAhead : JumpLines::kBack;
     const int32_t p = next_bit<kDir, kStops>(line, from, b);
-    dead = (b[JumpLines::kWall] >> ((uint32_t(p) + JumpLines::kLead) & 63)) & 1;
+    dead = (b[JumpLines::kWall] >> (uint32_t(p) & 63)) & 1;
     return p;
 }
 

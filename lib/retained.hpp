@@ -123,9 +123,9 @@ public:
     }
 
 private:
-    // Map position v is padded position v + 1, bit v + 1 + kLead of its line.
-    static uint32_t bit_of(int32_t v) { return uint32_t(v + 1) + JumpLines::kLead; }
-    static int32_t position_of(uint32_t bit) { return int32_t(bit - JumpLines::kLead) - 1; }
+    // Map position v is padded position v + 1, bit v + 1 of its line.
+    static uint32_t bit_of(int32_t v) { return uint32_t(v + 1); }
+    static int32_t position_of(uint32_t bit) { return int32_t(bit) - 1; }
     static bool free_in(const uint64_t *wall, int32_t v) {
         const uint32_t b = bit_of(v);
         return ((wall[(b >> 6) * JumpLines::kWords] >> (b & 63)) & 1) == 0;

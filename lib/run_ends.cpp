@@ -126,13 +126,12 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
         return ahead ? reverse_bits(w) : w;
     };
     auto visit_of = [&](int32_t p) {
-        const size_t q = size_t(p + int32_t(JumpLines::kLead));
+        const size_t q = size_t(p);
         return ahead ? (blocks - 1 - q / 64) * 64 + (63 - q % 64) : q;
     };
     auto position = [&](size_t v) {
         const size_t k = v / 64, i = v % 64;
-        return ahead ? int32_t((blocks - 1 - k) * 64 + 63 - i) - int32_t(JumpLines::kLead)
-                     : int32_t(v) - int32_t(JumpLines::kLead);
+        return ahead ? int32_t((blocks - 1 - k) * 64 + 63 - i) : int32_t(v);
     };
     const size_t v0 = visit_of(from);
     // The end: one past the first stop at or after the last forced visit
@@ -172,7 +171,7 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
             // along the line moves to the next event line of the group
             // (kKinds words on), and, when the line runs along the event
             // lines' positions, moves the bit too (a block of visits is one
-            // group of positions, the lead being a group). Computed once a
+            // group of positions). Computed once a
             // block, not a cell: the index arithmetic was most of the time
             // a long flipping stretch took.
             const int32_t p0 = position(k * 64 + lo);
@@ -233,8 +232,8 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     // P the cells that are no stop. That is the carry of a binary addition
     // whose generate bits are G and propagate bits P, so one add gives 64
     // cells, the carry going on into the next block. East runs the same
-    // towards lower positions: on bit-reversed words. Positions outside
-    // 0..stride - 1 (the lead block and the slack) are walls and come out 0.
+    // towards lower positions: on bit-reversed words. Positions past
+    // stride - 1 (the last block's tail) are walls and come out 0.
     const uint8_t east = bit(1, 0), west = bit(-1, 0), south = bit(0, 1), north = bit(0, -1);
     const JumpLines row_lines = lines.rows();
     // Bit i of `live` into cells 64 (j - 1) + i of the row (only those on
@@ -242,7 +241,7 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     auto spread = [&](uint8_t *row, size_t j, uint64_t live, uint8_t bit) {
         if (!live) return;
         for (int32_t i = 0; i < 64; ++i) {
-            const int32_t x = int32_t(j) * 64 - int32_t(JumpLines::kLead) + i;
+            const int32_t x = int32_t(j) * 64 + i;
             if ((live >> i) & 1 && x >= 0 && x < stride) row[x] |= bit;
         }
     };
