@@ -32,18 +32,21 @@ inline uint64_t monotonic_ns() {
 // Records (PagedRecords or HashedRecords, see scratch.hpp): the stamps
 // advance and the open list holds the start. On 4-connected maps (integer
 // f) the open list is the bucket queue; max_step bounds any one edge's
-// cost there. kEight is grid.eight (see by_neighbourhood).
+// cost there. kEight is grid.eight (see by_neighbourhood). h0 is the
+// start's heuristic when the search's is not the grid distance (below 0:
+// it is).
 template <bool kEight, class Records>
 void best_first_begin(const Grid &grid, uint32_t start, uint32_t goal, int64_t max_step,
-                      SearchScratch &scratch) {
+                      SearchScratch &scratch, double h0 = -1) {
     constexpr bool kIntegerF = !kEight;
     SearchSpace<Records> space(scratch, grid.cells());
     scratch.start = start;
     scratch.goal = goal;
     scratch.expanded = 0;
     scratch.generated = 1;
-    const double h0 = grid_distance(grid.x_of(start) - grid.x_of(goal),
-                                    grid.y_of(start) - grid.y_of(goal), kEight);
+    if (h0 < 0)
+        h0 = grid_distance(grid.x_of(start) - grid.x_of(goal), grid.y_of(start) - grid.y_of(goal),
+                           kEight);
     if (kIntegerF) scratch.buckets.start(int64_t(h0), 2 * max_step);
     space.template update<kIntegerF>(space.record(start), start, 0.0, h0, start);
 }
@@ -62,10 +65,15 @@ rsr_status best_first_loop(const Grid &grid, SearchScratch &scratch, SearchResul
     const uint64_t deadline = scratch.deadline_ns; // 0: none
     uint64_t next_clock = expanded + kClockEvery;
     uint32_t u = scratch.start;
-    auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g) {
+    // relax(v, vx, vy, g), or relax(v, vx, vy, g, h) with h() the search's
+    // own heuristic at v (consistent, and 0 at the goal).
+    auto relax = [&](uint32_t v, int32_t vx, int32_t vy, double g, auto &&...h) {
         NodeRecord &r = space.record(v);
         if (!space.improves(r, g)) return;
-        space.template update<kIntegerF>(r, v, g, grid_distance(vx - gx, vy - gy, kEight), u);
+        double hv;
+        if constexpr (sizeof...(h) == 0) hv = grid_distance(vx - gx, vy - gy, kEight);
+        else (void)vx, (void)vy, hv = (h(), ...);
+        space.template update<kIntegerF>(r, v, g, hv, u);
         ++generated;
     };
     rsr_status status = RSR_ERR_NO_PATH;

@@ -62,6 +62,7 @@ void BlockTree::clear() noexcept {
     std::vector<uint32_t>().swap(node_of_);
     std::vector<uint32_t>().swap(up_);
     std::vector<uint32_t>().swap(end_);
+    std::vector<uint32_t>().swap(cut_rect_);
     built_ = false;
 }
 
@@ -183,12 +184,16 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
     }
     for (uint32_t v = 0; v < nodes; ++v) up_[order[v]] = order[up[v]] | (v >= blocks ? uint32_t(kCut) : 0u);
     node_of_.assign(n, UINT32_MAX);
+    cut_rect_.assign(nodes, kNone);
     for (size_t v = 0; v < n; ++v)
-        if (node[v] != UINT32_MAX) node_of_[v] = order[node[v]];
+        if (node[v] != UINT32_MAX) {
+            node_of_[v] = order[node[v]];
+            if (count[v] > 1) cut_rect_[node_of_[v]] = uint32_t(v);
+        }
     built_ = true;
 }
 
-BlockTree::Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
+Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
     Corridor c;
     if (!built() || from_rect < 0 || to_rect < 0) return c;
     c.u = find(node_of_[size_t(from_rect)]);
@@ -205,6 +210,75 @@ BlockTree::Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) cons
     return c;
 }
 
+void BlockTree::waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec,
+                          int32_t gx, int32_t gy, CorridorBound &b) const {
+    b.ends = Corridor{};
+    b.nodes.clear();
+    b.rects.clear();
+    b.near = 0;
+    if (!steer) {
+        b.ends = corridor(from_rect, to_rect);
+    } else if (built() && from_rect >= 0 && to_rect >= 0) {
+        // corridor()'s walk, collecting the waypoints on the way.
+        const uint32_t u = find(node_of_[size_t(from_rect)]), w = find(node_of_[size_t(to_rect)]);
+        bool many = false, joined = true;
+        auto visit = [&](uint32_t x) {
+            if (many || x == u || x == w || cut_rect_[x] == kNone) return;
+            many = b.nodes.size() == CorridorBound::kMost;
+            if (many) return;
+            b.nodes.push_back(x);
+            b.rects.push_back(int32_t(cut_rect_[x]));
+        };
+        uint32_t x = u;
+        while (joined && !ancestor(x, w)) {
+            const uint32_t up = find(parent(x));
+            joined = up != x; // else two trees: nothing pruned
+            visit(x);
+            x = up;
+        }
+        if (joined) {
+            b.ends = Corridor{u, w, x, kNone, false};
+            if (parent(x) != x && (up_[parent(x)] & kCut)) b.ends.above = find(parent(x));
+            visit(x);
+            b.near = b.nodes.size();
+            // Down to w in order: its side walked up, then reversed.
+            for (uint32_t y = w; y != x && !many; y = find(parent(y))) visit(y);
+            std::reverse(b.nodes.begin() + ptrdiff_t(b.near), b.nodes.end());
+            std::reverse(b.rects.begin() + ptrdiff_t(b.near), b.rects.end());
+        }
+        if (many || !joined) {
+            b.nodes.clear();
+            b.rects.clear();
+            b.near = 0;
+        }
+    }
+    fold(dec.rects, gx, gy, b);
+}
+
+void BlockTree::fold(const RectTable &rects, int32_t gx, int32_t gy, CorridorBound &b) {
+    using Axis = CorridorBound::Axis;
+    const size_t k = b.rects.size();
+    std::vector<Axis> &x = b.x, &y = b.y;
+    x.resize(k + 1);
+    y.resize(k + 1);
+    x[k] = {0, gx, gx};
+    y[k] = {0, gy, gy};
+    // From interval [first, last] onto a walk whose bound is cost + the
+    // distance from [lo, hi]: where they overlap, the overlap; else the walk
+    // goes to the interval's end nearer [lo, hi] and on from there.
+    auto through = [](int32_t first, int32_t last, const Axis &next) {
+        const int32_t lo = std::max(first, next.lo), hi = std::min(last, next.hi);
+        if (lo <= hi) return Axis{next.cost, lo, hi};
+        if (last < next.lo) return Axis{next.cost + (next.lo - last), last, last};
+        return Axis{next.cost + (first - next.hi), first, first};
+    };
+    for (size_t s = k; s-- > 0;) {
+        const Rect r = rects[size_t(b.rects[s])];
+        x[s] = through(r.x0, r.x1, x[s + 1]);
+        y[s] = through(r.y0, r.y1, y[s + 1]);
+    }
+}
+
 void BlockTree::prepare_repair(size_t rect_slots) {
     if (!built_) return;
     node_of_.reserve(rect_slots);
@@ -213,6 +287,8 @@ void BlockTree::prepare_repair(size_t rect_slots) {
     // copy the arrays each time.
     if (up_.size() == up_.capacity()) up_.reserve(up_.size() + up_.size() / 4 + 8);
     if (end_.size() == end_.capacity()) end_.reserve(end_.size() + end_.size() / 4 + 8);
+    if (cut_rect_.size() == cut_rect_.capacity())
+        cut_rect_.reserve(cut_rect_.size() + cut_rect_.size() / 4 + 8);
 }
 
 uint32_t BlockTree::find_and_shorten(uint32_t x) noexcept {
@@ -314,6 +390,8 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
         if (it != before.end()) {
             it->order = kTaken;
             r.node = it->node;
+            // The same rectangle under a new id: still the cut's waypoint.
+            if (cut_rect_[r.node] == uint32_t(it->id)) cut_rect_[r.node] = uint32_t(r.id);
         }
     }
     // The rest, new or reshaped, first; in groups of rectangles that touch
@@ -389,17 +467,28 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
         }
         if (alone == kNone) {
             if (up_.size() == up_.capacity() || end_.size() == end_.capacity() ||
-                up_.size() >= kIndex) {
+                cut_rect_.size() == cut_rect_.capacity() || up_.size() >= kIndex) {
                 clear();
                 return;
             }
             alone = uint32_t(up_.size());
             up_.push_back(alone);
             end_.push_back(alone + 1);
+            cut_rect_.push_back(kNone);
         }
         label = alone;
     }
-    for (size_t i = 0; i < fresh; ++i) now[i].node = now[group(uint32_t(i))].node;
+    // A set that gains a rectangle is no waypoint (lib/corridor.hpp): no
+    // more one rectangle. Every set a join made ends as a group's label, so
+    // this covers the merged ones too (an absorbed node is never a top).
+    for (size_t i = 0; i < fresh; ++i) {
+        now[i].node = now[group(uint32_t(i))].node;
+        cut_rect_[now[i].node] = kNone;
+    }
+    // Nor is a cut whose rectangle went.
+    for (const Change &r : before)
+        if (r.order != kTaken && r.node != kNone && cut_rect_[r.node] == uint32_t(r.id))
+            cut_rect_[r.node] = kNone;
     node_of_.resize(dec.rects.size(), kNone); // within the capacity reserved
     for (const Change &c : changes) node_of_[size_t(c.id)] = kNone;
     for (const Change &r : now) node_of_[size_t(r.id)] = r.node;

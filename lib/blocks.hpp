@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bitgrid.hpp"
+#include "corridor.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
 
@@ -29,7 +30,8 @@ public:
     // Forgets the tree, memory and all.
     void clear() noexcept;
     size_t memory_bytes() const {
-        return (node_of_.capacity() + up_.capacity() + end_.capacity()) * sizeof(uint32_t);
+        return (node_of_.capacity() + up_.capacity() + end_.capacity() + cut_rect_.capacity()) *
+               sizeof(uint32_t);
     }
 
     // Repairing the tree after the decomposition's repair, in two halves
@@ -46,30 +48,51 @@ public:
     // Logs of at most this many changes are matched pair by pair, longer
     // ones sorted. (A field so that tests can force either way.)
     size_t scan_limit = 48;
+    // Whether waypoints() finds waypoints, for the pruned search to steer
+    // by their bound: the probes of rsr_preprocess keep it where it saves
+    // expansions (rsr::fastest_algorithm); on a maze the pruning leaves
+    // only the path, and the bound only costs.
+    bool steer = true;
 
-    // The part of the tree between the nodes of two rectangles: the tree
-    // path from u to w, and lca their lowest common ancestor. `all` when
-    // the two are not in one tree (nothing is pruned). `above`: the set
-    // above the lca when the lca hangs from a cut there, whose rectangle is
-    // then in the lca's block (else kNone).
-    struct Corridor {
-        uint32_t u = 0, w = 0, lca = 0, above = kNone;
-        bool all = true;
-    };
+    // The corridor (lib/corridor.hpp) between the nodes of two rectangles.
     Corridor corridor(int32_t from_rect, int32_t to_rect) const;
     // Whether rectangle `rect` can hold a cell of a shortest path between
     // the corridor's two ends.
     bool allowed(const Corridor &c, int32_t rect) const {
         if (c.all) return true;
         const uint32_t x = find(node_of_[size_t(rect)]);
-        if (x == c.u || x == c.w || on_path(c, x)) return true; // the ends' own first: most nodes
-        // A cut rectangle is also in its parent block and in its child
-        // blocks: allowed when the path crosses one of them. A child block
-        // on the path with x off it is the path's top, the lca. A merged
-        // set counts as its top for the first (the rest of it lies in its
-        // own blocks and its children's) and whole for the second (the
-        // cut above the lca may be any of its members).
-        return ((up_[x] & kCut) && on_path(c, find(parent(x)))) || x == c.above;
+        return placed(c, x) != kNone;
+    }
+    // The corridor between two rectangles, its waypoints and their bound
+    // into b, for a walk to the goal at map cell (gx, gy) (b.ends, nodes,
+    // rects, near, x, y): the waypoints are the cuts on the corridor's path
+    // strictly between its ends whose node is still one rectangle of dec.
+    // Every walk between the ends crosses each, in order. More than
+    // CorridorBound::kMost of them, or steer off: none.
+    void waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec, int32_t gx,
+                   int32_t gy, CorridorBound &b) const;
+    // The segment of b (a view of a bound waypoints filled) that rectangle
+    // `rect` lies in: how many waypoints a walk from the corridor's first
+    // end to it must cross; -1 when allowed() is false. Searched from hint,
+    // the last answer's place, and left there: a search asks about nodes
+    // near each other along its corridor, so a long corridor costs a step
+    // or two, not a binary search.
+    [[gnu::always_inline]] int32_t segment(const CorridorBound::View &b, int32_t rect,
+                                           size_t &hint) const {
+        const Corridor &c = b.ends;
+        if (c.all) return 0;
+        const uint32_t x = find(node_of_[size_t(rect)]);
+        if (x == c.u) return 0; // the ends' own first: most nodes
+        if (x == c.w) return int32_t(b.count);
+        const uint32_t at = placed(c, x);
+        if (at == kNone) return -1;
+        // Up from u the numbers fall, down to w they rise: count the
+        // waypoints at or below at's place on its side.
+        if (ancestor(at, c.u))
+            hint = partition_from(b.nodes, 0, b.near, hint, [at](uint32_t v) { return v >= at; });
+        else
+            hint = partition_from(b.nodes, b.near, b.count, hint, [at](uint32_t v) { return v <= at; });
+        return int32_t(hint);
     }
 
 private:
@@ -97,16 +120,59 @@ private:
     bool on_path(const Corridor &c, uint32_t x) const {
         return (ancestor(x, c.u) || ancestor(x, c.w)) && ancestor(c.lca, x);
     }
+    // For the top x of a set: the set on the corridor's path whose blocks
+    // hold x's rectangles (x itself when on the path), or kNone when no
+    // shortest path between the ends crosses x. A cut rectangle is also in
+    // its parent block and in its child blocks: allowed when the path
+    // crosses one of them. A child block on the path with x off it is the
+    // path's top, the lca. A merged set counts as its top for the first
+    // (the rest of it lies in its own blocks and its children's) and whole
+    // for the second (the cut above the lca may be any of its members).
+    uint32_t placed(const Corridor &c, uint32_t x) const {
+        if (x == c.u || x == c.w || on_path(c, x)) return x;
+        if (up_[x] & kCut) {
+            const uint32_t p = find(parent(x));
+            if (on_path(c, p)) return p;
+        }
+        return x == c.above ? c.lca : uint32_t(kNone);
+    }
     // Repair's steps: the set of x's top, shortening the way there; the
     // tops of a and b's sets joined with every set between them (or a
     // whole smaller tree joined to the other), its top returned.
     uint32_t find_and_shorten(uint32_t x) noexcept;
+    // The first i in [lo, hi) where keep(n[i]) is false (keep holds on a
+    // prefix), searched outwards from hint in doubling steps, then halving.
+    template <class Keep>
+    static size_t partition_from(const uint32_t *n, size_t lo, size_t hi, size_t hint, Keep keep) {
+        hint = hint < lo ? lo : hint > hi ? hi : hint;
+        size_t a, b, step = 1; // the answer lies in [a, b]
+        if (hint < hi && keep(n[hint])) {
+            a = hint + 1;
+            while (a + step - 1 < hi && keep(n[a + step - 1])) a += step, step *= 2;
+            b = a + step - 1 < hi ? a + step - 1 : hi;
+        } else {
+            b = hint;
+            while (b >= lo + step && !keep(n[b - step])) b -= step, step *= 2;
+            a = b >= lo + step ? b - step + 1 : lo;
+        }
+        while (a < b) {
+            const size_t mid = a + (b - a) / 2;
+            if (keep(n[mid])) a = mid + 1;
+            else b = mid;
+        }
+        return a;
+    }
+    // The waypoints' intervals folded from the goal backwards.
+    static void fold(const RectTable &rects, int32_t gx, int32_t gy, CorridorBound &b);
     uint32_t join(uint32_t a, uint32_t b) noexcept;
     std::vector<uint32_t> node_of_; // by rectangle id: its block, or its own node if it is a cut
     // By node: the parent (a root its own) or, with kAlias, a node of its
     // set nearer the top, with kCut as above; one past the last
     // node of its subtree.
     std::vector<uint32_t> up_, end_;
+    // By node: a cut's rectangle while the node's set is that one
+    // rectangle (a waypoint), else kNone.
+    std::vector<uint32_t> cut_rect_;
     bool built_ = false; // a map without free cells has a tree of no node
 };
 

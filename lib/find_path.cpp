@@ -113,7 +113,7 @@ constexpr int kProbeRounds = 2;
 
 } // namespace
 
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockTree &blocks,
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
                       const RunEnds &run_ends) {
     const Grid &g = map.grid;
     uint32_t probe[kProbes][2];
@@ -152,12 +152,14 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
     // half as fast. On 8-connected maps, where A* never came within 2x of
     // JPS on any benchmark set, the leniency only cost preprocessing time
     // (8% on bg512 and dao).
-    enum { kJps, kJpsPlus, kJpsPruned, kRsr, kAstar, kCandidates };
+    // JPS pruned runs twice, steered by the corridor's bound and not
+    // (kJpsPrunedPlain, never chosen itself: it decides blocks.steer).
+    enum { kJps, kJpsPlus, kJpsPruned, kJpsPrunedPlain, kRsr, kAstar, kCandidates };
     // Whether a candidate has what it needs (the options may have left
     // out the run ends or the rectangles).
     auto available = [&](int c) {
         if (c == kJpsPlus) return run_ends.built();
-        if (c == kJpsPruned) return run_ends.built() && blocks.built();
+        if (c == kJpsPruned || c == kJpsPrunedPlain) return run_ends.built() && blocks.built();
         if (c == kRsr) return dec.built();
         return true;
     };
@@ -182,12 +184,14 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
             if (!available(c)) continue;
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
+                blocks.steer = c != kJpsPrunedPlain;
+                const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain;
                 if (c == kRsr)
                     rsr_search(g, map.bits, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
                                scratch, result);
                 else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
-                               probe[i][1], scratch, result, c == kJpsPruned ? &prune : nullptr);
+                               probe[i][1], scratch, result, pruned ? &prune : nullptr);
                 best[i][c] = std::min(best[i][c], thread_ns() - t0);
                 if (round == 0) expanded[c] += result.expanded;
             }
@@ -215,9 +219,17 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockT
     }
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX, sums[kCandidates] = {};
+    for (int c = 0; c < kCandidates; ++c)
+        if (available(c) && (c != kAstar || astar_in))
+            for (int i = 0; i < n; ++i) sums[c] += best[i][c];
+    // The bound steers the pruned search where it saves 5% of its
+    // expansions on the probes or more (a count, free of the clock's
+    // noise): on dao and bg512 it saved 20-30%, on rooms and mazes under
+    // 1%, where its lookups cost 3-7% (doc/benchmarks.md, session 12).
+    blocks.steer = expanded[kJpsPruned] * 20 <= expanded[kJpsPrunedPlain] * 19;
+    if (!blocks.steer) sums[kJpsPruned] = sums[kJpsPrunedPlain];
     for (int c = 0; c < kCandidates; ++c) {
-        if ((c == kAstar && !astar_in) || !available(c)) continue;
-        for (int i = 0; i < n; ++i) sums[c] += best[i][c];
+        if ((c == kAstar && !astar_in) || !available(c) || c == kJpsPrunedPlain) continue;
         if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;
     }
     // JPS pruned is JPS+ less the nodes off the corridor, plus a test per

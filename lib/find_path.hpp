@@ -44,9 +44,10 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
 // decomposition dec, its block tree and run ends (built for it, not yet
 // installed): JPS, JPS+, JPS pruned by the block tree, RSR or A*, by
 // the CPU time each takes on the same probe queries (deterministic pairs of
-// free cells), the lowest sum of per-query minimums over two rounds. May
-// throw (the probes' scratch); changes nothing.
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec, const BlockTree &blocks,
+// free cells), the lowest sum of per-query minimums over two rounds; and
+// blocks.steer, whether the pruned search steers by the corridor's bound
+// there. May throw (the probes' scratch); changes nothing else.
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
                       const RunEnds &run_ends);
 
 } // namespace rsr

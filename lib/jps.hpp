@@ -37,9 +37,11 @@ rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends
 // or the last call returned RSR_IN_PROGRESS, jps_resume with at most budget
 // expansions per call, with bits unchanged. jps_begin answers at once
 // (RSR_OK, the path in result, no expansion) when a walk as short as on an
-// empty grid is free.
+// empty grid is free. A pruned search passes prune to both (jps_begin
+// finds the corridor, jps_resume reads it from scratch).
 rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
-                     uint32_t goal, SearchScratch &scratch, SearchResult &result);
+                     uint32_t goal, SearchScratch &scratch, SearchResult &result,
+                     const BlockPruning *prune = nullptr);
 rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
                       SearchScratch &scratch, SearchResult &result, uint64_t budget,
                       const BlockPruning *prune = nullptr);

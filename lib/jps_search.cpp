@@ -6,7 +6,6 @@
 // generates the jump points its straight scans find directly, with the
 // run's cell in the cost and the run's origin as parent.
 // The rules and their optimality argument are in doc/design.md, "Jump point search".
-#include <cstdlib>
 
 #include "jps.hpp"
 
@@ -161,17 +160,30 @@ bool direct_walk(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uin
 } // namespace
 
 rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
-                     uint32_t goal, SearchScratch &scratch, SearchResult &result) {
+                     uint32_t goal, SearchScratch &scratch, SearchResult &result,
+                     const BlockPruning *prune) {
     PathLinks shape;
     if (direct_walk(grid, bits, ends, start, goal, shape)) {
         straight_path(grid, start, goal, result, shape);
         return RSR_OK;
     }
+    double h0 = -1; // the grid distance
+    if (prune) {
+        // The corridor of this search's ends, its waypoints and their
+        // bound: a walk up the tree and one fold, once a search.
+        CorridorBound &bound = scratch.corridor;
+        const int32_t sx = grid.x_of(start), sy = grid.y_of(start);
+        const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
+        const BlockTree &tree = *prune->tree;
+        const Decomposition &dec = *prune->dec;
+        tree.waypoints(dec.owner(grid, sx, sy), dec.owner(grid, gx, gy), dec, gx, gy, bound);
+        h0 = bound.view().from(0, sx, sy, grid.eight);
+    }
     // The costliest link: a run along the map and a scan across it.
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     by_neighbourhood(grid, [&](auto eight) {
         best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
-                                                               scratch);
+                                                               scratch, h0);
     });
     return RSR_IN_PROGRESS;
 }
@@ -181,17 +193,21 @@ namespace {
 // kEnds: run_ends holds the run ends of lib/run_ends.hpp: a straight jump
 // whose run is known to die (with no goal ahead on its line) is not
 // scanned, and a diagonal run hops from stop to stop instead of reading
-// three cells and scanning twice a step. kPrune: prune and corridor say
-// which rectangles may hold a node (lib/blocks.hpp); a jump point found in
-// another is dropped, the goal never. A jump point has a blocked cell
-// beside it (diagonally behind it: that is its forced neighbour), so it
-// lies on its rectangle's perimeter, whose labels are exact
+// three cells and scanning twice a step. kPrune: prune and the scratch's
+// corridor say which rectangles may hold a node (lib/blocks.hpp); a jump
+// point found in another is dropped, the goal never. kBound: the
+// corridor's waypoints bound the distance left from a node's segment
+// (lib/corridor.hpp), the search's heuristic. A jump point has a blocked
+// cell beside it (diagonally behind it: that is its forced neighbour), so
+// it lies on its rectangle's perimeter, whose labels are exact
 // (Decomposition::rect_of): its label is its rectangle, with no walk.
-template <bool kEnds, bool kPrune = false>
+template <bool kEnds, bool kPrune = false, bool kBound = false>
 rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
                            SearchScratch &scratch, SearchResult &result, uint64_t budget,
-                           const BlockPruning *prune = nullptr,
-                           const BlockTree::Corridor *corridor = nullptr) {
+                           const BlockPruning *prune = nullptr) {
+    const CorridorBound::View bound = scratch.corridor.view();
+    const Corridor corridor = bound.ends;
+    size_t hint = 0; // BlockTree::segment's
     const uint8_t *ends = kEnds ? run_ends->bytes() : nullptr; // 4-connected
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
@@ -214,10 +230,20 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                 int32_t jx, jy;
                 if (!jump.straight(sx, sy, dx, dy, jx, jy)) return;
                 const uint32_t v = uint32_t(jy * stride + jx);
-                if constexpr (kPrune)
-                    if (v != goal && !prune->tree->allowed(*corridor, prune->dec->rect_of[v]))
+                const double gv = g0 + double(std::abs(jx - sx) + std::abs(jy - sy));
+                if constexpr (kBound) {
+                    if (v != goal) {
+                        const int32_t seg = prune->tree->segment(bound, prune->dec->rect_of[v], hint);
+                        if (seg < 0) return;
+                        relax(v, jx - 1, jy - 1, gv,
+                              [&] { return bound.from(size_t(seg), jx - 1, jy - 1, eight); });
                         return;
-                relax(v, jx - 1, jy - 1, g0 + double(std::abs(jx - sx) + std::abs(jy - sy)));
+                    }
+                } else if constexpr (kPrune) {
+                    if (v != goal && !prune->tree->allowed(corridor, prune->dec->rect_of[v]))
+                        return;
+                }
+                relax(v, jx - 1, jy - 1, gv);
             };
             // The same, skipped when the run is known to die short of the goal.
             auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
@@ -348,13 +374,11 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends
                       SearchScratch &scratch, SearchResult &result, uint64_t budget,
                       const BlockPruning *prune) {
     if (ends && prune) {
-        // The corridor of this search's ends: a walk up the tree, cheap
-        // beside a step, so a resumed search finds it again.
-        auto rect = [&](uint32_t c) { return prune->dec->owner(grid, grid.x_of(c), grid.y_of(c)); };
-        const BlockTree::Corridor corridor =
-            prune->tree->corridor(rect(scratch.start), rect(scratch.goal));
-        return jps_resume_with<true, true>(grid, bits, ends, scratch, result, budget, prune,
-                                           &corridor);
+        // Without waypoints the bound is the grid distance: the plain
+        // heuristic, without the lookups.
+        return scratch.corridor.waypoints()
+                   ? jps_resume_with<true, true, true>(grid, bits, ends, scratch, result, budget, prune)
+                   : jps_resume_with<true, true>(grid, bits, ends, scratch, result, budget, prune);
     }
     return ends ? jps_resume_with<true>(grid, bits, ends, scratch, result, budget)
                 : jps_resume_with<false>(grid, bits, nullptr, scratch, result, budget);
@@ -363,7 +387,7 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
                       uint32_t goal, SearchScratch &scratch, SearchResult &result,
                       const BlockPruning *prune) {
-    const rsr_status begun = jps_begin(grid, bits, ends, start, goal, scratch, result);
+    const rsr_status begun = jps_begin(grid, bits, ends, start, goal, scratch, result, prune);
     if (begun != RSR_IN_PROGRESS) return begun;
     return jps_resume(grid, bits, ends, scratch, result, kUnlimited, prune);
 }

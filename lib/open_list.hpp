@@ -98,7 +98,7 @@ private:
 // Inline: every relaxation pushes, and a call per push costs what the
 // push itself does (measured: 15% more instructions for A*).
 template <class Positions>
-inline void OpenList::sift_up(Positions &pos, size_t i, Entry e) {
+[[gnu::always_inline]] inline void OpenList::sift_up(Positions &pos, size_t i, Entry e) {
     while (i > 0) {
         const size_t parent = (i - 1) / 4;
         if (!before(e, heap_[parent])) break;
@@ -111,7 +111,7 @@ inline void OpenList::sift_up(Positions &pos, size_t i, Entry e) {
 }
 
 template <class Positions>
-inline void OpenList::push(Positions &pos, bool was_open, double f, double g, uint32_t node) {
+[[gnu::always_inline]] inline void OpenList::push(Positions &pos, bool was_open, double f, double g, uint32_t node) {
     const Entry e{f, float(g), node};
     if (was_open) {
         // A lower g means a lower f (h is fixed): the entry can only rise.

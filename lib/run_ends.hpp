@@ -75,7 +75,7 @@ public:
     // happens, and what. Every cell before it is quiet, so a diagonal run
     // hops there in one go, 64 cells a word. The run cannot leave the map,
     // so there always is one.
-    Stop next_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+    [[gnu::always_inline]] Stop next_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
         int32_t at;
         const uint64_t *w = first_event<false>(x + dx, y + dy, dx, dy, at);
         const int i = at & 63;

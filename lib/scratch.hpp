@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "corridor.hpp"
 #include "open_list.hpp"
 #include "points.hpp"
 #include "rsr.h"
@@ -134,6 +135,9 @@ struct SearchScratch {
     // A time-sliced step's deadline on CLOCK_MONOTONIC in ns, 0 for none;
     // set for the one step that has it (lib/slicing.cpp).
     uint64_t deadline_ns = 0;
+    // A search pruned by the block tree: its corridor and the bound its
+    // waypoints give (lib/corridor.hpp), set when the search begins.
+    CorridorBound corridor;
 
     template <class Records>
     Records &records() {
@@ -142,7 +146,7 @@ struct SearchScratch {
     }
     size_t memory_bytes() const {
         return paged.memory_bytes() + hashed.memory_bytes() + open.memory_bytes() +
-               buckets.memory_bytes();
+               buckets.memory_bytes() + corridor.memory_bytes();
     }
 };
 
@@ -189,7 +193,7 @@ public:
     // puts the cell on the open list with priority g + h: the heap, or the
     // buckets when f is an integer (4-connected maps).
     template <bool kIntegerF>
-    void update(NodeRecord &r, uint32_t cell, double g, double h, uint32_t parent) {
+    [[gnu::always_inline]] void update(NodeRecord &r, uint32_t cell, double g, double h, uint32_t parent) {
         const bool was_open = r.stamp == s_.stamps.open;
         r.g = g;
         r.parent = parent;

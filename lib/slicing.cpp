@@ -52,7 +52,9 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
         case RSR_ALGORITHM_JPS_PLUS:
         case RSR_ALGORITHM_JPS_PRUNED: {
             const RunEnds *ends = algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends;
-            begun = jps_begin(g, view->bits, ends, start, goal, path.scratch, path.result);
+            const BlockPruning prune{view->rectangles(), &view->blocks};
+            begun = jps_begin(g, view->bits, ends, start, goal, path.scratch, path.result,
+                              algorithm == RSR_ALGORITHM_JPS_PRUNED ? &prune : nullptr);
             break;
         }
         default: astar_begin(g, start, goal, path.scratch); break;

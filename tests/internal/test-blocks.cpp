@@ -5,9 +5,14 @@
 // some shortest path between them (by an independent Dijkstra: d(s, c) +
 // d(c, g) = d(s, g)) lies in a rectangle the pair's corridor allows. And the
 // tree must prune something on maps with dead ends, or the check above
-// would pass vacuously.
+// would pass vacuously. And the corridor's bound (lib/corridor.hpp), the
+// pruned search's heuristic, must be admissible (at most the distance to
+// the goal, 0 there) and consistent (between two cells a legal move
+// joins, it changes by at most the move's cost) on every cell of every
+// allowed rectangle, and rise above the grid distance somewhere.
 #include <check.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -25,8 +30,9 @@ constexpr int W = 23, H = 17;
 // Checks the promise for every pair of connected cells of map (whose grid
 // is b), exhaustively; counts the cells pruned and the cells checked.
 void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, long &pruned,
-                   long &checked) {
+                   long &checked, long &raised) {
     RSR_REQUIRE(map->blocks.built(), "%s: no block tree", what);
+    map->blocks.steer = true; // the bound checked wherever there are waypoints
     const rsr::Grid &g = map->grid;
     const rsr::Decomposition &dec = *map->dec;
     std::vector<std::vector<double>> dist(W * H);
@@ -38,19 +44,53 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
     std::vector<int32_t> rect(W * H, -1);
     for (int c = 0; c < W * H; ++c)
         if (!b[c]) rect[size_t(c)] = dec.owner(g, c % W, c / W);
+    rsr::CorridorBound bound;
+    std::vector<double> h(W * H); // the bound on allowed cells, -1 elsewhere
+    // The bound depends on the start's rectangle and the goal cell: each
+    // such pair checked once.
+    std::vector<bool> bound_checked(dec.rects.size() * W * H, false);
     for (int s = 0; s < W * H; ++s) {
         if (b[s]) continue;
         for (int t = 0; t < W * H; ++t) {
             if (b[t] || t == s || dist[size_t(s)][size_t(t)] < 0) continue;
-            const rsr::BlockTree::Corridor corridor =
+            const rsr::Corridor corridor =
                 map->blocks.corridor(rect[size_t(s)], rect[size_t(t)]);
             RSR_REQUIRE(!corridor.all, "%s: (%d,%d) and (%d,%d) in different trees", what, s % W,
                         s / W, t % W, t / W);
             const double d = dist[size_t(s)][size_t(t)];
+            const size_t pair = size_t(rect[size_t(s)]) * W * H + size_t(t);
+            const bool check_bound = !bound_checked[pair];
+            bound_checked[pair] = true;
+            size_t hint = 0;
+            if (check_bound) {
+                map->blocks.waypoints(rect[size_t(s)], rect[size_t(t)], dec, t % W, t / W, bound);
+                RSR_REQUIRE(bound.ends.u == corridor.u && bound.ends.w == corridor.w &&
+                                bound.ends.lca == corridor.lca && bound.ends.above == corridor.above,
+                            "%s: the waypoints' corridor differs", what);
+                std::fill(h.begin(), h.end(), -1.0);
+            }
+            const rsr::CorridorBound::View view = bound.view();
             for (int c = 0; c < W * H; ++c) {
                 if (b[c] || dist[size_t(s)][size_t(c)] < 0) continue;
                 const bool allowed = map->blocks.allowed(corridor, rect[size_t(c)]);
                 pruned += !allowed;
+                if (check_bound) {
+                    const int32_t seg = map->blocks.segment(view, rect[size_t(c)], hint);
+                    RSR_REQUIRE((seg >= 0) == allowed, "%s: (%d,%d) segment %d, allowed %d",
+                                what, c % W, c / W, int(seg), int(allowed));
+                }
+                if (allowed && check_bound) {
+                    const int32_t seg = map->blocks.segment(view, rect[size_t(c)], hint);
+                    h[size_t(c)] = view.from(size_t(seg), c % W, c / W, eight);
+                    const double to_goal = dist[size_t(t)][size_t(c)];
+                    RSR_REQUIRE(h[size_t(c)] <= to_goal + 1e-9,
+                                "%s, %d-connected: bound %.3f at (%d,%d) above its distance %.3f "
+                                "to (%d,%d) (from (%d,%d), segment %d of %d)",
+                                what, eight ? 8 : 4, h[size_t(c)], c % W, c / W, to_goal, t % W,
+                                t / W, s % W, s / W, int(seg), int(bound.waypoints()));
+                    const double plain = rsr::grid_distance(c % W - t % W, c / W - t / W, eight);
+                    raised += h[size_t(c)] > plain + 1e-9;
+                }
                 const double via = dist[size_t(s)][size_t(c)] + dist[size_t(t)][size_t(c)];
                 if (std::fabs(via - d) > 1e-9) continue;
                 ++checked;
@@ -60,8 +100,53 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
                             what, eight ? 8 : 4, c % W, c / W, s % W, s / W, t % W, t / W,
                             rect[size_t(c)]);
             }
+            if (!check_bound) continue;
+            RSR_REQUIRE(h[size_t(t)] == 0, "%s: bound %.3f at the goal", what, h[size_t(t)]);
+            // Consistency: each legal move between allowed cells, once
+            // (east, south and the two diagonals south).
+            for (int c = 0; c < W * H; ++c) {
+                if (h[size_t(c)] < 0) continue;
+                const int x = c % W, y = c / W;
+                constexpr std::array<std::array<int, 2>, 4> kMoves{{{1, 0}, {0, 1}, {1, 1}, {-1, 1}}};
+                for (const std::array<int, 2> &m : kMoves) {
+                    const int nx = x + m[0], ny = y + m[1];
+                    if (nx < 0 || nx >= W || ny >= H || (m[0] && m[1] && !eight)) continue;
+                    const int n = ny * W + nx;
+                    if (h[size_t(n)] < 0) continue;
+                    if (m[0] && m[1] && (b[y * W + nx] || b[ny * W + x])) continue; // no corner cutting
+                    const double cost = m[0] && m[1] ? std::sqrt(2.0) : 1.0;
+                    RSR_REQUIRE(std::fabs(h[size_t(c)] - h[size_t(n)]) <= cost + 1e-9,
+                                "%s, %d-connected: the bound to (%d,%d) drops %.3f -> %.3f from "
+                                "(%d,%d) to (%d,%d)",
+                                what, eight ? 8 : 4, t % W, t / W, h[size_t(c)], h[size_t(n)], x,
+                                y, nx, ny);
+                }
+            }
         }
     }
+    // And the search steered by the bound answers optimally: a sample of
+    // the pairs, against the same Dijkstra, the path a legal walk.
+    rsr_path *path = nullptr;
+    RSR_REQUIRE(rsr_path_create(&path) == RSR_OK, "%s: no path", what);
+    for (int s = 0; s < W * H; s += 3) {
+        if (b[s]) continue;
+        for (int t = s % 5; t < W * H; t += 5) {
+            if (b[t] || dist[size_t(s)][size_t(t)] < 0) continue;
+            const rsr_status st =
+                rsr_find_path_with(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS_PRUNED, path);
+            RSR_REQUIRE(st == RSR_OK, "%s: no path (%d,%d)-(%d,%d): %d", what, s % W, s / W, t % W,
+                        t / W, int(st));
+            const double cost = rsr_path_cost(path), want = dist[size_t(s)][size_t(t)];
+            RSR_REQUIRE(std::fabs(cost - want) < 1e-6,
+                        "%s, %d-connected: JPS pruned (%d,%d)-(%d,%d) costs %.4f, optimum %.4f", what,
+                        eight ? 8 : 4, s % W, s / W, t % W, t / W, cost, want);
+            const char *fault = oracle_check_walk(b, W, H, eight, s % W, s / W, t % W, t / W,
+                                                  rsr_path_points(path), rsr_path_size(path), cost);
+            RSR_REQUIRE(!fault, "%s: JPS pruned (%d,%d)-(%d,%d): %s", what, s % W, s / W, t % W,
+                        t / W, fault);
+        }
+    }
+    rsr_path_destroy(path);
 }
 
 // Map m of a test's run of random maps (kinds in turn); b gets its grid.
@@ -75,17 +160,18 @@ START_TEST(every_shortest_path_cell_is_allowed) {
     const int eight = _i & 1;
     oracle_rng rng = {9100 + uint64_t(_i)};
     const int maps = int(10 * test_scale()) + 2;
-    long pruned = 0, checked = 0;
+    long pruned = 0, checked = 0, raised = 0;
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
         rsr_map *map = nth_random_map(rng, m, eight, b);
         char what[32];
         snprintf(what, sizeof what, "kind %d", m % ORACLE_KINDS);
-        check_promise(map, b, eight, what, pruned, checked);
+        check_promise(map, b, eight, what, pruned, checked, raised);
         rsr_map_destroy(map);
     }
     ck_assert_int_gt(checked, 0);
     ck_assert_int_gt(pruned, 0);
+    ck_assert_int_gt(raised, 0);
 }
 END_TEST
 
@@ -99,7 +185,7 @@ START_TEST(the_promise_holds_after_updates) {
     // In place, a cut's split can need a detour through its child blocks,
     // which few maps show: more of them there.
     const int maps = int((in_place ? 10 : 6) * test_scale()) + 2, rounds = 8;
-    long pruned = 0, checked = 0;
+    long pruned = 0, checked = 0, raised = 0;
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
         rsr_map *map = nth_random_map(rng, m, eight, b);
@@ -121,12 +207,13 @@ START_TEST(the_promise_holds_after_updates) {
             }
             char what[64];
             snprintf(what, sizeof what, "kind %d, map %d, round %d", m % ORACLE_KINDS, m, round);
-            check_promise(map, b, eight, what, pruned, checked);
+            check_promise(map, b, eight, what, pruned, checked, raised);
         }
         rsr_map_destroy(map);
     }
     ck_assert_int_gt(checked, 0);
     ck_assert_int_gt(pruned, 0);
+    ck_assert_int_gt(raised, 0);
 }
 END_TEST
 
