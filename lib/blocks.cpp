@@ -216,7 +216,7 @@ void BlockTree::waypoints(int32_t from_rect, int32_t to_rect, const Decompositio
     b.nodes.clear();
     b.rects.clear();
     b.near = 0;
-    if (!steer) {
+    if (!steering()) {
         b.ends = corridor(from_rect, to_rect);
     } else if (built() && from_rect >= 0 && to_rect >= 0) {
         // corridor()'s walk, collecting the waypoints on the way.
@@ -287,7 +287,7 @@ void BlockTree::prepare_repair(size_t rect_slots) {
     // copy the arrays each time.
     if (up_.size() == up_.capacity()) up_.reserve(up_.size() + up_.size() / 4 + 8);
     if (end_.size() == end_.capacity()) end_.reserve(end_.size() + end_.size() / 4 + 8);
-    if (cut_rect_.size() == cut_rect_.capacity())
+    if (steering() && cut_rect_.size() == cut_rect_.capacity())
         cut_rect_.reserve(cut_rect_.size() + cut_rect_.size() / 4 + 8);
 }
 
@@ -391,7 +391,8 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
             it->order = kTaken;
             r.node = it->node;
             // The same rectangle under a new id: still the cut's waypoint.
-            if (cut_rect_[r.node] == uint32_t(it->id)) cut_rect_[r.node] = uint32_t(r.id);
+            if (steering() && cut_rect_[r.node] == uint32_t(it->id))
+                cut_rect_[r.node] = uint32_t(r.id);
         }
     }
     // The rest, new or reshaped, first; in groups of rectangles that touch
@@ -467,14 +468,14 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
         }
         if (alone == kNone) {
             if (up_.size() == up_.capacity() || end_.size() == end_.capacity() ||
-                cut_rect_.size() == cut_rect_.capacity() || up_.size() >= kIndex) {
+                (steering() && cut_rect_.size() == cut_rect_.capacity()) || up_.size() >= kIndex) {
                 clear();
                 return;
             }
             alone = uint32_t(up_.size());
             up_.push_back(alone);
             end_.push_back(alone + 1);
-            cut_rect_.push_back(kNone);
+            if (steering()) cut_rect_.push_back(kNone);
         }
         label = alone;
     }
@@ -483,11 +484,12 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
     // this covers the merged ones too (an absorbed node is never a top).
     for (size_t i = 0; i < fresh; ++i) {
         now[i].node = now[group(uint32_t(i))].node;
-        cut_rect_[now[i].node] = kNone;
+        if (steering()) cut_rect_[now[i].node] = kNone;
     }
     // Nor is a cut whose rectangle went.
     for (const Change &r : before)
-        if (r.order != kTaken && r.node != kNone && cut_rect_[r.node] == uint32_t(r.id))
+        if (steering() && r.order != kTaken && r.node != kNone &&
+            cut_rect_[r.node] == uint32_t(r.id))
             cut_rect_[r.node] = kNone;
     node_of_.resize(dec.rects.size(), kNone); // within the capacity reserved
     for (const Change &c : changes) node_of_[size_t(c.id)] = kNone;

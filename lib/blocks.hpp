@@ -51,8 +51,12 @@ public:
     // Whether waypoints() finds waypoints, for the pruned search to steer
     // by their bound: the probes of rsr_preprocess keep it where it saves
     // expansions (rsr::fastest_algorithm); on a maze the pruning leaves
-    // only the path, and the bound only costs.
-    bool steer = true;
+    // only the path, and the bound only costs. Off, the tree lets go of
+    // the cuts' rectangles (4 bytes a node: a maze's tree has about twice
+    // as many nodes as the maze rectangles), and only a build brings them
+    // back.
+    bool steering() const { return !cut_rect_.empty(); }
+    void stop_steering() noexcept { std::vector<uint32_t>().swap(cut_rect_); }
 
     // The corridor (lib/corridor.hpp) between the nodes of two rectangles.
     Corridor corridor(int32_t from_rect, int32_t to_rect) const;
@@ -68,7 +72,7 @@ public:
     // rects, near, x, y): the waypoints are the cuts on the corridor's path
     // strictly between its ends whose node is still one rectangle of dec.
     // Every walk between the ends crosses each, in order. More than
-    // CorridorBound::kMost of them, or steer off: none.
+    // CorridorBound::kMost of them, or not steering: none.
     void waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec, int32_t gx,
                    int32_t gy, CorridorBound &b) const;
     // The segment of b (a view of a bound waypoints filled) that rectangle

@@ -153,7 +153,8 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // JPS on any benchmark set, the leniency only cost preprocessing time
     // (8% on bg512 and dao).
     // JPS pruned runs twice, steered by the corridor's bound and not
-    // (kJpsPrunedPlain, never chosen itself: it decides blocks.steer).
+    // (kJpsPrunedPlain, never chosen itself: it decides whether the tree
+    // keeps steering).
     enum { kJps, kJpsPlus, kJpsPruned, kJpsPrunedPlain, kRsr, kAstar, kCandidates };
     // Whether a candidate has what it needs (the options may have left
     // out the run ends or the rectangles).
@@ -163,7 +164,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         if (c == kRsr) return dec.built();
         return true;
     };
-    const BlockPruning prune{&dec, &blocks};
+    const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false};
     constexpr int kJumpers = kAstar; // the candidates before A*
     constexpr uint64_t kAstarSlice = 256; // expansions between two looks at the clock
     SearchScratch scratch;
@@ -184,14 +185,14 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
             if (!available(c)) continue;
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
-                blocks.steer = c != kJpsPrunedPlain;
                 const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain;
                 if (c == kRsr)
                     rsr_search(g, map.bits, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
                                scratch, result);
                 else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
-                               probe[i][1], scratch, result, pruned ? &prune : nullptr);
+                               probe[i][1], scratch, result,
+                               !pruned ? nullptr : c == kJpsPruned ? &prune : &prune_plain);
                 best[i][c] = std::min(best[i][c], thread_ns() - t0);
                 if (round == 0) expanded[c] += result.expanded;
             }
@@ -226,8 +227,10 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // expansions on the probes or more (a count, free of the clock's
     // noise): on dao and bg512 it saved 20-30%, on rooms and mazes under
     // 1%, where its lookups cost 3-7% (doc/benchmarks.md, session 12).
-    blocks.steer = expanded[kJpsPruned] * 20 <= expanded[kJpsPrunedPlain] * 19;
-    if (!blocks.steer) sums[kJpsPruned] = sums[kJpsPrunedPlain];
+    if (expanded[kJpsPruned] * 20 > expanded[kJpsPrunedPlain] * 19) {
+        blocks.stop_steering();
+        sums[kJpsPruned] = sums[kJpsPrunedPlain];
+    }
     for (int c = 0; c < kCandidates; ++c) {
         if ((c == kAstar && !astar_in) || !available(c) || c == kJpsPrunedPlain) continue;
         if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;

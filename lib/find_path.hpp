@@ -45,8 +45,9 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
 // installed): JPS, JPS+, JPS pruned by the block tree, RSR or A*, by
 // the CPU time each takes on the same probe queries (deterministic pairs of
 // free cells), the lowest sum of per-query minimums over two rounds; and
-// blocks.steer, whether the pruned search steers by the corridor's bound
-// there. May throw (the probes' scratch); changes nothing else.
+// whether the pruned search steers by the corridor's bound there (if not,
+// blocks stops steering). May throw (the probes' scratch); changes
+// nothing else.
 int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
                       const RunEnds &run_ends);
 

@@ -20,6 +20,7 @@ namespace rsr {
 struct BlockPruning {
     const Decomposition *dec;
     const BlockTree *tree;
+    bool steer = true; // by the corridor's bound, where the tree is steering
 };
 
 // Assumes validated, free, distinct start and goal cells (padded indices)

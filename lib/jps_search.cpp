@@ -176,8 +176,14 @@ rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
         const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
         const BlockTree &tree = *prune->tree;
         const Decomposition &dec = *prune->dec;
-        tree.waypoints(dec.owner(grid, sx, sy), dec.owner(grid, gx, gy), dec, gx, gy, bound);
-        h0 = bound.view().from(0, sx, sy, grid.eight);
+        const int32_t from = dec.owner(grid, sx, sy), to = dec.owner(grid, gx, gy);
+        if (prune->steer) {
+            tree.waypoints(from, to, dec, gx, gy, bound);
+            h0 = bound.view().from(0, sx, sy, grid.eight);
+        } else {
+            bound.ends = tree.corridor(from, to);
+            bound.nodes.clear(); // no waypoints: the plain heuristic
+        }
     }
     // The costliest link: a run along the map and a scan across it.
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);

@@ -32,7 +32,6 @@ constexpr int W = 23, H = 17;
 void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, long &pruned,
                    long &checked, long &raised) {
     RSR_REQUIRE(map->blocks.built(), "%s: no block tree", what);
-    map->blocks.steer = true; // the bound checked wherever there are waypoints
     const rsr::Grid &g = map->grid;
     const rsr::Decomposition &dec = *map->dec;
     std::vector<std::vector<double>> dist(W * H);
@@ -149,6 +148,10 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
     rsr_path_destroy(path);
 }
 
+// The map's tree built again, steering (its probes may have stopped it),
+// so that the bound is checked wherever there are waypoints.
+void steer(rsr_map *map) { map->blocks.build(map->grid, *map->dec); }
+
 // Map m of a test's run of random maps (kinds in turn); b gets its grid.
 rsr_map *nth_random_map(oracle_rng &rng, int m, int eight, uint8_t *b) {
     rsr_map *map = oracle_random_map(&rng, m % ORACLE_KINDS, W, H, eight, 1, b);
@@ -164,6 +167,7 @@ START_TEST(every_shortest_path_cell_is_allowed) {
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
         rsr_map *map = nth_random_map(rng, m, eight, b);
+        steer(map);
         char what[32];
         snprintf(what, sizeof what, "kind %d", m % ORACLE_KINDS);
         check_promise(map, b, eight, what, pruned, checked, raised);
@@ -189,6 +193,7 @@ START_TEST(the_promise_holds_after_updates) {
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
         rsr_map *map = nth_random_map(rng, m, eight, b);
+        steer(map);
         map->recover_cells = in_place ? 0 : 1 << 20;
         if (m % 2) map->blocks.scan_limit = 0; // the repair's sorted way
         for (int round = 0; round < rounds; ++round) {
