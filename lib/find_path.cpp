@@ -224,10 +224,13 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         if (available(c) && (c != kAstar || astar_in))
             for (int i = 0; i < n; ++i) sums[c] += best[i][c];
     // The bound steers the pruned search where it saves 5% of its
-    // expansions on the probes or more (a count, free of the clock's
-    // noise): on dao and bg512 it saved 20-30%, on rooms and mazes under
-    // 1%, where its lookups cost 3-7% (doc/benchmarks.md, session 12).
-    if (expanded[kJpsPruned] * 20 > expanded[kJpsPrunedPlain] * 19) {
+    // expansions on the probes or more and answers them no slower: on dao
+    // and bg512 it saved 20-30% of the expansions, on rooms and mazes under
+    // 1%, where its lookups cost 3-7%; and on brc202d, saving 8%, it took
+    // 30% more time (its nodes' jumps are longer: doc/benchmarks.md,
+    // session 12).
+    if (expanded[kJpsPruned] * 20 > expanded[kJpsPrunedPlain] * 19 ||
+        sums[kJpsPruned] > sums[kJpsPrunedPlain]) {
         blocks.stop_steering();
         sums[kJpsPruned] = sums[kJpsPrunedPlain];
     }
