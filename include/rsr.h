@@ -361,7 +361,10 @@ typedef enum rsr_algorithm {
      * tree's path between the start's and the goal's rectangles, which
      * prunes dead-end rooms and side branches (the tree: about 12 bytes a
      * rectangle, 0.01-0.14 bytes a cell on game maps, up to 2.7 on mazes).
-     * RSR_ERR_NOT_PREPROCESSED on a map without run ends or
+     * Where rsr_preprocess's probes find it pays, the search also steers
+     * by the tree's cut rectangles between the two (every walk crosses
+     * them, in order): a consistent lower bound on the distance left, the
+     * search's heuristic, always optimal. RSR_ERR_NOT_PREPROCESSED on a map without run ends or
      * rectangles. Updates repair the tree in place, never wrong but
      * coarser (it merges blocks, never splits one), so it prunes less after
      * many updates until rsr_preprocess builds it fresh; without a tree
