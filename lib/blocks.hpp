@@ -50,8 +50,8 @@ public:
     size_t scan_limit = 48;
     // Whether waypoints() finds waypoints, for the pruned search to steer
     // by their bound: the probes of rsr_preprocess keep it where it saves
-    // expansions (rsr::fastest_algorithm); on a maze the pruning leaves
-    // only the path, and the bound only costs. Off, the tree lets go of
+    // expansions and time (rsr::fastest_algorithm); on a maze the pruning
+    // leaves only the path, and the bound only costs. Off, the tree lets go of
     // the cuts' rectangles (4 bytes a node: a maze's tree has about twice
     // as many nodes as the maze rectangles), and only a build brings them
     // back.

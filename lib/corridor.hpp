@@ -32,8 +32,8 @@ struct Corridor {
 // Along one axis, a walk from coordinate v that must pass the waypoints'
 // intervals s + 1..k in turn, then reach the goal's coordinate, moves at
 // least cost + (its distance from [lo, hi]) (the intervals are folded from
-// the goal backwards, each fold O(1): BlockTree::waypoints). The two axes' bounds
-// lx and ly hold together, and a move of (dx, dy) costs at least
+// the goal backwards, each fold O(1): BlockTree::waypoints). The two axes'
+// bounds lx and ly hold together, and a move of (dx, dy) costs at least
 // max(|dx| + (sqrt 2 - 1) |dy|, (sqrt 2 - 1) |dx| + |dy|) on 8-connected
 // maps and |dx| + |dy| on 4-connected ones, so the walk costs at least the
 // grid distance of (lx, ly): the octile heuristic when there is no
@@ -51,9 +51,8 @@ struct CorridorBound {
         }
     };
     // What a search reads of it, by value: the search writes its records
-    // beside the bound in its scratch, and through a reference every read
-    // would follow every write (8% of a maze query, where nothing else
-    // changed).
+    // beside the bound in its scratch, and through a reference the compiler
+    // would read the bound again after every write.
     struct View {
         Corridor ends;
         const uint32_t *nodes;

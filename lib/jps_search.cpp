@@ -6,6 +6,7 @@
 // generates the jump points its straight scans find directly, with the
 // run's cell in the cost and the run's origin as parent.
 // The rules and their optimality argument are in doc/design.md, "Jump point search".
+#include <cstdlib>
 
 #include "jps.hpp"
 
@@ -213,7 +214,7 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                            const BlockPruning *prune = nullptr) {
     const CorridorBound::View bound = scratch.corridor.view();
     const Corridor corridor = bound.ends;
-    size_t hint = 0; // BlockTree::segment's
+    size_t hint = 0; // where BlockTree::segment last answered
     const uint8_t *ends = kEnds ? run_ends->bytes() : nullptr; // 4-connected
     const uint32_t start = scratch.start, goal = scratch.goal;
     const Jumper jump(grid, bits, goal);
