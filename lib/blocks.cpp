@@ -193,13 +193,15 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
     built_ = true;
 }
 
-Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
+template <class Visit>
+Corridor BlockTree::walk_up(int32_t from_rect, int32_t to_rect, Visit &&visit) const {
     Corridor c;
     if (!built() || from_rect < 0 || to_rect < 0) return c;
     c.u = find(node_of_[size_t(from_rect)]);
     c.w = find(node_of_[size_t(to_rect)]);
     uint32_t x = c.u;
     while (!ancestor(x, c.w)) {
+        if (x != c.u) visit(x);
         const uint32_t up = find(parent(x));
         if (up == x) return c; // different trees
         x = up;
@@ -210,43 +212,40 @@ Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
     return c;
 }
 
+Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
+    return walk_up(from_rect, to_rect, [](uint32_t) {});
+}
+
 void BlockTree::waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec,
                           int32_t gx, int32_t gy, CorridorBound &b) const {
-    b.ends = Corridor{};
     b.nodes.clear();
     b.rects.clear();
     b.near = 0;
     if (!steering()) {
         b.ends = corridor(from_rect, to_rect);
-    } else if (built() && from_rect >= 0 && to_rect >= 0) {
-        // corridor()'s walk, collecting the waypoints on the way.
-        const uint32_t u = find(node_of_[size_t(from_rect)]), w = find(node_of_[size_t(to_rect)]);
-        bool many = false, joined = true;
+    } else {
+        // Every node strictly between the ends: a cut still one rectangle
+        // is a waypoint.
+        bool many = false;
         auto visit = [&](uint32_t x) {
-            if (many || x == u || x == w || cut_rect_[x] == kNone) return;
+            if (many || cut_rect_[x] == kNone) return;
             many = b.nodes.size() == CorridorBound::kMost;
             if (many) return;
             b.nodes.push_back(x);
             b.rects.push_back(int32_t(cut_rect_[x]));
         };
-        uint32_t x = u;
-        while (joined && !ancestor(x, w)) {
-            const uint32_t up = find(parent(x));
-            joined = up != x; // else two trees: nothing pruned
-            visit(x);
-            x = up;
-        }
-        if (joined) {
-            b.ends = Corridor{u, w, x, kNone, false};
-            if (parent(x) != x && (up_[parent(x)] & kCut)) b.ends.above = find(parent(x));
-            visit(x);
+        b.ends = walk_up(from_rect, to_rect, visit);
+        const uint32_t u = b.ends.u, w = b.ends.w, lca = b.ends.lca;
+        if (!b.ends.all) {
+            if (lca != u && lca != w) visit(lca);
             b.near = b.nodes.size();
             // Down to w in order: its side walked up, then reversed.
-            for (uint32_t y = w; y != x && !many; y = find(parent(y))) visit(y);
+            if (w != lca)
+                for (uint32_t y = find(parent(w)); y != lca && !many; y = find(parent(y))) visit(y);
             std::reverse(b.nodes.begin() + ptrdiff_t(b.near), b.nodes.end());
             std::reverse(b.rects.begin() + ptrdiff_t(b.near), b.rects.end());
         }
-        if (many || !joined) {
+        if (many || b.ends.all) {
             b.nodes.clear();
             b.rects.clear();
             b.near = 0;

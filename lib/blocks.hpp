@@ -166,6 +166,10 @@ private:
         }
         return a;
     }
+    // corridor()'s walk from the first rectangle's node up to the lca,
+    // visit(x) called on each node strictly between the two on the way.
+    template <class Visit>
+    Corridor walk_up(int32_t from_rect, int32_t to_rect, Visit &&visit) const;
     // The waypoints' intervals folded from the goal backwards.
     static void fold(const RectTable &rects, int32_t gx, int32_t gy, CorridorBound &b);
     uint32_t join(uint32_t a, uint32_t b) noexcept;
