@@ -217,11 +217,11 @@ Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
 }
 
 void BlockTree::waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec,
-                          int32_t gx, int32_t gy, CorridorBound &b) const {
+                          int32_t gx, int32_t gy, CorridorBound &b, bool steer) const {
     b.nodes.clear();
     b.rects.clear();
     b.near = 0;
-    if (!steering()) {
+    if (!steer || !steering()) {
         b.ends = corridor(from_rect, to_rect);
     } else {
         // Every node strictly between the ends: a cut still one rectangle

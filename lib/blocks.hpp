@@ -72,9 +72,10 @@ public:
     // rects, near, x, y): the waypoints are the cuts on the corridor's path
     // strictly between its ends whose node is still one rectangle of dec.
     // Every walk between the ends crosses each, in order. More than
-    // CorridorBound::kMost of them, or not steering: none.
+    // CorridorBound::kMost of them, not steering, or steer false (the
+    // probes' unsteered run): none.
     void waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec, int32_t gx,
-                   int32_t gy, CorridorBound &b) const;
+                   int32_t gy, CorridorBound &b, bool steer = true) const;
     // The segment of b (a view of a bound waypoints filled) that rectangle
     // `rect` lies in: how many waypoints a walk from the corridor's first
     // end to it must cross; -1 when allowed() is false. Searched from hint,

@@ -177,14 +177,9 @@ rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
         const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
         const BlockTree &tree = *prune->tree;
         const Decomposition &dec = *prune->dec;
-        const int32_t from = dec.owner(grid, sx, sy), to = dec.owner(grid, gx, gy);
-        if (prune->steer) {
-            tree.waypoints(from, to, dec, gx, gy, bound);
-            h0 = bound.view().from(0, sx, sy, grid.eight);
-        } else {
-            bound.ends = tree.corridor(from, to);
-            bound.nodes.clear(); // no waypoints: the plain heuristic
-        }
+        tree.waypoints(dec.owner(grid, sx, sy), dec.owner(grid, gx, gy), dec, gx, gy, bound,
+                       prune->steer);
+        h0 = bound.view().from(0, sx, sy, grid.eight);
     }
     // The costliest link: a run along the map and a scan across it.
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
@@ -213,7 +208,6 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                            SearchScratch &scratch, SearchResult &result, uint64_t budget,
                            const BlockPruning *prune = nullptr) {
     const CorridorBound::View bound = scratch.corridor.view();
-    const Corridor corridor = bound.ends;
     size_t hint = 0; // where BlockTree::segment last answered
     const uint8_t *ends = kEnds ? run_ends->bytes() : nullptr; // 4-connected
     const uint32_t start = scratch.start, goal = scratch.goal;
@@ -247,7 +241,7 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                         return;
                     }
                 } else if constexpr (kPrune) {
-                    if (v != goal && !prune->tree->allowed(corridor, prune->dec->rect_of[v]))
+                    if (v != goal && !prune->tree->allowed(bound.ends, prune->dec->rect_of[v]))
                         return;
                 }
                 relax(v, jx - 1, jy - 1, gv);
