@@ -47,10 +47,12 @@ const char kBenchHelp[] =
     "  --toggles N       --updates: random cell toggles per map (default 1000)\n"
     "  --4, --8          one neighbourhood only (default both)\n"
     "  --seed N          instance generator seed (default 2011)\n"
-    "  --clock cpu|wall  time queries, updates and preprocessing by CPU time\n"
-    "                    (default: robust on a shared machine; the thread's,\n"
-    "                    and for preprocessing the process's, which counts the\n"
-    "                    second thread of a large map's build) or by wall time\n"
+    "  --clock cpu|wall  cpu (default, robust on a shared machine): each query\n"
+    "                    and update by the steady clock (no system call), each\n"
+    "                    block of them by the thread's CPU time, which takes a\n"
+    "                    preemption off the samples it fell in; preprocessing by\n"
+    "                    the process's CPU time (it counts the second thread of\n"
+    "                    a large map's build). wall: wall time throughout\n"
     "                    (--threads always uses wall time)\n"
     "  --quick           a few maps and instances: under a minute, for CI\n"
     "  --interleave      run every variant on each instance in turn (default: each\n"
@@ -198,7 +200,8 @@ int main(int argc, char **argv) {
     const int modes = args.has("--scaling") + args.has("--updates") + args.has("--threads");
     if (modes > 1) return fail(kProgram, "pick one of --scaling, --updates, --threads");
     std::printf("# rsr-bench, librsr %s, times by %s, %s\n# data: %s\n", rsr_version(),
-                bench_clock_is_wall() ? "wall clock" : "thread CPU time",
+                bench_clock_is_wall() ? "wall clock"
+                                      : "steady clock, preemption taken off by thread CPU time",
                 opts.interleave ? "variants interleaved per instance"
                                 : "each variant over a map's instances in a row",
                 opts.data.c_str());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "measure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,14 +13,17 @@ namespace bench {
 namespace {
 
 bool g_wall = false;
-double g_overhead_us = 0.0;
+double g_overhead_us = 0.0; // a bench_now() / bench_us() pair
+double g_loop_us = 0.0;     // what a sample costs the block beyond its reading
 
-uint64_t read_clock(clockid_t cpu = CLOCK_THREAD_CPUTIME_ID) {
-    if (g_wall) return now_ns();
+uint64_t read_clock(clockid_t id) {
     timespec ts;
-    clock_gettime(cpu, &ts);
+    clock_gettime(id, &ts);
     return uint64_t(ts.tv_sec) * 1000000000ULL + uint64_t(ts.tv_nsec);
 }
+
+// The block clock: the thread's CPU time (a system call), or wall time.
+uint64_t block_clock() { return read_clock(g_wall ? CLOCK_MONOTONIC : CLOCK_THREAD_CPUTIME_ID); }
 
 constexpr double kCostTolerance = 1e-6;
 
@@ -30,25 +34,56 @@ void use_bench_clock(bool wall) {
     g_overhead_us = 0.0;
     std::vector<double> empty(201);
     for (double &e : empty) {
-        const uint64_t t0 = read_clock();
-        e = double(read_clock() - t0) / 1e3;
+        const uint64_t t0 = bench_now();
+        e = double(bench_now() - t0) / 1e3;
     }
     g_overhead_us = median(empty);
+    // A block of empty samples: what the block clock counts that the
+    // samples do not (the clock reads themselves, the loop).
+    constexpr size_t kSamples = 2000;
+    std::vector<double> samples(kSamples);
+    const uint64_t b0 = block_clock();
+    for (double &e : samples) e = bench_us(bench_now());
+    const double block = double(block_clock() - b0) / 1e3;
+    double sum = 0;
+    for (double e : samples) sum += e;
+    g_loop_us = std::max(0.0, (block - sum) / double(kSamples));
 }
 
 bool bench_clock_is_wall() { return g_wall; }
 
-uint64_t bench_now() { return read_clock(); }
+uint64_t bench_now() { return read_clock(CLOCK_MONOTONIC); }
 
 double bench_us(uint64_t t0) {
-    const double us = double(read_clock() - t0) / 1e3 - g_overhead_us;
+    const double us = double(read_clock(CLOCK_MONOTONIC) - t0) / 1e3 - g_overhead_us;
     return us > 0.0 ? us : 0.0;
 }
 
-uint64_t bench_build_now() { return read_clock(CLOCK_PROCESS_CPUTIME_ID); }
+uint64_t begin_block() { return block_clock(); }
+
+void end_block(uint64_t block_t0, std::vector<double *> &samples) {
+    const double ran = double(block_clock() - block_t0) / 1e3 - g_loop_us * double(samples.size());
+    double sum = 0;
+    for (const double *s : samples) sum += *s;
+    // Below 1% (and 2 us) the difference is the clocks' noise, not preemption.
+    double excess = sum - ran;
+    if (samples.empty() || excess <= std::max(2.0, 0.01 * ran)) return;
+    std::vector<double> values;
+    for (const double *s : samples) values.push_back(*s);
+    const double floor = median(values);
+    std::sort(samples.begin(), samples.end(), [](const double *a, const double *b) { return *a > *b; });
+    for (double *s : samples) {
+        if (excess <= 0 || *s <= floor) break;
+        const double take = std::min(excess, *s - floor);
+        *s -= take;
+        excess -= take;
+    }
+}
+
+uint64_t bench_build_now() { return read_clock(g_wall ? CLOCK_MONOTONIC : CLOCK_PROCESS_CPUTIME_ID); }
 
 double bench_build_us(uint64_t t0) {
-    return double(read_clock(CLOCK_PROCESS_CPUTIME_ID) - t0) / 1e3;
+    return double(bench_build_now() - t0) / 1e3;
 }
 
 double mean(const std::vector<double> &values) {
@@ -93,12 +128,14 @@ bool time_queries(const rsr_map *map, const std::vector<Query> &qs, rsr_algorith
                   Timed &out) {
     if (const Query *far = farthest(qs))
         rsr_find_path_with(map, far->sx, far->sy, far->gx, far->gy, alg, path);
-    double total = 0, expanded = 0;
+    double expanded = 0;
+    std::vector<double> us(qs.size());
+    const uint64_t block = begin_block();
     for (size_t i = 0; i < qs.size(); ++i) {
         const Query &q = qs[i];
         const uint64_t t0 = bench_now();
         const rsr_status st = rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, alg, path);
-        total += bench_us(t0);
+        us[i] = bench_us(t0);
         expanded += double(rsr_path_nodes_expanded(path));
         const double c = st == RSR_OK ? rsr_path_cost(path) : -1.0;
         if (!check)
@@ -108,7 +145,10 @@ bool time_queries(const rsr_map *map, const std::vector<Query> &qs, rsr_algorith
             return false;
         }
     }
-    out.avg_us = qs.empty() ? 0 : total / double(qs.size());
+    std::vector<double *> samples;
+    for (double &u : us) samples.push_back(&u);
+    end_block(block, samples);
+    out.avg_us = qs.empty() ? 0 : std::accumulate(us.begin(), us.end(), 0.0) / double(qs.size());
     out.expanded = qs.empty() ? 0 : expanded / double(qs.size());
     return true;
 }

@@ -18,15 +18,30 @@ using namespace tools; // the helpers rsr-bench shares with rsr (tools/common.hp
 // Prefix of every message rsr-bench prints.
 constexpr const char *kProgram = "rsr-bench";
 
-// The benchmark clock. On a shared machine wall time charges a query for
-// every preemption, so by default benchmarks read the thread's CPU time;
-// `wall` selects the steady clock. Either way the clock's own cost,
-// measured once, is subtracted from each reading.
+// The benchmark clocks. A sample (one query, one update) is timed by the
+// steady clock, which the C library reads without entering the kernel
+// (vDSO), its own cost subtracted. The thread's CPU clock cannot be read
+// without a system call, and on a kernel that isolates its page tables
+// (PTI, as on this project's benchmark machine) every system call empties
+// the TLB: read around each sample, it cost 1.25 us a read and slowed the
+// sample after it by as much again on large maps (doc/benchmarks.md,
+// session 13). So the CPU clock times blocks of samples (a variant's
+// queries on a map, a run of updates) instead, and end_block() takes off
+// the samples what the block's wall time exceeds its CPU time by: on a
+// shared machine a preempted sample is charged for its own work only.
+// `wall` makes both clocks the steady one (nothing is taken off).
 void use_bench_clock(bool wall);
 bool bench_clock_is_wall();
 uint64_t bench_now();
 // Microseconds from `t0` (a bench_now() value) to now, minus the clock cost.
 double bench_us(uint64_t t0);
+// A block of samples: begin_block() before the first, end_block() after
+// the last with the block's samples (us, as bench_us measured them), which
+// it corrects for preemption: when they add up to more than the thread ran
+// in the block (less the timing loop's own cost), the excess comes off the
+// longest samples, none below the block's median.
+uint64_t begin_block();
+void end_block(uint64_t block_t0, std::vector<double *> &samples);
 // The same for rsr_preprocess, which may build on a second thread
 // (RSR_OPTION_PARALLEL_PREPROCESS): the process's CPU time, all threads,
 // instead of the calling thread's (or wall time, as above).

@@ -202,8 +202,13 @@ std::vector<std::array<Answer, kNumVariants>> answer_all(const std::vector<Query
     for (size_t k = 0; k < kNumVariants; ++k) {
         const size_t v = order[(map_index + k) % kNumVariants];
         evict_caches();
-        for (size_t qi = 0; qi < qs.size(); ++qi)
+        std::vector<double *> samples;
+        const uint64_t block = begin_block();
+        for (size_t qi = 0; qi < qs.size(); ++qi) {
             ans[qi][v] = run_variant(v, p, cells, eight, qs[qi], paths[v].get());
+            samples.push_back(&ans[qi][v].us);
+        }
+        end_block(block, samples);
     }
     return ans;
 }

@@ -76,6 +76,10 @@ bool time_pair(const rsr_map *churned, const rsr_map *fresh, const std::vector<Q
 // Toggles random cells of `map` (mirrored in `cells`), timing each update.
 bool churn(rsr_map *map, Cells &cells, int toggles, uint64_t seed, UpdateRow &row) {
     Rng rng(seed);
+    std::vector<double> us;
+    std::vector<uint8_t> blocking;
+    us.reserve(size_t(toggles));
+    const uint64_t block = begin_block();
     for (int i = 0; i < toggles; ++i) {
         const int32_t x = int32_t(rng.below(uint64_t(cells.width)));
         const int32_t y = int32_t(rng.below(uint64_t(cells.height)));
@@ -83,11 +87,18 @@ bool churn(rsr_map *map, Cells &cells, int toggles, uint64_t seed, UpdateRow &ro
         const int want = !cell;
         const uint64_t t0 = bench_now();
         const rsr_status st = rsr_update_cell(map, x, y, want);
-        const double us = bench_us(t0);
+        const double t = bench_us(t0);
         if (st != RSR_OK) return false;
         cell = uint8_t(want);
-        (want ? row.block_us : row.free_us).push_back(us);
-        row.all_us.push_back(us);
+        us.push_back(t);
+        blocking.push_back(uint8_t(want));
+    }
+    std::vector<double *> samples;
+    for (double &u : us) samples.push_back(&u);
+    end_block(block, samples);
+    for (size_t i = 0; i < us.size(); ++i) {
+        (blocking[i] ? row.block_us : row.free_us).push_back(us[i]);
+        row.all_us.push_back(us[i]);
     }
     return true;
 }

@@ -47,20 +47,29 @@ struct Grid {
     int32_t width = 0;
     int32_t height = 0;
     int32_t stride = 0; // width + 2
+    // ceil(2^64 / stride): a padded index's row is (index * row_magic) >> 64,
+    // exact for every 32-bit index (the rounding error stays below
+    // 1 / stride), a multiplication where a division costs 20-40 cycles
+    // (searches and path writing split an index per node).
+    uint64_t row_magic = 0;
     // 8-connected (diagonal moves allowed, no corner cutting) or 4-connected.
     bool eight = true;
     std::vector<uint8_t> blocked;
 
     Grid() = default;
-    Grid(int32_t w, int32_t h) : width(w), height(h), stride(w + 2) {
+    Grid(int32_t w, int32_t h)
+        : width(w), height(h), stride(w + 2), row_magic(~uint64_t(0) / uint64_t(w + 2) + 1) {
         assign_cells(blocked, size_t(w + 2) * size_t(h + 2), uint8_t(1));
     }
 
     uint32_t index(int32_t x, int32_t y) const {
         return uint32_t(y + 1) * uint32_t(stride) + uint32_t(x + 1);
     }
-    int32_t x_of(uint32_t c) const { return int32_t(c % uint32_t(stride)) - 1; }
-    int32_t y_of(uint32_t c) const { return int32_t(c / uint32_t(stride)) - 1; }
+    uint32_t row_of(uint32_t c) const {
+        return uint32_t((unsigned __int128)c * row_magic >> 64);
+    }
+    int32_t x_of(uint32_t c) const { return int32_t(c - row_of(c) * uint32_t(stride)) - 1; }
+    int32_t y_of(uint32_t c) const { return int32_t(row_of(c)) - 1; }
     bool inside(int32_t x, int32_t y) const {
         return x >= 0 && y >= 0 && x < width && y < height;
     }

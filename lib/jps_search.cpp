@@ -214,9 +214,6 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
     const Jumper jump(grid, bits, goal);
     const uint8_t *blocked = grid.blocked.data();
     const int32_t stride = grid.stride;
-    // Row of a padded index without a division: n * ceil(2^64 / stride)
-    // >> 64 is exact for every 32-bit n (the rounding error stays below 1 / stride).
-    const uint64_t row_magic = ~uint64_t(0) / uint64_t(grid.stride) + 1;
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
       // Jump points are few and far apart: hashed records.
@@ -340,9 +337,7 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
             // Every node but the start and the goal was reached by a
             // straight move: 8-connected, along the longer axis of its
             // parent link; 4-connected, vertically (a link's last part).
-            const uint32_t prow = uint32_t((unsigned __int128)parent * row_magic >> 64);
-            const int32_t ddx = x - int32_t(parent - prow * uint32_t(stride));
-            const int32_t ddy = y - int32_t(prow);
+            const int32_t ddx = ux - grid.x_of(parent), ddy = uy - grid.y_of(parent);
             if (eight && std::abs(ddx) > std::abs(ddy)) {
                 const int32_t dx = sign(ddx);
                 straight(x, y, dx, 0, g);
