@@ -157,26 +157,32 @@ int wrong_answer(const Where &w, const Query &q, const std::string &who, double 
     return bench::wrong_answer(what, q, got, want);
 }
 
-// Writes more memory than the caches hold, so that the next variant's block
-// starts cold instead of inheriting the map's data the previous one warmed.
+// Reads and writes every cache line of more memory than the caches hold,
+// four times over, so that the next variant's block starts cold instead of
+// inheriting the map's data an earlier block warmed. Not memset: for a
+// block this large glibc's stores bypass the caches (non-temporal). Not
+// once: the last-level cache keeps lines that were used again over lines
+// used once, and after one pass the variant run right after RSR, which had
+// read the same map, was still 10% faster than after A* (bg512, JPS pruned;
+// after four passes any predecessor is within 5%).
 void evict_caches() {
     static std::vector<uint8_t> junk(size_t(64) << 20);
-    static uint8_t round = 0;
-    std::memset(junk.data(), ++round, junk.size());
+    for (int pass = 0; pass < 4; ++pass)
+        for (size_t i = 0; i < junk.size(); i += 64) junk[i] = uint8_t(junk[i] + 1);
 }
 
-// The cyclic order the variants run in (rotated from map to map). Two rows
-// that run the same search must not follow each other: the second meets
-// branch predictors trained on the very same queries and ran 30-40% faster
-// than the first however the caches were flushed. The default (JPS+ on
-// most maps) therefore follows the textbook A*, not JPS+.
+// The cyclic order the variants run in (rotated from map to map). The two
+// families of searches that share code, the RSR variants and the jump
+// searches (the default among them: on most maps it is one), alternate,
+// so that no block follows one that ran the same code on the same queries:
+// whatever it inherits (caches, branch predictors), it does not inherit
+// its own work.
 constexpr std::array<size_t, kNumVariants> run_order() {
+    constexpr const char *kOrder[] = {"err",    "jps",        "err_pr", "jps_plus", "err_op",
+                                      "jps_pruned", "rsr",    "default", "textbook", "astar"};
+    static_assert(std::size(kOrder) == kNumVariants, "run_order() lists every variant");
     std::array<size_t, kNumVariants> order{};
-    size_t n = 0;
-    order[n++] = variant_index("textbook");
-    order[n++] = variant_index("default");
-    for (size_t v = 0; v < kNumVariants; ++v)
-        if (v != order[0] && v != order[1]) order[n++] = v;
+    for (size_t n = 0; n < kNumVariants; ++n) order[n] = variant_index(kOrder[n]);
     return order;
 }
 
