@@ -68,7 +68,6 @@ uint32_t Components::new_label() const {
     return id;
 }
 
-template <bool kEight>
 void Components::relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t to) const {
     stack_.clear();
     stack_.push_back(c);
@@ -77,7 +76,7 @@ void Components::relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t t
     while (!stack_.empty()) {
         const uint32_t u = stack_.back();
         stack_.pop_back();
-        grid.for_each_legal_move<kEight>(u, [&](int m) {
+        grid.for_each_legal_move<false>(u, [&](int m) {
             const uint32_t v = u + uint32_t(grid.offset(m));
             if (labels_[v] != from) return;
             labels_[v] = to;
@@ -188,8 +187,7 @@ void Components::join_freed(const Grid &grid, uint32_t c) {
     for (int i = 0; i < n; ++i) {
         if (i == keep) continue;
         const uint32_t from = near[i];
-        if (grid.eight) relabel<true>(grid, via[i], from, to);
-        else relabel<false>(grid, via[i], from, to);
+        relabel(grid, via[i], from, to);
         sizes_[from] = 0;
         unused_.push_back(from);
         --live_;
@@ -238,7 +236,7 @@ int Components::ring_pieces(const Grid &grid, uint32_t c, uint32_t piece[8]) con
 // one of its labels, and the rest of the map is none of its business. Once
 // one group is left, its cells take `from` back. False (labels half done:
 // the caller marks them stale) past kSplitBudget cells.
-template <bool kEight> bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
+bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
     uint32_t ring[8], piece[8];
     const int n = ring_pieces(grid, c, ring);
     int k = 0;
@@ -272,7 +270,7 @@ template <bool kEight> bool Components::split(const Grid &grid, uint32_t c, uint
             if (dry[i]) continue;
             std::vector<uint32_t> &f = floods_[i];
             const uint32_t u = f[head[i]++];
-            grid.for_each_legal_move<kEight>(u, [&](int m) {
+            grid.for_each_legal_move<false>(u, [&](int m) { // straight: see relabel()
                 const uint32_t v = u + uint32_t(grid.offset(m));
                 const uint32_t l = labels_[v];
                 if (l == from) {
@@ -348,8 +346,7 @@ void Components::after_update(const Grid &grid, const std::vector<uint32_t> &cha
         }
         if (blocked == 1) {
             const uint32_t c = changed[0];
-            const bool done = grid.eight ? split<true>(grid, c, from) : split<false>(grid, c, from);
-            if (!done) stale_.store(true, std::memory_order_release);
+            if (!split(grid, c, from)) stale_.store(true, std::memory_order_release);
             return;
         }
         for (uint32_t c : changed)

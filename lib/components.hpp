@@ -82,14 +82,17 @@ private:
     void refresh(const Grid &grid) const;
     void recompute(const Grid &grid) const;
     // Sets every cell of the component holding c (labelled `from`) to `to`.
-    template <bool kEight>
+    // The floods here step straight only: with no corner cutting a legal
+    // diagonal move has a free cell beside both ends, so in either
+    // neighbourhood the components are those of 4-connectivity (the
+    // comment of recompute()), and half the steps find the same cells.
     void relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t to) const;
     uint32_t new_label() const;
     void join_freed(const Grid &grid, uint32_t c);
     // The pieces the free cells of the 3x3 block around c fall into (by
     // legal moves among themselves), one cell of each in `piece`.
     int ring_pieces(const Grid &grid, uint32_t c, uint32_t piece[8]) const;
-    template <bool kEight> bool split(const Grid &grid, uint32_t c, uint32_t from);
+    bool split(const Grid &grid, uint32_t c, uint32_t from);
     // The most cells the floods of one split may label before giving up.
     static constexpr size_t kSplitBudget = size_t(1) << 20;
 
