@@ -3,7 +3,7 @@
  * a change did: between two programs this shared machine's speed moves by
  * more than most changes do, within one process it moves far less.
  *
- *   rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM ROUNDS
+ *   rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM ROUNDS [cold]
  *
  * LIB_A and LIB_B are two librsr.so files (two paths: the dynamic loader
  * loads a file once per path); MAPS the folder of the maps; SCEN_LIST a
@@ -15,7 +15,10 @@
  * thread-CPU microseconds per query and B / A; exits 1 when the two
  * disagree on any cost or either misses a published optimum. Which build
  * is loaded first still matters by a few per cent here: run it twice, the
- * libraries swapped, and take both. */
+ * libraries swapped, and take both. With `cold`, each block of rows starts
+ * from caches flushed as rsr-bench flushes them (four read-write passes
+ * over 64 MiB), which is what a change to what a query reads first needs;
+ * without, the blocks run warm, as a game's queries in a row do. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <math.h>
@@ -66,6 +69,16 @@ static double cpu_us(void) {
     return (double)t.tv_sec * 1e6 + (double)t.tv_nsec / 1e3;
 }
 
+/* Reads and writes every cache line of 64 MiB four times (bench/paper.cpp,
+ * evict_caches, says why not memset and why not once). */
+static void evict_caches(void) {
+    static uint8_t *junk;
+    const size_t size = (size_t)64 << 20;
+    if (!junk && !(junk = calloc(size, 1))) return;
+    for (int pass = 0; pass < 4; ++pass)
+        for (size_t i = 0; i < size; i += 64) junk[i] = (uint8_t)(junk[i] + 1);
+}
+
 typedef struct row {
     int32_t sx, sy, gx, gy;
     double optimum;
@@ -102,15 +115,16 @@ static row *read_rows(const char *scen, int every, size_t *n, char *map, size_t 
 }
 
 int main(int argc, char **argv) {
-    if (argc != 8) {
+    if (argc != 8 && !(argc == 9 && strcmp(argv[8], "cold") == 0)) {
         fprintf(stderr, "usage: rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM "
-                        "ROUNDS\n");
+                        "ROUNDS [cold]\n");
         return 2;
     }
     build b[2];
     open_build(&b[0], argv[1]);
     open_build(&b[1], argv[2]);
     const int every = atoi(argv[5]), algorithm = atoi(argv[6]), rounds = atoi(argv[7]);
+    const int cold = argc == 9;
     FILE *list = fopen(argv[4], "r");
     if (!list || every < 1 || rounds < 1) {
         fprintf(stderr, "rsr-compare-builds: bad SCEN_LIST, EVERY or ROUNDS\n");
@@ -137,6 +151,7 @@ int main(int argc, char **argv) {
         for (int r = 0; r < rounds; ++r)
             for (int turn = 0; turn < 2; ++turn) {
                 const int k = (r & 1) ? 1 - turn : turn;
+                if (cold) evict_caches();
                 const double t0 = cpu_us();
                 for (size_t i = 0; i < n; ++i)
                     b[k].find_path_with(map[k], rows[i].sx, rows[i].sy, rows[i].gx, rows[i].gy,
