@@ -51,7 +51,7 @@ static void end_block(double cpu0, double *us, int n) {
     for (int i = 0; i < n; ++i) sum += us[i];
     qsort(us, (size_t)n, sizeof(double), by_value);
     double excess = sum - ran;
-    if (excess <= 2.0 + 0.01 * ran) return;
+    if (excess <= (0.01 * ran > 2.0 ? 0.01 * ran : 2.0)) return; /* noise, not preemption */
     const double floor = us[n / 2];
     for (int i = n - 1; i > n / 2 && excess > 0; --i) {
         const double take = us[i] - floor < excess ? us[i] - floor : excess;
