@@ -33,3 +33,9 @@ executable('rsr-compare-builds', 'compare_builds.c',
   dependencies : [meson.get_compiler('c').find_library('dl', required : false),
                   meson.get_compiler('c').find_library('m', required : false)],
   install : false)
+# The same for rsr_update_cell (bench/compare_updates.c): two builds, one
+# scaled map each, the same toggles in turn.
+executable('rsr-compare-updates', 'compare_updates.c',
+  dependencies : [meson.get_compiler('c').find_library('dl', required : false),
+                  meson.get_compiler('c').find_library('m', required : false)],
+  install : false)
