@@ -25,22 +25,7 @@
 
 #include <rsr.h>
 
-static double clock_us(clockid_t id) {
-    struct timespec t;
-    clock_gettime(id, &t);
-    return (double)t.tv_sec * 1e6 + (double)t.tv_nsec / 1e3;
-}
-
-static uint64_t rng_state;
-static uint32_t rng_below(uint32_t n) {
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (uint32_t)((rng_state >> 33) % n);
-}
-
-static int by_value(const void *a, const void *b) {
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_c.h"
 
 /* The samples of a block timed from `cpu0` (thread CPU us) on: what they
  * add up to beyond the CPU time the thread ran (it was preempted) comes off
@@ -111,10 +96,10 @@ int main(int argc, char **argv) {
         uint64_t bytes = 0, algorithm = 0;
         rsr_map_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES, &bytes);
         rsr_map_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM, &algorithm);
-        rng_state = 2011;
+        bench_rng rng = {2011};
         double cpu0 = clock_us(CLOCK_THREAD_CPUTIME_ID);
         for (int i = 0; i < toggles; ++i) {
-            const uint32_t x = rng_below((uint32_t)w), y = rng_below((uint32_t)h);
+            const uint32_t x = rng_below(&rng, (uint32_t)w), y = rng_below(&rng, (uint32_t)h);
             uint8_t *cell = &now[(size_t)y * (size_t)w + x];
             const double t0 = clock_us(CLOCK_MONOTONIC);
             if (rsr_update_cell(map, (int32_t)x, (int32_t)y, !*cell) != RSR_OK) return fail("update");
@@ -125,8 +110,8 @@ int main(int argc, char **argv) {
         if (rsr_path_create(&path) != RSR_OK) return fail("path");
         for (int i = 0; i < queries; ++i) {
             do {
-                pairs[i][0] = rng_below((uint32_t)w), pairs[i][1] = rng_below((uint32_t)h);
-                pairs[i][2] = rng_below((uint32_t)w), pairs[i][3] = rng_below((uint32_t)h);
+                pairs[i][0] = rng_below(&rng, (uint32_t)w), pairs[i][1] = rng_below(&rng, (uint32_t)h);
+                pairs[i][2] = rng_below(&rng, (uint32_t)w), pairs[i][3] = rng_below(&rng, (uint32_t)h);
             } while (now[(size_t)pairs[i][1] * (size_t)w + pairs[i][0]] ||
                      now[(size_t)pairs[i][3] * (size_t)w + pairs[i][2]] ||
                      rsr_map_component(map, (int32_t)pairs[i][0], (int32_t)pairs[i][1]) !=

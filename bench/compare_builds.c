@@ -16,11 +16,10 @@
  * disagree on any cost or either misses a published optimum. Which build
  * is loaded first still matters by a few per cent here: run it twice, the
  * libraries swapped, and take both. With `cold`, each block of rows starts
- * from caches flushed as rsr-bench flushes them (four read-write passes
- * over 64 MiB), which is what a change to what a query reads first needs;
+ * from caches flushed as rsr-bench flushes them (bench_c.h,
+ * evict_caches), which is what a change to what a query reads first needs;
  * without, the blocks run warm, as a game's queries in a row do. */
 #define _GNU_SOURCE
-#include <dlfcn.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -28,56 +27,8 @@
 #include <string.h>
 #include <time.h>
 
-typedef struct build {
-    void *so;
-    int (*load)(const char *, int, void **);
-    int (*preprocess)(void *);
-    void (*destroy)(void *);
-    int (*path_create)(void **);
-    void (*path_destroy)(void *);
-    int (*find_path_with)(const void *, int32_t, int32_t, int32_t, int32_t, int, void *);
-    double (*cost)(const void *);
-} build;
-
-static void open_build(build *b, const char *file) {
-    b->so = dlopen(file, RTLD_NOW | RTLD_LOCAL);
-    if (!b->so) {
-        fprintf(stderr, "rsr-compare-builds: %s\n", dlerror());
-        exit(2);
-    }
-#define SYM(field, name)                                                                     \
-    do {                                                                                     \
-        *(void **)&b->field = dlsym(b->so, name);                                            \
-        if (!b->field) {                                                                     \
-            fprintf(stderr, "rsr-compare-builds: %s has no %s\n", file, name);               \
-            exit(2);                                                                         \
-        }                                                                                    \
-    } while (0)
-    SYM(load, "rsr_map_load");
-    SYM(preprocess, "rsr_preprocess");
-    SYM(destroy, "rsr_map_destroy");
-    SYM(path_create, "rsr_path_create");
-    SYM(path_destroy, "rsr_path_destroy");
-    SYM(find_path_with, "rsr_find_path_with");
-    SYM(cost, "rsr_path_cost");
-#undef SYM
-}
-
-static double cpu_us(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return (double)t.tv_sec * 1e6 + (double)t.tv_nsec / 1e3;
-}
-
-/* Reads and writes every cache line of 64 MiB four times (bench/paper.cpp,
- * evict_caches, says why not memset and why not once). */
-static void evict_caches(void) {
-    static uint8_t *junk;
-    const size_t size = (size_t)64 << 20;
-    if (!junk && !(junk = calloc(size, 1))) return;
-    for (int pass = 0; pass < 4; ++pass)
-        for (size_t i = 0; i < size; i += 64) junk[i] = (uint8_t)(junk[i] + 1);
-}
+#include "bench_c.h"
+#include "dl_build.h"
 
 typedef struct row {
     int32_t sx, sy, gx, gy;
@@ -121,8 +72,8 @@ int main(int argc, char **argv) {
         return 2;
     }
     build b[2];
-    open_build(&b[0], argv[1]);
-    open_build(&b[1], argv[2]);
+    open_build(&b[0], argv[1], "rsr-compare-builds");
+    open_build(&b[1], argv[2], "rsr-compare-builds");
     const int every = atoi(argv[5]), algorithm = atoi(argv[6]), rounds = atoi(argv[7]);
     const int cold = argc == 9;
     FILE *list = fopen(argv[4], "r");
@@ -152,11 +103,11 @@ int main(int argc, char **argv) {
             for (int turn = 0; turn < 2; ++turn) {
                 const int k = (r & 1) ? 1 - turn : turn;
                 if (cold) evict_caches();
-                const double t0 = cpu_us();
+                const double t0 = clock_us(CLOCK_THREAD_CPUTIME_ID);
                 for (size_t i = 0; i < n; ++i)
                     b[k].find_path_with(map[k], rows[i].sx, rows[i].sy, rows[i].gx, rows[i].gy,
                                         algorithm, path[k]);
-                total[k] += cpu_us() - t0;
+                total[k] += clock_us(CLOCK_THREAD_CPUTIME_ID) - t0;
             }
         /* Costs, outside the timing: equal, and the published optimum
          * (given to two decimals; 0 for start = goal or no path). */

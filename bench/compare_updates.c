@@ -15,7 +15,6 @@
  * build's median and 99th percentile and B / A of the medians; exits 1 when
  * the two maps then answer a query differently. */
 #define _GNU_SOURCE
-#include <dlfcn.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -23,67 +22,8 @@
 #include <string.h>
 #include <time.h>
 
-typedef struct build {
-    void *so;
-    int (*load)(const char *, int, void **);
-    int (*create)(int32_t, int32_t, const uint8_t *, int, void **);
-    int (*preprocess)(void *);
-    void (*destroy)(void *);
-    int32_t (*width)(const void *);
-    int32_t (*height)(const void *);
-    int (*is_blocked)(const void *, int32_t, int32_t);
-    int (*update)(void *, int32_t, int32_t, int);
-    int (*path_create)(void **);
-    void (*path_destroy)(void *);
-    int (*find_path)(const void *, int32_t, int32_t, int32_t, int32_t, void *);
-    double (*cost)(const void *);
-} build;
-
-static void open_build(build *b, const char *file) {
-    b->so = dlopen(file, RTLD_NOW | RTLD_LOCAL);
-    if (!b->so) {
-        fprintf(stderr, "rsr-compare-updates: %s\n", dlerror());
-        exit(2);
-    }
-#define SYM(field, name)                                                                     \
-    do {                                                                                     \
-        *(void **)&b->field = dlsym(b->so, name);                                            \
-        if (!b->field) {                                                                     \
-            fprintf(stderr, "rsr-compare-updates: %s has no %s\n", file, name);              \
-            exit(2);                                                                         \
-        }                                                                                    \
-    } while (0)
-    SYM(load, "rsr_map_load");
-    SYM(create, "rsr_map_create");
-    SYM(preprocess, "rsr_preprocess");
-    SYM(destroy, "rsr_map_destroy");
-    SYM(width, "rsr_map_width");
-    SYM(height, "rsr_map_height");
-    SYM(is_blocked, "rsr_map_is_blocked");
-    SYM(update, "rsr_update_cell");
-    SYM(path_create, "rsr_path_create");
-    SYM(path_destroy, "rsr_path_destroy");
-    SYM(find_path, "rsr_find_path");
-    SYM(cost, "rsr_path_cost");
-#undef SYM
-}
-
-static double now_us(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e6 + (double)t.tv_nsec / 1e3;
-}
-
-static uint64_t rng_state = 2011;
-static uint32_t rng_below(uint32_t n) {
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (uint32_t)((rng_state >> 33) % n);
-}
-
-static int by_value(const void *a, const void *b) {
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_c.h"
+#include "dl_build.h"
 
 int main(int argc, char **argv) {
     if (argc != 6) {
@@ -91,8 +31,9 @@ int main(int argc, char **argv) {
         return 2;
     }
     build b[2];
-    open_build(&b[0], argv[1]);
-    open_build(&b[1], argv[2]);
+    bench_rng rng = {2011};
+    open_build(&b[0], argv[1], "rsr-compare-updates");
+    open_build(&b[1], argv[2], "rsr-compare-updates");
     const int k = atoi(argv[4]), toggles = atoi(argv[5]);
     if (k < 1 || toggles < 1) {
         fprintf(stderr, "rsr-compare-updates: K and TOGGLES must be positive\n");
@@ -119,17 +60,17 @@ int main(int argc, char **argv) {
             return 2;
         }
     for (int t = 0; t < toggles; ++t) {
-        const uint32_t x = rng_below((uint32_t)w), y = rng_below((uint32_t)h);
+        const uint32_t x = rng_below(&rng, (uint32_t)w), y = rng_below(&rng, (uint32_t)h);
         uint8_t *cell = &cells[(size_t)y * (size_t)w + x];
         *cell = !*cell;
         for (int turn = 0; turn < 2; ++turn) {
             const int i = (t & 1) ? 1 - turn : turn;
-            const double t0 = now_us();
+            const double t0 = clock_us(CLOCK_MONOTONIC);
             if (b[i].update(map[i], (int32_t)x, (int32_t)y, *cell) != 0) {
                 fprintf(stderr, "rsr-compare-updates: an update failed\n");
                 return 2;
             }
-            us[i][t] = now_us() - t0;
+            us[i][t] = clock_us(CLOCK_MONOTONIC) - t0;
         }
     }
     /* The two maps must answer alike after the same updates. */
@@ -137,8 +78,8 @@ int main(int argc, char **argv) {
     if (b[0].path_create(&path[0]) != 0 || b[1].path_create(&path[1]) != 0) return 2;
     int wrong = 0;
     for (int q = 0; q < 20; ++q) {
-        const int32_t sx = (int32_t)rng_below((uint32_t)w), sy = (int32_t)rng_below((uint32_t)h);
-        const int32_t gx = (int32_t)rng_below((uint32_t)w), gy = (int32_t)rng_below((uint32_t)h);
+        const int32_t sx = (int32_t)rng_below(&rng, (uint32_t)w), sy = (int32_t)rng_below(&rng, (uint32_t)h);
+        const int32_t gx = (int32_t)rng_below(&rng, (uint32_t)w), gy = (int32_t)rng_below(&rng, (uint32_t)h);
         double c[2];
         for (int i = 0; i < 2; ++i)
             c[i] = b[i].find_path(map[i], sx, sy, gx, gy, path[i]) == 0 ? b[i].cost(path[i]) : -1;

@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 
 #include "bench.hpp"
+#include "bench_c.h" // evict_caches
 #include "instances.hpp"
 #include "textbook_astar.hpp"
 #include "variants.hpp"
@@ -156,20 +157,6 @@ int wrong_answer(const Where &w, const Query &q, const std::string &who, double 
     return bench::wrong_answer(what, q, got, want);
 }
 
-// Reads and writes every cache line of more memory than the caches hold,
-// four times over, so that the next variant's block starts cold instead of
-// inheriting the map's data an earlier block warmed. Not memset: for a
-// block this large glibc's stores bypass the caches (non-temporal). Not
-// once: the last-level cache keeps lines that were used again over lines
-// used once, and after one pass the variant run right after RSR, which had
-// read the same map, was still 10% faster than after A* (bg512, JPS pruned;
-// after four passes any predecessor is within 5%).
-void evict_caches() {
-    static std::vector<uint8_t> junk(size_t(64) << 20);
-    for (int pass = 0; pass < 4; ++pass)
-        for (size_t i = 0; i < junk.size(); i += 64) junk[i] = uint8_t(junk[i] + 1);
-}
-
 // The cyclic order the variants run in (rotated from map to map). The two
 // families of searches that share code, the RSR variants and the jump
 // searches (the default among them: on most maps it is one), alternate,
@@ -206,7 +193,7 @@ std::vector<std::array<Answer, kNumVariants>> answer_all(const std::vector<Query
     constexpr std::array<size_t, kNumVariants> order = run_order();
     for (size_t k = 0; k < kNumVariants; ++k) {
         const size_t v = order[(map_index + k) % kNumVariants];
-        evict_caches();
+        evict_caches(); // each block starts cold
         std::vector<double *> samples;
         const uint64_t block = begin_block();
         for (size_t qi = 0; qi < qs.size(); ++qi) {
