@@ -49,8 +49,10 @@ struct Grid {
     int32_t stride = 0; // width + 2
     // ceil(2^64 / stride): a padded index's row is (index * row_magic) >> 64,
     // exact for every 32-bit index (the rounding error stays below
-    // 1 / stride), a multiplication where a division costs 20-40 cycles
-    // (searches and path writing split an index per node).
+    // 1 / stride). A multiplication instead of a division: searches and
+    // path writing split an index per node, and a 32-bit division costs
+    // 10-40 cycles depending on the processor (on the benchmark machine's
+    // EPYC, where it is cheap, the two measured alike).
     uint64_t row_magic = 0;
     // 8-connected (diagonal moves allowed, no corner cutting) or 4-connected.
     bool eight = true;
