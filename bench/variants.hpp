@@ -34,6 +34,8 @@ constexpr Variant kVariants[] = {
     {"jps", "JPS", false, RSR_ALGORITHM_JPS, true, true, true},
     {"jps_plus", "JPS+", false, RSR_ALGORITHM_JPS_PLUS, true, true, true},
     {"jps_pruned", "JPS pruned", false, RSR_ALGORITHM_JPS_PRUNED, true, true, true},
+    // 4-connected only: on 8-connected maps it answers as JPS.
+    {"wavefront", "wavefront", false, RSR_ALGORITHM_WAVEFRONT, true, true, true},
     // What rsr_find_path runs on the preprocessed map (RSR_ALGORITHM_AUTO).
     {"default", "default", false, RSR_ALGORITHM_AUTO, true, true, true},
 };
@@ -60,6 +62,7 @@ constexpr bool on_base_map(const Variant &v) { return v.pr && v.op; }
 
 inline std::string variant_label(size_t v, bool eight) {
     const std::string l = kVariants[v].label;
+    if (eight && kVariants[v].algorithm == RSR_ALGORITHM_WAVEFRONT) return l + "=JPS";
     return l.compare(0, 3, "ERR") == 0 ? (eight ? "8" : "4") + l : l;
 }
 

@@ -60,7 +60,7 @@ typedef struct query_case {
 /* Statuses the library may answer without searching, as a bit set by -status. */
 static unsigned early_errors(const mirror *m, const query_case *q) {
     unsigned set = 0;
-    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS_PRUNED)
+    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_WAVEFRONT)
         set |= 1u << -RSR_ERR_INVALID_ARGUMENT;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q->gx : q->sx, y = end ? q->gy : q->sy;
@@ -129,9 +129,10 @@ static query_case read_query(input *in, const mirror *m) {
     q.gy = coordinate(in, m->h);
     /* Mostly valid algorithms; otherwise any int, far outside the enum too
      * (lib/ reads enum arguments as plain integers). */
-    static const int bad[] = {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED,
+    static const int bad[] = {RSR_ALGORITHM_JPS,       RSR_ALGORITHM_JPS_PLUS,
+                              RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_WAVEFRONT,
                               -1, 99, INT32_MIN, INT32_MAX};
-    const uint8_t a = take(in) % 13;
+    const uint8_t a = take(in) % 14;
     q.algorithm = a < 6 ? a % 3 : bad[a - 6];
     return q;
 }

@@ -371,7 +371,22 @@ typedef enum rsr_algorithm {
      * (RSR_MAP_STAT_BLOCK_TREE 0) this answers as RSR_ALGORITHM_JPS_PLUS.
      * @since 0.2
      */
-    RSR_ALGORITHM_JPS_PRUNED = 5
+    RSR_ALGORITHM_JPS_PRUNED = 5,
+    /**
+     * 4-connected maps: A* in waves of equal f = g + h (Manhattan h), each
+     * wave flooded along the rows 64 cells a machine word. Every move
+     * changes f by 0 or 2, so a wave is the closure of the cells one step
+     * back from the last wave under steps towards the goal, a sweep of
+     * bit operations per quadrant around the goal. Needs no rsr_preprocess
+     * and nothing per map beyond the grid's bits, so updates cost it
+     * nothing. Fast where the heuristic is close (open and noisy maps,
+     * random obstacles up to about 30%), slower than A* where paths wind
+     * (mazes). An rsr_path spends 5 bits per cell of the map on it, at its
+     * first such query. Here an expansion is one wave (in time-sliced
+     * steps too) and the cells it reaches count as generated. On an
+     * 8-connected map it answers as RSR_ALGORITHM_JPS. @since 0.2
+     */
+    RSR_ALGORITHM_WAVEFRONT = 6
 } rsr_algorithm;
 
 /**

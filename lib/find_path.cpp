@@ -9,6 +9,7 @@
 #include "error.hpp"
 #include "jps.hpp"
 #include "rsr_search.hpp"
+#include "wavefront.hpp"
 
 namespace rsr {
 
@@ -17,7 +18,8 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
     algorithm = q.algorithm;
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
         algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS &&
-        algorithm != RSR_ALGORITHM_JPS_PLUS && algorithm != RSR_ALGORITHM_JPS_PRUNED)
+        algorithm != RSR_ALGORITHM_JPS_PLUS && algorithm != RSR_ALGORITHM_JPS_PRUNED &&
+        algorithm != RSR_ALGORITHM_WAVEFRONT)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     // A larger agent searches its size's view, an ordinary map.
     view = &whole;
@@ -90,6 +92,9 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
         st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result, &prune);
         break;
     }
+    case RSR_ALGORITHM_WAVEFRONT:
+        st = wavefront_search(g, map.bits, start, goal, scratch, result);
+        break;
     default: st = astar_search(g, start, goal, scratch, result); break;
     }
     if (st != RSR_OK)
@@ -151,22 +156,25 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // A* there: random512-10-0, 4-connected, went to JPS+, which answers it
     // half as fast. On 8-connected maps, where A* never came within 2x of
     // JPS on any benchmark set, the leniency only cost preprocessing time
-    // (8% on bg512 and dao).
+    // (8% on bg512 and dao). The wavefront (4-connected maps only) runs
+    // the same way, before A*: it is the fastest on random maps and
+    // slower than A* on mazes, where a probe of it took milliseconds.
     // JPS pruned runs twice, steered by the corridor's bound and not
     // (kJpsPrunedPlain, never chosen itself: it decides whether the tree
     // keeps steering).
-    enum { kJps, kJpsPlus, kJpsPruned, kJpsPrunedPlain, kRsr, kAstar, kCandidates };
+    enum { kJps, kJpsPlus, kJpsPruned, kJpsPrunedPlain, kRsr, kWavefront, kAstar, kCandidates };
     // Whether a candidate has what it needs (the options may have left
     // out the run ends or the rectangles).
     auto available = [&](int c) {
         if (c == kJpsPlus) return run_ends.built();
         if (c == kJpsPruned || c == kJpsPrunedPlain) return run_ends.built() && blocks.built();
         if (c == kRsr) return dec.built();
+        if (c == kWavefront) return !g.eight;
         return true;
     };
     const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false};
-    constexpr int kJumpers = kAstar; // the candidates before A*
-    constexpr uint64_t kAstarSlice = 256; // expansions between two looks at the clock
+    constexpr int kJumpers = kWavefront; // the candidates before the sliced ones
+    constexpr uint64_t kAstarSlice = 256; // A*'s expansions between two looks at the clock
     SearchScratch scratch;
     SearchResult result;
     uint64_t best[kProbes][kCandidates];
@@ -177,8 +185,9 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // probe by probe, a candidate ran on caches the previous one had
     // filled with its own data, which cost JPS+ (more to read than JPS)
     // 10-20% on dao maps where it answers their queries 15-25% faster.
-    bool astar_in = true;
-    uint64_t astar_total = 0;
+    bool in[kCandidates] = {};
+    in[kWavefront] = available(kWavefront);
+    in[kAstar] = true;
     uint64_t expanded[kCandidates] = {}; // over the first round's probes (every round's alike)
     for (int round = 0; round < kProbeRounds; ++round) {
         for (int c = 0; c < kJumpers; ++c) {
@@ -197,31 +206,38 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
                 if (round == 0) expanded[c] += result.expanded;
             }
         }
-        if (!astar_in) continue;
         uint64_t fastest_total = 0; // the fastest jumper's, probe by probe
         for (int i = 0; i < n; ++i) {
             uint64_t fastest_here = UINT64_MAX;
             for (int c = 0; c < kJumpers; ++c) fastest_here = std::min(fastest_here, best[i][c]);
             fastest_total += fastest_here;
         }
-        astar_total = 0;
-        for (int i = 0; i < n && astar_in; ++i) {
-            const uint64_t t0 = thread_ns();
-            const uint64_t limit = (round == 0 && !g.eight ? 8 : 2) * fastest_total;
-            auto too_slow = [&] { return astar_total + (thread_ns() - t0) > limit; };
-            astar_begin(g, probe[i][0], probe[i][1], scratch);
-            while (astar_resume(g, scratch, result, kAstarSlice) == RSR_IN_PROGRESS)
-                if (too_slow()) break;
-            if (too_slow()) astar_in = false;
-            const uint64_t t = thread_ns() - t0;
-            astar_total += t;
-            best[i][kAstar] = std::min(best[i][kAstar], t);
+        for (int c = kWavefront; c <= kAstar; ++c) {
+            uint64_t total = 0;
+            for (int i = 0; i < n && in[c]; ++i) {
+                const uint64_t t0 = thread_ns();
+                const uint64_t limit = (round == 0 && !g.eight ? 8 : 2) * fastest_total;
+                auto too_slow = [&] { return total + (thread_ns() - t0) > limit; };
+                if (c == kAstar) {
+                    astar_begin(g, probe[i][0], probe[i][1], scratch);
+                    while (astar_resume(g, scratch, result, kAstarSlice) == RSR_IN_PROGRESS)
+                        if (too_slow()) break;
+                } else {
+                    wavefront_begin(g, map.bits, probe[i][0], probe[i][1], scratch);
+                    while (wavefront_resume(g, map.bits, scratch, result, 1) == RSR_IN_PROGRESS)
+                        if (too_slow()) break;
+                }
+                if (too_slow()) in[c] = false;
+                const uint64_t t = thread_ns() - t0;
+                total += t;
+                best[i][c] = std::min(best[i][c], t);
+            }
         }
     }
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX, sums[kCandidates] = {};
     for (int c = 0; c < kCandidates; ++c)
-        if (available(c) && (c != kAstar || astar_in))
+        if (available(c) && (c < kJumpers || in[c]))
             for (int i = 0; i < n; ++i) sums[c] += best[i][c];
     // The bound steers the pruned search where it saves 5% of its
     // expansions on the probes or more and answers them no slower: on dao
@@ -235,7 +251,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         sums[kJpsPruned] = sums[kJpsPrunedPlain];
     }
     for (int c = 0; c < kCandidates; ++c) {
-        if ((c == kAstar && !astar_in) || !available(c) || c == kJpsPrunedPlain) continue;
+        if ((c >= kJumpers && !in[c]) || !available(c) || c == kJpsPrunedPlain) continue;
         if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;
     }
     // JPS pruned is JPS+ less the nodes off the corridor, plus a test per
@@ -252,6 +268,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;
     case kAstar: return RSR_ALGORITHM_ASTAR;
+    case kWavefront: return RSR_ALGORITHM_WAVEFRONT;
     case kJpsPlus: return RSR_ALGORITHM_JPS_PLUS;
     case kJpsPruned: return RSR_ALGORITHM_JPS_PRUNED;
     default: return RSR_ALGORITHM_JPS;

@@ -76,6 +76,8 @@ struct rsr_map {
     int resolve(int algorithm) const {
         if (algorithm == RSR_ALGORITHM_AUTO) algorithm = default_algorithm;
         if (algorithm == RSR_ALGORITHM_JPS_PRUNED && !blocks.built()) return RSR_ALGORITHM_JPS_PLUS;
+        // The wavefront's layers need integer f (lib/wavefront.hpp).
+        if (algorithm == RSR_ALGORITHM_WAVEFRONT && grid.eight) return RSR_ALGORITHM_JPS;
         return algorithm;
     }
     // The views for agents larger than one cell (lib/agents.cpp): each one

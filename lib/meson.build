@@ -21,6 +21,7 @@ rsr_sources = files(
   'scratch.cpp',
   'slicing.cpp',
   'smooth.cpp',
+  'wavefront.cpp',
 )
 rsr_sym = files('librsr.sym')
 rsr_sym_path = meson.current_source_dir() / 'librsr.sym'

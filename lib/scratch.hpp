@@ -19,6 +19,7 @@
 #include "open_list.hpp"
 #include "points.hpp"
 #include "rsr.h"
+#include "wavefront.hpp"
 
 namespace rsr {
 
@@ -138,6 +139,9 @@ struct SearchScratch {
     // A search pruned by the block tree: its corridor and the bound its
     // waypoints give (lib/corridor.hpp), set when the search begins.
     CorridorBound corridor;
+    // The wavefront search's bits (lib/wavefront.hpp), sized at its first
+    // query.
+    WaveScratch wave;
 
     template <class Records>
     Records &records() {
@@ -146,7 +150,7 @@ struct SearchScratch {
     }
     size_t memory_bytes() const {
         return paged.memory_bytes() + hashed.memory_bytes() + open.memory_bytes() +
-               buckets.memory_bytes() + corridor.memory_bytes();
+               buckets.memory_bytes() + corridor.memory_bytes() + wave.memory_bytes();
     }
 };
 

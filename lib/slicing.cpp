@@ -7,6 +7,7 @@
 #include "find_path.hpp"
 #include "jps.hpp"
 #include "rsr_search.hpp"
+#include "wavefront.hpp"
 
 namespace rsr {
 
@@ -57,6 +58,7 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
                               algorithm == RSR_ALGORITHM_JPS_PRUNED ? &prune : nullptr);
             break;
         }
+        case RSR_ALGORITHM_WAVEFRONT: wavefront_begin(g, view->bits, start, goal, path.scratch); break;
         default: astar_begin(g, start, goal, path.scratch); break;
         }
         if (begun == RSR_IN_PROGRESS)
@@ -108,6 +110,9 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
             got = jps_resume(g, map.bits, &map.run_ends, path.scratch, path.result, budget, &prune);
             break;
         }
+        case RSR_ALGORITHM_WAVEFRONT:
+            got = wavefront_resume(g, map.bits, path.scratch, path.result, budget);
+            break;
         default: got = astar_resume(g, path.scratch, path.result, budget); break;
         }
         if (got == RSR_ERR_NO_PATH) got = fail(got, "rsr_find_path_step: no path");

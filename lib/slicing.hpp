@@ -19,7 +19,7 @@ struct Query;
 // What an rsr_path remembers of the search under way.
 struct Slice {
     bool active = false;
-    int algorithm = 0;    // resolved (never AUTO): A*, RSR or JPS
+    int algorithm = 0;    // resolved (never AUTO)
     uint64_t version = 0; // rsr_map::version when it began
     int agent_size = 1;   // the search runs on that size's view (lib/agents.hpp)
     uint64_t view_version = 0; // the view's version when it began

@@ -179,8 +179,8 @@ START_TEST(rectangles_option) {
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     double dist[W * H];
-    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_JPS,
-                                        RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_ASTAR};
+    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS,
+                                        RSR_ALGORITHM_ASTAR, RSR_ALGORITHM_WAVEFRONT};
     for (int round = 0; round < 4; ++round) {
         if (round) ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, blocked), RSR_OK);
         for (int s = 0; s < W * H; ++s) {
@@ -249,11 +249,12 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
     ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
-    /* Preprocessed: whichever of JPS, JPS+, JPS pruned, RSR and A* the probes found fastest. */
+    /* Preprocessed: whichever of JPS, JPS+, JPS pruned, RSR, A* and (4-connected)
+     * the wavefront the probes found fastest. */
     const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
     ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_JPS_PLUS ||
               chosen == RSR_ALGORITHM_JPS_PRUNED || chosen == RSR_ALGORITHM_RSR ||
-              chosen == RSR_ALGORITHM_ASTAR);
+              chosen == RSR_ALGORITHM_ASTAR || chosen == RSR_ALGORITHM_WAVEFRONT);
     rsr_map_destroy(map);
     ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
 }

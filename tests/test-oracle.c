@@ -2,8 +2,8 @@
  * Optimality, exhaustively: on thousands of small random maps of every kind,
  * both neighbourhoods, every query between two free cells is answered by
  * A*, by RSR under all four variants (perimeter reduction and online
- * pruning on and off, with and without rectangle merging) and by jump point
- * search, and compared
+ * pruning on and off, with and without rectangle merging), by jump point
+ * search and by the wavefront search (4-connected; JPS on 8), and compared
  * with an independent Dijkstra. Every returned path is walked. */
 #include <math.h>
 #include <stdio.h>
@@ -30,6 +30,7 @@ static const variant variants[] = {
     {"JPS", 0, 0, 0, 0, RSR_ALGORITHM_JPS},
     {"JPS+", 1, 1, 1, 1, RSR_ALGORITHM_JPS_PLUS},
     {"JPS pruned", 1, 1, 1, 1, RSR_ALGORITHM_JPS_PRUNED},
+    {"wavefront", 0, 0, 0, 0, RSR_ALGORITHM_WAVEFRONT},
     {"default (preprocessed)", 1, 1, 1, 1, RSR_ALGORITHM_AUTO},
     {"default (plain)", 0, 0, 0, 0, RSR_ALGORITHM_AUTO},
 };

@@ -11,8 +11,8 @@ namespace tools {
 namespace {
 
 const char kPathHelp[] =
-    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps | --jps-plus | --jps-pruned] [--no-pr]\n"
-    "                [--no-op] [--nearest] [--repeat N]\n"
+    "usage: rsr path MAP SX SY GX GY [--4] [--astar | --jps | --jps-plus | --jps-pruned |\n"
+    "                --wavefront] [--no-pr] [--no-op] [--nearest] [--repeat N]\n"
     "\n"
     "Finds an optimal path from (SX, SY) to (GX, GY) on the Moving AI map MAP\n"
     "(x is the column, y the row, (0, 0) the top-left cell) and prints its cost,\n"
@@ -24,6 +24,7 @@ const char kPathHelp[] =
     "  --jps       jump point search on the grid (no preprocessing) instead of RSR\n"
     "  --jps-plus  jump point search with the run ends rsr_preprocess builds\n"
     "  --jps-pruned  JPS+ generating no node in a rectangle off every shortest path\n"
+    "  --wavefront  A* in waves of equal f, 64 cells a word (4-connected; JPS on 8)\n"
     "  --no-pr     RSR without perimeter reduction\n"
     "  --no-op     RSR without online pruning\n"
     "  --nearest   when the goal is blocked or cannot be reached, the optimal path\n"
@@ -46,7 +47,7 @@ int cmd_path(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad =
-        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--no-pr", "--no-op",
+        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--wavefront", "--no-pr", "--no-op",
                       "--nearest", "--repeat"});
     if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();

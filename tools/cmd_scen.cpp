@@ -12,8 +12,8 @@ namespace tools {
 namespace {
 
 const char kScenHelp[] =
-    "usage: rsr scen FILE... [--4] [--astar | --jps | --jps-plus | --jps-pruned] [--maps DIR]\n"
-    "                [--every N]\n"
+    "usage: rsr scen FILE... [--4] [--astar | --jps | --jps-plus | --jps-pruned | --wavefront]\n"
+    "                [--maps DIR] [--every N]\n"
     "\n"
     "Runs every row of the Moving AI .scen files FILE... (or HOG .scenario\n"
     "files) and checks each answer: 8-connected against the published optimum\n"
@@ -27,6 +27,7 @@ const char kScenHelp[] =
     "  --jps      answer with jump point search (no preprocessing) instead of RSR\n"
     "  --jps-plus answer with jump point search and the run ends rsr_preprocess builds\n"
     "  --jps-pruned  the same, generating no node in a rectangle off every shortest path\n"
+    "  --wavefront  answer with A* in waves of equal f (4-connected; JPS on 8)\n"
     "  --maps DIR folder holding the maps\n"
     "  --every N  run rows 0, N, 2N, ... of each file only (default 1: all)\n"
     "\n"
@@ -85,7 +86,7 @@ int cmd_scen(int argc, char **argv) {
         std::fputs(kScenHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--maps", "--every"});
+    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--wavefront", "--maps", "--every"});
     if (!bad.empty()) return fail("rsr scen", "unknown option " + bad + " (see rsr scen --help)");
     if (args.positional().empty()) return fail("rsr scen", "no scenario file (see rsr scen --help)");
     bool ok = true;

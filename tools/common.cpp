@@ -213,7 +213,8 @@ bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error) {
     } flags[] = {{"--astar", RSR_ALGORITHM_ASTAR},
                  {"--jps", RSR_ALGORITHM_JPS},
                  {"--jps-plus", RSR_ALGORITHM_JPS_PLUS},
-                 {"--jps-pruned", RSR_ALGORITHM_JPS_PRUNED}};
+                 {"--jps-pruned", RSR_ALGORITHM_JPS_PRUNED},
+                 {"--wavefront", RSR_ALGORITHM_WAVEFRONT}};
     const char *seen = nullptr;
     out = RSR_ALGORITHM_RSR;
     for (const auto &f : flags) {
@@ -234,6 +235,7 @@ const char *algorithm_label(rsr_algorithm algorithm) {
     case RSR_ALGORITHM_JPS: return "JPS";
     case RSR_ALGORITHM_JPS_PLUS: return "JPS+";
     case RSR_ALGORITHM_JPS_PRUNED: return "JPS pruned";
+    case RSR_ALGORITHM_WAVEFRONT: return "wavefront";
     default: return "RSR";
     }
 }

@@ -44,7 +44,8 @@ private:
     std::vector<std::string> positional_;
 };
 
-// The search flags of rsr path and rsr scen: --astar, --jps, --jps-plus or --jps-pruned
+// The search flags of rsr path and rsr scen: --astar, --jps, --jps-plus, --jps-pruned or
+// --wavefront
 // (at most one; RSR without any). False, with `error` set, for two at once.
 bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error);
 // What the commands print for an algorithm.

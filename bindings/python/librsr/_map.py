@@ -34,6 +34,7 @@ class Algorithm(enum.IntEnum):
     JPS = 3
     JPS_PLUS = 4
     JPS_PRUNED = 5
+    WAVEFRONT = 6
 
 
 class Option(enum.IntEnum):
