@@ -3,7 +3,7 @@
  * a change did: between two programs this shared machine's speed moves by
  * more than most changes do, within one process it moves far less.
  *
- *   rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM ROUNDS [cold]
+ *   rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM ROUNDS [cold] [4]
  *
  * LIB_A and LIB_B are two librsr.so files (two paths: the dynamic loader
  * loads a file once per path); MAPS the folder of the maps; SCEN_LIST a
@@ -18,7 +18,9 @@
  * libraries swapped, and take both. With `cold`, each block of rows starts
  * from caches flushed as rsr-bench flushes them (bench_c.h,
  * evict_caches), which is what a change to what a query reads first needs;
- * without, the blocks run warm, as a game's queries in a row do. */
+ * without, the blocks run warm, as a game's queries in a row do. With `4`,
+ * the maps are 4-connected and the two builds' costs are checked against
+ * each other only (the published optima are 8-connected). */
 #define _GNU_SOURCE
 #include <math.h>
 #include <stdint.h>
@@ -66,16 +68,21 @@ static row *read_rows(const char *scen, int every, size_t *n, char *map, size_t 
 }
 
 int main(int argc, char **argv) {
-    if (argc != 8 && !(argc == 9 && strcmp(argv[8], "cold") == 0)) {
+    int cold = 0, four = 0, bad = argc < 8;
+    for (int i = 8; i < argc; ++i) {
+        if (strcmp(argv[i], "cold") == 0) cold = 1;
+        else if (strcmp(argv[i], "4") == 0) four = 1;
+        else bad = 1;
+    }
+    if (bad) {
         fprintf(stderr, "usage: rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM "
-                        "ROUNDS [cold]\n");
+                        "ROUNDS [cold] [4]\n");
         return 2;
     }
     build b[2];
     open_build(&b[0], argv[1], "rsr-compare-builds");
     open_build(&b[1], argv[2], "rsr-compare-builds");
     const int every = atoi(argv[5]), algorithm = atoi(argv[6]), rounds = atoi(argv[7]);
-    const int cold = argc == 9;
     FILE *list = fopen(argv[4], "r");
     if (!list || every < 1 || rounds < 1) {
         fprintf(stderr, "rsr-compare-builds: bad SCEN_LIST, EVERY or ROUNDS\n");
@@ -93,7 +100,7 @@ int main(int argc, char **argv) {
         snprintf(file, sizeof file, "%s/%s", argv[3], name);
         void *map[2];
         for (int k = 0; k < 2; ++k) {
-            if (b[k].load(file, 8 /* RSR_NEIGHBORHOOD_8 */, &map[k]) != 0) {
+            if (b[k].load(file, four ? 4 : 8 /* RSR_NEIGHBORHOOD_* */, &map[k]) != 0) {
                 fprintf(stderr, "rsr-compare-builds: cannot load %s\n", file);
                 return 2;
             }
@@ -118,7 +125,7 @@ int main(int argc, char **argv) {
                                                    rows[i].gy, algorithm, path[k]);
                 c[k] = st == 0 ? b[k].cost(path[k]) : 0.0;
             }
-            if (fabs(c[0] - c[1]) > 1e-9 || fabs(c[0] - rows[i].optimum) > 0.006) {
+            if (fabs(c[0] - c[1]) > 1e-9 || (!four && fabs(c[0] - rows[i].optimum) > 0.006)) {
                 if (wrong++ < 5)
                     fprintf(stderr, "%s row (%d,%d)-(%d,%d): optimum %.2f, A %.6f, B %.6f\n",
                             name, rows[i].sx, rows[i].sy, rows[i].gx, rows[i].gy,

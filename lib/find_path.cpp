@@ -174,7 +174,11 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     };
     const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false};
     constexpr int kJumpers = kWavefront; // the candidates before the sliced ones
-    constexpr uint64_t kAstarSlice = 256; // A*'s expansions between two looks at the clock
+    // Work between two looks at the clock (a system call: on a kernel with
+    // page-table isolation, 1.2 us): A*'s expansions, the wavefront's
+    // layers (one a slice, 150 a query on a 40% random map, made it lose
+    // to JPS pruned there by the clock's cost alone).
+    constexpr uint64_t kAstarSlice = 256, kWaveSlice = 16;
     SearchScratch scratch;
     SearchResult result;
     uint64_t best[kProbes][kCandidates];
@@ -224,7 +228,8 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
                         if (too_slow()) break;
                 } else {
                     wavefront_begin(g, map.bits, probe[i][0], probe[i][1], scratch);
-                    while (wavefront_resume(g, map.bits, scratch, result, 1) == RSR_IN_PROGRESS)
+                    while (wavefront_resume(g, map.bits, scratch, result, kWaveSlice) ==
+                           RSR_IN_PROGRESS)
                         if (too_slow()) break;
                 }
                 if (too_slow()) in[c] = false;
