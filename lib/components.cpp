@@ -2,8 +2,30 @@
 #include "components.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace rsr {
+
+void CellLabels::widen() {
+    if (wide_) return;
+    std::vector<uint32_t> wide(narrow_.begin(), narrow_.end());
+    wide_cells_.swap(wide);
+    std::vector<uint16_t>().swap(narrow_);
+    wide_ = true;
+}
+
+void CellLabels::take(std::vector<uint32_t> &cells, size_t labels) {
+    if (labels <= size_t(UINT16_MAX) + 1) {
+        std::vector<uint16_t> narrow(cells.begin(), cells.end());
+        narrow_.swap(narrow);
+        std::vector<uint32_t>().swap(wide_cells_);
+        wide_ = false;
+    } else {
+        wide_cells_.swap(cells);
+        std::vector<uint16_t>().swap(narrow_);
+        wide_ = true;
+    }
+}
 
 Components::Components(const Components &other) {
     std::lock_guard<std::mutex> lock(other.mutex_);
@@ -18,7 +40,7 @@ Components &Components::operator=(const Components &other) {
     if (this == &other) return *this;
     Components copy(other);
     std::lock_guard<std::mutex> lock(mutex_);
-    labels_.swap(copy.labels_);
+    std::swap(labels_, copy.labels_);
     sizes_.swap(copy.sizes_);
     unused_.swap(copy.unused_);
     live_ = copy.live_;
@@ -62,6 +84,7 @@ uint32_t Components::new_label() const {
         unused_.pop_back();
     } else {
         id = uint32_t(sizes_.size());
+        if (!labels_.fits(id)) labels_.widen(); // may throw: nothing changed yet
         sizes_.push_back(0);
     }
     ++live_;
@@ -71,7 +94,7 @@ uint32_t Components::new_label() const {
 void Components::relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t to) const {
     stack_.clear();
     stack_.push_back(c);
-    labels_[c] = to;
+    labels_.set(c, to);
     uint32_t n = 1;
     while (!stack_.empty()) {
         const uint32_t u = stack_.back();
@@ -79,7 +102,7 @@ void Components::relabel(const Grid &grid, uint32_t c, uint32_t from, uint32_t t
         grid.for_each_legal_move<false>(u, [&](int m) {
             const uint32_t v = u + uint32_t(grid.offset(m));
             if (labels_[v] != from) return;
-            labels_[v] = to;
+            labels_.set(v, to);
             ++n;
             stack_.push_back(v);
         });
@@ -153,7 +176,7 @@ void Components::recompute(const Grid &grid) const {
                 fresh[c] = label[fresh[c] - 1];
                 ++sizes[fresh[c]];
             }
-    labels_.swap(fresh);
+    labels_.take(fresh, sizes.size());
     sizes_.swap(sizes);
     unused_.clear();
     live_ = sizes_.size() - 1;
@@ -174,7 +197,7 @@ void Components::join_freed(const Grid &grid, uint32_t c) {
     });
     if (n == 0) {
         const uint32_t id = new_label();
-        labels_[c] = id;
+        labels_.set(c, id);
         sizes_[id] = 1;
         return;
     }
@@ -182,7 +205,7 @@ void Components::join_freed(const Grid &grid, uint32_t c) {
     for (int i = 1; i < n; ++i)
         if (sizes_[near[i]] > sizes_[near[keep]]) keep = i;
     const uint32_t to = near[keep];
-    labels_[c] = to;
+    labels_.set(c, to);
     ++sizes_[to];
     for (int i = 0; i < n; ++i) {
         if (i == keep) continue;
@@ -252,7 +275,7 @@ bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
         head[i] = 0;
         floods_[i].clear();
         floods_[i].push_back(piece[i]);
-        labels_[piece[i]] = label[i];
+        labels_.set(piece[i], label[i]);
     }
     auto root = [&](int i) {
         while (group[i] != uint32_t(i)) i = int(group[i]);
@@ -274,7 +297,7 @@ bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
                 const uint32_t v = u + uint32_t(grid.offset(m));
                 const uint32_t l = labels_[v];
                 if (l == from) {
-                    labels_[v] = label[i];
+                    labels_.set(v, label[i]);
                     f.push_back(v);
                     ++labelled;
                     return;
@@ -299,7 +322,7 @@ bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
             uint32_t cells = 0;
             for (int j = 0; j < k; ++j) {
                 if (root(j) != g) continue;
-                for (uint32_t v : floods_[j]) labels_[v] = label[g];
+                for (uint32_t v : floods_[j]) labels_.set(v, label[g]);
                 cells += uint32_t(floods_[j].size());
                 if (j != g) {
                     unused_.push_back(label[j]);
@@ -315,7 +338,7 @@ bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
     // The one group left is what remains of `from`.
     for (int i = 0; i < k; ++i) {
         if (retired[root(i)]) continue;
-        for (uint32_t v : floods_[i]) labels_[v] = from;
+        for (uint32_t v : floods_[i]) labels_.set(v, from);
         unused_.push_back(label[i]);
         --live_;
     }
@@ -330,7 +353,7 @@ void Components::after_update(const Grid &grid, const std::vector<uint32_t> &cha
         for (uint32_t c : changed) {
             if (!grid.blocked[c]) continue;
             const uint32_t l = from = labels_[c];
-            labels_[c] = 0;
+            labels_.set(c, 0);
             if (--sizes_[l] == 0) {
                 unused_.push_back(l);
                 --live_;

@@ -34,6 +34,34 @@
 
 namespace rsr {
 
+// A label per padded cell: 16 bits while every label fits (almost every
+// map: a 512x512 map of 40% random obstacles has about 9,000 components),
+// 32 from the first label that does not, until the labels are computed
+// afresh. Two bytes a cell less than 32 bits throughout.
+class CellLabels {
+public:
+    uint32_t operator[](size_t c) const { return wide_ ? wide_cells_[c] : narrow_[c]; }
+    // Label l fits (check first with fits, or widen).
+    void set(size_t c, uint32_t l) {
+        if (wide_) wide_cells_[c] = l;
+        else narrow_[c] = uint16_t(l);
+    }
+    bool fits(uint32_t l) const { return wide_ || l <= UINT16_MAX; }
+    // 32 bits a cell from now on. May throw std::bad_alloc (then unchanged).
+    void widen();
+    // The labels of `cells`, each below `labels`, narrow when they fit.
+    // May throw std::bad_alloc (then unchanged).
+    void take(std::vector<uint32_t> &cells, size_t labels);
+    size_t memory_bytes() const {
+        return narrow_.capacity() * sizeof(uint16_t) + wide_cells_.capacity() * sizeof(uint32_t);
+    }
+
+private:
+    bool wide_ = false;
+    std::vector<uint16_t> narrow_;
+    std::vector<uint32_t> wide_cells_;
+};
+
 class Components {
 public:
     Components() = default;
@@ -75,7 +103,7 @@ public:
     void after_update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept;
 
     uint64_t memory_bytes() const {
-        return labels_.capacity() * sizeof(uint32_t) + sizes_.capacity() * sizeof(uint32_t);
+        return labels_.memory_bytes() + sizes_.capacity() * sizeof(uint32_t);
     }
 
 private:
@@ -97,7 +125,7 @@ private:
     static constexpr size_t kSplitBudget = size_t(1) << 20;
 
     // Written by a const reader only under mutex_ while stale_ is set.
-    mutable std::vector<uint32_t> labels_; // per padded cell; 0 = blocked
+    mutable CellLabels labels_;            // per padded cell; 0 = blocked
     mutable std::vector<uint32_t> sizes_;  // cells per label; 0 = unused label
     mutable std::vector<uint32_t> unused_; // labels free for reuse
     mutable std::vector<uint32_t> stack_;  // flood-fill work list

@@ -249,6 +249,67 @@ START_TEST(a_closed_gap_splits_and_rejoins) {
 }
 END_TEST
 
+/* Labels are 16 bits a cell while every one fits: a map of more components
+ * starts with 32-bit labels, and one that passes 65,535 in an update (a
+ * split's new labels) widens them on the way. Isolated free cells, one
+ * component each, and a corridor below them. */
+START_TEST(labels_past_sixteen_bits) {
+    const int eight = _i & 1, isolated = (_i & 2) ? 67000 : 65534;
+    const int w = 600, per_row = w / 2, rows = (isolated + per_row - 1) / per_row;
+    const int h = 2 * rows + 2, corridor = h - 1;
+    uint8_t *b = malloc((size_t)w * (size_t)h);
+    ck_assert_ptr_nonnull(b);
+    memset(b, 1, (size_t)w * (size_t)h);
+    for (int i = 0; i < isolated; ++i) b[(size_t)(2 * (i / per_row)) * (size_t)w + (size_t)(2 * (i % per_row))] = 0;
+    for (int x = 0; x < w; ++x) b[(size_t)corridor * (size_t)w + (size_t)x] = 0;
+    rsr_map *map = NULL;
+    ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                     RSR_OK);
+    uint64_t count = 0;
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    ck_assert_uint_eq(count, (uint64_t)isolated + 1);
+    /* Blocking the corridor's middle splits it: two new labels. */
+    ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 1), RSR_OK);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    ck_assert_uint_eq(count, (uint64_t)isolated + 2);
+    ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w - 1, corridor), 0);
+    ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w / 2 - 1, corridor), 1);
+    ck_assert_int_eq(rsr_map_connected(map, w / 2 + 1, corridor, w - 1, corridor), 1);
+    const uint32_t left = rsr_map_component(map, 0, corridor), right = rsr_map_component(map, w - 1, corridor);
+    ck_assert_uint_ne(left, right);
+    ck_assert_uint_ne(left, 0);
+    ck_assert_uint_ne(right, 0);
+    /* Every isolated cell its own component, none the corridor's. */
+    uint32_t last = 0;
+    for (int i = 0; i < isolated; i += 97) {
+        const int x = 2 * (i % per_row), y = 2 * (i / per_row);
+        const uint32_t id = rsr_map_component(map, x, y);
+        ck_assert_uint_ne(id, 0);
+        ck_assert_uint_ne(id, last);
+        ck_assert_uint_ne(id, left);
+        ck_assert_uint_ne(id, right);
+        last = id;
+        ck_assert_int_eq(rsr_map_connected(map, x, y, 0, corridor), 0);
+    }
+    /* Joins: the corridor again, and two isolated cells by the cell between. */
+    ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 0), RSR_OK);
+    ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w - 1, corridor), 1);
+    ck_assert_int_eq(rsr_update_cell(map, 1, 0, 0), RSR_OK);
+    ck_assert_int_eq(rsr_map_connected(map, 0, 0, 2, 0), 1);
+    ck_assert_int_eq(rsr_map_connected(map, 2, 0, 4, 0), 0);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    ck_assert_uint_eq(count, (uint64_t)isolated);
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path(map, 0, 0, 2, 0, path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path(map, 2, 0, 4, 0, path), RSR_ERR_NO_PATH);
+    ck_assert_int_eq(rsr_find_path(map, 0, corridor, w - 1, corridor, path), RSR_OK);
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+    free(b);
+}
+END_TEST
+
 static Suite *components_suite(void) {
     Suite *s = suite_create("components");
     TCase *tc = tcase_create("components");
@@ -258,6 +319,7 @@ static Suite *components_suite(void) {
     tcase_add_test(tc, diagonal_past_corner_joins_nothing);
     tcase_add_loop_test(tc, a_closed_gap_splits_and_rejoins, 0, 4);
     tcase_add_loop_test(tc, concurrent_readers_recompute_once, 0, 4);
+    tcase_add_loop_test(tc, labels_past_sixteen_bits, 0, 4);
     suite_add_tcase(s, tc);
     return s;
 }
