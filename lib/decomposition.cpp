@@ -17,6 +17,30 @@ constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 
 // Callers reserve rects beforehand (prepare_repair), so this never
 // allocates.
+void RectLabels::widen() {
+    if (wide_) return;
+    std::vector<int32_t> wide(narrow_.size());
+    for (size_t c = 0; c < narrow_.size(); ++c) wide[c] = int32_t(narrow_[c]) - 1;
+    wide_cells_.swap(wide);
+    std::vector<uint16_t>().swap(narrow_);
+    wide_ = true;
+}
+
+void RectLabels::narrow() {
+    if (!wide_) return;
+    std::vector<uint16_t> narrow(wide_cells_.size());
+    for (size_t c = 0; c < wide_cells_.size(); ++c) narrow[c] = uint16_t(wide_cells_[c] + 1);
+    narrow_.swap(narrow);
+    std::vector<int32_t>().swap(wide_cells_);
+    wide_ = false;
+}
+
+void RectLabels::assign_wide(size_t cells) {
+    std::vector<uint16_t>().swap(narrow_);
+    wide_ = true;
+    assign_cells(wide_cells_, cells, int32_t(-1));
+}
+
 int32_t Decomposition::new_rect(const Grid &grid, Rect r, bool whole) noexcept {
     const int32_t id = rects.add(r);
     note_new(id);
@@ -27,10 +51,8 @@ int32_t Decomposition::new_rect(const Grid &grid, Rect r, bool whole) noexcept {
 }
 
 void Decomposition::fill_labels(const Grid &grid, Rect r, int32_t id) noexcept {
-    for (int32_t y = r.y0; y <= r.y1; ++y) {
-        int32_t *row = &rect_of[grid.index(0, y)];
-        std::fill(row + r.x0, row + r.x1 + 1, id);
-    }
+    for (int32_t y = r.y0; y <= r.y1; ++y)
+        rect_of.fill(grid.index(r.x0, y), size_t(grid.index(r.x1, y)) + 1, id);
 }
 
 void Decomposition::label_perimeter(const Grid &grid, Rect r, int32_t id) noexcept {
@@ -41,8 +63,11 @@ void Decomposition::label_perimeter(const Grid &grid, Rect r, int32_t id) noexce
     fill_labels(grid, Rect{r.x0, r.y0, r.x1, r.y0}, id);
     fill_labels(grid, Rect{r.x0, r.y1, r.x1, r.y1}, id);
     const size_t stride = size_t(grid.stride), width = size_t(r.width() - 1);
-    int32_t *left = &rect_of[grid.index(r.x0, r.y0 + 1)];
-    for (int32_t y = r.y0 + 1; y < r.y1; ++y, left += stride) left[0] = left[width] = id;
+    size_t left = grid.index(r.x0, r.y0 + 1);
+    for (int32_t y = r.y0 + 1; y < r.y1; ++y, left += stride) {
+        rect_of.set(left, id);
+        rect_of.set(left + width, id);
+    }
 }
 
 void Decomposition::remove_rect(const Grid &grid, int32_t id) noexcept {
@@ -56,6 +81,7 @@ void Decomposition::prepare_repair(Rect box, CoverScratch &scratch) {
     scratch.next.ensure(n);
     scratch.bucket.ensure(n + 1);
     rects.reserve_more(n); // at most one new rectangle per cell
+    if (!rect_of.fits(rects.size() + n)) rect_of.widen();
 }
 
 void Decomposition::repair(const Grid &grid, Rect box, CoverScratch &scratch) noexcept {
@@ -253,6 +279,7 @@ void Decomposition::retire(int32_t id) noexcept {
 
 void Decomposition::prepare_cell() {
     rects.reserve_more(4); // up to three new ids for a split, one for a freed cell
+    if (!rect_of.fits(rects.size() + 4)) rect_of.widen();
 }
 
 namespace {
@@ -340,7 +367,7 @@ void Decomposition::block_cell(const Grid &grid, int32_t x, int32_t y) noexcept 
     if (!piece[keep].live()) {
         remove_rect(grid, id); // r was the cell alone
     } else {
-        rect_of[c] = -1;
+        rect_of.set(c, -1);
         const Rect &kept = piece[keep];
         note_change(id);
         rects.set(size_t(id), kept);
@@ -363,7 +390,7 @@ void Decomposition::free_cell(const Grid &grid, int32_t x, int32_t y) noexcept {
 void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
     options = opts;
     eight = grid.eight;
-    assign_cells(rect_of, grid.cells(), int32_t(-1));
+    rect_of.assign_wide(grid.cells());
     rects.clear();
     live_rects = 0;
     const Rect all = grid.bounds();
@@ -384,8 +411,19 @@ void Decomposition::build(const Grid &grid, DecompositionOptions opts) {
         std::vector<int32_t> ids(rects.size()); // each rectangle at most once
         merge(grid, all, ids.data());
     }
-    // The cover reserved a slot per cell; keep what the map really uses.
+    // The ids the merges retired leave gaps, and the merged rectangles'
+    // interiors keep their old labels: ids from 0 up in id order, every
+    // cell labelled afresh (one write a free cell), then 16-bit labels when
+    // the ids fit. The cover reserved a slot per cell; the table keeps
+    // what the map really uses.
+    RectTable live;
+    live.reserve_more(size_t(live_rects));
+    for (size_t id = 0; id < rects.size(); ++id)
+        if (rects[id].live()) live.add(rects[id]);
+    rects = std::move(live);
+    for (size_t id = 0; id < rects.size(); ++id) fill_labels(grid, rects[id], int32_t(id));
     rects.shrink_to_fit();
+    if (rects.size() <= RectLabels::kNarrowSlots) rect_of.narrow();
 }
 
 uint64_t Decomposition::count_retained(const BitGrid &bits) const {
@@ -411,7 +449,7 @@ uint64_t Decomposition::count_retained(const BitGrid &bits) const {
 }
 
 size_t Decomposition::memory_bytes() const {
-    return rect_of.capacity() * sizeof(int32_t) + rects.memory_bytes();
+    return rect_of.memory_bytes() + rects.memory_bytes();
 }
 
 } // namespace rsr

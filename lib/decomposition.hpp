@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -155,6 +156,49 @@ private:
     int32_t free_ = -1; // the latest unused id, or -1
 };
 
+// A rectangle id (or -1) per padded cell: 16 bits a cell (the id + 1, 0 for
+// none) while the table has at most 65,535 slots, as on every benchmark map
+// but the 512x512 mazes and the maps scaled x8 and more; 32 bits from the
+// first update that needs more, until a build starts afresh. Half the
+// labels' memory, 2 bytes a cell, and half the pages a search's lookups
+// touch.
+class RectLabels {
+public:
+    int32_t operator[](size_t c) const {
+        return wide_ ? wide_cells_[c] : int32_t(narrow_[c]) - 1;
+    }
+    void set(size_t c, int32_t id) {
+        if (wide_) wide_cells_[c] = id;
+        else narrow_[c] = uint16_t(id + 1);
+    }
+    // Cells from..to - 1 (padded, in a row), all `id`.
+    void fill(size_t from, size_t to, int32_t id) {
+        if (wide_) std::fill(wide_cells_.begin() + ptrdiff_t(from), wide_cells_.begin() + ptrdiff_t(to), id);
+        else std::fill(narrow_.begin() + ptrdiff_t(from), narrow_.begin() + ptrdiff_t(to), uint16_t(id + 1));
+    }
+    // Whether ids below `slots` fit.
+    bool fits(size_t slots) const { return wide_ || slots <= kNarrowSlots; }
+    // 32 bits a cell from now on. May throw std::bad_alloc (then unchanged).
+    void widen();
+    // 16 bits a cell, when every id is below kNarrowSlots. May throw
+    // std::bad_alloc (then unchanged).
+    void narrow();
+    // `cells` cells of no rectangle, 32 bits each (a build's ids may run
+    // to one a cell before merging).
+    void assign_wide(size_t cells);
+    bool empty() const { return narrow_.empty() && wide_cells_.empty(); }
+    bool wide() const { return wide_; }
+    size_t memory_bytes() const {
+        return narrow_.capacity() * sizeof(uint16_t) + wide_cells_.capacity() * sizeof(int32_t);
+    }
+    static constexpr size_t kNarrowSlots = UINT16_MAX; // ids 0..65534
+
+private:
+    bool wide_ = true;
+    std::vector<uint16_t> narrow_;
+    std::vector<int32_t> wide_cells_;
+};
+
 // The free space as disjoint empty rectangles: which rectangle holds each
 // cell, and each rectangle's bounds. Which of their perimeter cells the
 // reduced graph retains, and the moves across, are not stored: they are
@@ -167,8 +211,9 @@ struct Decomposition {
     // label. A perimeter cell's label is its rectangle's id. An interior
     // cell's may be an older id: a split or a merge writes the labels of
     // the pieces' perimeters only, since writing their areas was most of an
-    // update in a large room. `owner` finds the rectangle.
-    std::vector<int32_t> rect_of;
+    // update in a large room. `owner` finds the rectangle. After a build
+    // every label is exact and the ids run 0, 1, ... with no gap.
+    RectLabels rect_of;
     RectTable rects;
     uint64_t live_rects = 0;
     // While set (by an update), every id created, reshaped or retired is
@@ -183,9 +228,9 @@ struct Decomposition {
     // contains nothing). O(1) for perimeter cells, which are every node a
     // search expands but its start.
     int32_t owner(const Grid &grid, int32_t x, int32_t y) const {
-        const int32_t *row = &rect_of[grid.index(0, y)];
+        const size_t row = grid.index(0, y);
         for (int32_t at = x; at >= 0; --at) {
-            const int32_t id = row[at];
+            const int32_t id = rect_of[row + size_t(at)];
             if (id < 0) return -1; // blocked (at == x); before the side, a broken label
             if (rects[size_t(id)].contains(x, y)) return id;
         }

@@ -109,7 +109,7 @@ rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomp
     const uint32_t start = scratch.start, goal = scratch.goal;
     const int32_t goal_rect = dec.owner(grid, grid.x_of(goal), grid.y_of(goal));
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
-    const int32_t *rect_of = dec.rect_of.data();
+    const RectLabels &rect_of = dec.rect_of;
     return by_neighbourhood(grid, [&](auto neighbourhood) {
       constexpr bool eight = decltype(neighbourhood)::value;
       // Retained nodes lie scattered over the map: the hashed table.

@@ -210,6 +210,59 @@ START_TEST(preprocessed_update_keeps_answers) {
 }
 END_TEST
 
+/* Rectangle labels take 16 bits a cell while the ids fit and widen in the
+ * update that needs more: a map of 65,534 isolated cells and a corridor
+ * below them (65,535 rectangles), whose corridor a blocked cell splits. */
+START_TEST(rectangle_ids_past_sixteen_bits) {
+    const int isolated = 65534, w = 600, per_row = w / 2, rows = (isolated + per_row - 1) / per_row;
+    const int h = 2 * rows + 2, corridor = h - 1;
+    uint8_t *b = malloc((size_t)w * (size_t)h);
+    ck_assert_ptr_nonnull(b);
+    memset(b, 1, (size_t)w * (size_t)h);
+    for (int i = 0; i < isolated; ++i) b[(size_t)(2 * (i / per_row)) * (size_t)w + (size_t)(2 * (i % per_row))] = 0;
+    for (int x = 0; x < w; ++x) b[(size_t)corridor * (size_t)w + (size_t)x] = 0;
+    rsr_map *map = NULL;
+    ck_assert_int_eq(rsr_map_create(w, h, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map), RSR_OK);
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 1);
+    rsr_path *path = NULL;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    for (int round = 0; round < 2; ++round) {
+        /* The split: one rectangle more than 16-bit labels hold. */
+        ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 1), RSR_OK);
+        ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 2);
+        int32_t x, y, rw, rh;
+        const int32_t left = rsr_map_rectangle_at(map, 0, corridor), right = rsr_map_rectangle_at(map, w - 1, corridor);
+        ck_assert_int_ge(left, 0);
+        ck_assert_int_ge(right, 0);
+        ck_assert_int_ne(left, right);
+        ck_assert_int_eq(rsr_map_rectangle(map, left, &x, &y, &rw, &rh), RSR_OK);
+        ck_assert(x == 0 && y == corridor && rw == w / 2 && rh == 1);
+        ck_assert_int_eq(rsr_map_rectangle(map, right, &x, &y, &rw, &rh), RSR_OK);
+        ck_assert(x == w / 2 + 1 && y == corridor && rw == w - w / 2 - 1 && rh == 1);
+        for (int i = 0; i < isolated; i += 101) {
+            const int cx = 2 * (i % per_row), cy = 2 * (i / per_row);
+            const int32_t id = rsr_map_rectangle_at(map, cx, cy);
+            ck_assert_int_ge(id, 0);
+            ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &rw, &rh), RSR_OK);
+            ck_assert(x == cx && y == cy && rw == 1 && rh == 1);
+        }
+        ck_assert_int_eq(rsr_find_path_with(map, 0, corridor, w / 2 - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_OK);
+        ck_assert_double_eq_tol(rsr_path_cost(path), w / 2 - 1, 1e-9);
+        ck_assert_int_eq(rsr_find_path_with(map, 0, corridor, w - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_ERR_NO_PATH);
+        /* And joined again. */
+        ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 0), RSR_OK);
+        ck_assert_int_eq(rsr_find_path_with(map, 0, corridor, w - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_OK);
+        ck_assert_double_eq_tol(rsr_path_cost(path), w - 1, 1e-9);
+        const int32_t whole = rsr_map_rectangle_at(map, 0, corridor);
+        ck_assert_int_eq(rsr_map_rectangle_at(map, w - 1, corridor), whole);
+    }
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+    free(b);
+}
+END_TEST
+
 static Suite *update_suite(void) {
     Suite *s = suite_create("update");
     TCase *tc = tcase_create("contract");
@@ -220,6 +273,7 @@ static Suite *update_suite(void) {
     tcase_add_test(tc, unpreprocessed_update_sets_cells);
     tcase_add_test(tc, region_row_major_layout);
     tcase_add_test(tc, preprocessed_update_keeps_answers);
+    tcase_add_loop_test(tc, rectangle_ids_past_sixteen_bits, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -69,7 +69,7 @@ void make(Fixture &f, int w, int h, int density, bool eight, unsigned &seed) {
     f.grid = rsr::Grid(w + 2, h + 2);
     f.grid.eight = f.dec.eight = eight;
     f.r = Rect{1, 1, w, h};
-    f.dec.rect_of.assign(f.grid.cells(), -1);
+    f.dec.rect_of.assign_wide(f.grid.cells());
     f.dec.rects.clear();
     f.dec.rects.reserve_more(1);
     f.dec.rects.add(f.r);
@@ -78,7 +78,7 @@ void make(Fixture &f, int w, int h, int density, bool eight, unsigned &seed) {
             uint32_t c = f.grid.index(x, y);
             if (f.r.contains(x, y)) {
                 f.grid.blocked[c] = 0;
-                f.dec.rect_of[c] = 0;
+                f.dec.rect_of.set(c, 0);
                 continue;
             }
             seed = seed * 1103515245u + 12345u;
