@@ -241,7 +241,8 @@ typedef enum rsr_map_stat {
     /**
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
-     * JPS+, JPS pruned, RSR and A* was fastest on probe queries timed there
+     * JPS+, JPS pruned, RSR, A* and (4-connected maps) the wavefront was
+     * fastest on probe queries timed there
      * (JPS+ in place of JPS pruned while there is no block tree, see
      * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
      */
@@ -330,7 +331,7 @@ typedef enum rsr_algorithm {
     /**
      * The fastest search this library has for the map: jump point search on
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
-     * pruned, RSR or A*,
+     * pruned, RSR, A* or (4-connected maps) the wavefront,
      * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
      * (16 pairs of cells in one component, each candidate answering all of
      * them in a row, twice; JPS pruned rather than JPS+ when it expanded 5%
