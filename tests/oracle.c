@@ -192,3 +192,17 @@ rsr_status oracle_toggle_cells(oracle_rng *rng, rsr_map *map, int width, int hei
     }
     return RSR_OK;
 }
+
+uint8_t *oracle_isolated_cells(int isolated, int *height, int *corridor) {
+    const int w = ORACLE_ISOLATED_WIDTH, per_row = ORACLE_ISOLATED_PER_ROW;
+    const int rows = (isolated + per_row - 1) / per_row;
+    *height = 2 * rows + 2;
+    *corridor = *height - 1;
+    uint8_t *b = malloc((size_t)w * (size_t)*height);
+    if (!b) return NULL;
+    memset(b, 1, (size_t)w * (size_t)*height);
+    for (int i = 0; i < isolated; ++i)
+        b[(size_t)(2 * (i / per_row)) * (size_t)w + (size_t)(2 * (i % per_row))] = 0;
+    for (int x = 0; x < w; ++x) b[(size_t)*corridor * (size_t)w + (size_t)x] = 0;
+    return b;
+}

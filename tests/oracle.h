@@ -53,4 +53,12 @@ rsr_map *oracle_random_map(oracle_rng *rng, int kind, int width, int height, int
 rsr_status oracle_toggle_cells(oracle_rng *rng, rsr_map *map, int width, int height, int n,
                                uint8_t *blocked);
 
+/* A map of many components and rectangles, for the 16-bit label limits:
+ * `isolated` free cells, each alone (every other cell of every other row,
+ * ORACLE_ISOLATED_PER_ROW a row, row-major), a blocked row, then a free
+ * corridor along the bottom row, *corridor. ORACLE_ISOLATED_WIDTH wide;
+ * returns the malloc'ed cells (NULL without memory) and the height. */
+enum { ORACLE_ISOLATED_WIDTH = 600, ORACLE_ISOLATED_PER_ROW = ORACLE_ISOLATED_WIDTH / 2 };
+uint8_t *oracle_isolated_cells(int isolated, int *height, int *corridor);
+
 #endif

@@ -214,13 +214,10 @@ END_TEST
  * update that needs more: a map of 65,534 isolated cells and a corridor
  * below them (65,535 rectangles), whose corridor a blocked cell splits. */
 START_TEST(rectangle_ids_past_sixteen_bits) {
-    const int isolated = 65534, w = 600, per_row = w / 2, rows = (isolated + per_row - 1) / per_row;
-    const int h = 2 * rows + 2, corridor = h - 1;
-    uint8_t *b = malloc((size_t)w * (size_t)h);
+    const int isolated = 65534, w = ORACLE_ISOLATED_WIDTH, per_row = ORACLE_ISOLATED_PER_ROW;
+    int h, corridor;
+    uint8_t *b = oracle_isolated_cells(isolated, &h, &corridor);
     ck_assert_ptr_nonnull(b);
-    memset(b, 1, (size_t)w * (size_t)h);
-    for (int i = 0; i < isolated; ++i) b[(size_t)(2 * (i / per_row)) * (size_t)w + (size_t)(2 * (i % per_row))] = 0;
-    for (int x = 0; x < w; ++x) b[(size_t)corridor * (size_t)w + (size_t)x] = 0;
     rsr_map *map = NULL;
     ck_assert_int_eq(rsr_map_create(w, h, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
