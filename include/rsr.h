@@ -381,8 +381,8 @@ typedef enum rsr_algorithm {
      * bit operations per quadrant around the goal. Needs no rsr_preprocess
      * and nothing per map beyond the grid's bits, so updates cost it
      * nothing. Fast where the heuristic is close (open and noisy maps,
-     * random obstacles up to about 30%), slower than A* where paths wind
-     * (mazes). An rsr_path spends 5 bits per cell of the map on it, at its
+     * random obstacles up to about 30%), hardly faster than A* where paths
+     * wind (mazes). An rsr_path spends 5 bits per cell of the map on it, at its
      * first such query. Here an expansion is one wave (in time-sliced
      * steps too) and the cells it reaches count as generated. On an
      * 8-connected map it answers as RSR_ALGORITHM_JPS. @since 0.2

@@ -15,8 +15,6 @@ namespace {
 constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 } // namespace
 
-// Callers reserve rects beforehand (prepare_repair), so this never
-// allocates.
 void RectLabels::widen() {
     if (wide_) return;
     std::vector<int32_t> wide(narrow_.size());
@@ -41,6 +39,8 @@ void RectLabels::assign_wide(size_t cells) {
     assign_cells(wide_cells_, cells, int32_t(-1));
 }
 
+// Callers reserve rects beforehand (prepare_repair), so this never
+// allocates.
 int32_t Decomposition::new_rect(const Grid &grid, Rect r, bool whole) noexcept {
     const int32_t id = rects.add(r);
     note_new(id);

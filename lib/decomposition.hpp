@@ -3,8 +3,8 @@
 // cells the reduced graph retains.
 #pragma once
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -160,8 +160,8 @@ private:
 // none) while the table has at most 65,535 slots, as on every benchmark map
 // but the 512x512 mazes and the maps scaled x8 and more; 32 bits from the
 // first update that needs more, until a build starts afresh. Half the
-// labels' memory, 2 bytes a cell, and half the pages a search's lookups
-// touch.
+// labels' memory, 2 bytes a cell (searches read them no faster: paired, the
+// default on dao and bg512 moved by under 1.5%).
 class RectLabels {
 public:
     int32_t operator[](size_t c) const {
@@ -187,7 +187,6 @@ public:
     // to one a cell before merging).
     void assign_wide(size_t cells);
     bool empty() const { return narrow_.empty() && wide_cells_.empty(); }
-    bool wide() const { return wide_; }
     size_t memory_bytes() const {
         return narrow_.capacity() * sizeof(uint16_t) + wide_cells_.capacity() * sizeof(int32_t);
     }

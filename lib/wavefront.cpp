@@ -16,10 +16,11 @@ constexpr uint64_t kAll = ~uint64_t(0);
 constexpr int32_t kNoWord = INT32_MAX; // a row's lo when it holds no seed
 
 // The cells of `open` reachable from `seeds` (a subset of it) by steps
-// towards higher bits through `open`. Adding a seed to its run of open
-// bits carries to the run's end, clearing the bits from the lowest seed
-// on; the exclusive or brings them back, and the seeds above the lowest
-// (which the sum leaves set) are put back by hand.
+// towards higher bits through `open`. Adding the seeds to the open bits
+// carries from a run's lowest seed to the run's end, and the exclusive or
+// with the open bits keeps what the carry changed; the run's higher seeds,
+// which the sum leaves as they were (so the exclusive or drops them), go
+// back in by hand.
 inline uint64_t flood_up(uint64_t seeds, uint64_t open) {
     return open & (((open + seeds) ^ open) | seeds);
 }
@@ -93,7 +94,7 @@ int32_t next_row_up(const WaveScratch::Seeds &sd, int32_t y, int32_t last) {
     return r >= last ? r : -1;
 }
 
-// Sets ymin and ymax from the rows' bits (the sweeps mark rows only: two
+// Sets ymin and ymax from the rows' bits (the passes mark rows only: two
 // fewer writes for every row they reach).
 void settle_rows(WaveScratch::Seeds &sd) {
     sd.ymin = INT32_MAX;

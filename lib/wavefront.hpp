@@ -17,8 +17,9 @@
 // a cell keep the layer number mod 4).
 //
 // Where h is a good guess (open maps, few detours), a layer is a region
-// flooded at 64 cells an instruction or two; on a maze the layers are
-// thin and many, and the search is slower than A*.
+// flooded at 64 cells an instruction or two; where paths wind (a maze, 40%
+// random obstacles) the layers are thin and many, a cell or two a row, and
+// the search is only 1.1-1.4x faster than A*.
 #pragma once
 
 #include <cstddef>
