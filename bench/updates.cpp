@@ -142,6 +142,7 @@ char algorithm_letter(uint64_t a) {
     case RSR_ALGORITHM_JPS_PLUS: return 'P';
     case RSR_ALGORITHM_JPS_PRUNED: return 'B'; // pruned by the block tree
     case RSR_ALGORITHM_WAVEFRONT: return 'W';
+    case RSR_ALGORITHM_JPS_LANDMARKS: return 'L';
     }
     return '?';
 }

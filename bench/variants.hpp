@@ -34,6 +34,7 @@ constexpr Variant kVariants[] = {
     {"jps", "JPS", false, RSR_ALGORITHM_JPS, true, true, true},
     {"jps_plus", "JPS+", false, RSR_ALGORITHM_JPS_PLUS, true, true, true},
     {"jps_pruned", "JPS pruned", false, RSR_ALGORITHM_JPS_PRUNED, true, true, true},
+    {"landmarks", "JPS landmarks", false, RSR_ALGORITHM_JPS_LANDMARKS, true, true, true},
     // 4-connected only: on 8-connected maps it answers as JPS.
     {"wavefront", "wavefront", false, RSR_ALGORITHM_WAVEFRONT, true, true, true},
     // What rsr_find_path runs on the preprocessed map (RSR_ALGORITHM_AUTO).

@@ -33,7 +33,7 @@ typedef struct mirror {
     int eight;
     uint8_t cells[MAX_SIDE * MAX_SIDE];
     int preprocessed;
-    int options[7]; /* by rsr_option; [0] unused */
+    int options[8]; /* by rsr_option; [0] unused */
 } mirror;
 
 static int inside(const mirror *m, int64_t x, int64_t y) {
@@ -60,7 +60,7 @@ typedef struct query_case {
 /* Statuses the library may answer without searching, as a bit set by -status. */
 static unsigned early_errors(const mirror *m, const query_case *q) {
     unsigned set = 0;
-    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_WAVEFRONT)
+    if (q->algorithm < RSR_ALGORITHM_AUTO || q->algorithm > RSR_ALGORITHM_JPS_LANDMARKS)
         set |= 1u << -RSR_ERR_INVALID_ARGUMENT;
     for (int end = 0; end < 2; ++end) {
         const int32_t x = end ? q->gx : q->sx, y = end ? q->gy : q->sy;
@@ -68,12 +68,13 @@ static unsigned early_errors(const mirror *m, const query_case *q) {
         else if (m->cells[y * m->w + x]) set |= 1u << -RSR_ERR_BLOCKED;
     }
     /* JPS+ needs the run ends, built while RSR_OPTION_RUN_ENDS is on; RSR
-     * the rectangles, while RSR_OPTION_RECTANGLES is; JPS pruned both. */
+     * the rectangles, while RSR_OPTION_RECTANGLES is; JPS pruned (with
+     * landmarks or not) both. */
     if ((q->algorithm == RSR_ALGORITHM_RSR &&
          !(m->preprocessed && m->options[RSR_OPTION_RECTANGLES])) ||
         (q->algorithm == RSR_ALGORITHM_JPS_PLUS &&
          !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS])) ||
-        (q->algorithm == RSR_ALGORITHM_JPS_PRUNED &&
+        ((q->algorithm == RSR_ALGORITHM_JPS_PRUNED || q->algorithm == RSR_ALGORITHM_JPS_LANDMARKS) &&
          !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS] &&
            m->options[RSR_OPTION_RECTANGLES])))
         set |= 1u << -RSR_ERR_NOT_PREPROCESSED;
@@ -131,8 +132,8 @@ static query_case read_query(input *in, const mirror *m) {
      * (lib/ reads enum arguments as plain integers). */
     static const int bad[] = {RSR_ALGORITHM_JPS,       RSR_ALGORITHM_JPS_PLUS,
                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_WAVEFRONT,
-                              -1, 99, INT32_MIN, INT32_MAX};
-    const uint8_t a = take(in) % 14;
+                              RSR_ALGORITHM_JPS_LANDMARKS, -1, 99, INT32_MIN, INT32_MAX};
+    const uint8_t a = take(in) % 15;
     q.algorithm = a < 6 ? a % 3 : bad[a - 6];
     return q;
 }
@@ -183,16 +184,16 @@ static void op_preprocess(mirror *m, rsr_map *map) {
 }
 
 static void op_option(input *in, mirror *m, rsr_map *map) {
-    /* Keys 1..6 and values 0..1 are valid; the rest, any int. */
-    static const int bad_keys[] = {0, 7, -1, INT32_MIN, INT32_MAX};
-    const uint8_t k11 = take(in) % 11;
-    const int key = k11 < 6 ? k11 + 1 : bad_keys[k11 - 6], value = take(in) % 3;
+    /* Keys 1..7 and values 0..1 are valid; the rest, any int. */
+    static const int bad_keys[] = {0, 8, -1, INT32_MIN, INT32_MAX};
+    const uint8_t k12 = take(in) % 12;
+    const int key = k12 < 7 ? k12 + 1 : bad_keys[k12 - 7], value = take(in) % 3;
     const rsr_status st = rsr_map_set_option(map, (rsr_option)key, value);
-    const int valid = key >= 1 && key <= 6 && value <= 1;
+    const int valid = key >= 1 && key <= 7 && value <= 1;
     FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "set_option(%d, %d): status %d",
                key, value, (int)st);
     if (valid) m->options[key] = value;
-    for (int k = 1; k <= 6; ++k) {
+    for (int k = 1; k <= 7; ++k) {
         int got = -1;
         FUZZ_CHECK(rsr_map_get_option(map, (rsr_option)k, &got) == RSR_OK && got == m->options[k],
                    "option %d reads %d, expected %d", k, got, m->options[k]);
@@ -342,7 +343,7 @@ static rsr_map *make_map(input *in, mirror *m) {
     m->w = 1 + shape % MAX_SIDE;
     m->h = 1 + take(in) % MAX_SIDE;
     m->eight = !(shape & 0x80);
-    for (int k = 1; k <= 6; ++k) m->options[k] = 1;
+    for (int k = 1; k <= 7; ++k) m->options[k] = 1;
     const int all_free = (shape & 0x70) == 0x70;
     uint8_t bits = 0;
     for (int32_t i = 0; i < m->w * m->h; ++i) {

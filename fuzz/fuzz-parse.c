@@ -82,7 +82,7 @@ static void check_queries(rsr_map *map) {
         oracle_dijkstra(blocked, w, h, eight, first % w, first / w, dist);
         rsr_path *path;
         FUZZ_CHECK(rsr_path_create(&path) == RSR_OK, "rsr_path_create");
-        for (int alg = RSR_ALGORITHM_ASTAR; alg <= RSR_ALGORITHM_WAVEFRONT; ++alg) {
+        for (int alg = RSR_ALGORITHM_ASTAR; alg <= RSR_ALGORITHM_JPS_LANDMARKS; ++alg) {
             rsr_status st = rsr_find_path_with(map, first % w, first / w, last % w, last / w,
                                                (rsr_algorithm)alg, path);
             if (dist[last] < 0) {

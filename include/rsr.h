@@ -197,7 +197,18 @@ typedef enum rsr_option {
      * rsr_map_is_preprocessed is still 1. Changing it on a preprocessed
      * map rebuilds. @since 0.2
      */
-    RSR_OPTION_RECTANGLES = 6
+    RSR_OPTION_RECTANGLES = 6,
+    /**
+     * 1 (default): rsr_preprocess also places the landmarks of
+     * RSR_ALGORITHM_JPS_LANDMARKS (with run ends and rectangles on, on maps
+     * of at most 2^22 cells): up to four, as many as keep the whole map
+     * within 16 bytes a cell (each costs 2 bytes a cell, and a Dijkstra
+     * over the map at rsr_preprocess, about 1.5 ms on a 512x512 game map;
+     * RSR_MAP_STAT_LANDMARKS says how many), and every update that frees
+     * cells repairs them. 0: none, for maps that change more than they are
+     * queried. Changing it on a preprocessed map rebuilds. @since 0.2
+     */
+    RSR_OPTION_LANDMARKS = 7
 } rsr_option;
 
 /**
@@ -241,8 +252,8 @@ typedef enum rsr_map_stat {
     /**
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
-     * JPS+, JPS pruned, RSR, A* and (4-connected maps) the wavefront was
-     * fastest on probe queries timed there
+     * JPS+, JPS pruned, JPS with landmarks, RSR, A* and (4-connected maps)
+     * the wavefront was fastest on probe queries timed there
      * (JPS+ in place of JPS pruned while there is no block tree, see
      * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
      */
@@ -255,7 +266,16 @@ typedef enum rsr_map_stat {
      * update; 0 without one (and after the rare update too large for the
      * repair's reserved room, until the next rsr_preprocess). @since 0.2
      */
-    RSR_MAP_STAT_BLOCK_TREE = 9
+    RSR_MAP_STAT_BLOCK_TREE = 9,
+    /**
+     * landmarks RSR_ALGORITHM_JPS_LANDMARKS steers by (0 to 4): 0 until
+     * rsr_preprocess, without RSR_OPTION_LANDMARKS, and on a map above
+     * 2^22 cells or too small for one within 16 bytes a cell. An update
+     * whose repair of a landmark would lower more cells than its room (a
+     * 16th of the map's, from 256 to 8192) drops that landmark until the
+     * next rsr_preprocess. @since 0.2
+     */
+    RSR_MAP_STAT_LANDMARKS = 10
 } rsr_map_stat;
 
 /**
@@ -331,12 +351,13 @@ typedef enum rsr_algorithm {
     /**
      * The fastest search this library has for the map: jump point search on
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
-     * pruned, RSR, A* or (4-connected maps) the wavefront,
-     * whichever answered a fixed set of probe queries fastest when rsr_preprocess ran
-     * (16 pairs of cells in one component, each candidate answering all of
-     * them in a row, twice; JPS pruned rather than JPS+ when it expanded 5%
-     * fewer nodes and was at most 5% slower; RSR_MAP_STAT_DEFAULT_ALGORITHM
-     * says which). Every answer is optimal
+     * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
+     * wavefront, whichever answered a fixed set of probe queries fastest
+     * when rsr_preprocess ran (16 pairs of cells in one component, each
+     * candidate answering all of them in a row, twice; JPS pruned rather
+     * than JPS+ when it expanded 5% fewer nodes and was at most 5% slower;
+     * JPS with landmarks rather than another jump search whenever it
+     * expanded 5% fewer nodes; RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
      * either way; code that needs the same cells on every machine (lockstep
      * games) names an algorithm with rsr_find_path_with instead.
      */
@@ -387,7 +408,23 @@ typedef enum rsr_algorithm {
      * steps too) and the cells it reaches count as generated. On an
      * 8-connected map it answers as RSR_ALGORITHM_JPS. @since 0.2
      */
-    RSR_ALGORITHM_WAVEFRONT = 6
+    RSR_ALGORITHM_WAVEFRONT = 6,
+    /**
+     * RSR_ALGORITHM_JPS_PRUNED steered by landmarks too: for a few cells
+     * far apart (RSR_OPTION_LANDMARKS), every free cell keeps its distance
+     * from each, in 16 bits, and the difference of two cells' distances
+     * from one landmark is a lower bound on the distance between them (a
+     * differential heuristic). Where walls make paths wind it is far closer
+     * than the octile distance, and the search expands a half to a third
+     * of the nodes. The heuristic is the larger of that bound and the
+     * corridor's, consistent, so every answer is optimal. Updates keep it
+     * valid: a blocked cell changes nothing, a freed one lowers the
+     * distances its new moves shorten, outwards from it (bounded; see
+     * RSR_MAP_STAT_LANDMARKS). Answers as RSR_ALGORITHM_JPS_PRUNED on a map
+     * without landmarks; RSR_ERR_NOT_PREPROCESSED where that does.
+     * @since 0.2
+     */
+    RSR_ALGORITHM_JPS_LANDMARKS = 7
 } rsr_algorithm;
 
 /**

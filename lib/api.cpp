@@ -226,6 +226,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
         *value = uint64_t(map->resolve(RSR_ALGORITHM_AUTO));
         return RSR_OK;
     case RSR_MAP_STAT_BLOCK_TREE: *value = map->blocks.built(); return RSR_OK;
+    case RSR_MAP_STAT_LANDMARKS: *value = uint64_t(map->landmarks.count()); return RSR_OK;
     case RSR_MAP_STAT_COMPONENTS:
         return guarded([&] {
             *value = map->components.count(map->grid);

@@ -85,6 +85,15 @@ public:
         if (stale_.load(std::memory_order_acquire)) refresh(grid);
         return labels_[a] == labels_[b] && labels_[a] != 0;
     }
+    // The label of the component with the most cells (0 when every cell is
+    // blocked).
+    uint32_t largest(const Grid &grid) const {
+        if (stale_.load(std::memory_order_acquire)) refresh(grid);
+        uint32_t best = 0;
+        for (uint32_t l = 1; l < sizes_.size(); ++l)
+            if (sizes_[l] > sizes_[best]) best = l;
+        return sizes_.empty() || sizes_[best] == 0 ? 0 : best;
+    }
     // How many components the free cells form.
     uint64_t count(const Grid &grid) const {
         if (stale_.load(std::memory_order_acquire)) refresh(grid);

@@ -19,7 +19,7 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
     if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
         algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS &&
         algorithm != RSR_ALGORITHM_JPS_PLUS && algorithm != RSR_ALGORITHM_JPS_PRUNED &&
-        algorithm != RSR_ALGORITHM_WAVEFRONT)
+        algorithm != RSR_ALGORITHM_WAVEFRONT && algorithm != RSR_ALGORITHM_JPS_LANDMARKS)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     // A larger agent searches its size's view, an ordinary map.
     view = &whole;
@@ -47,10 +47,12 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
         return fail(RSR_ERR_NOT_PREPROCESSED,
                     "rsr_find_path: JPS+ requested but the map has no run ends (rsr_preprocess "
                     "builds them while RSR_OPTION_RUN_ENDS is on)");
-    if (algorithm == RSR_ALGORITHM_JPS_PRUNED && (!map.run_ends.built() || !map.rectangles()))
+    if ((algorithm == RSR_ALGORITHM_JPS_PRUNED || algorithm == RSR_ALGORITHM_JPS_LANDMARKS) &&
+        (!map.run_ends.built() || !map.rectangles()))
         return fail(RSR_ERR_NOT_PREPROCESSED,
-                    "rsr_find_path: JPS pruned requested but the map has no %s (rsr_preprocess "
+                    "rsr_find_path: %s requested but the map has no %s (rsr_preprocess "
                     "builds them while RSR_OPTION_%s is on)",
+                    algorithm == RSR_ALGORITHM_JPS_PRUNED ? "JPS pruned" : "JPS with landmarks",
                     map.run_ends.built() ? "rectangles" : "run ends",
                     map.run_ends.built() ? "RECTANGLES" : "RUN_ENDS");
     algorithm = map.resolve(algorithm);
@@ -87,8 +89,9 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
     case RSR_ALGORITHM_JPS_PLUS:
         st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result);
         break;
-    case RSR_ALGORITHM_JPS_PRUNED: {
-        const BlockPruning prune{&*map.dec, &map.blocks};
+    case RSR_ALGORITHM_JPS_PRUNED:
+    case RSR_ALGORITHM_JPS_LANDMARKS: {
+        const BlockPruning prune = pruning_for(map, algorithm);
         st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result, &prune);
         break;
     }
@@ -119,7 +122,7 @@ constexpr int kProbeRounds = 2;
 } // namespace
 
 int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
-                      const RunEnds &run_ends) {
+                      const RunEnds &run_ends, const Landmarks &landmarks) {
     const Grid &g = map.grid;
     uint32_t probe[kProbes][2];
     int n = 0;
@@ -162,17 +165,31 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // JPS pruned runs twice, steered by the corridor's bound and not
     // (kJpsPrunedPlain, never chosen itself: it decides whether the tree
     // keeps steering).
-    enum { kJps, kJpsPlus, kJpsPruned, kJpsPrunedPlain, kRsr, kWavefront, kAstar, kCandidates };
+    // JPS with landmarks runs as JPS pruned does, steered or not as the
+    // tree is when it runs (after both pruned runs of the round).
+    enum {
+        kJps,
+        kJpsPlus,
+        kJpsPruned,
+        kJpsPrunedPlain,
+        kJpsLandmarks,
+        kRsr,
+        kWavefront,
+        kAstar,
+        kCandidates
+    };
     // Whether a candidate has what it needs (the options may have left
     // out the run ends or the rectangles).
     auto available = [&](int c) {
         if (c == kJpsPlus) return run_ends.built();
         if (c == kJpsPruned || c == kJpsPrunedPlain) return run_ends.built() && blocks.built();
+        if (c == kJpsLandmarks) return run_ends.built() && blocks.built() && landmarks.built();
         if (c == kRsr) return dec.built();
         if (c == kWavefront) return !g.eight;
         return true;
     };
-    const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false};
+    const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false},
+        prune_marks{&dec, &blocks, true, &landmarks};
     constexpr int kJumpers = kWavefront; // the candidates before the sliced ones
     // Work between two looks at the clock (a system call: on a kernel with
     // page-table isolation, 1.2 us): A*'s expansions, the wavefront's
@@ -198,14 +215,17 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
             if (!available(c)) continue;
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
-                const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain;
+                const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain || c == kJpsLandmarks;
                 if (c == kRsr)
                     rsr_search(g, map.bits, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
                                scratch, result);
                 else
                     jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
                                probe[i][1], scratch, result,
-                               !pruned ? nullptr : c == kJpsPruned ? &prune : &prune_plain);
+                               !pruned                ? nullptr
+                               : c == kJpsPruned      ? &prune
+                               : c == kJpsLandmarks   ? &prune_marks
+                                                      : &prune_plain);
                 best[i][c] = std::min(best[i][c], thread_ns() - t0);
                 if (round == 0) expanded[c] += result.expanded;
             }
@@ -270,12 +290,24 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         expanded[kJpsPruned] * 20 <= expanded[kJpsPlus] * 19 &&
         sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
         fastest = kJpsPruned;
+    // The landmarks over any other jump search wherever they save 5% of
+    // its expansions on the probes: the probes are short (on open bg512
+    // maps most answer with no expansion at all) and their times too close
+    // to tell, while the rows that dominate a mean are long, and there the
+    // landmarks save most. On bg512 and dao, every 20th row, this rule
+    // came within 0.2% of the best choice map by map, and the plain
+    // comparison of times lost 7% on bg512 (it kept JPS pruned on 43 maps,
+    // 36 of which the landmarks answered faster).
+    if ((fastest == kJps || fastest == kJpsPlus || fastest == kJpsPruned) &&
+        available(kJpsLandmarks) && expanded[kJpsLandmarks] * 20 <= expanded[fastest] * 19)
+        fastest = kJpsLandmarks;
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;
     case kAstar: return RSR_ALGORITHM_ASTAR;
     case kWavefront: return RSR_ALGORITHM_WAVEFRONT;
     case kJpsPlus: return RSR_ALGORITHM_JPS_PLUS;
     case kJpsPruned: return RSR_ALGORITHM_JPS_PRUNED;
+    case kJpsLandmarks: return RSR_ALGORITHM_JPS_LANDMARKS;
     default: return RSR_ALGORITHM_JPS;
     }
 }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "jps.hpp"
 #include "map.hpp"
 #include "rsr.h"
 #include "scratch.hpp"
@@ -33,6 +34,14 @@ struct Query {
 // (message in rsr_last_error()). May throw bad_alloc.
 rsr_status check_query(const rsr_map &map, const Query &q, const rsr_map *&view, int &algorithm);
 
+// What the pruned jump searches read besides the grid on map (a search's
+// view, preprocessed with rectangles): the decomposition and its block
+// tree, and for RSR_ALGORITHM_JPS_LANDMARKS the landmarks.
+inline BlockPruning pruning_for(const rsr_map &map, int algorithm) {
+    return {&*map.dec, &map.blocks, true,
+            algorithm == RSR_ALGORITHM_JPS_LANDMARKS ? &map.landmarks : nullptr};
+}
+
 // Answers q on map into result, using scratch. On success result holds the
 // path; on RSR_ERR_NO_PATH it is empty but keeps the search's counters;
 // on any other failure it is cleared. The status's message is in
@@ -50,6 +59,6 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
 // blocks stops steering). May throw (the probes' scratch); changes
 // nothing else.
 int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
-                      const RunEnds &run_ends);
+                      const RunEnds &run_ends, const Landmarks &landmarks);
 
 } // namespace rsr

@@ -9,6 +9,7 @@
 #include "blocks.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
+#include "landmarks.hpp"
 #include "rsr.h"
 #include "run_ends.hpp"
 #include "scratch.hpp"
@@ -21,6 +22,9 @@ struct BlockPruning {
     const Decomposition *dec;
     const BlockTree *tree;
     bool steer = true; // by the corridor's bound, where the tree is steering
+    // Landmarks whose differential heuristic bounds the distance left too
+    // (RSR_ALGORITHM_JPS_LANDMARKS), or nullptr.
+    const Landmarks *landmarks = nullptr;
 };
 
 // Assumes validated, free, distinct start and goal cells (padded indices)

@@ -180,6 +180,8 @@ rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
         tree.waypoints(dec.owner(grid, sx, sy), dec.owner(grid, gx, gy), dec, gx, gy, bound,
                        prune->steer);
         h0 = bound.view().from(0, sx, sy, grid.eight);
+        scratch.landmarks = prune->landmarks ? prune->landmarks->towards(goal) : Landmarks::Goal{};
+        h0 = std::max(h0, scratch.landmarks.from(start));
     }
     // The costliest link: a run along the map and a scan across it.
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
@@ -203,11 +205,14 @@ namespace {
 // cell beside it (diagonally behind it: that is its forced neighbour), so
 // it lies on its rectangle's perimeter, whose labels are exact
 // (Decomposition::rect_of): its label is its rectangle, with no walk.
-template <bool kEnds, bool kPrune = false, bool kBound = false>
+// kLandmarks: the landmarks' bound (scratch.landmarks) too, the larger of
+// the two the heuristic (both are consistent, so their maximum is).
+template <bool kEnds, bool kPrune = false, bool kBound = false, bool kLandmarks = false>
 rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds *run_ends,
                            SearchScratch &scratch, SearchResult &result, uint64_t budget,
                            const BlockPruning *prune = nullptr) {
     const CorridorBound::View bound = scratch.corridor.view();
+    const Landmarks::Goal marks = scratch.landmarks;
     size_t hint = 0; // where BlockTree::segment last answered
     const uint8_t *ends = kEnds ? run_ends->bytes() : nullptr; // 4-connected
     const uint32_t start = scratch.start, goal = scratch.goal;
@@ -233,13 +238,22 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
                     if (v != goal) {
                         const int32_t seg = prune->tree->segment(bound, prune->dec->rect_of[v], hint);
                         if (seg < 0) return;
-                        relax(v, jx - 1, jy - 1, gv,
-                              [&] { return bound.from(size_t(seg), jx - 1, jy - 1, eight); });
+                        relax(v, jx - 1, jy - 1, gv, [&] {
+                            const double h = bound.from(size_t(seg), jx - 1, jy - 1, eight);
+                            return kLandmarks ? std::max(h, marks.from(v)) : h;
+                        });
                         return;
                     }
                 } else if constexpr (kPrune) {
                     if (v != goal && !prune->tree->allowed(bound.ends, prune->dec->rect_of[v]))
                         return;
+                    if constexpr (kLandmarks) {
+                        relax(v, jx - 1, jy - 1, gv, [&] {
+                            const double h = grid_distance(jx - jump.goal_x(), jy - jump.goal_y(), eight);
+                            return std::max(h, marks.from(v));
+                        });
+                        return;
+                    }
                 }
                 relax(v, jx - 1, jy - 1, gv);
             };
@@ -371,8 +385,15 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends
                       const BlockPruning *prune) {
     if (ends && prune) {
         // Without waypoints the bound is the grid distance: the plain
-        // heuristic, without the lookups.
-        return scratch.corridor.waypoints()
+        // heuristic, without the lookups; likewise without landmarks that
+        // reach the goal.
+        const bool waypoints = scratch.corridor.waypoints() != 0;
+        if (prune->landmarks && scratch.landmarks.n > 0)
+            return waypoints ? jps_resume_with<true, true, true, true>(grid, bits, ends, scratch,
+                                                                       result, budget, prune)
+                             : jps_resume_with<true, true, false, true>(grid, bits, ends, scratch,
+                                                                        result, budget, prune);
+        return waypoints
                    ? jps_resume_with<true, true, true>(grid, bits, ends, scratch, result, budget, prune)
                    : jps_resume_with<true, true>(grid, bits, ends, scratch, result, budget, prune);
     }

@@ -43,7 +43,18 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
                 fresh.blocks.build(grid, fresh.dec);
             }
         });
-    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends);
+    if (opts.landmarks && opts.run_ends && opts.rectangles) {
+        // As many as the map's bytes a cell leave room for.
+        const uint64_t room = rsr::kMapBytesPerCell * uint64_t(grid.width) * uint64_t(grid.height);
+        const uint64_t used = bytes_with(fresh.run_ends, &fresh.dec, fresh.blocks, rsr::Landmarks{});
+        int count = 0;
+        while (count < rsr::Landmarks::kMost &&
+               used + rsr::Landmarks::bytes_for(grid.cells(), count + 1) <= room)
+            ++count;
+        fresh.landmarks.build(grid, components, landmarks_wanted >= 0 ? landmarks_wanted : count);
+    }
+    fresh.algorithm =
+        rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends, fresh.landmarks);
     fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::steady_clock::now() - t0)
                             .count());
@@ -54,6 +65,7 @@ void rsr_map::install(Fresh &&fresh) noexcept {
     dec = std::move(fresh.dec);
     blocks = std::move(fresh.blocks);
     run_ends = std::move(fresh.run_ends);
+    landmarks = std::move(fresh.landmarks);
     default_algorithm = fresh.algorithm;
     version = next_version();
     updates_since_build = 0;
@@ -79,6 +91,7 @@ bool *rsr_map::option(int key) {
     case RSR_OPTION_RUN_ENDS: return &options.run_ends;
     case RSR_OPTION_PARALLEL_PREPROCESS: return &options.parallel_preprocess;
     case RSR_OPTION_RECTANGLES: return &options.rectangles;
+    case RSR_OPTION_LANDMARKS: return &options.landmarks;
     }
     return nullptr;
 }
@@ -94,6 +107,7 @@ void rsr_map::set_option(int key, bool value) {
         if (key == RSR_OPTION_PERIMETER_REDUCTION) opts.dec.perimeter_reduction = value;
         else if (key == RSR_OPTION_MERGE_RECTANGLES) opts.dec.merge = value;
         else if (key == RSR_OPTION_RECTANGLES) opts.rectangles = value;
+        else if (key == RSR_OPTION_LANDMARKS) opts.landmarks = value;
         else opts.run_ends = value;
         Fresh mine = build_aside(opts);
         std::vector<std::optional<Fresh>> views = build_agent_views(opts, true);
@@ -127,6 +141,7 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
             if (grid.blocked[c] != want) changed.push_back(c);
         }
     if (changed.empty()) return false;
+    landmarks.prepare_update();
     if (!d) return true;
     plan.box = Rect{x, y, x + width - 1, y + height - 1};
     // One cell among large rectangles: split or merge around it, at a cost
@@ -205,6 +220,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         }
         run_ends.update(grid, bits, int32_t(x0), int32_t(y0), int32_t(x1), int32_t(y1));
     }
+    landmarks.update(grid, plan.changed);
     if (!rectangles()) return;
     if (blocks.built()) dec->log = &tree_log;
     if (plan.local) {
@@ -230,9 +246,13 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     apply_agent_updates(views);
 }
 
+uint64_t rsr_map::bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition *d,
+                             const rsr::BlockTree &tree, const rsr::Landmarks &marks) const {
+    return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() + ends.memory_bytes() +
+           (d ? d->memory_bytes() : 0) + tree.memory_bytes() + tree_log.memory_bytes() +
+           components.memory_bytes() + marks.memory_bytes();
+}
+
 uint64_t rsr_map::memory_bytes() const {
-    return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() + run_ends.memory_bytes() +
-           (dec ? dec->memory_bytes() : 0) + blocks.memory_bytes() + tree_log.memory_bytes() +
-           agents.memory_bytes() +
-           components.memory_bytes();
+    return bytes_with(run_ends, dec ? &*dec : nullptr, blocks, landmarks) + agents.memory_bytes();
 }

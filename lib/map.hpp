@@ -14,6 +14,7 @@
 #include "components.hpp"
 #include "decomposition.hpp"
 #include "grid.hpp"
+#include "landmarks.hpp"
 #include "rsr.h"
 #include "run_ends.hpp"
 
@@ -27,6 +28,7 @@ struct MapOptions {
     bool run_ends = true; // RSR_OPTION_RUN_ENDS: rsr_preprocess builds them (JPS+)
     bool parallel_preprocess = true; // RSR_OPTION_PARALLEL_PREPROCESS
     bool rectangles = true; // RSR_OPTION_RECTANGLES: rsr_preprocess decomposes (RSR)
+    bool landmarks = true; // RSR_OPTION_LANDMARKS: rsr_preprocess places landmarks
 };
 
 // What rsr_preprocess builds: the decomposition or not, the run ends or not.
@@ -35,7 +37,12 @@ struct BuildOptions {
     bool run_ends;
     bool parallel; // may use a second thread (large maps only)
     bool rectangles;
+    bool landmarks;
 };
+
+// What the whole map may hold, with everything its default search needs,
+// in bytes a cell: the landmarks take what is left (issue 12's bound).
+constexpr uint64_t kMapBytesPerCell = 16;
 
 } // namespace rsr
 
@@ -57,6 +64,10 @@ struct rsr_map {
     // decomposition close to a fresh one. Beyond it, split or merge.
     // (A field so that tests can force either path.)
     uint64_t recover_cells = 256;
+    // How many landmarks rsr_preprocess places: below 0, as many as
+    // kMapBytesPerCell leaves room for (a field so that tests can place
+    // them on maps too small for any).
+    int landmarks_wanted = -1;
     // Empty until rsr_preprocess (which engages it: the map is then
     // preprocessed); built unless RSR_OPTION_RECTANGLES is off, and RSR
     // then searches the reduced graph.
@@ -64,17 +75,24 @@ struct rsr_map {
     // The decomposition's block tree (lib/blocks.hpp), built with it and
     // repaired with it by every update.
     rsr::BlockTree blocks;
+    // The landmarks of RSR_ALGORITHM_JPS_LANDMARKS (lib/landmarks.hpp),
+    // placed by rsr_preprocess and repaired by every update.
+    rsr::Landmarks landmarks;
     // The decomposition RSR searches and updates repair, or nullptr.
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
-    // then whichever of JPS, JPS+, JPS pruned, RSR and A* answered probe
+    // then whichever of JPS, JPS+, JPS pruned (with landmarks or without),
+    // RSR, A* and the wavefront answered probe
     // queries fastest (rsr::fastest_algorithm in lib/find_path.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
     // What a query asking for `algorithm` runs now: AUTO the default, and
-    // JPS pruned JPS+ while there is no block tree (an update whose change
-    // log overflowed cleared it, until the next rsr_preprocess).
+    // JPS with landmarks JPS pruned while there are none, and JPS pruned
+    // JPS+ while there is no block tree (an update whose change log
+    // overflowed cleared it, until the next rsr_preprocess).
     int resolve(int algorithm) const {
         if (algorithm == RSR_ALGORITHM_AUTO) algorithm = default_algorithm;
+        if (algorithm == RSR_ALGORITHM_JPS_LANDMARKS && !landmarks.built())
+            algorithm = RSR_ALGORITHM_JPS_PRUNED;
         if (algorithm == RSR_ALGORITHM_JPS_PRUNED && !blocks.built()) return RSR_ALGORITHM_JPS_PLUS;
         // The wavefront's layers need integer f (lib/wavefront.hpp).
         if (algorithm == RSR_ALGORITHM_WAVEFRONT && grid.eight) return RSR_ALGORITHM_JPS;
@@ -148,6 +166,7 @@ struct rsr_map {
         rsr::Decomposition dec;
         rsr::BlockTree blocks;
         rsr::RunEnds run_ends;
+        rsr::Landmarks landmarks;
         int algorithm = RSR_ALGORITHM_JPS; // what AUTO will run with it
         uint64_t ns = 0;                   // build and probes
     };
@@ -155,8 +174,12 @@ struct rsr_map {
 private:
     rsr::BuildOptions build_options() const {
         return {{options.perimeter_reduction, options.merge}, options.run_ends,
-                options.parallel_preprocess, options.rectangles};
+                options.parallel_preprocess, options.rectangles, options.landmarks};
     }
+    // Bytes held with these structures in place of the map's own, agent
+    // views left out.
+    uint64_t bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition *d,
+                        const rsr::BlockTree &tree, const rsr::Landmarks &marks) const;
     bool needs_build() const { return !dec || updates_since_build != 0; }
     Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;

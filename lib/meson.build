@@ -22,6 +22,7 @@ rsr_sources = files(
   'slicing.cpp',
   'smooth.cpp',
   'wavefront.cpp',
+  'landmarks.cpp',
 )
 rsr_sym = files('librsr.sym')
 rsr_sym_path = meson.current_source_dir() / 'librsr.sym'

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "corridor.hpp"
+#include "landmarks.hpp"
 #include "open_list.hpp"
 #include "points.hpp"
 #include "rsr.h"
@@ -139,6 +140,8 @@ struct SearchScratch {
     // A search pruned by the block tree: its corridor and the bound its
     // waypoints give (lib/corridor.hpp), set when the search begins.
     CorridorBound corridor;
+    // A search steered by landmarks too: their distances at its goal.
+    Landmarks::Goal landmarks;
     // The wavefront search's bits (lib/wavefront.hpp), sized at its first
     // query.
     WaveScratch wave;

@@ -51,11 +51,14 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
             break;
         case RSR_ALGORITHM_JPS:
         case RSR_ALGORITHM_JPS_PLUS:
-        case RSR_ALGORITHM_JPS_PRUNED: {
+        case RSR_ALGORITHM_JPS_PRUNED:
+        case RSR_ALGORITHM_JPS_LANDMARKS: {
             const RunEnds *ends = algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends;
-            const BlockPruning prune{view->rectangles(), &view->blocks};
+            const bool pruned = algorithm == RSR_ALGORITHM_JPS_PRUNED ||
+                                algorithm == RSR_ALGORITHM_JPS_LANDMARKS;
+            const BlockPruning prune = pruned ? pruning_for(*view, algorithm) : BlockPruning{};
             begun = jps_begin(g, view->bits, ends, start, goal, path.scratch, path.result,
-                              algorithm == RSR_ALGORITHM_JPS_PRUNED ? &prune : nullptr);
+                              pruned ? &prune : nullptr);
             break;
         }
         case RSR_ALGORITHM_WAVEFRONT: wavefront_begin(g, view->bits, start, goal, path.scratch); break;
@@ -103,10 +106,11 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
                              path.slice.algorithm == RSR_ALGORITHM_JPS ? nullptr : &map.run_ends,
                              path.scratch, path.result, budget);
             break;
-        case RSR_ALGORITHM_JPS_PRUNED: {
-            // The block tree is as the search began: any update since is a
-            // version change, caught above.
-            const BlockPruning prune{&*map.dec, &map.blocks};
+        case RSR_ALGORITHM_JPS_PRUNED:
+        case RSR_ALGORITHM_JPS_LANDMARKS: {
+            // The block tree and the landmarks are as the search began: any
+            // update since is a version change, caught above.
+            const BlockPruning prune = pruning_for(map, path.slice.algorithm);
             got = jps_resume(g, map.bits, &map.run_ends, path.scratch, path.result, budget, &prune);
             break;
         }

@@ -141,11 +141,12 @@ static void check_row(const loaded *m, rsr_path *path, const scen_file *s, size_
         const rsr_map *map;
         rsr_algorithm algorithm;
         const char *name;
-    } runs[5] = {{m->plain, RSR_ALGORITHM_ASTAR, "A*"},
+    } runs[6] = {{m->plain, RSR_ALGORITHM_ASTAR, "A*"},
                  {m->reduced, RSR_ALGORITHM_RSR, "RSR"},
                  {m->plain, RSR_ALGORITHM_JPS, "JPS"},
                  {m->reduced, RSR_ALGORITHM_JPS_PLUS, "JPS+"},
-                 {m->reduced, RSR_ALGORITHM_JPS_PRUNED, "JPS pruned"}};
+                 {m->reduced, RSR_ALGORITHM_JPS_PRUNED, "JPS pruned"},
+                 {m->reduced, RSR_ALGORITHM_JPS_LANDMARKS, "JPS with landmarks"}};
     /* Some dao files list start/goal pairs in different components with
      * length 0 (173 rows, all bucket 0): the answer there is "no path". */
     const int unreachable = r->optimum == 0 && (r->sx != r->gx || r->sy != r->gy);

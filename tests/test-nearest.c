@@ -61,11 +61,11 @@ START_TEST(nearest_matches_oracle) {
                 cut_off_goals += !b[g] && dist[g] < 0;
                 reachable_goals += reachable;
                 RSR_REQUIRE(want >= 0, "the oracle finds no cell (the start is one)");
-                const rsr_algorithm algs[7] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
+                const rsr_algorithm algs[8] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
                                                RSR_ALGORITHM_JPS, RSR_ALGORITHM_WAVEFRONT,
                                                RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS,
-                                               RSR_ALGORITHM_JPS_PRUNED};
-                for (int a = 0; a < (pre ? 7 : 4); ++a) {
+                                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
+                for (int a = 0; a < (pre ? 8 : 4); ++a) {
                     int partial = -1;
                     const rsr_status st =
                         rsr_find_path_nearest(map, sx, sy, gx, gy, algs[a], path, &partial);

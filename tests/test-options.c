@@ -13,7 +13,8 @@
 
 static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING,
                                      RSR_OPTION_MERGE_RECTANGLES, RSR_OPTION_RUN_ENDS,
-                                     RSR_OPTION_PARALLEL_PREPROCESS, RSR_OPTION_RECTANGLES};
+                                     RSR_OPTION_PARALLEL_PREPROCESS, RSR_OPTION_RECTANGLES,
+                                     RSR_OPTION_LANDMARKS};
 #define NOPTIONS (sizeof options / sizeof options[0])
 
 static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb) {
@@ -58,7 +59,7 @@ START_TEST(option_errors) {
     ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_option(map, RSR_OPTION_ONLINE_PRUNING, NULL),
                      RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, 7, -1, 1000};
+    const int bad_keys[] = {0, RSR_OPTION_LANDMARKS + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_int_eq(rsr_map_get_option(map, (rsr_option)bad_keys[i], &v),
@@ -83,7 +84,7 @@ START_TEST(stat_errors) {
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
-    const int bad_keys[] = {0, RSR_MAP_STAT_BLOCK_TREE + 1, -1, 1000};
+    const int bad_keys[] = {0, RSR_MAP_STAT_LANDMARKS + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
         ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
         ck_assert_uint_eq(v, 99);
@@ -249,12 +250,13 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_eq(rsr_map_is_retained(map, 3, 2), 0);
     ck_assert_int_eq(rsr_map_is_retained(NULL, 1, 0), 0);
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
-    /* Preprocessed: whichever of JPS, JPS+, JPS pruned, RSR, A* and (4-connected)
-     * the wavefront the probes found fastest. */
+    /* Preprocessed: whichever of JPS, JPS+, JPS pruned (with landmarks or
+     * not), RSR, A* and (4-connected) the wavefront the probes found fastest. */
     const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
     ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_JPS_PLUS ||
               chosen == RSR_ALGORITHM_JPS_PRUNED || chosen == RSR_ALGORITHM_RSR ||
-              chosen == RSR_ALGORITHM_ASTAR || chosen == RSR_ALGORITHM_WAVEFRONT);
+              chosen == RSR_ALGORITHM_ASTAR || chosen == RSR_ALGORITHM_WAVEFRONT ||
+              chosen == RSR_ALGORITHM_JPS_LANDMARKS);
     rsr_map_destroy(map);
     ck_assert_int_eq(rsr_preprocess(NULL), RSR_ERR_INVALID_ARGUMENT);
 }

@@ -30,6 +30,7 @@ static const variant variants[] = {
     {"JPS", 0, 0, 0, 0, RSR_ALGORITHM_JPS},
     {"JPS+", 1, 1, 1, 1, RSR_ALGORITHM_JPS_PLUS},
     {"JPS pruned", 1, 1, 1, 1, RSR_ALGORITHM_JPS_PRUNED},
+    {"JPS with landmarks", 1, 1, 1, 1, RSR_ALGORITHM_JPS_LANDMARKS},
     {"wavefront", 0, 0, 0, 0, RSR_ALGORITHM_WAVEFRONT},
     {"default (preprocessed)", 1, 1, 1, 1, RSR_ALGORITHM_AUTO},
     {"default (plain)", 0, 0, 0, 0, RSR_ALGORITHM_AUTO},

@@ -13,11 +13,12 @@
 static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO,     RSR_ALGORITHM_ASTAR,
                                            RSR_ALGORITHM_RSR,      RSR_ALGORITHM_JPS,
                                            RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED,
-                                           RSR_ALGORITHM_WAVEFRONT};
+                                           RSR_ALGORITHM_WAVEFRONT, RSR_ALGORITHM_JPS_LANDMARKS};
 #define NALGORITHMS (sizeof algorithms / sizeof algorithms[0])
 
 static int needs_preprocessing(rsr_algorithm a) {
-    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS || a == RSR_ALGORITHM_JPS_PRUNED;
+    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS || a == RSR_ALGORITHM_JPS_PRUNED ||
+           a == RSR_ALGORITHM_JPS_LANDMARKS;
 }
 
 static rsr_path *new_path(void) {
@@ -125,7 +126,7 @@ START_TEST(blocked_ends) {
 END_TEST
 
 START_TEST(unknown_algorithm) {
-    const int bad[] = {-1, 7, 8, 100, INT32_MIN}; /* 3 to 6: the JPS searches and the wavefront of 0.2 */
+    const int bad[] = {-1, 8, 9, 100, INT32_MIN}; /* 3 to 7: the JPS searches and the wavefront of 0.2 */
     rsr_map *map = new_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
     rsr_path *path = new_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {

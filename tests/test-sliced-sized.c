@@ -59,11 +59,11 @@ START_TEST(timed_steps_equal_one_shot) {
                 /* Mostly a goal that needs a search (joined to the start). */
                 do g = oracle_below(&rng, W * H);
                 while (b[g] || (++tries < 200 && !rsr_map_connected(map, s % W, s / W, g % W, g / W)));
-                const rsr_algorithm algs[7] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
+                const rsr_algorithm algs[8] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
                                                RSR_ALGORITHM_JPS, RSR_ALGORITHM_WAVEFRONT,
                                                RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS,
-                                               RSR_ALGORITHM_JPS_PRUNED};
-                for (int a = 0; a < (pre ? 7 : 4); ++a) {
+                                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
+                for (int a = 0; a < (pre ? 8 : 4); ++a) {
                     rsr_algorithm alg = algs[a];
                     if (alg == RSR_ALGORITHM_AUTO) {
                         /* Compare with the search AUTO resolves to. */

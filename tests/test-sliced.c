@@ -53,11 +53,11 @@ START_TEST(sliced_equals_one_shot) {
                 oracle_dijkstra(b, W, H, eight, s % W, s / W, dist);
                 /* RSR needs the decomposition; AUTO runs what the map
                  * resolves it to (RSR_MAP_STAT_DEFAULT_ALGORITHM). */
-                const rsr_algorithm algs[7] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
+                const rsr_algorithm algs[8] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
                                                RSR_ALGORITHM_JPS, RSR_ALGORITHM_WAVEFRONT,
                                                RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS,
-                                               RSR_ALGORITHM_JPS_PRUNED};
-                for (int a = 0; a < (pre ? 7 : 4); ++a) {
+                                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
+                for (int a = 0; a < (pre ? 8 : 4); ++a) {
                     const rsr_algorithm alg = algs[a];
                     const rsr_status st1 = rsr_find_path_with(map, s % W, s / W, g % W, g / W, alg, one);
                     RSR_REQUIRE(st1 == (dist[g] < 0 ? RSR_ERR_NO_PATH : RSR_OK), "one-shot status");

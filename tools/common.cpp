@@ -214,7 +214,8 @@ bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error) {
                  {"--jps", RSR_ALGORITHM_JPS},
                  {"--jps-plus", RSR_ALGORITHM_JPS_PLUS},
                  {"--jps-pruned", RSR_ALGORITHM_JPS_PRUNED},
-                 {"--wavefront", RSR_ALGORITHM_WAVEFRONT}};
+                 {"--wavefront", RSR_ALGORITHM_WAVEFRONT},
+                 {"--landmarks", RSR_ALGORITHM_JPS_LANDMARKS}};
     const char *seen = nullptr;
     out = RSR_ALGORITHM_RSR;
     for (const auto &f : flags) {
@@ -236,6 +237,7 @@ const char *algorithm_label(rsr_algorithm algorithm) {
     case RSR_ALGORITHM_JPS_PLUS: return "JPS+";
     case RSR_ALGORITHM_JPS_PRUNED: return "JPS pruned";
     case RSR_ALGORITHM_WAVEFRONT: return "wavefront";
+    case RSR_ALGORITHM_JPS_LANDMARKS: return "JPS with landmarks";
     default: return "RSR";
     }
 }

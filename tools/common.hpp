@@ -52,7 +52,8 @@ bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error);
 const char *algorithm_label(rsr_algorithm algorithm);
 // Whether the algorithm needs rsr_preprocess.
 inline bool needs_preprocess(rsr_algorithm a) {
-    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS || a == RSR_ALGORITHM_JPS_PRUNED;
+    return a == RSR_ALGORITHM_RSR || a == RSR_ALGORITHM_JPS_PLUS || a == RSR_ALGORITHM_JPS_PRUNED ||
+           a == RSR_ALGORITHM_JPS_LANDMARKS;
 }
 
 // Parses a whole decimal int32; false on junk or overflow.

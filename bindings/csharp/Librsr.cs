@@ -26,7 +26,7 @@ namespace Librsr
     }
 
     public enum Neighborhood { Four = 4, Eight = 8 }
-    public enum Algorithm { Auto = 0, AStar = 1, Rsr = 2, Jps = 3, JpsPlus = 4, JpsPruned = 5, Wavefront = 6 }
+    public enum Algorithm { Auto = 0, AStar = 1, Rsr = 2, Jps = 3, JpsPlus = 4, JpsPruned = 5, Wavefront = 6, JpsLandmarks = 7 }
 
     /// <summary>rsr_point: a cell, x the column and y the row.</summary>
     [StructLayout(LayoutKind.Sequential)]

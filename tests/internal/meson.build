@@ -3,6 +3,7 @@ internal_tests = {
   'macro-edges' : 'test-macro-edges.cpp',
   'churn' : 'test-churn.cpp',
   'blocks' : 'test-blocks.cpp',
+  'landmarks' : 'test-landmarks.cpp',
 }
 foreach name, src : internal_tests
   exe = executable('test-internal-' + name, src,

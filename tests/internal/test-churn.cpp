@@ -225,11 +225,13 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
             // JPS+ the run ends too, and JPS pruned the block tree (stale
             // since an update, when it answers as JPS+).
             for (rsr_algorithm jps :
-                 {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED}) {
+                 {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED,
+                  RSR_ALGORITHM_JPS_LANDMARKS}) {
                 if (jps != RSR_ALGORITHM_JPS && !rsr_map_is_preprocessed(map)) continue;
-                const char *name = jps == RSR_ALGORITHM_JPS        ? "JPS"
-                                   : jps == RSR_ALGORITHM_JPS_PLUS ? "JPS+"
-                                                                   : "JPS pruned";
+                const char *name = jps == RSR_ALGORITHM_JPS          ? "JPS"
+                                   : jps == RSR_ALGORITHM_JPS_PLUS   ? "JPS+"
+                                   : jps == RSR_ALGORITHM_JPS_PRUNED ? "JPS pruned"
+                                                                     : "JPS with landmarks";
                 st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, jps, path);
                 RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
                             "%s (%d,%d)->(%d,%d): %s status %d cost %.6f, optimum %.6f", what,

@@ -35,6 +35,7 @@ class Algorithm(enum.IntEnum):
     JPS_PLUS = 4
     JPS_PRUNED = 5
     WAVEFRONT = 6
+    JPS_LANDMARKS = 7
 
 
 class Option(enum.IntEnum):
@@ -45,6 +46,7 @@ class Option(enum.IntEnum):
     RUN_ENDS = 4
     PARALLEL_PREPROCESS = 5
     RECTANGLES = 6
+    LANDMARKS = 7
 
 
 class Stat(enum.IntEnum):
@@ -58,6 +60,7 @@ class Stat(enum.IntEnum):
     DEFAULT_ALGORITHM = 7
     COMPONENTS = 8
     BLOCK_TREE = 9
+    LANDMARKS = 10
 
 
 def _check(lib, status):
@@ -103,8 +106,8 @@ def _algorithm(value):
             return Algorithm[value.upper()]
         except KeyError:
             raise InvalidArgumentError(
-                "unknown algorithm %r (use 'auto', 'astar', 'rsr', 'jps', 'jps_plus' or "
-                "'jps_pruned')"
+                "unknown algorithm %r (use 'auto', 'astar', 'rsr', 'jps', 'jps_plus', "
+                "'jps_pruned', 'wavefront' or 'jps_landmarks')"
                 % value) from None
     v = _integer(value, "algorithm")
     try:
@@ -518,6 +521,9 @@ class Map:
     rectangles = _option_property(
         Option.RECTANGLES,
         "Build the rectangle decomposition RSR searches (off: JPS, JPS+ and A* only).")
+    landmarks = _option_property(
+        Option.LANDMARKS,
+        "Place the landmarks of JPS with landmarks at preprocess and repair them on updates.")
     del _option_property
 
     def get_stat(self, key):
@@ -617,8 +623,10 @@ class Map:
         @algorithm: "auto" (the map's fastest search), "astar", "rsr", "jps",
         "jps_plus" (JPS with precomputed run ends; needs preprocess()) or
         "jps_pruned" (JPS+ skipping rectangles off every shortest path;
-        needs preprocess(), and answers as "jps_plus" after an update until
-        the next preprocess()).
+        needs preprocess()), "wavefront" (4-connected maps) or
+        "jps_landmarks" ("jps_pruned" steered by landmarks' distances too;
+        needs preprocess(), answers as "jps_pruned" on a map without
+        landmarks).
         @agent_size: the side of a square agent (enable_agent_size first for
         sizes above 1); start, goal and the path's points are then anchors,
         the agent's top-left cell, and the algorithm must be "auto".

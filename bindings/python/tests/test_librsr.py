@@ -306,7 +306,7 @@ def test_query_errors():
         with pytest.raises(librsr.InvalidArgumentError):
             m.find_path((0, 0), (5, 0), algorithm="dijkstra")
         with pytest.raises(librsr.InvalidArgumentError):
-            m.find_path((0, 0), (5, 0), algorithm=7)
+            m.find_path((0, 0), (5, 0), algorithm=8)
         for bad in [(0,), (0, 0, 0), 5, None, ("a", 0), (0.5, 1)]:
             with pytest.raises(TypeError):
                 m.find_path(bad, (0, 0))

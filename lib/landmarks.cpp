@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: MIT
+#include "landmarks.hpp"
+
+#include <algorithm>
+
+namespace rsr {
+
+namespace {
+
+constexpr uint32_t kFar = UINT32_MAX; // not reached (a Dijkstra's own marker)
+
+// The weights of a straight and a diagonal move, finest first. A unit then
+// stands for at least min(1 / straight, sqrt 2 / diagonal) of distance,
+// which is what makes |D(c) - D(goal)| times it a lower bound; 17 / 12
+// differs from sqrt 2 by 0.2%, 7 / 5 by 1%. A map takes the finest whose
+// distances fit in 16 bits.
+struct Weights {
+    uint32_t straight, diagonal;
+};
+constexpr Weights kEightWeights[] = {{12, 17}, {5, 7}, {2, 3}, {1, 1}};
+
+} // namespace
+
+void Landmarks::clear() {
+    *this = Landmarks{};
+}
+
+int Landmarks::count() const {
+    return __builtin_popcount(live_);
+}
+
+template <bool kEight>
+void Landmarks::distances(const Grid &grid, uint32_t source, std::vector<uint32_t> &dist) const {
+    // Dial's buckets: every weight is below 32, so the open distances span
+    // fewer than 32 values, a bucket each, taken in turn. Blocked cells
+    // start at 0, so that no move lowers them: the test for a better
+    // distance is the test for a free cell too.
+    const uint8_t *blocked = grid.blocked.data();
+    dist.resize(grid.cells());
+    for (size_t c = 0; c < grid.cells(); ++c) dist[c] = blocked[c] ? 0 : kFar;
+    std::vector<uint32_t> buckets[32];
+    dist[source] = 0;
+    buckets[0].push_back(source);
+    size_t pending = 1;
+    const int32_t s = grid.stride;
+    const uint32_t ws = straight_, wd = diagonal_;
+    for (uint32_t at = 0; pending > 0; ++at) {
+        std::vector<uint32_t> &here = buckets[at & 31];
+        // A move lands at least one unit on, never in this bucket.
+        for (size_t i = 0; i < here.size(); ++i) {
+            const uint32_t u = here[i];
+            if (dist[u] != at) continue; // lowered since it was put here
+            auto relax = [&](uint32_t v, uint32_t d) {
+                if (d < dist[v]) {
+                    dist[v] = d;
+                    buckets[d & 31].push_back(v);
+                    ++pending;
+                }
+            };
+            const uint32_t n = u - uint32_t(s), so = u + uint32_t(s);
+            relax(n, at + ws);
+            relax(so, at + ws);
+            relax(u - 1, at + ws);
+            relax(u + 1, at + ws);
+            if (!kEight) continue;
+            // No corner cutting: a diagonal passes two free cells.
+            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1], fe = !blocked[u + 1];
+            if (fn && fw) relax(n - 1, at + wd);
+            if (fn && fe) relax(n + 1, at + wd);
+            if (fs && fw) relax(so - 1, at + wd);
+            if (fs && fe) relax(so + 1, at + wd);
+        }
+        pending -= here.size();
+        here.clear();
+    }
+    // The source was the only free cell at 0; blocked ones go back to kFar.
+    for (size_t c = 0; c < grid.cells(); ++c)
+        if (blocked[c]) dist[c] = kFar;
+}
+
+void Landmarks::build(const Grid &grid, const Components &components, int count) {
+    Landmarks made;
+    count = std::min(count, int(kMost));
+    const uint32_t largest = count > 0 && grid.cells() <= kMostCells ? components.largest(grid) : 0;
+    if (largest == 0) {
+        *this = std::move(made);
+        return;
+    }
+    const bool eight = grid.eight;
+    auto run = [&](uint32_t source, std::vector<uint32_t> &dist) {
+        if (eight) made.distances<true>(grid, source, dist);
+        else made.distances<false>(grid, source, dist);
+    };
+    // The first landmark on the rim of the largest component: its cell
+    // farthest from the component's centre (a Dijkstra from anywhere would
+    // find the rim too, at the cost of one more).
+    auto each_cell = [&](auto &&f) { // f(cell, x, y) for the component's cells
+        for (int32_t y = 0; y < grid.height; ++y)
+            for (uint32_t c = grid.index(0, y), x = 0; x < uint32_t(grid.width); ++x, ++c)
+                if (!grid.blocked[c] && components.label(grid, c) == largest) f(c, int32_t(x), y);
+    };
+    int64_t sx = 0, sy = 0, n = 0;
+    each_cell([&](uint32_t, int32_t x, int32_t y) { sx += x, sy += y, ++n; });
+    const int32_t cx = int32_t(sx / n), cy = int32_t(sy / n);
+    uint32_t first = 0;
+    double far_first = -1;
+    each_cell([&](uint32_t c, int32_t x, int32_t y) {
+        const double d = grid_distance(x - cx, y - cy, eight);
+        if (d > far_first) far_first = d, first = c;
+    });
+    // Units fine enough for the map: its first landmark's distances decide
+    // (the farthest of any landmark is at most twice as far).
+    std::vector<uint32_t> dist, nearest;
+    if (eight) {
+        made.straight_ = kEightWeights[0].straight, made.diagonal_ = kEightWeights[0].diagonal;
+        run(first, dist);
+        uint32_t far = 0;
+        for (uint32_t d : dist)
+            if (d != kFar) far = std::max(far, d);
+        for (const Weights &w : kEightWeights) {
+            made.straight_ = w.straight, made.diagonal_ = w.diagonal;
+            if (uint64_t(far) * 2 * w.straight / kEightWeights[0].straight <= kCap) break;
+        }
+        made.scale_ = std::min(1.0 / double(made.straight_), kSqrt2 / double(made.diagonal_));
+    }
+    // Each landmark after the first the cell farthest from those before:
+    // far apart, on the map's rim, where the bound is best.
+    made.stride_ = count;
+    made.dist_.assign(grid.cells() * size_t(count), uint16_t(kUnreached));
+    nearest.assign(grid.cells(), kFar);
+    uint32_t pick = first;
+    for (int l = 0; l < count; ++l) {
+        if (l > 0 || made.straight_ != kEightWeights[0].straight || !eight) run(pick, dist);
+        made.cells_.push_back(pick);
+        made.live_ |= uint8_t(1u << l);
+        // One pass: keep the distances, and find the next landmark.
+        uint32_t far = 0;
+        uint16_t *out = made.dist_.data() + l;
+        for (uint32_t c = 0; c < grid.cells(); ++c, out += count) {
+            const uint32_t d = dist[c];
+            if (d == kFar) continue;
+            *out = uint16_t(std::min<uint32_t>(d, kCap));
+            const uint32_t near = std::min(nearest[c], d);
+            nearest[c] = near;
+            if (near >= far) far = near, pick = c;
+        }
+        if (far == 0) break; // every cell of the component is a landmark
+    }
+    made.room_ = repair_room(grid.cells());
+    made.heap_.reserve(made.room_);
+    *this = std::move(made);
+}
+
+Landmarks::Goal Landmarks::towards(uint32_t goal) const {
+    Goal g;
+    g.dist = dist_.data();
+    g.stride = size_t(stride_);
+    g.scale = scale_;
+    for (int l = 0; l < stride_; ++l) {
+        if (!(live_ >> l & 1)) continue;
+        const uint16_t d = dist_[size_t(goal) * size_t(stride_) + size_t(l)];
+        // Not reached: the goal's component has no distances from it.
+        if (d == kUnreached) continue;
+        g.slot[g.n] = uint8_t(l);
+        g.at_goal[g.n] = d;
+        ++g.n;
+    }
+    return g;
+}
+
+template <bool kEight>
+bool Landmarks::lower(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept {
+    uint16_t *dist = dist_.data() + l;
+    const size_t stride = size_t(stride_);
+    auto at = [&](uint32_t c) -> uint16_t & { return dist[size_t(c) * stride]; };
+    auto before = [](const HeapEntry &a, const HeapEntry &b) { return a.dist > b.dist; };
+    heap_.clear();
+    size_t pushes = 0;
+    auto push = [&](uint32_t d, uint32_t c) {
+        if (pushes++ == room_) return false;
+        heap_.push_back({d, c}); // within the capacity reserved at build
+        std::push_heap(heap_.begin(), heap_.end(), before);
+        return true;
+    };
+    // A freed cell's old value means nothing (its neighbours may have
+    // changed since it was blocked): it starts unreached, and every free
+    // neighbour, with the value it has, seeds the lowering. The moves an
+    // update adds all join a freed cell to a neighbour, or two of its
+    // straight neighbours by a diagonal past it: both ends are seeds.
+    for (uint32_t c : changed)
+        if (!grid.blocked[c]) at(c) = kUnreached;
+    for (uint32_t c : changed) {
+        if (grid.blocked[c]) continue;
+        bool ok = true;
+        grid.for_each_legal_move<kEight>(c, [&](int m) {
+            const uint32_t v = uint32_t(int64_t(c) + grid.offset(m));
+            if (ok && at(v) != kUnreached) ok = push(at(v), v);
+        });
+        if (!ok) return false;
+    }
+    // Dijkstra's order from the seeds: each cell lowered to the least its
+    // moves allow, outwards until nothing changes.
+    while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), before);
+        const HeapEntry e = heap_.back();
+        heap_.pop_back();
+        if (e.dist != at(e.cell)) continue; // lowered again since
+        bool ok = true;
+        grid.for_each_legal_move<kEight>(e.cell, [&](int m) {
+            const uint32_t v = uint32_t(int64_t(e.cell) + grid.offset(m));
+            const uint32_t d = std::min<uint32_t>(e.dist + (m < 4 ? straight_ : diagonal_), kCap);
+            if (ok && d < at(v)) { // kUnreached is above every value
+                at(v) = uint16_t(d);
+                ok = push(d, v);
+            }
+        });
+        if (!ok) return false;
+    }
+    return true;
+}
+
+void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept {
+    bool freed = false;
+    for (uint32_t c : changed) freed |= !grid.blocked[c];
+    if (!freed || !live_) return; // blocking only removes moves
+    for (int l = 0; l < stride_; ++l) {
+        if (!(live_ >> l & 1)) continue;
+        const bool ok = grid.eight ? lower<true>(grid, l, changed) : lower<false>(grid, l, changed);
+        if (!ok) live_ &= uint8_t(~(1u << l));
+    }
+}
+
+} // namespace rsr

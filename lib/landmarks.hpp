@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// Landmarks: a differential heuristic for the jump searches. For a few
+// free cells L (the landmarks), each free cell c keeps D_L(c), its
+// distance from L in integer units; then |D_L(g) - D_L(c)| scaled is a
+// lower bound on the distance from c to the goal g, often far closer than
+// the octile distance where walls make paths wind. What the search needs
+// is weaker than exact distances, and that is what lets updates stay
+// local: every D_L changes by at most its step's weight along every legal
+// move ("1-Lipschitz"). Blocking a cell only removes moves, so it keeps
+// that; freeing one adds moves, and the repair lowers what the new moves
+// make too high, outwards from the freed cell (doc/design.md,
+// "Landmarks", has the proof and the numbers).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "components.hpp"
+#include "grid.hpp"
+
+namespace rsr {
+
+class Landmarks {
+    struct HeapEntry {
+        uint32_t dist, cell;
+    };
+
+public:
+    // At most this many landmarks; each costs 2 bytes a cell.
+    static constexpr int kMost = 4;
+    // Maps above this many cells get none: each landmark is a Dijkstra over
+    // the whole map at rsr_preprocess.
+    static constexpr size_t kMostCells = size_t(1) << 22;
+    // A cell the landmark does not reach (another component), and the
+    // largest distance kept (farther cells keep this: a cap keeps the
+    // 1-Lipschitz property, it only weakens the bound out there).
+    static constexpr uint16_t kUnreached = 0xFFFF, kCap = 0xFFFE;
+    // An update's repair of one landmark lowers at most this many cells (a
+    // 16th of the map's, from 256 to 8192); a landmark whose repair would
+    // need more is dropped until rsr_preprocess (its values are then not
+    // trusted; the others go on).
+    static constexpr size_t kRepairCells = 8192;
+    static size_t repair_room(size_t cells) {
+        return std::clamp(cells / 16, size_t(256), size_t(kRepairCells));
+    }
+    // The bytes `count` landmarks take on a map of `cells` padded cells.
+    static uint64_t bytes_for(size_t cells, int count) {
+        return count <= 0 ? 0 : uint64_t(cells) * uint64_t(count) * sizeof(uint16_t) +
+                                    repair_room(cells) * sizeof(HeapEntry);
+    }
+
+    // Up to `count` landmarks (at most kMost) on the largest of grid's
+    // components, chosen far apart (each the free cell farthest from those
+    // before); 0 or a map above kMostCells: none. May throw (then
+    // unchanged).
+    void build(const Grid &grid, const Components &components, int count);
+    void clear();
+    // Landmarks in use (dropped ones not counted).
+    int count() const;
+    bool built() const { return count() > 0; }
+    // Reserves the repair's heap (a copied map's has no capacity): the
+    // allocating half of an update, which may throw.
+    void prepare_update() {
+        if (live_) heap_.reserve(room_);
+    }
+    // The cells `changed` changed, and grid holds their new state: lowers
+    // what the moves into freed cells make too high. Cannot fail: its heap
+    // was reserved by prepare_update (a landmark whose repair outgrows it
+    // is dropped).
+    void update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept;
+    size_t memory_bytes() const {
+        return dist_.capacity() * sizeof(uint16_t) + room_ * sizeof(HeapEntry) * (live_ != 0);
+    }
+    // The landmarks' cells (padded indices), dropped ones included.
+    const std::vector<uint32_t> &cells() const { return cells_; }
+    // What tests read back: the slots built, whether slot l is trusted, its
+    // value at padded cell c, and a move's weight (lib/grid.hpp's Move).
+    int slots() const { return stride_; }
+    bool trusted(int l) const { return (live_ >> l) & 1; }
+    uint16_t value(int l, uint32_t c) const { return dist_[size_t(c) * size_t(stride_) + size_t(l)]; }
+    uint32_t weight(int move) const { return move < 4 ? straight_ : diagonal_; }
+
+    // What a search towards one goal reads, by value (see CorridorBound::View).
+    struct Goal {
+        const uint16_t *dist = nullptr;
+        size_t stride = 0;
+        int n = 0;        // landmarks that reach the goal (none: no bound)
+        uint8_t slot[kMost] = {};
+        int32_t at_goal[kMost] = {};
+        double scale = 0; // distance a unit stands for at least
+        // The bound from padded cell c, in the goal's component.
+        [[gnu::always_inline]] double from(uint32_t c) const {
+            const uint16_t *d = dist + size_t(c) * stride;
+            int32_t best = 0;
+            for (int i = 0; i < n; ++i) {
+                int32_t diff = int32_t(d[slot[i]]) - at_goal[i];
+                diff = diff < 0 ? -diff : diff;
+                best = diff > best ? diff : best;
+            }
+            return double(best) * scale;
+        }
+    };
+    Goal towards(uint32_t goal) const;
+
+private:
+    template <bool kEight>
+    void distances(const Grid &grid, uint32_t source, std::vector<uint32_t> &dist) const;
+    template <bool kEight>
+    bool lower(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept;
+
+    int stride_ = 0;              // slots a cell (the landmarks built)
+    uint8_t live_ = 0;            // bit l: landmark l is trusted
+    uint32_t straight_ = 1, diagonal_ = 1; // a move's weight in units
+    double scale_ = 1;            // min(1 / straight_, sqrt 2 / diagonal_) (1 on 4-connected maps)
+    std::vector<uint16_t> dist_;  // padded cell * stride_ + landmark
+    std::vector<uint32_t> cells_;
+    size_t room_ = 0;             // repair_room of the map
+    std::vector<HeapEntry> heap_; // the repairs' heap, room_ reserved
+};
+
+} // namespace rsr
