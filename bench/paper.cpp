@@ -165,8 +165,8 @@ int wrong_answer(const Where &w, const Query &q, const std::string &who, double 
 // its own work.
 constexpr std::array<size_t, kNumVariants> run_order() {
     constexpr const char *kOrder[] = {"err",    "jps",       "err_pr",   "jps_plus",
-                                      "err_op", "jps_pruned", "rsr",     "landmarks",
-                                      "textbook", "default", "astar",    "wavefront"};
+                                      "err_op", "jps_pruned", "rsr",     "default",
+                                      "textbook", "landmarks", "astar",    "wavefront"};
     static_assert(std::size(kOrder) == kNumVariants, "run_order() lists every variant");
     std::array<size_t, kNumVariants> order{};
     for (size_t n = 0; n < kNumVariants; ++n) order[n] = variant_index(kOrder[n]);
