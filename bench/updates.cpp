@@ -47,6 +47,9 @@ double fresh_preprocess_ms(const Cells &cells, rsr_neighborhood nb, int reps) {
 struct UpdateRow {
     std::vector<double> block_us, free_us, all_us;
     double prep_ms = 0;
+    // rsr_map_maintain after the churn: what the updates left of the
+    // landmarks' repairs, finished before the queries are timed.
+    double maintain_ms = 0;
     uint64_t retained_churned = 0, retained_fresh = 0, rects_churned = 0, rects_fresh = 0;
     Timed astar, churned, fresh;
     // The default search (RSR_ALGORITHM_AUTO) on both maps.
@@ -113,6 +116,10 @@ int update_map(const BenchOptions &opts, const std::string &what, Cells cells, r
         return fail(kProgram, what + ": preprocess", true);
     if (!churn(map.get(), cells, opts.toggles, opts.seed ^ hash_string(what), row))
         return fail(kProgram, what + ": rsr_update_cell", true);
+    const uint64_t t0 = bench_build_now();
+    if (rsr_map_maintain(map.get(), UINT64_MAX) != RSR_OK)
+        return fail(kProgram, what + ": rsr_map_maintain", true);
+    row.maintain_ms = bench_build_us(t0) / 1e3;
     const MapPtr fresh(make_map(cells, nb));
     if (!fresh || rsr_preprocess(fresh.get()) != RSR_OK)
         return fail(kProgram, what + ": fresh preprocess", true);
@@ -151,7 +158,7 @@ void print_update_row(const std::string &set, const std::string &map, int nb, co
                       FILE *csv) {
     const double med = median(r.all_us), p99 = percentile(r.all_us, 99.0);
     std::printf("%-8s %-22s %2d %9.2f %9.2f %9.2f %9.2f %10.3f %9.0fx %8llu %8llu %8.2f %8.2f "
-                "%7.3f %7.3f %7.3f %c/%c\n",
+                "%7.3f %7.3f %7.3f %c/%c %8.3f\n",
                 set.c_str(), map.c_str(), nb, med, p99, median(r.block_us), median(r.free_us),
                 r.prep_ms, med > 0 ? r.prep_ms * 1e3 / med : 0.0,
                 (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
@@ -159,17 +166,17 @@ void print_update_row(const std::string &set, const std::string &map, int nb, co
                 r.churned.avg_us / r.fresh.avg_us,
                 r.fresh.expanded > 0 ? r.churned.expanded / r.fresh.expanded : 0.0,
                 r.churned_default.avg_us / r.fresh_default.avg_us, algorithm_letter(r.default_churned),
-                algorithm_letter(r.default_fresh));
+                algorithm_letter(r.default_fresh), r.maintain_ms);
     std::fflush(stdout);
     if (!csv) return;
     std::fprintf(csv, "%s,%s,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%llu,%llu,%llu,%llu,%.3f,%.3f,"
-                      "%.3f,%.3f,%.3f\n",
+                      "%.3f,%.3f,%.3f,%.3f\n",
                  set.c_str(), map.c_str(), nb, r.all_us.size(), med, p99,
                  median(r.block_us), median(r.free_us), mean(r.all_us), r.prep_ms,
                  (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
                  (unsigned long long)r.rects_churned, (unsigned long long)r.rects_fresh,
                  r.astar.avg_us, r.churned.avg_us, r.fresh.avg_us, r.churned_default.avg_us,
-                 r.fresh_default.avg_us);
+                 r.fresh_default.avg_us, r.maintain_ms);
 }
 
 } // namespace
@@ -192,7 +199,7 @@ int bench_updates(const BenchOptions &options) {
         std::fprintf(csv, "set,map,nb,updates,median_us,p99_us,median_block_us,median_free_us,"
                           "mean_us,preprocess_ms,retained_churned,retained_fresh,rects_churned,"
                           "rects_fresh,astar_us,rsr_churned_us,rsr_fresh_us,default_churned_us,"
-                          "default_fresh_us\n");
+                          "default_fresh_us,maintain_ms\n");
     for (auto &j : jobs) j = maps_near_512(std::move(j), size_t(opts.max_maps));
     double total = 0;
     for (const auto &j : jobs) total += double(j.size());
@@ -202,11 +209,12 @@ int bench_updates(const BenchOptions &options) {
                 opts.toggles, opts.instances);
     std::printf("drift: churned over fresh query time, RSR (time, nodes expanded) and the "
                 "default search (dflt: what it runs, churned/fresh: A*, RSR, JPS, P = JPS+,\n"
-                "B = JPS pruned by the block tree)\n");
-    std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s %7s %7s %7s %s\n", "set",
-                "map", "nb", "med_us", "p99_us", "block_us", "free_us", "prep_ms", "prep/upd",
-                "ret_chn", "ret_new", "spd_chn", "spd_new", "drift", "dr_exp", "dr_dflt",
-                "dflt");
+                "B = JPS pruned by the block tree, L = JPS with landmarks, W = wavefront);\n"
+                "maint_ms: rsr_map_maintain after the churn, before the queries\n");
+    std::printf("%-8s %-22s %2s %9s %9s %9s %9s %10s %10s %8s %8s %8s %8s %7s %7s %7s %s %8s\n",
+                "set", "map", "nb", "med_us", "p99_us", "block_us", "free_us", "prep_ms",
+                "prep/upd", "ret_chn", "ret_new", "spd_chn", "spd_new", "drift", "dr_exp",
+                "dr_dflt", "dflt", "maint_ms");
     const PathPtr path = new_path();
     if (!path) return fail(kProgram, "rsr_path_create", true);
     int rc = kExitOk;

@@ -336,6 +336,24 @@ rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked);
 rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
                              int32_t height, const uint8_t *blocked);
 
+/**
+ * Goes on with the work updates left: an update that frees cells repairs
+ * the landmarks (RSR_OPTION_LANDMARKS) by lowering the distances the new
+ * moves shorten, a few hundred cells a landmark at most (some 20 us), and
+ * a landmark whose repair needs more (a door opened between two rooms
+ * the landmark reached the long way round) is not used until the repair
+ * is done, here or in later updates. Call it when there is time to spare
+ * (once a frame, say): it works for about @p max_ns (UINT64_MAX: until
+ * done; on a 512x512 rooms map, 1,000 random toggles leave a few ms).
+ * Answers stay optimal either way; only their speed waits for it.
+ * Returns RSR_OK when nothing is left, RSR_IN_PROGRESS when something is;
+ * RSR_ERR_INVALID_ARGUMENT for a NULL map, RSR_ERR_OUT_OF_MEMORY (nothing
+ * changed) on a map copied while a repair was under way. Does not change
+ * the map's version (a time-sliced search goes on). Exclusive access, as
+ * rsr_update_cell. @since 0.2
+ */
+rsr_status rsr_map_maintain(rsr_map *map, uint64_t max_ns);
+
 /** @} */
 
 /**

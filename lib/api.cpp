@@ -281,6 +281,13 @@ RSR_EXPORT rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int bl
     });
 }
 
+RSR_EXPORT rsr_status rsr_map_maintain(rsr_map *map, uint64_t max_ns) {
+    return guarded([&] {
+        if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_maintain: map is NULL");
+        return map->maintain(max_ns) ? RSR_OK : RSR_IN_PROGRESS;
+    });
+}
+
 RSR_EXPORT rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
                                         int32_t height, const uint8_t *blocked) {
     return guarded([&] {

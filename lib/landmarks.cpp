@@ -26,7 +26,9 @@ void Landmarks::clear() {
 }
 
 int Landmarks::count() const {
-    return __builtin_popcount(live_);
+    int n = 0;
+    for (int l = 0; l < stride_; ++l) n += trusted(l);
+    return n;
 }
 
 template <bool kEight>
@@ -147,7 +149,7 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
         if (far == 0) break; // every cell of the component is a landmark
     }
     made.room_ = repair_room(grid.cells());
-    made.heap_.reserve(made.room_);
+    for (int l = 0; l < count; ++l) made.heaps_[l].reserve(made.room_);
     *this = std::move(made);
 }
 
@@ -157,7 +159,7 @@ Landmarks::Goal Landmarks::towards(uint32_t goal) const {
     g.stride = size_t(stride_);
     g.scale = scale_;
     for (int l = 0; l < stride_; ++l) {
-        if (!(live_ >> l & 1)) continue;
+        if (!trusted(l)) continue;
         const uint16_t d = dist_[size_t(goal) * size_t(stride_) + size_t(l)];
         // Not reached: the goal's component has no distances from it.
         if (d == kUnreached) continue;
@@ -168,20 +170,30 @@ Landmarks::Goal Landmarks::towards(uint32_t goal) const {
     return g;
 }
 
+bool Landmarks::repairing() const {
+    for (int l = 0; l < stride_; ++l)
+        if (((live_ >> l) & 1) && !heaps_[l].empty()) return true;
+    return false;
+}
+
+bool Landmarks::push(int l, uint32_t dist, uint32_t cell) noexcept {
+    std::vector<HeapEntry> &heap = heaps_[l];
+    if (heap.size() == room_) return false;
+    heap.push_back({dist, cell}); // within the capacity reserved
+    std::push_heap(heap.begin(), heap.end(), later);
+    return true;
+}
+
+void Landmarks::drop(int l) noexcept {
+    live_ &= uint8_t(~(1u << l));
+    heaps_[l].clear();
+}
+
 template <bool kEight>
-bool Landmarks::lower(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept {
+bool Landmarks::seed(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept {
     uint16_t *dist = dist_.data() + l;
     const size_t stride = size_t(stride_);
     auto at = [&](uint32_t c) -> uint16_t & { return dist[size_t(c) * stride]; };
-    auto before = [](const HeapEntry &a, const HeapEntry &b) { return a.dist > b.dist; };
-    heap_.clear();
-    size_t pushes = 0;
-    auto push = [&](uint32_t d, uint32_t c) {
-        if (pushes++ == room_) return false;
-        heap_.push_back({d, c}); // within the capacity reserved at build
-        std::push_heap(heap_.begin(), heap_.end(), before);
-        return true;
-    };
     // A freed cell's old value means nothing (its neighbours may have
     // changed since it was blocked): it starts unreached, and every free
     // neighbour, with the value it has, seeds the lowering. The moves an
@@ -194,24 +206,37 @@ bool Landmarks::lower(const Grid &grid, int l, const std::vector<uint32_t> &chan
         bool ok = true;
         grid.for_each_legal_move<kEight>(c, [&](int m) {
             const uint32_t v = uint32_t(int64_t(c) + grid.offset(m));
-            if (ok && at(v) != kUnreached) ok = push(at(v), v);
+            if (ok && at(v) != kUnreached) ok = push(l, at(v), v);
         });
         if (!ok) return false;
     }
+    return true;
+}
+
+template <bool kEight>
+bool Landmarks::lower(const Grid &grid, int l, size_t steps) noexcept {
+    uint16_t *dist = dist_.data() + l;
+    const size_t stride = size_t(stride_);
+    auto at = [&](uint32_t c) -> uint16_t & { return dist[size_t(c) * stride]; };
     // Dijkstra's order from the seeds: each cell lowered to the least its
-    // moves allow, outwards until nothing changes.
-    while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), before);
-        const HeapEntry e = heap_.back();
-        heap_.pop_back();
-        if (e.dist != at(e.cell)) continue; // lowered again since
+    // moves allow, outwards until nothing changes. The heap keeps what is
+    // left for the next call; the landmark is trusted again once it is
+    // empty, whatever updates came between (a cell blocked since lost its
+    // moves, one freed since seeded its own).
+    std::vector<HeapEntry> &heap = heaps_[l];
+    for (size_t done = 0; !heap.empty() && done < steps;) {
+        std::pop_heap(heap.begin(), heap.end(), later);
+        const HeapEntry e = heap.back();
+        heap.pop_back();
+        if (e.dist != at(e.cell) || grid.blocked[e.cell]) continue; // lowered again, or blocked
+        ++done;
         bool ok = true;
         grid.for_each_legal_move<kEight>(e.cell, [&](int m) {
             const uint32_t v = uint32_t(int64_t(e.cell) + grid.offset(m));
             const uint32_t d = std::min<uint32_t>(e.dist + (m < 4 ? straight_ : diagonal_), kCap);
             if (ok && d < at(v)) { // kUnreached is above every value
                 at(v) = uint16_t(d);
-                ok = push(d, v);
+                ok = push(l, d, v);
             }
         });
         if (!ok) return false;
@@ -222,12 +247,27 @@ bool Landmarks::lower(const Grid &grid, int l, const std::vector<uint32_t> &chan
 void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept {
     bool freed = false;
     for (uint32_t c : changed) freed |= !grid.blocked[c];
-    if (!freed || !live_) return; // blocking only removes moves
+    if (!freed) return; // blocking only removes moves
     for (int l = 0; l < stride_; ++l) {
-        if (!(live_ >> l & 1)) continue;
-        const bool ok = grid.eight ? lower<true>(grid, l, changed) : lower<false>(grid, l, changed);
-        if (!ok) live_ &= uint8_t(~(1u << l));
+        if (!((live_ >> l) & 1)) continue;
+        // A landmark already under repair only takes the new seeds: under
+        // steady churn every update would otherwise pay for the last big
+        // one (the median update of 16room_000 went from 1.7 to 42 us).
+        const bool idle = heaps_[l].empty();
+        const bool ok =
+            grid.eight
+                ? seed<true>(grid, l, changed) && (!idle || lower<true>(grid, l, kUpdateSteps))
+                : seed<false>(grid, l, changed) && (!idle || lower<false>(grid, l, kUpdateSteps));
+        if (!ok) drop(l);
     }
+}
+
+bool Landmarks::repair(const Grid &grid, size_t steps) noexcept {
+    for (int l = 0; l < stride_; ++l) {
+        if (!((live_ >> l) & 1) || heaps_[l].empty()) continue;
+        if (!(grid.eight ? lower<true>(grid, l, steps) : lower<false>(grid, l, steps))) drop(l);
+    }
+    return !repairing();
 }
 
 } // namespace rsr

@@ -26,6 +26,8 @@ class Landmarks {
     struct HeapEntry {
         uint32_t dist, cell;
     };
+    // The repairs' heaps put the least distance on top.
+    static bool later(const HeapEntry &a, const HeapEntry &b) { return a.dist > b.dist; }
 
 public:
     // At most this many landmarks; each costs 2 bytes a cell.
@@ -37,18 +39,26 @@ public:
     // largest distance kept (farther cells keep this: a cap keeps the
     // 1-Lipschitz property, it only weakens the bound out there).
     static constexpr uint16_t kUnreached = 0xFFFF, kCap = 0xFFFE;
-    // An update's repair of one landmark lowers at most this many cells (a
-    // 16th of the map's, from 256 to 8192); a landmark whose repair would
-    // need more is dropped until rsr_preprocess (its values are then not
-    // trusted; the others go on).
+    // An update lowers at most this many cells of each landmark (some 20
+    // us), and none of one already under repair. A repair that needs more
+    // is left for rsr_map_maintain, and the landmark is not trusted until
+    // it is done: on a rooms map, where a freed wall cell opens a door, the
+    // median repair lowers 50 cells, one in ten over 2,000, one in a
+    // hundred over 40,000.
+    static constexpr size_t kUpdateSteps = 256;
+    // Each landmark's repair heap holds at most this many cells (a 32nd of
+    // the map's, from 256 to 8192): the front of a repair, not all it
+    // lowers. A landmark whose front outgrows it is dropped until
+    // rsr_preprocess, and the others go on.
     static constexpr size_t kRepairCells = 8192;
     static size_t repair_room(size_t cells) {
-        return std::clamp(cells / 16, size_t(256), size_t(kRepairCells));
+        return std::clamp(cells / 32, size_t(256), size_t(kRepairCells));
     }
     // The bytes `count` landmarks take on a map of `cells` padded cells.
     static uint64_t bytes_for(size_t cells, int count) {
-        return count <= 0 ? 0 : uint64_t(cells) * uint64_t(count) * sizeof(uint16_t) +
-                                    repair_room(cells) * sizeof(HeapEntry);
+        return count <= 0 ? 0
+                          : uint64_t(count) * (uint64_t(cells) * sizeof(uint16_t) +
+                                               repair_room(cells) * sizeof(HeapEntry));
     }
 
     // Up to `count` landmarks (at most kMost) on the largest of grid's
@@ -57,28 +67,36 @@ public:
     // unchanged).
     void build(const Grid &grid, const Components &components, int count);
     void clear();
-    // Landmarks in use (dropped ones not counted).
+    // Landmarks in use: trusted, neither dropped nor under repair.
     int count() const;
     bool built() const { return count() > 0; }
-    // Reserves the repair's heap (a copied map's has no capacity): the
-    // allocating half of an update, which may throw.
+    // Whether a repair is under way (see kUpdateSteps).
+    bool repairing() const;
+    // Reserves the repairs' heaps (a copied map's have no capacity): the
+    // allocating half of an update or of maintenance, which may throw.
     void prepare_update() {
-        if (live_) heap_.reserve(room_);
+        for (int l = 0; l < stride_; ++l)
+            if ((live_ >> l) & 1) heaps_[l].reserve(room_);
     }
     // The cells `changed` changed, and grid holds their new state: lowers
-    // what the moves into freed cells make too high. Cannot fail: its heap
-    // was reserved by prepare_update (a landmark whose repair outgrows it
-    // is dropped).
+    // what the moves into freed cells make too high, kUpdateSteps cells a
+    // landmark at most (a landmark under repair only takes the new seeds).
+    // Cannot fail: the heaps were reserved by prepare_update (a landmark
+    // whose repair outgrows its heap is dropped).
     void update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept;
+    // Goes on with the repairs under way, at most `steps` cells a landmark;
+    // false while any is left. Cannot fail (prepare_update first).
+    bool repair(const Grid &grid, size_t steps) noexcept;
     size_t memory_bytes() const {
-        return dist_.capacity() * sizeof(uint16_t) + room_ * sizeof(HeapEntry) * (live_ != 0);
+        return dist_.capacity() * sizeof(uint16_t) +
+               room_ * sizeof(HeapEntry) * size_t(__builtin_popcount(live_));
     }
     // The landmarks' cells (padded indices), dropped ones included.
     const std::vector<uint32_t> &cells() const { return cells_; }
     // What tests read back: the slots built, whether slot l is trusted, its
     // value at padded cell c, and a move's weight (lib/grid.hpp's Move).
     int slots() const { return stride_; }
-    bool trusted(int l) const { return (live_ >> l) & 1; }
+    bool trusted(int l) const { return ((live_ >> l) & 1) && heaps_[l].empty(); }
     uint16_t value(int l, uint32_t c) const { return dist_[size_t(c) * size_t(stride_) + size_t(l)]; }
     uint32_t weight(int move) const { return move < 4 ? straight_ : diagonal_; }
 
@@ -107,17 +125,25 @@ public:
 private:
     template <bool kEight>
     void distances(const Grid &grid, uint32_t source, std::vector<uint32_t> &dist) const;
+    // Seeds landmark l's repair with the moves into the freed cells of
+    // `changed`; then lower() goes on with it for at most `steps` cells.
+    // Both false when its heap is full (the landmark is then dropped).
     template <bool kEight>
-    bool lower(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept;
+    bool seed(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept;
+    template <bool kEight>
+    bool lower(const Grid &grid, int l, size_t steps) noexcept;
+    bool push(int l, uint32_t dist, uint32_t cell) noexcept;
+    void drop(int l) noexcept;
 
     int stride_ = 0;              // slots a cell (the landmarks built)
-    uint8_t live_ = 0;            // bit l: landmark l is trusted
+    uint8_t live_ = 0;            // bit l: landmark l is built and not dropped
     uint32_t straight_ = 1, diagonal_ = 1; // a move's weight in units
     double scale_ = 1;            // min(1 / straight_, sqrt 2 / diagonal_) (1 on 4-connected maps)
     std::vector<uint16_t> dist_;  // padded cell * stride_ + landmark
     std::vector<uint32_t> cells_;
     size_t room_ = 0;             // repair_room of the map
-    std::vector<HeapEntry> heap_; // the repairs' heap, room_ reserved
+    // Each landmark's repair under way (empty: none), room_ reserved.
+    std::vector<HeapEntry> heaps_[kMost];
 };
 
 } // namespace rsr

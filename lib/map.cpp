@@ -246,6 +246,24 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     apply_agent_updates(views);
 }
 
+bool rsr_map::maintain(uint64_t max_ns) {
+    landmarks.prepare_update();
+    for (rsr_map &view : agents.views) view.landmarks.prepare_update();
+    // In chunks of this many cells a landmark (a few hundred us), the clock
+    // read between them.
+    constexpr size_t kChunk = 4096;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (;;) {
+        bool done = landmarks.repair(grid, kChunk);
+        for (rsr_map &view : agents.views) done = view.landmarks.repair(view.grid, kChunk) && done;
+        if (done) return true;
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::steady_clock::now() - t0)
+                            .count();
+        if (uint64_t(ns) >= max_ns) return false;
+    }
+}
+
 uint64_t rsr_map::bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition *d,
                              const rsr::BlockTree &tree, const rsr::Landmarks &marks) const {
     return sizeof(rsr_map) + grid.blocked.capacity() + bits.memory_bytes() + ends.memory_bytes() +

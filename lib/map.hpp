@@ -129,6 +129,12 @@ struct rsr_map {
     // may throw) leaves the map exactly as it was.
     void update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked);
 
+    // Goes on with the landmarks' repairs that updates left (this map's and
+    // its agent views'), for about max_ns; true when none is left. May
+    // throw std::bad_alloc (reserving their heaps on a copied map) before
+    // it changes anything.
+    bool maintain(uint64_t max_ns);
+
     // Bytes held: the grid and everything built on it, agent views included.
     uint64_t memory_bytes() const;
 

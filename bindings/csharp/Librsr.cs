@@ -14,6 +14,7 @@ namespace Librsr
     public enum Status
     {
         Ok = 0,
+        InProgress = 1, // not an error: more work is left (rsr_map_maintain)
         InvalidArgument = -1,
         OutOfMemory = -2,
         OutOfBounds = -3,
@@ -87,6 +88,7 @@ namespace Librsr
         [DllImport(Lib)] internal static extern int rsr_map_height(MapHandle map);
         [DllImport(Lib)] internal static extern int rsr_map_is_blocked(MapHandle map, int x, int y);
         [DllImport(Lib)] internal static extern Status rsr_preprocess(MapHandle map);
+        [DllImport(Lib)] internal static extern Status rsr_map_maintain(MapHandle map, ulong maxNs);
         [DllImport(Lib)] internal static extern int rsr_map_is_preprocessed(MapHandle map);
         [DllImport(Lib)] internal static extern Status rsr_map_get_stat(MapHandle map, int key, out ulong value);
         [DllImport(Lib)] internal static extern Status rsr_update_cell(MapHandle map, int x, int y, int blocked);
@@ -216,6 +218,16 @@ namespace Librsr
         }
 
         public void Preprocess() { Native.Check(Native.rsr_preprocess(Handle)); }
+
+        /// <summary>rsr_map_maintain: goes on with the landmarks' repairs updates left,
+        /// for about maxNs ns; true when nothing is left.</summary>
+        public bool Maintain(ulong maxNs = ulong.MaxValue)
+        {
+            Status st = Native.rsr_map_maintain(Handle, maxNs);
+            if (st == Status.InProgress) return false;
+            Native.Check(st);
+            return true;
+        }
 
         /// <summary>rsr_map_get_stat with the RSR_MAP_STAT_* number.</summary>
         public ulong Stat(int key)

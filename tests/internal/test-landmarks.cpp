@@ -188,6 +188,12 @@ START_TEST(landmarks_through_updates) {
                     b[size_t(y * w + x)] = v;
                 }
             }
+            // Half the batches finish the repairs left (small maps: most
+            // finish within their update anyway).
+            if (oracle_below(&rng, 2)) {
+                ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+                ck_assert(!map->landmarks.repairing());
+            }
             char what[112];
             std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks) batch %d",
                           int(_i), m, w, h, eight ? 8 : 4, count, batch);
@@ -255,10 +261,10 @@ START_TEST(budget_and_option) {
 END_TEST
 
 // Two halves joined far from the landmarks; opening a door in the wall
-// between them shortens the way to most of the far half, more than a
-// repair's room: that landmark is dropped, the answers stay optimal. A
-// copy repairs as the original does.
-START_TEST(repair_too_large_drops_a_landmark) {
+// between them shortens the way to most of the far half, more than an
+// update lowers: that landmark waits for rsr_map_maintain, the answers stay
+// optimal meanwhile. A copy repairs as the original does.
+START_TEST(a_long_repair_waits_for_maintain) {
     const int w = 200, h = 100;
     std::vector<uint8_t> b(size_t(w * h), 0);
     for (int y = 0; y < h - 1; ++y) b[size_t(y * w + w / 2)] = 1; // a wall, open at the bottom
@@ -269,6 +275,8 @@ START_TEST(repair_too_large_drops_a_landmark) {
     uint64_t n = 0;
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_eq(n, 2);
+    ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_OK); // nothing to do
+    ck_assert_int_eq(rsr_map_maintain(NULL, 0), RSR_ERR_INVALID_ARGUMENT);
     rsr_map *copy;
     ck_assert_int_eq(rsr_map_copy(map, &copy), RSR_OK);
     // A small repair: a cell freed in an open field keeps both.
@@ -277,31 +285,72 @@ START_TEST(repair_too_large_drops_a_landmark) {
     ck_assert_int_eq(rsr_map_get_stat(copy, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_eq(n, 2);
     check_values(copy, false, "the copy after a small repair");
-    // The door at the top.
-    for (rsr_map *m : {map, copy}) {
-        ck_assert_int_eq(rsr_update_cell(m, w / 2, 0, 0), RSR_OK);
-        ck_assert_int_eq(rsr_map_get_stat(m, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
-        ck_assert_uint_lt(n, 2);
-        check_values(m, false, "after the door");
-    }
     b[size_t(w / 2)] = 0;
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     std::vector<double> dist(size_t(w * h));
     oracle_dijkstra(b.data(), w, h, 1, 0, 0, dist.data());
-    for (int t = 0; t < w * h; t += 97) {
-        if (b[size_t(t)]) continue;
-        ck_assert_int_eq(rsr_find_path_with(map, 0, 0, t % w, t / w, RSR_ALGORITHM_JPS_LANDMARKS, path),
-                         RSR_OK);
-        ck_assert(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6);
+    auto answers = [&](rsr_map *m) {
+        for (int t = 0; t < w * h; t += 97) {
+            if (b[size_t(t)]) continue;
+            ck_assert_int_eq(
+                rsr_find_path_with(m, 0, 0, t % w, t / w, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+            ck_assert(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6);
+        }
+    };
+    for (rsr_map *m : {map, copy}) {
+        // The door at the top: the far half's values fall, more than one
+        // update lowers.
+        ck_assert_int_eq(rsr_update_cell(m, w / 2, 0, 0), RSR_OK);
+        ck_assert_int_eq(rsr_map_get_stat(m, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
+        ck_assert_uint_lt(n, 2);
+        ck_assert(m->landmarks.repairing());
+        answers(m); // steered by the landmark not under repair, if any
+        const uint64_t version = m->version;
+        ck_assert_int_eq(rsr_map_maintain(m, UINT64_MAX), RSR_OK);
+        ck_assert_uint_eq(m->version, version); // nothing a search under way reads
+        ck_assert(!m->landmarks.repairing());
+        ck_assert_int_eq(rsr_map_get_stat(m, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
+        ck_assert_uint_eq(n, 2);
+        check_values(m, false, "after the door and maintenance");
+        answers(m);
     }
-    // rsr_preprocess after updates rebuilds: both again.
+    rsr_path_destroy(path);
+    rsr_map_destroy(copy);
+    rsr_map_destroy(map);
+}
+END_TEST
+
+// A block of cells freed at once seeds more cells than a repair's heap
+// holds on a small map: the landmarks are dropped until rsr_preprocess,
+// and the answers stay optimal.
+START_TEST(a_repair_too_large_drops_a_landmark) {
+    const int w = 100, h = 100, s = 40, x0 = 30, y0 = 30;
+    std::vector<uint8_t> b(size_t(w * h), 0);
+    for (int y = y0; y < y0 + s; ++y)
+        for (int x = x0; x < x0 + s; ++x) b[size_t(y * w + x)] = 1;
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(w, h, b.data(), RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    map->landmarks_wanted = 2;
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    uint64_t n = 0;
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
+    ck_assert_uint_eq(n, 2);
+    const std::vector<uint8_t> open(size_t(s * s), 0);
+    ck_assert_int_eq(rsr_update_region(map, x0, y0, s, s, open.data()), RSR_OK);
+    ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
+    ck_assert_uint_eq(n, 0);
+    rsr_path *path;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+    ck_assert(std::fabs(rsr_path_cost(path) - 99 * std::sqrt(2.0)) < 1e-6);
+    // rsr_preprocess after updates rebuilds: both again, as fresh.
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_eq(n, 2);
     check_values(map, true, "rebuilt");
     rsr_path_destroy(path);
-    rsr_map_destroy(copy);
     rsr_map_destroy(map);
 }
 END_TEST
@@ -313,7 +362,8 @@ Suite *landmarks_suite() {
     tcase_add_loop_test(tc, fresh_landmarks_all_pairs, 0, 6);
     tcase_add_loop_test(tc, landmarks_through_updates, 0, 6);
     tcase_add_test(tc, budget_and_option);
-    tcase_add_test(tc, repair_too_large_drops_a_landmark);
+    tcase_add_test(tc, a_long_repair_waits_for_maintain);
+    tcase_add_test(tc, a_repair_too_large_drops_a_landmark);
     suite_add_tcase(s, tc);
     return s;
 }

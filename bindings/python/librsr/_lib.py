@@ -57,6 +57,7 @@ SIGNATURES = {
     "rsr_map_rectangle": (_status, [_p, _i32, _i32p, _i32p, _i32p, _i32p]),
     "rsr_map_is_retained": (ctypes.c_int, [_p, _i32, _i32]),
     "rsr_update_cell": (_status, [_p, _i32, _i32, ctypes.c_int]),
+    "rsr_map_maintain": (_status, [_p, ctypes.c_uint64]),
     "rsr_update_region": (_status, [_p, _i32, _i32, _i32, _i32, _u8p]),
     "rsr_path_create": (_status, [_pp]),
     "rsr_path_destroy": (None, [_p]),

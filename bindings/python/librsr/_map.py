@@ -475,6 +475,19 @@ class Map:
         with self._writing() as h:
             _check(self._lib, self._lib.rsr_update_region(h, x, y, w, h_, _u8_pointer(data)))
 
+    def maintain(self, max_ns=None):
+        """Goes on with the landmarks' repairs updates left (rsr_map_maintain),
+        for about @max_ns ns (None: until done). True when nothing is left."""
+        limit = (1 << 64) - 1 if max_ns is None else _integer(max_ns, "max_ns")
+        if not 0 <= limit < (1 << 64):
+            raise InvalidArgumentError("max_ns must be in [0, 2**64)")
+        with self._writing() as h:
+            st = self._lib.rsr_map_maintain(h, limit)
+        if st == _errors.IN_PROGRESS:
+            return False
+        _check(self._lib, st)
+        return True
+
     # -- RSR structures, options, statistics ----------------------------------
 
     def preprocess(self):

@@ -263,6 +263,30 @@ def test_dynamic_updates_optimal():
         check_optimal(m, rows, True, rng, algorithms=("rsr",))
 
 
+def test_landmarks_and_maintain():
+    """Landmarks: placed by preprocess on a map large enough, repaired by
+    updates and maintain(), JPS with landmarks optimal throughout."""
+    w, h = 128, 96
+    rows = [[1 if (x == 64 and y < h - 1) else 0 for x in range(w)] for y in range(h)]
+    with librsr.Map(w, h, rows) as m:
+        assert m.landmarks
+        assert m.maintain() is True  # nothing to do
+        m.preprocess()
+        assert 1 <= m.get_stat(librsr.Stat.LANDMARKS) <= 4
+        before = m.find_path((0, 0), (127, 0), algorithm="jps_landmarks").cost
+        m[64, 0] = False  # a door at the top: a long repair
+        assert m.maintain(0) in (True, False)
+        assert m.maintain() is True
+        after = m.find_path((0, 0), (127, 0), algorithm="jps_landmarks").cost
+        assert after == pytest.approx(127.0) and before > after
+        with pytest.raises(TypeError):
+            m.maintain("soon")
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.maintain(-1)
+        m.landmarks = False
+        assert m.get_stat(librsr.Stat.LANDMARKS) == 0
+
+
 def test_update_errors():
     with librsr.Map(6, 4) as m:
         with pytest.raises(librsr.OutOfBoundsError) as info:
