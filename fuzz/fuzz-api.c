@@ -183,6 +183,16 @@ static void op_preprocess(mirror *m, rsr_map *map) {
     m->preprocessed = 1;
 }
 
+/* Maintenance: whatever the budget, RSR_OK or RSR_IN_PROGRESS, and the
+ * cells as they were (the queries after it check the answers). */
+static void op_maintain(input *in, mirror *m, rsr_map *map) {
+    const uint64_t budget = take(in) % 2 ? UINT64_MAX : (uint64_t)take(in) * 1000u;
+    const rsr_status st = rsr_map_maintain(map, budget);
+    FUZZ_CHECK(st == RSR_OK || st == RSR_IN_PROGRESS, "rsr_map_maintain: status %d", (int)st);
+    FUZZ_CHECK(budget != UINT64_MAX || st == RSR_OK, "rsr_map_maintain without a limit: %d", (int)st);
+    (void)m;
+}
+
 static void op_option(input *in, mirror *m, rsr_map *map) {
     /* Keys 1..7 and values 0..1 are valid; the rest, any int. */
     static const int bad_keys[] = {0, 8, -1, INT32_MIN, INT32_MAX};
@@ -365,7 +375,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     FUZZ_CHECK(rsr_path_create(&path) == RSR_OK, "rsr_path_create");
     /* Bounded so that a long input cannot time out the fuzzer. */
     for (int ops = 0; in.n > 0 && ops < 256; ++ops) {
-        switch (take(&in) % 12) {
+        switch (take(&in) % 13) {
         case 0: op_preprocess(&m, map); break;
         case 1: op_option(&in, &m, map); break;
         case 2: op_update_cell(&in, &m, map); break;
@@ -374,6 +384,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         case 7: op_batch(&in, &m, map); break;
         case 8: op_copy(&in, &m, map, path); break;
         case 9: op_bad_create(&in); break;
+        case 10: op_maintain(&in, &m, map); break;
         default: op_invariants(&m, map); break;
         }
     }

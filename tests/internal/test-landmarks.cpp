@@ -127,25 +127,36 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
     rsr_path_destroy(path);
 }
 
-rsr_map *landmarked_map(oracle_rng *rng, int w, int h, int eight, std::vector<uint8_t> &b,
-                        int count) {
-    b.assign(size_t(w * h), 0);
-    oracle_fill(rng, oracle_below(rng, ORACLE_KINDS), w, h, b.data());
+// A random map of one of the oracle's kinds, w and h in [min_side,
+// min_side + spread), either neighbourhood, preprocessed with one to four
+// landmarks.
+struct Case {
+    int w, h, eight, count;
+    std::vector<uint8_t> b;
     rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+};
+
+Case landmarked_map(oracle_rng *rng, int min_side, int spread) {
+    Case c;
+    c.w = min_side + oracle_below(rng, spread), c.h = min_side + oracle_below(rng, spread);
+    c.eight = oracle_below(rng, 2), c.count = 1 + oracle_below(rng, 4);
+    c.b.assign(size_t(c.w * c.h), 0);
+    oracle_fill(rng, oracle_below(rng, ORACLE_KINDS), c.w, c.h, c.b.data());
+    ck_assert_int_eq(rsr_map_create(c.w, c.h, c.b.data(),
+                                    c.eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &c.map),
                      RSR_OK);
-    map->landmarks_wanted = count;
-    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    return map;
+    c.map->landmarks_wanted = c.count;
+    ck_assert_int_eq(rsr_preprocess(c.map), RSR_OK);
+    return c;
 }
 
 START_TEST(fresh_landmarks_all_pairs) {
     oracle_rng rng = {0x1a2b3c4d5e6f7ULL + uint64_t(_i) * 0x9e3779b97f4a7c15ULL};
     for (int m = 0; m < 40; ++m) {
-        const int w = 1 + oracle_below(&rng, 16), h = 1 + oracle_below(&rng, 16);
-        const int eight = oracle_below(&rng, 2), count = 1 + oracle_below(&rng, 4);
-        std::vector<uint8_t> b;
-        rsr_map *map = landmarked_map(&rng, w, h, eight, b, count);
+        Case c = landmarked_map(&rng, 1, 16);
+        const int w = c.w, h = c.h, eight = c.eight, count = c.count;
+        const std::vector<uint8_t> &b = c.b;
+        rsr_map *map = c.map;
         char what[96];
         std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks)", int(_i), m,
                       w, h, eight ? 8 : 4, count);
@@ -165,10 +176,10 @@ END_TEST
 START_TEST(landmarks_through_updates) {
     oracle_rng rng = {0x7f6e5d4c3b2a1ULL + uint64_t(_i) * 0x9e3779b97f4a7c15ULL};
     for (int m = 0; m < 12; ++m) {
-        const int w = 2 + oracle_below(&rng, 13), h = 2 + oracle_below(&rng, 13);
-        const int eight = oracle_below(&rng, 2), count = 1 + oracle_below(&rng, 4);
-        std::vector<uint8_t> b;
-        rsr_map *map = landmarked_map(&rng, w, h, eight, b, count);
+        Case c = landmarked_map(&rng, 2, 13);
+        const int w = c.w, h = c.h, eight = c.eight, count = c.count;
+        std::vector<uint8_t> &b = c.b;
+        rsr_map *map = c.map;
         for (int batch = 0; batch < 8; ++batch) {
             const int updates = 1 + oracle_below(&rng, 4);
             for (int u = 0; u < updates; ++u) {
@@ -260,6 +271,18 @@ START_TEST(budget_and_option) {
 }
 END_TEST
 
+// An 8-connected map of w x h cells b, preprocessed with two landmarks.
+rsr_map *two_landmarks(const std::vector<uint8_t> &b, int w, int h) {
+    rsr_map *map;
+    ck_assert_int_eq(rsr_map_create(w, h, b.data(), RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    map->landmarks_wanted = 2;
+    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    uint64_t n = 0;
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
+    ck_assert_uint_eq(n, 2);
+    return map;
+}
+
 // Two halves joined far from the landmarks; opening a door in the wall
 // between them shortens the way to most of the far half, more than an
 // update lowers: that landmark waits for rsr_map_maintain, the answers stay
@@ -268,13 +291,8 @@ START_TEST(a_long_repair_waits_for_maintain) {
     const int w = 200, h = 100;
     std::vector<uint8_t> b(size_t(w * h), 0);
     for (int y = 0; y < h - 1; ++y) b[size_t(y * w + w / 2)] = 1; // a wall, open at the bottom
-    rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(w, h, b.data(), RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    map->landmarks_wanted = 2;
-    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    rsr_map *map = two_landmarks(b, w, h);
     uint64_t n = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
-    ck_assert_uint_eq(n, 2);
     ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_OK); // nothing to do
     ck_assert_int_eq(rsr_map_maintain(NULL, 0), RSR_ERR_INVALID_ARGUMENT);
     rsr_map *copy;
@@ -329,13 +347,8 @@ START_TEST(a_repair_too_large_drops_a_landmark) {
     std::vector<uint8_t> b(size_t(w * h), 0);
     for (int y = y0; y < y0 + s; ++y)
         for (int x = x0; x < x0 + s; ++x) b[size_t(y * w + x)] = 1;
-    rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(w, h, b.data(), RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    map->landmarks_wanted = 2;
-    ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+    rsr_map *map = two_landmarks(b, w, h);
     uint64_t n = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
-    ck_assert_uint_eq(n, 2);
     const std::vector<uint8_t> open(size_t(s * s), 0);
     ck_assert_int_eq(rsr_update_region(map, x0, y0, s, s, open.data()), RSR_OK);
     ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
