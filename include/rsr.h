@@ -268,12 +268,13 @@ typedef enum rsr_map_stat {
      */
     RSR_MAP_STAT_BLOCK_TREE = 9,
     /**
-     * landmarks RSR_ALGORITHM_JPS_LANDMARKS steers by (0 to 4): 0 until
-     * rsr_preprocess, without RSR_OPTION_LANDMARKS, and on a map above
-     * 2^22 cells or too small for one within 16 bytes a cell. An update
-     * whose repair of a landmark would lower more cells than its room (a
-     * 16th of the map's, from 256 to 8192) drops that landmark until the
-     * next rsr_preprocess. @since 0.2
+     * landmarks RSR_ALGORITHM_JPS_LANDMARKS steers by now (0 to 4): 0
+     * until rsr_preprocess, without RSR_OPTION_LANDMARKS, and on a map
+     * above 2^22 cells or too small for one within 16 bytes a cell. A
+     * landmark whose repair an update left for rsr_map_maintain is not
+     * counted until it is done; one whose repair front outgrew its heap (a
+     * 32nd of the map's cells, from 256 to 8192) is dropped until the next
+     * rsr_preprocess. @since 0.2
      */
     RSR_MAP_STAT_LANDMARKS = 10
 } rsr_map_stat;
@@ -433,13 +434,16 @@ typedef enum rsr_algorithm {
      * from each, in 16 bits, and the difference of two cells' distances
      * from one landmark is a lower bound on the distance between them (a
      * differential heuristic). Where walls make paths wind it is far closer
-     * than the octile distance, and the search expands a half to a third
-     * of the nodes. The heuristic is the larger of that bound and the
-     * corridor's, consistent, so every answer is optimal. Updates keep it
-     * valid: a blocked cell changes nothing, a freed one lowers the
-     * distances its new moves shorten, outwards from it (bounded; see
-     * RSR_MAP_STAT_LANDMARKS). Answers as RSR_ALGORITHM_JPS_PRUNED on a map
-     * without landmarks; RSR_ERR_NOT_PREPROCESSED where that does.
+     * than the octile distance, and the search expands about half the
+     * nodes of JPS pruned on game maps (two thirds on random ones). The
+     * heuristic is the larger of that bound and the corridor's, consistent,
+     * so every answer is optimal. Updates keep it valid: a blocked cell
+     * changes nothing, a freed one lowers the distances its new moves
+     * shorten, outwards from it; a long repair waits for rsr_map_maintain,
+     * and until then the search steers by the other landmarks
+     * (RSR_MAP_STAT_LANDMARKS counts those in use). Answers as
+     * RSR_ALGORITHM_JPS_PRUNED on a map without landmarks in use;
+     * RSR_ERR_NOT_PREPROCESSED where that does.
      * @since 0.2
      */
     RSR_ALGORITHM_JPS_LANDMARKS = 7
