@@ -50,9 +50,9 @@ rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,
                      SearchResult &result) noexcept;
 
 // The fastest of the searches RSR_ALGORITHM_AUTO may pick on map with the
-// decomposition dec, its block tree and run ends (built for it, not yet
-// installed): JPS, JPS+, JPS pruned by the block tree, RSR, A* or (4-connected)
-// the wavefront, by
+// decomposition dec, its block tree, run ends and landmarks (built for it,
+// not yet installed): JPS, JPS+, JPS pruned by the block tree (with the
+// landmarks or not), RSR, A* or (4-connected) the wavefront, by
 // the CPU time each takes on the same probe queries (deterministic pairs of
 // free cells), the lowest sum of per-query minimums over two rounds; and
 // whether the pruned search steers by the corridor's bound there (if not,

@@ -21,10 +21,6 @@ constexpr Weights kEightWeights[] = {{12, 17}, {5, 7}, {2, 3}, {1, 1}};
 
 } // namespace
 
-void Landmarks::clear() {
-    *this = Landmarks{};
-}
-
 int Landmarks::count() const {
     int n = 0;
     for (int l = 0; l < stride_; ++l) n += trusted(l);
@@ -191,9 +187,7 @@ void Landmarks::drop(int l) noexcept {
 
 template <bool kEight>
 bool Landmarks::seed(const Grid &grid, int l, const std::vector<uint32_t> &changed) noexcept {
-    uint16_t *dist = dist_.data() + l;
-    const size_t stride = size_t(stride_);
-    auto at = [&](uint32_t c) -> uint16_t & { return dist[size_t(c) * stride]; };
+    auto at = [&](uint32_t c) -> uint16_t & { return slot(l, c); };
     // A freed cell's old value means nothing (its neighbours may have
     // changed since it was blocked): it starts unreached, and every free
     // neighbour, with the value it has, seeds the lowering. The moves an
@@ -215,9 +209,7 @@ bool Landmarks::seed(const Grid &grid, int l, const std::vector<uint32_t> &chang
 
 template <bool kEight>
 bool Landmarks::lower(const Grid &grid, int l, size_t steps) noexcept {
-    uint16_t *dist = dist_.data() + l;
-    const size_t stride = size_t(stride_);
-    auto at = [&](uint32_t c) -> uint16_t & { return dist[size_t(c) * stride]; };
+    auto at = [&](uint32_t c) -> uint16_t & { return slot(l, c); };
     // Dijkstra's order from the seeds: each cell lowered to the least its
     // moves allow, outwards until nothing changes. The heap keeps what is
     // left for the next call; the landmark is trusted again once it is

@@ -66,7 +66,6 @@ public:
     // before); 0 or a map above kMostCells: none. May throw (then
     // unchanged).
     void build(const Grid &grid, const Components &components, int count);
-    void clear();
     // Landmarks in use: trusted, neither dropped nor under repair.
     int count() const;
     bool built() const { return count() > 0; }
@@ -133,6 +132,7 @@ private:
     template <bool kEight>
     bool lower(const Grid &grid, int l, size_t steps) noexcept;
     bool push(int l, uint32_t dist, uint32_t cell) noexcept;
+    uint16_t &slot(int l, uint32_t c) { return dist_[size_t(c) * size_t(stride_) + size_t(l)]; }
     void drop(int l) noexcept;
 
     int stride_ = 0;              // slots a cell (the landmarks built)
