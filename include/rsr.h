@@ -264,7 +264,8 @@ typedef enum rsr_map_stat {
      * 1 while the map has the block tree of RSR_ALGORITHM_JPS_PRUNED: from
      * rsr_preprocess (with run ends and rectangles) on, repaired by every
      * update; 0 without one (and after the rare update too large for the
-     * repair's reserved room, until the next rsr_preprocess). @since 0.2
+     * repair's reserved room, until rsr_map_maintain or rsr_preprocess
+     * builds it again). @since 0.2
      */
     RSR_MAP_STAT_BLOCK_TREE = 9,
     /**
@@ -273,8 +274,8 @@ typedef enum rsr_map_stat {
      * above 2^22 cells or too small for one within 16 bytes a cell. A
      * landmark whose repair an update left for rsr_map_maintain is not
      * counted until it is done; one whose repair front outgrew its heap (a
-     * 32nd of the map's cells, from 256 to 8192) is dropped until the next
-     * rsr_preprocess. @since 0.2
+     * 32nd of the map's cells, from 256 to 8192) is dropped until
+     * rsr_map_maintain computes it again (or rsr_preprocess). @since 0.2
      */
     RSR_MAP_STAT_LANDMARKS = 10
 } rsr_map_stat;
@@ -338,20 +339,31 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
                              int32_t height, const uint8_t *blocked);
 
 /**
- * Goes on with the work updates left: an update that frees cells repairs
- * the landmarks (RSR_OPTION_LANDMARKS) by lowering the distances the new
- * moves shorten, a few hundred cells a landmark at most (some 20 us), and
- * a landmark whose repair needs more (a door opened between two rooms
- * the landmark reached the long way round) is not used until the repair
- * is done, here or in later updates. Call it when there is time to spare
- * (once a frame, say): it works for about @p max_ns (UINT64_MAX: until
- * done; on a 512x512 rooms map, 1,000 random toggles leave a few ms).
- * Answers stay optimal either way; only their speed waits for it.
- * Returns RSR_OK when nothing is left, RSR_IN_PROGRESS when something is;
- * RSR_ERR_INVALID_ARGUMENT for a NULL map, RSR_ERR_OUT_OF_MEMORY (nothing
- * changed) on a map copied while a repair was under way. Does not change
- * the map's version (a time-sliced search goes on). Exclusive access, as
- * rsr_update_cell. @since 0.2
+ * Brings back what updates left short of a fresh rsr_preprocess. An
+ * update that frees cells repairs the landmarks (RSR_OPTION_LANDMARKS) by
+ * lowering the distances the new moves shorten, a few hundred cells a
+ * landmark at most (some 20 us); a landmark whose repair needs more (a
+ * door opened between two rooms the landmark reached the long way round)
+ * is not used until it is done, and one whose repair outgrew its room is
+ * dropped. Blocking leaves the distances lower than they are (still
+ * bounds, weaker). Updates also repair the block tree
+ * (RSR_ALGORITHM_JPS_PRUNED) coarser than a fresh one, so that it prunes
+ * less. This computes every such landmark again (one Dijkstra over the
+ * map each, about a millisecond at 512x512; dropped ones come back), or
+ * where there is no time for that, goes on with its repair; then builds
+ * the block tree again from the rectangles (about as long). A step is
+ * taken only while what is left of @p max_ns covers as long as its last
+ * run took, so call it when there is time to spare (once a frame, say),
+ * or with UINT64_MAX to finish (on a 512x512 rooms map after 1,000 random
+ * toggles, 5-17 ms). Answers stay optimal either way; only their speed
+ * waits for it. Returns RSR_OK when nothing is left, RSR_IN_PROGRESS when
+ * something is; RSR_ERR_INVALID_ARGUMENT for a NULL map,
+ * RSR_ERR_OUT_OF_MEMORY when the room for a step cannot be had (nothing
+ * changed, or the landmark under way dropped until the next call). A
+ * time-sliced search goes on, except one pruned by the tree (JPS pruned,
+ * JPS with landmarks) when this built the tree again or computed again a
+ * landmark it steers by: its next step returns RSR_ERR_MAP_CHANGED.
+ * Exclusive access, as rsr_update_cell. @since 0.2
  */
 rsr_status rsr_map_maintain(rsr_map *map, uint64_t max_ns);
 
@@ -408,7 +420,8 @@ typedef enum rsr_algorithm {
      * search's heuristic, always optimal. RSR_ERR_NOT_PREPROCESSED on a map without run ends or
      * rectangles. Updates repair the tree in place, never wrong but
      * coarser (it merges blocks, never splits one), so it prunes less after
-     * many updates until rsr_preprocess builds it fresh; without a tree
+     * many updates until rsr_map_maintain (or rsr_preprocess) builds it
+     * fresh; without a tree
      * (RSR_MAP_STAT_BLOCK_TREE 0) this answers as RSR_ALGORITHM_JPS_PLUS.
      * @since 0.2
      */

@@ -191,6 +191,7 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
             if (count[v] > 1) cut_rect_[node_of_[v]] = uint32_t(v);
         }
     built_ = true;
+    repaired_ = false;
 }
 
 template <class Visit>
@@ -330,6 +331,7 @@ uint32_t BlockTree::join(uint32_t a, uint32_t b) noexcept {
 
 void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
     if (!built_) return;
+    repaired_ = true;
     if (log.overflow || dec.rects.size() > node_of_.capacity()) {
         clear();
         return;

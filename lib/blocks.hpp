@@ -45,6 +45,10 @@ public:
     // by it answers as JPS+ until rsr_preprocess.
     void prepare_repair(size_t rect_slots);
     void repair(const Decomposition &dec, ChangeLog &log) noexcept;
+    // Whether a repair changed the tree since it was built (or cleared it):
+    // then it prunes less than a fresh build would, and rsr_map_maintain
+    // builds it again.
+    bool repaired() const { return repaired_; }
     // Logs of at most this many changes are matched pair by pair, longer
     // ones sorted. (A field so that tests can force either way.)
     size_t scan_limit = 48;
@@ -183,6 +187,7 @@ private:
     // rectangle (a waypoint), else kNone.
     std::vector<uint32_t> cut_rect_;
     bool built_ = false; // a map without free cells has a tree of no node
+    bool repaired_ = false;
 };
 
 } // namespace rsr

@@ -2,12 +2,19 @@
 #include "landmarks.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace rsr {
 
 namespace {
 
 constexpr uint32_t kFar = UINT32_MAX; // not reached (a Dijkstra's own marker)
+
+uint64_t elapsed_ns(std::chrono::steady_clock::time_point since) {
+    return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::steady_clock::now() - since)
+                        .count());
+}
 
 // The weights of a straight and a diagonal move, finest first. A unit then
 // stands for at least min(1 / straight, sqrt 2 / diagonal) of distance,
@@ -27,53 +34,56 @@ int Landmarks::count() const {
     return n;
 }
 
-template <bool kEight>
-void Landmarks::distances(const Grid &grid, uint32_t source, std::vector<uint32_t> &dist) const {
+template <bool kEight, class T>
+void Landmarks::dial(const Grid &grid, uint32_t source, T *dist, size_t stride, T cap) const {
     // Dial's buckets: every weight is below 32, so the open distances span
     // fewer than 32 values, a bucket each, taken in turn. Blocked cells
     // start at 0, so that no move lowers them: the test for a better
-    // distance is the test for a free cell too.
+    // distance is the test for a free cell too. Distances above cap are
+    // cap (which keeps every move's change within its weight).
+    constexpr T far = T(~T(0));
     const uint8_t *blocked = grid.blocked.data();
-    dist.resize(grid.cells());
-    for (size_t c = 0; c < grid.cells(); ++c) dist[c] = blocked[c] ? 0 : kFar;
+    auto at = [&](uint32_t c) -> T & { return dist[size_t(c) * stride]; };
+    for (uint32_t c = 0; c < grid.cells(); ++c) at(c) = blocked[c] ? 0 : far;
     std::vector<uint32_t> buckets[32];
-    dist[source] = 0;
+    at(source) = 0;
     buckets[0].push_back(source);
     size_t pending = 1;
     const int32_t s = grid.stride;
     const uint32_t ws = straight_, wd = diagonal_;
-    for (uint32_t at = 0; pending > 0; ++at) {
-        std::vector<uint32_t> &here = buckets[at & 31];
+    for (uint32_t now = 0; pending > 0; ++now) {
+        std::vector<uint32_t> &here = buckets[now & 31];
         // A move lands at least one unit on, never in this bucket.
         for (size_t i = 0; i < here.size(); ++i) {
             const uint32_t u = here[i];
-            if (dist[u] != at) continue; // lowered since it was put here
+            if (at(u) != std::min<uint32_t>(now, cap)) continue; // lowered since it was put here
             auto relax = [&](uint32_t v, uint32_t d) {
-                if (d < dist[v]) {
-                    dist[v] = d;
+                if (d > cap) d = cap;
+                if (d < at(v)) {
+                    at(v) = T(d);
                     buckets[d & 31].push_back(v);
                     ++pending;
                 }
             };
             const uint32_t n = u - uint32_t(s), so = u + uint32_t(s);
-            relax(n, at + ws);
-            relax(so, at + ws);
-            relax(u - 1, at + ws);
-            relax(u + 1, at + ws);
+            relax(n, now + ws);
+            relax(so, now + ws);
+            relax(u - 1, now + ws);
+            relax(u + 1, now + ws);
             if (!kEight) continue;
             // No corner cutting: a diagonal passes two free cells.
             const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1], fe = !blocked[u + 1];
-            if (fn && fw) relax(n - 1, at + wd);
-            if (fn && fe) relax(n + 1, at + wd);
-            if (fs && fw) relax(so - 1, at + wd);
-            if (fs && fe) relax(so + 1, at + wd);
+            if (fn && fw) relax(n - 1, now + wd);
+            if (fn && fe) relax(n + 1, now + wd);
+            if (fs && fw) relax(so - 1, now + wd);
+            if (fs && fe) relax(so + 1, now + wd);
         }
         pending -= here.size();
         here.clear();
     }
-    // The source was the only free cell at 0; blocked ones go back to kFar.
-    for (size_t c = 0; c < grid.cells(); ++c)
-        if (blocked[c]) dist[c] = kFar;
+    // The source was the only free cell at 0; blocked ones go back to far.
+    for (uint32_t c = 0; c < grid.cells(); ++c)
+        if (blocked[c]) at(c) = far;
 }
 
 void Landmarks::build(const Grid &grid, const Components &components, int count) {
@@ -86,8 +96,11 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
     }
     const bool eight = grid.eight;
     auto run = [&](uint32_t source, std::vector<uint32_t> &dist) {
-        if (eight) made.distances<true>(grid, source, dist);
-        else made.distances<false>(grid, source, dist);
+        const auto t0 = std::chrono::steady_clock::now();
+        dist.resize(grid.cells());
+        if (eight) made.dial<true>(grid, source, dist.data(), 1, kFar - 1);
+        else made.dial<false>(grid, source, dist.data(), 1, kFar - 1);
+        made.exact_ns_ = std::max(made.exact_ns_, elapsed_ns(t0));
     };
     // The first landmark on the rim of the largest component: its cell
     // farthest from the component's centre (a Dijkstra from anywhere would
@@ -237,9 +250,12 @@ bool Landmarks::lower(const Grid &grid, int l, size_t steps) noexcept {
 }
 
 void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept {
-    bool freed = false;
-    for (uint32_t c : changed) freed |= !grid.blocked[c];
-    if (!freed) return; // blocking only removes moves
+    bool freed = false, blocked = false;
+    for (uint32_t c : changed) (grid.blocked[c] ? blocked : freed) = true;
+    // Blocking only removes moves: the values stay bounds, lower than the
+    // distances now are.
+    if (blocked) loose_ = live_;
+    if (!freed) return;
     for (int l = 0; l < stride_; ++l) {
         if (!((live_ >> l) & 1)) continue;
         // A landmark already under repair only takes the new seeds: under
@@ -252,6 +268,36 @@ void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) n
                 : seed<false>(grid, l, changed) && (!idle || lower<false>(grid, l, kUpdateSteps));
         if (!ok) drop(l);
     }
+}
+
+void Landmarks::recompute(const Grid &grid, int l) {
+    // From the landmark's cell, or where it is blocked now, the free cell
+    // of least value (nearest to it), else any free cell; on a map with
+    // none, a landmark that reaches no cell.
+    uint32_t source = cells_[size_t(l)];
+    if (grid.blocked[source]) {
+        uint32_t best = UINT32_MAX;
+        for (uint32_t c = 0; c < grid.cells(); ++c)
+            if (!grid.blocked[c] && slot(l, c) < best) best = slot(l, c), source = c;
+    }
+    heaps_[l].reserve(room_); // the one allocation (a dropped landmark's heap)
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        if (grid.blocked[source])
+            for (uint32_t c = 0; c < grid.cells(); ++c) slot(l, c) = kUnreached;
+        else if (grid.eight)
+            dial<true>(grid, source, dist_.data() + l, size_t(stride_), kCap);
+        else
+            dial<false>(grid, source, dist_.data() + l, size_t(stride_), kCap);
+    } catch (...) { // half written: not used until computed again
+        drop(l);
+        throw;
+    }
+    exact_ns_ = elapsed_ns(t0);
+    cells_[size_t(l)] = source;
+    heaps_[l].clear();
+    live_ |= uint8_t(1u << l);
+    loose_ &= uint8_t(~(1u << l));
 }
 
 bool Landmarks::repair(const Grid &grid, size_t steps) noexcept {

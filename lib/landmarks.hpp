@@ -49,7 +49,7 @@ public:
     // Each landmark's repair heap holds at most this many cells (a 32nd of
     // the map's, from 256 to 8192): the front of a repair, not all it
     // lowers. A landmark whose front outgrows it is dropped until
-    // rsr_preprocess, and the others go on.
+    // recompute() (rsr_map_maintain) or rsr_preprocess, and the others go on.
     static constexpr size_t kRepairCells = 8192;
     static size_t repair_room(size_t cells) {
         return std::clamp(cells / 32, size_t(256), size_t(kRepairCells));
@@ -86,6 +86,19 @@ public:
     // Goes on with the repairs under way, at most `steps` cells a landmark;
     // false while any is left. Cannot fail (prepare_update first).
     bool repair(const Grid &grid, size_t steps) noexcept;
+    // Whether slot l's values are less than exact: a repair under way, the
+    // landmark dropped, or a cell blocked since they were (blocking leaves
+    // values that are still bounds, only weaker: on a maze, where a wall
+    // across a corridor is a long way round, after 1,000 random toggles
+    // the search was up to 1.2 times slower).
+    bool inexact(int l) const { return !trusted(l) || ((loose_ >> l) & 1); }
+    // Slot l's distances computed again, exact, and the landmark trusted
+    // (a dropped one too): one Dijkstra over the map, which takes about
+    // exact_ns(). From its cell, or where that is blocked now, the nearest
+    // free one. May throw std::bad_alloc: then the landmark is dropped
+    // (untrusted) until computed again.
+    void recompute(const Grid &grid, int l);
+    uint64_t exact_ns() const { return exact_ns_; }
     size_t memory_bytes() const {
         return dist_.capacity() * sizeof(uint16_t) +
                room_ * sizeof(HeapEntry) * size_t(__builtin_popcount(live_));
@@ -122,8 +135,10 @@ public:
     Goal towards(uint32_t goal) const;
 
 private:
-    template <bool kEight>
-    void distances(const Grid &grid, uint32_t source, std::vector<uint32_t> &dist) const;
+    // Dial's Dijkstra from source into dist[c * stride] for every padded
+    // cell c, distances above cap kept as cap, T(~0) where not reached.
+    template <bool kEight, class T>
+    void dial(const Grid &grid, uint32_t source, T *dist, size_t stride, T cap) const;
     // Seeds landmark l's repair with the moves into the freed cells of
     // `changed`; then lower() goes on with it for at most `steps` cells.
     // Both false when its heap is full (the landmark is then dropped).
@@ -137,6 +152,8 @@ private:
 
     int stride_ = 0;              // slots a cell (the landmarks built)
     uint8_t live_ = 0;            // bit l: landmark l is built and not dropped
+    uint8_t loose_ = 0;           // bit l: a cell blocked since l's values were exact
+    uint64_t exact_ns_ = 0;       // the last Dijkstra's time
     uint32_t straight_ = 1, diagonal_ = 1; // a move's weight in units
     double scale_ = 1;            // min(1 / straight_, sqrt 2 / diagonal_) (1 on 4-connected maps)
     std::vector<uint16_t> dist_;  // padded cell * stride_ + landmark

@@ -20,6 +20,12 @@ uint64_t next_version() {
     return counter.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
+uint64_t elapsed_ns(std::chrono::steady_clock::time_point since) {
+    return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::steady_clock::now() - since)
+                        .count());
+}
+
 } // namespace
 
 rsr_map::rsr_map(rsr::Grid g)
@@ -40,7 +46,9 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
         [&] {
             if (opts.rectangles) {
                 fresh.dec.build(grid, opts.dec);
+                const auto t = std::chrono::steady_clock::now();
                 fresh.blocks.build(grid, fresh.dec);
+                fresh.tree_ns = elapsed_ns(t);
             }
         });
     if (opts.landmarks && opts.run_ends && opts.rectangles) {
@@ -55,9 +63,7 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     }
     fresh.algorithm =
         rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends, fresh.landmarks);
-    fresh.ns = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                            std::chrono::steady_clock::now() - t0)
-                            .count());
+    fresh.ns = elapsed_ns(t0);
     return fresh;
 }
 
@@ -67,6 +73,8 @@ void rsr_map::install(Fresh &&fresh) noexcept {
     run_ends = std::move(fresh.run_ends);
     landmarks = std::move(fresh.landmarks);
     default_algorithm = fresh.algorithm;
+    tree_steers = blocks.steering();
+    tree_build_ns = fresh.tree_ns;
     version = next_version();
     updates_since_build = 0;
     preprocess_ns = fresh.ns;
@@ -246,22 +254,59 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     apply_agent_updates(views);
 }
 
-bool rsr_map::maintain(uint64_t max_ns) {
-    landmarks.prepare_update();
-    for (rsr_map &view : agents.views) view.landmarks.prepare_update();
-    // In chunks of this many cells a landmark (a few hundred us), the clock
-    // read between them.
-    constexpr size_t kChunk = 4096;
+void rsr_map::rebuild_tree() {
     const auto t0 = std::chrono::steady_clock::now();
+    rsr::BlockTree fresh;
+    fresh.build(grid, *dec);
+    if (!tree_steers) fresh.stop_steering();
+    blocks = std::move(fresh);
+    tree_build_ns = elapsed_ns(t0);
+    // A search under way holds its corridor as the old tree's nodes.
+    pruning_version = next_version();
+}
+
+bool rsr_map::maintain(uint64_t max_ns) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // Whether what is left of max_ns covers a step of about ns.
+    auto time_for = [&](uint64_t ns) {
+        if (max_ns == UINT64_MAX) return true;
+        const uint64_t spent = elapsed_ns(t0);
+        return spent < max_ns && max_ns - spent >= ns;
+    };
+    std::vector<rsr_map *> maps{this};
+    for (rsr_map &view : agents.views) maps.push_back(&view);
+    for (rsr_map *m : maps) m->landmarks.prepare_update();
+    // The landmarks first: each one whose values are less than exact
+    // computed again, where there is time for a Dijkstra (a millisecond or
+    // so on a 512x512 map, where a long repair's lowering took ten times
+    // as long on rooms maps).
+    for (rsr_map *m : maps)
+        for (int l = 0; l < m->landmarks.slots(); ++l) {
+            if (!m->landmarks.inexact(l) || !time_for(m->landmarks.exact_ns())) continue;
+            const bool in_use = m->landmarks.trusted(l);
+            m->landmarks.recompute(m->grid, l);
+            // A search under way steers by the old values.
+            if (in_use) m->pruning_version = next_version();
+        }
+    // Repairs left (no time for a Dijkstra) go on in chunks of this many
+    // cells a landmark (a few hundred us), the clock read between them.
+    constexpr size_t kChunk = 4096;
     for (;;) {
-        bool done = landmarks.repair(grid, kChunk);
-        for (rsr_map &view : agents.views) done = view.landmarks.repair(view.grid, kChunk) && done;
-        if (done) return true;
-        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                            std::chrono::steady_clock::now() - t0)
-                            .count();
-        if (uint64_t(ns) >= max_ns) return false;
+        bool left = false;
+        for (rsr_map *m : maps) left |= !m->landmarks.repair(m->grid, kChunk);
+        if (!left) break;
+        if (!time_for(0)) return false;
     }
+    // Then the block trees, each one step that cannot be cut short.
+    bool done = true;
+    for (rsr_map *m : maps) {
+        if (!m->tree_stale()) continue;
+        if (time_for(m->tree_build_ns)) m->rebuild_tree();
+        else done = false;
+    }
+    for (rsr_map *m : maps)
+        for (int l = 0; l < m->landmarks.slots(); ++l) done = done && !m->landmarks.inexact(l);
+    return done;
 }
 
 uint64_t rsr_map::bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition *d,

@@ -73,8 +73,18 @@ struct rsr_map {
     // then searches the reduced graph.
     std::optional<rsr::Decomposition> dec;
     // The decomposition's block tree (lib/blocks.hpp), built with it and
-    // repaired with it by every update.
+    // repaired with it by every update; rsr_map_maintain builds it again
+    // once repairs have coarsened it (or cleared it).
     rsr::BlockTree blocks;
+    // Whether the probes kept the tree's waypoints (BlockTree::steering),
+    // for a tree built again; and how long the last build took, which
+    // rsr_map_maintain waits to have time for.
+    bool tree_steers = true;
+    uint64_t tree_build_ns = 0;
+    // Changes when rsr_map_maintain builds the tree again or computes a
+    // landmark in use again, which does not change `version`: only the
+    // searches pruned by the tree read them.
+    uint64_t pruning_version = 0;
     // The landmarks of RSR_ALGORITHM_JPS_LANDMARKS (lib/landmarks.hpp),
     // placed by rsr_preprocess and repaired by every update.
     rsr::Landmarks landmarks;
@@ -129,10 +139,12 @@ struct rsr_map {
     // may throw) leaves the map exactly as it was.
     void update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked);
 
-    // Goes on with the landmarks' repairs that updates left (this map's and
-    // its agent views'), for about max_ns; true when none is left. May
-    // throw std::bad_alloc (reserving their heaps on a copied map) before
-    // it changes anything.
+    // Brings back what updates left less than fresh, this map's and its
+    // agent views': landmarks computed again (or their repairs continued),
+    // then block trees built again, for about max_ns; true when nothing is
+    // left. May throw std::bad_alloc (reserving the landmarks' heaps on a
+    // copied map, or building a tree) before it changes anything, or in a
+    // landmark's Dijkstra, which then drops that landmark.
     bool maintain(uint64_t max_ns);
 
     // Bytes held: the grid and everything built on it, agent views included.
@@ -175,6 +187,7 @@ struct rsr_map {
         rsr::Landmarks landmarks;
         int algorithm = RSR_ALGORITHM_JPS; // what AUTO will run with it
         uint64_t ns = 0;                   // build and probes
+        uint64_t tree_ns = 0;              // the block tree's build
     };
 
 private:
@@ -187,6 +200,11 @@ private:
     uint64_t bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition *d,
                         const rsr::BlockTree &tree, const rsr::Landmarks &marks) const;
     bool needs_build() const { return !dec || updates_since_build != 0; }
+    // Whether updates repaired (or cleared) the block tree since its build.
+    bool tree_stale() const { return rectangles() && (!blocks.built() || blocks.repaired()); }
+    // Builds the block tree again from the decomposition, as the probes
+    // left it (steering or not); may throw, then unchanged.
+    void rebuild_tree();
     Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;
     // The views' halves of preprocess/set_option and update (lib/agents.cpp).

@@ -65,7 +65,8 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
         default: astar_begin(g, start, goal, path.scratch); break;
         }
         if (begun == RSR_IN_PROGRESS)
-            path.slice = Slice{true, algorithm, map.version, q.agent_size, view->version};
+            path.slice = Slice{true, algorithm, map.version, q.agent_size, view->version,
+                               view->pruning_version};
         return begun;
     });
     return finish(path, st);
@@ -79,7 +80,13 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
     // with a version of its own (a size disabled and enabled again is a
     // new view, whose decomposition the search's records do not know).
     const rsr_map *view = whole.agent_view(path.slice.agent_size);
-    if (whole.version != path.slice.version || !view || view->version != path.slice.view_version) {
+    // A search pruned by the block tree holds its corridor as the tree's
+    // nodes, and its landmarks' values at the goal: a tree built again or
+    // a landmark computed again by rsr_map_maintain is a change for it.
+    const bool reads_tree = path.slice.algorithm == RSR_ALGORITHM_JPS_PRUNED ||
+                            path.slice.algorithm == RSR_ALGORITHM_JPS_LANDMARKS;
+    if (whole.version != path.slice.version || !view || view->version != path.slice.view_version ||
+        (reads_tree && view->pruning_version != path.slice.pruning_version)) {
         finish(path, RSR_ERR_MAP_CHANGED);
         return fail(RSR_ERR_MAP_CHANGED,
                     "rsr_find_path_step: the map changed since the search began; begin again");
@@ -108,8 +115,10 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
             break;
         case RSR_ALGORITHM_JPS_PRUNED:
         case RSR_ALGORITHM_JPS_LANDMARKS: {
-            // The block tree and the landmarks are as the search began: any
-            // update since is a version change, caught above.
+            // The block tree and the landmarks the search steers by are as
+            // it began: an update since is a version change, maintenance a
+            // pruning_version change, both caught above (a landmark that
+            // maintenance brings back is not one the search uses).
             const BlockPruning prune = pruning_for(map, path.slice.algorithm);
             got = jps_resume(g, map.bits, &map.run_ends, path.scratch, path.result, budget, &prune);
             break;

@@ -23,6 +23,7 @@ struct Slice {
     uint64_t version = 0; // rsr_map::version when it began
     int agent_size = 1;   // the search runs on that size's view (lib/agents.hpp)
     uint64_t view_version = 0; // the view's version when it began
+    uint64_t pruning_version = 0; // the view's rsr_map::pruning_version when it began
 };
 
 // Validates q as rsr_find_path does and starts the search in path.

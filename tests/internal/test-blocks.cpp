@@ -257,6 +257,64 @@ START_TEST(an_update_keeps_the_tree) {
 }
 END_TEST
 
+// rsr_map_maintain builds a repaired tree again, as rsr_preprocess would
+// from the same rectangles, steering as the probes left it; only when its
+// budget covers the last build; and a search under way pruned by the old
+// tree is told, while others go on.
+START_TEST(maintenance_builds_the_tree_again) {
+    const int eight = _i & 1;
+    oracle_rng rng = {9400 + uint64_t(_i)};
+    long pruned = 0, checked = 0, raised = 0;
+    for (int m = 0; m < int(4 * test_scale()) + 2; ++m) {
+        uint8_t b[W * H];
+        rsr_map *map = nth_random_map(rng, m, eight, b);
+        const bool steering = map->blocks.steering();
+        ck_assert(!map->blocks.repaired());
+        ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK); // nothing to do
+        ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, b), RSR_OK);
+        if (!map->blocks.built() || !map->blocks.repaired()) { // cleared, or no cell changed
+            rsr_map_destroy(map);
+            continue;
+        }
+        // A sliced search on each side of the rebuild: the pruned one is
+        // told, JPS goes on.
+        int s = 0, t = W * H - 1;
+        while (b[s]) ++s;
+        while (b[t]) --t;
+        rsr_path *pruned_path, *jps_path;
+        ck_assert_int_eq(rsr_path_create(&pruned_path), RSR_OK);
+        ck_assert_int_eq(rsr_path_create(&jps_path), RSR_OK);
+        const rsr_status a = rsr_find_path_begin(map, s % W, s / W, t % W, t / W,
+                                                 RSR_ALGORITHM_JPS_PRUNED, pruned_path);
+        const rsr_status j =
+            rsr_find_path_begin(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS, jps_path);
+        const uint64_t version = map->version, pruning_version = map->pruning_version;
+        ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS); // no time for it
+        ck_assert(map->blocks.repaired());
+        ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+        ck_assert(map->blocks.built() && !map->blocks.repaired());
+        ck_assert_int_eq(map->blocks.steering(), steering);
+        ck_assert_uint_eq(map->version, version);
+        ck_assert_uint_ne(map->pruning_version, pruning_version);
+        if (a == RSR_IN_PROGRESS)
+            ck_assert_int_eq(rsr_find_path_step(map, pruned_path, 1000000), RSR_ERR_MAP_CHANGED);
+        if (j == RSR_IN_PROGRESS) {
+            rsr_status st;
+            while ((st = rsr_find_path_step(map, jps_path, 1000000)) == RSR_IN_PROGRESS) {
+            }
+            ck_assert(st == RSR_OK || st == RSR_ERR_NO_PATH);
+        }
+        rsr_path_destroy(jps_path);
+        rsr_path_destroy(pruned_path);
+        char what[48];
+        snprintf(what, sizeof what, "kind %d, maintained", m % ORACLE_KINDS);
+        check_promise(map, b, eight, what, pruned, checked, raised);
+        rsr_map_destroy(map);
+    }
+    ck_assert_int_gt(checked, 0);
+}
+END_TEST
+
 Suite *blocks_suite() {
     Suite *s = suite_create("blocks");
     TCase *tc = tcase_create("blocks");
@@ -264,6 +322,7 @@ Suite *blocks_suite() {
     tcase_add_loop_test(tc, every_shortest_path_cell_is_allowed, 0, 2);
     tcase_add_loop_test(tc, the_promise_holds_after_updates, 0, 4);
     tcase_add_test(tc, an_update_keeps_the_tree);
+    tcase_add_loop_test(tc, maintenance_builds_the_tree_again, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -332,6 +332,13 @@ void churn(int seed, int maps, bool local = false) {
                                   "%s: map and mirror disagree at (%d,%d)", what, x, y);
             check_invariants(map, what);
             check_queries(map, b.data(), w, h, eight, what);
+            if (batch % 3 == 2) { // the landmarks' repairs finished, the tree built again
+                ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+                RSR_REQUIRE(!map->rectangles() || (map->blocks.built() && !map->blocks.repaired()),
+                            "%s: the block tree not built again by rsr_map_maintain", what);
+                check_invariants(map, what);
+                check_queries(map, b.data(), w, h, eight, what);
+            }
         }
         // Built again from scratch on the churned grid: the block tree is
         // current, and JPS pruned prunes.

@@ -199,16 +199,17 @@ START_TEST(landmarks_through_updates) {
                     b[size_t(y * w + x)] = v;
                 }
             }
-            // Half the batches finish the repairs left (small maps: most
-            // finish within their update anyway).
-            if (oracle_below(&rng, 2)) {
+            // Half the batches bring the landmarks back to exact values
+            // (the repairs left, and what blocking loosened).
+            const bool maintained = oracle_below(&rng, 2);
+            if (maintained) {
                 ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
                 ck_assert(!map->landmarks.repairing());
             }
             char what[112];
             std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks) batch %d",
                           int(_i), m, w, h, eight ? 8 : 4, count, batch);
-            check_values(map, false, what);
+            check_values(map, maintained, what);
             check_queries(map, b.data(), w, h, eight, what);
         }
         rsr_map_destroy(map);
@@ -340,8 +341,9 @@ START_TEST(a_long_repair_waits_for_maintain) {
 END_TEST
 
 // A block of cells freed at once seeds more cells than a repair's heap
-// holds on a small map: the landmarks are dropped until rsr_preprocess,
-// and the answers stay optimal.
+// holds on a small map: the landmarks are dropped, the answers stay
+// optimal, and rsr_map_maintain (with time for a Dijkstra) or
+// rsr_preprocess brings them back, exact.
 START_TEST(a_repair_too_large_drops_a_landmark) {
     const int w = 100, h = 100, s = 40, x0 = 30, y0 = 30;
     std::vector<uint8_t> b(size_t(w * h), 0);
@@ -350,21 +352,33 @@ START_TEST(a_repair_too_large_drops_a_landmark) {
     rsr_map *map = two_landmarks(b, w, h);
     uint64_t n = 0;
     const std::vector<uint8_t> open(size_t(s * s), 0);
-    ck_assert_int_eq(rsr_update_region(map, x0, y0, s, s, open.data()), RSR_OK);
-    ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+    rsr_map *copy;
+    ck_assert_int_eq(rsr_map_copy(map, &copy), RSR_OK);
+    for (rsr_map *m : {map, copy})
+        ck_assert_int_eq(rsr_update_region(m, x0, y0, s, s, open.data()), RSR_OK);
+    ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS); // no time for a Dijkstra
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_eq(n, 0);
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
     ck_assert(std::fabs(rsr_path_cost(path) - 99 * std::sqrt(2.0)) < 1e-6);
+    ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
+    ck_assert_uint_eq(n, 2);
+    check_values(map, true, "maintained");
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+    ck_assert(std::fabs(rsr_path_cost(path) - 99 * std::sqrt(2.0)) < 1e-6);
     // rsr_preprocess after updates rebuilds: both again, as fresh.
+    rsr_map *maintained = map;
+    map = copy;
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_eq(n, 2);
     check_values(map, true, "rebuilt");
     rsr_path_destroy(path);
     rsr_map_destroy(map);
+    rsr_map_destroy(maintained);
 }
 END_TEST
 
