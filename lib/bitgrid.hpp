@@ -41,6 +41,14 @@ public:
     // Cell c (a padded index of `grid`) became blocked or free, grid holds
     // its new state: O(1) (its bits, and the stops of the lines beside it).
     void set(const Grid &grid, uint32_t c, bool blocked);
+    // Asks for the words set(grid, c) reads and writes (see RunEnds::prefetch).
+    void prefetch(const Grid &grid, uint32_t c) const noexcept {
+        const size_t px = c % uint32_t(grid.stride), py = c / uint32_t(grid.stride);
+        for (size_t k = 0; k < 3; ++k) {
+            __builtin_prefetch(rows_.data() + ((py + k - 1) * row_blocks_ + px / 64) * JumpLines::kWords, 1);
+            __builtin_prefetch(cols_.data() + ((px + k - 1) * col_blocks_ + py / 64) * JumpLines::kWords, 1);
+        }
+    }
     JumpLines rows() const { return {rows_.data(), row_blocks_}; }
     JumpLines cols() const { return {cols_.data(), col_blocks_}; }
     // Both copies equal (the churn test compares with a fresh build).

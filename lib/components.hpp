@@ -47,6 +47,10 @@ public:
         else narrow_[c] = uint16_t(l);
     }
     bool fits(uint32_t l) const { return wide_ || l <= UINT16_MAX; }
+    void prefetch(size_t c) const {
+        __builtin_prefetch(wide_ ? static_cast<const void *>(wide_cells_.data() + c)
+                                 : static_cast<const void *>(narrow_.data() + c), 1);
+    }
     // 32 bits a cell from now on. May throw std::bad_alloc (then unchanged).
     void widen();
     // The labels of `cells`, each below `labels`, narrow when they fit.
@@ -113,6 +117,12 @@ public:
 
     uint64_t memory_bytes() const {
         return labels_.memory_bytes() + sizes_.capacity() * sizeof(uint32_t);
+    }
+    // Asks for the labels after_update reads around padded cell c (see
+    // RunEnds::prefetch).
+    void prefetch(const Grid &grid, uint32_t c) const noexcept {
+        if (stale_.load(std::memory_order_relaxed)) return;
+        for (int32_t k = -1; k <= 1; ++k) labels_.prefetch(size_t(int64_t(c) + k * grid.stride));
     }
 
 private:

@@ -176,8 +176,25 @@ public:
         if (wide_) std::fill(wide_cells_.begin() + ptrdiff_t(from), wide_cells_.begin() + ptrdiff_t(to), id);
         else std::fill(narrow_.begin() + ptrdiff_t(from), narrow_.begin() + ptrdiff_t(to), uint16_t(id + 1));
     }
+    // The first cell of the stretch of cells labelled `id` that ends at
+    // padded cell c (whose label is id), going back no further than lo:
+    // owner's walk back through one stale label, a compare a cell.
+    size_t stretch_back(size_t c, size_t lo, int32_t id) const {
+        if (wide_) {
+            const int32_t *p = wide_cells_.data();
+            while (c > lo && p[c - 1] == id) --c;
+        } else {
+            const uint16_t *p = narrow_.data(), label = uint16_t(id + 1);
+            while (c > lo && p[c - 1] == label) --c;
+        }
+        return c;
+    }
     // Whether ids below `slots` fit.
     bool fits(size_t slots) const { return wide_ || slots <= kNarrowSlots; }
+    void prefetch(size_t c) const {
+        __builtin_prefetch(wide_ ? static_cast<const void *>(wide_cells_.data() + c)
+                                 : static_cast<const void *>(narrow_.data() + c));
+    }
     // 32 bits a cell from now on. May throw std::bad_alloc (then unchanged).
     void widen();
     // 16 bits a cell, when every id is below kNarrowSlots. May throw
@@ -228,12 +245,16 @@ struct Decomposition {
     // search expands but its start.
     int32_t owner(const Grid &grid, int32_t x, int32_t y) const {
         const size_t row = grid.index(0, y);
-        for (int32_t at = x; at >= 0; --at) {
-            const int32_t id = rect_of[row + size_t(at)];
-            if (id < 0) return -1; // blocked (at == x); before the side, a broken label
+        for (size_t at = row + size_t(x);;) {
+            const int32_t id = rect_of[at];
+            if (id < 0) return -1; // blocked (at x); before the side, a broken label
             if (rects[size_t(id)].contains(x, y)) return id;
+            // The cells before with the same label are no nearer: a split
+            // piece's interior, as wide as a room on a large map.
+            at = rect_of.stretch_back(at, row, id);
+            if (at == row) return -1;
+            --at;
         }
-        return -1;
     }
 
     // Whether build ran (RSR_OPTION_RECTANGLES was on).

@@ -13,6 +13,12 @@
 
 namespace rsr {
 
+// From this many cells on, a map's structures do not stay cached between
+// updates (16 bytes a cell exceed the last-level cache), and an update asks
+// for the cache lines it will touch before it reads them; below, asking
+// costs more than it saves (3% on a 512x512 map, paired).
+constexpr size_t kLargeMapCells = size_t(1) << 22;
+
 constexpr double kSqrt2 = 1.4142135623730951;
 
 // The eight grid moves, as bits of a move mask. Straight moves first: on

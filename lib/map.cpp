@@ -244,9 +244,27 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
     ++updates_since_build;
 }
 
+void rsr_map::prefetch_cell(uint32_t c) const noexcept {
+    // On a large map every structure an update reads around the cell is a
+    // cache miss (an update that found them all cached took a quarter of
+    // the time at 8192x8192); asked for at once, their misses overlap.
+    const int32_t s = grid.stride;
+    for (int32_t k = -1; k <= 1; ++k) {
+        const uint8_t *row = grid.blocked.data() + (int64_t(c) + k * s);
+        __builtin_prefetch(row - 1);
+        __builtin_prefetch(row + 1);
+        if (rectangles()) dec->rect_of.prefetch(size_t(int64_t(c) + k * s));
+    }
+    bits.prefetch(grid, c);
+    components.prefetch(grid, c);
+    run_ends.prefetch(grid.x_of(c) + 1, int32_t(c / uint32_t(s)));
+}
+
 void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked) {
     // Plan this map and every agent view, then apply them all: from the
     // first apply on nothing allocates or throws.
+    if (width == 1 && height == 1 && grid.cells() >= rsr::kLargeMapCells)
+        prefetch_cell(grid.index(x, y));
     UpdatePlan mine;
     if (!plan_update(x, y, width, height, blocked, mine)) return;
     std::vector<UpdatePlan> views = plan_agent_updates(x, y, width, height, blocked);

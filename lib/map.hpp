@@ -178,6 +178,8 @@ struct rsr_map {
     bool plan_update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked,
                      UpdatePlan &plan);
     void apply_update(UpdatePlan &plan) noexcept;
+    // Asks for the cache lines an update of padded cell c reads first.
+    void prefetch_cell(uint32_t c) const noexcept;
 
     // A decomposition built aside, with its build time.
     struct Fresh {

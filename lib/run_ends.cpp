@@ -183,8 +183,17 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
             ptrdiff_t anti = ptrdiff_t(group_of(anti_first, true, x0, y0, pe >> 6) + kind);
             ptrdiff_t main = ptrdiff_t(group_of(main_first, false, x0, y0, pe >> 6) + kind);
             uint64_t mask = uint64_t(1) << (pe & 63);
+            // On a large map every line of a long stretch is a cache miss,
+            // and the hardware's prefetcher does not see a stride of three
+            // words coming soon enough: each cell asks for the one 16 on.
+            const uintptr_t base = uintptr_t(events_.data());
+            constexpr ptrdiff_t kAhead = 16;
             for (size_t i = lo; i < hi; ++i, anti += anti_step, main += main_step,
                         mask = !along ? mask : ahead ? mask >> 1 : mask << 1) {
+                if (large_)
+                    for (ptrdiff_t at : {anti + kAhead * anti_step, main + kAhead * main_step})
+                        __builtin_prefetch(
+                            reinterpret_cast<const void *>(base + uintptr_t(at) * sizeof(uint64_t)), 1);
                 if ((walls >> i) & 1) continue; // blocked cells hold nothing
                 uint64_t &first = events_[size_t(anti)];
                 if (((first & mask) != 0) == bool((live >> i) & 1)) {
@@ -288,6 +297,7 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     // zero, then each free cell's events set.
     stride_ = stride;
     rows_ = rows;
+    large_ = grid.cells() >= kLargeMapCells;
     if (!grid.eight) return;
     by_y_ = rows < stride;
     const int32_t positions = by_y_ ? rows : stride, others = by_y_ ? stride : rows;

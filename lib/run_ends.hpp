@@ -44,6 +44,24 @@ public:
     void update(const Grid &grid, const BitGrid &lines, int32_t x0, int32_t y0, int32_t x1,
                 int32_t y1) noexcept;
 
+    // Asks for the cache lines an update of the padded cell (x, y) will
+    // read and write, all at once, so that their misses overlap rather
+    // than come one after another (on a large map each is a miss).
+    void prefetch(int32_t x, int32_t y) const noexcept {
+        if (!large_) return;
+        if (events_.empty()) {
+            if (!bytes_.empty())
+                for (int32_t k = -1; k <= 1; ++k)
+                    __builtin_prefetch(bytes_.data() + size_t(y + k) * size_t(stride_) + size_t(x), 1);
+            return;
+        }
+        for (int32_t dx = -1; dx <= 1; dx += 2)
+            for (int32_t dy = -1; dy <= 1; dy += 2)
+                for (int32_t k = -1; k <= 1; ++k) {
+                    const int32_t cx = x + k, cy = y + (dx == dy ? -k : k); // across the line
+                    __builtin_prefetch(events_.data() + event_index(cx, cy, dx, dy, kAlongX), 1);
+                }
+    }
     bool built() const { return !bytes_.empty() || !events_.empty(); }
     bool same_as(const RunEnds &o) const { return bytes_ == o.bytes_ && events_ == o.events_; }
     size_t memory_bytes() const {
@@ -199,6 +217,7 @@ private:
     bool by_y_ = false; // positions along a line are rows, not columns
     size_t groups_ = 0, span_ = 0; // groups of 64 positions; lines a group
     int32_t reach_ = 0;            // the last r of a group: min(63, positions - 1)
+    bool large_ = false;           // a map of kLargeMapCells or more: prefetch (update)
 };
 
 } // namespace rsr
