@@ -8,7 +8,7 @@ namespace rsr {
 
 void CellLabels::widen() {
     if (wide_) return;
-    std::vector<uint32_t> wide(narrow_.begin(), narrow_.end());
+    std::vector<uint32_t> wide = converted_cells<uint32_t>(narrow_, [](uint16_t l) { return uint32_t(l); });
     wide_cells_.swap(wide);
     std::vector<uint16_t>().swap(narrow_);
     wide_ = true;
@@ -16,7 +16,8 @@ void CellLabels::widen() {
 
 void CellLabels::take(std::vector<uint32_t> &cells, size_t labels) {
     if (labels <= size_t(UINT16_MAX) + 1) {
-        std::vector<uint16_t> narrow(cells.begin(), cells.end());
+        std::vector<uint16_t> narrow =
+            converted_cells<uint16_t>(cells, [](uint32_t l) { return uint16_t(l); });
         narrow_.swap(narrow);
         std::vector<uint32_t>().swap(wide_cells_);
         wide_ = false;

@@ -17,8 +17,8 @@ constexpr size_t kBandRows = 1024, kBandCells = size_t(1) << 23;
 
 void RectLabels::widen() {
     if (wide_) return;
-    std::vector<int32_t> wide(narrow_.size());
-    for (size_t c = 0; c < narrow_.size(); ++c) wide[c] = int32_t(narrow_[c]) - 1;
+    std::vector<int32_t> wide =
+        converted_cells<int32_t>(narrow_, [](uint16_t l) { return int32_t(l) - 1; });
     wide_cells_.swap(wide);
     std::vector<uint16_t>().swap(narrow_);
     wide_ = true;
@@ -26,8 +26,8 @@ void RectLabels::widen() {
 
 void RectLabels::narrow() {
     if (!wide_) return;
-    std::vector<uint16_t> narrow(wide_cells_.size());
-    for (size_t c = 0; c < wide_cells_.size(); ++c) narrow[c] = uint16_t(wide_cells_[c] + 1);
+    std::vector<uint16_t> narrow =
+        converted_cells<uint16_t>(wide_cells_, [](int32_t id) { return uint16_t(id + 1); });
     narrow_.swap(narrow);
     std::vector<int32_t>().swap(wide_cells_);
     wide_ = false;

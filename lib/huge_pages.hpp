@@ -36,4 +36,15 @@ template <class T> void assign_cells(std::vector<T> &v, size_t n, const T &value
     v.assign(n, value);
 }
 
+// f applied to every element of `from`, into fresh storage advised as
+// assign_cells' (a per-cell array changing width: without the advice, a
+// large map's narrowed labels sat in 4 KiB pages, and every update's rows
+// were a TLB miss each).
+template <class T, class U, class F> std::vector<T> converted_cells(const std::vector<U> &from, F f) {
+    std::vector<T> v;
+    assign_cells(v, from.size(), T{});
+    for (size_t i = 0; i < from.size(); ++i) v[i] = f(from[i]);
+    return v;
+}
+
 } // namespace rsr
