@@ -111,8 +111,10 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
     // bit (one of x + y lines, one of x - y), and its kind.
     const bool events = !events_.empty();
     const int32_t anti_dx = dy == 0 ? dx : -dy, main_dx = dy == 0 ? dx : dy;
-    const size_t anti_first = size_t(family(anti_dx, -anti_dx)) * groups_;
-    const size_t main_first = size_t(family(main_dx, main_dx)) * groups_;
+    const size_t anti_first = first_group(anti_dx, -anti_dx);
+    const size_t main_first = first_group(main_dx, main_dx);
+    const uint32_t anti_shift = uint32_t(shift(anti_dx, -anti_dx));
+    const uint32_t main_shift = uint32_t(shift(main_dx, main_dx));
     const size_t kind = kind_index(dy == 0 ? kAlongX : kAlongY);
     auto cell = [&](int32_t p) {
         return kColumn ? uint32_t(p) * uint32_t(stride_) + uint32_t(l)
@@ -182,14 +184,17 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
             const ptrdiff_t anti_step = words * dp, main_step = along ? -words * dp : words * dp;
             ptrdiff_t anti = ptrdiff_t(group_of(anti_first, true, x0, y0, pe >> 6) + kind);
             ptrdiff_t main = ptrdiff_t(group_of(main_first, false, x0, y0, pe >> 6) + kind);
-            uint64_t mask = uint64_t(1) << (pe & 63);
+            // The bit in each (packed, the two sit apart).
+            uint64_t mask = uint64_t(1) << ((pe + anti_shift) & 63);
+            uint64_t main_mask = uint64_t(1) << ((pe + main_shift) & 63);
             // On a large map every line of a long stretch is a cache miss,
             // and the hardware's prefetcher does not see a stride of three
             // words coming soon enough: each cell asks for the one 16 on.
             const uintptr_t base = uintptr_t(events_.data());
             constexpr ptrdiff_t kAhead = 16;
             for (size_t i = lo; i < hi; ++i, anti += anti_step, main += main_step,
-                        mask = !along ? mask : ahead ? mask >> 1 : mask << 1) {
+                        mask = !along ? mask : ahead ? mask >> 1 : mask << 1,
+                        main_mask = !along ? main_mask : ahead ? main_mask >> 1 : main_mask << 1) {
                 if (large_)
                     for (ptrdiff_t at : {anti + kAhead * anti_step, main + kAhead * main_step})
                         __builtin_prefetch(
@@ -201,7 +206,7 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
                     continue;
                 }
                 first ^= mask;
-                events_[size_t(main)] ^= mask;
+                events_[size_t(main)] ^= main_mask;
             }
             continue;
         }
@@ -298,13 +303,21 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     stride_ = stride;
     rows_ = rows;
     large_ = grid.cells() >= kLargeMapCells;
+    packed_ = false;
     if (!grid.eight) return;
     by_y_ = rows < stride;
     const int32_t positions = by_y_ ? rows : stride, others = by_y_ ? stride : rows;
     groups_ = (size_t(positions) + 63) / 64;
     reach_ = std::min(63, positions - 1);
     span_ = size_t(others) + size_t(reach_);
-    assign_cells(events_, 4 * groups_ * span_ * kKinds, uint64_t(0));
+    packed_ = positions <= kPackedPositions;
+    for (int32_t dx = -1; dx <= 1; dx += 2)
+        for (int32_t dy = -1; dy <= 1; dy += 2) {
+            const int f = family(dx, dy);
+            first_[f] = size_t(packed_ ? (anti(dx, dy) ? 1 : 0) : f) * groups_;
+            shift_[f] = packed_ && dy > 0 ? kPackedPositions : 0;
+        }
+    assign_cells(events_, (packed_ ? 2 : 4) * groups_ * span_ * kKinds, uint64_t(0));
     // In tiles of one group (64 positions) by 512 cells along the other
     // axis, read row by row while the tile's events gather in
     // accumulators, three words per line and direction; then each word is
@@ -348,16 +361,17 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
                                        tile.data() + 2 * kTileLines * kKinds + down,
                                        tile.data() + 3 * kTileLines * kKinds + down};
                     for (int d = 0; d < 4; ++d) {
-                        at[d][0] |= uint64_t((e >> (3 * d)) & 1) << r;
-                        at[d][1] |= uint64_t((e >> (3 * d + 1)) & 1) << r;
-                        at[d][2] |= uint64_t((e >> (3 * d + 2)) & 1) << r;
+                        const int32_t b = r + shift(kFamilies[d][0], kFamilies[d][1]);
+                        at[d][0] |= uint64_t((e >> (3 * d)) & 1) << b;
+                        at[d][1] |= uint64_t((e >> (3 * d + 1)) & 1) << b;
+                        at[d][2] |= uint64_t((e >> (3 * d + 2)) & 1) << b;
                     }
                 }
             }
             const size_t n = size_t(o1 - o0 + reach_) + 1; // lines the tile crosses
             for (int d = 0; d < 4; ++d) {
                 const uint64_t *acc = tile.data() + size_t(d) * kTileLines * kKinds;
-                const size_t first = size_t(family(kFamilies[d][0], kFamilies[d][1])) * groups_;
+                const size_t first = first_group(kFamilies[d][0], kFamilies[d][1]);
                 uint64_t *w = events_.data() + line_word(first, j, size_t(o0));
                 for (size_t k = 0; k < n * kKinds; ++k) w[k] |= acc[k];
             }

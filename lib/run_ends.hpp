@@ -94,21 +94,18 @@ public:
     // hops there in one go, 64 cells a word. The run cannot leave the map,
     // so there always is one.
     [[gnu::always_inline]] Stop next_stop(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
-        int32_t at;
-        const uint64_t *w = first_event<false>(x + dx, y + dy, dx, dy, at);
-        const int i = at & 63;
+        int32_t steps, i;
+        const uint64_t *w = first_event<false>(x + dx, y + dy, dx, dy, steps, i);
         const uint32_t what = uint32_t((w[0] >> i) & 1) | uint32_t((w[1] >> i) & 1) << 1 |
                               uint32_t((w[2] >> i) & 1) << 2;
-        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx;
-        return {dp > 0 ? at - p : p - at, what};
+        return {steps + 1, what};
     }
     // 8-connected: how many legal diagonal steps (dx, dy) a run from the
     // free padded cell (x, y) can take in a row, 64 cells a word.
     int32_t legal_steps(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
-        int32_t at;
-        first_event<true>(x, y, dx, dy, at);
-        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx;
-        return dp > 0 ? at - p : p - at;
+        int32_t steps, i;
+        first_event<true>(x, y, dx, dy, steps, i);
+        return steps;
     }
 
 private:
@@ -141,10 +138,29 @@ private:
     static int family(int32_t dx, int32_t dy) { return (dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0); }
     // x + y constant along the line (north-east, south-west) or x - y.
     static bool anti(int32_t dx, int32_t dy) { return dx == -dy; }
+    // Packed (a map whose lines have at most 32 positions): the two
+    // directions of one kind of line share its words, the southward one 32
+    // bits up, so that a small map's lines do not spend two thirds of
+    // their words on positions it does not have (a 30x21 map held 8.2
+    // bytes a cell of event lines, 4.1 packed). A hop never reads the other
+    // direction's bits: it meets an event of its own first (its run's last
+    // cell holds kEnd).
+    static constexpr int32_t kPackedPositions = 32;
+    // The direction's first group in events_ (its family's, or packed, the
+    // family of its kind of line), and how far up its bits sit: tables, so
+    // that a hop pays a load for it, not a test.
+    size_t first_group(int32_t dx, int32_t dy) const { return first_[family(dx, dy)]; }
+    int32_t shift(int32_t dx, int32_t dy) const { return shift_[family(dx, dy)]; }
+    // The bit a cell's position takes in direction (dx, dy)'s words, past
+    // the bits of the groups before (its group is that of the position
+    // itself: packed, always 0).
+    uint32_t bit_position(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        return uint32_t((by_y_ ? y : x) + shift(dx, dy));
+    }
     // The first word of group j (that of the cell's position) of the line
     // through (x, y) in direction (dx, dy).
     size_t group(int32_t x, int32_t y, int32_t dx, int32_t dy, size_t j) const {
-        return group_of(size_t(family(dx, dy)) * groups_, anti(dx, dy), x, y, j);
+        return group_of(first_group(dx, dy), anti(dx, dy), x, y, j);
     }
     // The same from the direction's first group and whether its lines are
     // x + y lines (the repair's inner loop, with both known beforehand).
@@ -153,7 +169,8 @@ private:
         return line_word(first, j, line_in_group(x_plus_y, o, p - int32_t(j * 64)));
     }
     // In a group, the index of the line through the cell at offset o and
-    // position 64 j + r: the same for every cell of the line, 0 to span_ - 1.
+    // position 64 j + r (the cell's own position, not its bit's): the same
+    // for every cell of the line, 0 to span_ - 1.
     int32_t line_in_group(bool x_plus_y, int32_t o, int32_t r) const {
         return x_plus_y ? o + r : o - r + reach_;
     }
@@ -169,12 +186,16 @@ private:
     }
     // The first cell from the free padded cell (x, y) on, itself included,
     // along its line in direction (dx, dy) where a run finds an event (of
-    // any kind, or kEnd only): its position in `at`, the first of its
-    // group's words returned. A run's last cell holds kEnd, so there is one.
+    // any kind, or kEnd only): how many steps on in `steps`, its bit in
+    // `bit`, the first of its group's words returned. A run's last cell
+    // holds kEnd, so there is one.
     template <bool kEndOnly>
-    const uint64_t *first_event(int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t &at) const {
-        const int32_t q = by_y_ ? y : x, dp = by_y_ ? dy : dx;
-        size_t j = size_t(q) >> 6;
+    const uint64_t *first_event(int32_t x, int32_t y, int32_t dx, int32_t dy, int32_t &steps,
+                                int32_t &bit) const {
+        // The group from the position itself (packed, both are group 0),
+        // so that the shift is not on the way to the load.
+        const int32_t p = by_y_ ? y : x, dp = by_y_ ? dy : dx, q = p + shift(dx, dy);
+        size_t j = size_t(p) >> 6;
         const uint64_t *w = events_.data() + group(x, y, dx, dy, j);
         const ptrdiff_t step = line_step(dx, dy);
         auto events = [](const uint64_t *g) { return kEndOnly ? g[2] : g[0] | g[1] | g[2]; };
@@ -188,7 +209,9 @@ private:
             for (; !any; any = events(w)) w -= step, --j;
             i = 63 - __builtin_clzll(any);
         }
-        at = int32_t(j * 64) + i;
+        const int32_t at = int32_t(j * 64) + i; // in bits, as q
+        steps = dp > 0 ? at - q : q - at;
+        bit = i;
         return w;
     }
     // The word holding (x, y)'s bit of `kind` in direction (dx, dy), and
@@ -196,15 +219,15 @@ private:
     size_t event_index(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind) const {
         return group(x, y, dx, dy, uint32_t(by_y_ ? y : x) >> 6) + kind_index(kind);
     }
-    uint64_t event_mask(int32_t x, int32_t y) const {
-        return uint64_t(1) << (uint32_t(by_y_ ? y : x) & 63);
+    uint64_t event_mask(int32_t x, int32_t y, int32_t dx, int32_t dy) const {
+        return uint64_t(1) << (bit_position(x, y, dx, dy) & 63);
     }
     bool event(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind) const {
-        return (events_[event_index(x, y, dx, dy, kind)] & event_mask(x, y)) != 0;
+        return (events_[event_index(x, y, dx, dy, kind)] & event_mask(x, y, dx, dy)) != 0;
     }
     void set_event(int32_t x, int32_t y, int32_t dx, int32_t dy, uint32_t kind, bool on) {
         uint64_t &w = events_[event_index(x, y, dx, dy, kind)];
-        const uint64_t mask = event_mask(x, y);
+        const uint64_t mask = event_mask(x, y, dx, dy);
         w = on ? (w | mask) : (w & ~mask);
     }
     template <bool kColumn>
@@ -218,6 +241,9 @@ private:
     size_t groups_ = 0, span_ = 0; // groups of 64 positions; lines a group
     int32_t reach_ = 0;            // the last r of a group: min(63, positions - 1)
     bool large_ = false;           // a map of kLargeMapCells or more: prefetch (update)
+    bool packed_ = false;          // at most kPackedPositions positions (first_group)
+    size_t first_[4] = {};         // by family: first_group
+    int32_t shift_[4] = {};        // by family: shift
 };
 
 } // namespace rsr
