@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <type_traits>
 
 namespace rsr {
 
@@ -192,22 +193,28 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
             // words coming soon enough: each cell asks for the one 16 on.
             const uintptr_t base = uintptr_t(events_.data());
             constexpr ptrdiff_t kAhead = 16;
-            for (size_t i = lo; i < hi; ++i, anti += anti_step, main += main_step,
-                        mask = !along ? mask : ahead ? mask >> 1 : mask << 1,
-                        main_mask = !along ? main_mask : ahead ? main_mask >> 1 : main_mask << 1) {
-                if (large_)
-                    for (ptrdiff_t at : {anti + kAhead * anti_step, main + kAhead * main_step})
-                        __builtin_prefetch(
-                            reinterpret_cast<const void *>(base + uintptr_t(at) * sizeof(uint64_t)), 1);
-                if ((walls >> i) & 1) continue; // blocked cells hold nothing
-                uint64_t &first = events_[size_t(anti)];
-                if (((first & mask) != 0) == bool((live >> i) & 1)) {
-                    if (k * 64 + i >= settled) return;
-                    continue;
+            // (A template on whether to ask: the test stays out of the
+            // loop on the small maps, where it cost 2% of an update.)
+            auto visit = [&](auto ask) -> bool { // true: the rest is settled
+                for (size_t i = lo; i < hi; ++i, anti += anti_step, main += main_step,
+                            mask = !along ? mask : ahead ? mask >> 1 : mask << 1,
+                            main_mask = !along ? main_mask : ahead ? main_mask >> 1 : main_mask << 1) {
+                    if constexpr (decltype(ask)::value)
+                        for (ptrdiff_t at : {anti + kAhead * anti_step, main + kAhead * main_step})
+                            __builtin_prefetch(
+                                reinterpret_cast<const void *>(base + uintptr_t(at) * sizeof(uint64_t)), 1);
+                    if ((walls >> i) & 1) continue; // blocked cells hold nothing
+                    uint64_t &first = events_[size_t(anti)];
+                    if (((first & mask) != 0) == bool((live >> i) & 1)) {
+                        if (k * 64 + i >= settled) return true;
+                        continue;
+                    }
+                    first ^= mask;
+                    events_[size_t(main)] ^= main_mask;
                 }
-                first ^= mask;
-                events_[size_t(main)] ^= main_mask;
-            }
+                return false;
+            };
+            if (large_ ? visit(std::true_type{}) : visit(std::false_type{})) return;
             continue;
         }
         // Down a column of bytes each cell is a row of its own, a cache
