@@ -159,6 +159,15 @@ rsr_map *nth_random_map(oracle_rng &rng, int m, int eight, uint8_t *b) {
     return map;
 }
 
+// The promise on map m of a test's run of random maps, named by its kind
+// and `note`.
+void check_kind(rsr_map *map, const uint8_t *b, int eight, int m, const char *note, long &pruned,
+                long &checked, long &raised) {
+    char what[64];
+    snprintf(what, sizeof what, "kind %d%s", m % ORACLE_KINDS, note);
+    check_promise(map, b, eight, what, pruned, checked, raised);
+}
+
 START_TEST(every_shortest_path_cell_is_allowed) {
     const int eight = _i & 1;
     oracle_rng rng = {9100 + uint64_t(_i)};
@@ -168,9 +177,7 @@ START_TEST(every_shortest_path_cell_is_allowed) {
         uint8_t b[W * H];
         rsr_map *map = nth_random_map(rng, m, eight, b);
         steer(map);
-        char what[32];
-        snprintf(what, sizeof what, "kind %d", m % ORACLE_KINDS);
-        check_promise(map, b, eight, what, pruned, checked, raised);
+        check_kind(map, b, eight, m, "", pruned, checked, raised);
         rsr_map_destroy(map);
     }
     ck_assert_int_gt(checked, 0);
@@ -306,9 +313,7 @@ START_TEST(maintenance_builds_the_tree_again) {
         }
         rsr_path_destroy(jps_path);
         rsr_path_destroy(pruned_path);
-        char what[48];
-        snprintf(what, sizeof what, "kind %d, maintained", m % ORACLE_KINDS);
-        check_promise(map, b, eight, what, pruned, checked, raised);
+        check_kind(map, b, eight, m, ", maintained", pruned, checked, raised);
         rsr_map_destroy(map);
     }
     ck_assert_int_gt(checked, 0);
