@@ -90,7 +90,7 @@ public:
     // landmark dropped, or a cell blocked since they were (blocking leaves
     // values that are still bounds, only weaker: on a maze, where a wall
     // across a corridor is a long way round, after 1,000 random toggles
-    // the search was up to 1.2 times slower).
+    // the search answered 1.6-2.6 times slower than on fresh values).
     bool inexact(int l) const { return !trusted(l) || ((loose_ >> l) & 1); }
     // Slot l's distances computed again, exact, and the landmark trusted
     // (a dropped one too): one Dijkstra over the map, which takes about
