@@ -310,21 +310,20 @@ void RunEnds::build(const Grid &grid, const BitGrid &lines) {
     stride_ = stride;
     rows_ = rows;
     large_ = grid.cells() >= kLargeMapCells;
-    packed_ = false;
     if (!grid.eight) return;
     by_y_ = rows < stride;
     const int32_t positions = by_y_ ? rows : stride, others = by_y_ ? stride : rows;
     groups_ = (size_t(positions) + 63) / 64;
     reach_ = std::min(63, positions - 1);
     span_ = size_t(others) + size_t(reach_);
-    packed_ = positions <= kPackedPositions;
+    const bool packed = positions <= kPackedPositions;
     for (int32_t dx = -1; dx <= 1; dx += 2)
         for (int32_t dy = -1; dy <= 1; dy += 2) {
             const int f = family(dx, dy);
-            first_[f] = size_t(packed_ ? (anti(dx, dy) ? 1 : 0) : f) * groups_;
-            shift_[f] = packed_ && dy > 0 ? kPackedPositions : 0;
+            first_[f] = size_t(packed ? (anti(dx, dy) ? 1 : 0) : f) * groups_;
+            shift_[f] = packed && dy > 0 ? kPackedPositions : 0;
         }
-    assign_cells(events_, (packed_ ? 2 : 4) * groups_ * span_ * kKinds, uint64_t(0));
+    assign_cells(events_, (packed ? 2 : 4) * groups_ * span_ * kKinds, uint64_t(0));
     // In tiles of one group (64 positions) by 512 cells along the other
     // axis, read row by row while the tile's events gather in
     // accumulators, three words per line and direction; then each word is

@@ -241,9 +241,9 @@ private:
     size_t groups_ = 0, span_ = 0; // groups of 64 positions; lines a group
     int32_t reach_ = 0;            // the last r of a group: min(63, positions - 1)
     bool large_ = false;           // a map of kLargeMapCells or more: prefetch (update)
-    bool packed_ = false;          // at most kPackedPositions positions (first_group)
-    size_t first_[4] = {};         // by family: first_group
-    int32_t shift_[4] = {};        // by family: shift
+    // By family: first_group and shift (packed: at most kPackedPositions positions).
+    size_t first_[4] = {};
+    int32_t shift_[4] = {};
 };
 
 } // namespace rsr
