@@ -167,12 +167,18 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // keeps steering).
     // JPS with landmarks runs as JPS pruned does, steered or not as the
     // tree is when it runs (after both pruned runs of the round).
+    // The jump searches run in this order, and JPS+, JPS and RSR (which
+    // cannot be cut short) are dropped after a probe that takes their time
+    // in the round past twice the least round of a jumper before them: on
+    // a 1-wide maze, where the pruned searches answer 20 times as fast,
+    // the three took 150 of the probes' 160 ms. The pruned ones are never
+    // dropped: the rules below choose them by their expansions too.
     enum {
-        kJps,
-        kJpsPlus,
         kJpsPruned,
         kJpsPrunedPlain,
         kJpsLandmarks,
+        kJpsPlus,
+        kJps,
         kRsr,
         kWavefront,
         kAstar,
@@ -206,13 +212,15 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // probe by probe, a candidate ran on caches the previous one had
     // filled with its own data, which cost JPS+ (more to read than JPS)
     // 10-20% on dao maps where it answers their queries 15-25% faster.
-    bool in[kCandidates] = {};
-    in[kWavefront] = available(kWavefront);
-    in[kAstar] = true;
+    bool in[kCandidates] = {}; // available, and not dropped
+    for (int c = 0; c < kCandidates; ++c) in[c] = available(c);
     uint64_t expanded[kCandidates] = {}; // over the first round's probes (every round's alike)
     for (int round = 0; round < kProbeRounds; ++round) {
+        uint64_t lead = UINT64_MAX; // the least round of a jumper that answered every probe
         for (int c = 0; c < kJumpers; ++c) {
-            if (!available(c)) continue;
+            if (!in[c]) continue;
+            const bool may_drop = c == kJpsPlus || c == kJps || c == kRsr;
+            uint64_t total = 0;
             for (int i = 0; i < n; ++i) {
                 const uint64_t t0 = thread_ns();
                 const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain || c == kJpsLandmarks;
@@ -226,9 +234,16 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
                                : c == kJpsPruned      ? &prune
                                : c == kJpsLandmarks   ? &prune_marks
                                                       : &prune_plain);
-                best[i][c] = std::min(best[i][c], thread_ns() - t0);
+                const uint64_t t = thread_ns() - t0;
+                best[i][c] = std::min(best[i][c], t);
                 if (round == 0) expanded[c] += result.expanded;
+                total += t;
+                if (may_drop && lead != UINT64_MAX && total > 2 * lead) {
+                    in[c] = false;
+                    break;
+                }
             }
+            if (in[c]) lead = std::min(lead, total);
         }
         uint64_t fastest_total = 0; // the fastest jumper's, probe by probe
         for (int i = 0; i < n; ++i) {
@@ -262,7 +277,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX, sums[kCandidates] = {};
     for (int c = 0; c < kCandidates; ++c)
-        if (available(c) && (c < kJumpers || in[c]))
+        if (in[c])
             for (int i = 0; i < n; ++i) sums[c] += best[i][c];
     // The bound steers the pruned search where it saves 5% of its
     // expansions on the probes or more and answers them no slower: on dao
@@ -276,7 +291,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         sums[kJpsPruned] = sums[kJpsPrunedPlain];
     }
     for (int c = 0; c < kCandidates; ++c) {
-        if ((c >= kJumpers && !in[c]) || !available(c) || c == kJpsPrunedPlain) continue;
+        if (!in[c] || c == kJpsPrunedPlain) continue;
         if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;
     }
     // JPS pruned is JPS+ less the nodes off the corridor, plus a test per
@@ -286,7 +301,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // faster on the maps the plain comparison gave JPS+. Where it prunes
     // nothing (rooms of several doors each, one block) the tests are all it
     // adds, and the faster wins.
-    if (fastest == kJpsPlus && available(kJpsPruned) &&
+    if (fastest == kJpsPlus && in[kJpsPruned] &&
         expanded[kJpsPruned] * 20 <= expanded[kJpsPlus] * 19 &&
         sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
         fastest = kJpsPruned;
@@ -299,7 +314,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // comparison of times lost 7% on bg512 (it kept JPS pruned on 43 maps,
     // 36 of which the landmarks answered faster).
     if ((fastest == kJps || fastest == kJpsPlus || fastest == kJpsPruned) &&
-        available(kJpsLandmarks) && expanded[kJpsLandmarks] * 20 <= expanded[fastest] * 19)
+        in[kJpsLandmarks] && expanded[kJpsLandmarks] * 20 <= expanded[fastest] * 19)
         fastest = kJpsLandmarks;
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;
