@@ -253,7 +253,8 @@ typedef enum rsr_map_stat {
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
      * JPS+, JPS pruned, JPS with landmarks, RSR, A* and (4-connected maps)
-     * the wavefront was fastest on probe queries timed there
+     * the wavefront was fastest on probe queries timed there, or where
+     * rsr_map_maintain last let them choose again after updates
      * (JPS+ in place of JPS pruned while there is no block tree, see
      * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
      */
@@ -351,7 +352,11 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
  * less. This computes every such landmark again (one Dijkstra over the
  * map each, about a millisecond at 512x512; dropped ones come back), or
  * where there is no time for that, goes on with its repair; then builds
- * the block tree again from the rectangles (about as long). A step is
+ * the block tree again from the rectangles (about as long); last, once
+ * those are fresh, it lets rsr_preprocess's probe queries choose the
+ * default search again on the map as it is now (updates can change which
+ * is the fastest, so RSR_MAP_STAT_DEFAULT_ALGORITHM may change; tens of ms
+ * on a 512x512 maze). A step is
  * taken only while what is left of @p max_ns covers as long as its last
  * run took, so call it when there is time to spare (once a frame, say),
  * or with UINT64_MAX to finish (on a 512x512 rooms map after 1,000 random
@@ -384,7 +389,7 @@ typedef enum rsr_algorithm {
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
      * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
      * wavefront, whichever answered a fixed set of probe queries fastest
-     * when rsr_preprocess ran (16 pairs of cells in one component, each
+     * when rsr_preprocess ran, or rsr_map_maintain after updates (16 pairs of cells in one component, each
      * candidate answering all of them in a row, twice; JPS pruned rather
      * than JPS+ when it expanded 5% fewer nodes and was at most 5% slower;
      * JPS with landmarks rather than another jump search whenever it

@@ -86,6 +86,26 @@ void Landmarks::dial(const Grid &grid, uint32_t source, T *dist, size_t stride, 
         if (blocked[c]) at(c) = far;
 }
 
+uint32_t Landmarks::rim(const Grid &grid, const Components &components, uint32_t largest) {
+    // The cell of the component farthest from its centre (a Dijkstra from
+    // anywhere would find the rim too, at the cost of one more).
+    auto each_cell = [&](auto &&f) { // f(cell, x, y) for the component's cells
+        for (int32_t y = 0; y < grid.height; ++y)
+            for (uint32_t c = grid.index(0, y), x = 0; x < uint32_t(grid.width); ++x, ++c)
+                if (!grid.blocked[c] && components.label(grid, c) == largest) f(c, int32_t(x), y);
+    };
+    int64_t sx = 0, sy = 0, n = 0;
+    each_cell([&](uint32_t, int32_t x, int32_t y) { sx += x, sy += y, ++n; });
+    const int32_t cx = int32_t(sx / n), cy = int32_t(sy / n);
+    uint32_t first = 0;
+    double far_first = -1;
+    each_cell([&](uint32_t c, int32_t x, int32_t y) {
+        const double d = grid_distance(x - cx, y - cy, grid.eight);
+        if (d > far_first) far_first = d, first = c;
+    });
+    return first;
+}
+
 void Landmarks::build(const Grid &grid, const Components &components, int count) {
     Landmarks made;
     count = std::min(count, int(kMost));
@@ -102,23 +122,8 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
         else made.dial<false>(grid, source, dist.data(), 1, kFar - 1);
         made.exact_ns_ = std::max(made.exact_ns_, elapsed_ns(t0));
     };
-    // The first landmark on the rim of the largest component: its cell
-    // farthest from the component's centre (a Dijkstra from anywhere would
-    // find the rim too, at the cost of one more).
-    auto each_cell = [&](auto &&f) { // f(cell, x, y) for the component's cells
-        for (int32_t y = 0; y < grid.height; ++y)
-            for (uint32_t c = grid.index(0, y), x = 0; x < uint32_t(grid.width); ++x, ++c)
-                if (!grid.blocked[c] && components.label(grid, c) == largest) f(c, int32_t(x), y);
-    };
-    int64_t sx = 0, sy = 0, n = 0;
-    each_cell([&](uint32_t, int32_t x, int32_t y) { sx += x, sy += y, ++n; });
-    const int32_t cx = int32_t(sx / n), cy = int32_t(sy / n);
-    uint32_t first = 0;
-    double far_first = -1;
-    each_cell([&](uint32_t c, int32_t x, int32_t y) {
-        const double d = grid_distance(x - cx, y - cy, eight);
-        if (d > far_first) far_first = d, first = c;
-    });
+    // The first landmark on the rim of the largest component.
+    const uint32_t first = rim(grid, components, largest);
     // Units fine enough for the map: its first landmark's distances decide
     // (the farthest of any landmark is at most twice as far).
     std::vector<uint32_t> dist, nearest;
@@ -157,8 +162,19 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
         }
         if (far == 0) break; // every cell of the component is a landmark
     }
+    // A component of fewer cells than landmarks: as many slots as were
+    // placed (a slot never placed would wait for maintenance for ever).
+    const int placed = int(made.cells_.size());
+    if (placed < count) {
+        std::vector<uint16_t> kept(grid.cells() * size_t(placed));
+        for (size_t c = 0; c < grid.cells(); ++c)
+            for (int l = 0; l < placed; ++l)
+                kept[c * size_t(placed) + size_t(l)] = made.dist_[c * size_t(count) + size_t(l)];
+        made.dist_.swap(kept);
+        made.stride_ = placed;
+    }
     made.room_ = repair_room(grid.cells());
-    for (int l = 0; l < count; ++l) made.heaps_[l].reserve(made.room_);
+    for (int l = 0; l < placed; ++l) made.heaps_[l].reserve(made.room_);
     *this = std::move(made);
 }
 
@@ -270,20 +286,35 @@ void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) n
     }
 }
 
-void Landmarks::recompute(const Grid &grid, int l) {
-    // From the landmark's cell, or where it is blocked now, the free cell
-    // of least value (nearest to it), else any free cell; on a map with
-    // none, a landmark that reaches no cell.
-    uint32_t source = cells_[size_t(l)];
-    if (grid.blocked[source]) {
-        uint32_t best = UINT32_MAX;
-        for (uint32_t c = 0; c < grid.cells(); ++c)
-            if (!grid.blocked[c] && slot(l, c) < best) best = slot(l, c), source = c;
+void Landmarks::recompute(const Grid &grid, const Components &components, int l) {
+    // Placed as rsr_preprocess would place it now: where updates moved the
+    // walls, a landmark left where it was steers worse (on a 1-wide maze
+    // after 1,000 random toggles, 1.4 times as slow as a fresh
+    // preprocess's). The first on the rim of the largest component; each
+    // other the free cell farthest from the exact landmarks before it
+    // (computed again first, in slot order), which read here as they would
+    // have in the build. A map with no free cell: a landmark that reaches
+    // no cell.
+    const uint32_t largest = components.largest(grid);
+    uint32_t source = largest ? rim(grid, components, largest) : 0;
+    if (largest && l > 0) {
+        uint32_t far = 0, pick = source;
+        bool any = false;
+        for (uint32_t c = 0; c < grid.cells(); ++c) {
+            uint32_t near = kFar;
+            for (int k = 0; k < l; ++k)
+                if (!inexact(k) && slot(k, c) != kUnreached)
+                    near = std::min<uint32_t>(near, slot(k, c));
+            if (near == kFar || grid.blocked[c]) continue;
+            any = true;
+            if (near >= far) far = near, pick = c;
+        }
+        if (any) source = pick;
     }
     heaps_[l].reserve(room_); // the one allocation (a dropped landmark's heap)
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        if (grid.blocked[source])
+        if (!largest)
             for (uint32_t c = 0; c < grid.cells(); ++c) slot(l, c) = kUnreached;
         else if (grid.eight)
             dial<true>(grid, source, dist_.data() + l, size_t(stride_), kCap);

@@ -92,12 +92,13 @@ public:
     // across a corridor is a long way round, after 1,000 random toggles
     // the search answered 1.6-2.6 times slower than on fresh values).
     bool inexact(int l) const { return !trusted(l) || ((loose_ >> l) & 1); }
-    // Slot l's distances computed again, exact, and the landmark trusted
-    // (a dropped one too): one Dijkstra over the map, which takes about
-    // exact_ns(). From its cell, or where that is blocked now, the nearest
-    // free one. May throw std::bad_alloc: then the landmark is dropped
-    // (untrusted) until computed again.
-    void recompute(const Grid &grid, int l);
+    // Slot l's landmark placed again as build() would place it now (on the
+    // rim of the largest component, or farthest from the exact landmarks
+    // of the slots before), its distances computed exact, and the landmark
+    // trusted (a dropped one too): one Dijkstra over the map, which takes
+    // about exact_ns(). May throw std::bad_alloc: then the landmark is
+    // dropped (untrusted) until computed again.
+    void recompute(const Grid &grid, const Components &components, int l);
     uint64_t exact_ns() const { return exact_ns_; }
     size_t memory_bytes() const {
         return dist_.capacity() * sizeof(uint16_t) +
@@ -135,6 +136,9 @@ public:
     Goal towards(uint32_t goal) const;
 
 private:
+    // The cell of component `largest` farthest from its centre: where the
+    // first landmark goes.
+    static uint32_t rim(const Grid &grid, const Components &components, uint32_t largest);
     // Dial's Dijkstra from source into dist[c * stride] for every padded
     // cell c, distances above cap kept as cap, T(~0) where not reached.
     template <bool kEight, class T>

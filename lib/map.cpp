@@ -61,8 +61,10 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
             ++count;
         fresh.landmarks.build(grid, components, landmarks_wanted >= 0 ? landmarks_wanted : count);
     }
+    const auto t = std::chrono::steady_clock::now();
     fresh.algorithm =
         rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends, fresh.landmarks);
+    fresh.choice_ns = elapsed_ns(t);
     fresh.ns = elapsed_ns(t0);
     return fresh;
 }
@@ -75,6 +77,8 @@ void rsr_map::install(Fresh &&fresh) noexcept {
     default_algorithm = fresh.algorithm;
     tree_steers = blocks.steering();
     tree_build_ns = fresh.tree_ns;
+    choice_stale = false;
+    choice_ns = fresh.choice_ns;
     version = next_version();
     updates_since_build = 0;
     preprocess_ns = fresh.ns;
@@ -218,6 +222,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
     version = next_version();
+    choice_stale = dec.has_value(); // preprocessed: the probes chose on the old map
     components.after_update(grid, plan.changed);
     if (run_ends.built()) {
         const uint32_t stride = uint32_t(grid.stride);
@@ -272,15 +277,25 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     apply_agent_updates(views);
 }
 
-void rsr_map::rebuild_tree() {
+void rsr_map::rebuild_tree(bool steer) {
     const auto t0 = std::chrono::steady_clock::now();
     rsr::BlockTree fresh;
     fresh.build(grid, *dec);
-    if (!tree_steers) fresh.stop_steering();
+    if (!steer) fresh.stop_steering();
     blocks = std::move(fresh);
     tree_build_ns = elapsed_ns(t0);
     // A search under way holds its corridor as the old tree's nodes.
     pruning_version = next_version();
+}
+
+void rsr_map::choose_again() {
+    const auto t0 = std::chrono::steady_clock::now();
+    // The probes drop the tree's waypoints where they do not pay (before
+    // that, nothing they do throws); a tree that has none keeps none.
+    default_algorithm = rsr::fastest_algorithm(*this, *dec, blocks, run_ends, landmarks);
+    tree_steers = blocks.steering();
+    choice_stale = false;
+    choice_ns = elapsed_ns(t0);
 }
 
 bool rsr_map::maintain(uint64_t max_ns) {
@@ -302,7 +317,7 @@ bool rsr_map::maintain(uint64_t max_ns) {
         for (int l = 0; l < m->landmarks.slots(); ++l) {
             if (!m->landmarks.inexact(l) || !time_for(m->landmarks.exact_ns())) continue;
             const bool in_use = m->landmarks.trusted(l);
-            m->landmarks.recompute(m->grid, l);
+            m->landmarks.recompute(m->grid, m->components, l);
             // A search under way steers by the old values.
             if (in_use) m->pruning_version = next_version();
         }
@@ -316,14 +331,29 @@ bool rsr_map::maintain(uint64_t max_ns) {
         if (!time_for(0)) return false;
     }
     // Then the block trees, each one step that cannot be cut short.
+    // A tree built again steers as the probes left it; where they are to
+    // choose again right after, it steers, and they decide again whether
+    // that pays, as after rsr_preprocess.
     bool done = true;
     for (rsr_map *m : maps) {
         if (!m->tree_stale()) continue;
-        if (time_for(m->tree_build_ns)) m->rebuild_tree();
+        if (time_for(m->tree_build_ns))
+            m->rebuild_tree(m->tree_steers ||
+                            (m->choice_stale && time_for(m->tree_build_ns + m->choice_ns)));
         else done = false;
     }
-    for (rsr_map *m : maps)
-        for (int l = 0; l < m->landmarks.slots(); ++l) done = done && !m->landmarks.inexact(l);
+    // Last, on a map whose landmarks and tree are fresh again, the probes
+    // choose the default search again: updates can change which is the
+    // fastest (a 1-wide maze cut in places answered 1.44 times as slowly
+    // by the search chosen before its churn as by a fresh preprocess's).
+    for (rsr_map *m : maps) {
+        bool fresh = !m->tree_stale();
+        for (int l = 0; l < m->landmarks.slots(); ++l) fresh = fresh && !m->landmarks.inexact(l);
+        if (!fresh) done = false;
+        else if (!m->choice_stale) continue;
+        else if (time_for(m->choice_ns)) m->choose_again();
+        else done = false;
+    }
     return done;
 }
 

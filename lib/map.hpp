@@ -81,6 +81,11 @@ struct rsr_map {
     // rsr_map_maintain waits to have time for.
     bool tree_steers = true;
     uint64_t tree_build_ns = 0;
+    // Whether updates changed the map since the probes chose
+    // default_algorithm, and how long they took: rsr_map_maintain lets
+    // them choose again on the map as it is now.
+    bool choice_stale = false;
+    uint64_t choice_ns = 0;
     // Changes when rsr_map_maintain builds the tree again or computes a
     // landmark in use again, which does not change `version`: only the
     // searches pruned by the tree read them.
@@ -190,6 +195,7 @@ struct rsr_map {
         int algorithm = RSR_ALGORITHM_JPS; // what AUTO will run with it
         uint64_t ns = 0;                   // build and probes
         uint64_t tree_ns = 0;              // the block tree's build
+        uint64_t choice_ns = 0;            // the probes'
     };
 
 private:
@@ -204,9 +210,12 @@ private:
     bool needs_build() const { return !dec || updates_since_build != 0; }
     // Whether updates repaired (or cleared) the block tree since its build.
     bool tree_stale() const { return rectangles() && (!blocks.built() || blocks.repaired()); }
-    // Builds the block tree again from the decomposition, as the probes
-    // left it (steering or not); may throw, then unchanged.
-    void rebuild_tree();
+    // Builds the block tree again from the decomposition, steering by its
+    // waypoints or not; may throw, then unchanged.
+    void rebuild_tree(bool steer);
+    // Lets the probes choose default_algorithm again (rsr::fastest_algorithm
+    // on the structures as they are); may throw, then unchanged.
+    void choose_again();
     Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;
     // The views' halves of preprocess/set_option and update (lib/agents.cpp).

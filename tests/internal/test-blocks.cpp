@@ -265,9 +265,10 @@ START_TEST(an_update_keeps_the_tree) {
 END_TEST
 
 // rsr_map_maintain builds a repaired tree again, as rsr_preprocess would
-// from the same rectangles, steering as the probes left it; only when its
-// budget covers the last build; and a search under way pruned by the old
-// tree is told, while others go on.
+// from the same rectangles, steering as the probes left it (where they do
+// not choose again: maintenance_chooses_again); only when its budget
+// covers the last build; and a search under way pruned by the old tree is
+// told, while others go on.
 START_TEST(maintenance_builds_the_tree_again) {
     const int eight = _i & 1;
     oracle_rng rng = {9400 + uint64_t(_i)};
@@ -296,6 +297,7 @@ START_TEST(maintenance_builds_the_tree_again) {
         const rsr_status j =
             rsr_find_path_begin(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS, jps_path);
         const uint64_t version = map->version, pruning_version = map->pruning_version;
+        map->choice_stale = false; // the tree alone
         ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS); // no time for it
         ck_assert(map->blocks.repaired());
         ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
@@ -320,6 +322,44 @@ START_TEST(maintenance_builds_the_tree_again) {
 }
 END_TEST
 
+// After updates rsr_map_maintain lets the probes choose the default search
+// again, last and only when its budget covers their last run; the tree
+// they run on steers, and keeps its waypoints only if they say so; a map
+// maintained has nothing left to do.
+START_TEST(maintenance_chooses_again) {
+    const int eight = _i & 1;
+    oracle_rng rng = {9500 + uint64_t(_i)};
+    long pruned = 0, checked = 0, raised = 0;
+    for (int m = 0; m < int(4 * test_scale()) + 2; ++m) {
+        uint8_t b[W * H];
+        rsr_map *map = nth_random_map(rng, m, eight, b);
+        ck_assert(!map->choice_stale);
+        ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, b), RSR_OK);
+        if (!map->choice_stale) { // no cell changed
+            rsr_map_destroy(map);
+            continue;
+        }
+        const int before = map->default_algorithm;
+        ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS);
+        ck_assert(map->choice_stale);
+        ck_assert_int_eq(map->default_algorithm, before);
+        ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+        ck_assert(!map->choice_stale);
+        ck_assert_int_eq(map->tree_steers, map->blocks.steering());
+        uint64_t value = 0;
+        ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM, &value), RSR_OK);
+        ck_assert_uint_eq(value, uint64_t(map->default_algorithm));
+        ck_assert(map->default_algorithm != RSR_ALGORITHM_AUTO);
+        const int chosen = map->default_algorithm;
+        ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_OK); // nothing left
+        ck_assert_int_eq(map->default_algorithm, chosen);
+        check_kind(map, b, eight, m, ", chosen again", pruned, checked, raised);
+        rsr_map_destroy(map);
+    }
+    ck_assert_int_gt(checked, 0);
+}
+END_TEST
+
 Suite *blocks_suite() {
     Suite *s = suite_create("blocks");
     TCase *tc = tcase_create("blocks");
@@ -328,6 +368,7 @@ Suite *blocks_suite() {
     tcase_add_loop_test(tc, the_promise_holds_after_updates, 0, 4);
     tcase_add_test(tc, an_update_keeps_the_tree);
     tcase_add_loop_test(tc, maintenance_builds_the_tree_again, 0, 2);
+    tcase_add_loop_test(tc, maintenance_chooses_again, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -202,13 +202,26 @@ START_TEST(landmarks_through_updates) {
             // Half the batches bring the landmarks back to exact values
             // (the repairs left, and what blocking loosened).
             const bool maintained = oracle_below(&rng, 2);
-            if (maintained) {
-                ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
-                ck_assert(!map->landmarks.repairing());
-            }
             char what[112];
             std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks) batch %d",
                           int(_i), m, w, h, eight ? 8 : 4, count, batch);
+            if (maintained) {
+                bool all_inexact = true;
+                for (int l = 0; l < map->landmarks.slots(); ++l)
+                    all_inexact = all_inexact && map->landmarks.inexact(l);
+                ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+                ck_assert(!map->landmarks.repairing());
+                // Computed again in slot order, each placed where a fresh
+                // build places it on the map as it is now.
+                rsr::Landmarks fresh;
+                fresh.build(map->grid, map->components, map->landmarks.slots());
+                for (size_t l = 0; all_inexact && l < fresh.cells().size(); ++l) {
+                    const uint32_t got = map->landmarks.cells()[l], want = fresh.cells()[l];
+                    RSR_REQUIRE(got == want, "%s: landmark %d maintained at (%d,%d), a fresh build's at (%d,%d)",
+                                what, int(l), map->grid.x_of(got), map->grid.y_of(got),
+                                map->grid.x_of(want), map->grid.y_of(want));
+                }
+            }
             check_values(map, maintained, what);
             check_queries(map, b.data(), w, h, eight, what);
         }
@@ -382,6 +395,34 @@ START_TEST(a_repair_too_large_drops_a_landmark) {
 }
 END_TEST
 
+// A largest component of fewer cells than the landmarks wanted: as many
+// slots as were placed, and maintenance after an update finishes.
+START_TEST(a_component_smaller_than_the_landmarks) {
+    const int w = 12, h = 12;
+    for (int eight = 0; eight < 2; ++eight) {
+        std::vector<uint8_t> b(size_t(w * h), 1);
+        b[0] = b[1] = 0;         // the largest component: two cells
+        b[size_t(5 * w + 5)] = 0; // and one alone
+        rsr_map *map;
+        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                                        &map),
+                         RSR_OK);
+        map->landmarks_wanted = 4;
+        ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
+        ck_assert_int_eq(map->landmarks.slots(), 2);
+        ck_assert_uint_eq(map->landmarks.cells().size(), 2);
+        ck_assert_int_eq(rsr_update_cell(map, 5, 5, 1), RSR_OK); // loosens both
+        b[size_t(5 * w + 5)] = 1;
+        ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
+        ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_OK); // nothing left
+        ck_assert_int_eq(map->landmarks.count(), 2);
+        check_values(map, true, "a component of two cells, maintained");
+        check_queries(map, b.data(), w, h, eight, "a component of two cells, maintained");
+        rsr_map_destroy(map);
+    }
+}
+END_TEST
+
 Suite *landmarks_suite() {
     Suite *s = suite_create("landmarks");
     TCase *tc = tcase_create("landmarks");
@@ -391,6 +432,7 @@ Suite *landmarks_suite() {
     tcase_add_test(tc, budget_and_option);
     tcase_add_test(tc, a_long_repair_waits_for_maintain);
     tcase_add_test(tc, a_repair_too_large_drops_a_landmark);
+    tcase_add_test(tc, a_component_smaller_than_the_landmarks);
     suite_add_tcase(s, tc);
     return s;
 }
