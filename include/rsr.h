@@ -349,20 +349,22 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
  * dropped. Blocking leaves the distances lower than they are (still
  * bounds, weaker). Updates also repair the block tree
  * (RSR_ALGORITHM_JPS_PRUNED) coarser than a fresh one, so that it prunes
- * less. This computes every such landmark again (one Dijkstra over the
- * map each, about a millisecond at 512x512; dropped ones come back), or
- * where there is no time for that, goes on with its repair; then builds
- * the block tree again from the rectangles (about as long); last, once
- * those are fresh, it lets rsr_preprocess's probe queries choose the
- * default search again on the map as it is now (updates can change which
- * is the fastest, so RSR_MAP_STAT_DEFAULT_ALGORITHM may change; tens of ms
- * on a 512x512 maze). A step is
- * taken only while what is left of @p max_ns covers as long as its last
- * run took, so call it when there is time to spare (once a frame, say),
- * or with UINT64_MAX to finish (on a 512x512 rooms map after 1,000 random
- * toggles, 5-17 ms). Answers stay optimal either way; only their speed
- * waits for it. Returns RSR_OK when nothing is left, RSR_IN_PROGRESS when
- * something is; RSR_ERR_INVALID_ARGUMENT for a NULL map,
+ * less. This computes every such landmark again, placed where
+ * rsr_preprocess would place it now (one Dijkstra over the map each, 1-5
+ * ms at 512x512; dropped ones come back), or where there is no time for
+ * that, goes on with its repair; then builds the block tree again from the
+ * rectangles (0.5-13 ms); last, once those are fresh, it lets
+ * rsr_preprocess's probe queries choose the default search again on the
+ * map as it is now, one query at a time (updates can change which is the
+ * fastest, so RSR_MAP_STAT_DEFAULT_ALGORITHM may change). A step is taken
+ * only while what is left of @p max_ns covers as long as its last run
+ * took (a probe: the longest probe query yet, up to a few ms at 512x512),
+ * so call it when there is time to spare (once a frame, say), or with
+ * UINT64_MAX to finish (at 512x512 after 1,000 random toggles, 4-100 ms,
+ * most of it the probes). An update starts the probes again. Answers stay
+ * optimal either way; only their speed waits for it. Returns RSR_OK when
+ * nothing is left, RSR_IN_PROGRESS when something is;
+ * RSR_ERR_INVALID_ARGUMENT for a NULL map,
  * RSR_ERR_OUT_OF_MEMORY when the room for a step cannot be had (nothing
  * changed, or the landmark under way dropped until the next call). A
  * time-sliced search goes on, except one pruned by the tree (JPS pruned,
@@ -389,11 +391,13 @@ typedef enum rsr_algorithm {
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
      * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
      * wavefront, whichever answered a fixed set of probe queries fastest
-     * when rsr_preprocess ran, or rsr_map_maintain after updates (16 pairs of cells in one component, each
-     * candidate answering all of them in a row, twice; JPS pruned rather
-     * than JPS+ when it expanded 5% fewer nodes and was at most 5% slower;
-     * JPS with landmarks rather than another jump search whenever it
-     * expanded 5% fewer nodes; RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
+     * when rsr_preprocess ran, or rsr_map_maintain after updates (16 pairs
+     * of cells in one component, each candidate answering all of them in a
+     * row, twice, JPS+, JPS and RSR given up once twice as slow as a
+     * pruned search; JPS pruned rather than JPS+ when it expanded 5% fewer
+     * nodes and was at most 5% slower; JPS with landmarks rather than
+     * another jump search whenever it expanded 5% fewer nodes;
+     * RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
      * either way; code that needs the same cells on every machine (lockstep
      * games) names an algorithm with rsr_find_path_with instead.
      */

@@ -114,18 +114,12 @@ uint64_t thread_ns() {
     return uint64_t(ts.tv_sec) * 1000000000u + uint64_t(ts.tv_nsec);
 }
 
-// Probe queries: pairs of free cells from a fixed generator, so a map gets
-// the same probes every time.
-constexpr int kProbes = 16;
-constexpr int kProbeRounds = 2;
-
 } // namespace
 
-int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
-                      const RunEnds &run_ends, const Landmarks &landmarks) {
+void ProbeRun::start(const rsr_map &map, uint64_t longest_ns) {
     const Grid &g = map.grid;
-    uint32_t probe[kProbes][2];
-    int n = 0;
+    longest_ns_ = std::max(longest_ns_, longest_ns);
+    n_ = 0;
     uint64_t state = 2011;
     auto random_free = [&](uint32_t &cell) {
         for (int tries = 0; tries < 64; ++tries) {
@@ -144,11 +138,20 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // component would weigh what no query does (on dao maps of many
     // islands it picked JPS where JPS+ answers 10% faster).
     for (int i = 0, tries = 0; i < kProbes && tries < 4 * kProbes; ++tries)
-        if (random_free(probe[n][0]) && random_free(probe[n][1]) && probe[n][0] != probe[n][1] &&
-            map.components.connected(g, probe[n][0], probe[n][1]))
-            ++n, ++i;
-    if (n == 0) return RSR_ALGORITHM_JPS;
+        if (random_free(probe_[n_][0]) && random_free(probe_[n_][1]) &&
+            probe_[n_][0] != probe_[n_][1] && map.components.connected(g, probe_[n_][0], probe_[n_][1]))
+            ++n_, ++i;
+    for (int i = 0; i < n_; ++i)
+        for (int c = 0; c < kCandidates; ++c) best_[i][c] = UINT64_MAX;
+    for (int c = 0; c < kCandidates; ++c) expanded_[c] = 0, in_[c] = false;
+    round_ = 0, c_ = 0, i_ = 0, total_ = 0, lead_ = UINT64_MAX;
+    started_ = true;
+}
 
+bool ProbeRun::run(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
+                   const RunEnds &run_ends, const Landmarks &landmarks,
+                   const std::function<bool(uint64_t)> &more) {
+    const Grid &g = map.grid;
     // Candidates: JPS, JPS+, RSR, and A* (which wins on some 4-connected
     // maps, such as random ones, where jumps are short). A* runs after the
     // others, in slices, and is dropped as soon as its time in the round
@@ -167,25 +170,13 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // keeps steering).
     // JPS with landmarks runs as JPS pruned does, steered or not as the
     // tree is when it runs (after both pruned runs of the round).
-    // The jump searches run in this order, and JPS+, JPS and RSR (which
-    // cannot be cut short) are dropped after a probe that takes their time
-    // in the round past twice the least round of a jumper before them: on
-    // a 1-wide maze, where the pruned searches answer 20 times as fast,
-    // the three took 150 of the probes' 160 ms. The pruned ones are never
-    // dropped: the rules below choose them by their expansions too.
-    enum {
-        kJpsPruned,
-        kJpsPrunedPlain,
-        kJpsLandmarks,
-        kJpsPlus,
-        kJps,
-        kRsr,
-        kWavefront,
-        kAstar,
-        kCandidates
-    };
-    // Whether a candidate has what it needs (the options may have left
-    // out the run ends or the rectangles).
+    // The jump searches run in the order of the enum, and JPS+, JPS and
+    // RSR (which cannot be cut short) are dropped after a probe that takes
+    // their time in the round past twice the least round of a jumper
+    // before them: on a 1-wide maze, where the pruned searches answer 20
+    // times as fast, the three took 150 of the probes' 160 ms. The pruned
+    // ones are never dropped: the rules of choose() take them by their
+    // expansions too.
     auto available = [&](int c) {
         if (c == kJpsPlus) return run_ends.built();
         if (c == kJpsPruned || c == kJpsPrunedPlain) return run_ends.built() && blocks.built();
@@ -194,91 +185,94 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         if (c == kWavefront) return !g.eight;
         return true;
     };
+    if (round_ == 0 && c_ == 0 && i_ == 0)
+        for (int c = 0; c < kCandidates; ++c) in_[c] = available(c);
     const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false},
         prune_marks{&dec, &blocks, true, &landmarks};
-    constexpr int kJumpers = kWavefront; // the candidates before the sliced ones
     // Work between two looks at the clock (a system call: on a kernel with
     // page-table isolation, 1.2 us): A*'s expansions, the wavefront's
     // layers (one a slice, 150 a query on a 40% random map, made it lose
     // to JPS pruned there by the clock's cost alone).
     constexpr uint64_t kAstarSlice = 256, kWaveSlice = 16;
-    SearchScratch scratch;
-    SearchResult result;
-    uint64_t best[kProbes][kCandidates];
-    for (int i = 0; i < n; ++i)
-        for (int c = 0; c < kCandidates; ++c) best[i][c] = UINT64_MAX;
     // Each candidate answers every probe in a row, as the chosen one will
     // answer every query, so that each is timed on its own working set:
     // probe by probe, a candidate ran on caches the previous one had
     // filled with its own data, which cost JPS+ (more to read than JPS)
     // 10-20% on dao maps where it answers their queries 15-25% faster.
-    bool in[kCandidates] = {}; // available, and not dropped
-    for (int c = 0; c < kCandidates; ++c) in[c] = available(c);
-    uint64_t expanded[kCandidates] = {}; // over the first round's probes (every round's alike)
-    for (int round = 0; round < kProbeRounds; ++round) {
-        uint64_t lead = UINT64_MAX; // the least round of a jumper that answered every probe
-        for (int c = 0; c < kJumpers; ++c) {
-            if (!in[c]) continue;
-            const bool may_drop = c == kJpsPlus || c == kJps || c == kRsr;
-            uint64_t total = 0;
-            for (int i = 0; i < n; ++i) {
-                const uint64_t t0 = thread_ns();
-                const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain || c == kJpsLandmarks;
-                if (c == kRsr)
-                    rsr_search(g, map.bits, dec, {map.options.online_pruning}, probe[i][0], probe[i][1],
-                               scratch, result);
-                else
-                    jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe[i][0],
-                               probe[i][1], scratch, result,
-                               !pruned                ? nullptr
-                               : c == kJpsPruned      ? &prune
-                               : c == kJpsLandmarks   ? &prune_marks
-                                                      : &prune_plain);
-                const uint64_t t = thread_ns() - t0;
-                best[i][c] = std::min(best[i][c], t);
-                if (round == 0) expanded[c] += result.expanded;
-                total += t;
-                if (may_drop && lead != UINT64_MAX && total > 2 * lead) {
-                    in[c] = false;
-                    break;
-                }
-            }
-            if (in[c]) lead = std::min(lead, total);
+    auto next_candidate = [&] {
+        if (++c_ == kCandidates) {
+            c_ = 0;
+            ++round_;
+            lead_ = UINT64_MAX;
         }
-        uint64_t fastest_total = 0; // the fastest jumper's, probe by probe
-        for (int i = 0; i < n; ++i) {
+        i_ = 0;
+        total_ = 0;
+    };
+    while (round_ < kProbeRounds) {
+        if (!in_[c_] || i_ == n_) {
+            if (c_ < kJumpers && in_[c_] && n_ > 0) lead_ = std::min(lead_, total_);
+            next_candidate();
+            continue;
+        }
+        if (!more(longest_ns_)) return false;
+        const int c = c_, i = i_++;
+        const uint64_t t0 = thread_ns();
+        if (c < kJumpers) {
+            const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain || c == kJpsLandmarks;
+            if (c == kRsr)
+                rsr_search(g, map.bits, dec, {map.options.online_pruning}, probe_[i][0],
+                           probe_[i][1], scratch_, result_);
+            else
+                jps_search(g, map.bits, c == kJps ? nullptr : &run_ends, probe_[i][0],
+                           probe_[i][1], scratch_, result_,
+                           !pruned              ? nullptr
+                           : c == kJpsPruned    ? &prune
+                           : c == kJpsLandmarks ? &prune_marks
+                                                : &prune_plain);
+            const uint64_t t = thread_ns() - t0;
+            best_[i][c] = std::min(best_[i][c], t);
+            if (round_ == 0) expanded_[c] += result_.expanded;
+            total_ += t;
+            longest_ns_ = std::max(longest_ns_, t);
+            const bool may_drop = c == kJpsPlus || c == kJps || c == kRsr;
+            if (may_drop && lead_ != UINT64_MAX && total_ > 2 * lead_) in_[c] = false;
+            continue;
+        }
+        // The sliced ones, against the fastest jumper's time, probe by probe.
+        uint64_t fastest_total = 0;
+        for (int k = 0; k < n_; ++k) {
             uint64_t fastest_here = UINT64_MAX;
-            for (int c = 0; c < kJumpers; ++c) fastest_here = std::min(fastest_here, best[i][c]);
+            for (int j = 0; j < kJumpers; ++j) fastest_here = std::min(fastest_here, best_[k][j]);
             fastest_total += fastest_here;
         }
-        for (int c = kWavefront; c <= kAstar; ++c) {
-            uint64_t total = 0;
-            for (int i = 0; i < n && in[c]; ++i) {
-                const uint64_t t0 = thread_ns();
-                const uint64_t limit = (round == 0 && !g.eight ? 8 : 2) * fastest_total;
-                auto too_slow = [&] { return total + (thread_ns() - t0) > limit; };
-                if (c == kAstar) {
-                    astar_begin(g, probe[i][0], probe[i][1], scratch);
-                    while (astar_resume(g, scratch, result, kAstarSlice) == RSR_IN_PROGRESS)
-                        if (too_slow()) break;
-                } else {
-                    wavefront_begin(g, map.bits, probe[i][0], probe[i][1], scratch);
-                    while (wavefront_resume(g, map.bits, scratch, result, kWaveSlice) ==
-                           RSR_IN_PROGRESS)
-                        if (too_slow()) break;
-                }
-                if (too_slow()) in[c] = false;
-                const uint64_t t = thread_ns() - t0;
-                total += t;
-                best[i][c] = std::min(best[i][c], t);
-            }
+        const uint64_t limit = (round_ == 0 && !g.eight ? 8 : 2) * fastest_total;
+        auto too_slow = [&] { return total_ + (thread_ns() - t0) > limit; };
+        if (c == kAstar) {
+            astar_begin(g, probe_[i][0], probe_[i][1], scratch_);
+            while (astar_resume(g, scratch_, result_, kAstarSlice) == RSR_IN_PROGRESS)
+                if (too_slow()) break;
+        } else {
+            wavefront_begin(g, map.bits, probe_[i][0], probe_[i][1], scratch_);
+            while (wavefront_resume(g, map.bits, scratch_, result_, kWaveSlice) == RSR_IN_PROGRESS)
+                if (too_slow()) break;
         }
+        if (too_slow()) in_[c] = false;
+        const uint64_t t = thread_ns() - t0;
+        total_ += t;
+        longest_ns_ = std::max(longest_ns_, t);
+        best_[i][c] = std::min(best_[i][c], t);
     }
+    return true;
+}
+
+int ProbeRun::choose(BlockTree &blocks) const {
+    if (n_ == 0) return RSR_ALGORITHM_JPS;
     int fastest = kJps;
     uint64_t fastest_sum = UINT64_MAX, sums[kCandidates] = {};
     for (int c = 0; c < kCandidates; ++c)
-        if (in[c])
-            for (int i = 0; i < n; ++i) sums[c] += best[i][c];
+        if (in_[c])
+            for (int i = 0; i < n_; ++i) sums[c] += best_[i][c];
+    const uint64_t *expanded = expanded_;
     // The bound steers the pruned search where it saves 5% of its
     // expansions on the probes or more and answers them no slower: on dao
     // and bg512 it saved 20-30% of the expansions, on rooms and mazes under
@@ -291,7 +285,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
         sums[kJpsPruned] = sums[kJpsPrunedPlain];
     }
     for (int c = 0; c < kCandidates; ++c) {
-        if (!in[c] || c == kJpsPrunedPlain) continue;
+        if (!in_[c] || c == kJpsPrunedPlain) continue;
         if (sums[c] < fastest_sum) fastest_sum = sums[c], fastest = c;
     }
     // JPS pruned is JPS+ less the nodes off the corridor, plus a test per
@@ -301,7 +295,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // faster on the maps the plain comparison gave JPS+. Where it prunes
     // nothing (rooms of several doors each, one block) the tests are all it
     // adds, and the faster wins.
-    if (fastest == kJpsPlus && in[kJpsPruned] &&
+    if (fastest == kJpsPlus && in_[kJpsPruned] &&
         expanded[kJpsPruned] * 20 <= expanded[kJpsPlus] * 19 &&
         sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
         fastest = kJpsPruned;
@@ -314,7 +308,7 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     // comparison of times lost 7% on bg512 (it kept JPS pruned on 43 maps,
     // 36 of which the landmarks answered faster).
     if ((fastest == kJps || fastest == kJpsPlus || fastest == kJpsPruned) &&
-        in[kJpsLandmarks] && expanded[kJpsLandmarks] * 20 <= expanded[fastest] * 19)
+        in_[kJpsLandmarks] && expanded[kJpsLandmarks] * 20 <= expanded[fastest] * 19)
         fastest = kJpsLandmarks;
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;
@@ -325,6 +319,15 @@ int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &b
     case kJpsLandmarks: return RSR_ALGORITHM_JPS_LANDMARKS;
     default: return RSR_ALGORITHM_JPS;
     }
+}
+
+int fastest_algorithm(const rsr_map &map, const Decomposition &dec, BlockTree &blocks,
+                      const RunEnds &run_ends, const Landmarks &landmarks, uint64_t *longest_ns) {
+    ProbeRun probes;
+    probes.start(map);
+    probes.run(map, dec, blocks, run_ends, landmarks, [](uint64_t) { return true; });
+    if (longest_ns) *longest_ns = probes.longest_ns();
+    return probes.choose(blocks);
 }
 
 rsr_status find_path(const rsr_map &map, const Query &q, SearchScratch &scratch,

@@ -28,6 +28,15 @@ uint64_t elapsed_ns(std::chrono::steady_clock::time_point since) {
 
 } // namespace
 
+rsr::ProbesUnderWay::ProbesUnderWay() noexcept = default;
+rsr::ProbesUnderWay::~ProbesUnderWay() = default;
+rsr::ProbesUnderWay::ProbesUnderWay(ProbesUnderWay &&) noexcept = default;
+rsr::ProbesUnderWay &rsr::ProbesUnderWay::operator=(ProbesUnderWay &&) noexcept = default;
+rsr::ProbesUnderWay &rsr::ProbesUnderWay::operator=(const ProbesUnderWay &) noexcept {
+    run.reset();
+    return *this;
+}
+
 rsr_map::rsr_map(rsr::Grid g)
     : grid(std::move(g)), free_cells(grid.count_free()), version(next_version()) {
     bits.build(grid);
@@ -61,10 +70,8 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
             ++count;
         fresh.landmarks.build(grid, components, landmarks_wanted >= 0 ? landmarks_wanted : count);
     }
-    const auto t = std::chrono::steady_clock::now();
-    fresh.algorithm =
-        rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends, fresh.landmarks);
-    fresh.choice_ns = elapsed_ns(t);
+    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends,
+                                             fresh.landmarks, &fresh.probe_ns);
     fresh.ns = elapsed_ns(t0);
     return fresh;
 }
@@ -78,7 +85,8 @@ void rsr_map::install(Fresh &&fresh) noexcept {
     tree_steers = blocks.steering();
     tree_build_ns = fresh.tree_ns;
     choice_stale = false;
-    choice_ns = fresh.choice_ns;
+    probe_ns = fresh.probe_ns;
+    probes.run.reset();
     version = next_version();
     updates_since_build = 0;
     preprocess_ns = fresh.ns;
@@ -222,7 +230,10 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
     version = next_version();
-    choice_stale = dec.has_value(); // preprocessed: the probes chose on the old map
+    // Preprocessed: the probes chose on the old map (and a run under way
+    // probes pairs of cells an update may have blocked).
+    choice_stale = dec.has_value();
+    probes.run.reset();
     components.after_update(grid, plan.changed);
     if (run_ends.built()) {
         const uint32_t stride = uint32_t(grid.stride);
@@ -288,14 +299,24 @@ void rsr_map::rebuild_tree(bool steer) {
     pruning_version = next_version();
 }
 
-void rsr_map::choose_again() {
-    const auto t0 = std::chrono::steady_clock::now();
-    // The probes drop the tree's waypoints where they do not pay (before
-    // that, nothing they do throws); a tree that has none keeps none.
-    default_algorithm = rsr::fastest_algorithm(*this, *dec, blocks, run_ends, landmarks);
+bool rsr_map::choose_again(const std::function<bool(uint64_t)> &more) {
+    std::unique_ptr<rsr::ProbeRun> &run = probes.run;
+    if (!run) run = std::make_unique<rsr::ProbeRun>();
+    try {
+        if (!run->started()) run->start(*this, probe_ns);
+        if (!run->run(*this, *dec, blocks, run_ends, landmarks, more)) return false;
+    } catch (...) {
+        run.reset();
+        throw;
+    }
+    // The probes drop the tree's waypoints where they do not pay; a tree
+    // that has none keeps none.
+    default_algorithm = run->choose(blocks);
     tree_steers = blocks.steering();
+    probe_ns = run->longest_ns();
     choice_stale = false;
-    choice_ns = elapsed_ns(t0);
+    run.reset(); // and its scratch
+    return true;
 }
 
 bool rsr_map::maintain(uint64_t max_ns) {
@@ -330,29 +351,26 @@ bool rsr_map::maintain(uint64_t max_ns) {
         if (!left) break;
         if (!time_for(0)) return false;
     }
-    // Then the block trees, each one step that cannot be cut short.
-    // A tree built again steers as the probes left it; where they are to
-    // choose again right after, it steers, and they decide again whether
-    // that pays, as after rsr_preprocess.
+    // Then the block trees, each one step that cannot be cut short. A tree
+    // built again steers where the probes are to choose again (after any
+    // update), and they decide again whether that pays, as after
+    // rsr_preprocess; otherwise as they left it.
     bool done = true;
     for (rsr_map *m : maps) {
         if (!m->tree_stale()) continue;
-        if (time_for(m->tree_build_ns))
-            m->rebuild_tree(m->tree_steers ||
-                            (m->choice_stale && time_for(m->tree_build_ns + m->choice_ns)));
+        if (time_for(m->tree_build_ns)) m->rebuild_tree(m->tree_steers || m->choice_stale);
         else done = false;
     }
     // Last, on a map whose landmarks and tree are fresh again, the probes
-    // choose the default search again: updates can change which is the
-    // fastest (a 1-wide maze cut in places answered 1.44 times as slowly
-    // by the search chosen before its churn as by a fresh preprocess's).
+    // choose the default search again, a query at a time: updates can
+    // change which is the fastest (random512-10-0, 8-connected, after
+    // 1,000 random toggles answered 1.11 times as slowly by the JPS chosen
+    // before them as by a fresh preprocess's landmarks).
     for (rsr_map *m : maps) {
         bool fresh = !m->tree_stale();
         for (int l = 0; l < m->landmarks.slots(); ++l) fresh = fresh && !m->landmarks.inexact(l);
         if (!fresh) done = false;
-        else if (!m->choice_stale) continue;
-        else if (time_for(m->choice_ns)) m->choose_again();
-        else done = false;
+        else if (m->choice_stale && !m->choose_again(time_for)) done = false;
     }
     return done;
 }

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -46,6 +48,24 @@ constexpr uint64_t kMapBytesPerCell = 16;
 
 } // namespace rsr
 
+namespace rsr {
+
+class ProbeRun; // lib/find_path.hpp
+
+// rsr_map_maintain's probe run under way, if any: not copied with its map
+// (a copy maintained starts its own), dropped by an update.
+struct ProbesUnderWay {
+    std::unique_ptr<ProbeRun> run;
+    ProbesUnderWay() noexcept;
+    ~ProbesUnderWay();
+    ProbesUnderWay(const ProbesUnderWay &) noexcept : ProbesUnderWay() {}
+    ProbesUnderWay &operator=(const ProbesUnderWay &) noexcept;
+    ProbesUnderWay(ProbesUnderWay &&) noexcept;
+    ProbesUnderWay &operator=(ProbesUnderWay &&) noexcept;
+};
+
+} // namespace rsr
+
 struct rsr_map {
     rsr::Grid grid; // with its neighbourhood
     rsr::BitGrid bits; // the grid as bit lines, for jump point search; kept by update()
@@ -82,10 +102,12 @@ struct rsr_map {
     bool tree_steers = true;
     uint64_t tree_build_ns = 0;
     // Whether updates changed the map since the probes chose
-    // default_algorithm, and how long they took: rsr_map_maintain lets
-    // them choose again on the map as it is now.
+    // default_algorithm: rsr_map_maintain lets them choose again on the map
+    // as it is now, a probe query at a time (the longest probe_ns), in a
+    // run that an update starts again.
     bool choice_stale = false;
-    uint64_t choice_ns = 0;
+    uint64_t probe_ns = 0;
+    rsr::ProbesUnderWay probes;
     // Changes when rsr_map_maintain builds the tree again or computes a
     // landmark in use again, which does not change `version`: only the
     // searches pruned by the tree read them.
@@ -151,6 +173,11 @@ struct rsr_map {
     // copied map, or building a tree) before it changes anything, or in a
     // landmark's Dijkstra, which then drops that landmark.
     bool maintain(uint64_t max_ns);
+    // Its last step: goes on with the probes that choose default_algorithm
+    // again (started first if none are under way), while more(ns) says
+    // there is time for one of about ns; true once they have chosen. May
+    // throw: then the run starts again at the next call.
+    bool choose_again(const std::function<bool(uint64_t)> &more);
 
     // Bytes held: the grid and everything built on it, agent views included.
     uint64_t memory_bytes() const;
@@ -195,7 +222,7 @@ struct rsr_map {
         int algorithm = RSR_ALGORITHM_JPS; // what AUTO will run with it
         uint64_t ns = 0;                   // build and probes
         uint64_t tree_ns = 0;              // the block tree's build
-        uint64_t choice_ns = 0;            // the probes'
+        uint64_t probe_ns = 0;             // the longest probe query
     };
 
 private:
@@ -213,9 +240,6 @@ private:
     // Builds the block tree again from the decomposition, steering by its
     // waypoints or not; may throw, then unchanged.
     void rebuild_tree(bool steer);
-    // Lets the probes choose default_algorithm again (rsr::fastest_algorithm
-    // on the structures as they are); may throw, then unchanged.
-    void choose_again();
     Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;
     // The views' halves of preprocess/set_option and update (lib/agents.cpp).

@@ -21,6 +21,7 @@ extern "C" {
 #include "oracle.h"
 }
 #include "check-main.h"
+#include "find_path.hpp"
 #include "map.hpp"
 
 namespace {
@@ -323,9 +324,10 @@ START_TEST(maintenance_builds_the_tree_again) {
 END_TEST
 
 // After updates rsr_map_maintain lets the probes choose the default search
-// again, last and only when its budget covers their last run; the tree
+// again, last, a probe query at a time while its budget lasts; the tree
 // they run on steers, and keeps its waypoints only if they say so; a map
-// maintained has nothing left to do.
+// maintained has nothing left to do; a run cut short goes on over calls,
+// and an update starts it again.
 START_TEST(maintenance_chooses_again) {
     const int eight = _i & 1;
     oracle_rng rng = {9500 + uint64_t(_i)};
@@ -353,7 +355,26 @@ START_TEST(maintenance_chooses_again) {
         const int chosen = map->default_algorithm;
         ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_OK); // nothing left
         ck_assert_int_eq(map->default_algorithm, chosen);
+        ck_assert(!map->probes.run); // its scratch freed
         check_kind(map, b, eight, m, ", chosen again", pruned, checked, raised);
+        // A query at a time: a run cut short goes on where it stopped, and
+        // an update starts it again.
+        ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, b), RSR_OK);
+        if (map->choice_stale) {
+            int allowed = 3, asked = 0;
+            ck_assert(!map->choose_again([&](uint64_t) { return ++asked, allowed-- > 0; }));
+            ck_assert(map->probes.run && map->probes.run->started() && map->choice_stale);
+            ck_assert_int_eq(asked, 4);
+            ck_assert(!map->choose_again([](uint64_t) { return false; })); // no time: no probe
+            const uint64_t version = map->version;
+            ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, b), RSR_OK);
+            if (map->version != version) ck_assert(!map->probes.run); // an update drops it
+            int calls = 0;
+            while (rsr_map_maintain(map, 200000) == RSR_IN_PROGRESS)
+                ck_assert_int_lt(++calls, 100000);
+            ck_assert(!map->choice_stale && !map->probes.run);
+            check_kind(map, b, eight, m, ", chosen again in slices", pruned, checked, raised);
+        }
         rsr_map_destroy(map);
     }
     ck_assert_int_gt(checked, 0);
