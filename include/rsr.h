@@ -360,7 +360,7 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
  * only while what is left of @p max_ns covers as long as its last run
  * took (a probe: the longest probe query yet, up to a few ms at 512x512),
  * so call it when there is time to spare (once a frame, say), or with
- * UINT64_MAX to finish (at 512x512 after 1,000 random toggles, 4-100 ms,
+ * UINT64_MAX to finish (at 512x512 after 1,000 random toggles, 4-92 ms,
  * most of it the probes). An update starts the probes again. Answers stay
  * optimal either way; only their speed waits for it. Returns RSR_OK when
  * nothing is left, RSR_IN_PROGRESS when something is;
