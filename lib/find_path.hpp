@@ -76,6 +76,8 @@ public:
     int choose(BlockTree &blocks) const;
     // The longest probe query yet, over every run of this object.
     uint64_t longest_ns() const { return longest_ns_; }
+    // What the probes' searches hold (their scratch, kept between calls).
+    size_t memory_bytes() const { return sizeof *this + scratch_.memory_bytes(); }
 
 private:
     static constexpr int kProbes = 16, kProbeRounds = 2;

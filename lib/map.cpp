@@ -383,5 +383,7 @@ uint64_t rsr_map::bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition 
 }
 
 uint64_t rsr_map::memory_bytes() const {
-    return bytes_with(run_ends, dec ? &*dec : nullptr, blocks, landmarks) + agents.memory_bytes();
+    // A probe run under way (rsr_map_maintain) holds its searches' scratch.
+    return bytes_with(run_ends, dec ? &*dec : nullptr, blocks, landmarks) + agents.memory_bytes() +
+           (probes.run ? probes.run->memory_bytes() : 0);
 }

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 extern "C" {
@@ -365,6 +366,13 @@ START_TEST(maintenance_chooses_again) {
             ck_assert(!map->choose_again([&](uint64_t) { return ++asked, allowed-- > 0; }));
             ck_assert(map->probes.run && map->probes.run->started() && map->choice_stale);
             ck_assert_int_eq(asked, 4);
+            // The map's memory counts the run's.
+            uint64_t with = 0, without = 0;
+            ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES, &with), RSR_OK);
+            std::unique_ptr<rsr::ProbeRun> run = std::move(map->probes.run);
+            ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES, &without), RSR_OK);
+            ck_assert_uint_eq(with - without, run->memory_bytes());
+            map->probes.run = std::move(run);
             ck_assert(!map->choose_again([](uint64_t) { return false; })); // no time: no probe
             const uint64_t version = map->version;
             ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, b), RSR_OK);
