@@ -377,9 +377,14 @@ START_TEST(maintenance_chooses_again) {
             const uint64_t version = map->version;
             ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, b), RSR_OK);
             if (map->version != version) ck_assert(!map->probes.run); // an update drops it
-            int calls = 0;
-            while (rsr_map_maintain(map, 200000) == RSR_IN_PROGRESS)
-                ck_assert_int_lt(++calls, 100000);
+            // Two probes a call (not a clock: the test must not depend on
+            // how fast this machine is) until the run is through.
+            int calls = 0, left = 0;
+            while (!map->choose_again([&](uint64_t) { return left-- > 0; })) {
+                left = 2;
+                ck_assert_int_lt(++calls, 1000);
+            }
+            ck_assert_int_gt(calls, 1);
             ck_assert(!map->choice_stale && !map->probes.run);
             check_kind(map, b, eight, m, ", chosen again in slices", pruned, checked, raised);
         }
