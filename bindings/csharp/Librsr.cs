@@ -219,8 +219,10 @@ namespace Librsr
 
         public void Preprocess() { Native.Check(Native.rsr_preprocess(Handle)); }
 
-        /// <summary>rsr_map_maintain: goes on with the landmarks' repairs updates left,
-        /// for about maxNs ns; true when nothing is left.</summary>
+        /// <summary>rsr_map_maintain: brings back what updates left short of a fresh
+        /// preprocess (the landmarks computed again, the block tree built again, the
+        /// default search chosen again), each step only while what is left of maxNs ns
+        /// covers it; true when nothing is left.</summary>
         public bool Maintain(ulong maxNs = ulong.MaxValue)
         {
             Status st = Native.rsr_map_maintain(Handle, maxNs);

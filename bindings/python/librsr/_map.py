@@ -476,8 +476,11 @@ class Map:
             _check(self._lib, self._lib.rsr_update_region(h, x, y, w, h_, _u8_pointer(data)))
 
     def maintain(self, max_ns=None):
-        """Goes on with the landmarks' repairs updates left (rsr_map_maintain),
-        for about @max_ns ns (None: until done). True when nothing is left."""
+        """Brings back what updates left short of a fresh preprocess
+        (rsr_map_maintain): the landmarks computed again, the block tree
+        built again, the default search chosen again, each step only while
+        what is left of @max_ns ns covers it (None: until done). True when
+        nothing is left."""
         limit = (1 << 64) - 1 if max_ns is None else _integer(max_ns, "max_ns")
         if not 0 <= limit < (1 << 64):
             raise InvalidArgumentError("max_ns must be in [0, 2**64)")
