@@ -106,6 +106,22 @@ uint32_t Landmarks::rim(const Grid &grid, const Components &components, uint32_t
     return first;
 }
 
+uint32_t Landmarks::farthest(const Grid &grid, int l, uint32_t &far) const {
+    int exact[kMost], n = 0;
+    for (int k = 0; k < l; ++k)
+        if (!inexact(k)) exact[n++] = k;
+    uint32_t pick = UINT32_MAX;
+    far = 0;
+    // Blocked cells and cells the landmarks do not reach hold kUnreached.
+    const uint16_t *d = dist_.data();
+    for (uint32_t c = 0; c < grid.cells(); ++c, d += stride_) {
+        uint32_t near = kUnreached;
+        for (int i = 0; i < n; ++i) near = std::min<uint32_t>(near, d[exact[i]]);
+        if (near != kUnreached && near >= far) far = near, pick = c;
+    }
+    return pick;
+}
+
 void Landmarks::build(const Grid &grid, const Components &components, int count) {
     Landmarks made;
     count = std::min(count, int(kMost));
@@ -126,7 +142,7 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
     const uint32_t first = rim(grid, components, largest);
     // Units fine enough for the map: its first landmark's distances decide
     // (the farthest of any landmark is at most twice as far).
-    std::vector<uint32_t> dist, nearest;
+    std::vector<uint32_t> dist;
     if (eight) {
         made.straight_ = kEightWeights[0].straight, made.diagonal_ = kEightWeights[0].diagonal;
         run(first, dist);
@@ -143,23 +159,16 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
     // far apart, on the map's rim, where the bound is best.
     made.stride_ = count;
     made.dist_.assign(grid.cells() * size_t(count), uint16_t(kUnreached));
-    nearest.assign(grid.cells(), kFar);
     uint32_t pick = first;
     for (int l = 0; l < count; ++l) {
         if (l > 0 || made.straight_ != kEightWeights[0].straight || !eight) run(pick, dist);
         made.cells_.push_back(pick);
         made.live_ |= uint8_t(1u << l);
-        // One pass: keep the distances, and find the next landmark.
-        uint32_t far = 0;
         uint16_t *out = made.dist_.data() + l;
-        for (uint32_t c = 0; c < grid.cells(); ++c, out += count) {
-            const uint32_t d = dist[c];
-            if (d == kFar) continue;
-            *out = uint16_t(std::min<uint32_t>(d, kCap));
-            const uint32_t near = std::min(nearest[c], d);
-            nearest[c] = near;
-            if (near >= far) far = near, pick = c;
-        }
+        for (uint32_t c = 0; c < grid.cells(); ++c, out += count)
+            if (dist[c] != kFar) *out = uint16_t(std::min<uint32_t>(dist[c], kCap));
+        uint32_t far = 0;
+        pick = made.farthest(grid, l + 1, far);
         if (far == 0) break; // every cell of the component is a landmark
     }
     // A component of fewer cells than landmarks: as many slots as were
@@ -297,20 +306,9 @@ void Landmarks::recompute(const Grid &grid, const Components &components, int l)
     // no cell.
     const uint32_t largest = components.largest(grid);
     uint32_t source = largest ? rim(grid, components, largest) : 0;
-    if (largest && l > 0) {
-        uint32_t far = 0, pick = source;
-        bool any = false;
-        for (uint32_t c = 0; c < grid.cells(); ++c) {
-            uint32_t near = kFar;
-            for (int k = 0; k < l; ++k)
-                if (!inexact(k) && slot(k, c) != kUnreached)
-                    near = std::min<uint32_t>(near, slot(k, c));
-            if (near == kFar || grid.blocked[c]) continue;
-            any = true;
-            if (near >= far) far = near, pick = c;
-        }
-        if (any) source = pick;
-    }
+    uint32_t far = 0;
+    const uint32_t pick = largest && l > 0 ? farthest(grid, l, far) : UINT32_MAX;
+    if (pick != UINT32_MAX) source = pick;
     heaps_[l].reserve(room_); // the one allocation (a dropped landmark's heap)
     const auto t0 = std::chrono::steady_clock::now();
     try {

@@ -139,6 +139,11 @@ private:
     // The cell of component `largest` farthest from its centre: where the
     // first landmark goes.
     static uint32_t rim(const Grid &grid, const Components &components, uint32_t largest);
+    // Where the landmark of slot l goes after the first: the free cell
+    // farthest from the exact landmarks of the slots before it (the last of
+    // equals in cell order), that distance in far; UINT32_MAX where they
+    // reach no cell.
+    uint32_t farthest(const Grid &grid, int l, uint32_t &far) const;
     // Dial's Dijkstra from source into dist[c * stride] for every padded
     // cell c, distances above cap kept as cap, T(~0) where not reached.
     template <bool kEight, class T>
