@@ -272,14 +272,13 @@ int ProbeRun::choose(BlockTree &blocks) const {
     for (int c = 0; c < kCandidates; ++c)
         if (in_[c])
             for (int i = 0; i < n_; ++i) sums[c] += best_[i][c];
-    const uint64_t *expanded = expanded_;
     // The bound steers the pruned search where it saves 5% of its
     // expansions on the probes or more and answers them no slower: on dao
     // and bg512 it saved 20-30% of the expansions, on rooms and mazes under
     // 1%, where its lookups cost 3-7%; and on brc202d, saving 8%, it took
     // 30% more time (its nodes' jumps are longer: doc/benchmarks.md,
     // session 12).
-    if (expanded[kJpsPruned] * 20 > expanded[kJpsPrunedPlain] * 19 ||
+    if (expanded_[kJpsPruned] * 20 > expanded_[kJpsPrunedPlain] * 19 ||
         sums[kJpsPruned] > sums[kJpsPrunedPlain]) {
         blocks.stop_steering();
         sums[kJpsPruned] = sums[kJpsPrunedPlain];
@@ -296,7 +295,7 @@ int ProbeRun::choose(BlockTree &blocks) const {
     // nothing (rooms of several doors each, one block) the tests are all it
     // adds, and the faster wins.
     if (fastest == kJpsPlus && in_[kJpsPruned] &&
-        expanded[kJpsPruned] * 20 <= expanded[kJpsPlus] * 19 &&
+        expanded_[kJpsPruned] * 20 <= expanded_[kJpsPlus] * 19 &&
         sums[kJpsPruned] * 20 <= sums[kJpsPlus] * 21)
         fastest = kJpsPruned;
     // The landmarks over any other jump search wherever they save 5% of
@@ -308,7 +307,7 @@ int ProbeRun::choose(BlockTree &blocks) const {
     // comparison of times lost 7% on bg512 (it kept JPS pruned on 43 maps,
     // 36 of which the landmarks answered faster).
     if ((fastest == kJps || fastest == kJpsPlus || fastest == kJpsPruned) &&
-        in_[kJpsLandmarks] && expanded[kJpsLandmarks] * 20 <= expanded[fastest] * 19)
+        in_[kJpsLandmarks] && expanded_[kJpsLandmarks] * 20 <= expanded_[fastest] * 19)
         fastest = kJpsLandmarks;
     switch (fastest) {
     case kRsr: return RSR_ALGORITHM_RSR;

@@ -46,10 +46,6 @@ struct BuildOptions {
 // in bytes a cell: the landmarks take what is left (issue 12's bound).
 constexpr uint64_t kMapBytesPerCell = 16;
 
-} // namespace rsr
-
-namespace rsr {
-
 class ProbeRun; // lib/find_path.hpp
 
 // rsr_map_maintain's probe run under way, if any: not copied with its map
