@@ -183,13 +183,18 @@ void Components::recompute(const Grid &grid) const {
     live_ = sizes_.size() - 1;
 }
 
-// A freed cell joins the components of its legal neighbours: it takes the
-// largest one's label and the others are relabelled into it.
+// A freed cell joins the components of its straight neighbours: it takes
+// the largest one's label and the others are relabelled into it. Straight
+// only, as relabel() floods: a diagonal neighbour is legal only with both
+// cells beside the move free, and those are straight neighbours of both
+// ends. Joining past them would be wrong while they are freed cells of the
+// same update not joined yet (labelled 0): the label's cells would no
+// longer be one straight-connected piece, and a later relabel() would
+// leave part of them behind while the label went back to unused_.
 void Components::join_freed(const Grid &grid, uint32_t c) {
-    uint32_t near[8], via[8];
+    uint32_t near[4], via[4];
     int n = 0;
-    grid.for_each_legal_move<true>(c, [&](int m) {
-        if (!grid.eight && m >= kNorthWest) return;
+    grid.for_each_legal_move<false>(c, [&](int m) {
         const uint32_t v = c + uint32_t(grid.offset(m));
         const uint32_t l = labels_[v];
         if (l == 0 || std::find(near, near + n, l) != near + n) return;

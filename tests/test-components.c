@@ -307,6 +307,152 @@ START_TEST(labels_past_sixteen_bits) {
 }
 END_TEST
 
+/* Whether the map's labels partition the free cells of b (w x h) exactly
+ * as a 4-connected flood fill does (with no corner cutting, that is the
+ * components of either neighbourhood), and how many cells disagree. */
+static int wrong_labels(const rsr_map *map, const uint8_t *b, int w, int h) {
+    int *flood = malloc(sizeof(int) * (size_t)(w * h)), *stack = malloc(sizeof(int) * (size_t)(w * h));
+    uint32_t *first = calloc((size_t)(w * h) + 1, sizeof *first); /* flood id -> label */
+    int *owner = calloc((size_t)(w * h) + 1, sizeof *owner);      /* cells by label, via first */
+    ck_assert(flood && stack && first && owner);
+    int n = 0, wrong = 0;
+    for (int c = 0; c < w * h; ++c) flood[c] = 0;
+    for (int c = 0; c < w * h; ++c) {
+        if (b[c] || flood[c]) continue;
+        int top = 0;
+        stack[top++] = c;
+        flood[c] = ++n;
+        while (top) {
+            const int v = stack[--top], x = v % w, y = v / w;
+            const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+            for (int k = 0; k < 4; ++k) {
+                const int u = ny[k] * w + nx[k];
+                if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w || ny[k] >= h || b[u] || flood[u]) continue;
+                flood[u] = n;
+                stack[top++] = u;
+            }
+        }
+    }
+    /* Labels are at most the cells in number; a label seen for two floods
+     * (or a flood with two labels) is wrong. */
+    uint32_t max_label = 0;
+    for (int c = 0; c < w * h; ++c) {
+        const uint32_t l = rsr_map_component(map, c % w, c / w);
+        if (b[c]) {
+            wrong += l != 0;
+            continue;
+        }
+        if (l == 0 || l > (uint32_t)(w * h)) {
+            ++wrong;
+            continue;
+        }
+        if (l > max_label) max_label = l;
+        if (first[flood[c]] == 0) first[flood[c]] = l;
+        if (owner[l] == 0) owner[l] = flood[c];
+        wrong += first[flood[c]] != l || owner[l] != flood[c];
+    }
+    uint64_t count = 0;
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    wrong += count != (uint64_t)n;
+    free(flood);
+    free(stack);
+    free(first);
+    free(owner);
+    return wrong;
+}
+
+/* A region update that frees a gap in a wall joins two components; a cell
+ * blocked far from it afterwards must not split the joined labels (it did
+ * when the freed cells joined each other diagonally before their straight
+ * neighbours were labelled). The map is the one a churn test found. */
+static const char *const region_rows[] = {
+    "....@.@.........................@..@...@......................",
+    "....@....@.....@.@..@@.....@...@.......@......@..@.@.@.....@..",
+    "@@@.@........@........@.@.@...@....@...@........@............@",
+    "...@@..@.........@.....@...............@.............@@..@....",
+    "..@.@.........@.@...........@@.........@........@@..@@....@...",
+    "....@....@.......@..@...@..............@.@................@...",
+    "...@@@...@..........@..................@.......@@@....@......@",
+    "@...@.@...@...@..............@.@.......@..@....@...@..........",
+    "....@.@.....................@.......@..@..@....@........@@@@..",
+    "..@.@@.........@...@.....@..@...@.....@@...@.@...........@@...",
+    "....@............@@......@......@......@..@@.....@.@......@...",
+    "....@...@.............@@......@@.....@.@...@......@........@.@",
+    "....@....@...............@.............@............@........@",
+    "..@.@...@.......@............@.........@...@.@...@............",
+    "@.@.@........@.@.....@.........@.....@.@........@..........@@.",
+    "....@...@.......@......@@..............@..@..@@..@...@........",
+    "....@...@.......................@.@.@..@.@...@.........@@....@",
+    "@@@@@@@@@........................@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+    "...@@@.........................@.......@.....@..@...@......@..",
+    "....@...........................@....@.@.@.....@.........@....",
+    "....@@...........................@....@@...@....@..@.@..@..@.@",
+    "....@.................................@@.@..............@..@..",
+    "....@.@@.......................@.....@.@..........@@.@........",
+    "....@..................................@....@..@..@......@....",
+    "@.@..................................@.@.........@...@@....@..",
+    "@@....@...............................@@..@@..................",
+    "@..............................@.....@.@....@..@.....@........",
+    "....@..........@...........@.....@.....@.............@........",
+    "....@...........@.............@......@.@...@...@....@.........",
+    "....@........@..................@.....@@......................",
+    "@..@@@....@......@.............@.@.....@@.....................",
+    "....@.....@............................@....@....@.....@....@.",
+    "...@@.....@............................@@@@...@..........@@.@@",
+    "....@..............................@...@......@@.......@......",
+    "...@@...............................@..@...@.....@.@......@.@@",
+    "....@...............................@..@..@....@..............",
+    ".@..@..............................@..@@....@.........@...@..@",
+    "....@..@...........................@...@@.....@...............",
+    ".@..@......@...........................@.....@.@.........@@...",
+    "....@..@..............................@@..............@.@.@...",
+    "....@..................................@....@.................",
+    "....@....@@...........................@@....@........@.@.@....",
+    "....@......@...........................@....@........@.@..@...",
+    ".@..@@@.............................@..@.........@..@@..@.....",
+    "...@@.............................@....@....@......@........@.",
+    "@...@.............................@....@@.....@@@.............",
+    "@@@@@@@@@@@@@.....................@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+    "...@@.............................@..@.@..@..@.....@.....@....",
+    "....@.@..@.@...........................@......................",
+    "....@.................................@@....@............@@...",
+    "....@..@............................@..@...........@@.@...@...",
+    "@.@.@..@...............................@@@...............@....",
+    "....@.......@..........................@....@@...@.@...@......",
+    "....@.@......@.........................@...........@..@@......",
+    "....@....@.............................@..@.......@@..@.......",
+    "....@................................@.@.@......@...@.@......@",
+    "@.@.@.@......@........................@@.......@.......@....@.",
+    "..@.@..................................@.......@@@......@....@",
+    "....@....@.............................@.....@@..@........@.@@",
+    "@...@.....@..@.........................@....@.@..@@...........",
+};
+
+START_TEST(region_join_then_block_far_away) {
+    enum { RW = 62, RH = 60 };
+    static uint8_t b[RW * RH];
+    for (int y = 0; y < RH; ++y)
+        for (int x = 0; x < RW; ++x) b[y * RW + x] = region_rows[y][x] == '@';
+    rsr_map *map = NULL;
+    ck_assert_int_eq(rsr_map_create(RW, RH, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                     RSR_OK);
+    const uint8_t open[3 * 5] = {0}; /* x 3..5, y 6..10: a gap in the wall at x = 4 */
+    ck_assert_int_eq(rsr_update_region(map, 3, 6, 3, 5, open), RSR_OK);
+    for (int y = 6; y < 11; ++y)
+        for (int x = 3; x < 6; ++x) b[y * RW + x] = 0;
+    ck_assert_int_eq(wrong_labels(map, b, RW, RH), 0);
+    ck_assert_int_eq(rsr_update_cell(map, 20, 0, 1), RSR_OK);
+    b[20] = 1;
+    ck_assert_int_eq(wrong_labels(map, b, RW, RH), 0);
+    rsr_path *path = NULL;
+    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 5, 0, 21, 0, RSR_ALGORITHM_ASTAR, path), RSR_OK);
+    ck_assert_int_eq(rsr_map_connected(map, 5, 0, 21, 0), 1);
+    rsr_path_destroy(path);
+    rsr_map_destroy(map);
+}
+END_TEST
+
 static Suite *components_suite(void) {
     Suite *s = suite_create("components");
     TCase *tc = tcase_create("components");
@@ -317,6 +463,7 @@ static Suite *components_suite(void) {
     tcase_add_loop_test(tc, a_closed_gap_splits_and_rejoins, 0, 4);
     tcase_add_loop_test(tc, concurrent_readers_recompute_once, 0, 4);
     tcase_add_loop_test(tc, labels_past_sixteen_bits, 0, 4);
+    tcase_add_loop_test(tc, region_join_then_block_far_away, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }
