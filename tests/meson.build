@@ -29,6 +29,7 @@ test_programs = {
   'sliced' : 'test-sliced.c',
   'nearest' : 'test-nearest.c',
   'sliced-sized' : 'test-sliced-sized.c',
+  'dynamic' : 'test-dynamic.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
