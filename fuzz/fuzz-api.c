@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT
  * Fuzzes sequences of API calls on one small map. The input's first bytes
  * make the map; every later byte group is one operation: preprocess, an
- * option change, a cell or region update, a query, a batch, a copy, or an
- * invariant check. A mirror grid tracks what the map must hold; every
+ * option change, a cell or region update, an agent size enabled or
+ * disabled, maintenance, a query (one-shot, sliced, nearest, sized), a
+ * batch, a copy, or a check of the invariants and the components. A mirror grid tracks what the map must hold; every
  * status is predicted, and every answer is compared with the test oracle's
  * Dijkstra and walked cell by cell. Coordinates are drawn mostly near the
  * map, sometimes far outside it (INT32_MIN and the like). */
@@ -34,6 +35,7 @@ typedef struct mirror {
     uint8_t cells[MAX_SIDE * MAX_SIDE];
     int preprocessed;
     int options[8]; /* by rsr_option; [0] unused */
+    int sizes[RSR_MAX_AGENT_SIZE + 1]; /* sizes[k]: agent size k enabled; [1] always */
 } mirror;
 
 static int inside(const mirror *m, int64_t x, int64_t y) {
@@ -174,6 +176,160 @@ static void op_batch(input *in, const mirror *m, const rsr_map *map) {
                      with_paths ? paths[i] : NULL);
         rsr_path_destroy(paths[i]);
     }
+}
+
+/* The anchors of agents of size k as a grid of their own: free where the
+ * k x k square lies inside the map and is free. */
+static void inflate(const mirror *m, int k, uint8_t *out) {
+    for (int32_t y = 0; y < m->h; ++y)
+        for (int32_t x = 0; x < m->w; ++x) {
+            int blocked = x + k > m->w || y + k > m->h;
+            for (int j = 0; j < k && !blocked; ++j)
+                for (int i = 0; i < k && !blocked; ++i) blocked = m->cells[(y + j) * m->w + x + i];
+            out[y * m->w + x] = (uint8_t)blocked;
+        }
+}
+
+/* Drives a sliced search to its end in steps of sizes the input picks. */
+static rsr_status run_steps(input *in, const rsr_map *map, rsr_path *path, rsr_status st) {
+    for (int guard = 0; st == RSR_IN_PROGRESS; ++guard) {
+        const uint8_t b = take(in);
+        const uint64_t steps = guard > 64 ? UINT64_MAX : 1 + (uint64_t)(b % 16);
+        st = b & 0x80 ? rsr_find_path_step_timed(map, path, steps, b & 0x40 ? 0 : UINT64_MAX)
+                      : rsr_find_path_step(map, path, steps);
+    }
+    return st;
+}
+
+/* A sliced query answers as the one-shot query would. */
+static void op_sliced(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
+    const query_case q = read_query(in, m);
+    rsr_status st =
+        rsr_find_path_begin(map, q.sx, q.sy, q.gx, q.gy, (rsr_algorithm)q.algorithm, path);
+    FUZZ_CHECK(st != RSR_IN_PROGRESS || rsr_path_size(path) == 0, "a search under way has cells");
+    check_answer(m, &q, run_steps(in, map, path, st), 0, 0.0, path);
+    FUZZ_CHECK(rsr_find_path_step(map, path, 1) == RSR_ERR_INVALID_ARGUMENT,
+               "a step after the end of a search");
+}
+
+/* Towards any cell inside the map: the reachable cell nearest to it by
+ * straight-line distance, ties by path cost, then row, then column. */
+static void op_nearest(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
+    query_case q = read_query(in, m);
+    int partial = -1;
+    const rsr_status st = rsr_find_path_nearest(map, q.sx, q.sy, q.gx, q.gy,
+                                                (rsr_algorithm)q.algorithm, path, &partial);
+    unsigned early = early_errors(m, &q);
+    if (inside(m, q.gx, q.gy) && m->cells[q.gy * m->w + q.gx]) {
+        /* A blocked goal is asked for; a blocked start is still refused. */
+        early &= ~(1u << -RSR_ERR_BLOCKED);
+        if (inside(m, q.sx, q.sy) && m->cells[q.sy * m->w + q.sx]) early |= 1u << -RSR_ERR_BLOCKED;
+    }
+    if (early) {
+        FUZZ_CHECK(st < 0 && (early >> -st & 1u) && partial == 0 && rsr_path_size(path) == 0,
+                   "nearest (%d,%d)->(%d,%d) alg %d: status %d, expected one of 0x%x", (int)q.sx,
+                   (int)q.sy, (int)q.gx, (int)q.gy, q.algorithm, (int)st, early);
+        return;
+    }
+    FUZZ_CHECK(st == RSR_OK, "nearest: status %d (%s)", (int)st, rsr_last_error());
+    double dist[MAX_SIDE * MAX_SIDE];
+    oracle_dijkstra(m->cells, m->w, m->h, m->eight, q.sx, q.sy, dist);
+    int best = -1;
+    int64_t best_d2 = 0;
+    for (int c = 0; c < m->w * m->h; ++c) { /* row-major: ties go to the row, then the column */
+        if (dist[c] < 0) continue;
+        const int64_t dx = c % m->w - q.gx, dy = c / m->w - q.gy, d2 = dx * dx + dy * dy;
+        if (best < 0 || d2 < best_d2 || (d2 == best_d2 && dist[c] < dist[best] - 1e-9)) {
+            best = c;
+            best_d2 = d2;
+        }
+    }
+    const int goal = q.gy * m->w + q.gx;
+    FUZZ_CHECK(partial == (best != goal), "nearest: partial %d", partial);
+    const size_t n = rsr_path_size(path);
+    FUZZ_CHECK(n > 0 && rsr_path_points(path)[n - 1].x == best % m->w &&
+                   rsr_path_points(path)[n - 1].y == best / m->w,
+               "nearest to (%d,%d) ends away from (%d,%d)", (int)q.gx, (int)q.gy, best % m->w,
+               best / m->w);
+    q.gx = best % m->w;
+    q.gy = best / m->w;
+    check_answer(m, &q, st, 0, 0.0, path);
+}
+
+/* Enables or disables an agent size (sizes out of range are refused). */
+static void op_agent_size(input *in, mirror *m, rsr_map *map) {
+    const uint8_t b = take(in);
+    const int size = (int)(b % 11) - 1; /* -1 .. 9 */
+    const int enable = b >> 7;
+    const rsr_status st = enable ? rsr_map_enable_agent_size(map, size)
+                                 : rsr_map_disable_agent_size(map, size);
+    const int valid = size >= 1 && size <= RSR_MAX_AGENT_SIZE && (enable || size > 1);
+    FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "%s agent size %d: status %d",
+               enable ? "enable" : "disable", size, (int)st);
+    if (valid && size > 1) m->sizes[size] = enable;
+    for (int k = 1; k <= RSR_MAX_AGENT_SIZE; ++k)
+        FUZZ_CHECK(rsr_map_agent_size_enabled(map, k) == m->sizes[k], "size %d enabled %d", k,
+                   rsr_map_agent_size_enabled(map, k));
+}
+
+/* A query of a larger agent, one-shot or sliced, against the oracle on
+ * the grid of its anchors. */
+static void op_sized(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
+    query_case q = read_query(in, m);
+    const uint8_t b = take(in);
+    const int size = (int)(b % 10); /* 0 .. 9 */
+    const int sliced = b >> 7;
+    if (!sliced) q.algorithm = RSR_ALGORITHM_AUTO;
+    rsr_status st = sliced ? rsr_find_path_begin_sized(map, q.sx, q.sy, q.gx, q.gy, size,
+                                                       (rsr_algorithm)q.algorithm, path)
+                           : rsr_find_path_sized(map, q.sx, q.sy, q.gx, q.gy, size, path);
+    if (size < 1 || size > RSR_MAX_AGENT_SIZE || !m->sizes[size]) {
+        FUZZ_CHECK(st == RSR_ERR_INVALID_ARGUMENT, "size %d not enabled: status %d", size, (int)st);
+        return;
+    }
+    mirror view = *m;
+    inflate(m, size, view.cells);
+    for (int c = 0; c < m->w * m->h; ++c)
+        FUZZ_CHECK(rsr_map_agent_fits(map, c % m->w, c / m->w, size) == !view.cells[c],
+                   "size %d fits at (%d, %d)", size, c % m->w, c / m->w);
+    if (sliced) st = run_steps(in, map, path, st);
+    check_answer(&view, &q, st, 0, 0.0, path);
+}
+
+/* The component labels name a flood fill's components one to one, and
+ * rsr_map_connected agrees with them. */
+static void op_components(input *in, const mirror *m, const rsr_map *map) {
+    double dist[MAX_SIDE * MAX_SIDE];
+    int comp[MAX_SIDE * MAX_SIDE];
+    uint32_t label_of[MAX_SIDE * MAX_SIDE + 1];
+    int n = 0;
+    for (int c = 0; c < m->w * m->h; ++c) comp[c] = 0;
+    for (int c = 0; c < m->w * m->h; ++c) {
+        if (m->cells[c] || comp[c]) continue;
+        oracle_dijkstra(m->cells, m->w, m->h, m->eight, c % m->w, c / m->w, dist);
+        ++n;
+        for (int v = 0; v < m->w * m->h; ++v)
+            if (dist[v] >= 0) comp[v] = n;
+        label_of[n] = rsr_map_component(map, c % m->w, c / m->w);
+        FUZZ_CHECK(label_of[n] != 0, "free (%d, %d) has no component", c % m->w, c / m->w);
+        for (int j = 1; j < n; ++j)
+            FUZZ_CHECK(label_of[j] != label_of[n], "components %d and %d share label %u", j, n,
+                       label_of[n]);
+    }
+    for (int c = 0; c < m->w * m->h; ++c)
+        FUZZ_CHECK(rsr_map_component(map, c % m->w, c / m->w) == (comp[c] ? label_of[comp[c]] : 0),
+                   "(%d, %d): label %u", c % m->w, c / m->w,
+                   rsr_map_component(map, c % m->w, c / m->w));
+    uint64_t count = 0;
+    FUZZ_CHECK(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count) == RSR_OK &&
+                   count == (uint64_t)n,
+               "%llu components, the oracle %d", (unsigned long long)count, n);
+    const query_case q = read_query(in, m);
+    const int want = inside(m, q.sx, q.sy) && inside(m, q.gx, q.gy) &&
+                     comp[q.sy * m->w + q.sx] && comp[q.sy * m->w + q.sx] == comp[q.gy * m->w + q.gx];
+    FUZZ_CHECK(rsr_map_connected(map, q.sx, q.sy, q.gx, q.gy) == want,
+               "connected (%d,%d)-(%d,%d) is not %d", (int)q.sx, (int)q.sy, (int)q.gx, (int)q.gy,
+               want);
 }
 
 /* ------------------------------------------------------------------ changes */
@@ -354,6 +510,7 @@ static rsr_map *make_map(input *in, mirror *m) {
     m->h = 1 + take(in) % MAX_SIDE;
     m->eight = !(shape & 0x80);
     for (int k = 1; k <= 7; ++k) m->options[k] = 1;
+    m->sizes[1] = 1;
     const int all_free = (shape & 0x70) == 0x70;
     uint8_t bits = 0;
     for (int32_t i = 0; i < m->w * m->h; ++i) {
@@ -375,7 +532,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     FUZZ_CHECK(rsr_path_create(&path) == RSR_OK, "rsr_path_create");
     /* Bounded so that a long input cannot time out the fuzzer. */
     for (int ops = 0; in.n > 0 && ops < 256; ++ops) {
-        switch (take(&in) % 13) {
+        switch (take(&in) % 19) {
         case 0: op_preprocess(&m, map); break;
         case 1: op_option(&in, &m, map); break;
         case 2: op_update_cell(&in, &m, map); break;
@@ -385,6 +542,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         case 8: op_copy(&in, &m, map, path); break;
         case 9: op_bad_create(&in); break;
         case 10: op_maintain(&in, &m, map); break;
+        case 11: op_components(&in, &m, map); break;
+        case 12: op_agent_size(&in, &m, map); break;
+        case 13: op_sized(&in, &m, map, path); break;
+        case 14: op_nearest(&in, &m, map, path); break;
+        case 15: op_sliced(&in, &m, map, path); break;
+        case 16: op_update_cell(&in, &m, map); op_components(&in, &m, map); break;
         default: op_invariants(&m, map); break;
         }
     }
