@@ -44,5 +44,5 @@ for c in "${commands[@]}"; do
     $c >"$results/${name:-paper}.txt" 2>"$results/${name:-paper}.err"
 done
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$results/machine.txt"
-"$here/all.sh" "$results" "$root/doc"
+"$here/all.sh" "$results" "$root/doc/images"
 /usr/bin/python3 "$here/report.py" "$results" "$root/doc/benchmarks.md"
