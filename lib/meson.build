@@ -98,7 +98,6 @@ if not rsr_wheel
     name : 'rsr',
     filebase : 'rsr',
     description : 'Optimal grid pathfinding with Rectangular Symmetry Reduction',
-    url : 'https://example.invalid/librsr',
     libraries : '-L${libdir} -lrsr',
     libraries_private : [thread_dep] + rsr_cxx_runtime)
 
