@@ -4,10 +4,13 @@ import csv
 import os
 import sys
 
-import matplotlib
+try:  # the plots need it; report.py, which reads only the CSVs, does not
+    import matplotlib
 
-matplotlib.use("Agg")  # files only, no display
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")  # files only, no display
+    import matplotlib.pyplot as plt  # noqa: E402
+except ImportError:
+    plt = None
 
 # The order sets appear in, Moving AI first, then the paper's (plain, x3).
 SET_ORDER = ["dao", "bg512", "rooms", "random", "mazes",

@@ -1,12 +1,15 @@
 # SPDX-License-Identifier: MIT
-"""Writes doc/benchmarks.md from the CSVs of rsr-bench and the hand-written
-analysis in bench/plot/benchmarks-notes.md.
+"""Fills the measured tables of doc/benchmarks.md from the results of
+bench/plot/regenerate.sh.
 
-usage: report.py RESULTS_DIR OUT_MD
+usage: report.py RESULTS_DIR PAGE_MD
 
-The notes file holds the prose; each line `@NAME@` in it is replaced by the
-table of that name (see TABLES below), so the numbers always come from the
-results while the explanations stay written by a person."""
+The page is its own template: every table that the results hold sits
+between a line `<!-- table NAME -->` and a line `<!-- end NAME -->`, and
+is replaced in place by the table of that name (see TABLES below); the
+prose around it and the tables of measurements that regenerate.sh does not
+make (a peer's harness, bench-large, scratch drivers) stay as written. A
+name whose results are missing keeps what the page held."""
 import os
 import sys
 
@@ -21,8 +24,9 @@ PAPER_TABLE1 = {  # set: (avg nodes, avg edges, RSR preprocessing in seconds)
     "rooms256": (51437, 166417, 0.39),
 }
 PAPER_SPEEDUP_4 = {"bgmaps": "2.8", "rooms256": "18.2"}  # Table 2, RSR, 4-connected
-WARTHOG_ASTAR_US = {"dao": 1300, "bg512": 1300, "rooms": 4400}  # issue 2
-WARTHOG_JPS_US = {"rooms": (180, 84), "dao": (55, 28), "bg512": (16, 6.5)}  # issue 3
+# Warthog's A*, as its authors published it (every 20th row, another machine).
+WARTHOG_ASTAR_US = {"dao": 1300, "bg512": 1300, "rooms": 4400}
+MOVING_AI = ["dao", "bg512", "rooms", "random", "mazes"]
 SET_LABEL = {"adaptive-depth": "Adaptive Depth", "bgmaps": "Baldur's Gate (bgmaps)",
              "rooms256": "Rooms (rooms256)"}
 
@@ -45,15 +49,38 @@ def f(x, digits=1):
 class Results:
     def __init__(self, results):
         self.summary = load(results, "summary.csv")
+        self.maps = load(results, "maps.csv")
         self.scaling = load(results, "scaling.csv")
         self.updates = load(results, "updates.csv")
         self.threads = load(results, "threads.csv")
         self.instances = load(results, "instances.csv")
+        # Every 20th row, 8-connected (regenerate.sh's first command).
+        self.every20 = load(os.path.join(results, "every20"), "summary.csv")
+        # A peer's figures, when someone ran it on the same rows: set,algorithm,mean_us.
+        self.warthog = load(results, "warthog.csv")
+        self.update_sets = {}  # (set, nb) -> (median, p99) of all the set's updates
+        text = os.path.join(results, "updates.txt")
+        if os.path.exists(text):
+            for line in open(text):
+                w = line.split()
+                if len(w) >= 5 and w[1] == "ALL":
+                    self.update_sets[(w[0], w[2])] = (float(w[3]), float(w[4]))
         machine = os.path.join(results, "machine.txt")
-        self.machine = open(machine).read().strip() if os.path.exists(machine) else "(unknown)"
+        self.machine = open(machine).read().strip() if os.path.exists(machine) else ""
+        # regenerate.sh's machine.txt: "date: ...", "commit: ...", then "  NAME: COMMAND".
+        self.info, self.commands = {}, {}
+        for line in self.machine.splitlines():
+            key, _, value = line.strip().partition(": ")
+            (self.commands if line.startswith("  ") else self.info)[key] = value
 
-    def row(self, set_name, nb, variant):
-        for r in self.summary:
+    def provenance(self, command):
+        """The line above a filled table: its commit, date and command."""
+        return "Commit %s, %s: `%s`.\n\n" % (self.info.get("commit", "unknown"),
+                                           self.info.get("date", "date unknown"),
+                                           self.commands.get(command, "command unknown"))
+
+    def row(self, set_name, nb, variant, rows=None):
+        for r in (self.summary if rows is None else rows):
             if r["set"] == set_name and r["nb"] == str(nb) and r["variant"] == variant:
                 return r
         return None
@@ -179,43 +206,129 @@ def t_astar(res):
                          f(float(t["avg_us"]) / float(a["avg_us"]), 2), f(t["expanded"], 0),
                          f(a["expanded"], 0), ref])
     return table(["set", "nb", "textbook A* us", "librsr A* us", "librsr faster by",
-                  "textbook expanded", "librsr expanded", "Warthog A* us (issue 2)"], rows)
+                  "textbook expanded", "librsr expanded", "Warthog A* us (published)"], rows)
 
 
-def t_jps(res):
+def us(x):
+    """A mean time in us, to three significant figures."""
+    x = float(x)
+    return "%.0f" % x if x >= 100 else "%.1f" % x if x >= 10 else "%.2f" % x if x < 1 else "%.1f" % x
+
+
+def ratio(x):
+    return "%.3f" % x if x < 0.1 else "%.2f" % x
+
+
+JUMPERS = [("jps", "JPS"), ("jps_plus", "JPS+"), ("jps_pruned", "JPS pruned"),
+           ("landmarks", "JPS landmarks")]
+
+
+def t_searches8(res):
+    """Every search side by side, 8-connected, every 20th row."""
+    if not res.every20:
+        return None
+    peer = {(r["set"], r["algorithm"]): float(r["mean_us"]) for r in res.warthog}
+    header = ["set", "librsr A*", "RSR"] + [l for _, l in JUMPERS] + ["**default**"]
+    if peer:
+        header += ["Warthog JPS2", "JPS2+"]
+    header += ["JPS / default"] + (["default / JPS2+"] if peer else [])
     rows = []
-    for s, (jps, jps2) in WARTHOG_JPS_US.items():
-        r = res.row(s, 8, "rsr")
-        if not r:
+    for s in MOVING_AI:
+        get = lambda v: res.row(s, 8, v, res.every20)
+        if not get("default"):
             continue
-        rows.append([s, f(r["avg_us"]), f(r["median_us"]), jps, jps2,
-                     f(float(r["avg_us"]) / jps, 1)])
-    return table(["set (8-connected)", "RSR avg us", "RSR median us", "Warthog JPS us",
-                  "Warthog JPS2+ us", "RSR / JPS"], rows)
+        cells = [s, us(get("astar")["avg_us"]), us(get("rsr")["avg_us"])]
+        for key, _ in JUMPERS:
+            r = get(key)
+            cells.append("%s (%s)" % (us(r["avg_us"]), f(r["expanded"], 0)) if r else "")
+        d = get("default")
+        cells.append("**%s** (%s)" % (us(d["avg_us"]), f(d["expanded"], 0)))
+        if peer:
+            cells += [us(peer[(s, k)]) if (s, k) in peer else "" for k in ("jps2", "jps2+")]
+        cells.append(ratio(float(get("jps")["avg_us"]) / float(d["avg_us"])))
+        if peer:
+            cells.append(ratio(float(d["avg_us"]) / peer[(s, "jps2+")]) if (s, "jps2+") in peer
+                         else "")
+        rows.append(cells)
+    return table(header, rows)
+
+
+def t_searches4(res):
+    """The 4-connected candidates, every 100th row."""
+    rows = []
+    for s in MOVING_AI:
+        d, a = res.row(s, 4, "default"), res.row(s, 4, "astar")
+        if not d or not a:
+            continue
+        cells = [s, us(a["avg_us"])]
+        for key in ("jps_pruned", "landmarks", "wavefront"):
+            r = res.row(s, 4, key)
+            cells.append(us(r["avg_us"]) if r else "")
+        cells += ["**%s**" % us(d["avg_us"]), "%sx" % f(float(a["avg_us"]) / float(d["avg_us"]))]
+        rows.append(cells)
+    if not rows:
+        return None
+    return table(["set", "librsr A*", "JPS pruned", "JPS landmarks", "wavefront", "**default**",
+                  "default / A*"], rows)
+
+
+def t_preprocess(res):
+    """rsr_preprocess per map (RSR_MAP_STAT_PREPROCESS_NS) and memory per cell, every map."""
+    rows = []
+    for s in MOVING_AI:
+        cells = [s]
+        for nb in ("4", "8"):
+            m = [r for r in res.maps if r["set"] == s and r["nb"] == nb]
+            cells.append(us(sum(float(r["prep_stat_ms"]) for r in m) / len(m)) if m else "")
+        for nb in ("4", "8"):
+            m = [r for r in res.maps if r["set"] == s and r["nb"] == nb]
+            b = [float(r["memory_bytes"]) / (float(r["width"]) * float(r["height"])) for r in m]
+            cells.append("%.2f / %.2f" % (sum(b) / len(b), max(b)) if b else "")
+        if any(cells[1:]):
+            rows.append(cells)
+    if not rows:
+        return None
+    return table(["set", "preprocess ms, 4-conn", "8-conn", "B/cell mean / max, 4-conn",
+                  "8-conn"], rows)
+
+
+def span(xs, fmt="%.2f"):
+    lo, hi = min(xs), max(xs)
+    return fmt % lo if fmt % lo == fmt % hi else (fmt + "-" + fmt) % (lo, hi)
+
+
+def t_updates_sets(res):
+    """Per set: all its updates' median and p99, the default churned over fresh, maintenance."""
+    rows = []
+    for s in MOVING_AI:
+        u = [r for r in res.updates if r["set"] == s]
+        if not u:
+            continue
+        med = " / ".join("%.2f" % res.update_sets[(s, nb)][0] if (s, nb) in res.update_sets
+                         else "" for nb in ("4", "8"))
+        p99 = " / ".join("%.1f" % res.update_sets[(s, nb)][1] if (s, nb) in res.update_sets
+                         else "" for nb in ("4", "8"))
+        drift = [float(r["default_churned_us"]) / float(r["default_fresh_us"]) for r in u]
+        rows.append([s, med + " us", p99, span(drift),
+                     span([float(r["maintain_ms"]) for r in u], "%.1f") + " ms"])
+    if not rows:
+        return None
+    return table(["set", "update median, 4 / 8-conn", "p99, 4 / 8", "default churned / fresh",
+                  "rsr_map_maintain after the churn"], rows)
 
 
 def t_scaling(res):
+    if not res.scaling:
+        return None
+    dflt = "default_us" in res.scaling[0]
     rows = [[r["set"], r["map"], r["nb"], "x" + r["scale"], "%sx%s" % (r["width"], r["height"]),
              f(r["prep_ms"], 1), f(int(r["memory_bytes"]) / 2**20, 1),
              f(int(r["memory_bytes"]) / float(r["cells"]), 1), r["retained"], f(r["astar_us"]),
-             f(r["rsr_us"]), f(r["speedup"], 2)] for r in res.scaling]
+             f(r["rsr_us"]), f(r["speedup"], 2)] + ([f(r["default_us"])] if dflt else [])
+            for r in res.scaling]
     return table(["set", "map", "nb", "scale", "size", "preproc ms", "memory MiB", "bytes/cell",
-                  "retained", "A* us", "RSR us", "speedup"], rows)
-
-
-def t_updates(res):
-    rows = []
-    for r in res.updates:
-        med = float(r["median_us"])
-        rows.append([r["set"], r["map"], r["nb"], f(med, 2), f(r["p99_us"], 1),
-                     f(r["median_block_us"], 2), f(r["median_free_us"], 2),
-                     f(r["preprocess_ms"], 2), "%.0fx" % (float(r["preprocess_ms"]) * 1e3 / med)
-                     if med > 0 else "", r["retained_churned"], r["retained_fresh"],
-                     f(float(r["astar_us"]) / float(r["rsr_churned_us"]), 2),
-                     f(float(r["astar_us"]) / float(r["rsr_fresh_us"]), 2)])
-    return table(["set", "map", "nb", "update median us", "update p99 us", "block median",
-                  "free median", "full preprocess ms", "preprocess / update", "retained after churn",
-                  "retained fresh", "speedup after churn", "speedup fresh"], rows)
+                  "retained", "A* us", "RSR us", "RSR speedup"] + (["default us"] if dflt else []),
+                 rows)
 
 
 def t_threads(res):
@@ -230,26 +343,57 @@ def t_threads(res):
                  rows)
 
 
-TABLES = {"HEADLINE": t_headline, "TABLE1": t_table1, "TABLE2": t_table2,
-          "VARIANTS": t_variants, "ASTAR": t_astar, "JPS": t_jps, "SCALING": t_scaling,
-          "UPDATES": t_updates, "THREADS": t_threads,
-          "MACHINE": lambda res: "```\n" + res.machine + "\n```"}
+def needs(rows, fn):
+    """A table of the paper's comparison only when its run is in the results."""
+    return lambda res: fn(res) if getattr(res, rows) else None
+
+
+# The regenerate.sh command whose results each table reads.
+SOURCE = {"SEARCHES8": "every20", "UPDATES": "updates", "SCALING": "scaling",
+          "THREADS": "threads"}
+
+TABLES = {"SEARCHES8": t_searches8, "SEARCHES4": needs("summary", t_searches4),
+          "PREPROCESS": needs("maps", t_preprocess), "UPDATES": needs("updates", t_updates_sets),
+          "SCALING": t_scaling,
+          "THREADS": needs("threads", t_threads), "HEADLINE": needs("summary", t_headline),
+          "TABLE1": needs("summary", t_table1), "TABLE2": needs("summary", t_table2),
+          "VARIANTS": needs("summary", t_variants), "ASTAR": needs("summary", t_astar),
+          "MACHINE": lambda res: "```\n" + res.machine + "\n```" if res.machine else None}
 
 
 def main():
     if len(sys.argv) != 3:
-        sys.exit("usage: report.py RESULTS_DIR OUT_MD")
+        sys.exit("usage: report.py RESULTS_DIR PAGE_MD")
     res = Results(sys.argv[1])
-    lines = []
-    for line in open(os.path.join(HERE, "benchmarks-notes.md")):
+    out, name, filled, kept = [], None, [], []
+    for line in open(sys.argv[2]):
         key = line.strip()
-        if key.startswith("@") and key.endswith("@") and key[1:-1] in TABLES:
-            lines.append(TABLES[key[1:-1]](res) + "\n")
+        if name is None:
+            out.append(line)
+            if key.startswith("<!-- table ") and key.endswith(" -->"):
+                name, held = key[len("<!-- table "):-len(" -->")], []
+                if name not in TABLES:
+                    sys.exit("report.py: unknown table " + name)
+        elif key == "<!-- end %s -->" % name:
+            text = TABLES[name](res)
+            if text is None:
+                out += held
+                kept.append(name)
+            else:
+                if name != "MACHINE":
+                    out.append(res.provenance(SOURCE.get(name, "paper")))
+                out.append(text.rstrip("\n") + "\n")
+                filled.append(name)
+            out.append(line)
+            name = None
         else:
-            lines.append(line)
-    with open(sys.argv[2], "w") as out:
-        out.write("".join(lines))
-    print("wrote", sys.argv[2])
+            held.append(line)
+    if name is not None:
+        sys.exit("report.py: no <!-- end %s -->" % name)
+    with open(sys.argv[2], "w") as page:
+        page.write("".join(out))
+    print("wrote %s: %s filled%s" % (sys.argv[2], ", ".join(filled) or "nothing",
+                                    "; kept as they were: " + ", ".join(kept) if kept else ""))
 
 
 if __name__ == "__main__":
