@@ -29,6 +29,7 @@ build/tools/rsr scen data/scen/*.scen >/dev/null
 build/bench/bench-large data/maps/16room_000.map 2 200 20 # both settings must agree
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
     bench/plot/all.sh "$out" "$out/plots"
+    cp doc/benchmarks.md "$out/benchmarks.md" # the page is its own template
     /usr/bin/python3 bench/plot/report.py "$out" "$out/benchmarks.md"
 fi
 echo "70-bench-quick: ok"
