@@ -258,6 +258,30 @@ end
 
 function Map:is_preprocessed() return C.rsr_map_is_preprocessed(live(self)) ~= 0 end
 
+local NO_DEADLINE = ffi.new("uint64_t", -1)
+
+-- A count of nanoseconds for the C API: nil or math.huge (2^63 and above)
+-- is no limit.
+local function nanoseconds(max_ns)
+  if max_ns == nil then return NO_DEADLINE end
+  if type(max_ns) ~= "number" or not (max_ns >= 0) then
+    invalid("max_ns must be a number not below 0")
+  end
+  return max_ns >= 2 ^ 63 and NO_DEADLINE or ffi.new("uint64_t", math.floor(max_ns))
+end
+
+-- Brings back what updates left short of a fresh preprocess
+-- (rsr_map_maintain): the landmarks computed again, the block tree built
+-- again, the default search chosen again, each step only while what is
+-- left of max_ns nanoseconds covers it (nil: until done). true when
+-- nothing is left, false when something is.
+function Map:maintain(max_ns)
+  local st = tonumber(C.rsr_map_maintain(live(self), nanoseconds(max_ns)))
+  if st == M.status.IN_PROGRESS then return false end
+  check(st)
+  return true
+end
+
 local options, stats = names_of("rsr_option"), names_of("rsr_map_stat")
 
 local function key_of(tab, name, what)
@@ -348,7 +372,11 @@ function Map:find_path(sx, sy, gx, gy, algorithm)
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   local alg = key_of(algorithms, algorithm or "auto", "algorithm")
   local scratch = scratch_path(self)
-  check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
+  if alg == algorithms.auto then
+    check(C.rsr_find_path(h, sx, sy, gx, gy, scratch))
+  else
+    check(C.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch))
+  end
   return read_path(scratch)
 end
 
@@ -419,8 +447,6 @@ function Map:begin_search(sx, sy, gx, gy, algorithm, agent_size)
   return s
 end
 
-local NO_DEADLINE = ffi.new("uint64_t", -1)
-
 function Search:step(n, max_ns)
   if self.done then return self.path end
   n = int32(n or 100, "max_expansions")
@@ -429,11 +455,7 @@ function Search:step(n, max_ns)
   if max_ns == nil then
     st = C.rsr_find_path_step(live(self.map), self.handle, n)
   else
-    if type(max_ns) ~= "number" or not (max_ns >= 0) then
-      invalid("max_ns must be a number not below 0")
-    end
-    local ns = max_ns >= 2 ^ 63 and NO_DEADLINE or ffi.new("uint64_t", math.floor(max_ns))
-    st = C.rsr_find_path_step_timed(live(self.map), self.handle, n, ns)
+    st = C.rsr_find_path_step_timed(live(self.map), self.handle, n, nanoseconds(max_ns))
   end
   local ok, result = pcall(search_result, self, st)
   if not ok then
@@ -447,6 +469,10 @@ function Search:cancel()
   C.rsr_find_path_cancel(self.handle)
   self.done = true
 end
+
+-- Bytes the search's own rsr_path holds: its result and the search records
+-- and open lists it keeps (rsr_path_memory_bytes).
+function Search:memory_bytes() return tonumber(C.rsr_path_memory_bytes(self.handle)) end
 
 -- Agents of several sizes: a size-k agent is a k x k square named by its
 -- top-left cell (its anchor); find_path_sized's points are anchors.
@@ -502,7 +528,11 @@ function Map:find_paths(queries, threads, agent_size)
   end
   local costs = ffi.new("double[?]", math.max(n, 1))
   local statuses = ffi.new("rsr_status[?]", math.max(n, 1))
-  check(C.rsr_find_paths_sized(h, qs, n, size, nil, costs, statuses, threads))
+  if size == 1 then
+    check(C.rsr_find_paths(h, qs, n, nil, costs, statuses, threads))
+  else
+    check(C.rsr_find_paths_sized(h, qs, n, size, nil, costs, statuses, threads))
+  end
   local out = {}
   for i = 0, n - 1 do
     local st = tonumber(statuses[i])

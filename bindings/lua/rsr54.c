@@ -319,6 +319,23 @@ static int m_is_preprocessed(lua_State *L) {
     return 1;
 }
 
+/* A count of nanoseconds at @idx: nil, none or math.huge is no limit. */
+static uint64_t ns_arg(lua_State *L, int idx) {
+    if (lua_isnoneornil(L, idx)) return UINT64_MAX;
+    const lua_Number ns = luaL_checknumber(L, idx);
+    if (!(ns >= 0)) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_ns must not be negative");
+    return ns < 18446744073709549568.0 ? (uint64_t)ns : UINT64_MAX;
+}
+
+/* rsr_map_maintain: true when nothing is left, false when something is. */
+static int m_maintain(lua_State *L) {
+    lmap *m = check_map(L, 1);
+    const rsr_status st = rsr_map_maintain(m->map, ns_arg(L, 2));
+    if (st != RSR_IN_PROGRESS) check(L, st);
+    lua_pushboolean(L, st == RSR_OK);
+    return 1;
+}
+
 /* The enum value named at @idx in @names, @dflt when absent (not
  * luaL_checkoption: its errors are plain strings, not error objects). */
 static int name_arg(lua_State *L, int idx, const rsr_lua_name *names, const char *what, const char *dflt) {
@@ -449,7 +466,10 @@ static int m_find_path(lua_State *L) {
     const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
     const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
     if (!m->scratch) check(L, rsr_path_create(&m->scratch));
-    check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
+    if (alg == RSR_ALGORITHM_AUTO)
+        check(L, rsr_find_path(m->map, sx, sy, gx, gy, m->scratch));
+    else
+        check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
     push_path(L, m->scratch);
     return 1;
 }
@@ -533,14 +553,8 @@ static int s_step(lua_State *L) {
     const int32_t n = lua_isnoneornil(L, 2) ? 100 : size_arg(L, 2, "max_expansions");
     if (n <= 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be positive");
     /* librsr 0.2: an optional time budget in ns; math.huge is none. */
-    int timed = 0;
-    uint64_t max_ns = UINT64_MAX;
-    if (!lua_isnoneornil(L, 3)) {
-        const lua_Number ns = luaL_checknumber(L, 3);
-        if (!(ns >= 0)) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_ns must not be negative");
-        timed = 1;
-        if (ns < 18446744073709549568.0) max_ns = (uint64_t)ns;
-    }
+    const int timed = !lua_isnoneornil(L, 3);
+    const uint64_t max_ns = ns_arg(L, 3);
     if (s->done) {
         push_path(L, s->path);
         return 1;
@@ -562,6 +576,13 @@ static int s_cancel(lua_State *L) {
     return 0;
 }
 
+/* Bytes the search's own rsr_path holds (rsr_path_memory_bytes). */
+static int s_memory_bytes(lua_State *L) {
+    lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
+    lua_pushinteger(L, (lua_Integer)rsr_path_memory_bytes(s->path));
+    return 1;
+}
+
 static int s_gc(lua_State *L) {
     lsearch *s = luaL_checkudata(L, 1, SEARCH_META);
     rsr_path_destroy(s->path);
@@ -572,6 +593,7 @@ static int s_gc(lua_State *L) {
 static const luaL_Reg search_methods[] = {
     {"step", s_step},
     {"cancel", s_cancel},
+    {"memory_bytes", s_memory_bytes},
     {NULL, NULL},
 };
 
@@ -644,7 +666,8 @@ static int m_find_paths(lua_State *L) {
     double *costs = (double *)(buf + n * sizeof(rsr_query));
     rsr_status *statuses = (rsr_status *)(buf + n * (sizeof(rsr_query) + sizeof(double)));
     for (size_t i = 0; i < n; ++i) query_arg(L, (lua_Integer)i + 1, &qs[i]);
-    check(L, rsr_find_paths_sized(map, qs, n, size, NULL, costs, statuses, (unsigned)threads));
+    check(L, size == 1 ? rsr_find_paths(map, qs, n, NULL, costs, statuses, (unsigned)threads)
+                       : rsr_find_paths_sized(map, qs, n, size, NULL, costs, statuses, (unsigned)threads));
     lua_createtable(L, (int)n, 0);
     for (size_t i = 0; i < n; ++i) {
         lua_createtable(L, 0, 1);
@@ -672,6 +695,7 @@ static const luaL_Reg map_methods[] = {
     {"update_region", m_update_region},
     {"preprocess", m_preprocess},
     {"is_preprocessed", m_is_preprocessed},
+    {"maintain", m_maintain},
     {"get_option", m_get_option},
     {"set_option", m_set_option},
     {"stat", m_stat},

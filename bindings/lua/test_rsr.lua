@@ -557,6 +557,25 @@ test("time-sliced queries equal one-shot ones (0.2)", function()
   raises("NO_PATH", m.begin_search, m, 0, 0, 39, 0)
 end)
 
+test("maintenance after updates and a search's memory (0.2)", function()
+  local rows = random_rows(40, 30, 20)
+  local m = rsr.new(40, 30, rows):preprocess()
+  check(m:maintain() == true, "nothing to maintain after preprocess")
+  for _ = 1, 30 do
+    local x, y = random(40), random(30)
+    rows[y + 1][x + 1] = 1 - rows[y + 1][x + 1]
+    m:set(x, y, rows[y + 1][x + 1] == 1)
+  end
+  local done = m:maintain(0)
+  check(type(done) == "boolean", "maintain returns a boolean")
+  check(m:maintain(math.huge) == true, "maintain until done")
+  check(m:maintain(0) == true, "nothing left")
+  raises("INVALID_ARGUMENT", m.maintain, m, -1)
+  check_optimal(m, rows, 40, 30, true, {"auto", "jps_landmarks"})
+  local s = rsr.new(40, 1):begin_search(0, 0, 39, 0, "astar")
+  check(s:step(1) == nil and s:memory_bytes() > 0, "a search's path holds its records")
+end)
+
 test("every enum value of rsr.h reaches the binding by name", function()
   local _, enums = read_header()
   if not enums then return print("  (rsr.h not found: set RSR_HEADER)") end

@@ -78,7 +78,7 @@ SIGNATURES = {
     "rsr_map_agent_size_enabled": (ctypes.c_int, [_p, ctypes.c_int]),
     "rsr_map_agent_fits": (ctypes.c_int, [_p, _i32, _i32, ctypes.c_int]),
     "rsr_find_path_sized": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p]),
-    # issue 14 (0.2)
+    # connected components, waypoints and smoothing, time-sliced queries (0.2)
     "rsr_map_component": (ctypes.c_uint32, [_p, _i32, _i32]),
     "rsr_map_connected": (ctypes.c_int, [_p, _i32, _i32, _i32, _i32]),
     "rsr_find_path_begin": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p]),
@@ -87,7 +87,7 @@ SIGNATURES = {
     "rsr_path_waypoints": (ctypes.c_size_t, [_p, ctypes.POINTER(Point), ctypes.c_size_t]),
     "rsr_path_smoothed": (ctypes.c_size_t, [_p, _p, ctypes.POINTER(Point), ctypes.c_size_t,
                                             ctypes.POINTER(ctypes.c_double)]),
-    # issue 14 (0.2): nearest reachable goal, step deadlines, sized slicing and batches
+    # nearest reachable goal, step deadlines, sized slicing and batches (0.2)
     "rsr_find_path_nearest": (_status, [_p, _i32, _i32, _i32, _i32, ctypes.c_int, _p,
                                         ctypes.POINTER(ctypes.c_int)]),
     "rsr_find_path_step_timed": (_status, [_p, _p, ctypes.c_uint64, ctypes.c_uint64]),

@@ -663,7 +663,9 @@ class Map:
         with self._reading() as h:
             scratch = self._take_scratch()
             try:
-                if size == 1:
+                if size == 1 and alg == Algorithm.AUTO:
+                    st = self._lib.rsr_find_path(h, sx, sy, gx, gy, scratch)
+                elif size == 1:
                     st = self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch)
                 else:
                     st = self._lib.rsr_find_path_sized(h, sx, sy, gx, gy, size, scratch)
@@ -864,9 +866,11 @@ class Search:
 
     step(max_expansions, max_ns=None) returns None while the search needs
     more steps and the Path when it is done (with @max_ns, a step also stops
-    after about that many nanoseconds, the clock read every 32 expansions); it raises NoPathError, MapChangedError (the map
-    changed since the search began) and the errors of find_path. cancel()
-    drops it; `done` says whether it ended; `nodes_expanded` counts so far.
+    after about that many nanoseconds, the clock read every 32 expansions);
+    it raises NoPathError, MapChangedError (the map changed since the
+    search began) and the errors of find_path. cancel() drops it; `done`
+    says whether it ended; `nodes_expanded` counts so far; `memory_bytes`
+    is what its rsr_path holds.
     """
 
     def __init__(self, map_, query, agent_size=1):
@@ -925,6 +929,12 @@ class Search:
     @property
     def nodes_expanded(self):
         return self._lib.rsr_path_nodes_expanded(self._handle)
+
+    @property
+    def memory_bytes(self):
+        """Bytes the search's own rsr_path holds: its result and the search
+        records and open lists it keeps (rsr_path_memory_bytes)."""
+        return self._lib.rsr_path_memory_bytes(self._handle)
 
     def cancel(self):
         self._lib.rsr_find_path_cancel(self._handle)

@@ -191,6 +191,8 @@ def test_small_map_exact():
         assert isinstance(p, list) and all(isinstance(c, tuple) for c in p)
         assert p.nodes_expanded > 0 and p.nodes_generated >= p.nodes_expanded
         assert m.find_path((2, 2), (2, 2)).cost == 0
+        # "auto" is rsr_find_path, a named search rsr_find_path_with: both optimal.
+        assert m.find_path((0, 3), (5, 0), algorithm="astar").cost == pytest.approx(p.cost)
 
 
 @pytest.mark.parametrize("name", ["den101d.map", "arena2.map"])
@@ -797,9 +799,11 @@ def test_time_sliced_equals_one_shot(eight, pre):
                     with pytest.raises(librsr.NoPathError):
                         m.begin_search(a, b).run(n)
                     continue
-                p = m.begin_search(a, b).run(n)
+                s = m.begin_search(a, b)
+                p = s.run(n)
                 one = m.find_path(a, b)
                 assert list(p) == list(one) and p.cost == one.cost
+                assert s.memory_bytes > 0
                 assert p.cost == pytest.approx(dist[b], abs=1e-6)
         # A change between steps is reported.
         a, b = max(((a, b) for a in cells[:3] for b in cells[-3:]),
