@@ -11,6 +11,21 @@ lua_api = custom_target('lua-api',
   build_by_default : true,
   install : true, install_dir : [get_option('datadir') / 'lua' / '5.1', false])
 
+# Every function of rsr.h has a binding in C#, Python and Lua: read from the
+# header (in any order or grouping), checked against each binding's source.
+# The self-test shows the check finds a function added to a copy of the
+# header, for every binding, and passes on one regrouped.
+coverage_py = import('python').find_installation()
+coverage_header = meson.project_source_root() / 'include' / 'rsr.h'
+test('binding-coverage', coverage_py,
+     args : [files('check-coverage.py'), '--header', coverage_header,
+             '--bindings', meson.current_source_dir()],
+     suite : ['bindings', 'abi'], timeout : 60)
+test('binding-coverage-self-test', coverage_py,
+     args : [files('check-coverage.py'), '--self-test', '--header', coverage_header,
+             '--bindings', meson.current_source_dir()],
+     suite : ['bindings', 'abi'], timeout : 60)
+
 binding_env = environment()
 binding_env.set('RSR_LIBRARY', librsr.full_path())
 binding_env.set('RSR_MAPS_DIR', meson.project_source_root() / 'data' / 'maps')

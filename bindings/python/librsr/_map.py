@@ -746,10 +746,14 @@ class Map:
         costs = np.zeros(n, dtype=np.float64)
         statuses = np.zeros(n, dtype=np.intc)  # rsr_status is a C int
         with self._reading() as h:
-            _check(self._lib, self._lib.rsr_find_paths_sized(
-                h, q.ctypes.data_as(ctypes.POINTER(_lib.Query)), n, size, None,
-                costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
-                statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), threads))
+            qp = q.ctypes.data_as(ctypes.POINTER(_lib.Query))
+            cp = costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+            sp = statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int))
+            if size == 1:
+                st = self._lib.rsr_find_paths(h, qp, n, None, cp, sp, threads)
+            else:
+                st = self._lib.rsr_find_paths_sized(h, qp, n, size, None, cp, sp, threads)
+            _check(self._lib, st)
         return costs, statuses.astype(np.int32, copy=False)
 
     # -- agents of several sizes (0.2) -------------------------------------------
@@ -818,8 +822,12 @@ class Map:
         with self._reading() as h:
             paths = self._batch_paths(n) if points else None
             try:
-                _check(self._lib, self._lib.rsr_find_paths_sized(h, qarr, n, size, paths, costs,
-                                                                 statuses, threads))
+                if size == 1:
+                    st = self._lib.rsr_find_paths(h, qarr, n, paths, costs, statuses, threads)
+                else:
+                    st = self._lib.rsr_find_paths_sized(h, qarr, n, size, paths, costs, statuses,
+                                                        threads)
+                _check(self._lib, st)
                 return [self._batch_result(paths, i, costs, statuses) for i in range(n)]
             finally:
                 for p in paths or ():
