@@ -21,7 +21,9 @@ binding has it. A binding has a function when:
   lua5.4   bindings/lua/rsr54.c calls <name>(...).
 
 A binding that declares a function the header does not have (renamed or
-removed) is a failure too. Comments and strings never count as a use.
+removed), or declares one with another number of parameters (C# and
+Python, whose declarations are written by hand), is a failure too.
+Comments and strings never count as a use.
 """
 import argparse
 import ast
@@ -29,7 +31,6 @@ import io
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 import tokenize
@@ -63,12 +64,41 @@ def strip_c(text):
     return "".join(out)
 
 
+def parameter_count(params):
+    """Parameters in a C or C# parameter list (the text between its parentheses)."""
+    params = re.sub(r"\[[^\]]*\]", " ", params).strip()  # C# attributes: [Out], [MarshalAs(...)]
+    if params in ("", "void"):
+        return 0
+    depth, count = 0, 1
+    for c in params:
+        depth += c in "(<[" and 1 or (c in ")>]" and -1 or 0)
+        count += c == "," and depth == 0
+    return count
+
+
+def parameters_after(text, at):
+    """The text inside the parentheses that open at or after @at."""
+    start = text.index("(", at)
+    depth = 0
+    for i in range(start, len(text)):
+        depth += text[i] == "(" and 1 or (text[i] == ")" and -1 or 0)
+        if depth == 0:
+            return text[start + 1:i]
+    raise SystemExit("check-coverage: unbalanced parentheses after %r" % text[at:at + 40])
+
+
 def header_functions(text):
-    """The rsr_* functions declared at file scope of a C header."""
+    """The rsr_* functions declared at file scope of a C header, sorted."""
+    return sorted(header_signatures(text))
+
+
+def header_signatures(text):
+    """{name: number of parameters} of the rsr_* functions declared at file
+    scope of a C header."""
     text = re.sub(r'extern\s+"C"\s*\{', " ", text)  # before strip_c empties the "C"
     text = strip_c(text).replace("\\\n", " ")
     text = "\n".join(line for line in text.splitlines() if not line.lstrip().startswith("#"))
-    found, depth, statement = [], 0, ""
+    found, depth, statement = {}, 0, ""
     for token in re.finditer(r"(?P<fn>%s)(?=\s*\()|[{};]|[A-Za-z_]\w*|." % NAME, text, re.S):
         t = token.group(0)
         if t == "{":
@@ -82,10 +112,10 @@ def header_functions(text):
         else:
             if depth == 0 and token.group("fn") and not re.match(r"\s*(typedef|static)\b", statement) \
                     and "(" not in statement:
-                found.append(t)
+                found[t] = parameter_count(parameters_after(text, token.end()))
             if depth == 0:
                 statement += t if t.strip() else " "
-    return sorted(set(found))
+    return found
 
 
 def python_code(path):
@@ -96,11 +126,16 @@ def python_code(path):
 
 
 def python_signatures(path):
+    """{name: number of argtypes} of the SIGNATURES table."""
     with open(path, encoding="utf-8") as f:
         tree = ast.parse(f.read(), path)
     for node in ast.walk(tree):
         if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "SIGNATURES" for t in node.targets):
-            return {k.value for k in node.value.keys if isinstance(k, ast.Constant)}
+            out = {}
+            for k, v in zip(node.value.keys, node.value.values):
+                argtypes = v.elts[1] if isinstance(v, ast.Tuple) and len(v.elts) == 2 else None
+                out[k.value] = len(argtypes.elts) if isinstance(argtypes, ast.List) else None
+            return out
     raise SystemExit("check-coverage: no SIGNATURES table in %s" % path)
 
 
@@ -132,7 +167,9 @@ def read(path):
 
 
 def bindings(root):
-    """[(name, file, {function: [what is missing]} builder)] for each binding."""
+    """[(name, file, scan)] for each binding; scan() returns (declared: {name:
+    parameters} or None when not written by hand, used names, how a
+    declaration and a use are named in a report)."""
     cs = os.path.join(root, "csharp", "Librsr.cs")
     py_lib = os.path.join(root, "python", "librsr", "_lib.py")
     py_pkg = os.path.join(root, "python", "librsr")
@@ -141,12 +178,15 @@ def bindings(root):
 
     def csharp():
         code = strip_c(read(cs))
-        declarations = re.findall(r"\[DllImport\([^\]]*\)\]\s*(?:internal|public|private)?\s*static\s+extern\s+"
-                                  r"[\w.\[\]<>]+\s+(%s)\s*\(" % NAME, code)
+        pattern = (r"\[DllImport\([^\]]*\)\]\s*(?:internal|public|private)?\s*static\s+extern\s+"
+                   r"[\w.\[\]<>]+\s+(%s)\s*\(" % NAME)
+        declarations = [(m.group(1), parameter_count(parameters_after(code, m.end() - 1)))
+                        for m in re.finditer(pattern, code)]
         # Used: named once more than declared (Native.rsr_x(...), or rsr_x(...) inside Native).
         mentions = re.findall(r"\b(%s)\b" % NAME, code)
-        used = {fn for fn in set(mentions) if mentions.count(fn) > declarations.count(fn)}
-        return set(declarations), used, "[DllImport] in Native", "call of Native.%s"
+        names = [fn for fn, _ in declarations]
+        used = {fn for fn in set(mentions) if mentions.count(fn) > names.count(fn)}
+        return dict(declarations), used, "[DllImport] in Native", "call of Native.%s"
 
     def python():
         code = " ".join(python_code(os.path.join(py_pkg, f))
@@ -167,7 +207,8 @@ def bindings(root):
 
 
 def check(header, root, out=sys.stdout):
-    functions = header_functions(read(header))
+    signatures = header_signatures(read(header))
+    functions = sorted(signatures)
     if not functions:
         print("check-coverage: no rsr_* function found in %s" % header, file=out)
         return 1
@@ -178,15 +219,18 @@ def check(header, root, out=sys.stdout):
         for fn in functions:
             if declared is not None and fn not in declared:
                 problems.append("%s: no %s" % (fn, declared_how))
+            elif declared is not None and declared[fn] != signatures[fn]:
+                problems.append("%s: %s parameters in its %s, %d in rsr.h"
+                                % (fn, declared[fn], declared_how, signatures[fn]))
             elif fn not in used:
                 problems.append("%s: no %s" % (fn, used_how % fn))
-        for fn in sorted((declared or set()) - wanted):
+        for fn in sorted(set(declared or ()) - wanted):
             problems.append("%s: declared, but rsr.h has no such function" % fn)
         if problems:
             gaps.append((name, path, problems))
     print("rsr.h (%s) declares %d functions" % (header, len(functions)), file=out)
     for name, path, problems in gaps:
-        print("FAIL %s (%s) lacks %d:" % (name, os.path.relpath(path), len(problems)), file=out)
+        print("FAIL %s (%s): %d missing or wrong:" % (name, os.path.relpath(path), len(problems)), file=out)
         for p in problems:
             print("    " + p, file=out)
     if not gaps:
