@@ -5,8 +5,8 @@
     check-coverage.py [--header rsr.h] [--bindings DIR]   check, exit 1 on a gap
     check-coverage.py --self-test                         show that a gap is found
 
-The functions are read from the header itself: every `rsr_*` name declared
-at file scope (comments, preprocessor lines and the extern "C" guards
+The functions are read from the header itself (and the headers beside it
+that it includes): every `rsr_*` name declared at file scope (comments, preprocessor lines and the extern "C" guards
 dropped; names inside a struct, an inline body or a typedef are not
 functions of the library). So the check does not depend on the header's
 order or grouping, and a function added to the header fails it until each
@@ -166,6 +166,22 @@ def read(path):
         return f.read()
 
 
+def read_header(path, seen=None):
+    """The header's text followed by that of every header it includes with
+    quotes that lies beside it (so that a header split in parts is read
+    whole; a generated one such as rsr-version.h is not there and holds
+    no function)."""
+    seen = set() if seen is None else seen
+    seen.add(os.path.realpath(path))
+    text = read(path)
+    parts = [text]
+    for name in re.findall(r'^\s*#\s*include\s*"([^"]+)"', text, re.M):
+        inc = os.path.join(os.path.dirname(path), name)
+        if os.path.isfile(inc) and os.path.realpath(inc) not in seen:
+            parts.append(read_header(inc, seen))
+    return "\n".join(parts)
+
+
 def bindings(root):
     """[(name, file, scan)] for each binding; scan() returns (declared: {name:
     parameters} or None when not written by hand, used names, how a
@@ -207,7 +223,7 @@ def bindings(root):
 
 
 def check(header, root, out=sys.stdout):
-    signatures = header_signatures(read(header))
+    signatures = header_signatures(read_header(header))
     functions = sorted(signatures)
     if not functions:
         print("check-coverage: no rsr_* function found in %s" % header, file=out)
@@ -266,6 +282,10 @@ def self_test(header, root):
     text = read(header)
     tmp = tempfile.mkdtemp(prefix="rsr-coverage-")
     try:
+        here = os.path.dirname(os.path.abspath(header))
+        for name in os.listdir(here):  # the headers it includes
+            if name.endswith(".h") and name != os.path.basename(header):
+                shutil.copy(os.path.join(here, name), tmp)
         parts = re.split(r"(?=/\*\*\s*\n\s*\*\s*@defgroup)", text)
         if len(parts) < 3 or "#ifdef __cplusplus" not in parts[-1]:
             print("self-test: rsr.h has no @defgroup sections to reorder")
