@@ -6,9 +6,9 @@
     check-coverage.py --self-test                         show that a gap is found
 
 The functions are read from the header itself (and the headers beside it
-that it includes): every `rsr_*` name declared at file scope (comments, preprocessor lines and the extern "C" guards
-dropped; names inside a struct, an inline body or a typedef are not
-functions of the library). So the check does not depend on the header's
+that it includes): every `rsr_*` name declared at file scope (comments,
+preprocessor lines and the extern "C" guards dropped; names inside a
+struct, an inline body or a typedef are not functions of the library). So the check does not depend on the header's
 order or grouping, and a function added to the header fails it until each
 binding has it. A binding has a function when:
 
