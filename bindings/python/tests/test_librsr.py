@@ -542,7 +542,7 @@ def test_every_header_function_is_declared():
     if not os.path.exists(header):
         pytest.skip("include/rsr.h not found")
     with open(header) as f:
-        text = f.read()
+        text = re.sub(r"/\*.*?\*/|//[^\n]*", " ", f.read(), flags=re.S)
     declared = set(re.findall(r"\b(rsr_\w+)\s*\(", text))
     assert declared == set(_lib.SIGNATURES)
 
