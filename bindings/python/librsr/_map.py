@@ -663,7 +663,9 @@ class Map:
         with self._reading() as h:
             scratch = self._take_scratch()
             try:
-                if size == 1:
+                if size == 1 and alg == Algorithm.AUTO:
+                    st = self._lib.rsr_find_path(h, sx, sy, gx, gy, scratch)
+                elif size == 1:
                     st = self._lib.rsr_find_path_with(h, sx, sy, gx, gy, alg, scratch)
                 else:
                     st = self._lib.rsr_find_path_sized(h, sx, sy, gx, gy, size, scratch)
@@ -744,10 +746,14 @@ class Map:
         costs = np.zeros(n, dtype=np.float64)
         statuses = np.zeros(n, dtype=np.intc)  # rsr_status is a C int
         with self._reading() as h:
-            _check(self._lib, self._lib.rsr_find_paths_sized(
-                h, q.ctypes.data_as(ctypes.POINTER(_lib.Query)), n, size, None,
-                costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
-                statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), threads))
+            qp = q.ctypes.data_as(ctypes.POINTER(_lib.Query))
+            cp = costs.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+            sp = statuses.ctypes.data_as(ctypes.POINTER(ctypes.c_int))
+            if size == 1:
+                st = self._lib.rsr_find_paths(h, qp, n, None, cp, sp, threads)
+            else:
+                st = self._lib.rsr_find_paths_sized(h, qp, n, size, None, cp, sp, threads)
+            _check(self._lib, st)
         return costs, statuses.astype(np.int32, copy=False)
 
     # -- agents of several sizes (0.2) -------------------------------------------
@@ -816,8 +822,12 @@ class Map:
         with self._reading() as h:
             paths = self._batch_paths(n) if points else None
             try:
-                _check(self._lib, self._lib.rsr_find_paths_sized(h, qarr, n, size, paths, costs,
-                                                                 statuses, threads))
+                if size == 1:
+                    st = self._lib.rsr_find_paths(h, qarr, n, paths, costs, statuses, threads)
+                else:
+                    st = self._lib.rsr_find_paths_sized(h, qarr, n, size, paths, costs, statuses,
+                                                        threads)
+                _check(self._lib, st)
                 return [self._batch_result(paths, i, costs, statuses) for i in range(n)]
             finally:
                 for p in paths or ():
@@ -864,9 +874,11 @@ class Search:
 
     step(max_expansions, max_ns=None) returns None while the search needs
     more steps and the Path when it is done (with @max_ns, a step also stops
-    after about that many nanoseconds, the clock read every 32 expansions); it raises NoPathError, MapChangedError (the map
-    changed since the search began) and the errors of find_path. cancel()
-    drops it; `done` says whether it ended; `nodes_expanded` counts so far.
+    after about that many nanoseconds, the clock read every 32 expansions);
+    it raises NoPathError, MapChangedError (the map changed since the
+    search began) and the errors of find_path. cancel() drops it; `done`
+    says whether it ended; `nodes_expanded` counts so far; `memory_bytes`
+    is what its rsr_path holds.
     """
 
     def __init__(self, map_, query, agent_size=1):
@@ -925,6 +937,12 @@ class Search:
     @property
     def nodes_expanded(self):
         return self._lib.rsr_path_nodes_expanded(self._handle)
+
+    @property
+    def memory_bytes(self):
+        """Bytes the search's own rsr_path holds: its result and the search
+        records and open lists it keeps (rsr_path_memory_bytes)."""
+        return self._lib.rsr_path_memory_bytes(self._handle)
 
     def cancel(self):
         self._lib.rsr_find_path_cancel(self._handle)
