@@ -11,12 +11,17 @@
  *                          rsr_find_path_with(RSR_ALGORITHM_JPS), every
  *                          patch one rsr_update_region
  *   preprocessed           rsr_preprocess once when the search starts,
- *                          then rsr_find_path (the map's default search),
+ *                          then the map's default search (RSR_ALGORITHM_AUTO,
+ *                          what rsr_find_path runs),
  *                          every patch one rsr_update_region
  *   preprocessed-maintain  as preprocessed, and rsr_map_maintain with a
  *                          budget of RSR_GPPC_MAINTAIN_NS (default 2 ms)
  *                          once after the patches of each map change
  *                          (RSR_GPPC_MAINTAIN_PER=patch: after every patch)
+ *
+ * RSR_GPPC_ALGORITHM=N (an rsr_algorithm number) makes every query
+ * rsr_find_path_with(N) instead, in any mode: to see what a named search
+ * answers on the same map.
  *
  * RSR_GPPC_PROFILE=1 times the calls into librsr with the monotonic clock
  * and prints their totals to stderr when the search ends (the runner
@@ -91,6 +96,7 @@ struct Search {
     rsr_map *map = nullptr;
     rsr_path *path = nullptr;
     int32_t width = 0, height = 0;
+    int algorithm = -1; /* RSR_GPPC_ALGORITHM, -1 for the mode's own */
     uint64_t maintain_ns = 2000000;
     bool maintain_per_patch = false;
     std::vector<uint8_t> cells;       /* one patch as blocked bytes */
@@ -187,6 +193,10 @@ void *gppc_search_init(gppc_patch active_map, const char *)
                  && std::strcmp(std::getenv("RSR_GPPC_PROFILE"), "0") != 0;
     if (const char *b = std::getenv("RSR_GPPC_MAINTAIN_NS"))
         s->maintain_ns = std::strtoull(b, nullptr, 10);
+    if (const char *a = std::getenv("RSR_GPPC_ALGORITHM"))
+        s->algorithm = std::atoi(a);
+    if (s->algorithm < 0)
+        s->algorithm = s->mode == Mode::jps ? RSR_ALGORITHM_JPS : RSR_ALGORITHM_AUTO;
     if (const char *per = std::getenv("RSR_GPPC_MAINTAIN_PER"))
         s->maintain_per_patch = std::strcmp(per, "patch") == 0;
     s->width = active_map.width;
@@ -257,10 +267,8 @@ gppc_path gppc_get_path(void *data, gppc_point start, gppc_point goal)
 {
     Search &s = *static_cast<Search *>(data);
     uint64_t t0 = s.prof.on ? now_ns() : 0;
-    rsr_status st = s.mode == Mode::jps
-                        ? rsr_find_path_with(s.map, start.x, start.y, goal.x, goal.y,
-                                             RSR_ALGORITHM_JPS, s.path)
-                        : rsr_find_path(s.map, start.x, start.y, goal.x, goal.y, s.path);
+    rsr_status st = rsr_find_path_with(s.map, start.x, start.y, goal.x, goal.y,
+                                       (rsr_algorithm)s.algorithm, s.path);
     uint64_t t1 = s.prof.on ? now_ns() : 0;
     gppc_path res{};
     if (st == RSR_OK) {
