@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The retained rule straight from its definition, for the tests that read
-// the library's retained cells back (lib/retained.hpp reads them off the
+// the library's retained cells back (lib/structures/retained.hpp reads them off the
 // bit lines instead): a cell of r's perimeter is retained when a legal move
 // leaves r from it, and every perimeter cell is without perimeter reduction.
 #pragma once
 
-#include "grid.hpp"
+#include "base/grid.hpp"
 
 inline bool retained_by_definition(const rsr::Grid &g, bool reduce, const rsr::Rect &r, int32_t x,
                                    int32_t y) {

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-// The block tree of the rectangle graph (lib/blocks.hpp) against its
+// The block tree of the rectangle graph (lib/structures/blocks.hpp) against its
 // promise, exhaustively on small random maps of every kind, both
 // neighbourhoods: for every pair of connected free cells, every cell on
 // some shortest path between them (by an independent Dijkstra: d(s, c) +
 // d(c, g) = d(s, g)) lies in a rectangle the pair's corridor allows. And the
 // tree must prune something on maps with dead ends, or the check above
-// would pass vacuously. And the corridor's bound (lib/corridor.hpp), the
+// would pass vacuously. And the corridor's bound (lib/structures/corridor.hpp), the
 // pruned search's heuristic, must be admissible (at most the distance to
 // the goal, 0 there) and consistent (between two cells a legal move
 // joins, it changes by at most the move's cost) on every cell of every
@@ -22,8 +22,8 @@ extern "C" {
 #include "oracle.h"
 }
 #include "check-main.h"
-#include "find_path.hpp"
-#include "map.hpp"
+#include "query/find_path.hpp"
+#include "map/map.hpp"
 
 namespace {
 

@@ -17,9 +17,9 @@ extern "C" {
 #include "oracle.h"
 }
 #include "check-main.h"
-#include "map.hpp"
+#include "map/map.hpp"
 #include "retained-rule.hpp"
-#include "retained.hpp"
+#include "structures/retained.hpp"
 
 namespace {
 
@@ -91,7 +91,7 @@ void check_run_ends(const rsr_map *map, const char *what) {
         }
 }
 
-// The retained cells read off the bit lines (lib/retained.hpp) against
+// The retained cells read off the bit lines (lib/structures/retained.hpp) against
 // their definition, cell by cell: a perimeter cell is retained when a legal
 // move leaves its rectangle (every perimeter cell without perimeter
 // reduction). Each side's get, next, prev and count, and the map's count.

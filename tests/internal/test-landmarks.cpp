@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Landmarks (lib/landmarks.hpp) and RSR_ALGORITHM_JPS_LANDMARKS: on many
+// Landmarks (lib/structures/landmarks.hpp) and RSR_ALGORITHM_JPS_LANDMARKS: on many
 // small random maps in both neighbourhoods, with one to four landmarks
 // placed (the memory budget would place none on maps this small), and
 // through random updates: (a) every landmark's values read back against
@@ -22,7 +22,7 @@ extern "C" {
 #include "oracle.h"
 }
 #include "check-main.h"
-#include "map.hpp"
+#include "map/map.hpp"
 
 namespace {
 

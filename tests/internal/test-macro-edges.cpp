@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The fast macro-edge generator (lib/macro_edges.hpp) against E(m) computed
+// The fast macro-edge generator (lib/structures/macro_edges.hpp) against E(m) computed
 // straight from its definition (doc/design.md, "The macro edges E(m)"),
 // on random rectangles with random retained cells (made by freeing random
 // cells of the ring around the rectangle, since the retained cells are read
@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "check-main.h"
-#include "decomposition.hpp"
-#include "macro_edges.hpp"
+#include "structures/decomposition.hpp"
+#include "structures/macro_edges.hpp"
 #include "retained-rule.hpp"
 
 namespace {

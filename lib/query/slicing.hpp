@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Time-sliced queries: a search begun on an rsr_path, advanced by at most
+// N expansions per step, resumed or cancelled by the caller. The search's
+// whole state is the path's scratch (lib/search/best_first.hpp keeps the loop's
+// counters there), so a step is the one-shot loop with a budget.
+#pragma once
+
+#include <cstdint>
+
+#include "rsr.h"
+
+struct rsr_map;
+struct rsr_path;
+
+namespace rsr {
+
+struct Query;
+
+// What an rsr_path remembers of the search under way.
+struct Slice {
+    bool active = false;
+    int algorithm = 0;    // resolved (never AUTO)
+    uint64_t version = 0; // rsr_map::version when it began
+    int agent_size = 1;   // the search runs on that size's view (lib/map/agents.hpp)
+    uint64_t view_version = 0; // the view's version when it began
+    uint64_t pruning_version = 0; // the view's rsr_map::pruning_version when it began
+};
+
+// Validates q as rsr_find_path does and starts the search in path.
+// Returns RSR_IN_PROGRESS, or the final answer when no search is needed
+// (RSR_OK, RSR_ERR_NO_PATH between components, any validation failure).
+rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noexcept;
+
+// Advances the search begun in path by at most budget expansions (> 0),
+// and when max_ns is not kNoDeadline, for about max_ns nanoseconds at
+// most (the clock is read every kClockEvery expansions, lib/search/best_first.hpp).
+// RSR_ERR_MAP_CHANGED when map is not the map it began on as it was then
+// (or the agent size's view was rebuilt or disabled).
+constexpr uint64_t kNoDeadline = UINT64_MAX;
+rsr_status step_search(const rsr_map &map, rsr_path &path, uint64_t budget,
+                       uint64_t max_ns = kNoDeadline) noexcept;
+
+// Ends a search under way, if any; the path is left empty.
+void cancel_search(rsr_path &path) noexcept;
+
+} // namespace rsr
