@@ -18,6 +18,7 @@ rsr_sources = files(
   'search/wavefront.cpp',
   'map/agents.cpp',
   'map/map.cpp',
+  'map/probes.cpp',
   'query/batch.cpp',
   'query/find_path.cpp',
   'query/nearest.cpp',

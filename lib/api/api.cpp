@@ -11,9 +11,11 @@
 #include "map/agents.hpp"
 #include "base/error.hpp"
 #include "api/export.h"
+#include "query/batch.hpp"
 #include "query/find_path.hpp"
 #include "map/map.hpp"
 #include "query/nearest.hpp"
+#include "query/slicing.hpp"
 #include "base/parse.hpp"
 #include "structures/retained.hpp"
 #include "search/smooth.hpp"
@@ -332,6 +334,19 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
 RSR_EXPORT rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
                                     int32_t gy, rsr_path *path) {
     return rsr_find_path_with(map, sx, sy, gx, gy, RSR_ALGORITHM_AUTO, path);
+}
+
+RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
+                                     rsr_path *const *paths, double *costs, rsr_status *statuses,
+                                     unsigned threads) {
+    return rsr::run_batch("rsr_find_paths", map, queries, n, 1, paths, costs, statuses, threads);
+}
+
+RSR_EXPORT rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries,
+                                           size_t n, int agent_size, rsr_path *const *paths,
+                                           double *costs, rsr_status *statuses, unsigned threads) {
+    return rsr::run_batch("rsr_find_paths_sized", map, queries, n, agent_size, paths, costs,
+                          statuses, threads);
 }
 
 RSR_EXPORT size_t rsr_path_size(const rsr_path *path) {

@@ -15,24 +15,11 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
+#include "map/map.hpp"
 #include "rsr.h"
 
-struct rsr_map;
-
 namespace rsr {
-
-// The enabled sizes above 1 and their views; size 1 is the map itself.
-// Value members only, so that copying the map copies them.
-struct AgentViews {
-    std::vector<int> sizes;      // enabled sizes, in 2..RSR_MAX_AGENT_SIZE
-    std::vector<rsr_map> views;  // views[i] serves sizes[i]
-
-    // The index of size k in sizes, or -1.
-    int slot(int k) const;
-    uint64_t memory_bytes() const;
-};
 
 // 1 when the size-k agent anchored at (x, y) fits: the square is on the
 // map and free. Reads the raw grid (O(k^2)).

@@ -3,7 +3,7 @@
 #include "map/map.hpp"
 
 #include "base/beside.hpp"
-#include "query/find_path.hpp"
+#include "map/probes.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -70,8 +70,9 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
             ++count;
         fresh.landmarks.build(grid, components, landmarks_wanted >= 0 ? landmarks_wanted : count);
     }
-    fresh.algorithm = rsr::fastest_algorithm(*this, fresh.dec, fresh.blocks, fresh.run_ends,
-                                             fresh.landmarks, &fresh.probe_ns);
+    const rsr::SearchView view{grid, bits, &fresh.dec, fresh.run_ends, fresh.blocks,
+                               fresh.landmarks, options.online_pruning};
+    fresh.algorithm = rsr::fastest_algorithm(view, components, fresh.blocks, &fresh.probe_ns);
     fresh.ns = elapsed_ns(t0);
     return fresh;
 }
@@ -303,8 +304,8 @@ bool rsr_map::choose_again(const std::function<bool(uint64_t)> &more) {
     std::unique_ptr<rsr::ProbeRun> &run = probes.run;
     if (!run) run = std::make_unique<rsr::ProbeRun>();
     try {
-        if (!run->started()) run->start(*this, probe_ns);
-        if (!run->run(*this, *dec, blocks, run_ends, landmarks, more)) return false;
+        if (!run->started()) run->start(grid, components, probe_ns);
+        if (!run->run(search_view(), more)) return false;
     } catch (...) {
         run.reset();
         throw;

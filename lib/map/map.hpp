@@ -10,7 +10,6 @@
 #include <optional>
 #include <vector>
 
-#include "map/agents.hpp"
 #include "base/bitgrid.hpp"
 #include "structures/blocks.hpp"
 #include "structures/components.hpp"
@@ -19,6 +18,10 @@
 #include "structures/landmarks.hpp"
 #include "rsr.h"
 #include "structures/run_ends.hpp"
+#include "map/probes.hpp"
+#include "search/view.hpp"
+
+struct rsr_map; // below
 
 namespace rsr {
 
@@ -46,7 +49,17 @@ struct BuildOptions {
 // in bytes a cell: the landmarks take what is left (issue 12's bound).
 constexpr uint64_t kMapBytesPerCell = 16;
 
-class ProbeRun; // lib/query/find_path.hpp
+// The enabled agent sizes above 1 and their views (lib/map/agents.hpp);
+// size 1 is the map itself. Value members only, so that copying the map
+// copies them.
+struct AgentViews {
+    std::vector<int> sizes;      // enabled sizes, in 2..RSR_MAX_AGENT_SIZE
+    std::vector<rsr_map> views;  // views[i] serves sizes[i]
+
+    // The index of size k in sizes, or -1.
+    int slot(int k) const;
+    uint64_t memory_bytes() const;
+};
 
 // rsr_map_maintain's probe run under way, if any: not copied with its map
 // (a copy maintained starts its own), dropped by an update.
@@ -113,10 +126,15 @@ struct rsr_map {
     rsr::Landmarks landmarks;
     // The decomposition RSR searches and updates repair, or nullptr.
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
+    // What the searches read of this map (lib/search/view.hpp).
+    rsr::SearchView search_view() const {
+        return {grid, bits, dec ? &*dec : nullptr, run_ends, blocks, landmarks,
+                options.online_pruning};
+    }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
     // then whichever of JPS, JPS+, JPS pruned (with landmarks or without),
     // RSR, A* and the wavefront answered probe
-    // queries fastest (rsr::fastest_algorithm in lib/query/find_path.cpp).
+    // queries fastest (rsr::fastest_algorithm in lib/map/probes.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
     // What a query asking for `algorithm` runs now: AUTO the default, and
     // JPS with landmarks JPS pruned while there are none, and JPS pruned

@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: MIT
-// rsr_find_paths (and rsr_find_paths_sized): many queries on one map,
-// spread over worker threads.
+#include "query/batch.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <thread>
 #include <vector>
 
 #include "base/error.hpp"
-#include "api/export.h"
 #include "query/find_path.hpp"
 
 namespace {
@@ -31,10 +30,13 @@ void work(const rsr_map *map, const rsr_query *queries, size_t n, int agent_size
     }
 }
 
+} // namespace
+
+namespace rsr {
+
 rsr_status run_batch(const char *fn, const rsr_map *map, const rsr_query *queries, size_t n,
                      int agent_size, rsr_path *const *paths, double *costs, rsr_status *statuses,
                      unsigned threads) {
-    using rsr::fail;
     if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "%s: map is NULL", fn);
     // A size is checked once for the batch, not as every query's failure.
     if (agent_size < 1 || agent_size > RSR_MAX_AGENT_SIZE || !map->agent_view(agent_size))
@@ -44,7 +46,7 @@ rsr_status run_batch(const char *fn, const rsr_map *map, const rsr_query *querie
     if (!queries || !statuses)
         return fail(RSR_ERR_INVALID_ARGUMENT, "%s: %s is NULL", fn,
                     queries ? "statuses" : "queries");
-    return rsr::guarded([&] {
+    return guarded([&] {
         if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
         threads = unsigned(std::min<size_t>(threads, n));
         std::atomic<size_t> next{0};
@@ -64,18 +66,4 @@ rsr_status run_batch(const char *fn, const rsr_map *map, const rsr_query *querie
     });
 }
 
-} // namespace
-
-extern "C" RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries,
-                                                size_t n, rsr_path *const *paths, double *costs,
-                                                rsr_status *statuses, unsigned threads) {
-    return run_batch("rsr_find_paths", map, queries, n, 1, paths, costs, statuses, threads);
-}
-
-extern "C" RSR_EXPORT rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries,
-                                                      size_t n, int agent_size,
-                                                      rsr_path *const *paths, double *costs,
-                                                      rsr_status *statuses, unsigned threads) {
-    return run_batch("rsr_find_paths_sized", map, queries, n, agent_size, paths, costs, statuses,
-                     threads);
-}
+} // namespace rsr

@@ -7,24 +7,11 @@
 
 #include <cstdint>
 
+#include "map/map.hpp"
+#include "query/query.hpp"
 #include "rsr.h"
 
-struct rsr_map;
-struct rsr_path;
-
 namespace rsr {
-
-struct Query;
-
-// What an rsr_path remembers of the search under way.
-struct Slice {
-    bool active = false;
-    int algorithm = 0;    // resolved (never AUTO)
-    uint64_t version = 0; // rsr_map::version when it began
-    int agent_size = 1;   // the search runs on that size's view (lib/map/agents.hpp)
-    uint64_t view_version = 0; // the view's version when it began
-    uint64_t pruning_version = 0; // the view's rsr_map::pruning_version when it began
-};
 
 // Validates q as rsr_find_path does and starts the search in path.
 // Returns RSR_IN_PROGRESS, or the final answer when no search is needed

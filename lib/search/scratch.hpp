@@ -20,7 +20,7 @@
 #include "base/open_list.hpp"
 #include "base/points.hpp"
 #include "rsr.h"
-#include "search/wavefront.hpp"
+#include "search/wave_scratch.hpp"
 
 namespace rsr {
 
@@ -142,7 +142,7 @@ struct SearchScratch {
     CorridorBound corridor;
     // A search steered by landmarks too: their distances at its goal.
     Landmarks::Goal landmarks;
-    // The wavefront search's bits (lib/search/wavefront.hpp), sized at its first
+    // The wavefront search's bits (lib/search/wave_scratch.hpp), sized at its first
     // query.
     WaveScratch wave;
 

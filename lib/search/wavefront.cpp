@@ -368,14 +368,6 @@ void walk_back(const Grid &grid, const WaveScratch &s, uint32_t cost, SearchResu
 
 } // namespace
 
-size_t WaveScratch::memory_bytes() const {
-    size_t n = (cells.capacity() + carry.capacity()) * sizeof(uint64_t);
-    for (const Seeds &sd : seeds)
-        n += (sd.bits.capacity() + sd.rows.capacity()) * sizeof(uint64_t) +
-             (sd.lo.capacity() + sd.hi.capacity()) * sizeof(int32_t);
-    return n;
-}
-
 void wavefront_begin(const Grid &grid, const BitGrid &bits, uint32_t start, uint32_t goal,
                      SearchScratch &scratch) {
     WaveScratch &s = scratch.wave;
