@@ -1,3 +1,15 @@
+# The library's code, in layers, lowest first (lib/LAYERS is the list that
+# tests/layers/check-layers.py reads); a file includes only its own layer
+# and those below, by folder ("search/scratch.hpp", lib/ the include
+# root), and no includes close a cycle:
+#   base/        basic structures, the grid and its bits, errors, parsing
+#   structures/  what preprocessing builds on the grid: rectangles, run
+#                ends, the block tree, landmarks, components
+#   search/      the searches and their scratch
+#   map/         the map, its agent views, updates, maintenance, and the
+#                probes that choose its default search
+#   query/       one-shot, sliced, batch and nearest-goal queries
+#   api/         the C entry points of include/rsr.h
 rsr_sources = files(
   'base/bitgrid.cpp',
   'base/error.cpp',

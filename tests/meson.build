@@ -58,7 +58,7 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect,possible',
                    '--track-origins=yes', '--quiet'],
     env : ['CK_FORK=no', 'RSR_TEST_SCALE=0.02'],
-    exclude_suites : ['abi', 'install', 'consumers', 'bindings', 'doc'],
+    exclude_suites : ['abi', 'install', 'consumers', 'bindings', 'doc', 'layers'],
     timeout_multiplier : 10)
 endif
 
@@ -68,3 +68,4 @@ subdir('consumers')
 subdir('internal')
 subdir('robust')
 subdir('readme')
+subdir('layers')

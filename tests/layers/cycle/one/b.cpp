@@ -1,0 +1,2 @@
+#include "one/b.hpp"
+#include "one/a.hpp"
