@@ -5,7 +5,7 @@
 #   base/        basic structures, the grid and its bits, errors, parsing
 #   structures/  what preprocessing builds on the grid: rectangles, run
 #                ends, the block tree, landmarks, components
-#   search/      the searches and their scratch
+#   search/      the searches, their scratch and the table of them
 #   map/         the map, its agent views, updates, maintenance, and the
 #                probes that choose its default search
 #   query/       one-shot, sliced, batch and nearest-goal queries
@@ -26,6 +26,7 @@ rsr_sources = files(
   'search/path.cpp',
   'search/rsr_search.cpp',
   'search/scratch.cpp',
+  'search/searches.cpp',
   'search/smooth.cpp',
   'search/wavefront.cpp',
   'map/agents.cpp',

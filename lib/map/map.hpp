@@ -19,6 +19,7 @@
 #include "rsr.h"
 #include "structures/run_ends.hpp"
 #include "map/probes.hpp"
+#include "search/searches.hpp"
 #include "search/view.hpp"
 
 struct rsr_map; // below
@@ -137,17 +138,13 @@ struct rsr_map {
     // queries fastest (rsr::fastest_algorithm in lib/map/probes.cpp).
     int default_algorithm = RSR_ALGORITHM_JPS;
     // What a query asking for `algorithm` runs now: AUTO the default, and
-    // JPS with landmarks JPS pruned while there are none, and JPS pruned
-    // JPS+ while there is no block tree (an update whose change log
-    // overflowed cleared it, until the next rsr_preprocess).
+    // a search without what it wants the search it falls back to (the
+    // table's rules, lib/search/searches.cpp: JPS with landmarks is JPS
+    // pruned while there are none, JPS pruned is JPS+ while an update has
+    // cleared the block tree, the wavefront is JPS on 8-connected maps).
     int resolve(int algorithm) const {
         if (algorithm == RSR_ALGORITHM_AUTO) algorithm = default_algorithm;
-        if (algorithm == RSR_ALGORITHM_JPS_LANDMARKS && !landmarks.built())
-            algorithm = RSR_ALGORITHM_JPS_PRUNED;
-        if (algorithm == RSR_ALGORITHM_JPS_PRUNED && !blocks.built()) return RSR_ALGORITHM_JPS_PLUS;
-        // The wavefront's layers need integer f (lib/search/wavefront.hpp).
-        if (algorithm == RSR_ALGORITHM_WAVEFRONT && grid.eight) return RSR_ALGORITHM_JPS;
-        return algorithm;
+        return rsr::resolve_search(algorithm, search_view());
     }
     // The views for agents larger than one cell (lib/map/agents.cpp): each one
     // an rsr_map of its own, kept in step with this one by preprocess(),

@@ -2,27 +2,28 @@
 #include "query/find_path.hpp"
 
 #include "map/agents.hpp"
-#include "search/astar.hpp"
 #include "base/error.hpp"
-#include "search/jps.hpp"
-#include "search/rsr_search.hpp"
-#include "search/wavefront.hpp"
+#include "search/searches.hpp"
 
 namespace rsr {
 
 rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&view,
                        int &algorithm) {
     algorithm = q.algorithm;
-    if (algorithm != RSR_ALGORITHM_AUTO && algorithm != RSR_ALGORITHM_ASTAR &&
-        algorithm != RSR_ALGORITHM_RSR && algorithm != RSR_ALGORITHM_JPS &&
-        algorithm != RSR_ALGORITHM_JPS_PLUS && algorithm != RSR_ALGORITHM_JPS_PRUNED &&
-        algorithm != RSR_ALGORITHM_WAVEFRONT && algorithm != RSR_ALGORITHM_JPS_LANDMARKS)
+    // The search asked for, none for AUTO (the table, lib/search/searches.hpp).
+    const Search *asked = find_search(algorithm);
+    if (algorithm != RSR_ALGORITHM_AUTO && !asked)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: unknown algorithm %d", algorithm);
     // A larger agent searches its size's view, an ordinary map.
     view = &whole;
-    if (q.agent_size != 1)
+    if (q.agent_size != 1) {
         if (rsr_status st = agent_view_for(whole, q.agent_size, q.sx, q.sy, q.gx, q.gy, &view))
             return st;
+        if (asked && !asked->agent_sizes)
+            return fail(RSR_ERR_INVALID_ARGUMENT,
+                        "rsr_find_path_sized: %s does not serve agents larger than one cell",
+                        asked->name);
+    }
     const rsr_map &map = *view;
     const Grid &g = map.grid;
     for (int end = 0; end < 2; ++end) {
@@ -35,23 +36,9 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
             return fail(RSR_ERR_BLOCKED, "rsr_find_path: %s (%d, %d) is blocked", what, int(x),
                         int(y));
     }
-    if (algorithm == RSR_ALGORITHM_RSR && !map.rectangles())
-        return fail(RSR_ERR_NOT_PREPROCESSED,
-                    map.dec ? "rsr_find_path: RSR requested but the map has no rectangles "
-                              "(rsr_preprocess builds them while RSR_OPTION_RECTANGLES is on)"
-                            : "rsr_find_path: RSR requested but the map is not preprocessed");
-    if (algorithm == RSR_ALGORITHM_JPS_PLUS && !map.run_ends.built())
-        return fail(RSR_ERR_NOT_PREPROCESSED,
-                    "rsr_find_path: JPS+ requested but the map has no run ends (rsr_preprocess "
-                    "builds them while RSR_OPTION_RUN_ENDS is on)");
-    if ((algorithm == RSR_ALGORITHM_JPS_PRUNED || algorithm == RSR_ALGORITHM_JPS_LANDMARKS) &&
-        (!map.run_ends.built() || !map.rectangles()))
-        return fail(RSR_ERR_NOT_PREPROCESSED,
-                    "rsr_find_path: %s requested but the map has no %s (rsr_preprocess "
-                    "builds them while RSR_OPTION_%s is on)",
-                    algorithm == RSR_ALGORITHM_JPS_PRUNED ? "JPS pruned" : "JPS with landmarks",
-                    map.run_ends.built() ? "rectangles" : "run ends",
-                    map.run_ends.built() ? "RECTANGLES" : "RUN_ENDS");
+    // What the search needs built: a query that asks for it fails without.
+    if (asked)
+        if (rsr_status st = check_required(*asked, map.search_view())) return st;
     algorithm = map.resolve(algorithm);
     const uint32_t start = g.index(q.sx, q.sy), goal = g.index(q.gx, q.gy);
     // Different components: no search can connect them (lib/structures/components.hpp).
@@ -77,26 +64,8 @@ rsr_status answer(const rsr_map &whole, const Query &q, SearchScratch &scratch,
         result.points.push_back({q.sx, q.sy});
         return RSR_OK;
     }
-    rsr_status st;
-    switch (algorithm) {
-    case RSR_ALGORITHM_RSR:
-        st = rsr_search(g, map.bits, *map.dec, {map.options.online_pruning}, start, goal, scratch, result);
-        break;
-    case RSR_ALGORITHM_JPS: st = jps_search(g, map.bits, nullptr, start, goal, scratch, result); break;
-    case RSR_ALGORITHM_JPS_PLUS:
-        st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result);
-        break;
-    case RSR_ALGORITHM_JPS_PRUNED:
-    case RSR_ALGORITHM_JPS_LANDMARKS: {
-        const BlockPruning prune = pruning_for(map, algorithm);
-        st = jps_search(g, map.bits, &map.run_ends, start, goal, scratch, result, &prune);
-        break;
-    }
-    case RSR_ALGORITHM_WAVEFRONT:
-        st = wavefront_search(g, map.bits, start, goal, scratch, result);
-        break;
-    default: st = astar_search(g, start, goal, scratch, result); break;
-    }
+    const rsr_status st =
+        find_search(algorithm)->find(map.search_view(), start, goal, scratch, result);
     if (st != RSR_OK)
         return fail(st, "rsr_find_path: no path from (%d, %d) to (%d, %d)", int(q.sx), int(q.sy),
                     int(q.gx), int(q.gy));

@@ -6,7 +6,6 @@
 
 #include <cstdint>
 
-#include "search/jps.hpp"
 #include "map/map.hpp"
 #include "rsr.h"
 #include "search/scratch.hpp"
@@ -15,20 +14,13 @@
 namespace rsr {
 
 // Checks q against map: the algorithm, the agent size, both cells inside
-// and free, RSR only on a preprocessed map, both cells in one component.
+// and free, what the search requires built (lib/search/searches.hpp),
+// both cells in one component.
 // Sets view to the map the search runs on (map itself, or the agent
 // size's view) and algorithm to the search that answers it (AUTO resolved
 // to the view's default_algorithm). Returns RSR_OK or the failure
 // (message in rsr_last_error()). May throw bad_alloc.
 rsr_status check_query(const rsr_map &map, const Query &q, const rsr_map *&view, int &algorithm);
-
-// What the pruned jump searches read besides the grid on map (a search's
-// view, preprocessed with rectangles): the decomposition and its block
-// tree, and for RSR_ALGORITHM_JPS_LANDMARKS the landmarks.
-inline BlockPruning pruning_for(const rsr_map &map, int algorithm) {
-    return {&*map.dec, &map.blocks, true,
-            algorithm == RSR_ALGORITHM_JPS_LANDMARKS ? &map.landmarks : nullptr};
-}
 
 // Answers q on map into result, using scratch. On success result holds the
 // path; on RSR_ERR_NO_PATH it is empty but keeps the search's counters;

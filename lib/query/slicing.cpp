@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "query/slicing.hpp"
 
-#include "search/astar.hpp"
 #include "search/best_first.hpp"
 #include "base/error.hpp"
 #include "query/find_path.hpp"
-#include "search/jps.hpp"
-#include "search/rsr_search.hpp"
-#include "search/wavefront.hpp"
+#include "search/searches.hpp"
 
 namespace rsr {
 
@@ -44,26 +41,8 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
             path.result.points.push_back({q.sx, q.sy});
             return RSR_OK;
         }
-        rsr_status begun = RSR_IN_PROGRESS;
-        switch (algorithm) {
-        case RSR_ALGORITHM_RSR:
-            begun = rsr_search_begin(g, *view->dec, start, goal, path.scratch, path.result);
-            break;
-        case RSR_ALGORITHM_JPS:
-        case RSR_ALGORITHM_JPS_PLUS:
-        case RSR_ALGORITHM_JPS_PRUNED:
-        case RSR_ALGORITHM_JPS_LANDMARKS: {
-            const RunEnds *ends = algorithm == RSR_ALGORITHM_JPS ? nullptr : &view->run_ends;
-            const bool pruned = algorithm == RSR_ALGORITHM_JPS_PRUNED ||
-                                algorithm == RSR_ALGORITHM_JPS_LANDMARKS;
-            const BlockPruning prune = pruned ? pruning_for(*view, algorithm) : BlockPruning{};
-            begun = jps_begin(g, view->bits, ends, start, goal, path.scratch, path.result,
-                              pruned ? &prune : nullptr);
-            break;
-        }
-        case RSR_ALGORITHM_WAVEFRONT: wavefront_begin(g, view->bits, start, goal, path.scratch); break;
-        default: astar_begin(g, start, goal, path.scratch); break;
-        }
+        const rsr_status begun = find_search(algorithm)->begin(view->search_view(), start, goal,
+                                                               path.scratch, path.result);
         if (begun == RSR_IN_PROGRESS)
             path.slice = Slice{true, algorithm, map.version, q.agent_size, view->version,
                                view->pruning_version};
@@ -83,8 +62,8 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
     // A search pruned by the block tree holds its corridor as the tree's
     // nodes, and its landmarks' values at the goal: a tree built again or
     // a landmark computed again by rsr_map_maintain is a change for it.
-    const bool reads_tree = path.slice.algorithm == RSR_ALGORITHM_JPS_PRUNED ||
-                            path.slice.algorithm == RSR_ALGORITHM_JPS_LANDMARKS;
+    const Search &search = *find_search(path.slice.algorithm);
+    const bool reads_tree = (search.reads & (kBlockTree | kLandmarks)) != 0;
     if (whole.version != path.slice.version || !view || view->version != path.slice.view_version ||
         (reads_tree && view->pruning_version != path.slice.pruning_version)) {
         finish(path, RSR_ERR_MAP_CHANGED);
@@ -100,34 +79,11 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
         if (budget == kUnlimited) budget = kUnlimited - 1;
     }
     const rsr_status st = guarded([&] {
-        const Grid &g = map.grid;
-        rsr_status got;
-        switch (path.slice.algorithm) {
-        case RSR_ALGORITHM_RSR:
-            got = rsr_search_resume(g, map.bits, *map.dec, {map.options.online_pruning}, path.scratch,
-                                    path.result, budget);
-            break;
-        case RSR_ALGORITHM_JPS:
-        case RSR_ALGORITHM_JPS_PLUS:
-            got = jps_resume(g, map.bits,
-                             path.slice.algorithm == RSR_ALGORITHM_JPS ? nullptr : &map.run_ends,
-                             path.scratch, path.result, budget);
-            break;
-        case RSR_ALGORITHM_JPS_PRUNED:
-        case RSR_ALGORITHM_JPS_LANDMARKS: {
-            // The block tree and the landmarks the search steers by are as
-            // it began: an update since is a version change, maintenance a
-            // pruning_version change, both caught above (a landmark that
-            // maintenance brings back is not one the search uses).
-            const BlockPruning prune = pruning_for(map, path.slice.algorithm);
-            got = jps_resume(g, map.bits, &map.run_ends, path.scratch, path.result, budget, &prune);
-            break;
-        }
-        case RSR_ALGORITHM_WAVEFRONT:
-            got = wavefront_resume(g, map.bits, path.scratch, path.result, budget);
-            break;
-        default: got = astar_resume(g, path.scratch, path.result, budget); break;
-        }
+        // The block tree and the landmarks a pruned search steers by are
+        // as it began: an update since is a version change, maintenance a
+        // pruning_version change, both caught above (a landmark that
+        // maintenance brings back is not one the search uses).
+        rsr_status got = search.resume(map.search_view(), path.scratch, path.result, budget);
         if (got == RSR_ERR_NO_PATH) got = fail(got, "rsr_find_path_step: no path");
         return got;
     });
