@@ -4,10 +4,7 @@
 #include <algorithm>
 #include <ctime>
 
-#include "search/astar.hpp"
-#include "search/jps.hpp"
-#include "search/rsr_search.hpp"
-#include "search/wavefront.hpp"
+#include "search/searches.hpp"
 
 namespace rsr {
 
@@ -22,6 +19,23 @@ uint64_t thread_ns() {
 }
 
 } // namespace
+
+// Work between two looks at the clock (a system call: on a kernel with
+// page-table isolation, 1.2 us) for the searches run in slices: A*'s
+// expansions, the wavefront's layers (one a slice, 150 a query on a 40%
+// random map, made it lose to JPS pruned there by the clock's cost alone).
+constexpr uint64_t kAstarSlice = 256, kWaveSlice = 16;
+
+const ProbeRun::Candidate ProbeRun::kCandidate[kCandidates] = {
+    {RSR_ALGORITHM_JPS_PRUNED, true, 0},         // kJpsPruned
+    {RSR_ALGORITHM_JPS_PRUNED, false, 0},        // kJpsPrunedPlain
+    {RSR_ALGORITHM_JPS_LANDMARKS, true, 0},      // kJpsLandmarks
+    {RSR_ALGORITHM_JPS_PLUS, true, 0},           // kJpsPlus
+    {RSR_ALGORITHM_JPS, true, 0},                // kJps
+    {RSR_ALGORITHM_RSR, true, 0},                // kRsr
+    {RSR_ALGORITHM_WAVEFRONT, true, kWaveSlice}, // kWavefront
+    {RSR_ALGORITHM_ASTAR, true, kAstarSlice},    // kAstar
+};
 
 void ProbeRun::start(const Grid &g, const Components &components, uint64_t longest_ns) {
     longest_ns_ = std::max(longest_ns_, longest_ns);
@@ -56,11 +70,6 @@ void ProbeRun::start(const Grid &g, const Components &components, uint64_t longe
 
 bool ProbeRun::run(const SearchView &view, const std::function<bool(uint64_t)> &more) {
     const Grid &g = view.grid;
-    const BitGrid &bits = view.bits;
-    const Decomposition &dec = *view.dec;
-    const BlockTree &blocks = view.blocks;
-    const RunEnds &run_ends = view.run_ends;
-    const Landmarks &landmarks = view.landmarks;
     // Candidates: JPS, JPS+, RSR, and A* (which wins on some 4-connected
     // maps, such as random ones, where jumps are short). A* runs after the
     // others, in slices, and is dropped as soon as its time in the round
@@ -86,23 +95,11 @@ bool ProbeRun::run(const SearchView &view, const std::function<bool(uint64_t)> &
     // times as fast, the three took 150 of the probes' 160 ms. The pruned
     // ones are never dropped: the rules of choose() take them by their
     // expansions too.
-    auto available = [&](int c) {
-        if (c == kJpsPlus) return run_ends.built();
-        if (c == kJpsPruned || c == kJpsPrunedPlain) return run_ends.built() && blocks.built();
-        if (c == kJpsLandmarks) return run_ends.built() && blocks.built() && landmarks.built();
-        if (c == kRsr) return dec.built();
-        if (c == kWavefront) return !g.eight;
-        return true;
-    };
+    // A candidate is available where its search has all it reads, on a
+    // neighbourhood it runs on as itself (lib/search/searches.cpp).
     if (round_ == 0 && c_ == 0 && i_ == 0)
-        for (int c = 0; c < kCandidates; ++c) in_[c] = available(c);
-    const BlockPruning prune{&dec, &blocks}, prune_plain{&dec, &blocks, false},
-        prune_marks{&dec, &blocks, true, &landmarks};
-    // Work between two looks at the clock (a system call: on a kernel with
-    // page-table isolation, 1.2 us): A*'s expansions, the wavefront's
-    // layers (one a slice, 150 a query on a 40% random map, made it lose
-    // to JPS pruned there by the clock's cost alone).
-    constexpr uint64_t kAstarSlice = 256, kWaveSlice = 16;
+        for (int c = 0; c < kCandidates; ++c)
+            in_[c] = find_search(kCandidate[c].algorithm)->complete_on(view);
     // Each candidate answers every probe in a row, as the chosen one will
     // answer every query, so that each is timed on its own working set:
     // probe by probe, a candidate ran on caches the previous one had
@@ -125,19 +122,12 @@ bool ProbeRun::run(const SearchView &view, const std::function<bool(uint64_t)> &
         }
         if (!more(longest_ns_)) return false;
         const int c = c_, i = i_++;
+        const Search &search = *find_search(kCandidate[c].algorithm);
+        SearchView v = view;
+        v.steer = kCandidate[c].steer;
         const uint64_t t0 = thread_ns();
         if (c < kJumpers) {
-            const bool pruned = c == kJpsPruned || c == kJpsPrunedPlain || c == kJpsLandmarks;
-            if (c == kRsr)
-                rsr_search(g, bits, dec, {view.online_pruning}, probe_[i][0],
-                           probe_[i][1], scratch_, result_);
-            else
-                jps_search(g, bits, c == kJps ? nullptr : &run_ends, probe_[i][0],
-                           probe_[i][1], scratch_, result_,
-                           !pruned              ? nullptr
-                           : c == kJpsPruned    ? &prune
-                           : c == kJpsLandmarks ? &prune_marks
-                                                : &prune_plain);
+            search.find(v, probe_[i][0], probe_[i][1], scratch_, result_);
             const uint64_t t = thread_ns() - t0;
             best_[i][c] = std::min(best_[i][c], t);
             if (round_ == 0) expanded_[c] += result_.expanded;
@@ -156,15 +146,9 @@ bool ProbeRun::run(const SearchView &view, const std::function<bool(uint64_t)> &
         }
         const uint64_t limit = (round_ == 0 && !g.eight ? 8 : 2) * fastest_total;
         auto too_slow = [&] { return total_ + (thread_ns() - t0) > limit; };
-        if (c == kAstar) {
-            astar_begin(g, probe_[i][0], probe_[i][1], scratch_);
-            while (astar_resume(g, scratch_, result_, kAstarSlice) == RSR_IN_PROGRESS)
-                if (too_slow()) break;
-        } else {
-            wavefront_begin(g, bits, probe_[i][0], probe_[i][1], scratch_);
-            while (wavefront_resume(g, bits, scratch_, result_, kWaveSlice) == RSR_IN_PROGRESS)
-                if (too_slow()) break;
-        }
+        search.begin(v, probe_[i][0], probe_[i][1], scratch_, result_);
+        while (search.resume(v, scratch_, result_, kCandidate[c].slice) == RSR_IN_PROGRESS)
+            if (too_slow()) break;
         if (too_slow()) in_[c] = false;
         const uint64_t t = thread_ns() - t0;
         total_ += t;
@@ -185,8 +169,7 @@ int ProbeRun::choose(BlockTree &blocks) const {
     // expansions on the probes or more and answers them no slower: on dao
     // and bg512 it saved 20-30% of the expansions, on rooms and mazes under
     // 1%, where its lookups cost 3-7%; and on brc202d, saving 8%, it took
-    // 30% more time (its nodes' jumps are longer: doc/benchmarks.md,
-    // session 12).
+    // 30% more time (its nodes' jumps are longer: doc/benchmarks.md).
     if (expanded_[kJpsPruned] * 20 > expanded_[kJpsPrunedPlain] * 19 ||
         sums[kJpsPruned] > sums[kJpsPrunedPlain]) {
         blocks.stop_steering();
@@ -218,15 +201,7 @@ int ProbeRun::choose(BlockTree &blocks) const {
     if ((fastest == kJps || fastest == kJpsPlus || fastest == kJpsPruned) &&
         in_[kJpsLandmarks] && expanded_[kJpsLandmarks] * 20 <= expanded_[fastest] * 19)
         fastest = kJpsLandmarks;
-    switch (fastest) {
-    case kRsr: return RSR_ALGORITHM_RSR;
-    case kAstar: return RSR_ALGORITHM_ASTAR;
-    case kWavefront: return RSR_ALGORITHM_WAVEFRONT;
-    case kJpsPlus: return RSR_ALGORITHM_JPS_PLUS;
-    case kJpsPruned: return RSR_ALGORITHM_JPS_PRUNED;
-    case kJpsLandmarks: return RSR_ALGORITHM_JPS_LANDMARKS;
-    default: return RSR_ALGORITHM_JPS;
-    }
+    return kCandidate[fastest].algorithm;
 }
 
 int fastest_algorithm(const SearchView &view, const Components &components, BlockTree &blocks,

@@ -56,6 +56,15 @@ private:
         kCandidates
     };
     static constexpr int kJumpers = kWavefront;
+    // What each candidate runs: a search of the table, steered by the
+    // corridor's bound or not (kJpsPrunedPlain), and the expansions
+    // between two looks at the clock for the ones run in slices.
+    struct Candidate {
+        int algorithm;
+        bool steer;
+        uint64_t slice;
+    };
+    static const Candidate kCandidate[kCandidates];
     uint32_t probe_[kProbes][2] = {};
     int n_ = 0;
     uint64_t best_[kProbes][kCandidates] = {};
