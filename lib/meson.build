@@ -1,28 +1,42 @@
+# The library's code, in layers, lowest first (lib/LAYERS is the list that
+# tests/layers/check-layers.py reads); a file includes only its own layer
+# and those below, by folder ("search/scratch.hpp", lib/ the include
+# root), and no includes close a cycle:
+#   base/        basic structures, the grid and its bits, errors, parsing
+#   structures/  what preprocessing builds on the grid: rectangles, run
+#                ends, the block tree, landmarks, components
+#   search/      the searches, their scratch and the table of them
+#   map/         the map, its agent views, updates, maintenance, and the
+#                probes that choose its default search
+#   query/       one-shot, sliced, batch and nearest-goal queries
+#   api/         the C entry points of include/rsr.h
 rsr_sources = files(
-  'agents.cpp',
-  'api.cpp',
-  'astar.cpp',
-  'batch.cpp',
-  'components.cpp',
-  'decomposition.cpp',
-  'error.cpp',
-  'bitgrid.cpp',
-  'blocks.cpp',
-  'find_path.cpp',
-  'huge_pages.cpp',
-  'jps_search.cpp',
-  'map.cpp',
-  'nearest.cpp',
-  'open_list.cpp',
-  'parse.cpp',
-  'path.cpp',
-  'rsr_search.cpp',
-  'run_ends.cpp',
-  'scratch.cpp',
-  'slicing.cpp',
-  'smooth.cpp',
-  'wavefront.cpp',
-  'landmarks.cpp',
+  'base/bitgrid.cpp',
+  'base/error.cpp',
+  'base/huge_pages.cpp',
+  'base/open_list.cpp',
+  'base/parse.cpp',
+  'structures/blocks.cpp',
+  'structures/components.cpp',
+  'structures/decomposition.cpp',
+  'structures/landmarks.cpp',
+  'structures/run_ends.cpp',
+  'search/astar.cpp',
+  'search/jps_search.cpp',
+  'search/path.cpp',
+  'search/rsr_search.cpp',
+  'search/scratch.cpp',
+  'search/searches.cpp',
+  'search/smooth.cpp',
+  'search/wavefront.cpp',
+  'map/agents.cpp',
+  'map/map.cpp',
+  'map/probes.cpp',
+  'query/batch.cpp',
+  'query/find_path.cpp',
+  'query/nearest.cpp',
+  'query/slicing.cpp',
+  'api/api.cpp',
 )
 rsr_sym = files('librsr.sym')
 rsr_sym_path = meson.current_source_dir() / 'librsr.sym'
@@ -35,7 +49,7 @@ rsr_cpp_args = cpp.get_supported_arguments('', '-Wshadow', '-Wconversion-null')
 thread_dep = dependency('threads')
 rsr_core = static_library('rsr-core', rsr_sources, version_h,
   dependencies : thread_dep,
-  include_directories : inc,
+  include_directories : [inc, include_directories('.')],
   cpp_args : rsr_cpp_args,
   gnu_symbol_visibility : 'hidden',
   pic : true)
