@@ -3,8 +3,10 @@
  * SPDX-License-Identifier: MIT
  *
  * One header, C99. Every symbol carries the rsr_ prefix, every macro and
- * enum value RSR_. Handles are opaque; the only public structs are tiny and
- * frozen (rsr_point). Status numbers never change; new ones get new numbers.
+ * enum value RSR_. Handles are opaque; the public structs are small: some
+ * are frozen (rsr_point, rsr_query), the one that grows (rsr_request)
+ * carries its own size. Status numbers never change; new ones get new
+ * numbers.
  *
  * Ownership: every rsr_*_create has an rsr_*_destroy that accepts NULL. On
  * any failure an out parameter is set to NULL and nothing leaks.
@@ -13,6 +15,10 @@
  * same map, each thread with its own rsr_path. Functions taking a mutable
  * `rsr_map *` (preprocess, updates, options) need exclusive access: the
  * caller stops every query on that map first.
+ *
+ * Topics, in this order: status and versions; maps; preprocessing, options
+ * and statistics; updates and maintenance; connected components; agents of
+ * several sizes; queries; paths; batches; time-sliced queries.
  */
 #ifndef RSR_H
 #define RSR_H
@@ -46,7 +52,9 @@ typedef enum rsr_status {
     /** a time-sliced search needs more steps (not an error) @since 0.2 */
     RSR_IN_PROGRESS = 1,
     /** the map changed since the time-sliced search began; it is cancelled @since 0.2 */
-    RSR_ERR_MAP_CHANGED = -10
+    RSR_ERR_MAP_CHANGED = -10,
+    /** the search spent its rsr_request::max_expansions without an answer @since 0.3 */
+    RSR_ERR_BUDGET = -11
 } rsr_status;
 
 /**
@@ -166,9 +174,8 @@ typedef enum rsr_option {
      * 1 (default): rsr_preprocess also builds the run ends of
      * RSR_ALGORITHM_JPS_PLUS (about 1.5 bytes a cell) and every update
      * repairs them along the runs it changes, which on large open maps
-     * without rectangles is most of an update's time (a median update of
-     * 16room_000 scaled to 4096^2 without rectangles: 5-12 us). 0 for maps that change more
-     * than they are queried: no run ends, JPS+ answers
+     * without rectangles is most of an update's time. 0 for maps that
+     * change more than they are queried: no run ends, JPS+ answers
      * RSR_ERR_NOT_PREPROCESSED, the default is chosen among JPS, RSR and
      * A*. Changing it on a preprocessed map rebuilds. @since 0.2
      */
@@ -178,24 +185,22 @@ typedef enum rsr_option {
      * rebuild by rsr_map_set_option) builds the run ends on a second thread
      * while the calling thread builds the decomposition, then computes the
      * retained flags in two halves on two threads, joining each thread
-     * before going on (16room_000 scaled to 8192^2 preprocesses about
-     * 1.8x faster in wall time on two cores). 0: everything
-     * on the calling thread, for callers that budget their own threads.
-     * Nothing else in librsr starts a thread but rsr_find_paths, which is
-     * told how many. Changing it rebuilds nothing. @since 0.2
+     * before going on. 0: everything on the calling thread, for callers
+     * that budget their own threads. Nothing else in librsr starts a
+     * thread but the batch calls, which are told how many. The result is
+     * the same either way. Changing it rebuilds nothing. @since 0.2
      */
     RSR_OPTION_PARALLEL_PREPROCESS = 5,
     /**
      * 1 (default): rsr_preprocess builds the rectangle decomposition that
      * RSR_ALGORITHM_RSR searches, and every update repairs it. 0 for maps
-     * whose default search is not RSR (RSR_MAP_STAT_DEFAULT_ALGORITHM: on
-     * most game maps it is JPS+): rsr_preprocess builds only the run ends
-     * and the probes choose among JPS, JPS+ and A*, so preprocessing,
-     * memory (about 6 bytes a cell) and a large map's updates cost what
-     * those need; RSR_ALGORITHM_RSR then answers RSR_ERR_NOT_PREPROCESSED,
-     * the rectangle statistics and accessors report none, and
-     * rsr_map_is_preprocessed is still 1. Changing it on a preprocessed
-     * map rebuilds. @since 0.2
+     * whose default search is not RSR (RSR_MAP_STAT_DEFAULT_ALGORITHM):
+     * rsr_preprocess builds only the run ends and the default is chosen
+     * among JPS, JPS+ and A*, so preprocessing, memory and a large map's
+     * updates cost what those need; RSR_ALGORITHM_RSR then answers
+     * RSR_ERR_NOT_PREPROCESSED, the rectangle statistics and accessors
+     * report none, and rsr_map_is_preprocessed is still 1. Changing it on
+     * a preprocessed map rebuilds. @since 0.2
      */
     RSR_OPTION_RECTANGLES = 6,
     /**
@@ -203,21 +208,20 @@ typedef enum rsr_option {
      * RSR_ALGORITHM_JPS_LANDMARKS (with run ends and rectangles on, on maps
      * of at most 2^22 cells): up to four, as many as keep the whole map
      * within 16 bytes a cell (each costs 2 bytes a cell, and a Dijkstra
-     * over the map at rsr_preprocess, about 1.5 ms on a 512x512 game map;
-     * RSR_MAP_STAT_LANDMARKS says how many), and every update that frees
-     * cells repairs them. 0: none, for maps that change more than they are
-     * queried. Changing it on a preprocessed map rebuilds. @since 0.2
+     * over the map at rsr_preprocess; RSR_MAP_STAT_LANDMARKS says how
+     * many), and every update that frees cells repairs them. 0: none, for
+     * maps that change more than they are queried. Changing it on a
+     * preprocessed map rebuilds. @since 0.2
      */
     RSR_OPTION_LANDMARKS = 7
 } rsr_option;
 
 /**
  * Builds the RSR structures (decomposition into empty rectangles and
- * retained perimeter nodes), then times RSR, jump point search and A* on
- * a few probe queries to choose what rsr_find_path runs on this map
+ * retained perimeter nodes, and what the options above ask for), then runs
+ * probe queries to choose what rsr_find_path runs on this map
  * (RSR_ALGORITHM_AUTO). Idempotent: a second call on an unchanged map does
- * nothing.
- * Exclusive access. On failure the map stays as it was. @since 0.1
+ * nothing. Exclusive access. On failure the map stays as it was. @since 0.1
  */
 rsr_status rsr_preprocess(rsr_map *map);
 
@@ -253,7 +257,7 @@ typedef enum rsr_map_stat {
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
      * JPS+, JPS pruned, JPS with landmarks, RSR, A* and (4-connected maps)
-     * the wavefront was fastest on probe queries timed there, or where
+     * the wavefront the probe queries chose there, or where
      * rsr_map_maintain last let them choose again after updates
      * (JPS+ in place of JPS pruned while there is no block tree, see
      * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
@@ -311,7 +315,7 @@ int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y);
 /** @} */
 
 /**
- * @defgroup updates Dynamic maps
+ * @defgroup updates Updates and maintenance
  * @{
  */
 
@@ -343,298 +347,35 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
  * Brings back what updates left short of a fresh rsr_preprocess. An
  * update that frees cells repairs the landmarks (RSR_OPTION_LANDMARKS) by
  * lowering the distances the new moves shorten, a few hundred cells a
- * landmark at most (some 20 us); a landmark whose repair needs more (a
- * door opened between two rooms the landmark reached the long way round)
- * is not used until it is done, and one whose repair outgrew its room is
- * dropped. Blocking leaves the distances lower than they are (still
- * bounds, weaker). Updates also repair the block tree
- * (RSR_ALGORITHM_JPS_PRUNED) coarser than a fresh one, so that it prunes
- * less. This computes every such landmark again, placed where
- * rsr_preprocess would place it now (one Dijkstra over the map each, 1-5
- * ms at 512x512; dropped ones come back), or where there is no time for
- * that, goes on with its repair; then builds the block tree again from the
- * rectangles (0.5-13 ms); last, once those are fresh, it lets
+ * landmark at most; a landmark whose repair needs more (a door opened
+ * between two rooms the landmark reached the long way round) is not used
+ * until it is done, and one whose repair outgrew its room is dropped.
+ * Blocking leaves the distances lower than they are (still bounds,
+ * weaker). Updates also repair the block tree (RSR_ALGORITHM_JPS_PRUNED)
+ * coarser than a fresh one, so that it prunes less. This computes every
+ * such landmark again, placed where rsr_preprocess would place it now
+ * (one Dijkstra over the map each; dropped ones come back), or where there
+ * is no time for that, goes on with its repair; then builds the block tree
+ * again from the rectangles; last, once those are fresh, it lets
  * rsr_preprocess's probe queries choose the default search again on the
  * map as it is now, one query at a time (updates can change which is the
  * fastest, so RSR_MAP_STAT_DEFAULT_ALGORITHM may change). A step is taken
  * only while what is left of @p max_ns covers as long as its last run
- * took (a probe: the longest probe query yet, up to a few ms at 512x512),
- * so call it when there is time to spare (once a frame, say), or with
- * UINT64_MAX to finish (at 512x512 after 1,000 random toggles, 4-92 ms,
- * most of it the probes). An update starts the probes again. Answers stay
- * optimal either way; only their speed waits for it. Returns RSR_OK when
- * nothing is left, RSR_IN_PROGRESS when something is;
- * RSR_ERR_INVALID_ARGUMENT for a NULL map,
- * RSR_ERR_OUT_OF_MEMORY when the room for a step cannot be had (nothing
- * changed, or the landmark under way dropped until the next call). A
- * time-sliced search goes on, except one pruned by the tree (JPS pruned,
- * JPS with landmarks) when this built the tree again or computed again a
- * landmark it steers by: its next step returns RSR_ERR_MAP_CHANGED.
- * Exclusive access, as rsr_update_cell. @since 0.2
+ * took, so call it when there is time to spare (once a frame, say), or
+ * with UINT64_MAX to finish. An update starts the probes again. Answers
+ * stay optimal either way; only their speed waits for it
+ * (doc/benchmarks.md gives the times). Returns RSR_OK when nothing is
+ * left, RSR_IN_PROGRESS when something is; RSR_ERR_INVALID_ARGUMENT for a
+ * NULL map, RSR_ERR_OUT_OF_MEMORY when the room for a step cannot be had
+ * (nothing changed, or the landmark under way dropped until the next
+ * call). A time-sliced search goes on, except one pruned by the tree (JPS
+ * pruned, JPS with landmarks) when this built the tree again or computed
+ * again a landmark it steers by: its next step returns
+ * RSR_ERR_MAP_CHANGED. Exclusive access, as rsr_update_cell. @since 0.2
  */
 rsr_status rsr_map_maintain(rsr_map *map, uint64_t max_ns);
 
 /** @} */
-
-/**
- * @defgroup queries Queries and paths
- * @{
- */
-
-/** An opaque path result plus reusable search scratch. @since 0.1 */
-typedef struct rsr_path rsr_path;
-
-/** Which search answers a query. @since 0.1 */
-typedef enum rsr_algorithm {
-    /**
-     * The fastest search this library has for the map: jump point search on
-     * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
-     * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
-     * wavefront, whichever answered a fixed set of probe queries fastest
-     * when rsr_preprocess ran, or rsr_map_maintain after updates (16 pairs
-     * of cells in one component, each candidate answering all of them in a
-     * row, twice, JPS+, JPS and RSR given up once twice as slow as a
-     * pruned search; JPS pruned rather than JPS+ when it expanded 5% fewer
-     * nodes and was at most 5% slower; JPS with landmarks rather than
-     * another jump search whenever it expanded 5% fewer nodes;
-     * RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
-     * either way; code that needs the same cells on every machine (lockstep
-     * games) names an algorithm with rsr_find_path_with instead.
-     */
-    RSR_ALGORITHM_AUTO = 0,
-    RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
-    RSR_ALGORITHM_RSR = 2,   /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
-    /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
-    RSR_ALGORITHM_JPS = 3,
-    /**
-     * Jump point search with how every straight run ends precomputed (12
-     * bits a cell, a byte on 4-connected maps; built by rsr_preprocess and
-     * repaired by each update along the runs it changes), so the runs that
-     * die are never scanned and a diagonal run hops 64 cells a word: the
-     * same search as RSR_ALGORITHM_JPS, with fewer reads.
-     * RSR_ERR_NOT_PREPROCESSED on a map without rsr_preprocess. @since 0.2
-     */
-    RSR_ALGORITHM_JPS_PLUS = 4,
-    /**
-     * RSR_ALGORITHM_JPS_PLUS generating no node in a rectangle that no
-     * shortest path from start to goal can cross: rsr_preprocess joins the
-     * rectangles a legal move connects into a graph and builds its block
-     * tree (biconnected components), and a query keeps the blocks on the
-     * tree's path between the start's and the goal's rectangles, which
-     * prunes dead-end rooms and side branches (the tree: about 12 bytes a
-     * rectangle, 0.01-0.14 bytes a cell on game maps, up to 2.7 on mazes).
-     * Where rsr_preprocess's probes find it pays, the search also steers
-     * by the tree's cut rectangles between the two (every walk crosses
-     * them, in order): a consistent lower bound on the distance left, the
-     * search's heuristic, always optimal. RSR_ERR_NOT_PREPROCESSED on a map without run ends or
-     * rectangles. Updates repair the tree in place, never wrong but
-     * coarser (it merges blocks, never splits one), so it prunes less after
-     * many updates until rsr_map_maintain (or rsr_preprocess) builds it
-     * fresh; without a tree
-     * (RSR_MAP_STAT_BLOCK_TREE 0) this answers as RSR_ALGORITHM_JPS_PLUS.
-     * @since 0.2
-     */
-    RSR_ALGORITHM_JPS_PRUNED = 5,
-    /**
-     * 4-connected maps: A* in waves of equal f = g + h (Manhattan h), each
-     * wave flooded along the rows 64 cells a machine word. Every move
-     * changes f by 0 or 2, so a wave is the closure of the cells one step
-     * back from the last wave under steps towards the goal, a sweep of
-     * bit operations per quadrant around the goal. Needs no rsr_preprocess
-     * and nothing per map beyond the grid's bits, so updates cost it
-     * nothing. Fast where the heuristic is close (open and noisy maps,
-     * random obstacles up to about 30%), hardly faster than A* where paths
-     * wind (mazes). An rsr_path spends 5 bits per cell of the map on it, at its
-     * first such query. Here an expansion is one wave (in time-sliced
-     * steps too) and the cells it reaches count as generated. On an
-     * 8-connected map it answers as RSR_ALGORITHM_JPS. @since 0.2
-     */
-    RSR_ALGORITHM_WAVEFRONT = 6,
-    /**
-     * RSR_ALGORITHM_JPS_PRUNED steered by landmarks too: for a few cells
-     * far apart (RSR_OPTION_LANDMARKS), every free cell keeps its distance
-     * from each, in 16 bits, and the difference of two cells' distances
-     * from one landmark is a lower bound on the distance between them (a
-     * differential heuristic). Where walls make paths wind it is far closer
-     * than the octile distance, and the search expands about half the
-     * nodes of JPS pruned on game maps (two thirds on random ones). The
-     * heuristic is the larger of that bound and the corridor's, consistent,
-     * so every answer is optimal. Updates keep it valid: a blocked cell
-     * changes nothing, a freed one lowers the distances its new moves
-     * shorten, outwards from it; a long repair waits for rsr_map_maintain,
-     * and until then the search steers by the other landmarks
-     * (RSR_MAP_STAT_LANDMARKS counts those in use). Answers as
-     * RSR_ALGORITHM_JPS_PRUNED on a map without landmarks in use;
-     * RSR_ERR_NOT_PREPROCESSED where that does.
-     * @since 0.2
-     */
-    RSR_ALGORITHM_JPS_LANDMARKS = 7
-} rsr_algorithm;
-
-/**
- * Creates an empty path object. Reuse one per thread across queries: its
- * scratch grows to the largest map it served and is then reused. Free with
- * rsr_path_destroy. @since 0.1
- */
-rsr_status rsr_path_create(rsr_path **out);
-
-/** Frees @p path. NULL is fine. @since 0.1 */
-void rsr_path_destroy(rsr_path *path);
-
-/**
- * Finds an optimal path from (sx, sy) to (gx, gy) into @p path (replacing
- * its previous result) with RSR_ALGORITHM_AUTO, the fastest search for the
- * map. Errors:
- * RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_BLOCKED, RSR_ERR_NO_PATH; after any
- * failure the path is empty. Thread-safe on a shared map with one path per
- * thread. @since 0.1
- */
-rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
-                         rsr_path *path);
-
-/**
- * As rsr_find_path with an explicit algorithm (for benchmarks and checks).
- * Also RSR_ERR_INVALID_ARGUMENT for an unknown algorithm and
- * RSR_ERR_NOT_PREPROCESSED for RSR on a map without structures. @since 0.1
- */
-rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                              int32_t gy, rsr_algorithm algorithm, rsr_path *path);
-
-/**
- * Cells on the path, start and goal included; 0 after a failure or for NULL.
- * The rsr_path_* accessors are for the thread that owns the path, never
- * during a query on it. @since 0.1
- */
-size_t rsr_path_size(const rsr_path *path);
-
-/**
- * The path's cells, rsr_path_size() of them; NULL when empty. Owned by the
- * path and valid until its next query or destruction. @since 0.1
- */
-const rsr_point *rsr_path_points(const rsr_path *path);
-
-/** Cost of the path (1 per straight step, sqrt(2) per diagonal); 0 when empty. @since 0.1 */
-double rsr_path_cost(const rsr_path *path);
-
-/** Nodes the last query expanded (taken off the open list). @since 0.1 */
-uint64_t rsr_path_nodes_expanded(const rsr_path *path);
-
-/** Nodes the last query generated (pushed or improved on the open list). @since 0.1 */
-uint64_t rsr_path_nodes_generated(const rsr_path *path);
-
-/** One query of a batch: start and goal cells. Frozen layout. @since 0.1 */
-typedef struct rsr_query {
-    int32_t sx; /**< start column */
-    int32_t sy; /**< start row */
-    int32_t gx; /**< goal column */
-    int32_t gy; /**< goal row */
-} rsr_query;
-
-/**
- * Answers @p n queries on @p map, spread over @p threads worker threads (0:
- * one per hardware thread), each with its own scratch. statuses[i] receives
- * the status of query i (as rsr_find_path would return it); costs[i], when
- * @p costs is not NULL, its cost (0 on failure); paths[i], when @p paths is
- * not NULL and paths[i] is not NULL, its full result. The paths must be
- * distinct objects. Returns RSR_OK when the batch ran (each query has its
- * own status), or an error for bad arguments (NULL map, queries or statuses
- * with n > 0) or when threads could not be started. Thread-safe like
- * rsr_find_path: the map must not change during the call. @since 0.1
- */
-rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
-                          rsr_path *const *paths, double *costs, rsr_status *statuses,
-                          unsigned threads);
-
-/* ---- @since 0.2: search memory (issue 13) ---- */
-
-/**
- * Bytes @p path holds: its result and the search records and open lists it
- * keeps for reuse. They follow what its searches touched (RSR's nodes, the
- * region A* expanded), not the map's size, and stay allocated for later
- * queries until rsr_path_destroy. 0 for NULL. For the owning thread, like
- * the other rsr_path_* accessors. @since 0.2
- */
-size_t rsr_path_memory_bytes(const rsr_path *path);
-
-/* ---- end @since 0.2: search memory ---- */
-
-/** @} */
-
-/* ---- agents of several sizes (0.2) ---------------------------------- */
-
-/**
- * @defgroup agents Agents of several sizes
- *
- * An agent of size k occupies a k x k square of cells. Everywhere in the
- * API it is named by its anchor, the square's top-left cell: the agent at
- * (x, y) covers columns x..x+k-1 and rows y..y+k-1, and paths list
- * anchors. An anchor is usable by size k when its square lies inside the
- * map and every cell of it is free. A size-k agent moves between usable
- * anchors like a one-cell agent between free cells: the same moves and
- * costs, and a diagonal needs both orthogonal anchors usable (no corner
- * cutting), so that the (k+1) x (k+1) box it sweeps is free.
- *
- * One map serves every size it has enabled. Enabling size k builds that
- * size's view (the inflated grid and, on a preprocessed map, its own
- * decomposition) under exclusive access, so that queries, which take a
- * const map and may run concurrently, never build anything. Afterwards
- * rsr_preprocess, rsr_map_set_option, rsr_update_cell, rsr_update_region
- * and rsr_map_copy carry every enabled size along: an update of one cell
- * costs at most about k^2 times a one-cell update per enabled size, and
- * RSR_MAP_STAT_MEMORY_BYTES counts the views. Size 1 is the map itself and
- * is always enabled.
- * @{
- */
-
-/** Largest agent size. @since 0.2 */
-#define RSR_MAX_AGENT_SIZE 8
-
-/**
- * Enables agents of size @p size (1..RSR_MAX_AGENT_SIZE) on @p map: builds
- * their view now, preprocessed when the map is. Enabling a size already
- * enabled, or size 1, does nothing. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
- * map, size out of range), RSR_ERR_OUT_OF_MEMORY (the map is then as it
- * was). Exclusive access. @since 0.2
- */
-rsr_status rsr_map_enable_agent_size(rsr_map *map, int size);
-
-/**
- * Frees the view of size @p size; a size not enabled is a no-op. Errors:
- * RSR_ERR_INVALID_ARGUMENT (NULL map, size out of range, or 1, which is
- * the map itself). Exclusive access. @since 0.2
- */
-rsr_status rsr_map_disable_agent_size(rsr_map *map, int size);
-
-/** 1 when @p size is enabled on @p map (always for 1), else 0 (also for NULL). @since 0.2 */
-int rsr_map_agent_size_enabled(const rsr_map *map, int size);
-
-/**
- * 1 when an agent of size @p size fits at anchor (x, y): its square lies
- * inside the map and is free; 0 otherwise (also for NULL or a size out of
- * range). Needs no enabled size. Shared access. @since 0.2
- */
-int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size);
-
-/**
- * As rsr_find_path for an agent of size @p agent_size, from anchor
- * (sx, sy) to anchor (gx, gy): an optimal path over the anchors usable by
- * that size (the size's own default search, chosen as RSR_ALGORITHM_AUTO
- * chooses for the map); its points are
- * anchors. Size 1 is rsr_find_path. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
- * map or path, size out of range, or a size above 1 not enabled with
- * rsr_map_enable_agent_size), RSR_ERR_OUT_OF_BOUNDS (an anchor outside the
- * map), RSR_ERR_BLOCKED (an anchor whose square leaves the map or covers a
- * blocked cell; rsr_last_error() says which), RSR_ERR_NO_PATH. Thread-safe
- * on a shared map with one path per thread. @since 0.2
- */
-rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                               int32_t gy, int agent_size, rsr_path *path);
-
-/** @} */
-
-/* ---- end agents of several sizes ------------------------------------ */
-
-/* ---- librsr 0.2: connected components (issue 14, item 1) ---- */
 
 /**
  * @defgroup components Connected components
@@ -674,22 +415,346 @@ int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int32_t bx, in
 
 /** @} */
 
-/* ---- end of librsr 0.2: connected components ---- */
+/**
+ * @defgroup agents Agents of several sizes
+ *
+ * An agent of size k occupies a k x k square of cells. Everywhere in the
+ * API it is named by its anchor, the square's top-left cell: the agent at
+ * (x, y) covers columns x..x+k-1 and rows y..y+k-1, and paths list
+ * anchors. An anchor is usable by size k when its square lies inside the
+ * map and every cell of it is free. A size-k agent moves between usable
+ * anchors like a one-cell agent between free cells: the same moves and
+ * costs, and a diagonal needs both orthogonal anchors usable (no corner
+ * cutting), so that the (k+1) x (k+1) box it sweeps is free.
+ *
+ * One map serves every size it has enabled. Enabling size k builds that
+ * size's view (the inflated grid and, on a preprocessed map, its own
+ * decomposition) under exclusive access, so that queries, which take a
+ * const map and may run concurrently, never build anything. Afterwards
+ * rsr_preprocess, rsr_map_set_option, rsr_update_cell, rsr_update_region
+ * and rsr_map_copy carry every enabled size along: an update of one cell
+ * costs at most about k^2 times a one-cell update per enabled size, and
+ * RSR_MAP_STAT_MEMORY_BYTES counts the views. Size 1 is the map itself and
+ * is always enabled. Queries name the size in rsr_request::agent_size.
+ * @{
+ */
 
-/* ---- librsr 0.2: waypoints and smoothed paths (issue 14, item 4) ---- */
+/** Largest agent size. @since 0.2 */
+#define RSR_MAX_AGENT_SIZE 8
 
 /**
- * @defgroup smoothing Waypoints and smoothed paths
+ * Enables agents of size @p size (1..RSR_MAX_AGENT_SIZE) on @p map: builds
+ * their view now, preprocessed when the map is. Enabling a size already
+ * enabled, or size 1, does nothing. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
+ * map, size out of range), RSR_ERR_OUT_OF_MEMORY (the map is then as it
+ * was). Exclusive access. @since 0.2
+ */
+rsr_status rsr_map_enable_agent_size(rsr_map *map, int size);
+
+/**
+ * Frees the view of size @p size; a size not enabled is a no-op. Errors:
+ * RSR_ERR_INVALID_ARGUMENT (NULL map, size out of range, or 1, which is
+ * the map itself). Exclusive access. @since 0.2
+ */
+rsr_status rsr_map_disable_agent_size(rsr_map *map, int size);
+
+/** 1 when @p size is enabled on @p map (always for 1), else 0 (also for NULL). @since 0.2 */
+int rsr_map_agent_size_enabled(const rsr_map *map, int size);
+
+/**
+ * 1 when an agent of size @p size fits at anchor (x, y): its square lies
+ * inside the map and is free; 0 otherwise (also for NULL or a size out of
+ * range). Needs no enabled size. Shared access. @since 0.2
+ */
+int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int size);
+
+/** @} */
+
+/**
+ * @defgroup queries Queries
  * @{
  *
- * Both are derived from the optimal grid path a query left in an
- * ::rsr_path, after the search: they do not search again. The smoothed
- * path is that grid path shortened by string pulling, not an optimal
- * any-angle path (a shorter any-angle path may exist).
+ * One general query, rsr_find_path_request, takes an rsr_request: start,
+ * goal, algorithm, agent size, whether the nearest reachable cell will do,
+ * and an expansion budget, in any combination. The other entry points are
+ * shorthands for one request each, with the same answers. Every answer is
+ * optimal; a query never changes the map.
+ */
+
+/** An opaque path result plus reusable search scratch. @since 0.1 */
+typedef struct rsr_path rsr_path;
+
+/** Which search answers a query. @since 0.1 */
+typedef enum rsr_algorithm {
+    /**
+     * The fastest search this library has for the map: jump point search on
+     * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
+     * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
+     * wavefront, whichever the probe queries of rsr_preprocess chose (or
+     * rsr_map_maintain's after updates; RSR_MAP_STAT_DEFAULT_ALGORITHM
+     * says which; doc/design.md says how they choose). Every answer is
+     * optimal either way; code that needs the same cells on every machine
+     * (lockstep games) names an algorithm instead.
+     */
+    RSR_ALGORITHM_AUTO = 0,
+    RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
+    RSR_ALGORITHM_RSR = 2,   /**< RSR; RSR_ERR_NOT_PREPROCESSED if the map has none */
+    /** Jump point search on the raw grid; needs no rsr_preprocess. @since 0.2 */
+    RSR_ALGORITHM_JPS = 3,
+    /**
+     * Jump point search with how every straight run ends precomputed (12
+     * bits a cell, a byte on 4-connected maps; built by rsr_preprocess and
+     * repaired by each update along the runs it changes), so the runs that
+     * die are never scanned and a diagonal run hops 64 cells a word: the
+     * same search as RSR_ALGORITHM_JPS, with fewer reads.
+     * RSR_ERR_NOT_PREPROCESSED on a map without rsr_preprocess. @since 0.2
+     */
+    RSR_ALGORITHM_JPS_PLUS = 4,
+    /**
+     * RSR_ALGORITHM_JPS_PLUS generating no node in a rectangle that no
+     * shortest path from start to goal can cross: rsr_preprocess joins the
+     * rectangles a legal move connects into a graph and builds its block
+     * tree (biconnected components, about 12 bytes a rectangle), and a
+     * query keeps the blocks on the tree's path between the start's and
+     * the goal's rectangles, which prunes dead-end rooms and side
+     * branches. Where rsr_preprocess's probes find it pays, the search
+     * also steers by the tree's cut rectangles between the two (every walk
+     * crosses them, in order): a consistent lower bound on the distance
+     * left, the search's heuristic, always optimal.
+     * RSR_ERR_NOT_PREPROCESSED on a map without run ends or rectangles.
+     * Updates repair the tree in place, never wrong but coarser (it merges
+     * blocks, never splits one), so it prunes less after many updates
+     * until rsr_map_maintain (or rsr_preprocess) builds it fresh; without
+     * a tree (RSR_MAP_STAT_BLOCK_TREE 0) this answers as
+     * RSR_ALGORITHM_JPS_PLUS. @since 0.2
+     */
+    RSR_ALGORITHM_JPS_PRUNED = 5,
+    /**
+     * 4-connected maps: A* in waves of equal f = g + h (Manhattan h), each
+     * wave flooded along the rows 64 cells a machine word. Every move
+     * changes f by 0 or 2, so a wave is the closure of the cells one step
+     * back from the last wave under steps towards the goal, a sweep of
+     * bit operations per quadrant around the goal. Needs no rsr_preprocess
+     * and nothing per map beyond the grid's bits, so updates cost it
+     * nothing. Fast where the heuristic is close (open and noisy maps),
+     * hardly faster than A* where paths wind (mazes). An rsr_path spends 5
+     * bits per cell of the map on it, at its first such query. Here an
+     * expansion is one wave (in time-sliced steps too) and the cells it
+     * reaches count as generated. On an 8-connected map it answers as
+     * RSR_ALGORITHM_JPS. @since 0.2
+     */
+    RSR_ALGORITHM_WAVEFRONT = 6,
+    /**
+     * RSR_ALGORITHM_JPS_PRUNED steered by landmarks too: for a few cells
+     * far apart (RSR_OPTION_LANDMARKS), every free cell keeps its distance
+     * from each, in 16 bits, and the difference of two cells' distances
+     * from one landmark is a lower bound on the distance between them (a
+     * differential heuristic). Where walls make paths wind it is far closer
+     * than the octile distance, so the search expands fewer nodes. The
+     * heuristic is the larger of that bound and the corridor's, consistent,
+     * so every answer is optimal. Updates keep it valid: a blocked cell
+     * changes nothing, a freed one lowers the distances its new moves
+     * shorten, outwards from it; a long repair waits for rsr_map_maintain,
+     * and until then the search steers by the other landmarks
+     * (RSR_MAP_STAT_LANDMARKS counts those in use). Answers as
+     * RSR_ALGORITHM_JPS_PRUNED on a map without landmarks in use;
+     * RSR_ERR_NOT_PREPROCESSED where that does.
+     * @since 0.2
+     */
+    RSR_ALGORITHM_JPS_LANDMARKS = 7
+} rsr_algorithm;
+
+/** Bits of rsr_request::flags. @since 0.3 */
+typedef enum rsr_request_flag {
+    /**
+     * When the goal cannot be reached (blocked, or in another component),
+     * answer with an optimal path to the reachable cell nearest to it, as
+     * rsr_find_path_nearest does, instead of RSR_ERR_NO_PATH or
+     * RSR_ERR_BLOCKED; rsr_path_partial() then says 1. The goal must still
+     * be inside the map. For agents of every size (on the size's anchors).
+     */
+    RSR_REQUEST_NEAREST = 1
+} rsr_request_flag;
+
+/**
+ * One query, described once for every kind of call (one-shot, sliced,
+ * batch). The struct grows at its end in later releases: the caller sets
+ * @p size to sizeof(rsr_request) as it was compiled (RSR_REQUEST_INIT does),
+ * and librsr reads only the fields that size covers, the rest taking
+ * their defaults. Fields and their defaults (all zero but size,
+ * algorithm's AUTO being 0 too, and agent_size 0 meaning 1). @since 0.3
+ */
+typedef struct rsr_request {
+    uint32_t size;           /**< sizeof(rsr_request) as the caller compiled it */
+    uint32_t flags;          /**< rsr_request_flag bits, 0 by default */
+    int32_t sx;              /**< start column (an anchor for agents above one cell) */
+    int32_t sy;              /**< start row */
+    int32_t gx;              /**< goal column */
+    int32_t gy;              /**< goal row */
+    int32_t algorithm;       /**< an rsr_algorithm, RSR_ALGORITHM_AUTO (0) by default */
+    int32_t agent_size;      /**< 1..RSR_MAX_AGENT_SIZE; 0 means 1; above 1 must be enabled */
+    /**
+     * The most expansions the search may make (nodes taken off the open
+     * list, as rsr_path_nodes_expanded counts them; all the searches of a
+     * nearest query together); past it the query ends with RSR_ERR_BUDGET
+     * and an empty path. 0: no limit. A time-sliced query counts every
+     * step's expansions against it.
+     */
+    uint64_t max_expansions;
+} rsr_request;
+
+/**
+ * An rsr_request from (sx, sy) to (gx, gy) with every other field at its
+ * default, for initialising a variable: `rsr_request r =
+ * RSR_REQUEST_INIT(0, 0, 9, 9); r.agent_size = 2;`. @since 0.3
+ */
+#define RSR_REQUEST_INIT(sx, sy, gx, gy)                                                           \
+    { (uint32_t)sizeof(rsr_request), 0u, (sx), (sy), (gx), (gy), 0, 1, 0u }
+
+/**
+ * Creates an empty path object. Reuse one per thread across queries: its
+ * scratch grows to the largest map it served and is then reused. Free with
+ * rsr_path_destroy. @since 0.1
+ */
+rsr_status rsr_path_create(rsr_path **out);
+
+/** Frees @p path. NULL is fine. @since 0.1 */
+void rsr_path_destroy(rsr_path *path);
+
+/**
+ * Answers @p request on @p map into @p path (replacing its previous
+ * result, and cancelling a time-sliced search under way on it): an
+ * optimal path from the start to the goal by the request's algorithm, for
+ * its agent size, to the nearest reachable cell when the goal cannot be
+ * reached and RSR_REQUEST_NEAREST is set, within its expansion budget.
+ * Errors: RSR_ERR_INVALID_ARGUMENT (NULL map, request or path, a size
+ * field smaller than the 0.3 struct, unknown flags or algorithm, agent
+ * size out of range or not enabled), RSR_ERR_OUT_OF_BOUNDS,
+ * RSR_ERR_BLOCKED (a blocked start, or goal without RSR_REQUEST_NEAREST;
+ * for agents an anchor whose square leaves the map or covers a blocked
+ * cell), RSR_ERR_NOT_PREPROCESSED (a search the map has no structures
+ * for), RSR_ERR_NO_PATH (not with RSR_REQUEST_NEAREST), RSR_ERR_BUDGET;
+ * after any failure the path is empty. Thread-safe on a shared map with
+ * one path per thread. @since 0.3
+ */
+rsr_status rsr_find_path_request(const rsr_map *map, const rsr_request *request, rsr_path *path);
+
+/**
+ * Finds an optimal path from (sx, sy) to (gx, gy) into @p path (replacing
+ * its previous result) with RSR_ALGORITHM_AUTO, the fastest search for the
+ * map. Errors:
+ * RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_BLOCKED, RSR_ERR_NO_PATH; after any
+ * failure the path is empty. Thread-safe on a shared map with one path per
+ * thread. @since 0.1
+ */
+rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                         rsr_path *path);
+
+/**
+ * As rsr_find_path with an explicit algorithm (for benchmarks and checks).
+ * Also RSR_ERR_INVALID_ARGUMENT for an unknown algorithm and
+ * RSR_ERR_NOT_PREPROCESSED for RSR on a map without structures. @since 0.1
+ */
+rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                              int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+
+/**
+ * Finds an optimal path from (sx, sy) towards (gx, gy), also when the goal
+ * cannot be reached (rsr_find_path_request with RSR_REQUEST_NEAREST). The
+ * start must be inside the map and free; the goal only inside the map (it
+ * may be blocked, or in another component).
  *
- * Both fill a caller's buffer: they write at most @p capacity points to
- * @p out and return how many points there are, so a call with capacity 0
- * (out may then be NULL) returns the size to allocate.
+ * When the goal is reachable this is rsr_find_path_with (the same search,
+ * the same path) and *partial is 0. Otherwise the path leads, optimally,
+ * to the reachable cell (one in the start's component, see
+ * rsr_map_component) nearest to the goal: the smallest straight-line
+ * (Euclidean) distance between cells, ties broken by the smaller path
+ * cost, then by the smaller row, then the smaller column, so the answer
+ * is the same on every run and machine for a given map, and *partial is 1.
+ * rsr_path_points() then ends at that cell, not at the goal. The
+ * candidates are found by scanning rings around the goal, outward until no
+ * nearer cell can exist: cheap when a reachable cell is near the goal, up
+ * to one pass over the map when the start's component is far from it.
+ * Then one search per candidate at the nearest distance (usually one);
+ * rsr_path_nodes_expanded counts all of them. For one-cell agents.
+ *
+ * @p partial may be NULL. Errors: RSR_ERR_INVALID_ARGUMENT (NULL map or
+ * path, unknown algorithm), RSR_ERR_OUT_OF_BOUNDS (start or goal outside
+ * the map), RSR_ERR_BLOCKED (a blocked start), RSR_ERR_NOT_PREPROCESSED;
+ * never RSR_ERR_NO_PATH. After a failure the path is empty and *partial 0.
+ * Thread-safe on a shared map with one path per thread. @since 0.2
+ */
+rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                 int32_t gy, rsr_algorithm algorithm, rsr_path *path,
+                                 int *partial);
+
+/**
+ * As rsr_find_path for an agent of size @p agent_size, from anchor
+ * (sx, sy) to anchor (gx, gy): an optimal path over the anchors usable by
+ * that size (the size's own default search, chosen as RSR_ALGORITHM_AUTO
+ * chooses for the map); its points are
+ * anchors. Size 1 is rsr_find_path. Errors: RSR_ERR_INVALID_ARGUMENT (NULL
+ * map or path, size out of range, or a size above 1 not enabled with
+ * rsr_map_enable_agent_size), RSR_ERR_OUT_OF_BOUNDS (an anchor outside the
+ * map), RSR_ERR_BLOCKED (an anchor whose square leaves the map or covers a
+ * blocked cell; rsr_last_error() says which), RSR_ERR_NO_PATH. Thread-safe
+ * on a shared map with one path per thread. @since 0.2
+ */
+rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                               int32_t gy, int agent_size, rsr_path *path);
+
+/** @} */
+
+/**
+ * @defgroup paths Paths
+ * @{
+ *
+ * What a query left in an ::rsr_path. The rsr_path_* accessors are for the
+ * thread that owns the path, never during a query on it.
+ */
+
+/** Cells on the path, start and goal included; 0 after a failure or for NULL. @since 0.1 */
+size_t rsr_path_size(const rsr_path *path);
+
+/**
+ * The path's cells, rsr_path_size() of them; NULL when empty. Owned by the
+ * path and valid until its next query or destruction. @since 0.1
+ */
+const rsr_point *rsr_path_points(const rsr_path *path);
+
+/** Cost of the path (1 per straight step, sqrt(2) per diagonal); 0 when empty. @since 0.1 */
+double rsr_path_cost(const rsr_path *path);
+
+/** Nodes the last query expanded (taken off the open list). @since 0.1 */
+uint64_t rsr_path_nodes_expanded(const rsr_path *path);
+
+/** Nodes the last query generated (pushed or improved on the open list). @since 0.1 */
+uint64_t rsr_path_nodes_generated(const rsr_path *path);
+
+/**
+ * 1 when the last query on @p path answered with RSR_REQUEST_NEAREST's
+ * nearest reachable cell because the goal could not be reached (the path
+ * ends there, not at the goal); 0 otherwise, also after a failure and for
+ * NULL. @since 0.3
+ */
+int rsr_path_partial(const rsr_path *path);
+
+/**
+ * Bytes @p path holds: its result and the search records and open lists it
+ * keeps for reuse. They follow what its searches touched (RSR's nodes, the
+ * region A* expanded), not the map's size, and stay allocated for later
+ * queries until rsr_path_destroy. 0 for NULL. @since 0.2
+ */
+size_t rsr_path_memory_bytes(const rsr_path *path);
+
+/*
+ * Waypoints and smoothed paths are derived from the optimal grid path a
+ * query left in an rsr_path, after the search: they do not search again.
+ * The smoothed path is that grid path shortened by string pulling, not an
+ * optimal any-angle path (a shorter any-angle path may exist). Both fill a
+ * caller's buffer: they write at most @p capacity points to @p out and
+ * return how many points there are, so a call with capacity 0 (out may
+ * then be NULL) returns the size to allocate.
  */
 
 /**
@@ -719,101 +784,52 @@ size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *ou
 
 /** @} */
 
-/* ---- end of librsr 0.2: waypoints and smoothed paths ---- */
-
-/* ---- librsr 0.2: time-sliced queries (issue 14, item 2) ---- */
-
 /**
- * @defgroup slicing Time-sliced queries
- * @{
- *
- * A query spread over several frames: rsr_find_path_begin starts it on a
- * path object, each rsr_find_path_step advances it by at most a given
- * number of expansions and returns RSR_IN_PROGRESS until it is done, and
- * rsr_find_path_cancel drops it. The answer is the one rsr_find_path_with
- * gives for the same query (same search, same path). The map must not
- * change between the steps: every update, rsr_preprocess that rebuilds
- * and option change is noticed, and the next step returns
- * RSR_ERR_MAP_CHANGED (the search is then cancelled; begin again) instead
- * of a wrong path. The search state lives in the path: a path runs one
- * search at a time, and any other query on it cancels the one under way.
- * Every algorithm can be sliced (A*, RSR, JPS); RSR_ALGORITHM_AUTO slices
- * the search rsr_find_path would run (RSR_MAP_STAT_DEFAULT_ALGORITHM).
- * rsr_find_path_begin_sized slices the query of a larger agent, and
- * rsr_find_path_step_timed also stops at a time budget. Each step is a
- * query for the threads rules: shared access to the map, the path owned
- * by the calling thread.
- */
-
-/**
- * Begins a time-sliced search from (sx, sy) to (gx, gy) into @p path,
- * cancelling any search under way on it. Returns RSR_IN_PROGRESS when it
- * needs steps (the path is empty meanwhile), or the final answer when none
- * are needed: RSR_OK (start and goal equal, or in one empty rectangle),
- * RSR_ERR_NO_PATH between components, and every error of
- * rsr_find_path_with. Does no expansion. @since 0.2
- */
-rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                               int32_t gy, rsr_algorithm algorithm, rsr_path *path);
-
-/**
- * Advances the search under way on @p path by at most @p max_expansions
- * expansions (nodes taken off the open list). Returns RSR_IN_PROGRESS
- * when it needs more steps (rsr_path_nodes_expanded counts those so far),
- * RSR_OK with the path filled, or RSR_ERR_NO_PATH; both end the search.
- * Errors: RSR_ERR_MAP_CHANGED when @p map is not the map the search
- * began on, as it was then (the search is cancelled);
- * RSR_ERR_INVALID_ARGUMENT for NULL, max_expansions 0, or no search
- * under way on the path. @since 0.2
- */
-rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path, uint64_t max_expansions);
-
-/**
- * Cancels the search under way on @p path, if any; the path is left empty.
- * NULL is fine. Owner (path). @since 0.2
- */
-void rsr_find_path_cancel(rsr_path *path);
-
-/** @} */
-
-/* ---- end of librsr 0.2: time-sliced queries ---- */
-
-/* ---- librsr 0.2: nearest reachable goal, step deadlines, sized slicing and
- * batches (issue 14, items 3, 2 and 5) ---- */
-
-/**
- * @addtogroup queries
+ * @defgroup batches Batches
  * @{
  */
 
+/** One query of a batch: start and goal cells. Frozen layout. @since 0.1 */
+typedef struct rsr_query {
+    int32_t sx; /**< start column */
+    int32_t sy; /**< start row */
+    int32_t gx; /**< goal column */
+    int32_t gy; /**< goal row */
+} rsr_query;
+
 /**
- * Finds an optimal path from (sx, sy) towards (gx, gy), also when the goal
- * cannot be reached. The start must be inside the map and free; the goal
- * only inside the map (it may be blocked, or in another component).
- *
- * When the goal is reachable this is rsr_find_path_with (the same search,
- * the same path) and *partial is 0. Otherwise the path leads, optimally,
- * to the reachable cell (one in the start's component, see
- * rsr_map_component) nearest to the goal: the smallest straight-line
- * (Euclidean) distance between cells, ties broken by the smaller path
- * cost, then by the smaller row, then the smaller column, so the answer
- * is the same on every run and machine for a given map, and *partial is 1.
- * rsr_path_points() then ends at that cell, not at the goal. The
- * candidates are found by scanning rings around the goal, outward until no
- * nearer cell can exist: cheap when a reachable cell is near the goal, up
- * to one pass over the map when the start's component is far from it.
- * Then one search per candidate at the nearest distance (usually one);
- * rsr_path_nodes_expanded counts all of them. For one-cell agents.
- *
- * @p partial may be NULL. Errors: RSR_ERR_INVALID_ARGUMENT (NULL map or
- * path, unknown algorithm), RSR_ERR_OUT_OF_BOUNDS (start or goal outside
- * the map), RSR_ERR_BLOCKED (a blocked start), RSR_ERR_NOT_PREPROCESSED;
- * never RSR_ERR_NO_PATH. After a failure the path is empty and *partial 0.
- * Thread-safe on a shared map with one path per thread. @since 0.2
+ * Answers the @p n requests of @p requests on @p map, spread over
+ * @p threads worker threads (0: one per hardware thread), each with its
+ * own scratch, each request answered as rsr_find_path_request would (its
+ * own algorithm, agent size, flags and budget). Every request of the array
+ * has the same size field (the array's stride). statuses[i] receives the
+ * status of request i; costs[i], when @p costs is not NULL, its cost (0 on
+ * failure); paths[i], when @p paths is not NULL and paths[i] is not NULL,
+ * its full result. The paths must be distinct objects. Returns RSR_OK when
+ * the batch ran (each request has its own status), or an error for bad
+ * arguments (NULL map, requests or statuses with n > 0, a size field too
+ * small or not the same throughout) or when threads could not be started.
+ * Thread-safe like rsr_find_path: the map must not change during the call.
+ * @since 0.3
  */
-rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                 int32_t gy, rsr_algorithm algorithm, rsr_path *path,
-                                 int *partial);
+rsr_status rsr_find_paths_request(const rsr_map *map, const rsr_request *requests, size_t n,
+                                  rsr_path *const *paths, double *costs, rsr_status *statuses,
+                                  unsigned threads);
+
+/**
+ * Answers @p n queries on @p map, spread over @p threads worker threads (0:
+ * one per hardware thread), each with its own scratch. statuses[i] receives
+ * the status of query i (as rsr_find_path would return it); costs[i], when
+ * @p costs is not NULL, its cost (0 on failure); paths[i], when @p paths is
+ * not NULL and paths[i] is not NULL, its full result. The paths must be
+ * distinct objects. Returns RSR_OK when the batch ran (each query has its
+ * own status), or an error for bad arguments (NULL map, queries or statuses
+ * with n > 0) or when threads could not be started. Thread-safe like
+ * rsr_find_path: the map must not change during the call. @since 0.1
+ */
+rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
+                          rsr_path *const *paths, double *costs, rsr_status *statuses,
+                          unsigned threads);
 
 /**
  * As rsr_find_paths for agents of size @p agent_size (see
@@ -829,9 +845,75 @@ rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries, si
 /** @} */
 
 /**
- * @addtogroup slicing
+ * @defgroup slicing Time-sliced queries
  * @{
+ *
+ * A query spread over several frames: rsr_find_path_begin_request (or a
+ * shorthand) starts it on a path object, each rsr_find_path_step advances
+ * it by at most a given number of expansions and returns RSR_IN_PROGRESS
+ * until it is done, and rsr_find_path_cancel drops it. The answer is the
+ * one rsr_find_path_request gives for the same request (same search, same
+ * path). The map must not change between the steps: every update,
+ * rsr_preprocess that rebuilds and option change is noticed, and the next
+ * step returns RSR_ERR_MAP_CHANGED (the search is then cancelled; begin
+ * again) instead of a wrong path. The search state lives in the path: a
+ * path runs one search at a time, and any other query on it cancels the
+ * one under way. Every algorithm can be sliced; RSR_ALGORITHM_AUTO slices
+ * the search rsr_find_path would run (RSR_MAP_STAT_DEFAULT_ALGORITHM).
+ * Each step is a query for the threads rules: shared access to the map,
+ * the path owned by the calling thread.
  */
+
+/**
+ * Begins a time-sliced answer to @p request into @p path, cancelling any
+ * search under way on it. Returns RSR_IN_PROGRESS when it needs steps (the
+ * path is empty meanwhile), or the final answer when none are needed
+ * (start and goal equal, or in one empty rectangle; RSR_ERR_NO_PATH
+ * between components without RSR_REQUEST_NEAREST), and every error of
+ * rsr_find_path_request. Does no expansion; with RSR_REQUEST_NEAREST it
+ * finds the candidate cells first (rsr_find_path_nearest). A step returns
+ * RSR_ERR_BUDGET once the steps together spent the request's
+ * max_expansions. @since 0.3
+ */
+rsr_status rsr_find_path_begin_request(const rsr_map *map, const rsr_request *request,
+                                       rsr_path *path);
+
+/**
+ * Begins a time-sliced search from (sx, sy) to (gx, gy) into @p path,
+ * cancelling any search under way on it: rsr_find_path_begin_request for
+ * that start, goal and algorithm. Returns RSR_IN_PROGRESS when it
+ * needs steps (the path is empty meanwhile), or the final answer when none
+ * are needed: RSR_OK (start and goal equal, or in one empty rectangle),
+ * RSR_ERR_NO_PATH between components, and every error of
+ * rsr_find_path_with. Does no expansion. @since 0.2
+ */
+rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                               int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+
+/**
+ * As rsr_find_path_begin for an agent of size @p agent_size, from anchor
+ * (sx, sy) to anchor (gx, gy) (see rsr_find_path_sized): the steps then
+ * search that size's view, and the answer is the one
+ * rsr_find_path_sized gives when @p algorithm is RSR_ALGORITHM_AUTO. Size 1
+ * is rsr_find_path_begin. Errors also those of rsr_find_path_sized. A step
+ * returns RSR_ERR_MAP_CHANGED as well when the size was disabled, or
+ * disabled and enabled again, since the search began. @since 0.2
+ */
+rsr_status rsr_find_path_begin_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                     int32_t gy, int agent_size, rsr_algorithm algorithm,
+                                     rsr_path *path);
+
+/**
+ * Advances the search under way on @p path by at most @p max_expansions
+ * expansions (nodes taken off the open list). Returns RSR_IN_PROGRESS
+ * when it needs more steps (rsr_path_nodes_expanded counts those so far),
+ * RSR_OK with the path filled, or RSR_ERR_NO_PATH; both end the search.
+ * Errors: RSR_ERR_MAP_CHANGED when @p map is not the map the search
+ * began on, as it was then (the search is cancelled);
+ * RSR_ERR_INVALID_ARGUMENT for NULL, max_expansions 0, or no search
+ * under way on the path. @since 0.2
+ */
+rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path, uint64_t max_expansions);
 
 /**
  * As rsr_find_path_step, stopping also once about @p max_ns nanoseconds
@@ -847,22 +929,12 @@ rsr_status rsr_find_path_step_timed(const rsr_map *map, rsr_path *path, uint64_t
                                     uint64_t max_ns);
 
 /**
- * As rsr_find_path_begin for an agent of size @p agent_size, from anchor
- * (sx, sy) to anchor (gx, gy) (see rsr_find_path_sized): the steps then
- * search that size's view, and the answer is the one
- * rsr_find_path_sized gives when @p algorithm is RSR_ALGORITHM_AUTO. Size 1
- * is rsr_find_path_begin. Errors also those of rsr_find_path_sized. A step
- * returns RSR_ERR_MAP_CHANGED as well when the size was disabled, or
- * disabled and enabled again, since the search began. @since 0.2
+ * Cancels the search under way on @p path, if any; the path is left empty.
+ * NULL is fine. Owner (path). @since 0.2
  */
-rsr_status rsr_find_path_begin_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                     int32_t gy, int agent_size, rsr_algorithm algorithm,
-                                     rsr_path *path);
+void rsr_find_path_cancel(rsr_path *path);
 
 /** @} */
-
-/* ---- end of librsr 0.2: nearest reachable goal, step deadlines, sized
- * slicing and batches ---- */
 
 #ifdef __cplusplus
 }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "map/agents.hpp"
 #include "base/error.hpp"
@@ -74,6 +75,7 @@ RSR_EXPORT const char *rsr_status_string(rsr_status status_arg) {
     case RSR_ERR_INTERNAL: return "internal error";
     case RSR_IN_PROGRESS: return "in progress";
     case RSR_ERR_MAP_CHANGED: return "map changed since the search began";
+    case RSR_ERR_BUDGET: return "search budget spent";
     }
     return "unknown status";
 }
@@ -319,35 +321,9 @@ RSR_EXPORT rsr_status rsr_path_create(rsr_path **out) {
 
 RSR_EXPORT void rsr_path_destroy(rsr_path *path) { delete path; }
 
-RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                         int32_t gy, rsr_algorithm algorithm_arg, rsr_path *path) {
-    const int algorithm = as_int(algorithm_arg);
-    if (!map || !path) {
-        if (path) path->result.clear();
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path: %s is NULL", map ? "path" : "map");
-    }
-    path->slice.active = false; // a one-shot query ends any sliced one
-    return rsr::find_path(*map, rsr::Query{sx, sy, gx, gy, algorithm}, path->scratch,
-                          path->result);
-}
 
-RSR_EXPORT rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                    int32_t gy, rsr_path *path) {
-    return rsr_find_path_with(map, sx, sy, gx, gy, RSR_ALGORITHM_AUTO, path);
-}
 
-RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
-                                     rsr_path *const *paths, double *costs, rsr_status *statuses,
-                                     unsigned threads) {
-    return rsr::run_batch("rsr_find_paths", map, queries, n, 1, paths, costs, statuses, threads);
-}
 
-RSR_EXPORT rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries,
-                                           size_t n, int agent_size, rsr_path *const *paths,
-                                           double *costs, rsr_status *statuses, unsigned threads) {
-    return rsr::run_batch("rsr_find_paths_sized", map, queries, n, agent_size, paths, costs,
-                          statuses, threads);
-}
 
 RSR_EXPORT size_t rsr_path_size(const rsr_path *path) {
     return path ? path->result.points.size() : 0;
@@ -367,13 +343,17 @@ RSR_EXPORT uint64_t rsr_path_nodes_generated(const rsr_path *path) {
     return path ? path->result.generated : 0;
 }
 
+RSR_EXPORT int rsr_path_partial(const rsr_path *path) {
+    return path && path->result.partial ? 1 : 0;
+}
+
 RSR_EXPORT size_t rsr_path_memory_bytes(const rsr_path *path) {
     if (!path) return 0;
     return sizeof(*path) + path->scratch.memory_bytes() +
            path->result.points.capacity() * sizeof(rsr_point);
 }
 
-// ---- librsr 0.2: connected components (lib/structures/components.hpp) ----
+// ---- connected components (lib/structures/components.hpp) ----
 
 RSR_EXPORT uint32_t rsr_map_component(const rsr_map *map, int32_t x, int32_t y) {
     if (!map || !map->grid.inside(x, y)) return 0;
@@ -399,7 +379,7 @@ RSR_EXPORT int rsr_map_connected(const rsr_map *map, int32_t ax, int32_t ay, int
     return joined;
 }
 
-// ---- librsr 0.2: waypoints and smoothed paths (lib/search/smooth.hpp) ----
+// ---- waypoints and smoothed paths (lib/search/smooth.hpp) ----
 
 RSR_EXPORT size_t rsr_path_waypoints(const rsr_path *path, rsr_point *out, size_t capacity) {
     if (!path) return 0;
@@ -416,35 +396,9 @@ RSR_EXPORT size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rs
     return rsr::smoothed(map->grid, path->result.points, out, out ? capacity : 0, length);
 }
 
-// ---- librsr 0.2: time-sliced queries (lib/query/slicing.hpp) ----
-
-RSR_EXPORT rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                          int32_t gy, rsr_algorithm algorithm_arg, rsr_path *path) {
-    const int algorithm = as_int(algorithm_arg);
-    if (!map || !path) {
-        if (path) rsr::cancel_search(*path);
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_begin: %s is NULL",
-                    map ? "path" : "map");
-    }
-    return rsr::begin_search(*map, rsr::Query{sx, sy, gx, gy, algorithm}, *path);
-}
-
-RSR_EXPORT rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path,
-                                         uint64_t max_expansions) {
-    if (!map || !path)
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: %s is NULL", map ? "path" : "map");
-    if (max_expansions == 0)
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: max_expansions is 0");
-    return rsr::step_search(*map, *path, max_expansions);
-}
-
-RSR_EXPORT void rsr_find_path_cancel(rsr_path *path) {
-    if (path) rsr::cancel_search(*path);
-}
-
 } // extern "C"
 
-// ---- agents of several sizes (0.2) -------------------------------------
+// ---- agents of several sizes (lib/map/agents.hpp) ----
 
 namespace {
 
@@ -488,70 +442,218 @@ RSR_EXPORT int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int 
     return rsr::agent_fits(*map, x, y, size) ? 1 : 0;
 }
 
-RSR_EXPORT rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                          int32_t gy, int agent_size, rsr_path *path) {
-    if (!map || !path) {
-        if (path) path->result.clear();
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_sized: %s is NULL",
-                    map ? "path" : "map");
-    }
-    path->slice.active = false; // a one-shot query ends any sliced one
-    rsr::Query q{sx, sy, gx, gy, RSR_ALGORITHM_AUTO};
-    q.agent_size = agent_size;
-    return rsr::find_path(*map, q, path->scratch, path->result);
-}
 
 } // extern "C"
 
-// ---- end agents of several sizes ---------------------------------------
+// ---- queries, batches and time-sliced queries (lib/query/) ----
 
-// ---- librsr 0.2: nearest goal, step deadlines, sized slicing (issue 14) ----
+namespace {
+
+// The size of librsr 0.3's rsr_request, the first: a request must have at
+// least its fields. Larger ones come from later releases' headers.
+constexpr size_t kFirstRequestSize = sizeof(rsr_request);
+// More than any release will add: a size past it is not a size.
+constexpr size_t kLargestRequestSize = 4096;
+
+// Reads a caller's rsr_request into the internal query. Fields past the
+// ones this version knows must be zero, their defaults: a request that
+// asks for something this version lacks fails rather than being answered
+// as something else.
+rsr_status read_request(const rsr_request *r, const char *fn, rsr::Query &q) {
+    if (!r) return fail(RSR_ERR_INVALID_ARGUMENT, "%s: request is NULL", fn);
+    if (r->size < kFirstRequestSize || r->size > kLargestRequestSize)
+        return fail(RSR_ERR_INVALID_ARGUMENT,
+                    "%s: request size %u is not sizeof(rsr_request) (set it with RSR_REQUEST_INIT)",
+                    fn, unsigned(r->size));
+    const unsigned char *bytes = reinterpret_cast<const unsigned char *>(r);
+    for (size_t i = kFirstRequestSize; i < r->size; ++i)
+        if (bytes[i])
+            return fail(RSR_ERR_INVALID_ARGUMENT,
+                        "%s: the request sets byte %zu, a field librsr %s does not know", fn, i,
+                        RSR_VERSION_STRING);
+    if (r->flags & ~uint32_t(RSR_REQUEST_NEAREST))
+        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: unknown request flags 0x%x", fn,
+                    unsigned(r->flags & ~uint32_t(RSR_REQUEST_NEAREST)));
+    q = rsr::Query{r->sx, r->sy, r->gx, r->gy, r->algorithm, r->agent_size ? r->agent_size : 1};
+    q.nearest = (r->flags & RSR_REQUEST_NEAREST) != 0;
+    q.max_expansions = r->max_expansions;
+    return RSR_OK;
+}
+
+rsr::Query plain_query(int32_t sx, int32_t sy, int32_t gx, int32_t gy, int algorithm,
+                       int agent_size = 1) {
+    return rsr::Query{sx, sy, gx, gy, algorithm, agent_size};
+}
+
+rsr_status null_map_or_path(const char *fn, const rsr_map *map) {
+    return fail(RSR_ERR_INVALID_ARGUMENT, "%s: %s is NULL", fn, map ? "path" : "map");
+}
+
+// A one-shot query: its answer replaces the path's, and ends any search
+// under way on it.
+rsr_status one_shot(const char *fn, const rsr_map *map, const rsr::Query &q, rsr_path *path) {
+    if (!map || !path) {
+        if (path) path->result.clear();
+        return null_map_or_path(fn, map);
+    }
+    return rsr::answer_query(*map, q, *path);
+}
+
+rsr_status begin(const char *fn, const rsr_map *map, const rsr::Query &q, rsr_path *path) {
+    if (!map || !path) {
+        if (path) rsr::cancel_search(*path);
+        return null_map_or_path(fn, map);
+    }
+    return rsr::begin_query(*map, q, *path);
+}
+
+rsr_status step(const char *fn, const rsr_map *map, rsr_path *path, uint64_t max_expansions,
+                uint64_t max_ns) {
+    if (!map || !path) return null_map_or_path(fn, map);
+    if (max_expansions == 0)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: max_expansions is 0", fn);
+    // UINT64_MAX ns is no deadline at all, as in rsr::step_search.
+    return rsr::step_query(*map, *path, max_expansions, max_ns);
+}
+
+// The plain batch calls: one agent size, checked once for the whole batch.
+rsr_status query_batch(const char *fn, const rsr_map *map, const rsr_query *queries, size_t n,
+                       int agent_size, rsr_path *const *paths, double *costs, rsr_status *statuses,
+                       unsigned threads) {
+    if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "%s: map is NULL", fn);
+    if (agent_size < 1 || agent_size > RSR_MAX_AGENT_SIZE || !map->agent_view(agent_size))
+        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: agent size %d is not enabled on the map", fn,
+                    agent_size);
+    if (n == 0) return RSR_OK;
+    if (!queries || !statuses)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: %s is NULL", fn,
+                    queries ? "statuses" : "queries");
+    return guarded([&] {
+        std::vector<rsr::Query> qs;
+        qs.reserve(n);
+        for (size_t i = 0; i < n; ++i)
+            qs.push_back(plain_query(queries[i].sx, queries[i].sy, queries[i].gx, queries[i].gy,
+                                     RSR_ALGORITHM_AUTO, agent_size));
+        return rsr::run_batch(*map, qs.data(), n, paths, costs, statuses, threads);
+    });
+}
+
+} // namespace
 
 extern "C" {
 
-RSR_EXPORT rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy,
-                                            int32_t gx, int32_t gy, rsr_algorithm algorithm_arg,
-                                            rsr_path *path, int *partial) {
-    const int algorithm = as_int(algorithm_arg);
-    if (partial) *partial = 0;
-    if (!map || !path) {
+RSR_EXPORT rsr_status rsr_find_path_request(const rsr_map *map, const rsr_request *request,
+                                            rsr_path *path) {
+    rsr::Query q;
+    if (rsr_status st = read_request(request, "rsr_find_path_request", q)) {
         if (path) path->result.clear();
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_nearest: %s is NULL",
-                    map ? "path" : "map");
+        return st;
     }
-    path->slice.active = false; // a one-shot query ends any sliced one
-    bool cut_short = false;
-    const rsr_status st = rsr::find_path_nearest(*map, rsr::Query{sx, sy, gx, gy, algorithm},
-                                                 path->scratch, path->result, cut_short);
-    if (partial) *partial = cut_short ? 1 : 0;
+    return one_shot("rsr_find_path_request", map, q, path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                    int32_t gy, rsr_path *path) {
+    return one_shot("rsr_find_path", map, plain_query(sx, sy, gx, gy, RSR_ALGORITHM_AUTO), path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                         int32_t gy, rsr_algorithm algorithm, rsr_path *path) {
+    return one_shot("rsr_find_path", map, plain_query(sx, sy, gx, gy, as_int(algorithm)), path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy,
+                                            int32_t gx, int32_t gy, rsr_algorithm algorithm,
+                                            rsr_path *path, int *partial) {
+    rsr::Query q = plain_query(sx, sy, gx, gy, as_int(algorithm));
+    q.nearest = true;
+    const rsr_status st = one_shot("rsr_find_path_nearest", map, q, path);
+    if (partial) *partial = rsr_path_partial(path);
     return st;
 }
 
-RSR_EXPORT rsr_status rsr_find_path_step_timed(const rsr_map *map, rsr_path *path,
-                                               uint64_t max_expansions, uint64_t max_ns) {
-    if (!map || !path)
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step_timed: %s is NULL",
-                    map ? "path" : "map");
-    if (max_expansions == 0)
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step_timed: max_expansions is 0");
-    // UINT64_MAX ns is no deadline at all, as in rsr::step_search.
-    return rsr::step_search(*map, *path, max_expansions, max_ns);
+RSR_EXPORT rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                          int32_t gy, int agent_size, rsr_path *path) {
+    return one_shot("rsr_find_path_sized", map,
+                    plain_query(sx, sy, gx, gy, RSR_ALGORITHM_AUTO, agent_size), path);
+}
+
+RSR_EXPORT rsr_status rsr_find_paths_request(const rsr_map *map, const rsr_request *requests,
+                                             size_t n, rsr_path *const *paths, double *costs,
+                                             rsr_status *statuses, unsigned threads) {
+    const char *fn = "rsr_find_paths_request";
+    if (!map) return fail(RSR_ERR_INVALID_ARGUMENT, "%s: map is NULL", fn);
+    if (n == 0) return RSR_OK;
+    if (!requests || !statuses)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: %s is NULL", fn,
+                    requests ? "statuses" : "requests");
+    // The array's stride is the size of its requests, all the same.
+    const size_t stride = requests->size;
+    if (stride % alignof(rsr_request) != 0)
+        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: request size %zu is not a struct's size", fn,
+                    stride);
+    return guarded([&] {
+        std::vector<rsr::Query> qs(n);
+        const char *at = reinterpret_cast<const char *>(requests);
+        for (size_t i = 0; i < n; ++i) {
+            const rsr_request *r = reinterpret_cast<const rsr_request *>(at + i * stride);
+            if (r->size != stride)
+                return fail(RSR_ERR_INVALID_ARGUMENT,
+                            "%s: request %zu has size %u, the first %zu", fn, i, unsigned(r->size),
+                            stride);
+            if (rsr_status st = read_request(r, fn, qs[i])) return st;
+        }
+        return rsr::run_batch(*map, qs.data(), n, paths, costs, statuses, threads);
+    });
+}
+
+RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *queries, size_t n,
+                                     rsr_path *const *paths, double *costs, rsr_status *statuses,
+                                     unsigned threads) {
+    return query_batch("rsr_find_paths", map, queries, n, 1, paths, costs, statuses, threads);
+}
+
+RSR_EXPORT rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries,
+                                           size_t n, int agent_size, rsr_path *const *paths,
+                                           double *costs, rsr_status *statuses, unsigned threads) {
+    return query_batch("rsr_find_paths_sized", map, queries, n, agent_size, paths, costs,
+                       statuses, threads);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_begin_request(const rsr_map *map, const rsr_request *request,
+                                                  rsr_path *path) {
+    rsr::Query q;
+    if (rsr_status st = read_request(request, "rsr_find_path_begin_request", q)) {
+        if (path) rsr::cancel_search(*path);
+        return st;
+    }
+    return begin("rsr_find_path_begin_request", map, q, path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                          int32_t gy, rsr_algorithm algorithm, rsr_path *path) {
+    return begin("rsr_find_path_begin", map, plain_query(sx, sy, gx, gy, as_int(algorithm)), path);
 }
 
 RSR_EXPORT rsr_status rsr_find_path_begin_sized(const rsr_map *map, int32_t sx, int32_t sy,
                                                 int32_t gx, int32_t gy, int agent_size,
-                                                rsr_algorithm algorithm_arg, rsr_path *path) {
-    const int algorithm = as_int(algorithm_arg);
-    if (!map || !path) {
-        if (path) rsr::cancel_search(*path);
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_begin_sized: %s is NULL",
-                    map ? "path" : "map");
-    }
-    rsr::Query q{sx, sy, gx, gy, algorithm};
-    q.agent_size = agent_size;
-    return rsr::begin_search(*map, q, *path);
+                                                rsr_algorithm algorithm, rsr_path *path) {
+    return begin("rsr_find_path_begin_sized", map,
+                 plain_query(sx, sy, gx, gy, as_int(algorithm), agent_size), path);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_step(const rsr_map *map, rsr_path *path,
+                                         uint64_t max_expansions) {
+    return step("rsr_find_path_step", map, path, max_expansions, rsr::kNoDeadline);
+}
+
+RSR_EXPORT rsr_status rsr_find_path_step_timed(const rsr_map *map, rsr_path *path,
+                                               uint64_t max_expansions, uint64_t max_ns) {
+    return step("rsr_find_path_step_timed", map, path, max_expansions, max_ns);
+}
+
+RSR_EXPORT void rsr_find_path_cancel(rsr_path *path) {
+    if (path) rsr::cancel_search(*path);
 }
 
 } // extern "C"
-
-// ---- end librsr 0.2: nearest goal, step deadlines, sized slicing ----

@@ -3,23 +3,24 @@
 // from its start, the optimal path to the reachable cell closest to it.
 #pragma once
 
-#include "query/find_path.hpp"
+#include "map/map.hpp"
+#include "query/query.hpp"
 
 namespace rsr {
 
-// Answers q as find_path does when its goal is reachable (partial false).
-// Otherwise the goal need only be inside the map: among the cells of the
-// start's component, the one with the smallest squared Euclidean distance
-// to the goal, ties by the smallest path cost, then by row-major order
-// (smallest y, then smallest x), and result holds the optimal path to it
-// (partial true). Candidates come from rings of growing Chebyshev radius r
-// around the goal (a cell on ring r is at squared distance r^2 .. 2r^2),
-// scanned until r^2 exceeds the best squared distance found. The tied
-// candidates' paths come from find_path, cheapest lower bound first,
-// skipping those whose octile (Manhattan) distance from the start already
-// exceeds the best cost found. result's counters add up every search run.
-// Never throws.
-rsr_status find_path_nearest(const rsr_map &map, const Query &q, SearchScratch &scratch,
-                             SearchResult &result, bool &partial) noexcept;
+// Checks a nearest query q on map as find_path checks a query from its
+// start to itself (the algorithm, the agent size, the start, what the
+// search requires), and its goal inside the map. When the goal is
+// reachable, sets direct: q is then answered as a plain query. Otherwise
+// fills run with the candidates: among the cells of the start's component
+// (on the agent size's view), those with the smallest squared Euclidean
+// distance to the goal, found on rings of growing Chebyshev radius r
+// around it (a cell on ring r is at squared distance r^2 .. 2r^2) until
+// r^2 exceeds the best distance found, cheapest lower bound first. Their
+// searches then run in turn (NearestRun::next_goal skips those whose bound
+// already exceeds the best cost found), and the winner is the cheapest,
+// ties by row-major order (smallest y, then smallest x). Returns RSR_OK or
+// the failure (message in rsr_last_error()). May throw bad_alloc.
+rsr_status plan_nearest(const rsr_map &map, const Query &q, NearestRun &run, bool &direct);
 
 } // namespace rsr

@@ -4,7 +4,10 @@
 #include "search/best_first.hpp"
 #include "base/error.hpp"
 #include "query/find_path.hpp"
+#include "query/nearest.hpp"
 #include "search/searches.hpp"
+
+#include <algorithm>
 
 namespace rsr {
 
@@ -93,7 +96,120 @@ rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
 
 void cancel_search(rsr_path &path) noexcept {
     path.slice.active = false;
+    path.run.nearest = false;
     path.result.clear();
+}
+
+namespace {
+
+// Ends the query on path with st: a failure empties the path.
+rsr_status end_query(rsr_path &path, rsr_status st) {
+    if (st == RSR_OK || st == RSR_IN_PROGRESS) return st;
+    const bool no_path = st == RSR_ERR_NO_PATH;
+    const SearchResult kept = no_path ? path.result : SearchResult{};
+    cancel_search(path);
+    if (no_path) { // a one-shot query's NO_PATH keeps its counters
+        path.result.expanded = kept.expanded;
+        path.result.generated = kept.generated;
+    }
+    return st;
+}
+
+// Begins the search of the next nearest candidate worth one; the
+// candidates whose search ends at once (none expands) are offered at once.
+rsr_status next_candidate(const rsr_map &map, rsr_path &path) {
+    QueryRun &run = path.run;
+    for (;;) {
+        const rsr_point *goal = run.candidates.next_goal();
+        if (!goal) {
+            run.nearest = false;
+            run.candidates.finish(path.result);
+            return RSR_OK;
+        }
+        Query to = run.q;
+        to.gx = goal->x;
+        to.gy = goal->y;
+        const rsr_status st = begin_search(map, to, path);
+        if (st != RSR_OK) return st; // under way, or a failure
+        run.candidates.offer(path.result);
+    }
+}
+
+rsr_status over_budget(rsr_path &path) {
+    end_query(path, RSR_ERR_BUDGET);
+    return fail(RSR_ERR_BUDGET, "rsr_find_path: the search spent its %llu expansions",
+                static_cast<unsigned long long>(path.run.q.max_expansions));
+}
+
+} // namespace
+
+rsr_status begin_query(const rsr_map &map, const Query &q, rsr_path &path) noexcept {
+    cancel_search(path);
+    path.run.q = q;
+    path.run.spent = 0;
+    if (!q.nearest) return begin_search(map, q, path);
+    const rsr_status st = guarded([&] {
+        bool direct = false;
+        if (rsr_status bad = plan_nearest(map, q, path.run.candidates, direct)) return bad;
+        if (direct) return begin_search(map, q, path);
+        path.run.nearest = true;
+        path.run.version = map.version;
+        return next_candidate(map, path);
+    });
+    return end_query(path, st);
+}
+
+rsr_status step_query(const rsr_map &map, rsr_path &path, uint64_t budget,
+                      uint64_t max_ns) noexcept {
+    QueryRun &run = path.run;
+    if (run.nearest && map.version != run.version) {
+        end_query(path, RSR_ERR_MAP_CHANGED);
+        return fail(RSR_ERR_MAP_CHANGED,
+                    "rsr_find_path_step: the map changed since the search began; begin again");
+    }
+    const uint64_t limit = run.q.max_expansions;
+    const uint64_t deadline =
+        max_ns == kNoDeadline ? kNoDeadline : monotonic_ns() + std::min(max_ns, kNoDeadline / 2);
+    for (;;) {
+        if (!path.slice.active) return step_search(map, path, budget); // says none is under way
+        uint64_t allowed = budget;
+        if (limit) {
+            const uint64_t used = run.spent + path.result.expanded;
+            if (used >= limit) return over_budget(path);
+            allowed = std::min(allowed, limit - used);
+        }
+        uint64_t ns = kNoDeadline;
+        if (deadline != kNoDeadline) {
+            const uint64_t now = monotonic_ns();
+            ns = now >= deadline ? 0 : deadline - now;
+        }
+        const uint64_t before = path.result.expanded;
+        rsr_status st = step_search(map, path, allowed, ns);
+        if (budget != kUnlimited) budget -= std::min(budget, path.result.expanded - before);
+        if (st == RSR_IN_PROGRESS) {
+            if (limit && run.spent + path.result.expanded >= limit) return over_budget(path);
+            return st; // this step's budget or time is spent
+        }
+        if (!run.nearest || st != RSR_OK) return st == RSR_OK ? st : end_query(path, st);
+        run.spent += path.result.expanded;
+        st = guarded([&] {
+            run.candidates.offer(path.result);
+            return next_candidate(map, path);
+        });
+        if (st != RSR_IN_PROGRESS) return end_query(path, st);
+        if (budget == 0 || (deadline != kNoDeadline && monotonic_ns() >= deadline))
+            return RSR_IN_PROGRESS;
+    }
+}
+
+rsr_status answer_query(const rsr_map &map, const Query &q, rsr_path &path) noexcept {
+    if (!q.nearest && !q.max_expansions) {
+        cancel_search(path);
+        return find_path(map, q, path.scratch, path.result);
+    }
+    rsr_status st = begin_query(map, q, path);
+    while (st == RSR_IN_PROGRESS) st = step_query(map, path, kUnlimited);
+    return st;
 }
 
 } // namespace rsr

@@ -243,11 +243,15 @@ struct SearchResult {
     double cost = 0.0;
     uint64_t expanded = 0;
     uint64_t generated = 0;
+    // The path ends at the reachable cell nearest to a goal that could not
+    // be reached (a nearest query, lib/query/nearest.hpp), not at the goal.
+    bool partial = false;
     void clear() {
         points.clear();
         cost = 0.0;
         expanded = 0;
         generated = 0;
+        partial = false;
     }
 };
 
