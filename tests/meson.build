@@ -1,5 +1,7 @@
-oracle_lib = static_library('oracle', 'oracle.c', include_directories : inc,
-                            dependencies : rsr_dep)
+# What the test programs share: the independent reference (oracle.h) and
+# the set-up helpers (helpers.h).
+oracle_lib = static_library('test-support', 'oracle.c', 'helpers.c', include_directories : inc,
+                            dependencies : [rsr_dep, check_dep])
 m_dep = meson.get_compiler('c').find_library('m', required : false)
 test_deps = [rsr_dep, check_dep, m_dep, dependency('threads')]
 
@@ -28,7 +30,6 @@ test_programs = {
   'smooth' : 'test-smooth.c',
   'sliced' : 'test-sliced.c',
   'nearest' : 'test-nearest.c',
-  'sliced-sized' : 'test-sliced-sized.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -138,7 +138,7 @@ START_TEST(sizes_match_inflated_dijkstra) {
         wd.raw = malloc(n);
         wd.inflated = malloc(n);
         wd.dist = malloc(n * sizeof(double));
-        ck_assert_int_eq(rsr_path_create(&wd.path), RSR_OK);
+        wd.path = must_create_path();
         fill(&rng, kind, wd.w, wd.h, wd.raw);
         /* Size 8 on the block maps, where large agents have room. */
         const int with8 = kind == ORACLE_KINDS || kind == ORACLE_OPEN;
@@ -146,10 +146,7 @@ START_TEST(sizes_match_inflated_dijkstra) {
         snprintf(what, sizeof what, "kind %d, %dx%d, %s, %s, round %d", kind, wd.w, wd.h,
                  eight ? "8" : "4", preprocessed ? "RSR" : "A*", round);
 
-        rsr_map *map;
-        ck_assert_int_eq(rsr_map_create(wd.w, wd.h, wd.raw,
-                                        eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
+        rsr_map *map = must_create_map(wd.w, wd.h, wd.raw, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
         /* Both orders: sizes enabled before preprocessing, and after. */
         const int early = round % 2;
         if (preprocessed && !early) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
@@ -197,12 +194,9 @@ START_TEST(options_carry_to_every_size) {
     wd.raw = malloc(n);
     wd.inflated = malloc(n);
     wd.dist = malloc(n * sizeof(double));
-    ck_assert_int_eq(rsr_path_create(&wd.path), RSR_OK);
+    wd.path = must_create_path();
     fill_blocks(&rng, wd.w, wd.h, wd.raw);
-    rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(wd.w, wd.h, wd.raw, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                    &map),
-                     RSR_OK);
+    rsr_map *map = must_create_map(wd.w, wd.h, wd.raw, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     for (int k = 2; k <= 4; ++k) ck_assert_int_eq(rsr_map_enable_agent_size(map, k), RSR_OK);
     const rsr_option keys[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_MERGE_RECTANGLES,
@@ -225,15 +219,13 @@ static rsr_map *small_map(void) {
     /* 6 x 5, one blocked cell at (3, 1). */
     uint8_t b[30] = {0};
     b[1 * 6 + 3] = 1;
-    rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(6, 5, b, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    rsr_map *map = must_create_map(6, 5, b, RSR_NEIGHBORHOOD_8, 0);
     return map;
 }
 
 START_TEST(errors_say_why) {
     rsr_map *map = small_map();
-    rsr_path *path;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     /* Sizes out of range, wherever a size is taken. */
     const int bad[] = {0, -1, RSR_MAX_AGENT_SIZE + 1, 1000};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -296,14 +288,12 @@ START_TEST(errors_say_why) {
 END_TEST
 
 static uint64_t memory(const rsr_map *map) {
-    uint64_t v = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES, &v), RSR_OK);
+    const uint64_t v = must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
     return v;
 }
 
 START_TEST(memory_counts_views) {
-    rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(64, 64, NULL, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    rsr_map *map = must_create_map(64, 64, NULL, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     const uint64_t alone = memory(map);
     ck_assert_int_eq(rsr_map_enable_agent_size(map, 3), RSR_OK);

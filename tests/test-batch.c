@@ -5,13 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
 START_TEST(argument_errors) {
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(4, 4, NULL, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    rsr_map *map = must_create_map(4, 4, NULL, RSR_NEIGHBORHOOD_8, 0);
     rsr_query q = {0, 0, 3, 3};
     rsr_status st = RSR_ERR_INTERNAL;
     double cost = -1;
@@ -29,8 +28,7 @@ END_TEST
 
 START_TEST(per_query_statuses) {
     const uint8_t b[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}; /* column 2 is a wall */
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(4, 3, b, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    rsr_map *map = must_create_map(4, 3, b, RSR_NEIGHBORHOOD_8, 0);
     const rsr_query q[] = {
         {0, 0, 1, 2}, {0, 0, 3, 0}, {2, 0, 0, 0}, {0, 0, 9, 0}, {-1, 0, 0, 0}, {1, 1, 1, 1},
     };
@@ -61,9 +59,7 @@ static void compare_with_single(int preprocess, int eight, uint64_t seed) {
     oracle_rng rng = {seed};
     uint8_t *b = malloc(W * H);
     oracle_fill(&rng, preprocess ? ORACLE_ROOMS : ORACLE_NOISE, W, H, b);
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                     RSR_OK);
+    rsr_map *map = must_create_map(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
     if (preprocess) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
 
     size_t n = (size_t)(200 * test_scale());
@@ -78,8 +74,7 @@ static void compare_with_single(int preprocess, int eight, uint64_t seed) {
     rsr_status *want_st = malloc(n * sizeof *want_st), *st = malloc(n * sizeof *st);
     double *want_cost = malloc(n * sizeof *want_cost), *cost = malloc(n * sizeof *cost);
     size_t *want_size = malloc(n * sizeof *want_size);
-    rsr_path *one = NULL;
-    ck_assert_int_eq(rsr_path_create(&one), RSR_OK);
+    rsr_path *one = must_create_path();
     for (size_t i = 0; i < n; ++i) {
         want_st[i] = rsr_find_path(map, q[i].sx, q[i].sy, q[i].gx, q[i].gy, one);
         want_cost[i] = rsr_path_cost(one);
@@ -91,7 +86,7 @@ static void compare_with_single(int preprocess, int eight, uint64_t seed) {
     for (size_t i = 0; i < n; ++i) {
         /* Every third slot NULL: those queries report only status and cost. */
         paths[i] = NULL;
-        if (i % 3) ck_assert_int_eq(rsr_path_create(&paths[i]), RSR_OK);
+        if (i % 3) paths[i] = must_create_path();
     }
     const unsigned thread_counts[] = {1, 2, 4, 0};
     for (size_t t = 0; t < sizeof thread_counts / sizeof thread_counts[0]; ++t)
@@ -137,12 +132,11 @@ START_TEST(batch_equals_single) { compare_with_single(_i & 1, (_i >> 1) & 1, 100
 END_TEST
 
 START_TEST(both_outputs_at_once) {
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(20, 20, NULL, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
+    rsr_map *map = must_create_map(20, 20, NULL, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     rsr_query q[3] = {{0, 0, 19, 19}, {19, 0, 0, 19}, {5, 5, 5, 5}};
     rsr_path *paths[3];
-    for (int i = 0; i < 3; ++i) ck_assert_int_eq(rsr_path_create(&paths[i]), RSR_OK);
+    for (int i = 0; i < 3; ++i) paths[i] = must_create_path();
     double cost[3];
     rsr_status st[3];
     ck_assert_int_eq(rsr_find_paths(map, q, 3, paths, cost, st, 2), RSR_OK);

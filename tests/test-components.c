@@ -8,22 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
 enum { W = 37, H = 23 };
 
 /* _i of the loop tests: bit 0 = 8-connected, bit 1 = preprocessed. */
-static rsr_map *new_map(const uint8_t *b, int variant) {
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(W, H, b, (variant & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                    &map),
-                     RSR_OK);
-    if (variant & 2) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    return map;
-}
-
 /* Checks every label of the map against Dijkstra from each free cell's
  * first-seen representative, the component count, and a no-path query
  * between two components. */
@@ -39,8 +30,7 @@ static void check_against_oracle(const rsr_map *map, const uint8_t *b, int eight
             if (dist[v] >= 0) comp[v] = n;
         reps[n++] = c;
     }
-    uint64_t count = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    const uint64_t count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     RSR_REQUIRE(count == (uint64_t)n, "%llu components, oracle %d", (unsigned long long)count, n);
     uint32_t *label_of = calloc((size_t)n, sizeof *label_of);
     for (int c = 0; c < W * H; ++c) {
@@ -76,13 +66,12 @@ static void check_against_oracle(const rsr_map *map, const uint8_t *b, int eight
 START_TEST(labels_match_oracle_under_updates) {
     const int eight = _i & 1;
     oracle_rng rng = {0x5eed + (uint64_t)_i};
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     const int maps = (int)(12 * test_scale()) + 1;
     for (int k = 0; k < maps; ++k) {
         uint8_t b[W * H];
         oracle_fill(&rng, k % ORACLE_KINDS, W, H, b);
-        rsr_map *map = new_map(b, _i);
+        rsr_map *map = must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
         check_against_oracle(map, b, eight, path);
         for (int round = 0; round < 30; ++round) {
             const int kind = oracle_below(&rng, 4);
@@ -121,7 +110,7 @@ END_TEST
 START_TEST(arguments_and_blocked_cells) {
     uint8_t b[W * H] = {0};
     b[5] = 1;
-    rsr_map *map = new_map(b, _i);
+    rsr_map *map = must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
     ck_assert_uint_eq(rsr_map_component(NULL, 0, 0), 0);
     ck_assert_uint_eq(rsr_map_component(map, -1, 0), 0);
     ck_assert_uint_eq(rsr_map_component(map, W, 0), 0);
@@ -143,8 +132,7 @@ START_TEST(diagonal_past_corner_joins_nothing) {
      * #.  */
     const uint8_t b[4] = {0, 1, 1, 0};
     for (int nb = 4; nb <= 8; nb += 4) {
-        rsr_map *map = NULL;
-        ck_assert_int_eq(rsr_map_create(2, 2, b, (rsr_neighborhood)nb, &map), RSR_OK);
+        rsr_map *map = must_create_map(2, 2, b, (rsr_neighborhood)nb, 0);
         ck_assert_int_eq(rsr_map_connected(map, 0, 0, 1, 1), 0);
         ck_assert_int_eq(rsr_update_cell(map, 1, 0, 0), RSR_OK); /* now a way round */
         ck_assert_int_eq(rsr_map_connected(map, 0, 0, 1, 1), 1);
@@ -183,7 +171,7 @@ static void *read_all(void *arg) {
  * wall that splits it) all see the right answer. */
 START_TEST(concurrent_readers_recompute_once) {
     uint8_t b[W * H] = {0};
-    rsr_map *map = new_map(b, _i);
+    rsr_map *map = must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
     for (int round = 0; round < 2; ++round) {
         if (round == 1) {
             uint8_t wall[H];
@@ -219,30 +207,28 @@ START_TEST(a_closed_gap_splits_and_rejoins) {
     for (int y = 0; y < h; ++y) b[(size_t)y * (size_t)w + (size_t)wall] = 1;
     const int gap = h / 3;
     b[(size_t)gap * (size_t)w + (size_t)wall] = 0;
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                     RSR_OK);
+    rsr_map *map = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
     uint64_t count = 0;
     for (int round = 0; round < 2; ++round) {
         ck_assert_int_eq(rsr_update_cell(map, wall, gap, 1), RSR_OK);
         ck_assert_int_eq(rsr_map_connected(map, 0, 0, w - 1, h - 1), 0);
         ck_assert_int_eq(rsr_map_connected(map, 0, 0, wall - 1, h - 1), 1);
         ck_assert_int_eq(rsr_map_connected(map, wall + 1, 0, w - 1, h - 1), 1);
-        ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+        count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
         ck_assert_uint_eq(count, 2);
         ck_assert_uint_ne(rsr_map_component(map, 0, gap), rsr_map_component(map, w - 1, gap));
         ck_assert_int_eq(rsr_update_cell(map, wall, gap, 0), RSR_OK);
         ck_assert_int_eq(rsr_map_connected(map, 0, 0, w - 1, h - 1), 1);
-        ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+        count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
         ck_assert_uint_eq(count, 1);
     }
     /* A cell blocked beside the gap splits nothing; the gap's own cell
      * then does. */
     ck_assert_int_eq(rsr_update_cell(map, wall - 1, gap + 1, 1), RSR_OK);
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     ck_assert_uint_eq(count, 1);
     ck_assert_int_eq(rsr_update_cell(map, wall, gap, 1), RSR_OK);
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     ck_assert_uint_eq(count, 2);
     rsr_map_destroy(map);
     free(b);
@@ -259,15 +245,12 @@ START_TEST(labels_past_sixteen_bits) {
     int h, corridor;
     uint8_t *b = oracle_isolated_cells(isolated, &h, &corridor);
     ck_assert_ptr_nonnull(b);
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                     RSR_OK);
-    uint64_t count = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    rsr_map *map = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
+    uint64_t count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     ck_assert_uint_eq(count, (uint64_t)isolated + 1);
     /* Blocking the corridor's middle splits it: two new labels. */
     ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 1), RSR_OK);
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     ck_assert_uint_eq(count, (uint64_t)isolated + 2);
     ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w - 1, corridor), 0);
     ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w / 2 - 1, corridor), 1);
@@ -294,10 +277,9 @@ START_TEST(labels_past_sixteen_bits) {
     ck_assert_int_eq(rsr_update_cell(map, 1, 0, 0), RSR_OK);
     ck_assert_int_eq(rsr_map_connected(map, 0, 0, 2, 0), 1);
     ck_assert_int_eq(rsr_map_connected(map, 2, 0, 4, 0), 0);
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     ck_assert_uint_eq(count, (uint64_t)isolated);
-    rsr_path *path;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     ck_assert_int_eq(rsr_find_path(map, 0, 0, 2, 0, path), RSR_OK);
     ck_assert_int_eq(rsr_find_path(map, 2, 0, 4, 0, path), RSR_ERR_NO_PATH);
     ck_assert_int_eq(rsr_find_path(map, 0, corridor, w - 1, corridor, path), RSR_OK);
@@ -351,8 +333,7 @@ static int wrong_labels(const rsr_map *map, const uint8_t *b, int w, int h) {
         if (owner[l] == 0) owner[l] = flood[c];
         wrong += first[flood[c]] != l || owner[l] != flood[c];
     }
-    uint64_t count = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_COMPONENTS, &count), RSR_OK);
+    const uint64_t count = must_get_stat(map, RSR_MAP_STAT_COMPONENTS);
     wrong += count != (uint64_t)n;
     free(flood);
     free(stack);
@@ -433,9 +414,7 @@ START_TEST(region_join_then_block_far_away) {
     static uint8_t b[RW * RH];
     for (int y = 0; y < RH; ++y)
         for (int x = 0; x < RW; ++x) b[y * RW + x] = region_rows[y][x] == '@';
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(RW, RH, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                     RSR_OK);
+    rsr_map *map = must_create_map(RW, RH, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
     const uint8_t open[3 * 5] = {0}; /* x 3..5, y 6..10: a gap in the wall at x = 4 */
     ck_assert_int_eq(rsr_update_region(map, 3, 6, 3, 5, open), RSR_OK);
     for (int y = 6; y < 11; ++y)
@@ -444,8 +423,7 @@ START_TEST(region_join_then_block_far_away) {
     ck_assert_int_eq(rsr_update_cell(map, 20, 0, 1), RSR_OK);
     b[20] = 1;
     ck_assert_int_eq(wrong_labels(map, b, RW, RH), 0);
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     ck_assert_int_eq(rsr_find_path_with(map, 5, 0, 21, 0, RSR_ALGORITHM_ASTAR, path), RSR_OK);
     ck_assert_int_eq(rsr_map_connected(map, 5, 0, 21, 0), 1);
     rsr_path_destroy(path);

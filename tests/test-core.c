@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "rsr.h"
 
 static const rsr_status known[] = {

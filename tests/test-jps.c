@@ -9,19 +9,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
 /* All pairs of free cells of one map, both neighbourhoods, by JPS. */
 static void check_all_pairs(const uint8_t *b, int w, int h, const char *what) {
     double *dist = malloc(sizeof(double) * (size_t)w * (size_t)h);
-    rsr_path *path;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     for (int eight = 0; eight < 2; ++eight) {
-        rsr_map *map;
-        ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
+        rsr_map *map = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
         for (int s = 0; s < w * h; ++s) {
             if (b[s]) continue;
             oracle_dijkstra(b, w, h, eight, s % w, s / w, dist);
@@ -147,10 +144,8 @@ START_TEST(jps_updates_and_copy) {
         const int w = 70, h = 5;
         uint8_t b[70 * 5] = {0};
         rsr_map *map, *copy;
-        ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
-        rsr_path *path;
-        ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+        map = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
+        rsr_path *path = must_create_path();
         uint8_t wall[5] = {1, 1, 1, 1, 1};
         ck_assert_int_eq(rsr_update_region(map, 66, 0, 1, 5, wall), RSR_OK);
         ck_assert_int_eq(rsr_find_path_with(map, 0, 2, 69, 2, RSR_ALGORITHM_JPS, path),

@@ -7,7 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "rsr.h"
 
 /* A non-NULL value no function may leave behind on failure. */
@@ -77,8 +77,7 @@ START_TEST(create_basic) {
     ck_assert_int_eq(rsr_map_neighborhood(map), RSR_NEIGHBORHOOD_4);
     for (int i = 0; i < 6; ++i) ck_assert_int_eq(rsr_map_is_blocked(map, i % 3, i / 3), b[i] != 0);
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 0);
-    uint64_t free_cells = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, &free_cells), RSR_OK);
+    const uint64_t free_cells = must_get_stat(map, RSR_MAP_STAT_FREE_CELLS);
     ck_assert_uint_eq(free_cells, 4);
     rsr_map_destroy(map);
 

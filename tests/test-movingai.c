@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -180,8 +180,7 @@ static size_t check_scen_file(const char *scen_path, const char *maps_dir, size_
     read_scen(scen_path, maps_dir, &s);
     loaded m;
     load_both(s.map_path, RSR_NEIGHBORHOOD_8, &m);
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     if (per_map > s.n) per_map = s.n;
     const size_t stride = s.n / per_map;
     for (size_t k = 0; k < per_map; ++k) check_row(&m, path, &s, k * stride + shift % stride);
@@ -198,9 +197,7 @@ static void check_random_queries(const char *map_path, rsr_neighborhood nb, int 
     loaded m;
     load_both(map_path, nb, &m);
     oracle_rng rng = {seed};
-    rsr_path *a = NULL, *b = NULL;
-    ck_assert_int_eq(rsr_path_create(&a), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&b), RSR_OK);
+    rsr_path *a = must_create_path(), *b = must_create_path();
     for (int q = 0, tries = 0; q < queries && tries < 100 * queries; ++tries) {
         const int s = oracle_below(&rng, m.w * m.h), g = oracle_below(&rng, m.w * m.h);
         if (m.cells[s] || m.cells[g]) continue;
@@ -240,11 +237,6 @@ static char *movingai_dir;    /* $RSR_SHARED_DATA/movingai, or NULL */
 static char **sets;           /* set names under movingai_dir */
 static size_t nsets;
 
-static size_t scaled(double base) {
-    const double v = base * test_scale();
-    return v < 1 ? 1 : (size_t)v;
-}
-
 /* Shipped scenarios: every row at full scale (they are small). */
 START_TEST(shipped_scenarios) {
     char *scen_dir = join(shipped_dir, "scen"), *maps_dir = join(shipped_dir, "maps");
@@ -254,7 +246,7 @@ START_TEST(shipped_scenarios) {
     size_t rows = 0;
     for (size_t i = 0; i < n; ++i) {
         char *p = join(scen_dir, files[i]);
-        rows += check_scen_file(p, maps_dir, scaled(1000), 0);
+        rows += check_scen_file(p, maps_dir, scaled_count(1000, 1), 0);
         free(p);
     }
     printf("shipped: %zu rows of %zu scenario files matched their optima\n", rows, n);
@@ -271,8 +263,8 @@ START_TEST(shipped_random_queries) {
     ck_assert_msg(files && n > 0, "no maps in %s", maps_dir);
     for (size_t i = 0; i < n; ++i) {
         char *p = join(maps_dir, files[i]);
-        check_random_queries(p, RSR_NEIGHBORHOOD_8, (int)scaled(60), 1 + i);
-        check_random_queries(p, RSR_NEIGHBORHOOD_4, (int)scaled(60), 101 + i);
+        check_random_queries(p, RSR_NEIGHBORHOOD_8, (int)scaled_count(60, 1), 1 + i);
+        check_random_queries(p, RSR_NEIGHBORHOOD_4, (int)scaled_count(60, 1), 101 + i);
         free(p);
     }
     free_list(files, n);
@@ -292,7 +284,7 @@ START_TEST(published_optima) {
     size_t rows = 0, maps = 0;
     for (size_t i = 0; i < n; i += map_stride) {
         char *p = join(scen_dir, files[i]);
-        rows += check_scen_file(p, maps_dir, scaled(6), i);
+        rows += check_scen_file(p, maps_dir, scaled_count(6, 1), i);
         ++maps;
         free(p);
     }
@@ -324,8 +316,7 @@ START_TEST(full_set_optima) {
         return;
     }
     const size_t row_stride = test_scale() < 1 ? (size_t)(1.0 / test_scale()) : 1;
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     size_t rows = 0;
     for (size_t f = 0; f < n; ++f) {
         char *p = join(scen_dir, files[f]);
@@ -374,8 +365,8 @@ START_TEST(set_random_queries) {
     ck_assert_msg(files && n > 0, "no maps in %s", dir);
     for (size_t i = 0; i < n; i += n / 3 + 1) {
         char *p = join(dir, files[i]);
-        check_random_queries(p, RSR_NEIGHBORHOOD_8, (int)scaled(15), 7 * i + 1);
-        check_random_queries(p, RSR_NEIGHBORHOOD_4, (int)scaled(15), 7 * i + 2);
+        check_random_queries(p, RSR_NEIGHBORHOOD_8, (int)scaled_count(15, 1), 7 * i + 1);
+        check_random_queries(p, RSR_NEIGHBORHOOD_4, (int)scaled_count(15, 1), 7 * i + 2);
         free(p);
     }
     free_list(files, n);

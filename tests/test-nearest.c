@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -36,9 +36,7 @@ static int expected_end(const uint8_t *b, const double *dist, int gx, int gy, do
 START_TEST(nearest_matches_oracle) {
     const int eight = _i & 1, pre = (_i >> 1) & 1;
     oracle_rng rng = {4200 + (uint64_t)_i};
-    rsr_path *path = NULL, *plain = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&plain), RSR_OK);
+    rsr_path *path = must_create_path(), *plain = must_create_path();
     static double dist[W * H];
     int blocked_goals = 0, cut_off_goals = 0, reachable_goals = 0;
     const int maps = (int)(60 * test_scale()) + 1;
@@ -116,8 +114,8 @@ START_TEST(ties_by_cost_then_row) {
     b[12] = 1;
     rsr_map *map = NULL;
     rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_map_create(5, 5, b, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    map = must_create_map(5, 5, b, RSR_NEIGHBORHOOD_8, 0);
+    path = must_create_path();
     int partial = 0;
     ck_assert_int_eq(rsr_find_path_nearest(map, 0, 0, 2, 2, RSR_ALGORITHM_AUTO, path, &partial),
                      RSR_OK);
@@ -149,8 +147,8 @@ START_TEST(ties_by_cost_then_row) {
         const int dx = c % 11 - 5, dy = c / 11 - 5;
         d[c] = dx * dx + dy * dy < 25;
     }
-    ck_assert_int_eq(rsr_map_create(11, 11, d, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    map = must_create_map(11, 11, d, RSR_NEIGHBORHOOD_8, 0);
+    path = must_create_path();
     ck_assert_int_eq(rsr_find_path_nearest(map, 5, 0, 5, 5, RSR_ALGORITHM_AUTO, path, &partial),
                      RSR_OK);
     ck_assert_int_eq(partial, 1);
@@ -167,8 +165,8 @@ START_TEST(errors_leave_the_path_empty) {
     b[0] = 1;
     rsr_map *map = NULL;
     rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_map_create(5, 5, b, RSR_NEIGHBORHOOD_4, &map), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    map = must_create_map(5, 5, b, RSR_NEIGHBORHOOD_4, 0);
+    path = must_create_path();
     int partial;
     struct {
         int sx, sy, gx, gy, alg;

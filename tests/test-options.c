@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -17,20 +17,8 @@ static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_
                                      RSR_OPTION_LANDMARKS};
 #define NOPTIONS (sizeof options / sizeof options[0])
 
-static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb) {
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(w, h, b, nb, &map), RSR_OK);
-    return map;
-}
-
-static uint64_t map_stat(const rsr_map *map, rsr_map_stat key) {
-    uint64_t v = 12345;
-    ck_assert_int_eq(rsr_map_get_stat(map, key, &v), RSR_OK);
-    return v;
-}
-
 START_TEST(option_defaults_and_round_trip) {
-    rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
+    rsr_map *map = must_create_map(5, 5, NULL, RSR_NEIGHBORHOOD_8, 0);
     for (size_t i = 0; i < NOPTIONS; ++i) {
         int v = -1;
         ck_assert_int_eq(rsr_map_get_option(map, options[i], &v), RSR_OK);
@@ -53,7 +41,7 @@ START_TEST(option_defaults_and_round_trip) {
 END_TEST
 
 START_TEST(option_errors) {
-    rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
+    rsr_map *map = must_create_map(5, 5, NULL, RSR_NEIGHBORHOOD_8, 0);
     int v = 7;
     ck_assert_int_eq(rsr_map_set_option(NULL, RSR_OPTION_ONLINE_PRUNING, 1), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
@@ -80,7 +68,7 @@ START_TEST(option_errors) {
 END_TEST
 
 START_TEST(stat_errors) {
-    rsr_map *map = new_map(5, 5, NULL, RSR_NEIGHBORHOOD_8);
+    rsr_map *map = must_create_map(5, 5, NULL, RSR_NEIGHBORHOOD_8, 0);
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
@@ -95,15 +83,15 @@ END_TEST
 
 START_TEST(stats_before_preprocessing) {
     const uint8_t b[6] = {1, 0, 0, 0, 1, 1};
-    rsr_map *map = new_map(3, 2, b, RSR_NEIGHBORHOOD_4);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), 3);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
-    ck_assert_uint_ge(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), 6);
+    rsr_map *map = must_create_map(3, 2, b, RSR_NEIGHBORHOOD_4, 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), 3);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RETAINED), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
+    ck_assert_uint_ge(must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES), 6);
     /* A plain map answers with jump point search. */
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS);
     ck_assert_int_eq(rsr_map_rectangle_at(map, 1, 0), -1);
     ck_assert_int_eq(rsr_map_is_retained(map, 1, 0), 0);
     int32_t x, y, w, h;
@@ -118,18 +106,18 @@ END_TEST
 START_TEST(run_ends_option) {
     uint8_t b[12 * 9] = {0};
     for (int y = 1; y < 9; ++y) b[y * 12 + 5] = 1; /* a wall with a gap at the top */
-    rsr_map *map = new_map(12, 9, b, RSR_NEIGHBORHOOD_8);
+    rsr_map *map = must_create_map(12, 9, b, RSR_NEIGHBORHOOD_8, 0);
     rsr_path *path, *check;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&check), RSR_OK);
+    path = must_create_path();
+    check = must_create_path();
     ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RUN_ENDS, 0), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    const uint64_t small = map_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    const uint64_t small = must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
     for (int round = 0; round < 2; ++round) {
         ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_JPS_PLUS, path),
                          RSR_ERR_NOT_PREPROCESSED);
         ck_assert_ptr_nonnull(strstr(rsr_last_error(), "RSR_OPTION_RUN_ENDS"));
-        ck_assert_uint_ne(map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS_PLUS);
+        ck_assert_uint_ne(must_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS_PLUS);
         ck_assert_int_eq(rsr_find_path(map, 0, 8, 11, 8, path), RSR_OK);
         ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_ASTAR, check), RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), rsr_path_cost(check), 1e-9);
@@ -139,7 +127,7 @@ START_TEST(run_ends_option) {
     }
     ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RUN_ENDS, 1), RSR_OK);
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
-    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), small);
+    ck_assert_uint_gt(must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES), small);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_JPS_PLUS, path), RSR_OK);
     ck_assert_double_eq_tol(rsr_path_cost(path), rsr_path_cost(check), 1e-9);
     ck_assert_int_eq(rsr_update_cell(map, 5, 0, 1), RSR_OK);
@@ -168,17 +156,16 @@ START_TEST(rectangles_option) {
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(full), RSR_OK);
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
-    ck_assert_uint_lt(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES),
-                      map_stat(full, RSR_MAP_STAT_MEMORY_BYTES));
-    ck_assert_uint_ne(map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_RSR);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RETAINED), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS), 0);
+    ck_assert_uint_lt(must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES),
+                      must_get_stat(full, RSR_MAP_STAT_MEMORY_BYTES));
+    ck_assert_uint_ne(must_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_RSR);
     int32_t x, y, w, h;
     ck_assert_int_eq(rsr_map_rectangle(map, 0, &x, &y, &w, &h), RSR_ERR_NOT_PREPROCESSED);
     ck_assert_ptr_nonnull(strstr(rsr_last_error(), "RSR_OPTION_RECTANGLES"));
-    rsr_path *path;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     double dist[W * H];
     const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS,
                                         RSR_ALGORITHM_ASTAR, RSR_ALGORITHM_WAVEFRONT};
@@ -212,7 +199,7 @@ START_TEST(rectangles_option) {
     }
     /* On again: the rectangles are built, and RSR answers. */
     ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_RECTANGLES, 1), RSR_OK);
-    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_gt(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
     for (int s = 0; s < W * H; ++s)
         if (!blocked[s]) {
             ck_assert_int_ge(rsr_map_rectangle_at(map, s % W, s / W), 0);
@@ -228,7 +215,7 @@ END_TEST
 
 START_TEST(rectangle_accessor_errors) {
     const uint8_t b[6] = {1, 0, 0, 0, 1, 1};
-    rsr_map *map = new_map(3, 2, b, RSR_NEIGHBORHOOD_8);
+    rsr_map *map = must_create_map(3, 2, b, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     int32_t x, y, w, h;
     ck_assert_int_eq(rsr_map_rectangle(NULL, 0, &x, &y, &w, &h), RSR_ERR_INVALID_ARGUMENT);
@@ -252,7 +239,7 @@ START_TEST(rectangle_accessor_errors) {
     ck_assert_int_ge(rsr_map_rectangle_at(map, 1, 0), 0);
     /* Preprocessed: whichever of JPS, JPS+, JPS pruned (with landmarks or
      * not), RSR, A* and (4-connected) the wavefront the probes found fastest. */
-    const uint64_t chosen = map_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
+    const uint64_t chosen = must_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM);
     ck_assert(chosen == RSR_ALGORITHM_JPS || chosen == RSR_ALGORITHM_JPS_PLUS ||
               chosen == RSR_ALGORITHM_JPS_PRUNED || chosen == RSR_ALGORITHM_RSR ||
               chosen == RSR_ALGORITHM_ASTAR || chosen == RSR_ALGORITHM_WAVEFRONT ||
@@ -265,7 +252,7 @@ END_TEST
 /* The decomposition invariants, through the public accessors only. */
 static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int h) {
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
-    const uint64_t slots = map_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS);
+    const uint64_t slots = must_get_stat(map, RSR_MAP_STAT_RECTANGLE_SLOTS);
     uint64_t free_cells = 0, retained = 0;
     for (int c = 0; c < w * h; ++c) {
         int32_t id = rsr_map_rectangle_at(map, c % w, c / w);
@@ -290,8 +277,8 @@ static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int
                           rh);
         }
     }
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), free_cells);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), retained);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), free_cells);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RETAINED), retained);
     /* Every live rectangle: inside the map, all free, every cell labelled
      * with its id (so no two overlap and no live one is empty of labels). */
     uint64_t live = 0, area = 0;
@@ -310,7 +297,7 @@ static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int
             }
         area += (uint64_t)rw * (uint64_t)rh;
     }
-    ck_assert_uint_eq(live, map_stat(map, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(live, must_get_stat(map, RSR_MAP_STAT_RECTANGLES));
     ck_assert_uint_eq(area, free_cells);
 }
 
@@ -322,7 +309,7 @@ START_TEST(decomposition_invariants) {
         uint8_t *b = malloc((size_t)(w * h));
         oracle_fill(&rng, m % ORACLE_KINDS, w, h, b);
         const rsr_neighborhood nb = m % 2 ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
-        rsr_map *map = new_map(w, h, b, nb);
+        rsr_map *map = must_create_map(w, h, b, nb, 0);
         ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, _i & 1), RSR_OK);
         ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (_i >> 1) & 1), RSR_OK);
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
@@ -344,12 +331,12 @@ START_TEST(perimeter_reduction_retains_fewer) {
     oracle_rng rng = {99};
     uint8_t b[60 * 60];
     oracle_fill(&rng, ORACLE_ROOMS, 60, 60, b);
-    rsr_map *all = new_map(60, 60, b, RSR_NEIGHBORHOOD_8), *reduced = new_map(60, 60, b, RSR_NEIGHBORHOOD_8);
+    rsr_map *all = must_create_map(60, 60, b, RSR_NEIGHBORHOOD_8, 0), *reduced = must_create_map(60, 60, b, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_map_set_option(all, RSR_OPTION_PERIMETER_REDUCTION, 0), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(all), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(reduced), RSR_OK);
-    ck_assert_uint_le(map_stat(reduced, RSR_MAP_STAT_RETAINED), map_stat(all, RSR_MAP_STAT_RETAINED));
-    ck_assert_uint_gt(map_stat(reduced, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_le(must_get_stat(reduced, RSR_MAP_STAT_RETAINED), must_get_stat(all, RSR_MAP_STAT_RETAINED));
+    ck_assert_uint_gt(must_get_stat(reduced, RSR_MAP_STAT_RECTANGLES), 0);
     rsr_map_destroy(all);
     rsr_map_destroy(reduced);
 }
@@ -359,17 +346,17 @@ START_TEST(preprocess_is_idempotent) {
     oracle_rng rng = {5};
     uint8_t b[50 * 30];
     oracle_fill(&rng, ORACLE_NOISE, 50, 30, b);
-    rsr_map *map = new_map(50, 30, b, RSR_NEIGHBORHOOD_8);
+    rsr_map *map = must_create_map(50, 30, b, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
-    const uint64_t rects = map_stat(map, RSR_MAP_STAT_RECTANGLES), kept = map_stat(map, RSR_MAP_STAT_RETAINED);
-    const uint64_t mem = map_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    const uint64_t rects = must_get_stat(map, RSR_MAP_STAT_RECTANGLES), kept = must_get_stat(map, RSR_MAP_STAT_RETAINED);
+    const uint64_t mem = must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
     int32_t *ids = malloc(sizeof(int32_t) * 50 * 30);
     for (int c = 0; c < 50 * 30; ++c) ids[c] = rsr_map_rectangle_at(map, c % 50, c / 50);
     for (int k = 0; k < 3; ++k) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), rects);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), kept);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), rects);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RETAINED), kept);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem);
     for (int c = 0; c < 50 * 30; ++c) ck_assert_int_eq(rsr_map_rectangle_at(map, c % 50, c / 50), ids[c]);
     free(ids);
     check_decomposition(map, b, 50, 30);
@@ -378,14 +365,14 @@ START_TEST(preprocess_is_idempotent) {
 END_TEST
 
 START_TEST(stats_of_a_preprocessed_map) {
-    rsr_map *map = new_map(64, 48, NULL, RSR_NEIGHBORHOOD_8);
-    const uint64_t mem_before = map_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
+    rsr_map *map = must_create_map(64, 48, NULL, RSR_NEIGHBORHOOD_8, 0);
+    const uint64_t mem_before = must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     /* An empty map is one rectangle with nothing to enter it from. */
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), 64 * 48);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 1);
-    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem_before);
-    ck_assert_uint_gt(map_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), 64 * 48);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), 1);
+    ck_assert_uint_gt(must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem_before);
+    ck_assert_uint_gt(must_get_stat(map, RSR_MAP_STAT_PREPROCESS_NS), 0);
     int32_t id = rsr_map_rectangle_at(map, 10, 10), x, y, w, h;
     ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &w, &h), RSR_OK);
     ck_assert_int_eq(x, 0);
@@ -397,11 +384,11 @@ START_TEST(stats_of_a_preprocessed_map) {
     /* A fully blocked map has no rectangles at all. */
     uint8_t b[12];
     memset(b, 1, sizeof b);
-    map = new_map(4, 3, b, RSR_NEIGHBORHOOD_4);
+    map = must_create_map(4, 3, b, RSR_NEIGHBORHOOD_4, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RETAINED), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RETAINED), 0);
     rsr_map_destroy(map);
 }
 END_TEST
@@ -418,19 +405,19 @@ START_TEST(parallel_preprocess_option) {
     oracle_rng rng = {2026};
     oracle_fill(&rng, ORACLE_ROOMS, W, H, blocked);
     const rsr_neighborhood nb = _i ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
-    rsr_map *two = new_map(W, H, blocked, nb);
-    rsr_map *one = new_map(W, H, blocked, nb);
+    rsr_map *two = must_create_map(W, H, blocked, nb, 0);
+    rsr_map *one = must_create_map(W, H, blocked, nb, 0);
     int v = -1;
     ck_assert_int_eq(rsr_map_get_option(two, RSR_OPTION_PARALLEL_PREPROCESS, &v), RSR_OK);
     ck_assert_int_eq(v, 1);
     ck_assert_int_eq(rsr_map_set_option(one, RSR_OPTION_PARALLEL_PREPROCESS, 0), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(two), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(one), RSR_OK);
-    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_RECTANGLES), map_stat(one, RSR_MAP_STAT_RECTANGLES));
-    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_RETAINED), map_stat(one, RSR_MAP_STAT_RETAINED));
-    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_MEMORY_BYTES),
-                      map_stat(one, RSR_MAP_STAT_MEMORY_BYTES));
-    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_COMPONENTS), map_stat(one, RSR_MAP_STAT_COMPONENTS));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RECTANGLES), must_get_stat(one, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RETAINED), must_get_stat(one, RSR_MAP_STAT_RETAINED));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_MEMORY_BYTES),
+                      must_get_stat(one, RSR_MAP_STAT_MEMORY_BYTES));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_COMPONENTS), must_get_stat(one, RSR_MAP_STAT_COMPONENTS));
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             ck_assert_int_eq(rsr_map_rectangle_at(two, x, y), rsr_map_rectangle_at(one, x, y));
@@ -438,11 +425,11 @@ START_TEST(parallel_preprocess_option) {
         }
     /* The option changes no structure: nothing rebuilt, nothing different. */
     ck_assert_int_eq(rsr_map_set_option(two, RSR_OPTION_PARALLEL_PREPROCESS, 0), RSR_OK);
-    ck_assert_uint_eq(map_stat(two, RSR_MAP_STAT_RECTANGLES), map_stat(one, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RECTANGLES), must_get_stat(one, RSR_MAP_STAT_RECTANGLES));
     ck_assert_int_eq(rsr_map_set_option(two, RSR_OPTION_PARALLEL_PREPROCESS, 1), RSR_OK);
     rsr_path *a, *b;
-    ck_assert_int_eq(rsr_path_create(&a), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&b), RSR_OK);
+    a = must_create_path();
+    b = must_create_path();
     const rsr_algorithm algorithms[] = {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_RSR};
     for (int q = 0; q < 40; ++q) {
         int sx, sy, gx, gy;

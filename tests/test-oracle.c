@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -40,9 +40,7 @@ static const variant variants[] = {
 static void check_all_pairs(const uint8_t *b, int w, int h, int eight, const char *what) {
     rsr_map *maps[NVARIANTS];
     for (size_t v = 0; v < NVARIANTS; ++v) {
-        ck_assert_int_eq(rsr_map_create(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                        &maps[v]),
-                         RSR_OK);
+        maps[v] = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
         ck_assert_int_eq(rsr_map_set_option(maps[v], RSR_OPTION_PERIMETER_REDUCTION,
                                             variants[v].perimeter_reduction),
                          RSR_OK);
@@ -53,8 +51,7 @@ static void check_all_pairs(const uint8_t *b, int w, int h, int eight, const cha
                          RSR_OK);
         if (variants[v].preprocess) ck_assert_int_eq(rsr_preprocess(maps[v]), RSR_OK);
     }
-    rsr_path *path;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     double *dist = malloc(sizeof(double) * (size_t)(w * h));
     for (int s = 0; s < w * h; ++s) {
         if (b[s]) continue;

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -21,20 +21,6 @@ static int needs_preprocessing(rsr_algorithm a) {
            a == RSR_ALGORITHM_JPS_LANDMARKS;
 }
 
-static rsr_path *new_path(void) {
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    ck_assert_ptr_nonnull(path);
-    return path;
-}
-
-static rsr_map *new_map(int w, int h, const uint8_t *b, rsr_neighborhood nb, int preprocess) {
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(w, h, b, nb, &map), RSR_OK);
-    if (preprocess) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    return map;
-}
-
 static void assert_empty(const rsr_path *path) {
     ck_assert_uint_eq(rsr_path_size(path), 0);
     ck_assert_ptr_null(rsr_path_points(path));
@@ -43,7 +29,7 @@ static void assert_empty(const rsr_path *path) {
 
 /* Leaves a non-empty result in path, so that a failing call must clear it. */
 static void fill(rsr_path *path) {
-    rsr_map *map = new_map(3, 1, NULL, RSR_NEIGHBORHOOD_4, 0);
+    rsr_map *map = must_create_map(3, 1, NULL, RSR_NEIGHBORHOOD_4, 0);
     ck_assert_int_eq(rsr_find_path(map, 0, 0, 2, 0, path), RSR_OK);
     ck_assert_uint_eq(rsr_path_size(path), 3);
     rsr_map_destroy(map);
@@ -51,7 +37,7 @@ static void fill(rsr_path *path) {
 
 START_TEST(create_and_destroy) {
     ck_assert_int_eq(rsr_path_create(NULL), RSR_ERR_INVALID_ARGUMENT);
-    rsr_path *path = new_path();
+    rsr_path *path = must_create_path();
     assert_empty(path);
     ck_assert_uint_eq(rsr_path_nodes_expanded(path), 0);
     ck_assert_uint_eq(rsr_path_nodes_generated(path), 0);
@@ -65,8 +51,8 @@ START_TEST(create_and_destroy) {
 END_TEST
 
 START_TEST(null_arguments) {
-    rsr_map *map = new_map(4, 4, NULL, RSR_NEIGHBORHOOD_8, 0);
-    rsr_path *path = new_path();
+    rsr_map *map = must_create_map(4, 4, NULL, RSR_NEIGHBORHOOD_8, 0);
+    rsr_path *path = must_create_path();
     fill(path);
     ck_assert_int_eq(rsr_find_path(NULL, 0, 0, 1, 1, path), RSR_ERR_INVALID_ARGUMENT);
     assert_empty(path);
@@ -86,8 +72,8 @@ START_TEST(out_of_bounds) {
         {0, 0, INT32_MAX, INT32_MAX}, {-1, -1, 5, 3},
     };
     for (int pre = 0; pre < 2; ++pre) {
-        rsr_map *map = new_map(5, 3, NULL, RSR_NEIGHBORHOOD_8, pre);
-        rsr_path *path = new_path();
+        rsr_map *map = must_create_map(5, 3, NULL, RSR_NEIGHBORHOOD_8, pre);
+        rsr_path *path = must_create_path();
         for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i)
             for (size_t a = 0; a < NALGORITHMS; ++a) {
                 fill(path);
@@ -106,8 +92,8 @@ END_TEST
 START_TEST(blocked_ends) {
     const uint8_t b[9] = {0, 0, 0, 0, 1, 0, 0, 0, 0};
     for (int pre = 0; pre < 2; ++pre) {
-        rsr_map *map = new_map(3, 3, b, RSR_NEIGHBORHOOD_8, pre);
-        rsr_path *path = new_path();
+        rsr_map *map = must_create_map(3, 3, b, RSR_NEIGHBORHOOD_8, pre);
+        rsr_path *path = must_create_path();
         for (size_t a = 0; a < NALGORITHMS; ++a) {
             fill(path);
             ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 0, 0, algorithms[a], path), RSR_ERR_BLOCKED);
@@ -127,8 +113,8 @@ END_TEST
 
 START_TEST(unknown_algorithm) {
     const int bad[] = {-1, 8, 9, 100, INT32_MIN}; /* 3 to 7: the JPS searches and the wavefront of 0.2 */
-    rsr_map *map = new_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
-    rsr_path *path = new_path();
+    rsr_map *map = must_create_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
+    rsr_path *path = must_create_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
         fill(path);
         ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 2, 2, (rsr_algorithm)bad[i], path),
@@ -141,8 +127,8 @@ START_TEST(unknown_algorithm) {
 END_TEST
 
 START_TEST(rsr_needs_preprocessing) {
-    rsr_map *map = new_map(6, 6, NULL, RSR_NEIGHBORHOOD_8, 0);
-    rsr_path *path = new_path();
+    rsr_map *map = must_create_map(6, 6, NULL, RSR_NEIGHBORHOOD_8, 0);
+    rsr_path *path = must_create_path();
     fill(path);
     ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 5, 5, RSR_ALGORITHM_RSR, path),
                      RSR_ERR_NOT_PREPROCESSED);
@@ -169,10 +155,10 @@ START_TEST(no_path) {
     const uint8_t corner[4] = {0, 1, 1, 0};
     for (int pre = 0; pre < 2; ++pre)
         for (int nb = 4; nb <= 8; nb += 4) {
-            rsr_map *maps[2] = {new_map(3, 5, wall, (rsr_neighborhood)nb, pre),
-                                new_map(2, 2, corner, (rsr_neighborhood)nb, pre)};
+            rsr_map *maps[2] = {must_create_map(3, 5, wall, (rsr_neighborhood)nb, pre),
+                                must_create_map(2, 2, corner, (rsr_neighborhood)nb, pre)};
             const int32_t goal[2][2] = {{2, 4}, {1, 1}};
-            rsr_path *path = new_path();
+            rsr_path *path = must_create_path();
             for (int m = 0; m < 2; ++m)
                 for (size_t a = 0; a < NALGORITHMS; ++a) {
                     if (!pre && needs_preprocessing(algorithms[a])) continue;
@@ -194,8 +180,8 @@ START_TEST(start_is_goal) {
     const uint8_t b[6] = {0, 1, 0, 0, 0, 0};
     for (int pre = 0; pre < 2; ++pre)
         for (int nb = 4; nb <= 8; nb += 4) {
-            rsr_map *map = new_map(3, 2, b, (rsr_neighborhood)nb, pre);
-            rsr_path *path = new_path();
+            rsr_map *map = must_create_map(3, 2, b, (rsr_neighborhood)nb, pre);
+            rsr_path *path = must_create_path();
             for (size_t a = 0; a < NALGORITHMS; ++a) {
                 if (!pre && needs_preprocessing(algorithms[a])) continue;
                 ck_assert_int_eq(rsr_find_path_with(map, 2, 0, 2, 0, algorithms[a], path), RSR_OK);
@@ -213,9 +199,9 @@ END_TEST
 
 START_TEST(known_costs) {
     for (int pre = 0; pre < 2; ++pre) {
-        rsr_map *m8 = new_map(10, 10, NULL, RSR_NEIGHBORHOOD_8, pre);
-        rsr_map *m4 = new_map(10, 10, NULL, RSR_NEIGHBORHOOD_4, pre);
-        rsr_path *path = new_path();
+        rsr_map *m8 = must_create_map(10, 10, NULL, RSR_NEIGHBORHOOD_8, pre);
+        rsr_map *m4 = must_create_map(10, 10, NULL, RSR_NEIGHBORHOOD_4, pre);
+        rsr_path *path = must_create_path();
         ck_assert_int_eq(rsr_find_path(m8, 0, 0, 9, 9, path), RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), 9 * sqrt(2.0), 1e-9);
         ck_assert_uint_eq(rsr_path_size(path), 10);
@@ -242,8 +228,8 @@ START_TEST(statistics_after_search) {
     oracle_fill(&rng, ORACLE_ROOMS, 40, 30, b);
     b[0] = b[40 * 30 - 1] = 0;
     for (int pre = 0; pre < 2; ++pre) {
-        rsr_map *map = new_map(40, 30, b, RSR_NEIGHBORHOOD_8, pre);
-        rsr_path *path = new_path();
+        rsr_map *map = must_create_map(40, 30, b, RSR_NEIGHBORHOOD_8, pre);
+        rsr_path *path = must_create_path();
         rsr_status st = rsr_find_path(map, 0, 0, 39, 29, path);
         if (st == RSR_ERR_NO_PATH) {
             /* Different components: answered without a search (0.2). */
@@ -255,7 +241,7 @@ START_TEST(statistics_after_search) {
         }
         /* An open map: a walk as short as the grid distance is free, so
          * the default answers it without a search; A* searches. */
-        rsr_map *open = new_map(50, 50, NULL, RSR_NEIGHBORHOOD_4, pre);
+        rsr_map *open = must_create_map(50, 50, NULL, RSR_NEIGHBORHOOD_4, pre);
         ck_assert_int_eq(rsr_find_path(open, 0, 0, 49, 49, path), RSR_OK);
         ck_assert_uint_eq(rsr_path_nodes_expanded(path), 0);
         ck_assert_uint_eq(rsr_path_nodes_generated(path), 0);
@@ -296,7 +282,7 @@ START_TEST(scratch_reuse_across_sizes) {
      * sized for one map must not leak into answers on another. */
     const int sizes[][2] = {{120, 90}, {7, 5}, {1, 64}, {64, 1}, {200, 3}, {33, 77}, {120, 90}, {2, 2}};
     oracle_rng rng = {7};
-    rsr_path *path = new_path();
+    rsr_path *path = must_create_path();
     int found = 0;
     for (int round = 0; round < 2; ++round)
         for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; ++s) {
@@ -305,7 +291,7 @@ START_TEST(scratch_reuse_across_sizes) {
             uint8_t *b = malloc((size_t)(w * h));
             double *dist = malloc(sizeof(double) * (size_t)(w * h));
             oracle_fill(&rng, (int)s % ORACLE_KINDS, w, h, b);
-            rsr_map *map = new_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, round);
+            rsr_map *map = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, round);
             for (int q = 0; q < 10; ++q) {
                 int sc = oracle_below(&rng, w * h), gc = oracle_below(&rng, w * h);
                 if (b[sc] || b[gc]) continue;
@@ -332,8 +318,8 @@ START_TEST(memory_follows_the_search) {
     for (int y = 0; y < h; ++y)
         if (y < h / 2 - 2 || y > h / 2 + 2) b[(size_t)y * w + w / 2] = 1;
     for (int e = 0; e < 2; ++e) {
-        rsr_map *map = new_map(w, h, b, e ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 1);
-        rsr_path *path = new_path();
+        rsr_map *map = must_create_map(w, h, b, e ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 1);
+        rsr_path *path = must_create_path();
         const size_t empty = rsr_path_memory_bytes(path);
         ck_assert_uint_gt(empty, 0);
         for (int q = 0; q < 10; ++q)
@@ -357,12 +343,12 @@ END_TEST
 
 START_TEST(query_leaves_map_alone) {
     /* Queries take a const map: they must not change what it reports. */
-    rsr_map *map = new_map(8, 8, NULL, RSR_NEIGHBORHOOD_8, 1);
+    rsr_map *map = must_create_map(8, 8, NULL, RSR_NEIGHBORHOOD_8, 1);
     uint64_t before = 0, after = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_RETAINED, &before), RSR_OK);
-    rsr_path *path = new_path();
+    before = must_get_stat(map, RSR_MAP_STAT_RETAINED);
+    rsr_path *path = must_create_path();
     ck_assert_int_eq(rsr_find_path(map, 0, 3, 7, 5, path), RSR_OK);
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_RETAINED, &after), RSR_OK);
+    after = must_get_stat(map, RSR_MAP_STAT_RETAINED);
     ck_assert_uint_eq(before, after);
     rsr_path_destroy(path);
     rsr_map_destroy(map);

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -129,15 +129,12 @@ static void check_query(const rsr_map *map, const uint8_t *b, rsr_path *path, in
 START_TEST(waypoints_and_smoothing_on_random_maps) {
     const int eight = _i & 1;
     oracle_rng rng = {77 + (uint64_t)_i};
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     const int maps = (int)(10 * test_scale()) + 1;
     for (int m = 0; m < maps; ++m) {
         uint8_t b[W * H];
         oracle_fill(&rng, m % ORACLE_KINDS, W, H, b);
-        rsr_map *map = NULL;
-        ck_assert_int_eq(rsr_map_create(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
+        rsr_map *map = must_create_map(W, H, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
         if (_i & 2) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 60; ++q) {
@@ -159,8 +156,8 @@ END_TEST
 START_TEST(open_map_is_one_segment_and_edge_cases) {
     rsr_map *map = NULL;
     rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_map_create(20, 10, NULL, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    map = must_create_map(20, 10, NULL, RSR_NEIGHBORHOOD_8, 0);
+    path = must_create_path();
     double length = -1;
     ck_assert_uint_eq(rsr_path_waypoints(path, NULL, 0), 0);
     ck_assert_uint_eq(rsr_path_smoothed(map, path, NULL, 0, &length), 0);
@@ -188,14 +185,13 @@ START_TEST(corner_rules) {
     /* 4x4, start (0, 3), goal (3, 0); the anti-diagonal passes corners (1,3)-(3,1)... */
     uint8_t b[16] = {0};
     rsr_map *map = NULL;
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     grid_w = grid_h = 4;
     for (int both = 0; both < 2; ++both) {
         memset(b, 0, sizeof b);
         b[1 * 4 + 1] = 1;        /* (1, 1) */
         if (both) b[2 * 4 + 2] = 1; /* (2, 2): with (1, 1) they pinch the corner (2, 2) */
-        ck_assert_int_eq(rsr_map_create(4, 4, b, RSR_NEIGHBORHOOD_4, &map), RSR_OK);
+        map = must_create_map(4, 4, b, RSR_NEIGHBORHOOD_4, 0);
         ck_assert_int_eq(rsr_find_path(map, 0, 3, 3, 0, path), RSR_OK);
         rsr_point pts[16];
         const size_t n = rsr_path_smoothed(map, path, pts, 16, NULL);

@@ -6,24 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
 enum { W = 12, H = 9 };
-
-static rsr_map *new_map(const uint8_t *b, int preprocess) {
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(W, H, b, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    if (preprocess) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    return map;
-}
-
-static uint64_t map_stat(const rsr_map *map, rsr_map_stat key) {
-    uint64_t v = 0;
-    ck_assert_int_eq(rsr_map_get_stat(map, key, &v), RSR_OK);
-    return v;
-}
 
 /* Everything the API shows about a map, to prove a call changed nothing. */
 typedef struct snapshot {
@@ -41,9 +28,9 @@ static void take(const rsr_map *map, snapshot *s) {
         s->rect[c] = rsr_map_rectangle_at(map, c % W, c / W);
         s->retained[c] = (uint8_t)rsr_map_is_retained(map, c % W, c / W);
     }
-    s->free_cells = map_stat(map, RSR_MAP_STAT_FREE_CELLS);
-    s->rects = map_stat(map, RSR_MAP_STAT_RECTANGLES);
-    s->kept = map_stat(map, RSR_MAP_STAT_RETAINED);
+    s->free_cells = must_get_stat(map, RSR_MAP_STAT_FREE_CELLS);
+    s->rects = must_get_stat(map, RSR_MAP_STAT_RECTANGLES);
+    s->kept = must_get_stat(map, RSR_MAP_STAT_RETAINED);
     s->preprocessed = rsr_map_is_preprocessed(map);
 }
 
@@ -61,7 +48,7 @@ static void random_map(uint64_t seed, uint8_t *b) {
 START_TEST(cell_errors_leave_map_unchanged) {
     uint8_t b[W * H];
     random_map(1, b);
-    rsr_map *map = new_map(b, _i);
+    rsr_map *map = must_create_map(W, H, b, RSR_NEIGHBORHOOD_8, _i);
     snapshot s;
     take(map, &s);
     ck_assert_int_eq(rsr_update_cell(NULL, 0, 0, 1), RSR_ERR_INVALID_ARGUMENT);
@@ -80,7 +67,7 @@ START_TEST(region_errors_leave_map_unchanged) {
     uint8_t b[W * H], ones[W * H * 4];
     random_map(2, b);
     memset(ones, 1, sizeof ones);
-    rsr_map *map = new_map(b, _i);
+    rsr_map *map = must_create_map(W, H, b, RSR_NEIGHBORHOOD_8, _i);
     snapshot s;
     take(map, &s);
     ck_assert_int_eq(rsr_update_region(NULL, 0, 0, 1, 1, ones), RSR_ERR_INVALID_ARGUMENT);
@@ -107,7 +94,7 @@ END_TEST
 START_TEST(same_state_is_a_no_op) {
     uint8_t b[W * H];
     random_map(3, b);
-    rsr_map *map = new_map(b, _i);
+    rsr_map *map = must_create_map(W, H, b, RSR_NEIGHBORHOOD_8, _i);
     snapshot s;
     take(map, &s);
     for (int c = 0; c < W * H; ++c)
@@ -125,15 +112,15 @@ START_TEST(same_state_is_a_no_op) {
 END_TEST
 
 START_TEST(unpreprocessed_update_sets_cells) {
-    rsr_map *map = new_map(NULL, 0);
+    rsr_map *map = must_create_map(W, H, NULL, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_update_cell(map, 3, 4, 1), RSR_OK);
     ck_assert_int_eq(rsr_map_is_blocked(map, 3, 4), 1);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - 1);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - 1);
     ck_assert_int_eq(rsr_update_cell(map, 3, 4, 42), RSR_OK); /* any nonzero blocks */
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - 1);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - 1);
     ck_assert_int_eq(rsr_update_cell(map, 3, 4, 0), RSR_OK);
     ck_assert_int_eq(rsr_map_is_blocked(map, 3, 4), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H);
 
     /* A wall down column 5 except the last row, written as a region. */
     uint8_t wall[H];
@@ -141,14 +128,13 @@ START_TEST(unpreprocessed_update_sets_cells) {
     wall[H - 1] = 0;
     ck_assert_int_eq(rsr_update_region(map, 5, 0, 1, H, wall), RSR_OK);
     for (int y = 0; y < H; ++y) ck_assert_int_eq(rsr_map_is_blocked(map, 5, y), y < H - 1);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - (H - 1));
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - (H - 1));
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 0);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), 0);
     ck_assert_int_eq(rsr_map_rectangle_at(map, 0, 0), -1);
 
     /* Queries see the new cells. */
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_path *path = must_create_path();
     ck_assert_int_eq(rsr_find_path(map, 4, 0, 6, 0, path), RSR_OK);
     /* Down to the gap, through it (no corner cutting around the wall), back up. */
     ck_assert_double_eq_tol(rsr_path_cost(path), 2 * (H - 1) + 2, 1e-9);
@@ -164,7 +150,7 @@ START_TEST(region_row_major_layout) {
     /* A 3x2 region: bytes go left to right, then down. */
     const uint8_t pattern[6] = {1, 0, 1, 0, 1, 0};
     for (int pre = 0; pre < 2; ++pre) {
-        rsr_map *map = new_map(NULL, pre);
+        rsr_map *map = must_create_map(W, H, NULL, RSR_NEIGHBORHOOD_8, pre);
         ck_assert_int_eq(rsr_update_region(map, 7, 5, 3, 2, pattern), RSR_OK);
         for (int c = 0; c < W * H; ++c) {
             const int x = c % W, y = c / W;
@@ -172,7 +158,7 @@ START_TEST(region_row_major_layout) {
             const int want = inside ? pattern[(y - 5) * 3 + (x - 7)] : 0;
             ck_assert_msg(rsr_map_is_blocked(map, x, y) == want, "(%d,%d)", x, y);
         }
-        ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - 3);
+        ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), W * H - 3);
         ck_assert_int_eq(rsr_map_is_preprocessed(map), pre);
         rsr_map_destroy(map);
     }
@@ -185,9 +171,8 @@ START_TEST(preprocessed_update_keeps_answers) {
     uint8_t b[W * H];
     double dist[W * H];
     random_map(4, b);
-    rsr_map *map = new_map(b, 1);
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    rsr_map *map = must_create_map(W, H, b, RSR_NEIGHBORHOOD_8, 1);
+    rsr_path *path = must_create_path();
     oracle_rng rng = {11};
     for (int step = 0; step < 40; ++step) {
         const int c = oracle_below(&rng, W * H);
@@ -218,16 +203,14 @@ START_TEST(rectangle_ids_past_sixteen_bits) {
     int h, corridor;
     uint8_t *b = oracle_isolated_cells(isolated, &h, &corridor);
     ck_assert_ptr_nonnull(b);
-    rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(w, h, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map), RSR_OK);
+    rsr_map *map = must_create_map(w, h, b, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 1);
-    rsr_path *path = NULL;
-    ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
+    ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 1);
+    rsr_path *path = must_create_path();
     for (int round = 0; round < 2; ++round) {
         /* The split: one rectangle more than 16-bit labels hold. */
         ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 1), RSR_OK);
-        ck_assert_uint_eq(map_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 2);
+        ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 2);
         int32_t x, y, rw, rh;
         const int32_t left = rsr_map_rectangle_at(map, 0, corridor), right = rsr_map_rectangle_at(map, w - 1, corridor);
         ck_assert_int_ge(left, 0);

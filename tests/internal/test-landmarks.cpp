@@ -21,7 +21,7 @@
 extern "C" {
 #include "oracle.h"
 }
-#include "check-main.h"
+#include "helpers.h"
 #include "map.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "decomposition.hpp"
 #include "macro_edges.hpp"
 #include "retained-rule.hpp"

@@ -21,7 +21,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "rsr.h"
 extern "C" {
 #include "oracle.h"

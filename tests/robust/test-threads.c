@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -94,11 +94,6 @@ static rsr_query *make_queries(const rsr_map *map, oracle_rng *rng, size_t n) {
         }
     }
     return q;
-}
-
-static size_t scaled(size_t n) {
-    size_t s = (size_t)((double)n * test_scale());
-    return s < 16 ? 16 : s;
 }
 
 static void build_reference(workload *wl, answer *storage) {
@@ -304,7 +299,7 @@ START_TEST(real_map) {
         ck_assert_msg(rsr_map_load(map_file, (rsr_neighborhood)nb, &map) == RSR_OK, "%s: %s",
                       map_file, rsr_last_error());
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-        exercise(map, 0x5eed0000u + (uint64_t)nb, scaled(400), 8);
+        exercise(map, 0x5eed0000u + (uint64_t)nb, scaled_count(400, 16), 8);
         rsr_map_destroy(map);
     }
 }
@@ -326,7 +321,7 @@ START_TEST(random_maps) {
             ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, 0), RSR_OK);
         }
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-        exercise(map, 100u + (uint64_t)kind, scaled(120), 16);
+        exercise(map, 100u + (uint64_t)kind, scaled_count(120, 16), 16);
         rsr_map_destroy(map);
     }
     free(b);
@@ -346,7 +341,7 @@ START_TEST(two_thread_build) {
     rsr_map *map;
     ck_assert_int_eq(rsr_map_create(W, H, b, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-    exercise(map, 0xb1du, scaled(8), 1);
+    exercise(map, 0xb1du, scaled_count(8, 16), 1);
     rsr_map_destroy(map);
     free(b);
 }
