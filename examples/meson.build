@@ -4,9 +4,9 @@
 example_map = meson.project_source_root() / 'data' / 'maps' / 'arena2.map'
 foreach name : ['find-path', 'game-loop']
   exe = executable(name, name + '.c', dependencies : rsr_dep, install : false)
-  test(name, exe, args : [example_map], suite : 'examples', timeout : 60)
+  test(name, exe, args : [example_map], suite : ['examples', 'quick'], timeout : 60)
   # Without an argument each example opens data/maps/arena2.map, relative
   # to the source tree, as the README runs them.
   test(name + '-default-map', exe, workdir : meson.project_source_root(),
-       suite : 'examples', timeout : 60)
+       suite : ['examples', 'quick'], timeout : 60)
 endforeach

@@ -37,6 +37,6 @@ foreach name, src : fuzz_targets
     link_args : fuzz_args)
   test('fuzz-' + name, exe,
     args : fuzz_test_args + [meson.current_source_dir() / 'corpus' / name],
-    suite : 'fuzz',
+    suite : ['fuzz', 'quick'],
     timeout : 300)
 endforeach

@@ -4,9 +4,16 @@
 # reconfigure) the build directory, build, `meson test`. Safe to run again;
 # exits non-zero when anything fails. RSR_BUILD_DIR picks another build
 # directory (default: build); extra arguments go to `meson test`.
+# --quick (first argument): the quick tier instead, `meson test --suite
+# quick`, about a minute on two cores (tests/meson.build says what is in it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${RSR_BUILD_DIR:-build}
+suite=()
+if [ "${1:-}" = "--quick" ]; then
+    suite=(--suite quick)
+    shift
+fi
 
 bash scripts/install-deps.sh
 if [ -f "$build/build.ninja" ]; then
@@ -15,4 +22,4 @@ else
     meson setup "$build"
 fi
 ninja -C "$build"
-meson test -C "$build" --print-errorlogs "$@"
+meson test -C "$build" --print-errorlogs "${suite[@]}" "$@"

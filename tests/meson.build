@@ -14,6 +14,20 @@ test_env = environment()
 test_env.set('RSR_SHARED_DATA', shared_data)
 test_env.set('RSR_SOURCE_ROOT', meson.project_source_root())
 
+# The quick tier, `meson test --suite quick` (scripts/test.sh --quick):
+# every unit program once more, as NAME-quick, with the randomised work
+# cut to RSR_TEST_SCALE=0.05, beside the fast suites (abi, readme, tools,
+# examples, fuzz replay), which carry 'quick' too. The copies are also in
+# suite 'quick-scaled', which the default setup below leaves out of plain
+# `meson test`: the full suite runs every test once, at full scale.
+quick_scale = '0.05'
+quick_env = environment()
+quick_env.set('RSR_SHARED_DATA', shared_data)
+quick_env.set('RSR_SOURCE_ROOT', meson.project_source_root())
+quick_env.set('RSR_TEST_SCALE', quick_scale)
+quick_suites = ['quick', 'quick-scaled']
+add_test_setup('full', is_default : true, exclude_suites : ['quick-scaled'])
+
 # One program per API area.
 test_programs = {
   'oracle' : 'test-oracle.c',
@@ -45,6 +59,7 @@ foreach name, src : test_programs
   else
     test(name, exe, timeout : 900, suite : 'unit', env : test_env)
   endif
+  test(name + '-quick', exe, timeout : 300, suite : quick_suites, env : quick_env, priority : 1)
 endforeach
 
 # `meson test --setup valgrind`: every compiled test under memcheck, Check
@@ -59,7 +74,7 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect,possible',
                    '--track-origins=yes', '--quiet'],
     env : ['CK_FORK=no', 'RSR_TEST_SCALE=0.02'],
-    exclude_suites : ['abi', 'install', 'consumers', 'bindings', 'doc'],
+    exclude_suites : ['abi', 'install', 'consumers', 'bindings', 'doc', 'quick-scaled'],
     timeout_multiplier : 10)
 endif
 

@@ -7,11 +7,11 @@ abi_builddir = meson.project_build_root()
 
 test('abi-exports', bash,
   args : [files('check-exports.sh'), librsr, rsr_sym, abi_header, abi_builddir],
-  depends : librsr, suite : 'abi')
+  depends : librsr, suite : ['abi', 'quick'])
 test('abi-soname', bash, args : [files('check-soname.sh'), librsr],
-  depends : librsr, suite : 'abi')
+  depends : librsr, suite : ['abi', 'quick'])
 foreach compiler : [['gcc', 'c'], ['clang', 'c'], ['g++', 'c++'], ['clang++', 'c++']]
   test('abi-header-' + compiler[0], bash,
     args : [files('check-header.sh'), compiler[0], compiler[1], abi_incdir, abi_builddir],
-    suite : 'abi')
+    suite : ['abi', 'quick'])
 endforeach

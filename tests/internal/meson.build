@@ -11,4 +11,7 @@ foreach name, src : internal_tests
                    link_with : oracle_lib,
                    dependencies : [rsr_core_dep, check_dep, m_dep])
   test('internal-' + name, exe, timeout : 600, suite : 'unit')
+  # The longest quick test starts first.
+  test('internal-' + name + '-quick', exe, timeout : 300, suite : quick_suites, env : quick_env,
+       priority : name == 'churn' ? 2 : 1)
 endforeach

@@ -4,4 +4,4 @@ test('readme-c', find_program('bash'),
   args : [files('run.sh'), meson.project_source_root(), meson.project_build_root()] +
          meson.get_compiler('c').cmd_array(),
   depends : [librsr],
-  suite : 'readme', timeout : 120)
+  suite : ['readme', 'quick'], timeout : 120)
