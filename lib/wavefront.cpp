@@ -111,7 +111,7 @@ void settle_rows(WaveScratch::Seeds &sd) {
 class Wave {
 public:
     Wave(const BitGrid &bits, WaveScratch &s)
-        : lines_(bits.rows()), s_(s), words_(s.words), gx_(s.gx), gy_(s.gy), gw_(s.gx >> 6),
+        : lines_(bits.rows()), s_(s), words_(s.words), gy_(s.gy), gw_(s.gx >> 6),
           west_of_goal_((s.gx & 63) == 63 ? kAll : (uint64_t(1) << ((s.gx & 63) + 1)) - 1),
           east_of_goal_(kAll << (s.gx & 63)) {}
 
@@ -293,7 +293,7 @@ private:
 
     const JumpLines lines_;
     WaveScratch &s_;
-    const int32_t words_, gx_, gy_, gw_;
+    const int32_t words_, gy_, gw_;
     const uint64_t west_of_goal_, east_of_goal_;
     WaveScratch::Seeds *seeds_ = nullptr, *next_ = nullptr;
     uint64_t bit0_ = 0, bit1_ = 0;
