@@ -64,7 +64,8 @@ void check_values(const rsr_map *map, bool fresh, const char *what) {
         d[src] = 0;
         open.push({0, src});
         while (!open.empty()) {
-            const auto [du, u] = open.top();
+            // Two names, not a structured binding: C++17 lambdas (clang) cannot capture those.
+            const uint32_t du = open.top().first, u = open.top().second;
             open.pop();
             if (du != d[u]) continue;
             auto step = [&](int m) {
