@@ -3,7 +3,8 @@
 # A look at librsr on a shipped map (data/maps/arena2.map, Dragon Age:
 # Origins, see data/README.md): a few long optimal paths, then every
 # scenario of the map answered by A* and by RSR with their timings.
-# Builds an optimised rsr of its own (build-release/, --buildtype=release);
+# Installs only the build tools (scripts/install-deps.sh demo) and builds
+# an optimised rsr of its own (build-release/, --buildtype=release);
 # RSR_BUILD_DIR picks another folder. Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,7 +13,7 @@ map=data/maps/arena2.map
 scen=data/scen/arena2.map.scen
 repeat=20
 
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh demo
 if [ ! -f "$build/build.ninja" ]; then
     meson setup "$build" --buildtype=release >/dev/null
 elif ! meson introspect "$build" --buildoptions | grep '"name": "buildtype", "value": "release"' >/dev/null; then
