@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // rsr-bench, the benchmark program: its options, the benchmark sets and
-// their maps (sets.cpp) and the four modes. main.cpp parses the options and
+// their maps (sets.cpp) and the four modes. rsr_bench.cpp parses the options and
 // finds the data; paper.cpp is the paper's comparison of every variant
 // (variants.hpp); scaling.cpp, updates.cpp and threads.cpp the other modes.
 #pragma once
@@ -14,7 +14,7 @@
 namespace bench {
 
 struct BenchOptions {
-    std::string data;        // folder holding movingai/ and rsr2011/ (main.cpp finds it)
+    std::string data;        // folder holding movingai/ and rsr2011/ (rsr_bench.cpp finds it)
     std::string out;         // results folder ("" = none)
     std::string scen_out;    // folder for each map's instances as .map + .scen ("" = none)
     std::vector<std::string> sets; // --sets; empty: each mode's own list

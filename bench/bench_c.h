@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT
- * What the stand-alone C benchmark programs (bench-large,
- * rsr-compare-builds, rsr-compare-updates) share, and rsr-bench's cache
- * flush: one statement of each, header-only so that every program stays a
- * single file. Valid C99 and C++. */
+ * What the stand-alone C benchmark programs (rsr-bench-large,
+ * rsr-bench-compare-builds, rsr-bench-compare-updates) share, and
+ * rsr-bench's cache flush: one statement of each, header-only so that every
+ * program stays a single file. Valid C99 and C++. */
 #ifndef RSR_BENCH_C_H
 #define RSR_BENCH_C_H
 
@@ -19,8 +19,8 @@ static inline double clock_us(clockid_t id) {
 }
 
 /* The toggles' and queries' generator (a 64-bit LCG, seeded 2011 by the
- * programs): the same seed gives bench-large and rsr-compare-updates the
- * same cells. */
+ * programs): the same seed gives rsr-bench-large and
+ * rsr-bench-compare-updates the same cells. */
 typedef struct bench_rng {
     uint64_t state;
 } bench_rng;
@@ -42,7 +42,7 @@ static inline int by_value(const void *a, const void *b) {
  * last-level cache keeps lines that were used again over lines used once,
  * and after one pass the variant run right after RSR, which had read the
  * same map, was still 10% faster than after A* (bg512, JPS pruned; after
- * four passes any predecessor is within 5%: doc/benchmarks.md, session 13). */
+ * four passes any predecessor is within 5%). */
 static inline void evict_caches(void) {
     static uint8_t *junk;
     const size_t size = (size_t)64 << 20;

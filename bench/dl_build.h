@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT
  * One build of librsr loaded with dlopen, for the programs that compare two
- * in one process (rsr-compare-builds, rsr-compare-updates): the public
+ * in one process (rsr-bench-compare-builds, rsr-bench-compare-updates): the public
  * functions they call, looked up by name. */
 #ifndef RSR_BENCH_DL_BUILD_H
 #define RSR_BENCH_DL_BUILD_H

@@ -24,11 +24,11 @@ constexpr const char *kProgram = "rsr-bench";
 // without a system call, and on a kernel that isolates its page tables
 // (PTI, as on this project's benchmark machine) every system call empties
 // the TLB: read around each sample, it cost 1.25 us a read and slowed the
-// sample after it by as much again on large maps (doc/benchmarks.md,
-// session 13). So the CPU clock times blocks of samples (a variant's
-// queries on a map, a run of updates) instead, and end_block() takes off
-// the samples what the block's wall time exceeds its CPU time by: on a
-// shared machine a preempted sample is charged for its own work only.
+// sample after it by as much again on large maps. So the CPU clock times
+// blocks of samples (a variant's queries on a map, a run of updates)
+// instead, and end_block() takes off the samples what the block's wall
+// time exceeds its CPU time by: on a shared machine a preempted sample is
+// charged for its own work only.
 // `wall` makes both clocks the steady one (nothing is taken off).
 void use_bench_clock(bool wall);
 bool bench_clock_is_wall();

@@ -3,8 +3,8 @@
 # helpers it shares with rsr (tools/common.hpp). It finds the benchmark
 # data at run time (rsr-bench --help).
 rsr_bench = executable('rsr-bench',
+  'rsr_bench.cpp',
   'instances.cpp',
-  'main.cpp',
   'measure.cpp',
   'paper.cpp',
   'scaling.cpp',
@@ -15,27 +15,29 @@ rsr_bench = executable('rsr-bench',
   dependencies : cli_common_dep,
   install : false)
 
-# Issue-14 micro-benchmarks (public API only, not installed): the cost of a
-# no-path query, and of a time-sliced query against a one-shot one.
-executable('bench-nopath', 'bench_nopath.c', dependencies : rsr_dep, install : false)
-executable('bench-sliced', 'bench_sliced.c', dependencies : rsr_dep, install : false)
+# The stand-alone programs, each one C file named after it
+# (rsr-bench-NAME from rsr_bench_NAME.c; bench/README.md says what each
+# measures). Public API only, not installed. A query with no path, and a
+# time-sliced query against a one-shot one:
+executable('rsr-bench-nopath', 'rsr_bench_nopath.c', dependencies : rsr_dep, install : false)
+executable('rsr-bench-sliced', 'rsr_bench_sliced.c', dependencies : rsr_dep, install : false)
 # A nearest-goal query against a plain one (blocked, cut-off and reachable goals).
-executable('bench-nearest', 'bench_nearest.c', dependencies : rsr_dep, install : false)
+executable('rsr-bench-nearest', 'rsr_bench_nearest.c', dependencies : rsr_dep, install : false)
 # A large map with and without RSR_OPTION_RECTANGLES: build, memory,
-# updates and queries (issue 13's table; not in CI's quick mode).
-executable('bench-large', 'bench_large.c',
+# updates and queries (not in CI's quick mode, but for a tiny run).
+executable('rsr-bench-large', 'rsr_bench_large.c',
   dependencies : [rsr_dep, meson.get_compiler('c').find_library('m', required : false)],
   install : false)
-# Two builds of the library on the same queries in one process
-# (bench/compare_builds.c: what a change did, without the noise between
-# two programs). Loads the builds with dlopen: no link to librsr.
-executable('rsr-compare-builds', 'compare_builds.c',
+# Two builds of the library on the same queries in one process: what a
+# change did, without the noise between two programs. Loads the builds with
+# dlopen: no link to librsr.
+executable('rsr-bench-compare-builds', 'rsr_bench_compare_builds.c',
   dependencies : [meson.get_compiler('c').find_library('dl', required : false),
                   meson.get_compiler('c').find_library('m', required : false)],
   install : false)
-# The same for rsr_update_cell (bench/compare_updates.c): two builds, one
-# scaled map each, the same toggles in turn.
-executable('rsr-compare-updates', 'compare_updates.c',
+# The same for rsr_update_cell: two builds, one scaled map each, the same
+# toggles in turn.
+executable('rsr-bench-compare-updates', 'rsr_bench_compare_updates.c',
   dependencies : [meson.get_compiler('c').find_library('dl', required : false),
                   meson.get_compiler('c').find_library('m', required : false)],
   install : false)

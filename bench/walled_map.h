@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * What the small C benchmark programs share: a monotonic clock, and the
  * square map of random obstacles with a gap-free wall down the middle
- * that bench-nopath and bench-nearest query across. */
+ * that rsr-bench-nopath and rsr-bench-nearest query across. */
 #ifndef RSR_BENCH_WALLED_MAP_H
 #define RSR_BENCH_WALLED_MAP_H
 

@@ -16,7 +16,7 @@ command -v meson >/dev/null && command -v ninja >/dev/null ||
     apt-get install -y meson ninja-build
 # Reuse the build of the earlier steps (scripts/test.sh makes build/).
 [ -f build/build.ninja ] || meson setup build
-ninja -C build tools/rsr bench/rsr-bench bench/bench-large
+ninja -C build tools/rsr bench/rsr-bench bench/rsr-bench-large
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -26,7 +26,7 @@ build/tools/rsr scen data/scen/*.scen >/dev/null
 "$bench" --quick --scaling --data "$data" --out "$out"
 "$bench" --quick --updates --data "$data" --out "$out"
 "$bench" --quick --threads --data "$data" --out "$out"
-build/bench/bench-large data/maps/16room_000.map 2 200 20 # both settings must agree
+build/bench/rsr-bench-large data/maps/16room_000.map 2 200 20 # both settings must agree
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
     bench/plot/all.sh "$out" "$out/plots"
     /usr/bin/python3 bench/plot/report.py "$out" "$out/benchmarks.md"

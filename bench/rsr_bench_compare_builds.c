@@ -3,7 +3,7 @@
  * a change did: between two programs this shared machine's speed moves by
  * more than most changes do, within one process it moves far less.
  *
- *   rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM ROUNDS [cold] [4]
+ *   rsr-bench-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM ROUNDS [cold] [4]
  *
  * LIB_A and LIB_B are two librsr.so files (two paths: the dynamic loader
  * loads a file once per path); MAPS the folder of the maps; SCEN_LIST a
@@ -75,17 +75,17 @@ int main(int argc, char **argv) {
         else bad = 1;
     }
     if (bad) {
-        fprintf(stderr, "usage: rsr-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY ALGORITHM "
-                        "ROUNDS [cold] [4]\n");
+        fprintf(stderr, "usage: rsr-bench-compare-builds LIB_A LIB_B MAPS SCEN_LIST EVERY "
+                        "ALGORITHM ROUNDS [cold] [4]\n");
         return 2;
     }
     build b[2];
-    open_build(&b[0], argv[1], "rsr-compare-builds");
-    open_build(&b[1], argv[2], "rsr-compare-builds");
+    open_build(&b[0], argv[1], "rsr-bench-compare-builds");
+    open_build(&b[1], argv[2], "rsr-bench-compare-builds");
     const int every = atoi(argv[5]), algorithm = atoi(argv[6]), rounds = atoi(argv[7]);
     FILE *list = fopen(argv[4], "r");
     if (!list || every < 1 || rounds < 1) {
-        fprintf(stderr, "rsr-compare-builds: bad SCEN_LIST, EVERY or ROUNDS\n");
+        fprintf(stderr, "rsr-bench-compare-builds: bad SCEN_LIST, EVERY or ROUNDS\n");
         return 2;
     }
     void *path[2];
@@ -101,7 +101,7 @@ int main(int argc, char **argv) {
         void *map[2];
         for (int k = 0; k < 2; ++k) {
             if (b[k].load(file, four ? 4 : 8 /* RSR_NEIGHBORHOOD_* */, &map[k]) != 0) {
-                fprintf(stderr, "rsr-compare-builds: cannot load %s\n", file);
+                fprintf(stderr, "rsr-bench-compare-builds: cannot load %s\n", file);
                 return 2;
             }
             if (b[k].preprocess(map[k]) != 0) return 2;

@@ -1,15 +1,15 @@
 /* SPDX-License-Identifier: MIT
  * Two builds of librsr on the same updates in one process, paired, as
- * rsr-compare-builds pairs queries: what a change did to rsr_update_cell,
+ * rsr-bench-compare-builds pairs queries: what a change did to rsr_update_cell,
  * without the noise between two programs (on this project's machine two
  * runs of one program differ by up to 15% at 8192^2).
  *
- *   rsr-compare-updates LIB_A LIB_B MAP K TOGGLES
+ *   rsr-bench-compare-updates LIB_A LIB_B MAP K TOGGLES
  *
  * MAP (a Moving AI map, 8-connected) scaled so that each cell becomes K x
  * K; each build creates and preprocesses it, then both get the same
  * TOGGLES random toggles (a random cell set to its opposite state, not
- * undone, as bench-large does), each toggle applied to both maps in turn,
+ * undone, as rsr-bench-large does), each toggle applied to both maps in turn,
  * the build that goes first alternating. Each update is timed by the
  * steady clock (no system call: bench/measure.hpp says why). Prints each
  * build's median and 99th percentile and B / A of the medians; exits 1 when
@@ -27,21 +27,21 @@
 
 int main(int argc, char **argv) {
     if (argc != 6) {
-        fprintf(stderr, "usage: rsr-compare-updates LIB_A LIB_B MAP K TOGGLES\n");
+        fprintf(stderr, "usage: rsr-bench-compare-updates LIB_A LIB_B MAP K TOGGLES\n");
         return 2;
     }
     build b[2];
     bench_rng rng = {2011};
-    open_build(&b[0], argv[1], "rsr-compare-updates");
-    open_build(&b[1], argv[2], "rsr-compare-updates");
+    open_build(&b[0], argv[1], "rsr-bench-compare-updates");
+    open_build(&b[1], argv[2], "rsr-bench-compare-updates");
     const int k = atoi(argv[4]), toggles = atoi(argv[5]);
     if (k < 1 || toggles < 1) {
-        fprintf(stderr, "rsr-compare-updates: K and TOGGLES must be positive\n");
+        fprintf(stderr, "rsr-bench-compare-updates: K and TOGGLES must be positive\n");
         return 2;
     }
     void *small = NULL;
     if (b[0].load(argv[3], 8 /* RSR_NEIGHBORHOOD_8 */, &small) != 0) {
-        fprintf(stderr, "rsr-compare-updates: cannot load %s\n", argv[3]);
+        fprintf(stderr, "rsr-bench-compare-updates: cannot load %s\n", argv[3]);
         return 2;
     }
     const int32_t w = b[0].width(small) * k, h = b[0].height(small) * k;
@@ -56,7 +56,7 @@ int main(int argc, char **argv) {
     void *map[2];
     for (int i = 0; i < 2; ++i)
         if (b[i].create(w, h, cells, 8, &map[i]) != 0 || b[i].preprocess(map[i]) != 0) {
-            fprintf(stderr, "rsr-compare-updates: cannot create and preprocess the map\n");
+            fprintf(stderr, "rsr-bench-compare-updates: cannot create and preprocess the map\n");
             return 2;
         }
     for (int t = 0; t < toggles; ++t) {
@@ -67,7 +67,7 @@ int main(int argc, char **argv) {
             const int i = (t & 1) ? 1 - turn : turn;
             const double t0 = clock_us(CLOCK_MONOTONIC);
             if (b[i].update(map[i], (int32_t)x, (int32_t)y, *cell) != 0) {
-                fprintf(stderr, "rsr-compare-updates: an update failed\n");
+                fprintf(stderr, "rsr-bench-compare-updates: an update failed\n");
                 return 2;
             }
             us[i][t] = clock_us(CLOCK_MONOTONIC) - t0;

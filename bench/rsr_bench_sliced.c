@@ -4,7 +4,7 @@
  * rsr_find_path_begin + rsr_find_path_step(N) until done, alternately,
  * several rounds; prints the total time of each and the overhead. With
  * NS, the steps are rsr_find_path_step_timed(N, NS) instead.
- *   bench-sliced MAP SCEN [N=100] [ROUNDS=20] [NS] */
+ *   rsr-bench-sliced MAP SCEN [N=100] [ROUNDS=20] [NS] */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,7 +15,7 @@
 #include "walled_map.h"
 
 int main(int argc, char **argv) {
-    if (argc < 3) return fprintf(stderr, "usage: bench-sliced MAP SCEN [N] [ROUNDS]\n"), 2;
+    if (argc < 3) return fprintf(stderr, "usage: rsr-bench-sliced MAP SCEN [N] [ROUNDS]\n"), 2;
     const uint64_t n = argc > 3 ? strtoull(argv[3], NULL, 10) : 100;
     const int rounds = argc > 4 ? atoi(argv[4]) : 20;
     const int timed = argc > 5;

@@ -89,7 +89,8 @@ bool dir_exists(const std::string &path) {
 // source tree, or "" when there is none.
 std::string source_root_above(std::string dir) {
     while (!dir.empty()) {
-        if (file_exists(dir + "/include/rsr.h") && file_exists(dir + "/bench/main.cpp")) return dir;
+        if (file_exists(dir + "/include/rsr.h") && file_exists(dir + "/bench/rsr_bench.cpp"))
+            return dir;
         if (dir == "/") break;
         dir = dir_name(dir);
     }

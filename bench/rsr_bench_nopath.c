@@ -2,7 +2,7 @@
  * The cost of a query with no path: a 512x512 map cut in two by a wall,
  * queries from one half to the other, preprocessed and plain, both
  * neighbourhoods. Prints nanoseconds per query.
- *   bench-nopath [QUERIES]   (default 200000) */
+ *   rsr-bench-nopath [QUERIES]   (default 200000) */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>

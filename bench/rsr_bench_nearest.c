@@ -7,7 +7,7 @@
  *   blocked:   a blocked goal; plain is the query to the cell nearest ends at;
  *   cut off:   a goal beyond the wall; plain as for blocked.
  * Prints microseconds per query, the best of three alternating rounds.
- *   bench-nearest [QUERIES]   (default 2000) */
+ *   rsr-bench-nearest [QUERIES]   (default 2000) */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>

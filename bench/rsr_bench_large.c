@@ -14,7 +14,7 @@
  * as the update itself took); the toggles and the queries as blocks by the
  * thread's CPU time, whose excess of wall time (preemption) comes off the
  * longest samples, as rsr-bench does (bench/measure.hpp).
- *   bench-large MAP K [TOGGLES [QUERIES]]   (default 1000 toggles, 100 queries) */
+ *   rsr-bench-large MAP K [TOGGLES [QUERIES]]   (default 1000 toggles, 100 queries) */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdint.h>
@@ -46,19 +46,19 @@ static void end_block(double cpu0, double *us, int n) {
 }
 
 static int fail(const char *what) {
-    fprintf(stderr, "bench-large: %s: %s\n", what, rsr_last_error());
+    fprintf(stderr, "rsr-bench-large: %s: %s\n", what, rsr_last_error());
     return 1;
 }
 
 int main(int argc, char **argv) {
     if (argc < 3) {
-        fprintf(stderr, "usage: bench-large MAP K [TOGGLES [QUERIES]]\n");
+        fprintf(stderr, "usage: rsr-bench-large MAP K [TOGGLES [QUERIES]]\n");
         return 2;
     }
     const int k = atoi(argv[2]);
     const int toggles = argc > 3 ? atoi(argv[3]) : 1000, queries = argc > 4 ? atoi(argv[4]) : 100;
     if (k < 1 || toggles < 1 || queries < 1) {
-        fprintf(stderr, "bench-large: K, TOGGLES and QUERIES must be positive\n");
+        fprintf(stderr, "rsr-bench-large: K, TOGGLES and QUERIES must be positive\n");
         return 2;
     }
     rsr_map *small = NULL;
@@ -125,7 +125,7 @@ int main(int argc, char **argv) {
             query_us[i] = clock_us(CLOCK_MONOTONIC) - t0;
             if (st != RSR_OK) return fail("query");
             if (have_costs && fabs(rsr_path_cost(path) - costs[i]) > 1e-6) {
-                fprintf(stderr, "bench-large: query %d costs %.6f, %.6f before\n", i,
+                fprintf(stderr, "rsr-bench-large: query %d costs %.6f, %.6f before\n", i,
                         rsr_path_cost(path), costs[i]);
                 return 1;
             }
