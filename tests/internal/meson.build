@@ -11,7 +11,15 @@ foreach name, src : internal_tests
                    link_with : oracle_lib,
                    dependencies : [rsr_core_dep, check_dep, m_dep])
   test('internal-' + name, exe, timeout : 600, suite : 'unit')
-  # The longest quick test starts first.
-  test('internal-' + name + '-quick', exe, timeout : 300, suite : quick_suites, env : quick_env,
-       priority : name == 'churn' ? 2 : 1)
+  if name == 'churn'
+    # The longest quick test: its two test cases as two meson tests, so
+    # that they run in parallel, and first.
+    foreach tcase : ['updates', 'fresh']
+      test('internal-churn-quick-' + tcase, exe, timeout : 300, suite : quick_suites,
+           env : {'RSR_TEST_SCALE' : quick_scale, 'CK_RUN_CASE' : tcase}, priority : 2)
+    endforeach
+  else
+    test('internal-' + name + '-quick', exe, timeout : 300, suite : quick_suites, env : quick_env,
+         priority : 1)
+  endif
 endforeach
