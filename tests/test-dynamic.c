@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "oracle.h"
 #include "rsr.h"
 
@@ -19,19 +19,9 @@ enum { W = 29, H = 21, MAX_SIZE = 3 };
 static void require_same(const rsr_path *a, rsr_status sa, const rsr_path *b, rsr_status sb,
                          const char *what) {
     RSR_REQUIRE(sa == sb, "%s: status %d, not %d", what, sa, sb);
-    RSR_REQUIRE(rsr_path_size(a) == rsr_path_size(b), "%s: %zu cells, not %zu", what,
-                rsr_path_size(a), rsr_path_size(b));
-    if (rsr_path_size(a))
-        RSR_REQUIRE(!memcmp(rsr_path_points(a), rsr_path_points(b),
-                            rsr_path_size(a) * sizeof(rsr_point)),
-                    "%s: other cells", what);
-    RSR_REQUIRE(rsr_path_cost(a) == rsr_path_cost(b), "%s: cost %.6f, not %.6f", what,
-                rsr_path_cost(a), rsr_path_cost(b));
-    RSR_REQUIRE(rsr_path_nodes_expanded(a) == rsr_path_nodes_expanded(b),
-                "%s: expanded %llu, not %llu", what, (unsigned long long)rsr_path_nodes_expanded(a),
-                (unsigned long long)rsr_path_nodes_expanded(b));
     RSR_REQUIRE(rsr_path_partial(a) == rsr_path_partial(b), "%s: partial %d, not %d", what,
                 rsr_path_partial(a), rsr_path_partial(b));
+    require_same_path(a, b);
 }
 
 /* Runs a begun sliced request to its end in steps of `step` expansions. */

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "check-main.h"
+#include "helpers.h"
 #include "structures/decomposition.hpp"
 #include "structures/macro_edges.hpp"
 #include "retained-rule.hpp"
