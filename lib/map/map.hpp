@@ -47,7 +47,8 @@ struct BuildOptions {
 };
 
 // What the whole map may hold, with everything its default search needs,
-// in bytes a cell: the landmarks take what is left (issue 12's bound).
+// in bytes a cell: the landmarks take what is left (the memory bound of
+// doc/design.md).
 constexpr uint64_t kMapBytesPerCell = 16;
 
 // The enabled agent sizes above 1 and their views (lib/map/agents.hpp);

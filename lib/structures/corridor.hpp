@@ -41,7 +41,7 @@ struct Corridor {
 struct CorridorBound {
     // A corridor with more waypoints has none: a maze's corridor is its
     // path, pruning leaves nothing for the bound to steer, and the fold
-    // and the lookups cost (doc/benchmarks.md, session 12).
+    // and the lookups cost (doc/design.md, the corridor bound).
     static constexpr size_t kMost = 128;
     struct Axis {
         int32_t cost, lo, hi;
