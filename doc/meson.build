@@ -50,7 +50,7 @@ if doc_python.found()
     doc_check_args += [doxygen.full_path(), check_doxyfile,
                        check_conf.get('WARN_LOGFILE')]
   endif
-  test('documented', doc_python, args : doc_check_args, suite : 'doc')
+  test('documented', doc_python, args : doc_check_args, suite : ['doc', 'quick'])
   test('man-page', doc_python,
        args : [meson.current_source_dir() / 'api' / 'check-man.py', rsr_tool.full_path(),
                meson.current_source_dir() / 'rsr.1'],
