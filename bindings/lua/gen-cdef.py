@@ -11,9 +11,11 @@ rsr.h, member by member>, macros = <every macro of rsr.h whose value is an
 integer literal, such as RSR_MAX_AGENT_SIZE>}. rsr-enums.h (for rsr54.c, Lua 5.4) holds the same
 enum members as name tables. Both bindings take their option, statistic,
 algorithm and status names from these, so a value added to rsr.h reaches
-them with no edit. A construct this script does not understand (an enum
-value that is not an integer literal, a function-like macro in a
-declaration) stops the build instead of producing a wrong binding.
+them with no edit. Function-like macros (RSR_REQUEST_INIT) are left out:
+they are for C callers, and the bindings fill such structs field by field.
+A construct this script does not understand (an enum value that is not an
+integer literal, a macro used in a declaration) stops the build instead
+of producing a wrong binding.
 """
 import re
 import sys
@@ -40,16 +42,19 @@ def declarations(text):
             elif word == "endif":
                 skipping.pop()
             elif word == "define" and not any(skipping) and len(directive) >= 2:
-                if "(" in directive[1]:
-                    sys.exit("gen-cdef: function-like macro %s in rsr.h" % directive[1])
-                macros[directive[1]] = " ".join(directive[2:])
+                # A function-like macro (RSR_REQUEST_INIT) is for C callers
+                # only: the bindings fill such structs field by field. Its
+                # name is kept so that a declaration using it still fails.
+                name = directive[1].split("(")[0]
+                macros[name] = None if "(" in directive[1] else " ".join(directive[2:])
             continue
         if not any(skipping):
             out.append(line)
     body = "\n".join(out)
-    for name, value in macros.items():
+    for name in macros:
         if re.search(r"\b%s\b" % re.escape(name), body):
             sys.exit("gen-cdef: macro %s is used in a declaration" % name)
+    macros = {name: value for name, value in macros.items() if value is not None}
     body = re.sub(r"[ \t]+\n", "\n", body)
     body = re.sub(r"\n{3,}", "\n\n", body).strip() + "\n"
     return body, macros
@@ -84,6 +89,8 @@ def short_name(enum, member):
     prefix = enum.upper() + "_"
     if enum == "rsr_status":
         return re.sub(r"^RSR_(ERR_)?", "", member)
+    if enum.endswith("_flag"):  # rsr_request_flag's bits are RSR_REQUEST_*
+        prefix = enum[:-len("flag")].upper()
     if not member.startswith(prefix):
         sys.exit("gen-cdef: %s does not start with %s" % (member, prefix))
     return member[len(prefix):].lower()
