@@ -13,21 +13,22 @@ librsr.so.1 by soname, or where load_library(path) says. It is loaded on
 first use, so importing this package never fails for lack of it.
 """
 from ._errors import (
-    BlockedError, ClosedError, InternalError, InvalidArgumentError, LibraryNotFoundError,
+    BlockedError, BudgetError, ClosedError, InternalError, InvalidArgumentError, LibraryNotFoundError,
     MapChangedError, NoPathError, NotPreprocessedError, OutOfBoundsError, OutOfMemoryError, ParseError,
     RsrError, RsrIOError,
 )
 from ._lib import load_library
-from ._map import Algorithm, Map, Option, Path, Search, Stat
+from ._map import Algorithm, Map, Option, Path, Request, Search, Stat
 
 # The largest agent side Map.enable_agent_size takes (RSR_MAX_AGENT_SIZE).
 MAX_AGENT_SIZE = 8
 
 __all__ = [
-    "Algorithm", "BlockedError", "ClosedError", "InternalError", "InvalidArgumentError",
+    "Algorithm", "BlockedError", "BudgetError", "ClosedError", "InternalError", "InvalidArgumentError",
     "LibraryNotFoundError", "MAX_AGENT_SIZE", "Map", "MapChangedError", "NoPathError",
     "NotPreprocessedError", "Option",
-    "OutOfBoundsError", "OutOfMemoryError", "ParseError", "Path", "RsrError", "RsrIOError",
+    "OutOfBoundsError", "OutOfMemoryError", "ParseError", "Path", "Request", "RsrError",
+    "RsrIOError",
     "Search", "Stat", "load_library", "status_string", "version", "version_number",
 ]
 

@@ -18,6 +18,7 @@ ERR_NOT_PREPROCESSED = -8
 ERR_INTERNAL = -9
 IN_PROGRESS = 1  # not an error: a time-sliced search needs more steps
 ERR_MAP_CHANGED = -10
+ERR_BUDGET = -11
 
 
 class RsrError(Exception):
@@ -83,9 +84,14 @@ class MapChangedError(RsrError):
     status = ERR_MAP_CHANGED
 
 
+class BudgetError(RsrError):
+    """The search spent its request's max_expansions without an answer (RSR_ERR_BUDGET)."""
+    status = ERR_BUDGET
+
+
 _BY_STATUS = {cls.status: cls for cls in (
     InvalidArgumentError, OutOfMemoryError, OutOfBoundsError, BlockedError, NoPathError,
-    ParseError, RsrIOError, NotPreprocessedError, InternalError, MapChangedError)}
+    ParseError, RsrIOError, NotPreprocessedError, InternalError, MapChangedError, BudgetError)}
 
 
 def error_for(status, message):

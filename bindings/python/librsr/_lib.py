@@ -26,6 +26,19 @@ class Query(ctypes.Structure):
                 ("gx", ctypes.c_int32), ("gy", ctypes.c_int32)]
 
 
+class Request(ctypes.Structure):
+    """rsr_request (librsr 0.3): one query for one-shot, sliced and batch
+    calls. It grows at its end in later releases; `size` says how much of
+    it the caller knows (ctypes.sizeof(Request), set by librsr.Request)."""
+    _fields_ = [("size", ctypes.c_uint32), ("flags", ctypes.c_uint32),
+                ("sx", ctypes.c_int32), ("sy", ctypes.c_int32),
+                ("gx", ctypes.c_int32), ("gy", ctypes.c_int32),
+                ("algorithm", ctypes.c_int32), ("agent_size", ctypes.c_int32),
+                ("max_expansions", ctypes.c_uint64)]
+
+
+REQUEST_NEAREST = 1  # rsr_request_flag RSR_REQUEST_NEAREST
+
 _status = ctypes.c_int  # C enums are int-sized on every ABI librsr targets.
 _i32 = ctypes.c_int32
 _p = ctypes.c_void_p  # opaque rsr_map * and rsr_path *
@@ -96,6 +109,13 @@ SIGNATURES = {
     "rsr_find_paths_sized": (_status, [_p, ctypes.POINTER(Query), ctypes.c_size_t, ctypes.c_int,
                                        _pp, ctypes.POINTER(ctypes.c_double),
                                        ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
+    # the general query (0.3)
+    "rsr_find_path_request": (_status, [_p, ctypes.POINTER(Request), _p]),
+    "rsr_path_partial": (ctypes.c_int, [_p]),
+    "rsr_find_paths_request": (_status, [_p, ctypes.POINTER(Request), ctypes.c_size_t, _pp,
+                                         ctypes.POINTER(ctypes.c_double),
+                                         ctypes.POINTER(ctypes.c_int), ctypes.c_uint]),
+    "rsr_find_path_begin_request": (_status, [_p, ctypes.POINTER(Request), _p]),
 }
 
 _lock = threading.Lock()

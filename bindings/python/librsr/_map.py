@@ -116,6 +116,66 @@ def _algorithm(value):
         raise InvalidArgumentError("unknown algorithm %d" % v) from None
 
 
+_UINT64_MAX = (1 << 64) - 1
+
+
+def _expansions(value):
+    v = _integer(value, "max_expansions")
+    if not 0 <= v <= _UINT64_MAX:
+        raise InvalidArgumentError("max_expansions must be between 0 (no limit) and 2**64 - 1")
+    return v
+
+
+class Request(_lib.Request):
+    """One query (rsr_request, librsr 0.3), for Map.find_path, Map.begin_search
+    and Map.find_paths: any combination of algorithm, agent size, nearest
+    goal and expansion budget.
+
+    Request(start, goal, algorithm="auto", agent_size=1, nearest=False,
+    max_expansions=0): @start and @goal (x, y) pairs (anchors for agents
+    above one cell, enable_agent_size first); @nearest: when the goal cannot
+    be reached (blocked or cut off), the path to the reachable cell nearest
+    to it, with Path.partial True; @max_expansions: the most nodes the
+    search may expand (0: no limit), past which it raises BudgetError.
+    `size` is set to the struct's size as this binding knows it; the
+    library refuses a request whose size it does not know.
+    """
+
+    def __init__(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1, nearest=False,
+                 max_expansions=0):
+        sx, sy = _point(start, "start")
+        gx, gy = _point(goal, "goal")
+        super().__init__(ctypes.sizeof(_lib.Request), _lib.REQUEST_NEAREST if nearest else 0,
+                         sx, sy, gx, gy, _algorithm(algorithm), _int32(agent_size, "agent_size"),
+                         _expansions(max_expansions))
+
+    @property
+    def start(self):
+        return (self.sx, self.sy)
+
+    @property
+    def goal(self):
+        return (self.gx, self.gy)
+
+    @property
+    def nearest(self):
+        return bool(self.flags & _lib.REQUEST_NEAREST)
+
+    @nearest.setter
+    def nearest(self, on):
+        self.flags = (self.flags | _lib.REQUEST_NEAREST) if on else (self.flags & ~_lib.REQUEST_NEAREST)
+
+    def __repr__(self):
+        extra = "".join((
+            ", algorithm=%r" % Algorithm(self.algorithm).name.lower()
+            if self.algorithm in Algorithm._value2member_map_ and self.algorithm else
+            (", algorithm=%d" % self.algorithm if self.algorithm else ""),
+            ", agent_size=%d" % self.agent_size if self.agent_size not in (0, 1) else "",
+            ", nearest=True" if self.nearest else "",
+            ", max_expansions=%d" % self.max_expansions if self.max_expansions else ""))
+        return "Request(%r, %r%s)" % (self.start, self.goal, extra)
+
+
 def _row_values(row, what):
     out = bytearray(len(row))
     for i, cell in enumerate(row):
@@ -207,8 +267,9 @@ class Path(list):
         self.waypoints = []
         self.smoothed = None
         self.smoothed_length = None
-        # From find_path_nearest: True when the goal could not be reached and
-        # the path ends at the reachable cell nearest to it instead.
+        # From find_path_nearest or a nearest request: True when the goal
+        # could not be reached and the path ends at the reachable cell
+        # nearest to it instead (rsr_path_partial).
         self.partial = False
 
     @property
@@ -234,6 +295,7 @@ def _read_path(lib, handle, with_points=True, smooth_on=None):
         points = _points(lib.rsr_path_points(handle), n)
     path = Path(points, lib.rsr_path_cost(handle), lib.rsr_path_nodes_expanded(handle),
                 lib.rsr_path_nodes_generated(handle))
+    path.partial = bool(lib.rsr_path_partial(handle))
     if with_points and n:
         nw = lib.rsr_path_waypoints(handle, None, 0)
         buf = (_lib.Point * nw)()
@@ -633,7 +695,33 @@ class Map:
             _check(self._lib, self._lib.rsr_path_create(ctypes.byref(out)))
             return out.value
 
-    def find_path(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1, smooth=False):
+    def _request(self, start, goal, algorithm, agent_size, nearest, max_expansions, what):
+        """The rsr_request a call names: a Request given whole (and nothing
+        else), or one made of the call's arguments; None when those ask for
+        nothing a 0.2 call lacks."""
+        if isinstance(start, Request):
+            if goal is not None or algorithm != Algorithm.AUTO or agent_size != 1 or nearest \
+                    or max_expansions:
+                raise TypeError("%s takes a Request alone, or start and goal with options" % what)
+            return start
+        if goal is None:
+            raise TypeError("%s needs a goal (or a Request)" % what)
+        if not nearest and not _integer(max_expansions, "max_expansions"):
+            return None
+        return Request(start, goal, algorithm, agent_size, nearest, max_expansions)
+
+    def _answer(self, request, smooth):
+        """Path for one rsr_request, one-shot."""
+        with self._reading() as h:
+            scratch = self._take_scratch()
+            try:
+                _check(self._lib, self._lib.rsr_find_path_request(h, ctypes.byref(request), scratch))
+                return _read_path(self._lib, scratch, smooth_on=h if smooth else None)
+            finally:
+                self._scratch.append(scratch)
+
+    def find_path(self, start, goal=None, algorithm=Algorithm.AUTO, agent_size=1, smooth=False,
+                  nearest=False, max_expansions=0):
         """The optimal Path from @start to @goal, each an (x, y) pair.
 
         @algorithm: "auto" (the map's fastest search), "astar", "rsr", "jps",
@@ -648,18 +736,35 @@ class Map:
         the agent's top-left cell, and the algorithm must be "auto".
         The Path carries its waypoints; with @smooth (agent_size 1 only) also
         the smoothed any-angle path (.smoothed, .smoothed_length).
+        @nearest (librsr 0.3): when the goal cannot be reached (blocked or
+        cut off; it must be on the map), the path to the reachable cell
+        nearest to it, as find_path_nearest, for every agent size; the
+        Path's `.partial` is then True.
+        @max_expansions (0.3): the most nodes the search may expand (0: no
+        limit); past it BudgetError.
+        Or find_path(request) with a Request, which also takes any
+        algorithm for any agent size.
         Raises OutOfBoundsError, BlockedError, NoPathError, NotPreprocessedError,
-        InvalidArgumentError (a size out of range or not enabled).
+        BudgetError, InvalidArgumentError (a size out of range or not enabled).
         """
+        request = self._request(start, goal, algorithm, agent_size, nearest, max_expansions,
+                                "find_path")
+        if isinstance(start, Request):
+            if smooth and request.agent_size not in (0, 1):
+                raise InvalidArgumentError("smooth takes agent_size 1, not %d" % request.agent_size)
+            return self._answer(request, smooth)
         sx, sy = _point(start, "start")
         gx, gy = _point(goal, "goal")
         alg = _algorithm(algorithm)
         size = _int32(agent_size, "agent_size")
         if size != 1 and alg != Algorithm.AUTO:
-            raise InvalidArgumentError("agent_size %d takes algorithm 'auto'" % size)
+            raise InvalidArgumentError("agent_size %d takes algorithm 'auto' (a Request takes any)"
+                                       % size)
         if size != 1 and smooth:
             # Smoothing checks line of sight for a one-cell agent.
             raise InvalidArgumentError("smooth takes agent_size 1, not %d" % size)
+        if request is not None:
+            return self._answer(request, smooth)
         with self._reading() as h:
             scratch = self._take_scratch()
             try:
@@ -788,13 +893,21 @@ class Map:
         with self._reading() as h:
             return bool(self._lib.rsr_map_agent_fits(h, x, y, size))
 
-    def begin_search(self, start, goal, algorithm=Algorithm.AUTO, agent_size=1):
+    def begin_search(self, start, goal=None, algorithm=Algorithm.AUTO, agent_size=1, nearest=False,
+                     max_expansions=0):
         """A time-sliced query (librsr 0.2): a Search to advance with step(n).
 
         Its answer is find_path's (for @agent_size, find_path(...,
         agent_size=...)'s with algorithm "auto"). The map may change between
-        steps; the next step then raises MapChangedError.
+        steps; the next step then raises MapChangedError. @nearest and
+        @max_expansions as in find_path (librsr 0.3; the budget counts every
+        step's expansions, and a step past it raises BudgetError), or
+        begin_search(request) with a Request.
         """
+        request = self._request(start, goal, algorithm, agent_size, nearest, max_expansions,
+                                "begin_search")
+        if request is not None:
+            return Search(self, request)
         sx, sy = _point(start, "start")
         gx, gy = _point(goal, "goal")
         alg = _algorithm(algorithm)
@@ -809,20 +922,33 @@ class Map:
         with points=False (cheaper) the Paths hold only cost and counters.
         @agent_size: as in find_path (anchors; enable_agent_size first); a
         size not enabled raises InvalidArgumentError for the whole batch.
+        A query may also be a Request (librsr 0.3): the batch then answers
+        each query as find_path(request) would, the others with @agent_size
+        and algorithm "auto", a failed request (BudgetError too) as an empty
+        Path with `.error`; `.partial` is read with points=True. Requests
+        whose size fields differ raise InvalidArgumentError for the batch.
         """
-        qs = [self._query(q) for q in queries]
+        queries = list(queries)
         size = _int32(agent_size, "agent_size")
+        requests = any(isinstance(q, Request) for q in queries)
+        if requests:
+            qs = [q if isinstance(q, Request) else self._query_request(q, size) for q in queries]
+        else:
+            qs = [self._query(q) for q in queries]
         threads = _integer(threads, "threads")
         if not 0 <= threads <= _UINT_MAX:
             raise InvalidArgumentError("threads must be between 0 and %d" % _UINT_MAX)
         n = len(qs)
-        qarr = (_lib.Query * n)(*qs)
+        qarr = (Request if requests else _lib.Query) * n
+        qarr = qarr(*qs)
         statuses = (ctypes.c_int * n)()
         costs = (ctypes.c_double * n)()
         with self._reading() as h:
             paths = self._batch_paths(n) if points else None
             try:
-                if size == 1:
+                if requests:
+                    st = self._lib.rsr_find_paths_request(h, qarr, n, paths, costs, statuses, threads)
+                elif size == 1:
                     st = self._lib.rsr_find_paths(h, qarr, n, paths, costs, statuses, threads)
                 else:
                     st = self._lib.rsr_find_paths_sized(h, qarr, n, size, paths, costs, statuses,
@@ -845,6 +971,10 @@ class Map:
         elif len(items) != 4:
             raise TypeError("a query must be (start, goal) or (sx, sy, gx, gy), not %r" % (q,))
         return _lib.Query(*(_coord(v, "query coordinate") for v in items))
+
+    def _query_request(self, q, agent_size):
+        q = self._query(q)
+        return Request((q.sx, q.sy), (q.gx, q.gy), agent_size=agent_size)
 
     def _batch_paths(self, n):
         paths = (ctypes.c_void_p * n)()
@@ -876,7 +1006,8 @@ class Search:
     more steps and the Path when it is done (with @max_ns, a step also stops
     after about that many nanoseconds, the clock read every 32 expansions);
     it raises NoPathError, MapChangedError (the map changed since the
-    search began) and the errors of find_path. cancel() drops it; `done`
+    search began), BudgetError (a request's max_expansions spent) and the
+    errors of find_path. cancel() drops it; `done`
     says whether it ended; `nodes_expanded` counts so far; `memory_bytes`
     is what its rsr_path holds.
     """
@@ -890,7 +1021,9 @@ class Search:
         self.done = False
         self.path = None
         with map_._reading() as h:
-            if agent_size == 1:
+            if isinstance(query, Request):  # librsr 0.3
+                st = self._lib.rsr_find_path_begin_request(h, ctypes.byref(query), self._handle)
+            elif agent_size == 1:
                 st = self._lib.rsr_find_path_begin(h, *query, self._handle)
             else:
                 sx, sy, gx, gy, alg = query

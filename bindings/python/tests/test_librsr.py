@@ -929,3 +929,167 @@ def test_run_ends_option():
         m.run_ends = True
         assert m.find_path((0, 0), (7, 5), algorithm="jps_plus").cost == pytest.approx(
             5 * 2 ** 0.5 + 2)
+
+
+# -- librsr 0.3: the general query (Request) ----------------------------------
+
+# A 2x2 agent on a 7x4 map: the wall's two cells in the lower rows make it
+# pass through the top rows. Anchor (3, 2) covers the wall, and of the
+# anchors at distance 1 from it only (4, 2) fits, reached at 6 + sqrt 2.
+AGENT_MAP = "type octile\nheight 4\nwidth 7\nmap\n.......\n.......\n...@...\n...@...\n"
+
+
+def same_answer(a, b):
+    """Two Paths (or the exceptions two calls raised) are the same answer."""
+    if isinstance(a, Exception) or isinstance(b, Exception):
+        return type(a) is type(b) and a.status == b.status
+    return (list(a) == list(b) and a.cost == b.cost and a.partial == b.partial
+            and a.nodes_expanded == b.nodes_expanded)
+
+
+def answer(call, *args, **kw):
+    try:
+        return call(*args, **kw)
+    except librsr.RsrError as e:
+        return e
+
+
+def test_request_nearest_for_an_agent():
+    with librsr.Map.parse(AGENT_MAP) as m:
+        m.enable_agent_size(2)
+        with pytest.raises(librsr.BlockedError):
+            m.find_path((0, 2), (3, 2), agent_size=2)
+        p = m.find_path((0, 2), (3, 2), agent_size=2, nearest=True)
+        assert p.partial and p[0] == (0, 2) and p[-1] == (4, 2)
+        assert p.cost == pytest.approx(6 + math.sqrt(2), abs=1e-9)
+        assert all(m.agent_fits(a, 2) for a in p)
+        r = librsr.Request((0, 2), (3, 2), agent_size=2, nearest=True)
+        assert r.size == 40 and r.nearest and r.start == (0, 2) and r.goal == (3, 2)
+        assert same_answer(m.find_path(r), p)
+        # Any algorithm for the agent through a Request, the same cost.
+        for alg in ("astar", "jps", "wavefront"):
+            q = librsr.Request((0, 2), (3, 2), algorithm=alg, agent_size=2, nearest=True)
+            got = m.find_path(q)
+            assert got.partial and got[-1] == (4, 2) and got.cost == pytest.approx(p.cost)
+        # A reachable goal: not partial, find_path's path.
+        q = m.find_path((0, 2), (5, 2), agent_size=2, nearest=True)
+        assert not q.partial and list(q) == list(m.find_path((0, 2), (5, 2), agent_size=2))
+        assert not m.find_path((0, 0), (6, 0)).partial
+        with pytest.raises(TypeError):
+            m.find_path(r, (1, 1))
+        with pytest.raises(TypeError):
+            m.find_path(r, nearest=True)
+
+
+def test_request_budget():
+    assert librsr.BudgetError.status == -11
+    assert librsr.status_string(-11) == "search budget spent"
+    rng = random.Random(303)
+    rows = random_rows(rng, 40, 30, 0.25)
+    with librsr.Map(40, 30, rows) as m:
+        m.preprocess()
+        cells = free_cells(rows)
+        tried = 0
+        while tried < 10:
+            a, b = rng.sample(cells, 2)
+            for alg in ("astar", "jps", "auto"):
+                free_run = m.find_path(a, b, algorithm=alg, nearest=True)
+                took = free_run.nodes_expanded
+                if took < 2:
+                    continue
+                tried += 1
+                with pytest.raises(librsr.BudgetError) as info:
+                    m.find_path(a, b, algorithm=alg, nearest=True, max_expansions=took - 1)
+                assert info.value.status == -11 and isinstance(info.value, librsr.RsrError)
+                assert same_answer(m.find_path(a, b, algorithm=alg, nearest=True,
+                                               max_expansions=took), free_run)
+                assert same_answer(m.find_path(a, b, algorithm=alg, nearest=True,
+                                               max_expansions=10 ** 9), free_run)
+                # Sliced: every step counts against the budget.
+                with pytest.raises(librsr.BudgetError):
+                    m.begin_search(a, b, algorithm=alg, nearest=True,
+                                   max_expansions=took - 1).run(3)
+                assert same_answer(m.begin_search(a, b, algorithm=alg, nearest=True,
+                                                  max_expansions=took).run(3), free_run)
+        with pytest.raises(librsr.InvalidArgumentError):
+            librsr.Request((0, 0), (1, 1), max_expansions=-1)
+
+
+@pytest.mark.parametrize("eight", [False, True])
+def test_request_sliced_equals_one_shot(eight):
+    rng = random.Random(404 + eight)
+    w, h = 30, 20
+    rows = random_rows(rng, w, h, 0.2)
+    with librsr.Map(w, h, rows, neighborhood=8 if eight else 4) as m:
+        for k in (2, 3):
+            m.enable_agent_size(k)
+        m.preprocess()
+        kinds = set()
+        for _ in range(60):
+            r = librsr.Request((rng.randrange(w), rng.randrange(h)),
+                               (rng.randrange(w), rng.randrange(h)),
+                               algorithm=rng.choice(list(librsr.Algorithm)),
+                               agent_size=rng.choice((0, 1, 2, 3)), nearest=rng.random() < 0.7,
+                               max_expansions=rng.choice((0, 0, 5, 50)))
+            one = answer(m.find_path, r)
+            for n in (1, 7, 1000):
+                sliced = answer(lambda: m.begin_search(r).run(n))
+                assert same_answer(sliced, one), (r, n, sliced, one)
+            kinds.add(type(one).__name__ if isinstance(one, Exception)
+                      else "partial" if one.partial else "path")
+        assert {"path", "partial", "BudgetError"} <= kinds, kinds
+
+
+def test_request_batch_equals_one_shot():
+    rng = random.Random(505)
+    w, h = 30, 20
+    rows = random_rows(rng, w, h, 0.2)
+    with librsr.Map(w, h, rows) as m:
+        m.enable_agent_size(2)
+        m.preprocess()
+        requests = []
+        for i in range(60):
+            requests.append(librsr.Request(
+                (rng.randrange(w), rng.randrange(h)), (rng.randrange(w), rng.randrange(h)),
+                algorithm=rng.choice(list(librsr.Algorithm)), agent_size=rng.choice((1, 2)),
+                nearest=i % 2 == 0, max_expansions=rng.choice((0, 0, 8))))
+        requests.append(((1, 1), (w - 2, h - 2)))  # a plain query beside them
+        for threads in (0, 1, 2):
+            batch = m.find_paths(requests, threads=threads, points=True)
+            costs = m.find_paths(requests, threads=threads)
+            for q, got, cost in zip(requests, batch, costs):
+                one = answer(m.find_path, q) if isinstance(q, librsr.Request) else \
+                    answer(m.find_path, *q)
+                if isinstance(one, Exception):
+                    assert got.error is not None and type(got.error) is type(one)
+                    assert got == [] and cost.error is not None
+                else:
+                    assert got.error is None and list(got) == list(one)
+                    assert got.cost == one.cost and got.partial == one.partial
+                    assert cost.cost == one.cost
+        statuses = {p.status for p in m.find_paths(requests)}
+        assert {0, librsr.BudgetError.status} <= statuses
+        c = free_cells(rows)[0]
+        assert m.find_paths([librsr.Request(c, c)])[0].cost == 0
+
+
+def test_request_with_a_wrong_size_is_refused():
+    with librsr.Map(8, 8) as m:
+        r = librsr.Request((0, 0), (7, 7))
+        assert m.find_path(r).cost == pytest.approx(7 * math.sqrt(2))
+        for bad in (0, 8, r.size - 8):
+            r.size = bad
+            with pytest.raises(librsr.InvalidArgumentError, match="size"):
+                m.find_path(r)
+            with pytest.raises(librsr.InvalidArgumentError, match="size"):
+                m.begin_search(r)
+            with pytest.raises(librsr.InvalidArgumentError):
+                m.find_paths([librsr.Request((0, 0), (1, 1)), r])
+        # A batch whose requests differ in size is refused as a whole.
+        r.size = 48
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_paths([librsr.Request((0, 0), (1, 1)), r])
+        r = librsr.Request((0, 0), (7, 7))
+        r.flags = 2  # a flag this version does not know
+        with pytest.raises(librsr.InvalidArgumentError):
+            m.find_path(r)
