@@ -27,6 +27,7 @@ namespace Librsr
         NotPreprocessed = -8,
         Internal = -9,
         MapChanged = -10, // the map changed under a time-sliced search, now cancelled
+        Budget = -11, // the search spent its Request.MaxExpansions without an answer
     }
 
     public enum Neighborhood { Four = 4, Eight = 8 }
@@ -74,6 +75,58 @@ namespace Librsr
     {
         public int Sx, Sy, Gx, Gy;
         public Query(int sx, int sy, int gx, int gy) { Sx = sx; Sy = sy; Gx = gx; Gy = gy; }
+    }
+
+    /// <summary>rsr_request_flag: bits of Request.Flags.</summary>
+    [Flags]
+    public enum RequestFlags : uint
+    {
+        None = 0,
+        /// <summary>An unreachable goal (blocked or cut off) is answered with the path to the
+        /// reachable cell nearest to it; Path.Partial then says so.</summary>
+        Nearest = 1,
+    }
+
+    /// <summary>
+    /// rsr_request: one query for Map.FindPath, Map.BeginFindPath and
+    /// Map.FindPaths, any combination of algorithm, agent size, nearest goal and
+    /// expansion budget. The struct grows in later releases: Size says how much of it
+    /// the caller knows, and the constructor sets it to Marshal.SizeOf(Request); a
+    /// Request with another Size (default(Request) has 0) is refused with
+    /// Status.InvalidArgument.
+    /// </summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct Request
+    {
+        public uint Size;
+        public RequestFlags Flags;
+        public int Sx, Sy, Gx, Gy;
+        public Algorithm Algorithm;
+        /// <summary>The agent's side (1..Rsr.MaxAgentSize, above 1 enabled first); 0 means 1.</summary>
+        public int AgentSize;
+        /// <summary>The most expansions the search may make (0: no limit); past it Status.Budget.</summary>
+        public ulong MaxExpansions;
+
+        /// <summary>The struct's size as this binding knows it, what Size must hold.</summary>
+        public static readonly uint CurrentSize = (uint)Marshal.SizeOf(typeof(Request));
+
+        public Request(int sx, int sy, int gx, int gy, Algorithm algorithm = Algorithm.Auto, int agentSize = 1,
+                       bool nearest = false, ulong maxExpansions = 0)
+        {
+            Size = CurrentSize;
+            Flags = nearest ? RequestFlags.Nearest : RequestFlags.None;
+            Sx = sx; Sy = sy; Gx = gx; Gy = gy;
+            Algorithm = algorithm;
+            AgentSize = agentSize;
+            MaxExpansions = maxExpansions;
+        }
+
+        /// <summary>RequestFlags.Nearest as a switch.</summary>
+        public bool Nearest
+        {
+            get { return (Flags & RequestFlags.Nearest) != 0; }
+            set { Flags = value ? Flags | RequestFlags.Nearest : Flags & ~RequestFlags.Nearest; }
+        }
     }
 
     /// <summary>A rectangle of the decomposition: top-left cell and size.</summary>
@@ -180,6 +233,14 @@ namespace Librsr
         [DllImport(Lib)] internal static extern Status rsr_find_path_step_timed(MapHandle map, PathHandle path, ulong maxExpansions, ulong maxNs);
         [DllImport(Lib)] internal static extern void rsr_find_path_cancel(PathHandle path);
 
+        // The general query (0.3): one rsr_request for one-shot, sliced and batch calls.
+        [DllImport(Lib)] internal static extern Status rsr_find_path_request(MapHandle map, [In] ref Request request, PathHandle path);
+        [DllImport(Lib)] internal static extern Status rsr_find_path_begin_request(MapHandle map, [In] ref Request request, PathHandle path);
+        // requests: an array whose stride is each request's Size, Marshal.SizeOf(Request).
+        [DllImport(Lib)] internal static extern Status rsr_find_paths_request(MapHandle map, [In] Request[] requests, UIntPtr n, IntPtr[] paths,
+                                                                             [Out] double[] costs, [Out] Status[] statuses, uint threads);
+        [DllImport(Lib)] internal static extern int rsr_path_partial(PathHandle path);
+
         internal static string Utf8(IntPtr s)
         {
             if (s == IntPtr.Zero) return "";
@@ -237,6 +298,13 @@ namespace Librsr
         public double Cost { get { return Native.rsr_path_cost(Handle); } }
         public ulong NodesExpanded { get { return Native.rsr_path_nodes_expanded(Handle); } }
         public ulong NodesGenerated { get { return Native.rsr_path_nodes_generated(Handle); } }
+
+        /// <summary>
+        /// True when the last query on the path was a nearest one (RequestFlags.Nearest,
+        /// FindPathNearest) whose goal could not be reached: the path ends at the
+        /// reachable cell nearest to the goal instead.
+        /// </summary>
+        public bool Partial { get { return Native.rsr_path_partial(Handle) != 0; } }
 
         /// <summary>Bytes the path holds: its result and the search scratch it keeps for reuse.</summary>
         public ulong MemoryBytes { get { return Native.rsr_path_memory_bytes(Handle).ToUInt64(); } }
@@ -446,6 +514,28 @@ namespace Librsr
         }
 
         /// <summary>
+        /// Answers <paramref name="request"/> into <paramref name="path"/>: an optimal path
+        /// by its algorithm for its agent size, to the nearest reachable cell when
+        /// RequestFlags.Nearest is set and the goal cannot be reached (Path.Partial),
+        /// within its expansion budget (else Status.Budget). Throws RsrException with
+        /// Status.InvalidArgument for a Size this library does not know.
+        /// </summary>
+        public void FindPath(Request request, Path path)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            Native.Check(Native.rsr_find_path_request(Handle, ref request, path.Handle));
+        }
+
+        /// <summary>A new Path answering <paramref name="request"/> (the caller disposes it).</summary>
+        public Path FindPath(Request request)
+        {
+            var path = new Path();
+            try { FindPath(request, path); }
+            catch { path.Dispose(); throw; }
+            return path;
+        }
+
+        /// <summary>
         /// For an agent of side <paramref name="agentSize"/> (enabled first with
         /// EnableAgentSize): an optimal path from anchor to anchor into
         /// <paramref name="path"/>, its points anchors, with the size's default search.
@@ -489,6 +579,17 @@ namespace Librsr
         {
             if (path == null) throw new ArgumentNullException("path");
             return Native.Done(Native.rsr_find_path_begin_sized(Handle, sx, sy, gx, gy, agentSize, algorithm, path.Handle));
+        }
+
+        /// <summary>
+        /// Starts a time-sliced answer to <paramref name="request"/> (FindPath(request)'s
+        /// answer); true when it needed no step. The steps together count against the
+        /// request's MaxExpansions: the step past it throws with Status.Budget.
+        /// </summary>
+        public bool BeginFindPath(Request request, Path path)
+        {
+            if (path == null) throw new ArgumentNullException("path");
+            return Native.Done(Native.rsr_find_path_begin_request(Handle, ref request, path.Handle));
         }
 
         /// <summary>At most maxExpansions expansions of the search on path; true when done.</summary>
@@ -566,6 +667,64 @@ namespace Librsr
             finally
             {
                 for (int i = 0; i < queries.Length; i++)
+                    if (held[i]) paths[i].Handle.DangerousRelease();
+            }
+        }
+
+        /// <summary>
+        /// A batch of requests, each answered as FindPath(request) (its own algorithm,
+        /// agent size, flags and budget): costs[i] and statuses[i] for each.
+        /// </summary>
+        public void FindPaths(Request[] requests, double[] costs, Status[] statuses, uint threads = 0)
+        {
+            FindPaths(requests, null, costs, statuses, threads);
+        }
+
+        /// <summary>
+        /// As FindPaths(requests, costs, statuses, threads), also filling paths[i]
+        /// (distinct Paths, or null where not wanted; paths itself may be null). Every
+        /// request must have the same Size (InvalidArgument for the batch otherwise).
+        /// </summary>
+        public void FindPaths(Request[] requests, Path[] paths, double[] costs, Status[] statuses, uint threads = 0)
+        {
+            if (requests == null || costs == null || statuses == null) throw new ArgumentNullException();
+            if (costs.Length < requests.Length || statuses.Length < requests.Length
+                || (paths != null && paths.Length < requests.Length))
+                throw new ArgumentException("costs, statuses and paths need one element per request");
+            var n = new UIntPtr((ulong)requests.Length);
+            WithRawPaths(paths, requests.Length,
+                         raw => Native.rsr_find_paths_request(Handle, requests, n, raw, costs, statuses, threads));
+        }
+
+        /// <summary>
+        /// Runs batch with paths as raw rsr_path handles (null when paths is null), each
+        /// handle AddRef'd for the call, and checks its status.
+        /// </summary>
+        void WithRawPaths(Path[] paths, int count, Func<IntPtr[], Status> batch)
+        {
+            if (paths == null)
+            {
+                Native.Check(batch(null));
+                return;
+            }
+            var distinct = new System.Collections.Generic.HashSet<Path>();
+            for (int i = 0; i < count; i++)
+                if (paths[i] != null && !distinct.Add(paths[i])) throw new ArgumentException("paths must be distinct objects");
+            var raw = new IntPtr[count];
+            var held = new bool[count];
+            try
+            {
+                for (int i = 0; i < count; i++)
+                {
+                    if (paths[i] == null) continue;
+                    paths[i].Handle.DangerousAddRef(ref held[i]);
+                    raw[i] = paths[i].Handle.DangerousGetHandle();
+                }
+                Native.Check(batch(raw));
+            }
+            finally
+            {
+                for (int i = 0; i < count; i++)
                     if (held[i]) paths[i].Handle.DangerousRelease();
             }
         }

@@ -2,7 +2,7 @@
 // The C# binding against the real librsr (meson test csharp): known
 // answers for every call of the binding (paths, batches, options, the
 // decomposition, components, agents, nearest goals, waypoints, smoothing,
-// time-sliced searches, maintenance), exceptions with the library's
+// time-sliced searches, maintenance, requests), exceptions with the library's
 // message, and handles freed once. Exits non-zero on the first failed check.
 using System;
 using Librsr;
@@ -267,6 +267,133 @@ static class TestLibrsr
         }
     }
 
+    static Status StatusOf(Action action)
+    {
+        try { action(); }
+        catch (RsrException e) { return e.Status; }
+        return Status.Ok;
+    }
+
+    // The general query on the agents' map: a 2x2 agent towards anchor (3, 2),
+    // which covers the wall; of the anchors at distance 1 only (4, 2) fits,
+    // reached through the top rows at 6 + sqrt 2. Budgets, slices and batches
+    // of requests give the one-shot answers.
+    static void Requests(Map arena)
+    {
+        Check(Request.CurrentSize == 40 && new Request(0, 0, 1, 1).Size == 40, "Request size " + Request.CurrentSize);
+        Check(Rsr.StatusString(Status.Budget) == "search budget spent", "budget status string");
+        const string text = "type octile\nheight 4\nwidth 7\nmap\n.......\n.......\n...@...\n...@...\n";
+        using (var m = Map.Parse(text))
+        using (var p = new Path())
+        using (var s = new Path())
+        {
+            m.EnableAgentSize(2);
+            Check(Throws(() => m.FindPathSized(0, 2, 3, 2, 2, p)).Status == Status.Blocked, "sized goal on the wall");
+            var r = new Request(0, 2, 3, 2, agentSize: 2, nearest: true);
+            Check(r.Nearest && r.Flags == RequestFlags.Nearest && r.AgentSize == 2, "request fields");
+            m.FindPath(r, p);
+            Point[] pts = p.Points;
+            Check(p.Partial && pts[0].X == 0 && pts[0].Y == 2 && pts[pts.Length - 1].X == 4 && pts[pts.Length - 1].Y == 2,
+                  "nearest for size 2: " + Show(pts));
+            Check(Near(p.Cost, 6 + Sqrt2), "nearest for size 2 cost " + p.Cost);
+            foreach (Point a in pts) Check(m.AgentFits(a.X, a.Y, 2), "anchor " + a + " fits");
+            foreach (Algorithm a in new[] { Algorithm.AStar, Algorithm.Jps, Algorithm.Wavefront })
+                using (var q = m.FindPath(new Request(0, 2, 3, 2, a, 2, true)))
+                    Check(q.Partial && Near(q.Cost, p.Cost), a + " for size 2: " + q.Cost);
+            m.FindPath(new Request(0, 2, 5, 2, agentSize: 2, nearest: true), s);
+            Check(!s.Partial && Near(s.Cost, 5 + 2 * Sqrt2), "a reachable goal is not partial");
+            Check(m.FindPathNearest(0, 0, 3, 3, s) && s.Partial, "FindPathNearest sets Partial too");
+            m.FindPath(0, 0, 6, 0, s);
+            Check(!s.Partial, "a later query clears Partial");
+
+            // Sliced: the one-shot answer, partial included.
+            bool done = m.BeginFindPath(r, s);
+            while (!done) done = m.StepFindPath(s, 1);
+            Check(s.Partial && SamePoints(s.Points, pts) && s.Cost == p.Cost, "sliced request: " + Show(s.Points));
+
+            // A budget below what the search took fails; at it, the same path.
+            var astar = new Request(0, 2, 3, 2, Algorithm.AStar, 2, true);
+            m.FindPath(astar, p);
+            ulong took = p.NodesExpanded;
+            Point[] full = p.Points;
+            Check(took > 1, "A* expansions " + took);
+            astar.MaxExpansions = took - 1;
+            Check(Throws(() => m.FindPath(astar, s)).Status == Status.Budget && s.Count == 0 && !s.Partial,
+                  "budget too small");
+            Check(Throws(() => { bool d = m.BeginFindPath(astar, s); while (!d) d = m.StepFindPath(s, 1); })
+                  .Status == Status.Budget, "sliced budget too small");
+            astar.MaxExpansions = took;
+            m.FindPath(astar, s);
+            Check(SamePoints(s.Points, full) && s.Partial && s.NodesExpanded == took, "budget enough: " + Show(s.Points));
+
+            // A batch of mixed requests: each the one-shot answer.
+            var requests = new[] {
+                r, astar, new Request(0, 2, 3, 2, Algorithm.AStar, 2, true, took - 1),
+                new Request(0, 0, 6, 3), new Request(0, 0, 6, 3, Algorithm.Jps, 1, false, 1000),
+                new Request(3, 2, 0, 0), new Request(0, 0, 5, 2, Algorithm.JpsPlus, 2),
+                new Request(0, 2, 3, 3, agentSize: 2, nearest: true),
+            };
+            int count = requests.Length;
+            var costs = new double[count];
+            var statuses = new Status[count];
+            var paths = new Path[count];
+            for (int i = 0; i < count; i++) paths[i] = new Path();
+            try
+            {
+                foreach (uint threads in new uint[] { 0, 1, 2 })
+                {
+                    m.FindPaths(requests, paths, costs, statuses, threads);
+                    for (int i = 0; i < count; i++)
+                    {
+                        Status one = StatusOf(() => m.FindPath(requests[i], s));
+                        Check(statuses[i] == one, "batch request " + i + ": " + statuses[i] + ", one-shot " + one);
+                        Check(SamePoints(paths[i].Points, s.Points) && paths[i].Partial == s.Partial
+                              && costs[i] == (one == Status.Ok ? s.Cost : 0.0), "batch request " + i + " path");
+                    }
+                    Check(statuses[0] == Status.Ok && statuses[2] == Status.Budget && statuses[5] == Status.Blocked
+                          && paths[0].Partial && !paths[3].Partial, "batch statuses");
+                }
+                var only = new double[count];
+                m.FindPaths(requests, only, statuses);
+                Check(only[0] == costs[0] && only[7] == costs[7], "batch without paths");
+
+                // The size field: what this library knows, the same throughout a batch.
+                var bad = r;
+                bad.Size = 8;
+                Check(Throws(() => m.FindPath(bad, s)).Status == Status.InvalidArgument, "size 8 refused");
+                Check(Throws(() => m.BeginFindPath(bad, s)).Status == Status.InvalidArgument, "size 8 refused (sliced)");
+                Check(Throws(() => m.FindPath(default(Request), s)).Status == Status.InvalidArgument, "default(Request) refused");
+                requests[3].Size += 8;
+                Check(Throws(() => m.FindPaths(requests, costs, statuses)).Status == Status.InvalidArgument,
+                      "a batch of mixed sizes refused");
+                var unknown = new Request(0, 0, 1, 1);
+                unknown.Flags = (RequestFlags)2;
+                Check(Throws(() => m.FindPath(unknown, s)).Status == Status.InvalidArgument, "an unknown flag refused");
+                var twice = new[] { paths[0], paths[0] };
+                try { m.FindPaths(new[] { r, r }, twice, costs, statuses); Check(false, "one path twice"); }
+                catch (ArgumentException) { }
+            }
+            finally { foreach (Path q in paths) q.Dispose(); }
+        }
+
+        // On arena2: a budget across slices, and a request equal to FindPath.
+        using (var one = arena.FindPath(91, 2, 279, 207, Algorithm.JpsPlus))
+        using (var s = new Path())
+        {
+            var r = new Request(91, 2, 279, 207, Algorithm.JpsPlus);
+            arena.FindPath(r, s);
+            Check(SamePoints(s.Points, one.Points) && s.NodesExpanded == one.NodesExpanded, "request = FindPath");
+            r.MaxExpansions = one.NodesExpanded - 1;
+            Check(!arena.BeginFindPath(r, s), "budgeted search begun");
+            RsrException e = Throws(() => { while (!arena.StepFindPath(s, 5)) { } });
+            Check(e.Status == Status.Budget && e.Message.Length > 0, "budget across steps: " + e.Status);
+            r.MaxExpansions = one.NodesExpanded;
+            Check(!arena.BeginFindPath(r, s), "begun again");
+            while (!arena.StepFindPath(s, 5)) { }
+            Check(SamePoints(s.Points, one.Points) && Near(s.Cost, one.Cost), "enough budget across steps");
+        }
+    }
+
     static int Main(string[] args)
     {
         string maps = args.Length > 0 ? args[0] : "data/maps";
@@ -341,6 +468,7 @@ static class TestLibrsr
                 finally { foreach (Path p in paths) p.Dispose(); }
 
                 Slicing(m);
+                Requests(m);
             }
 
             Decomposition();
