@@ -344,6 +344,8 @@ local function read_path(p)
   local out = {cost = C.rsr_path_cost(p), nodes_expanded = tonumber(C.rsr_path_nodes_expanded(p)),
                nodes_generated = tonumber(C.rsr_path_nodes_generated(p))}
   for i = 0, n - 1 do out[i + 1] = {x = pts[i].x, y = pts[i].y} end
+  -- librsr 0.3: true when a nearest query ended short of an unreachable goal.
+  out.partial = C.rsr_path_partial(p) ~= 0
   -- librsr 0.2: where the direction changes, ends included.
   local nw = tonumber(C.rsr_path_waypoints(p, nil, 0))
   local buf = ffi.new("rsr_point[?]", math.max(nw, 1))
@@ -364,11 +366,51 @@ local function scratch_path(map)
   return map.scratch
 end
 
+-- librsr 0.3: the general query. Options, a table of any of
+--   algorithm      a name as find_path takes it ("auto" by default)
+--   agent_size     the agent's side (anchors; enable_agent_size first), 1
+--   nearest        true: an unreachable goal (blocked or cut off; it must be
+--                  on the map) is answered with the path to the reachable cell
+--                  nearest to it, and the path's partial is true
+--   max_expansions the most nodes the search may expand (0 or math.huge: no
+--                  limit); past it the query raises BUDGET
+-- fill an rsr_request; any other named key raises.
+local request_keys = {algorithm = true, agent_size = true, nearest = true, max_expansions = true}
+local REQUEST_NEAREST = names_of("rsr_request_flag").nearest
+
+local function fill_request(r, sx, sy, gx, gy, opts)
+  for k in pairs(opts) do
+    if type(k) == "string" and not request_keys[k] then invalid("unknown request option " .. k) end
+  end
+  if opts.nearest ~= nil and type(opts.nearest) ~= "boolean" then
+    invalid("nearest must be true or false, not " .. type(opts.nearest))
+  end
+  local budget = opts.max_expansions or 0
+  if budget == math.huge then budget = 0 end
+  if type(budget) ~= "number" or budget < 0 or budget ~= math.floor(budget) or budget >= 2 ^ 63 then
+    invalid("max_expansions must be a whole number not below 0")
+  end
+  r.size = ffi.sizeof("rsr_request")
+  r.flags = opts.nearest and REQUEST_NEAREST or 0
+  r.sx, r.sy, r.gx, r.gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
+  r.algorithm = key_of(algorithms, opts.algorithm or "auto", "algorithm")
+  r.agent_size = int32(opts.agent_size or 1, "agent size")
+  r.max_expansions = budget
+  return r
+end
+
 -- The optimal path from (sx, sy) to (gx, gy): an array of {x =, y =} with
--- fields cost, nodes_expanded, nodes_generated. algorithm: "auto" (default),
--- "astar" or "rsr".
+-- fields cost, nodes_expanded, nodes_generated, partial. The fifth argument
+-- is an algorithm ("auto", the default, "astar", "rsr", ...) or a table of
+-- request options (above).
 function Map:find_path(sx, sy, gx, gy, algorithm)
   local h = live(self)
+  if type(algorithm) == "table" then
+    local r = fill_request(ffi.new("rsr_request"), sx, sy, gx, gy, algorithm)
+    local scratch = scratch_path(self)
+    check(C.rsr_find_path_request(h, r, scratch))
+    return read_path(scratch)
+  end
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   local alg = key_of(algorithms, algorithm or "auto", "algorithm")
   local scratch = scratch_path(self)
@@ -418,7 +460,9 @@ end
 -- clock read every 32 expansions; math.huge is no limit) and returns
 -- nil while it needs more steps, the path (as find_path's) when done; it
 -- raises NO_PATH, MAP_CHANGED (the map changed since it began) and the
--- errors of find_path. s:cancel() drops it.
+-- errors of find_path. s:cancel() drops it. librsr 0.3: with a table of
+-- request options in place of the algorithm (as find_path), the steps
+-- together count against its max_expansions: the step past it raises BUDGET.
 local Search = {}
 Search.__index = Search
 
@@ -433,6 +477,15 @@ end
 
 function Map:begin_search(sx, sy, gx, gy, algorithm, agent_size)
   local h = live(self)
+  if type(algorithm) == "table" then
+    if agent_size ~= nil then invalid("agent_size goes in the options table") end
+    local r = fill_request(ffi.new("rsr_request"), sx, sy, gx, gy, algorithm)
+    local out = ffi.new("rsr_path *[1]")
+    check(C.rsr_path_create(out))
+    local s = setmetatable({map = self, handle = ffi.gc(out[0], C.rsr_path_destroy), done = false}, Search)
+    search_result(s, C.rsr_find_path_begin_request(h, r, s.handle))
+    return s
+  end
   sx, sy, gx, gy = coord(sx, "sx"), coord(sy, "sy"), coord(gx, "gx"), coord(gy, "gy")
   local alg = key_of(algorithms, algorithm or "auto", "algorithm")
   local size = int32(agent_size or 1, "agent size")
@@ -509,10 +562,44 @@ function Map:find_path_sized(sx, sy, gx, gy, k)
   return read_path(scratch)
 end
 
+-- A batch of requests (librsr 0.3): each query {sx, sy, gx, gy, options...}
+-- answered as find_path(sx, sy, gx, gy, options) would; a query without
+-- options takes the batch's agent size. A nearest query's result says
+-- partial.
+local function find_paths_request(h, queries, n, threads, size)
+  local rs = ffi.new("rsr_request[?]", math.max(n, 1))
+  local paths = ffi.new("rsr_path *[?]", math.max(n, 1))
+  local owned = {}
+  for i, q in ipairs(queries) do
+    if type(q) ~= "table" or #q ~= 4 then invalid("query " .. i .. " must be {sx, sy, gx, gy, ...}") end
+    fill_request(rs[i - 1], q[1], q[2], q[3], q[4], q)
+    if q.agent_size == nil then rs[i - 1].agent_size = size end
+    if q.nearest then
+      local out = ffi.new("rsr_path *[1]")
+      check(C.rsr_path_create(out))
+      owned[i] = ffi.gc(out[0], C.rsr_path_destroy)
+      paths[i - 1] = owned[i]
+    end
+  end
+  local costs = ffi.new("double[?]", math.max(n, 1))
+  local statuses = ffi.new("rsr_status[?]", math.max(n, 1))
+  check(C.rsr_find_paths_request(h, rs, n, paths, costs, statuses, threads))
+  return costs, statuses, owned
+end
+
+local function has_options(q)
+  if type(q) ~= "table" then return false end
+  for k in pairs(q) do if type(k) == "string" then return true end end
+  return false
+end
+
 -- Many queries ({sx, sy, gx, gy} each) over `threads` C threads (0: one per
 -- core), for agents of size agent_size (default 1; anchors, as
 -- find_path_sized). Returns one result per query: {cost = c}, or {error = e}
 -- with e an error object like those raised (status, name, message).
+-- librsr 0.3: a query may carry request options as named fields
+-- ({sx, sy, gx, gy, nearest = true, algorithm = "astar", ...}); the batch is
+-- then one of requests, a nearest query's result also holding partial.
 function Map:find_paths(queries, threads, agent_size)
   local h = live(self)
   if type(queries) ~= "table" then invalid("queries must be a table, not " .. type(queries)) end
@@ -520,6 +607,23 @@ function Map:find_paths(queries, threads, agent_size)
   if threads < 0 then invalid("threads must not be negative") end
   local size = int32(agent_size or 1, "agent size")
   local n = #queries
+  for _, q in ipairs(queries) do
+    if has_options(q) then
+      local costs, statuses, owned = find_paths_request(h, queries, n, threads, size)
+      local out = {}
+      for i = 0, n - 1 do
+        local st = tonumber(statuses[i])
+        if st == 0 then
+          out[i + 1] = {cost = costs[i]}
+          if owned[i + 1] then out[i + 1].partial = C.rsr_path_partial(owned[i + 1]) ~= 0 end
+        else
+          out[i + 1] = {error = setmetatable({status = st, name = status_name[st] or "UNKNOWN",
+            message = ffi.string(C.rsr_status_string(st))}, Error)}
+        end
+      end
+      return out
+    end
+  end
   local qs = ffi.new("rsr_query[?]", math.max(n, 1))
   for i, q in ipairs(queries) do
     if type(q) ~= "table" or #q ~= 4 then invalid("query " .. i .. " must be {sx, sy, gx, gy}") end

@@ -448,6 +448,9 @@ static void push_path(lua_State *L, const rsr_path *p) {
     lua_setfield(L, -2, "nodes_expanded");
     lua_pushinteger(L, (lua_Integer)rsr_path_nodes_generated(p));
     lua_setfield(L, -2, "nodes_generated");
+    /* librsr 0.3: true when a nearest query ended short of an unreachable goal. */
+    lua_pushboolean(L, rsr_path_partial(p));
+    lua_setfield(L, -2, "partial");
     /* librsr 0.2: the waypoints, in a userdata buffer the GC frees. */
     const size_t nw = rsr_path_waypoints(p, NULL, 0);
     rsr_point *wp = lua_newuserdatauv(L, (nw ? nw : 1) * sizeof *wp, 0);
@@ -460,10 +463,83 @@ static void push_path(lua_State *L, const rsr_path *p) {
 /* As find_path, plus the smoothed path (librsr 0.2). */
 static int m_find_path_smoothed(lua_State *L);
 
+/* ---- librsr 0.3: the general query ---- */
+
+/* The options of a request, as in rsr.lua: algorithm, agent_size, nearest,
+ * max_expansions (0 or math.huge: no limit). */
+static const char *const request_keys[] = {"algorithm", "agent_size", "nearest", "max_expansions", NULL};
+
+/* True when the table at @idx has a named (string) key. */
+static int has_options(lua_State *L, int idx) {
+    if (lua_type(L, idx) != LUA_TTABLE) return 0;
+    idx = lua_absindex(L, idx);
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) == LUA_TSTRING) {
+            lua_pop(L, 1);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static uint64_t budget_arg(lua_State *L, int idx) {
+    if (lua_isnil(L, idx)) return 0;
+    if (lua_isinteger(L, idx)) {
+        const lua_Integer v = lua_tointeger(L, idx);
+        if (v < 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be a whole number not below 0");
+        return (uint64_t)v;
+    }
+    const lua_Number v = lua_type(L, idx) == LUA_TNUMBER ? lua_tonumber(L, idx) : -1;
+    if (v == HUGE_VAL) return 0;
+    if (!(v >= 0) || v != floor(v) || v >= 9223372036854775808.0)
+        raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be a whole number not below 0");
+    return (uint64_t)v;
+}
+
+/* Fills *r for (sx, sy) -> (gx, gy) from the options table at @opts; an
+ * absent agent_size is @size. Any other named key raises. */
+static void request_arg(lua_State *L, int opts, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                        int size, rsr_request *r) {
+    opts = lua_absindex(L, opts);
+    lua_pushnil(L);
+    while (lua_next(L, opts)) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) != LUA_TSTRING) continue;
+        const char *key = lua_tostring(L, -1);
+        int known = 0;
+        for (int i = 0; request_keys[i] && !known; ++i) known = !strcmp(request_keys[i], key);
+        if (!known) raisef(L, RSR_ERR_INVALID_ARGUMENT, "unknown request option %s", key);
+    }
+    memset(r, 0, sizeof *r);
+    r->size = (uint32_t)sizeof *r;
+    r->sx = sx, r->sy = sy, r->gx = gx, r->gy = gy;
+    lua_getfield(L, opts, "nearest");
+    if (!lua_isnil(L, -1) && lua_type(L, -1) != LUA_TBOOLEAN)
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "nearest must be true or false, not %s", luaL_typename(L, -1));
+    r->flags = lua_toboolean(L, -1) ? RSR_REQUEST_NEAREST : 0u;
+    lua_getfield(L, opts, "max_expansions");
+    r->max_expansions = budget_arg(L, -1);
+    lua_getfield(L, opts, "algorithm");
+    r->algorithm = name_arg(L, -1, rsr_algorithm_names, "algorithm", "auto");
+    lua_getfield(L, opts, "agent_size");
+    r->agent_size = lua_isnil(L, -1) ? size : (int32_t)size_arg(L, -1, "agent size");
+    lua_pop(L, 4);
+}
+
 static int m_find_path(lua_State *L) {
     lmap *m = check_map(L, 1);
     const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
     const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
+    if (lua_type(L, 6) == LUA_TTABLE) { /* librsr 0.3: request options */
+        rsr_request r;
+        request_arg(L, 6, sx, sy, gx, gy, 1, &r);
+        if (!m->scratch) check(L, rsr_path_create(&m->scratch));
+        check(L, rsr_find_path_request(m->map, &r, m->scratch));
+        push_path(L, m->scratch);
+        return 1;
+    }
     const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
     if (!m->scratch) check(L, rsr_path_create(&m->scratch));
     if (alg == RSR_ALGORITHM_AUTO)
@@ -529,8 +605,16 @@ static int m_begin_search(lua_State *L) {
     lmap *m = check_map(L, 1);
     const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
     const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
-    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
-    const int size = lua_isnoneornil(L, 7) ? 1 : (int)size_arg(L, 7, "agent size");
+    rsr_request r;
+    const int requested = lua_type(L, 6) == LUA_TTABLE; /* librsr 0.3: request options */
+    if (requested) {
+        if (!lua_isnoneornil(L, 7)) raise(L, RSR_ERR_INVALID_ARGUMENT, "agent_size goes in the options table");
+        request_arg(L, 6, sx, sy, gx, gy, 1, &r);
+    }
+    const rsr_algorithm alg =
+        requested ? RSR_ALGORITHM_AUTO
+                  : (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    const int size = requested || lua_isnoneornil(L, 7) ? 1 : (int)size_arg(L, 7, "agent size");
     lsearch *s = lua_newuserdatauv(L, sizeof *s, 1);
     s->path = NULL;
     s->done = 0;
@@ -540,8 +624,9 @@ static int m_begin_search(lua_State *L) {
     check(L, rsr_path_create(&s->path));
     const int top = lua_gettop(L);
     const rsr_status begun =
-        size == 1 ? rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)
-                  : rsr_find_path_begin_sized(m->map, sx, sy, gx, gy, size, alg, s->path);
+        requested   ? rsr_find_path_begin_request(m->map, &r, s->path)
+        : size == 1 ? rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)
+                    : rsr_find_path_begin_sized(m->map, sx, sy, gx, gy, size, alg, s->path);
     if (search_result(L, s, begun))
         lua_pop(L, 1); /* answered at once: step() will return it */
     lua_settop(L, top);
@@ -650,6 +735,71 @@ static void query_arg(lua_State *L, lua_Integer i, rsr_query *q) {
     q->sx = v[0], q->sy = v[1], q->gx = v[2], q->gy = v[3];
 }
 
+/* Pushes the result table of a batch: {cost =} or {error =}, and partial
+ * where @partial (may be NULL) is 0 or 1 (-1: not known). */
+static void push_batch(lua_State *L, size_t n, const double *costs, const rsr_status *statuses,
+                       const signed char *partial) {
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        lua_createtable(L, 0, 2);
+        if (statuses[i] == RSR_OK) {
+            lua_pushnumber(L, costs[i]);
+            lua_setfield(L, -2, "cost");
+            if (partial && partial[i] >= 0) {
+                lua_pushboolean(L, partial[i]);
+                lua_setfield(L, -2, "partial");
+            }
+        } else {
+            push_error(L, statuses[i], rsr_status_string(statuses[i]));
+            lua_setfield(L, -2, "error");
+        }
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+}
+
+/* librsr 0.3: a batch of requests, each query {sx, sy, gx, gy, options...};
+ * a nearest query's result also says partial. */
+static int find_paths_request(lua_State *L, const rsr_map *map, size_t n, unsigned threads, int size) {
+    const size_t bytes = n * (sizeof(rsr_request) + sizeof(rsr_path *) + sizeof(double) +
+                              sizeof(rsr_status) + 1);
+    unsigned char *buf = lua_newuserdatauv(L, bytes ? bytes : 1, 0);
+    rsr_request *rs = (rsr_request *)buf;
+    rsr_path **paths = (rsr_path **)(buf + n * sizeof(rsr_request));
+    double *costs = (double *)(buf + n * (sizeof(rsr_request) + sizeof(rsr_path *)));
+    rsr_status *statuses =
+        (rsr_status *)(buf + n * (sizeof(rsr_request) + sizeof(rsr_path *) + sizeof(double)));
+    signed char *partial = (signed char *)(buf + n * (sizeof(rsr_request) + sizeof(rsr_path *) +
+                                                      sizeof(double) + sizeof(rsr_status)));
+    for (size_t i = 0; i < n; ++i) {
+        const lua_Integer q = (lua_Integer)i + 1;
+        if (lua_rawgeti(L, 2, q) != LUA_TTABLE || lua_rawlen(L, -1) != 4)
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "query %d must be {sx, sy, gx, gy, ...}", (int)q);
+        int32_t v[4];
+        for (int k = 0; k < 4; ++k) {
+            lua_rawgeti(L, -1, k + 1);
+            v[k] = coord_arg(L, -1, "query coordinate");
+            lua_pop(L, 1);
+        }
+        request_arg(L, -1, v[0], v[1], v[2], v[3], size, &rs[i]);
+        lua_pop(L, 1);
+        paths[i] = NULL;
+        partial[i] = -1;
+    }
+    /* Paths for the nearest queries only, freed before anything can raise. */
+    rsr_status st = RSR_OK;
+    for (size_t i = 0; i < n && st == RSR_OK; ++i)
+        if (rs[i].flags & RSR_REQUEST_NEAREST) st = rsr_path_create(&paths[i]);
+    if (st == RSR_OK) st = rsr_find_paths_request(map, rs, n, paths, costs, statuses, threads);
+    for (size_t i = 0; i < n; ++i) {
+        if (!paths[i]) continue;
+        partial[i] = (signed char)rsr_path_partial(paths[i]);
+        rsr_path_destroy(paths[i]);
+    }
+    check(L, st);
+    push_batch(L, n, costs, statuses, partial);
+    return 1;
+}
+
 static int m_find_paths(lua_State *L) {
     const rsr_map *map = check_map(L, 1)->map;
     if (lua_type(L, 2) != LUA_TTABLE)
@@ -658,6 +808,12 @@ static int m_find_paths(lua_State *L) {
     if (threads < 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "threads must not be negative");
     const int size = lua_isnoneornil(L, 4) ? 1 : (int)size_arg(L, 4, "agent size");
     const size_t n = lua_rawlen(L, 2);
+    for (size_t i = 0; i < n; ++i) {
+        lua_rawgeti(L, 2, (lua_Integer)i + 1);
+        const int options = has_options(L, -1);
+        lua_pop(L, 1);
+        if (options) return find_paths_request(L, map, n, (unsigned)threads, size);
+    }
     /* One userdata holds the queries, costs and statuses: freed by the GC,
      * also when an error is raised below. */
     const size_t bytes = n * (sizeof(rsr_query) + sizeof(double) + sizeof(rsr_status));
@@ -668,18 +824,7 @@ static int m_find_paths(lua_State *L) {
     for (size_t i = 0; i < n; ++i) query_arg(L, (lua_Integer)i + 1, &qs[i]);
     check(L, size == 1 ? rsr_find_paths(map, qs, n, NULL, costs, statuses, (unsigned)threads)
                        : rsr_find_paths_sized(map, qs, n, size, NULL, costs, statuses, (unsigned)threads));
-    lua_createtable(L, (int)n, 0);
-    for (size_t i = 0; i < n; ++i) {
-        lua_createtable(L, 0, 1);
-        if (statuses[i] == RSR_OK) {
-            lua_pushnumber(L, costs[i]);
-            lua_setfield(L, -2, "cost");
-        } else {
-            push_error(L, statuses[i], rsr_status_string(statuses[i]));
-            lua_setfield(L, -2, "error");
-        }
-        lua_rawseti(L, -2, (lua_Integer)i + 1);
-    }
+    push_batch(L, n, costs, statuses, NULL);
     return 1;
 }
 

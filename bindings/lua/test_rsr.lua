@@ -733,6 +733,195 @@ test("timed steps, sized searches and sized batches (0.2)", function()
   end
 end)
 
+-- librsr 0.3: the general query ------------------------------------------
+
+-- A 2x2 agent on a 7x4 map: the wall's two cells in the lower rows make it
+-- pass through the top rows. Anchor (3, 2) covers the wall, and of the
+-- anchors at distance 1 from it only (4, 2) fits, reached at 6 + sqrt 2.
+local AGENT_MAP = "type octile\nheight 4\nwidth 7\nmap\n.......\n.......\n...@...\n...@...\n"
+local ALGORITHMS = {"auto", "astar", "rsr", "jps", "jps_plus", "jps_pruned", "wavefront", "jps_landmarks"}
+
+-- What a call answered: {ok = true, path = p} or {ok = false, name = error name}.
+local function answer(fn, ...)
+  local ok, r = pcall(fn, ...)
+  if ok then return {ok = true, path = r} end
+  check(rsr.is_error(r), "not an rsr error: " .. tostring(r))
+  return {ok = false, name = r.name}
+end
+
+local function same_answer(a, b, what)
+  check(a.ok == b.ok and a.name == b.name,
+        what .. ": " .. tostring(a.name or "a path") .. " vs " .. tostring(b.name or "a path"))
+  if not a.ok then return end
+  local p, q = a.path, b.path
+  check(#p == #q and p.cost == q.cost and p.partial == q.partial and
+        p.nodes_expanded == q.nodes_expanded, what .. ": different paths")
+  for i = 1, #p do check(p[i].x == q[i].x and p[i].y == q[i].y, what .. ": different cells") end
+end
+
+local function run_search(s, n)
+  local p = s:step(n)
+  while p == nil do p = s:step(n) end
+  return p
+end
+
+test("a nearest request for a 2x2 agent (0.3)", function()
+  local m = rsr.parse(AGENT_MAP)
+  m:enable_agent_size(2)
+  raises("BLOCKED", m.find_path_sized, m, 0, 2, 3, 2, 2)
+  local p = m:find_path(0, 2, 3, 2, {agent_size = 2, nearest = true})
+  check(p.partial == true and p[1].x == 0 and p[1].y == 2 and p[#p].x == 4 and p[#p].y == 2,
+        ("ends at (%d, %d)"):format(p[#p].x, p[#p].y))
+  check(near(p.cost, 6 + SQRT2), "cost " .. p.cost)
+  for i = 1, #p do check(m:agent_fits(p[i].x, p[i].y, 2), "an anchor that does not fit") end
+  for _, alg in ipairs({"astar", "jps", "wavefront"}) do
+    local q = m:find_path(0, 2, 3, 2, {agent_size = 2, nearest = true, algorithm = alg})
+    check(q.partial and q[#q].x == 4 and near(q.cost, p.cost), alg .. " for size 2")
+  end
+  local q = m:find_path(0, 2, 5, 2, {agent_size = 2, nearest = true})
+  check(q.partial == false and q.cost == m:find_path_sized(0, 2, 5, 2, 2).cost, "a reachable goal")
+  check(m:find_path(0, 0, 6, 0).partial == false and m:find_path_nearest(0, 0, 3, 3).partial == true)
+  check(m:find_path(0, 0, 6, 0, {}).cost == 6, "no options: find_path's answer")
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 2, 3, 2, {agent_size = 2, nearest = 1})
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 2, 3, 2, {agent_sise = 2})
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 2, 3, 2, {algorithm = "dijkstra"})
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 2, 3, 2, {agent_size = 3})
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 0, 6, 0, {max_expansions = -1})
+  raises("INVALID_ARGUMENT", m.find_path, m, 0, 0, 6, 0, {max_expansions = 1.5})
+  raises("INVALID_ARGUMENT", m.begin_search, m, 0, 2, 3, 2, {nearest = true}, 2)
+  raises("BLOCKED", m.find_path, m, 0, 2, 3, 2, {agent_size = 2})
+  m:close()
+end)
+
+test("an expansion budget (0.3)", function()
+  check(rsr.status.BUDGET == -11)
+  local w, h = 40, 30
+  local rows = random_rows(w, h, 25)
+  local m = rsr.new(w, h, rows):preprocess()
+  local cells, tried = free_cells(rows, w, h), 0
+  while tried < 10 do
+    local a, b = cells[random(#cells) + 1], cells[random(#cells) + 1]
+    for _, alg in ipairs({"astar", "jps", "auto"}) do
+      local opts = {algorithm = alg, nearest = true}
+      local free_run = answer(m.find_path, m, a[1], a[2], b[1], b[2], opts)
+      local took = free_run.path.nodes_expanded
+      if took >= 2 then
+        tried = tried + 1
+        opts.max_expansions = took - 1
+        local e = raises("BUDGET", m.find_path, m, a[1], a[2], b[1], b[2], opts)
+        check(e.status == -11)
+        raises("BUDGET", function() run_search(m:begin_search(a[1], a[2], b[1], b[2], opts), 3) end)
+        opts.max_expansions = took
+        same_answer(answer(m.find_path, m, a[1], a[2], b[1], b[2], opts), free_run, "budget enough")
+        same_answer(answer(function() return run_search(m:begin_search(a[1], a[2], b[1], b[2], opts), 3) end),
+                    free_run, "sliced, budget enough")
+        opts.max_expansions = math.huge
+        same_answer(answer(m.find_path, m, a[1], a[2], b[1], b[2], opts), free_run, "no limit")
+      end
+    end
+  end
+  m:close()
+end)
+
+-- Requests with every kind of option, at random: {sx, sy, gx, gy, options}.
+local function random_requests(w, h, count, sizes)
+  local out = {}
+  for i = 1, count do
+    local opts = {algorithm = ALGORITHMS[random(#ALGORITHMS) + 1], nearest = random(10) < 7}
+    if random(2) == 0 then opts.agent_size = sizes[random(#sizes) + 1] end
+    if random(2) == 0 then opts.max_expansions = random(40) end
+    out[i] = {random(w), random(h), random(w), random(h), opts}
+  end
+  return out
+end
+
+test("sliced requests equal one-shot ones (0.3)", function()
+  local kinds = {}
+  for _, nb in ipairs({4, 8}) do
+    local w, h = 30, 20
+    local m = rsr.new(w, h, random_rows(w, h, 20), nb)
+    m:enable_agent_size(2)
+    m:enable_agent_size(3)
+    m:preprocess()
+    for _, r in ipairs(random_requests(w, h, 60, {1, 2, 3})) do
+      local one = answer(m.find_path, m, r[1], r[2], r[3], r[4], r[5])
+      for _, n in ipairs({1, 7, 1000}) do
+        same_answer(answer(function() return run_search(m:begin_search(r[1], r[2], r[3], r[4], r[5]), n) end),
+                    one, "sliced in steps of " .. n)
+      end
+      kinds[one.ok and (one.path.partial and "partial" or "path") or one.name] = true
+    end
+    m:close()
+  end
+  check(kinds.path and kinds.partial and kinds.BUDGET, "every kind of answer")
+end)
+
+test("batches of requests equal one-shot ones (0.3)", function()
+  local w, h = 30, 20
+  local rows = random_rows(w, h, 20)
+  local m = rsr.new(w, h, rows):preprocess()
+  m:enable_agent_size(2)
+  local requests, queries = random_requests(w, h, 60, {1, 2}), {}
+  for i, r in ipairs(requests) do
+    local q = {r[1], r[2], r[3], r[4]}
+    for k, v in pairs(r[5]) do q[k] = v end
+    queries[i] = q
+  end
+  local c = free_cells(rows, w, h)
+  queries[#queries + 1] = {c[1][1], c[1][2], c[#c][1], c[#c][2]} -- a plain query beside them
+  requests[#requests + 1] = {c[1][1], c[1][2], c[#c][1], c[#c][2], {}}
+  local seen = {}
+  for _, threads in ipairs({0, 1, 2}) do
+    local got = m:find_paths(queries, threads)
+    check(#got == #queries)
+    for i, r in ipairs(requests) do
+      local one = answer(m.find_path, m, r[1], r[2], r[3], r[4], r[5])
+      if one.ok then
+        check(got[i].cost == one.path.cost, "batch cost of request " .. i)
+        local partial = nil -- known for the nearest queries only
+        if r[5].nearest then partial = one.path.partial end
+        check(got[i].partial == partial, "batch partial of request " .. i)
+        seen[one.path.partial and "partial" or "path"] = true
+      else
+        check(got[i].error and got[i].error.name == one.name, "batch error of request " .. i)
+        seen[one.name] = true
+      end
+    end
+  end
+  check(seen.path and seen.partial and seen.BUDGET, "every kind of answer")
+  -- The batch's agent size for a query without its own.
+  m:enable_agent_size(3)
+  local sized = m:find_paths({{0, 0, 5, 5, nearest = false}, {0, 0, 5, 5, agent_size = 1}}, 1, 3)
+  local one = answer(m.find_path, m, 0, 0, 5, 5, {agent_size = 3})
+  check((sized[1].cost == (one.ok and one.path.cost or nil)) and
+        (sized[1].error and sized[1].error.name) == one.name, "batch agent size")
+  raises("INVALID_ARGUMENT", m.find_paths, m, {{0, 0, 1, 1, nearest = true}, {0, 0, 1, 1, speed = 2}})
+  m:close()
+end)
+
+test("a request with a wrong size is refused (LuaJIT FFI)", function()
+  if not jit then return print("  (the C module fills rsr_request itself: no size to get wrong)") end
+  local ffi = require("ffi")
+  local C = rsr.load_library()
+  local m = rsr.new(8, 8)
+  local path = ffi.new("rsr_path *[1]")
+  check(C.rsr_path_create(path) == 0)
+  path = ffi.gc(path[0], C.rsr_path_destroy)
+  local r = ffi.new("rsr_request", {ffi.sizeof("rsr_request"), 0, 0, 0, 7, 7, 0, 1, 0})
+  check(C.rsr_find_path_request(m.handle, r, path) == 0 and near(C.rsr_path_cost(path), 7 * SQRT2))
+  for _, size in ipairs({0, 8, ffi.sizeof("rsr_request") - 8}) do
+    r.size = size
+    check(C.rsr_find_path_request(m.handle, r, path) == rsr.status.INVALID_ARGUMENT, "size " .. size)
+    check(C.rsr_find_path_begin_request(m.handle, r, path) == rsr.status.INVALID_ARGUMENT)
+  end
+  local rs = ffi.new("rsr_request[2]", {{ffi.sizeof("rsr_request"), 0, 0, 0, 1, 1, 0, 1, 0},
+                                        {ffi.sizeof("rsr_request") + 8, 0, 0, 0, 1, 1, 0, 1, 0}})
+  local statuses = ffi.new("rsr_status[2]")
+  check(C.rsr_find_paths_request(m.handle, rs, 2, nil, nil, statuses, 1) == rsr.status.INVALID_ARGUMENT,
+        "a batch of mixed sizes")
+  m:close()
+end)
+
 for _, t in ipairs(tests) do
   local ok, err = pcall(t[2])
   if ok then
