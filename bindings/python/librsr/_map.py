@@ -166,14 +166,19 @@ class Request(_lib.Request):
         self.flags = (self.flags | _lib.REQUEST_NEAREST) if on else (self.flags & ~_lib.REQUEST_NEAREST)
 
     def __repr__(self):
-        extra = "".join((
-            ", algorithm=%r" % Algorithm(self.algorithm).name.lower()
-            if self.algorithm in Algorithm._value2member_map_ and self.algorithm else
-            (", algorithm=%d" % self.algorithm if self.algorithm else ""),
-            ", agent_size=%d" % self.agent_size if self.agent_size not in (0, 1) else "",
-            ", nearest=True" if self.nearest else "",
-            ", max_expansions=%d" % self.max_expansions if self.max_expansions else ""))
-        return "Request(%r, %r%s)" % (self.start, self.goal, extra)
+        extra = []
+        if self.algorithm:
+            try:
+                extra.append("algorithm=%r" % Algorithm(self.algorithm).name.lower())
+            except ValueError:
+                extra.append("algorithm=%d" % self.algorithm)
+        if self.agent_size not in (0, 1):
+            extra.append("agent_size=%d" % self.agent_size)
+        if self.nearest:
+            extra.append("nearest=True")
+        if self.max_expansions:
+            extra.append("max_expansions=%d" % self.max_expansions)
+        return "Request(%s)" % ", ".join([repr(self.start), repr(self.goal)] + extra)
 
 
 def _row_values(row, what):
