@@ -20,11 +20,11 @@ coverage_header = meson.project_source_root() / 'include' / 'rsr.h'
 test('binding-coverage', coverage_py,
      args : [files('check-coverage.py'), '--header', coverage_header,
              '--bindings', meson.current_source_dir()],
-     suite : ['bindings', 'abi'], timeout : 60)
+     suite : ['bindings', 'abi', 'quick'], timeout : 60)
 test('binding-coverage-self-test', coverage_py,
      args : [files('check-coverage.py'), '--self-test', '--header', coverage_header,
              '--bindings', meson.current_source_dir()],
-     suite : ['bindings', 'abi'], timeout : 60)
+     suite : ['bindings', 'abi', 'quick'], timeout : 60)
 
 binding_env = environment()
 binding_env.set('RSR_LIBRARY', librsr.full_path())
