@@ -1,5 +1,5 @@
 project('librsr', 'c', 'cpp',
-  version : '0.2.0',
+  version : '0.3.0',
   license : 'MIT',
   meson_version : '>= 0.63',
   default_options : ['c_std=c99', 'cpp_std=c++17', 'warning_level=2',
