@@ -2,7 +2,8 @@
  * Fuzzes sequences of API calls on one small map. The input's first bytes
  * make the map; every later byte group is one operation: preprocess, an
  * option change, a cell or region update, an agent size enabled or
- * disabled, maintenance, a query (one-shot, sliced, nearest, sized), a
+ * disabled, maintenance, a query (one-shot, sliced, nearest, sized, a
+ * general request with a budget), a
  * batch, a copy, or a check of the invariants and the components. A mirror grid tracks what the map must hold; every
  * status is predicted, and every answer is compared with the test oracle's
  * Dijkstra and walked cell by cell. Coordinates are drawn mostly near the
@@ -296,6 +297,55 @@ static void op_sized(input *in, const mirror *m, const rsr_map *map, rsr_path *p
     check_answer(&view, &q, st, 0, 0.0, path);
 }
 
+/* Two paths hold the same answer: cells, cost and the partial flag. */
+static int same_answer(const rsr_path *a, const rsr_path *b) {
+    const size_t n = rsr_path_size(a);
+    return n == rsr_path_size(b) && rsr_path_cost(a) == rsr_path_cost(b) &&
+           rsr_path_partial(a) == rsr_path_partial(b) &&
+           (n == 0 || memcmp(rsr_path_points(a), rsr_path_points(b), n * sizeof(rsr_point)) == 0);
+}
+
+/* A general query with fields the input picks, against the same query
+ * without a budget (one-shot by shorthand where there is one): a budget at
+ * least what that took answers alike, a smaller one RSR_ERR_BUDGET; by
+ * slices, the same answer. */
+static void op_request(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
+    const query_case q = read_query(in, m);
+    const uint8_t b = take(in), c = take(in);
+    rsr_request r = RSR_REQUEST_INIT(q.sx, q.sy, q.gx, q.gy);
+    r.algorithm = q.algorithm;
+    r.agent_size = b % 4; /* 0 is 1 */
+    r.flags = b >> 7 ? RSR_REQUEST_NEAREST : 0;
+    rsr_path *plain = NULL;
+    FUZZ_CHECK(rsr_path_create(&plain) == RSR_OK, "rsr_path_create");
+    const rsr_status want = rsr_find_path_request(map, &r, plain);
+    if (r.agent_size <= 1 && !r.flags) { /* the one-shot shorthand's answer */
+        check_answer(m, &q, want, 0, 0.0, plain);
+    } else if (r.agent_size <= 1) {
+        int partial = -1;
+        const rsr_status st = rsr_find_path_nearest(map, q.sx, q.sy, q.gx, q.gy,
+                                                    (rsr_algorithm)q.algorithm, path, &partial);
+        FUZZ_CHECK(st == want && same_answer(path, plain) && partial == rsr_path_partial(plain),
+                   "nearest request: status %d, rsr_find_path_nearest %d", (int)want, (int)st);
+    }
+    const uint64_t took = rsr_path_nodes_expanded(plain);
+    r.max_expansions = c % 3 == 0 ? took : c % 3 == 1 ? took + c : (took > 1 ? took - 1 : 1);
+    const rsr_status got = rsr_find_path_request(map, &r, path);
+    if (want == RSR_OK && took > r.max_expansions)
+        FUZZ_CHECK(got == RSR_ERR_BUDGET && rsr_path_size(path) == 0,
+                   "budget %llu of %llu: status %d", (unsigned long long)r.max_expansions,
+                   (unsigned long long)took, (int)got);
+    else if (want == RSR_OK)
+        FUZZ_CHECK(got == RSR_OK && same_answer(path, plain), "budget %llu of %llu: status %d",
+                   (unsigned long long)r.max_expansions, (unsigned long long)took, (int)got);
+    r.max_expansions = 0;
+    rsr_status st = rsr_find_path_begin_request(map, &r, path);
+    st = run_steps(in, map, path, st);
+    FUZZ_CHECK(st == want && same_answer(path, plain), "sliced request: status %d, one-shot %d",
+               (int)st, (int)want);
+    rsr_path_destroy(plain);
+}
+
 /* The component labels name a flood fill's components one to one, and
  * rsr_map_connected agrees with them. */
 static void op_components(input *in, const mirror *m, const rsr_map *map) {
@@ -532,7 +582,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     FUZZ_CHECK(rsr_path_create(&path) == RSR_OK, "rsr_path_create");
     /* Bounded so that a long input cannot time out the fuzzer. */
     for (int ops = 0; in.n > 0 && ops < 256; ++ops) {
-        switch (take(&in) % 19) {
+        switch (take(&in) % 20) {
         case 0: op_preprocess(&m, map); break;
         case 1: op_option(&in, &m, map); break;
         case 2: op_update_cell(&in, &m, map); break;
@@ -548,6 +598,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         case 14: op_nearest(&in, &m, map, path); break;
         case 15: op_sliced(&in, &m, map, path); break;
         case 16: op_update_cell(&in, &m, map); op_components(&in, &m, map); break;
+        case 17: op_request(&in, &m, map, path); break;
         default: op_invariants(&m, map); break;
         }
     }
