@@ -105,12 +105,13 @@ namespace {
 // Ends the query on path with st: a failure empties the path.
 rsr_status end_query(rsr_path &path, rsr_status st) {
     if (st == RSR_OK || st == RSR_IN_PROGRESS) return st;
+    // A query's RSR_ERR_NO_PATH keeps its counters, as a one-shot one's does.
     const bool no_path = st == RSR_ERR_NO_PATH;
-    const SearchResult kept = no_path ? path.result : SearchResult{};
+    const uint64_t expanded = path.result.expanded, generated = path.result.generated;
     cancel_search(path);
-    if (no_path) { // a one-shot query's NO_PATH keeps its counters
-        path.result.expanded = kept.expanded;
-        path.result.generated = kept.generated;
+    if (no_path) {
+        path.result.expanded = expanded;
+        path.result.generated = generated;
     }
     return st;
 }
