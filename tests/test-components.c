@@ -180,16 +180,22 @@ static void *read_all(void *arg) {
 }
 
 /* Concurrent readers of a map whose labels are stale (a fresh map, then a
- * wall that splits it) all see the right answer. */
+ * wall that splits it, the cells past it blocked in a checkerboard: more
+ * pieces, each a free cell, than an update floods) all see the right
+ * answer. */
 START_TEST(concurrent_readers_recompute_once) {
     uint8_t b[W * H] = {0};
     rsr_map *map = new_map(b, _i);
     for (int round = 0; round < 2; ++round) {
         if (round == 1) {
-            uint8_t wall[H];
-            memset(wall, 1, sizeof wall);
-            for (int y = 0; y < H; ++y) b[y * W + W / 2] = 1;
-            ck_assert_int_eq(rsr_update_region(map, W / 2, 0, 1, H, wall), RSR_OK);
+            enum { RW = W - W / 2 };
+            uint8_t wall[RW * H];
+            for (int y = 0; y < H; ++y)
+                for (int x = 0; x < RW; ++x) {
+                    wall[y * RW + x] = (uint8_t)(x == 0 || ((x + y) & 1));
+                    b[y * W + W / 2 + x] = wall[y * RW + x];
+                }
+            ck_assert_int_eq(rsr_update_region(map, W / 2, 0, RW, H, wall), RSR_OK);
         }
         pthread_t t[4];
         reader r[4];

@@ -258,13 +258,7 @@ int Components::ring_pieces(const Grid &grid, uint32_t c, uint32_t piece[8]) con
 }
 
 // Blocking c left the cells of component `from` around it in several
-// pieces. A flood from each piece takes one cell in turn, labelling what
-// it reaches with a label of its own; floods that reach each other's
-// cells join (their pieces are still one component). A group of joined
-// floods that all run dry while another group remains is cut off: it keeps
-// one of its labels, and the rest of the map is none of its business. Once
-// one group is left, its cells take `from` back. False (labels half done:
-// the caller marks them stale) past kSplitBudget cells.
+// pieces: flood_pieces settles them.
 bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
     uint32_t ring[8], piece[8];
     const int n = ring_pieces(grid, c, ring);
@@ -272,81 +266,159 @@ bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
     for (int i = 0; i < n; ++i) // a diagonal cell past a corner may be another component's
         if (labels_[ring[i]] == from) piece[k++] = ring[i];
     if (k <= 1) return true;
-    uint32_t label[8], group[8];
-    size_t head[8];
-    bool dry[8] = {}, retired[8] = {};
+    size_t budget = kSplitBudget;
+    return flood_pieces(grid, from, piece, k, budget);
+}
+
+// A flood from each of the k pieces of component `from` takes one cell in
+// turn, labelling what it reaches with a label of its own; floods that
+// reach each other's cells join (their pieces are still one component). A
+// group of joined floods that all run dry while another group remains is
+// cut off: it keeps one of its labels, and the rest of the map is none of
+// its business. Once one group is left, its cells take `from` back. False
+// (labels half done: the caller marks them stale) once the floods have
+// labelled `budget` cells; what they labelled is taken off it.
+bool Components::flood_pieces(const Grid &grid, uint32_t from, const uint32_t *piece, int k,
+                              size_t &budget) {
+    if (floods_.size() < size_t(k)) floods_.resize(size_t(k));
     for (int i = 0; i < k; ++i) {
-        label[i] = new_label();
-        group[i] = uint32_t(i);
-        head[i] = 0;
-        floods_[i].clear();
-        floods_[i].push_back(piece[i]);
-        labels_.set(piece[i], label[i]);
+        Flood &f = floods_[size_t(i)];
+        f.label = new_label();
+        f.group = i;
+        f.head = 0;
+        f.dry = f.retired = false;
+        f.cells.clear();
+        f.cells.push_back(piece[i]);
+        labels_.set(piece[i], f.label);
     }
+    // Which flood holds a label (-1: none), for the floods' own labels only.
+    if (flood_at_.size() < sizes_.size()) flood_at_.resize(sizes_.size(), -1);
+    for (int i = 0; i < k; ++i) flood_at_[floods_[size_t(i)].label] = i;
     auto root = [&](int i) {
-        while (group[i] != uint32_t(i)) i = int(group[i]);
+        while (floods_[size_t(i)].group != i) i = floods_[size_t(i)].group;
         return i;
     };
-    auto flood_of = [&](uint32_t l) {
-        for (int i = 0; i < k; ++i)
-            if (label[i] == l) return i;
-        return -1;
+    auto done = [&](bool ok) {
+        for (int i = 0; i < k; ++i) flood_at_[floods_[size_t(i)].label] = -1;
+        return ok;
     };
     int groups = k;
     size_t labelled = size_t(k);
     while (groups > 1) {
         for (int i = 0; i < k && groups > 1; ++i) {
-            if (dry[i]) continue;
-            std::vector<uint32_t> &f = floods_[i];
-            const uint32_t u = f[head[i]++];
+            Flood &f = floods_[size_t(i)];
+            if (f.dry) continue;
+            const uint32_t u = f.cells[f.head++];
             grid.for_each_legal_move<false>(u, [&](int m) { // straight: see relabel()
                 const uint32_t v = u + uint32_t(grid.offset(m));
                 const uint32_t l = labels_[v];
                 if (l == from) {
-                    labels_.set(v, label[i]);
-                    f.push_back(v);
+                    labels_.set(v, f.label);
+                    f.cells.push_back(v);
                     ++labelled;
                     return;
                 }
-                const int j = l == label[i] ? -1 : flood_of(l);
-                if (j < 0) return;
+                if (l == f.label || l == 0) return;
+                const int j = flood_at_[l];
+                // (an entry left by a repair an exception cut short names
+                // another flood's label, or none)
+                if (j < 0 || j >= k || floods_[size_t(j)].label != l) return;
                 const int a = root(i), b = root(j);
                 if (a != b) {
-                    group[a] = uint32_t(b);
+                    floods_[size_t(a)].group = b;
                     --groups;
                 }
             });
-            if (labelled > kSplitBudget) return false;
-            if (head[i] < f.size()) continue;
-            dry[i] = true;
+            if (labelled > budget) return done(false);
+            if (f.head < f.cells.size()) continue;
+            f.dry = true;
             // Cut off once every flood of its group is dry.
             const int g = root(i);
             bool closed = true;
-            for (int j = 0; j < k; ++j)
-                if (root(j) == g && !dry[j]) closed = false;
+            for (int j = 0; j < k && closed; ++j)
+                if (root(j) == g && !floods_[size_t(j)].dry) closed = false;
             if (!closed || groups == 1) continue;
             uint32_t cells = 0;
+            const uint32_t kept = floods_[size_t(g)].label;
             for (int j = 0; j < k; ++j) {
                 if (root(j) != g) continue;
-                for (uint32_t v : floods_[j]) labels_.set(v, label[g]);
-                cells += uint32_t(floods_[j].size());
+                const Flood &h = floods_[size_t(j)];
+                for (uint32_t v : h.cells) labels_.set(v, kept);
+                cells += uint32_t(h.cells.size());
                 if (j != g) {
-                    unused_.push_back(label[j]);
+                    unused_.push_back(h.label);
                     --live_;
                 }
             }
-            sizes_[label[g]] = cells;
+            sizes_[kept] = cells;
             sizes_[from] -= cells;
-            retired[g] = true;
+            floods_[size_t(g)].retired = true;
             --groups;
         }
     }
+    budget -= labelled;
     // The one group left is what remains of `from`.
     for (int i = 0; i < k; ++i) {
-        if (retired[root(i)]) continue;
-        for (uint32_t v : floods_[i]) labels_.set(v, from);
-        unused_.push_back(label[i]);
+        const Flood &f = floods_[size_t(i)];
+        if (floods_[size_t(root(i))].retired) continue;
+        for (uint32_t v : f.cells) labels_.set(v, from);
+        unused_.push_back(f.label);
         --live_;
+    }
+    return done(true);
+}
+
+// Several cells blocked at once (a region): the free cells beside any of
+// them, still labelled, in pieces by straight moves among themselves, and
+// the pieces of each component flooded as one cell's are. Every move the
+// block removed touches a blocked cell, and a legal diagonal past a
+// blocked corner has both its ends beside it, so a piece of a component
+// the block cut off holds one of them. False (labels half done) past
+// kSplitBudget cells, or past kMostPieces pieces of one component.
+bool Components::split_block(const Grid &grid, const std::vector<uint32_t> &changed) {
+    const int32_t s = grid.stride;
+    const int32_t offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
+    ring_.clear();
+    for (uint32_t c : changed) {
+        if (!grid.blocked[c]) continue;
+        for (int32_t o : offsets)
+            if (labels_[c + uint32_t(o)] != 0) ring_.push_back(c + uint32_t(o));
+    }
+    std::sort(ring_.begin(), ring_.end());
+    ring_.erase(std::unique(ring_.begin(), ring_.end()), ring_.end());
+    const size_t n = ring_.size();
+    ring_parent_.resize(n);
+    for (size_t i = 0; i < n; ++i) ring_parent_[i] = uint32_t(i);
+    auto root = [&](uint32_t i) {
+        while (ring_parent_[i] != i) i = ring_parent_[i] = ring_parent_[ring_parent_[i]];
+        return i;
+    };
+    // Straight neighbours: the next cell along the row, and below.
+    for (size_t i = 0; i < n; ++i)
+        for (uint32_t step : {uint32_t(1), uint32_t(s)}) {
+            const auto at =
+                std::lower_bound(ring_.begin() + ptrdiff_t(i), ring_.end(), ring_[i] + step);
+            if (at == ring_.end() || *at != ring_[i] + step) continue;
+            const uint32_t a = root(uint32_t(i)), b = root(uint32_t(at - ring_.begin()));
+            if (a != b) ring_parent_[std::max(a, b)] = std::min(a, b);
+        }
+    // One cell a piece, by component (4-adjacent labelled cells share one).
+    seeds_.clear();
+    for (size_t i = 0; i < n; ++i)
+        if (root(uint32_t(i)) == i) seeds_.push_back({labels_[ring_[i]], ring_[i]});
+    std::sort(seeds_.begin(), seeds_.end());
+    size_t budget = kSplitBudget;
+    for (size_t i = 0; i < seeds_.size();) {
+        size_t j = i;
+        while (j < seeds_.size() && seeds_[j].first == seeds_[i].first) ++j;
+        const size_t k = j - i;
+        if (k > kMostPieces) return false;
+        if (k > 1) {
+            uint32_t piece[kMostPieces];
+            for (size_t p = 0; p < k; ++p) piece[p] = seeds_[i + p].second;
+            if (!flood_pieces(grid, seeds_[i].first, piece, int(k), budget)) return false;
+        }
+        i = j;
     }
     return true;
 }
@@ -366,16 +438,15 @@ void Components::after_update(const Grid &grid, const std::vector<uint32_t> &cha
             }
             ++blocked;
         }
-        // One blocked cell is split locally (or found to split nothing);
-        // several may split in ways no local flood settles (a corridor
-        // closed from both ends).
-        if (blocked > 1 || (blocked == 1 && changed.size() > 1)) {
+        // What blocking split, settled on the cells that were free and
+        // stay free (a cell freed by the same update is labelled 0 until
+        // it joins, below): one cell by its 3x3 block, several by the
+        // pieces beside all of them.
+        bool ok = true;
+        if (blocked == 1 && changed.size() == 1) ok = split(grid, changed[0], from);
+        else if (blocked > 0) ok = split_block(grid, changed);
+        if (!ok) {
             stale_.store(true, std::memory_order_release);
-            return;
-        }
-        if (blocked == 1) {
-            const uint32_t c = changed[0];
-            if (!split(grid, c, from)) stale_.store(true, std::memory_order_release);
             return;
         }
         for (uint32_t c : changed)

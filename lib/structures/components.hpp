@@ -16,11 +16,13 @@
 //   and nothing is done. Otherwise floods from each piece of its
 //   surroundings, a cell each in turn, find out whether the pieces still
 //   meet, and relabel a piece whose floods run dry first (cost: about the
-//   cells of the smaller side, times the pieces); past kSplitBudget cells,
-//   or when several cells were blocked at once, the labels are marked
-//   stale instead, and the next reader recomputes all of them (one pass
-//   over the map's rows, joining runs of free cells) under a mutex, with
-//   an atomic flag so that readers of fresh labels never lock.
+//   cells of the smaller side, times the pieces). Several cells blocked at
+//   once (a region) are settled the same way, from the pieces the free
+//   cells beside all of them fall into. Past kSplitBudget cells (or
+//   kMostPieces pieces of one component) the labels are marked stale
+//   instead, and the next reader recomputes all of them (one pass over the
+//   map's rows, joining runs of free cells) under a mutex, with an atomic
+//   flag so that readers of fresh labels never lock.
 // A new map is labelled when it is created (the same pass), so that no
 // query of an unchanged map ever allocates or recomputes.
 #pragma once
@@ -28,6 +30,7 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "base/grid.hpp"
@@ -104,6 +107,10 @@ public:
         return live_;
     }
 
+    // Whether the labels are up to date, or left for the next reader to
+    // compute again (the tests check which repairs stay local).
+    bool fresh() const { return !stale_.load(std::memory_order_acquire); }
+
     // Labels every free cell now (a new map). May throw std::bad_alloc.
     void build(const Grid &grid) {
         recompute(grid);
@@ -140,15 +147,30 @@ private:
     // legal moves among themselves), one cell of each in `piece`.
     int ring_pieces(const Grid &grid, uint32_t c, uint32_t piece[8]) const;
     bool split(const Grid &grid, uint32_t c, uint32_t from);
-    // The most cells the floods of one split may label before giving up.
+    bool split_block(const Grid &grid, const std::vector<uint32_t> &changed);
+    bool flood_pieces(const Grid &grid, uint32_t from, const uint32_t *piece, int k,
+                      size_t &budget);
+    // The most cells the floods of one update may label before giving up.
     static constexpr size_t kSplitBudget = size_t(1) << 20;
+    // The most pieces of one component a block's floods start from.
+    static constexpr size_t kMostPieces = 128;
 
     // Written by a const reader only under mutex_ while stale_ is set.
     mutable CellLabels labels_;            // per padded cell; 0 = blocked
     mutable std::vector<uint32_t> sizes_;  // cells per label; 0 = unused label
     mutable std::vector<uint32_t> unused_; // labels free for reuse
     mutable std::vector<uint32_t> stack_;  // flood-fill work list
-    std::vector<uint32_t> floods_[8];      // a split's floods: every cell each labelled
+    struct Flood {
+        uint32_t label = 0;
+        int group = 0; // joined floods, linked to one of them
+        size_t head = 0;
+        bool dry = false, retired = false;
+        std::vector<uint32_t> cells; // every cell it labelled
+    };
+    std::vector<Flood> floods_;   // a split's floods (their cells' room kept)
+    std::vector<int> flood_at_;   // by label: the flood holding it, or -1
+    std::vector<uint32_t> ring_, ring_parent_;               // a block's surroundings
+    std::vector<std::pair<uint32_t, uint32_t>> seeds_;      // (label, cell) a piece
     mutable uint64_t live_ = 0;            // labels in use
     mutable std::atomic<bool> stale_{true};
     mutable std::mutex mutex_;
