@@ -3,6 +3,8 @@
 
 #include "base/huge_pages.hpp"
 
+#include <algorithm>
+
 namespace rsr {
 
 namespace {
@@ -92,6 +94,40 @@ void BitGrid::set(const Grid &grid, uint32_t c, bool blocked) {
     put_wall(cols_, col_blocks_, px, py, blocked);
     refresh_around(rows_, row_blocks_, h, py, px);
     refresh_around(cols_, col_blocks_, w, px, py);
+}
+
+void BitGrid::set_cells(const Grid &grid, const std::vector<uint32_t> &changed) {
+    const uint32_t stride = uint32_t(grid.stride);
+    const size_t w = size_t(grid.stride), h = size_t(grid.height) + 2;
+    uint32_t x0 = UINT32_MAX, y0 = UINT32_MAX, x1 = 0, y1 = 0;
+    for (uint32_t c : changed) {
+        const uint32_t px = c % stride, py = c / stride;
+        x0 = std::min(x0, px), x1 = std::max(x1, px);
+        y0 = std::min(y0, py), y1 = std::max(y1, py);
+    }
+    // Blocks to refresh: by the box, or 2 x 3 x (1 or 2) a cell.
+    const size_t row_blocks = size_t(y1 - y0 + 3) * (((x1 + 1) >> 6) - ((x0 - 1) >> 6) + 1);
+    const size_t col_blocks = size_t(x1 - x0 + 3) * (((y1 + 1) >> 6) - ((y0 - 1) >> 6) + 1);
+    if (row_blocks + col_blocks > 8 * changed.size()) {
+        for (uint32_t c : changed) set(grid, c, grid.blocked[c] != 0);
+        return;
+    }
+    for (uint32_t c : changed) {
+        const uint32_t px = c % stride, py = c / stride;
+        const bool on = grid.blocked[c] != 0;
+        put_wall(rows_, row_blocks_, py, px, on);
+        put_wall(cols_, col_blocks_, px, py, on);
+    }
+    for (size_t l = y0 - 1; l <= size_t(y1) + 1; ++l) {
+        if (l == 0 || l + 1 >= h) continue;
+        for (size_t j = (x0 - 1) >> 6; j <= size_t(x1 + 1) >> 6; ++j)
+            refresh_stops(rows_, row_blocks_, l, j);
+    }
+    for (size_t l = x0 - 1; l <= size_t(x1) + 1; ++l) {
+        if (l == 0 || l + 1 >= w) continue;
+        for (size_t j = (y0 - 1) >> 6; j <= size_t(y1 + 1) >> 6; ++j)
+            refresh_stops(cols_, col_blocks_, l, j);
+    }
 }
 
 } // namespace rsr

@@ -41,6 +41,10 @@ public:
     // Cell c (a padded index of `grid`) became blocked or free, grid holds
     // its new state: O(1) (its bits, and the stops of the lines beside it).
     void set(const Grid &grid, uint32_t c, bool blocked);
+    // The cells `changed` (padded indices) flipped, grid holds their new
+    // state: as set() for each, the stops refreshed once over their
+    // bounding box when that is fewer blocks than one cell at a time.
+    void set_cells(const Grid &grid, const std::vector<uint32_t> &changed);
     // Asks for the words set(grid, c) reads and writes (see RunEnds::prefetch).
     void prefetch(const Grid &grid, uint32_t c) const noexcept {
         const size_t px = c % uint32_t(grid.stride), py = c / uint32_t(grid.stride);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <vector>
 
 using rsr::Decomposition;
@@ -165,45 +166,53 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
     landmarks.prepare_update();
     if (!d) return true;
     plan.box = Rect{x, y, x + width - 1, y + height - 1};
-    // One cell among large rectangles: split or merge around it, at a cost
-    // that does not grow with the rectangles it touches. Otherwise (a block
-    // of cells, or small rectangles) re-cover the box. The box is grown
-    // first without collecting the rectangles, and stops growing once it is
-    // too large to re-cover: that scan was a seventh of a local update.
-    auto near = [&](uint32_t c) {
-        return grid.clip(Rect{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)}
-                             .grown(kRepairMargin));
-    };
-    if (changed.size() == 1) {
-        const Rect n = near(changed[0]);
-        Rect box = plan.box;
-        for (int32_t yy = n.y0; yy <= n.y1 && box.cells() <= recover_cells; ++yy)
-            for (int32_t xx = n.x0; xx <= n.x1; ++xx) {
+    // Every rectangle with a cell in `window`, once each (where the scan
+    // first enters it: rectangles are disjoint, and the scan skips past
+    // each one it finds), into plan.doomed, its hull into plan.box; false
+    // (and stopped) once the box covers more than `most` cells.
+    std::vector<int32_t> &doomed = plan.doomed;
+    auto collect = [&](const Rect &window, size_t most) {
+        for (int32_t yy = window.y0; yy <= window.y1; ++yy)
+            for (int32_t xx = window.x0; xx <= window.x1; ++xx) {
                 const int32_t id = d->owner(grid, xx, yy); // then on past its rectangle
                 if (id < 0) continue;
                 const Rect r = d->rects[size_t(id)];
-                box = hull(box, r);
+                if (xx == std::max(r.x0, window.x0) && yy == std::max(r.y0, window.y0)) {
+                    doomed.push_back(id);
+                    plan.box = hull(plan.box, r);
+                    if (plan.box.cells() > most) return false;
+                }
                 xx = r.x1;
             }
-        plan.local = box.cells() > recover_cells;
-    }
-    if (!plan.local) {
-        // Which rectangles the re-cover removes, and the box it covers.
-        std::vector<int32_t> &doomed = plan.doomed;
-        for (uint32_t c : changed) {
-            const Rect n = near(c);
-            for (int32_t yy = n.y0; yy <= n.y1; ++yy)
-                for (int32_t xx = n.x0; xx <= n.x1; ++xx) {
-                    const int32_t id = d->owner(grid, xx, yy);
-                    if (id < 0) continue;
-                    doomed.push_back(id);
-                    xx = d->rects[size_t(id)].x1;
-                }
+        return true;
+    };
+    // One cell among large rectangles: split or merge around it, at a cost
+    // that does not grow with the rectangles it touches; the scan of its
+    // window stops as soon as the box is too large to re-cover. Otherwise
+    // (a block of cells, or small rectangles) re-cover the box: every
+    // rectangle within kRepairMargin of the changed cells, found by one
+    // scan of their bounding box grown by the margin (a scan a cell, of
+    // windows that overlapped, was most of a region update's plan).
+    if (changed.size() == 1) {
+        const uint32_t c = changed[0];
+        const Rect cell{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)};
+        plan.local = !collect(grid.clip(cell.grown(kRepairMargin)), recover_cells);
+        if (plan.local) {
+            doomed.clear();
+            plan.box = cell;
         }
-        std::sort(doomed.begin(), doomed.end());
-        doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
-        for (int32_t id : doomed) plan.box = hull(plan.box, d->rects[size_t(id)]);
+    } else {
+        int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+        for (uint32_t c : changed) {
+            const int32_t cx = grid.x_of(c), cy = grid.y_of(c);
+            x0 = std::min(x0, cx), x1 = std::max(x1, cx);
+            y0 = std::min(y0, cy), y1 = std::max(y1, cy);
+        }
+        collect(grid.clip(Rect{x0, y0, x1, y1}.grown(kRepairMargin)), SIZE_MAX);
     }
+    // In id order, as the repair has always removed them (the ids it frees
+    // are the ones it reuses).
+    std::sort(doomed.begin(), doomed.end());
     // Reserves room in the decomposition too: a capacity, not a change.
     if (plan.local) d->prepare_cell();
     else d->prepare_repair(plan.box, plan.scratch);
@@ -227,9 +236,10 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
 void rsr_map::apply_update(UpdatePlan &plan) noexcept {
     for (uint32_t c : plan.changed) {
         grid.blocked[c] ^= 1;
-        bits.set(grid, c, grid.blocked[c]);
         free_cells += grid.blocked[c] ? uint64_t(-1) : 1;
     }
+    if (plan.changed.size() == 1) bits.set(grid, plan.changed[0], grid.blocked[plan.changed[0]]);
+    else bits.set_cells(grid, plan.changed);
     version = next_version();
     // Preprocessed: the probes chose on the old map (and a run under way
     // probes pairs of cells an update may have blocked).
