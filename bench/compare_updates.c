@@ -12,8 +12,8 @@
  * undone, as bench-large does), each toggle applied to both maps in turn,
  * the build that goes first alternating. Each update is timed by the
  * steady clock (no system call: bench/measure.hpp says why). Prints each
- * build's median and 99th percentile and B / A of the medians; exits 1 when
- * the two maps then answer a query differently. */
+ * build's median, 99th percentile and maximum, and B / A of the medians;
+ * exits 1 when the two maps then answer a query differently. */
 #define _GNU_SOURCE
 #include <math.h>
 #include <stdint.h>
@@ -88,18 +88,20 @@ int main(int argc, char **argv) {
             ++wrong;
         }
     }
-    double median[2], p99[2];
+    double median[2], p99[2], most[2];
     for (int i = 0; i < 2; ++i) {
         qsort(us[i], (size_t)toggles, sizeof(double), by_value);
         median[i] = us[i][toggles / 2];
         p99[i] = us[i][(size_t)((double)toggles * 0.99)];
+        most[i] = us[i][toggles - 1];
         b[i].path_destroy(path[i]);
         b[i].destroy(map[i]);
         free(us[i]);
     }
     free(cells);
-    printf("%s x%d, %d toggles: A median %.2f us, p99 %.2f; B median %.2f us, p99 %.2f; "
-           "B/A %.3f (%d of 20 queries differ)\n",
-           argv[3], k, toggles, median[0], p99[0], median[1], p99[1], median[1] / median[0], wrong);
+    printf("%s x%d, %d toggles: A median %.2f us, p99 %.2f, max %.1f; B median %.2f us, "
+           "p99 %.2f, max %.1f; B/A %.3f (%d of 20 queries differ)\n",
+           argv[3], k, toggles, median[0], p99[0], most[0], median[1], p99[1], most[1],
+           median[1] / median[0], wrong);
     return wrong ? 1 : 0;
 }

@@ -196,7 +196,21 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
     if (changed.size() == 1) {
         const uint32_t c = changed[0];
         const Rect cell{grid.x_of(c), grid.y_of(c), grid.x_of(c), grid.y_of(c)};
-        plan.local = !collect(grid.clip(cell.grown(kRepairMargin)), recover_cells);
+        const Rect window = grid.clip(cell.grown(kRepairMargin));
+        // The scan's reads depend on each other (a label, its rectangle,
+        // past it the next label), and on a 512x512 maze most of them
+        // missed the cache one after another: the window's labels, then
+        // the rectangles they name, are asked for at once first.
+        for (int32_t yy = window.y0; yy <= window.y1; ++yy) {
+            d->rect_of.prefetch(grid.index(window.x0, yy));
+            d->rect_of.prefetch(grid.index(window.x1, yy));
+        }
+        for (int32_t yy = window.y0; yy <= window.y1; ++yy)
+            for (int32_t xx = window.x0; xx <= window.x1; ++xx) {
+                const int32_t id = d->rect_of[grid.index(xx, yy)];
+                if (id >= 0) d->rects.prefetch(size_t(id));
+            }
+        plan.local = !collect(window, recover_cells);
         if (plan.local) {
             doomed.clear();
             plan.box = cell;
@@ -292,11 +306,18 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     // first apply on nothing allocates or throws.
     if (width == 1 && height == 1 && grid.cells() >= rsr::kLargeMapCells)
         prefetch_cell(grid.index(x, y));
-    UpdatePlan mine;
+    if (!kept_plan.plan) kept_plan.plan = std::make_unique<UpdatePlan>();
+    UpdatePlan &mine = *kept_plan.plan;
+    mine.changed.clear();
+    mine.doomed.clear();
+    mine.local = false;
     if (!plan_update(x, y, width, height, blocked, mine)) return;
     std::vector<UpdatePlan> views = plan_agent_updates(x, y, width, height, blocked);
     apply_update(mine);
     apply_agent_updates(views);
+    // Room for a block of more cells than this is not kept.
+    constexpr size_t kKeptCells = 4096;
+    if (mine.box.cells() > kKeptCells || mine.changed.capacity() > kKeptCells) kept_plan.plan.reset();
 }
 
 void rsr_map::rebuild_tree(bool steer) {

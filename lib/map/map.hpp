@@ -213,6 +213,22 @@ struct rsr_map {
         bool local = false; // one cell split or merged in place, no re-cover
         rsr::CoverScratch scratch;
     };
+    // The plan of this map's last update, kept so that the next one reuses
+    // its room (the cells, the rectangles, the cover's scratch: seven
+    // allocations an update) unless it was large; a copy of the map starts
+    // with none.
+    struct KeptPlan {
+        std::unique_ptr<UpdatePlan> plan;
+        KeptPlan() = default;
+        KeptPlan(const KeptPlan &) noexcept {}
+        KeptPlan &operator=(const KeptPlan &) noexcept {
+            plan.reset();
+            return *this;
+        }
+        KeptPlan(KeptPlan &&) noexcept = default;
+        KeptPlan &operator=(KeptPlan &&) noexcept = default;
+    };
+    KeptPlan kept_plan;
     // For the block tree's repair: what an update's repair of the
     // decomposition changed, and the rectangles beside each cell it frees.
     // Filled by plan_update, used by apply_update, kept between updates.

@@ -343,12 +343,11 @@ bool Components::flood_pieces(const Grid &grid, uint32_t from, const uint32_t *p
             for (int j = 0; j < k; ++j) {
                 if (root(j) != g) continue;
                 const Flood &h = floods_[size_t(j)];
-                for (uint32_t v : h.cells) labels_.set(v, kept);
                 cells += uint32_t(h.cells.size());
-                if (j != g) {
-                    unused_.push_back(h.label);
-                    --live_;
-                }
+                if (j == g) continue; // labelled `kept` already
+                for (uint32_t v : h.cells) labels_.set(v, kept);
+                unused_.push_back(h.label);
+                --live_;
             }
             sizes_[kept] = cells;
             sizes_[from] -= cells;

@@ -109,6 +109,7 @@ public:
         return Rect{s.x0, s.y0, s.x1, s.y1};
     }
     void set(size_t id, Rect r) noexcept { slots_[id] = pack(r); }
+    void prefetch(size_t id) const { __builtin_prefetch(slots_.data() + id); }
     // Slots, live or free (ids are below this).
     size_t size() const { return slots_.size(); }
     // Slots add can fill without allocating (see reserve_more).
