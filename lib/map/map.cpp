@@ -171,13 +171,18 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
     // each one it finds), into plan.doomed, its hull into plan.box; false
     // (and stopped) once the box covers more than `most` cells.
     std::vector<int32_t> &doomed = plan.doomed;
-    auto collect = [&](const Rect &window, size_t most) {
+    // A rectangle that only comes within the margin, outside `core`, and
+    // covers more cells than the window is left alone: re-covering a room
+    // beside a block cost the room's area (on a 1024x1024 map most of a
+    // region update), and the merge still reaches it from the block.
+    auto collect = [&](const Rect &window, size_t most, const Rect *core) {
         for (int32_t yy = window.y0; yy <= window.y1; ++yy)
             for (int32_t xx = window.x0; xx <= window.x1; ++xx) {
                 const int32_t id = d->owner(grid, xx, yy); // then on past its rectangle
                 if (id < 0) continue;
                 const Rect r = d->rects[size_t(id)];
-                if (xx == std::max(r.x0, window.x0) && yy == std::max(r.y0, window.y0)) {
+                const bool kept = core && r.cells() > window.cells() && !intersection(r, *core).live();
+                if (!kept && xx == std::max(r.x0, window.x0) && yy == std::max(r.y0, window.y0)) {
                     doomed.push_back(id);
                     plan.box = hull(plan.box, r);
                     if (plan.box.cells() > most) return false;
@@ -210,7 +215,7 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
                 const int32_t id = d->rect_of[grid.index(xx, yy)];
                 if (id >= 0) d->rects.prefetch(size_t(id));
             }
-        plan.local = !collect(window, recover_cells);
+        plan.local = !collect(window, recover_cells, nullptr);
         if (plan.local) {
             doomed.clear();
             plan.box = cell;
@@ -222,7 +227,8 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
             x0 = std::min(x0, cx), x1 = std::max(x1, cx);
             y0 = std::min(y0, cy), y1 = std::max(y1, cy);
         }
-        collect(grid.clip(Rect{x0, y0, x1, y1}.grown(kRepairMargin)), SIZE_MAX);
+        const Rect core{x0, y0, x1, y1};
+        collect(grid.clip(core.grown(kRepairMargin)), SIZE_MAX, &core);
     }
     // In id order, as the repair has always removed them (the ids it frees
     // are the ones it reuses).
