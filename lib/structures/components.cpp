@@ -266,7 +266,7 @@ bool Components::split(const Grid &grid, uint32_t c, uint32_t from) {
     for (int i = 0; i < n; ++i) // a diagonal cell past a corner may be another component's
         if (labels_[ring[i]] == from) piece[k++] = ring[i];
     if (k <= 1) return true;
-    size_t budget = kSplitBudget;
+    size_t budget = split_budget(grid);
     return flood_pieces(grid, from, piece, k, budget);
 }
 
@@ -373,7 +373,7 @@ bool Components::flood_pieces(const Grid &grid, uint32_t from, const uint32_t *p
 // block removed touches a blocked cell, and a legal diagonal past a
 // blocked corner has both its ends beside it, so a piece of a component
 // the block cut off holds one of them. False (labels half done) past
-// kSplitBudget cells, or past kMostPieces pieces of one component.
+// split_budget() cells, or past kMostPieces pieces of one component.
 bool Components::split_block(const Grid &grid, const std::vector<uint32_t> &changed) {
     const int32_t s = grid.stride;
     const int32_t offsets[8] = {-s - 1, -s, -s + 1, -1, 1, s - 1, s, s + 1};
@@ -406,7 +406,7 @@ bool Components::split_block(const Grid &grid, const std::vector<uint32_t> &chan
     for (size_t i = 0; i < n; ++i)
         if (root(uint32_t(i)) == i) seeds_.push_back({labels_[ring_[i]], ring_[i]});
     std::sort(seeds_.begin(), seeds_.end());
-    size_t budget = kSplitBudget;
+    size_t budget = split_budget(grid);
     for (size_t i = 0; i < seeds_.size();) {
         size_t j = i;
         while (j < seeds_.size() && seeds_[j].first == seeds_[i].first) ++j;

@@ -18,7 +18,7 @@
 //   meet, and relabel a piece whose floods run dry first (cost: about the
 //   cells of the smaller side, times the pieces). Several cells blocked at
 //   once (a region) are settled the same way, from the pieces the free
-//   cells beside all of them fall into. Past kSplitBudget cells (or
+//   cells beside all of them fall into. Past split_budget() cells (or
 //   kMostPieces pieces of one component) the labels are marked stale
 //   instead, and the next reader recomputes all of them (one pass over the
 //   map's rows, joining runs of free cells) under a mutex, with an atomic
@@ -27,6 +27,7 @@
 // query of an unchanged map ever allocates or recomputes.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -150,8 +151,16 @@ private:
     bool split_block(const Grid &grid, const std::vector<uint32_t> &changed);
     bool flood_pieces(const Grid &grid, uint32_t from, const uint32_t *piece, int k,
                       size_t &budget);
-    // The most cells the floods of one update may label before giving up.
+    // The most cells the floods of one update may label before giving up:
+    // a 16th of the map's cells (at least 4,096, at most 2^20). A flood
+    // reads and writes a cell at a time in no order, about ten times as
+    // slowly a cell as the recompute's pass over the rows, which the next
+    // reader runs instead (on a 1024x1024 map a region's floods took 44 ms
+    // with 2^20).
     static constexpr size_t kSplitBudget = size_t(1) << 20;
+    static size_t split_budget(const Grid &grid) {
+        return std::min(kSplitBudget, std::max(size_t(4096), size_t(grid.cells()) / 16));
+    }
     // The most pieces of one component a block's floods start from.
     static constexpr size_t kMostPieces = 128;
 
