@@ -27,7 +27,6 @@
 // query of an unchanged map ever allocates or recomputes.
 #pragma once
 
-#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -159,7 +158,8 @@ private:
     // with 2^20).
     static constexpr size_t kSplitBudget = size_t(1) << 20;
     static size_t split_budget(const Grid &grid) {
-        return std::min(kSplitBudget, std::max(size_t(4096), size_t(grid.cells()) / 16));
+        const size_t share = size_t(grid.cells()) / 16, most = kSplitBudget;
+        return share < 4096 ? 4096 : share > most ? most : share;
     }
     // The most pieces of one component a block's floods start from.
     static constexpr size_t kMostPieces = 128;
