@@ -10,7 +10,8 @@
  * K; each build creates and preprocesses it, then both get the same
  * TOGGLES random toggles (a random cell set to its opposite state, not
  * undone, as bench-large does), each toggle applied to both maps in turn,
- * the build that goes first alternating. Each update is timed by the
+ * the build that goes first alternating, and the cell's component read
+ * after each (untimed). Each update is timed by the
  * steady clock (no system call: bench/measure.hpp says why). Prints each
  * build's median, 99th percentile and maximum, and B / A of the medians;
  * exits 1 when the two maps then answer a query differently. */
@@ -71,6 +72,10 @@ int main(int argc, char **argv) {
                 return 2;
             }
             us[i][t] = clock_us(CLOCK_MONOTONIC) - t0;
+            /* Untimed, as a game's next query would: labels an update left
+             * stale are computed again here, not skipped by the updates
+             * after it. */
+            if (b[i].component) (void)b[i].component(map[i], (int32_t)x, (int32_t)y);
         }
     }
     /* The two maps must answer alike after the same updates. */

@@ -25,6 +25,7 @@ typedef struct build {
     int (*find_path)(const void *, int32_t, int32_t, int32_t, int32_t, void *);
     int (*find_path_with)(const void *, int32_t, int32_t, int32_t, int32_t, int, void *);
     double (*cost)(const void *);
+    uint32_t (*component)(const void *, int32_t, int32_t); /* NULL before 0.2 */
 } build;
 
 /* Loads librsr from `file` into b; on failure prints why, as `program`,
@@ -57,6 +58,7 @@ static inline void open_build(build *b, const char *file, const char *program) {
     SYM(find_path_with, "rsr_find_path_with");
     SYM(cost, "rsr_path_cost");
 #undef SYM
+    *(void **)&b->component = dlsym(b->so, "rsr_map_component");
 }
 
 #endif
