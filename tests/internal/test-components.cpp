@@ -16,7 +16,7 @@
 extern "C" {
 #include "oracle.h"
 }
-#include "check-main.h"
+#include "helpers.h"
 #include "map/map.hpp"
 
 namespace {
