@@ -22,6 +22,7 @@ rsr_sources = files(
   'structures/landmarks.cpp',
   'structures/run_ends.cpp',
   'search/astar.cpp',
+  'search/jps_counted.cpp',
   'search/jps_search.cpp',
   'search/path.cpp',
   'search/rsr_search.cpp',

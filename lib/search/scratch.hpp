@@ -124,6 +124,19 @@ private:
     OpenList *open_ = nullptr;
 };
 
+// The work a search counts when its scratch asks (count_work): what the
+// probes that choose a map's default weigh (lib/map/probes.cpp), besides
+// the expansions and generations every search counts. A query's normal
+// path counts none of it: the jump searches' counting loops are other
+// instances of the same templates, chosen once a call; the wavefront adds
+// two counts a row swept.
+struct WorkCounts {
+    uint64_t scans = 0;  // straight jumps scanned (the wavefront: rows swept)
+    uint64_t words = 0;  // bit-grid words a scan read past its first (the wavefront: words swept)
+    uint64_t steps = 0;  // diagonal or 4-connected horizontal run steps, run-end hops
+    uint64_t points = 0; // jump points a scan found, tested against the corridor
+};
+
 struct SearchScratch {
     PagedRecords paged;   // A*
     HashedRecords hashed; // RSR and other searches over sparse nodes
@@ -137,6 +150,9 @@ struct SearchScratch {
     // A time-sliced step's deadline on CLOCK_MONOTONIC in ns, 0 for none;
     // set for the one step that has it (lib/query/slicing.cpp).
     uint64_t deadline_ns = 0;
+    // Whether the searches add their work to `work` (the probes set it).
+    bool count_work = false;
+    WorkCounts work;
     // A search pruned by the block tree: its corridor and the bound its
     // waypoints give (lib/structures/corridor.hpp), set when the search begins.
     CorridorBound corridor;

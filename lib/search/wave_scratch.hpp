@@ -37,6 +37,7 @@ struct WaveScratch {
     int current = 0;              // seeds[current] seed it
     int32_t reached_min = 0, reached_max = -1; // rows holding reached cells
     uint64_t generated = 0;       // cells reached
+    uint64_t swept_rows = 0, swept_words = 0; // the passes' rows and words (the probes' work)
 
     size_t memory_bytes() const {
         size_t n = (cells.capacity() + carry.capacity()) * sizeof(uint64_t);

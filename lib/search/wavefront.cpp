@@ -254,6 +254,7 @@ private:
         uint64_t *east = s_.carry.data(), *west = east + words_;
         int32_t elo = kNoWord, ehi = -1, wlo = kNoWord, whi = -1;
         int32_t first = INT32_MAX, last = -1; // rows reached
+        uint64_t swept_rows = 0, swept_words = 0; // the probes' work, kept out of memory
         for (;;) {
             const int32_t lo = sd.lo[size_t(y)], hi = sd.hi[size_t(y)];
             uint64_t same = 0, north = 0, south = 0;
@@ -263,6 +264,8 @@ private:
             if (ea <= eb) flood_part<true>(y, ea, eb, east, elo, ehi, same, north, south);
             const int32_t wa = std::max(std::min(wlo, lo), gw_), wb = std::max(whi, hi);
             if (wa <= wb) flood_part<false>(y, wa, wb, west, wlo, whi, same, north, south);
+            ++swept_rows;
+            swept_words += uint64_t(std::max(eb - ea + 1, 0) + std::max(wb - wa + 1, 0));
             if (hi >= 0) {
                 std::fill(&sd.bits[size_t(y) * size_t(words_) + size_t(lo)],
                           &sd.bits[size_t(y) * size_t(words_) + size_t(hi) + 1], uint64_t(0));
@@ -287,6 +290,8 @@ private:
         }
         for (int32_t w = elo; w <= ehi; ++w) east[w] = 0;
         for (int32_t w = wlo; w <= whi; ++w) west[w] = 0;
+        s_.swept_rows += swept_rows;
+        s_.swept_words += swept_words;
         s_.reached_min = std::min(s_.reached_min, first);
         s_.reached_max = std::max(s_.reached_max, last);
     }
@@ -398,6 +403,7 @@ void wavefront_begin(const Grid &grid, const BitGrid &bits, uint32_t start, uint
     s.layer = 0;
     s.current = 0;
     s.generated = 0;
+    s.swept_rows = s.swept_words = 0;
     const int32_t sx = int32_t(start % uint32_t(grid.stride)), sy = int32_t(grid.row_of(start));
     WaveScratch::Seeds &sd = s.seeds[0];
     sd.bits[size_t(sy) * size_t(words) + size_t(sx >> 6)] |= uint64_t(1) << (sx & 63);
@@ -431,6 +437,7 @@ rsr_status wavefront_resume(const Grid &grid, const BitGrid &bits, SearchScratch
     if (status != RSR_IN_PROGRESS) s.generated = count_reached(s);
     scratch.expanded = result.expanded = s.layer;
     scratch.generated = result.generated = s.generated;
+    if (scratch.count_work) scratch.work.scans = s.swept_rows, scratch.work.words = s.swept_words;
     if (status == RSR_OK) {
         const uint32_t h0 = uint32_t(std::abs(int32_t(s.start % uint32_t(grid.stride)) - s.gx) +
                                      std::abs(int32_t(grid.row_of(s.start)) - s.gy));
