@@ -39,3 +39,9 @@ executable('rsr-compare-updates', 'compare_updates.c',
   dependencies : [meson.get_compiler('c').find_library('dl', required : false),
                   meson.get_compiler('c').find_library('m', required : false)],
   install : false)
+# The probes' cost model (lib/map/probes.cpp): times and counts the
+# candidates for the default on Moving AI maps and fits the weights of
+# kProbeCandidate (bench/calibrate-probes.cpp). Links the internals.
+executable('rsr-calibrate-probes', 'calibrate-probes.cpp',
+  dependencies : rsr_core_dep,
+  install : false)
