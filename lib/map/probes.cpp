@@ -39,35 +39,35 @@ constexpr uint64_t kAstarSlice = 256, kWaveSlice = 16;
 // CALIBRATED-WEIGHTS-BEGIN
 // clang-format off
 const ProbeCandidate kProbeCandidate[kCandidates] = {
-    // 4-connected: 198 maps, mean relative error 0.269; 8-connected: 198 maps, mean relative error 0.314
+    // mean relative error: 4-connected 0.269 (198 maps), 8-connected 0.314 (198 maps)
     {"JPS pruned", RSR_ALGORITHM_JPS_PRUNED, true, 0,
      {{0, 0, 0, 0, 0, 0, 0, 5365, 2619, 0, 0, 2732, 305, 2645},
       {0, 0, 0, 0, 0, 0, 0, 4898, 8470, 0, 0, 2517, 0, 2407}}},
-    // 4-connected: 198 maps, mean relative error 0.187; 8-connected: 198 maps, mean relative error 0.266
+    // mean relative error: 4-connected 0.187 (198 maps), 8-connected 0.266 (198 maps)
     {"JPS pruned plain", RSR_ALGORITHM_JPS_PRUNED, false, 0,
      {{0, 0, 0, 0, 17608, 2778, 0, 5772, 1616, 0, 0, 0, 173, 2328},
       {0, 33089, 0, 0, 0, 0, 0, 5183, 2983, 0, 0, 0, 0, 2662}}},
-    // 4-connected: 198 maps, mean relative error 0.264; 8-connected: 192 maps, mean relative error 0.282
+    // mean relative error: 4-connected 0.264 (198 maps), 8-connected 0.282 (192 maps)
     {"JPS landmarks", RSR_ALGORITHM_JPS_LANDMARKS, true, 0,
      {{0, 0, 0, 0, 0, 0, 0, 4873, 2778, 0, 0, 2971, 186, 3046},
       {0, 0, 0, 0, 0, 0, 0, 4387, 8078, 0, 0, 3175, 0, 2856}}},
-    // 4-connected: 198 maps, mean relative error 0.136; 8-connected: 198 maps, mean relative error 0.156
+    // mean relative error: 4-connected 0.136 (198 maps), 8-connected 0.156 (198 maps)
     {"JPS+", RSR_ALGORITHM_JPS_PLUS, true, 0,
      {{0, 0, 0, 0, 7763, 2584, 0, 6179, 1406, 0, 0, 129, 181, 1956},
       {0, 0, 0, 0, 0, 0, 0, 5407, 6902, 0, 0, 978, 0, 1796}}},
-    // 4-connected: 198 maps, mean relative error 0.134; 8-connected: 198 maps, mean relative error 0.166
+    // mean relative error: 4-connected 0.134 (198 maps), 8-connected 0.166 (198 maps)
     {"JPS", RSR_ALGORITHM_JPS, true, 0,
      {{0, 0, 0, 1703, 347, 0, 0, 6138, 1733, 0, 0, 14, 208, 1680},
       {0, 0, 0, 0, 0, 0, 0, 5907, 6725, 0, 226, 80, 0, 1794}}},
-    // 4-connected: 198 maps, mean relative error 0.223; 8-connected: 198 maps, mean relative error 0.194
+    // mean relative error: 4-connected 0.223 (198 maps), 8-connected 0.194 (198 maps)
     {"RSR", RSR_ALGORITHM_RSR, true, 0,
      {{0, 16440, 0, 0, 0, 0, 0, 0, 5355, 0, 0, 0, 0, 0},
       {0, 0, 0, 0, 0, 0, 0, 0, 12777, 78, 0, 0, 0, 0}}},
-    // 4-connected: 198 maps, mean relative error 0.122; 8-connected: 0 maps, mean relative error 0.000
+    // mean relative error: 4-connected 0.122 (198 maps), 8-connected 0.000 (0 maps)
     {"wavefront", RSR_ALGORITHM_WAVEFRONT, true, kWaveSlice,
      {{0, 3663, 0, 20791, 1939, 0, 0, 10652, 2013, 19, 98, 0, 0, 0},
       {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}}},
-    // 4-connected: 198 maps, mean relative error 0.172; 8-connected: 198 maps, mean relative error 0.125
+    // mean relative error: 4-connected 0.172 (198 maps), 8-connected 0.125 (198 maps)
     {"A*", RSR_ALGORITHM_ASTAR, true, kAstarSlice,
      {{221188, 0, 0, 0, 0, 0, 0, 0, 1914, 367, 0, 0, 0, 0},
       {0, 60915, 0, 0, 0, 0, 0, 0, 5405, 0, 0, 0, 0, 0}}},
