@@ -30,6 +30,7 @@ test_programs = {
   'nearest' : 'test-nearest.c',
   'sliced-sized' : 'test-sliced-sized.c',
   'dynamic' : 'test-dynamic.c',
+  'determinism' : 'test-determinism.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
