@@ -18,7 +18,10 @@ rsr_status jps_resume_counted(const Grid &grid, const BitGrid &bits, const RunEn
                               SearchScratch &scratch, SearchResult &result, uint64_t budget,
                               const BlockPruning *prune);
 
+// Internal to each file that includes it, as it was to one file: the
+// compiler inlines a loop called from one place.
 namespace jump {
+namespace {
 
 
 // The first position after `from` along `line`, in direction kDir, whose
@@ -318,6 +321,7 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
     return status;
 }
 
+} // namespace
 } // namespace jump
 
 } // namespace rsr
