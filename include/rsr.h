@@ -213,10 +213,13 @@ typedef enum rsr_option {
 
 /**
  * Builds the RSR structures (decomposition into empty rectangles and
- * retained perimeter nodes), then times RSR, jump point search and A* on
- * a few probe queries to choose what rsr_find_path runs on this map
- * (RSR_ALGORITHM_AUTO). Idempotent: a second call on an unchanged map does
- * nothing.
+ * retained perimeter nodes), then runs RSR, jump point search and A* on a
+ * few probe queries to choose what rsr_find_path runs on this map
+ * (RSR_ALGORITHM_AUTO): by the work they count (nodes expanded and
+ * generated, jumps scanned, words read), weighted by fixed costs, never
+ * by a clock, so the same cells give the same choice on every machine,
+ * thread count and load. Idempotent: a second call on an unchanged map
+ * does nothing.
  * Exclusive access. On failure the map stays as it was. @since 0.1
  */
 rsr_status rsr_preprocess(rsr_map *map);
@@ -253,7 +256,9 @@ typedef enum rsr_map_stat {
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
      * JPS+, JPS pruned, JPS with landmarks, RSR, A* and (4-connected maps)
-     * the wavefront was fastest on probe queries timed there, or where
+     * the wavefront cost least on probe queries there, by their counted
+     * work (deterministic: the same cells give the same value on every
+     * machine and under any load), or where
      * rsr_map_maintain last let them choose again after updates
      * (JPS+ in place of JPS pruned while there is no block tree, see
      * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
@@ -390,16 +395,22 @@ typedef enum rsr_algorithm {
      * The fastest search this library has for the map: jump point search on
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
      * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
-     * wavefront, whichever answered a fixed set of probe queries fastest
-     * when rsr_preprocess ran, or rsr_map_maintain after updates (16 pairs
-     * of cells in one component, each candidate answering all of them in a
-     * row, twice, JPS+, JPS and RSR given up once twice as slow as a
-     * pruned search; JPS pruned rather than JPS+ when it expanded 5% fewer
-     * nodes and was at most 5% slower; JPS with landmarks rather than
-     * another jump search whenever it expanded 5% fewer nodes;
-     * RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Every answer is optimal
-     * either way; code that needs the same cells on every machine (lockstep
-     * games) names an algorithm with rsr_find_path_with instead.
+     * wavefront, whichever cost least on a fixed set of probe queries when
+     * rsr_preprocess ran, or rsr_map_maintain after updates (16 pairs of
+     * cells in one component; each query's cost modelled from the work it
+     * counts, nodes expanded and generated, jumps scanned, bit-grid words
+     * read, run steps, weighted by constants fitted once on the Moving AI
+     * maps, never timed; JPS+, JPS, RSR, A* and the wavefront given up
+     * once they cost more than a jump search before them; JPS pruned
+     * rather than JPS+ when it expanded 5% fewer nodes and cost at most 5%
+     * more; JPS with landmarks rather than another jump search whenever it
+     * expanded 5% fewer nodes; RSR_MAP_STAT_DEFAULT_ALGORITHM says which).
+     * The choice is deterministic: the same cells and the same calls give
+     * the same default and the same paths on every machine, thread count
+     * and load, however rsr_map_maintain's budgets spread the probes (a
+     * later version of the library may choose otherwise: code that needs
+     * the same cells across versions names an algorithm with
+     * rsr_find_path_with). Every answer is optimal either way.
      */
     RSR_ALGORITHM_AUTO = 0,
     RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */
