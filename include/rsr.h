@@ -220,8 +220,12 @@ typedef enum rsr_option {
  * Builds the RSR structures (decomposition into empty rectangles and
  * retained perimeter nodes, and what the options above ask for), then runs
  * probe queries to choose what rsr_find_path runs on this map
- * (RSR_ALGORITHM_AUTO). Idempotent: a second call on an unchanged map does
- * nothing. Exclusive access. On failure the map stays as it was. @since 0.1
+ * (RSR_ALGORITHM_AUTO): by the work they count (nodes expanded and
+ * generated, jumps scanned, words read), weighted by fixed costs, never
+ * by a clock, so the same cells give the same choice on every machine,
+ * thread count and load. Idempotent: a second call on an unchanged map
+ * does nothing. Exclusive access. On failure the map stays as it was.
+ * @since 0.1
  */
 rsr_status rsr_preprocess(rsr_map *map);
 
@@ -257,7 +261,9 @@ typedef enum rsr_map_stat {
      * the rsr_algorithm that RSR_ALGORITHM_AUTO (rsr_find_path) runs on this
      * map now: RSR_ALGORITHM_JPS until rsr_preprocess, then whichever of JPS,
      * JPS+, JPS pruned, JPS with landmarks, RSR, A* and (4-connected maps)
-     * the wavefront the probe queries chose there, or where
+     * the wavefront cost least on probe queries there, by their counted
+     * work (deterministic: the same cells give the same value on every
+     * machine and under any load), or where
      * rsr_map_maintain last let them choose again after updates
      * (JPS+ in place of JPS pruned while there is no block tree, see
      * RSR_MAP_STAT_BLOCK_TREE). @since 0.2
@@ -490,11 +496,18 @@ typedef enum rsr_algorithm {
      * The fastest search this library has for the map: jump point search on
      * a map never preprocessed; on a preprocessed map, JPS, JPS+, JPS
      * pruned, JPS with landmarks, RSR, A* or (4-connected maps) the
-     * wavefront, whichever the probe queries of rsr_preprocess chose (or
-     * rsr_map_maintain's after updates; RSR_MAP_STAT_DEFAULT_ALGORITHM
-     * says which; doc/design.md says how they choose). Every answer is
-     * optimal either way; code that needs the same cells on every machine
-     * (lockstep games) names an algorithm instead.
+     * wavefront, whichever cost least on the probe queries of
+     * rsr_preprocess (or rsr_map_maintain's after updates;
+     * RSR_MAP_STAT_DEFAULT_ALGORITHM says which). Each probe's cost is
+     * modelled from the work it counts (nodes expanded and generated, jumps
+     * scanned, bit-grid words read, run steps), weighted by constants
+     * fitted once on the Moving AI maps, never timed (doc/design.md says
+     * how). The choice is deterministic: the same cells and the same calls
+     * give the same default and the same paths on every machine, thread
+     * count and load, however rsr_map_maintain's budgets spread the probes.
+     * A later version of the library may choose otherwise: code that needs
+     * the same cells across versions names an algorithm. Every answer is
+     * optimal either way.
      */
     RSR_ALGORITHM_AUTO = 0,
     RSR_ALGORITHM_ASTAR = 1, /**< A* on the raw grid */

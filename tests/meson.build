@@ -46,6 +46,7 @@ test_programs = {
   'nearest' : 'test-nearest.c',
   'dynamic' : 'test-dynamic.c',
   'request' : 'test-request.c',
+  'determinism' : 'test-determinism.c',
 }
 foreach name, src : test_programs
   exe = executable('test-' + name, src, link_with : oracle_lib, dependencies : test_deps)
