@@ -9,7 +9,7 @@
 #   BUILD_DIR: a release build of librsr; default build-release, set up and
 #   built here when missing (meson setup build-release -Dbuildtype=release).
 #   RESULTS_DIR: where the CSVs and logs go; default BUILD_DIR/bench-results.
-# Tables that rsr-bench does not make (a peer's harness, bench-large, the
+# Tables that rsr-bench does not make (a peer's harness, rsr-bench-large, the
 # scratch drivers) keep what the page holds. A peer's figures on the same
 # rows join the 8-connected table when RESULTS_DIR/warthog.csv exists
 # (columns set,algorithm,mean_us; algorithm jps2 or jps2+).

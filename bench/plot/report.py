@@ -8,7 +8,7 @@ The page is its own template: every table that the results hold sits
 between a line `<!-- table NAME -->` and a line `<!-- end NAME -->`, and
 is replaced in place by the table of that name (see TABLES below); the
 prose around it and the tables of measurements that regenerate.sh does not
-make (a peer's harness, bench-large, scratch drivers) stay as written. A
+make (a peer's harness, rsr-bench-large, scratch drivers) stay as written. A
 name whose results are missing keeps what the page held."""
 import os
 import sys
