@@ -39,3 +39,10 @@ executable('rsr-compare-updates', 'compare_updates.c',
   dependencies : [meson.get_compiler('c').find_library('dl', required : false),
                   meson.get_compiler('c').find_library('m', required : false)],
   install : false)
+# rsr_map_maintain once a frame after churn, two builds in one process
+# (bench/compare_maintain.c): the longest call, the frames to done, and the
+# queries during the backlog against a fresh preprocess.
+executable('rsr-compare-maintain', 'compare_maintain.c',
+  dependencies : [meson.get_compiler('c').find_library('dl', required : false),
+                  meson.get_compiler('c').find_library('m', required : false)],
+  install : false)

@@ -88,6 +88,7 @@ void rsr_map::install(Fresh &&fresh) noexcept {
     choice_stale = false;
     probe_ns = fresh.probe_ns;
     probes.run.reset();
+    tree_build.restart();
     version = next_version();
     updates_since_build = 0;
     preprocess_ns = fresh.ns;
@@ -235,6 +236,7 @@ void rsr_map::apply_update(UpdatePlan &plan) noexcept {
     // probes pairs of cells an update may have blocked).
     choice_stale = dec.has_value();
     probes.run.reset();
+    tree_build.restart(); // it read the rectangles as they were
     components.after_update(grid, plan.changed);
     if (run_ends.built()) {
         const uint32_t stride = uint32_t(grid.stride);
@@ -289,17 +291,6 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     apply_agent_updates(views);
 }
 
-void rsr_map::rebuild_tree(bool steer) {
-    const auto t0 = std::chrono::steady_clock::now();
-    rsr::BlockTree fresh;
-    fresh.build(grid, *dec);
-    if (!steer) fresh.stop_steering();
-    blocks = std::move(fresh);
-    tree_build_ns = elapsed_ns(t0);
-    // A search under way holds its corridor as the old tree's nodes.
-    pruning_version = next_version();
-}
-
 bool rsr_map::choose_again(const std::function<bool(uint64_t)> &more) {
     std::unique_ptr<rsr::ProbeRun> &run = probes.run;
     if (!run) run = std::make_unique<rsr::ProbeRun>();
@@ -322,58 +313,72 @@ bool rsr_map::choose_again(const std::function<bool(uint64_t)> &more) {
 
 bool rsr_map::maintain(uint64_t max_ns) {
     const auto t0 = std::chrono::steady_clock::now();
-    // Whether what is left of max_ns covers a step of about ns.
-    auto time_for = [&](uint64_t ns) {
-        if (max_ns == UINT64_MAX) return true;
-        const uint64_t spent = elapsed_ns(t0);
-        return spent < max_ns && max_ns - spent >= ns;
+    // One step at least (so that any budget, 0 too, gets on), then more
+    // while max_ns lasts: each step is kMaintainUnits of counted work, so
+    // the call ends within max_ns and one step. The clock only says when
+    // to stop, never what is built.
+    bool stepped = false;
+    auto more = [&] {
+        if (!stepped || max_ns == UINT64_MAX) return stepped = true;
+        return elapsed_ns(t0) < max_ns;
     };
     std::vector<rsr_map *> maps{this};
     for (rsr_map &view : agents.views) maps.push_back(&view);
     for (rsr_map *m : maps) m->landmarks.prepare_update();
-    // The landmarks first: each one whose values are less than exact
-    // computed again, where there is time for a Dijkstra (a millisecond or
-    // so on a 512x512 map, where a long repair's lowering took ten times
-    // as long on rooms maps).
-    for (rsr_map *m : maps)
-        for (int l = 0; l < m->landmarks.slots(); ++l) {
-            if (!m->landmarks.inexact(l) || !time_for(m->landmarks.exact_ns())) continue;
-            const bool in_use = m->landmarks.trusted(l);
-            m->landmarks.recompute(m->grid, m->components, l);
+    for (rsr_map *m : maps) {
+        // The landmarks first, in slot order: each one whose values are
+        // less than exact computed again (a long repair's lowering, a heap
+        // a cell at a time, took ten times as long as a Dial's Dijkstra on
+        // rooms maps), placed where rsr_preprocess would place it now.
+        for (int l; (l = m->landmarks.first_inexact()) >= 0;) {
+            if (!more()) return false;
+            size_t units = m->maintain_units;
+            bool in_use = false;
+            m->landmarks.recompute(m->grid, m->components, l, units, &in_use);
             // A search under way steers by the old values.
             if (in_use) m->pruning_version = next_version();
         }
-    // Repairs left (no time for a Dijkstra) go on in chunks of this many
-    // cells a landmark (a few hundred us), the clock read between them.
-    constexpr size_t kChunk = 4096;
-    for (;;) {
-        bool left = false;
-        for (rsr_map *m : maps) left |= !m->landmarks.repair(m->grid, kChunk);
-        if (!left) break;
-        if (!time_for(0)) return false;
+        // Then the block tree, built aside and swapped in once done. It
+        // steers where the probes are to choose again (after any update),
+        // and they decide again whether that pays, as after
+        // rsr_preprocess; otherwise as they left it.
+        while (m->tree_stale()) {
+            if (!more()) return false;
+            std::unique_ptr<rsr::BlockTreeBuild> &build = m->tree_build.build;
+            if (!build) build = std::make_unique<rsr::BlockTreeBuild>();
+            size_t units = m->maintain_units;
+            bool built;
+            try {
+                built = build->step(m->grid, *m->dec, units);
+            } catch (...) {
+                build->restart();
+                throw;
+            }
+            if (!built) continue;
+            rsr::BlockTree fresh = build->take();
+            if (!(m->tree_steers || m->choice_stale)) fresh.stop_steering();
+            m->blocks = std::move(fresh);
+            // A search under way holds its corridor as the old tree's nodes.
+            m->pruning_version = next_version();
+        }
+        // Last, on a map whose landmarks and tree are fresh again, the
+        // probes choose the default search again, a query at a time:
+        // updates can change which is the fastest (random512-10-0,
+        // 8-connected, after 1,000 random toggles answered 1.11 times as
+        // slowly by the JPS chosen before them as by a fresh preprocess's
+        // landmarks). A probe is a whole query: one is taken where the
+        // call has taken no step yet, more while what is left of max_ns
+        // covers the longest yet.
+        if (m->choice_stale) {
+            auto probe_more = [&](uint64_t ns) {
+                if (!stepped || max_ns == UINT64_MAX) return stepped = true;
+                const uint64_t spent = elapsed_ns(t0);
+                return spent < max_ns && max_ns - spent >= ns;
+            };
+            if (!m->choose_again(probe_more)) return false;
+        }
     }
-    // Then the block trees, each one step that cannot be cut short. A tree
-    // built again steers where the probes are to choose again (after any
-    // update), and they decide again whether that pays, as after
-    // rsr_preprocess; otherwise as they left it.
-    bool done = true;
-    for (rsr_map *m : maps) {
-        if (!m->tree_stale()) continue;
-        if (time_for(m->tree_build_ns)) m->rebuild_tree(m->tree_steers || m->choice_stale);
-        else done = false;
-    }
-    // Last, on a map whose landmarks and tree are fresh again, the probes
-    // choose the default search again, a query at a time: updates can
-    // change which is the fastest (random512-10-0, 8-connected, after
-    // 1,000 random toggles answered 1.11 times as slowly by the JPS chosen
-    // before them as by a fresh preprocess's landmarks).
-    for (rsr_map *m : maps) {
-        bool fresh = !m->tree_stale();
-        for (int l = 0; l < m->landmarks.slots(); ++l) fresh = fresh && !m->landmarks.inexact(l);
-        if (!fresh) done = false;
-        else if (m->choice_stale && !m->choose_again(time_for)) done = false;
-    }
-    return done;
+    return true;
 }
 
 uint64_t rsr_map::bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition *d,
@@ -386,5 +391,5 @@ uint64_t rsr_map::bytes_with(const rsr::RunEnds &ends, const rsr::Decomposition 
 uint64_t rsr_map::memory_bytes() const {
     // A probe run under way (rsr_map_maintain) holds its searches' scratch.
     return bytes_with(run_ends, dec ? &*dec : nullptr, blocks, landmarks) + agents.memory_bytes() +
-           (probes.run ? probes.run->memory_bytes() : 0);
+           (probes.run ? probes.run->memory_bytes() : 0) + tree_build.memory_bytes();
 }

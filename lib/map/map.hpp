@@ -74,6 +74,29 @@ struct ProbesUnderWay {
     ProbesUnderWay &operator=(ProbesUnderWay &&) noexcept;
 };
 
+// rsr_map_maintain's block tree built aside, if one is under way: not
+// copied with its map, started again by an update.
+struct TreeBuildUnderWay {
+    std::unique_ptr<BlockTreeBuild> build;
+    TreeBuildUnderWay() noexcept = default;
+    TreeBuildUnderWay(const TreeBuildUnderWay &) noexcept {}
+    TreeBuildUnderWay &operator=(const TreeBuildUnderWay &) noexcept {
+        build.reset();
+        return *this;
+    }
+    TreeBuildUnderWay(TreeBuildUnderWay &&) noexcept = default;
+    TreeBuildUnderWay &operator=(TreeBuildUnderWay &&) noexcept = default;
+    void restart() noexcept {
+        if (build) build->restart();
+    }
+    size_t memory_bytes() const { return build ? build->memory_bytes() : 0; }
+};
+
+// The work rsr_map_maintain does between two looks at the clock, in the
+// units of Landmarks::recompute and BlockTreeBuild::step (about 30 us on
+// a 2-core KVM machine of 2026: doc/dynamic.md).
+constexpr size_t kMaintainUnits = 8192;
+
 } // namespace rsr
 
 struct rsr_map {
@@ -107,10 +130,14 @@ struct rsr_map {
     // once repairs have coarsened it (or cleared it).
     rsr::BlockTree blocks;
     // Whether the probes kept the tree's waypoints (BlockTree::steering),
-    // for a tree built again; and how long the last build took, which
-    // rsr_map_maintain waits to have time for.
+    // for a tree built again; how long the last build took; and the tree
+    // rsr_map_maintain builds aside, a step at a time.
     bool tree_steers = true;
     uint64_t tree_build_ns = 0;
+    rsr::TreeBuildUnderWay tree_build;
+    // rsr_map_maintain's step, in counted units (a field so that tests can
+    // cut a small map's work into many steps).
+    size_t maintain_units = rsr::kMaintainUnits;
     // Whether updates changed the map since the probes chose
     // default_algorithm: rsr_map_maintain lets them choose again on the map
     // as it is now, a probe query at a time (the longest probe_ns), in a
@@ -178,11 +205,13 @@ struct rsr_map {
     void update(int32_t x, int32_t y, int32_t width, int32_t height, const uint8_t *blocked);
 
     // Brings back what updates left less than fresh, this map's and its
-    // agent views': landmarks computed again (or their repairs continued),
-    // then block trees built again, for about max_ns; true when nothing is
-    // left. May throw std::bad_alloc (reserving the landmarks' heaps on a
-    // copied map, or building a tree) before it changes anything, or in a
-    // landmark's Dijkstra, which then drops that landmark.
+    // agent views': landmarks computed again, then block trees built
+    // again, then the probes' choice, in steps of kMaintainUnits of counted
+    // work (a probe: one query), one step at least and then more while
+    // max_ns lasts; true when nothing is left. What it builds does not
+    // depend on max_ns. May throw std::bad_alloc (reserving the landmarks'
+    // heaps on a copied map, or a tree's arrays: that build starts again),
+    // or in a landmark's Dijkstra, which then drops that landmark.
     bool maintain(uint64_t max_ns);
     // Its last step: goes on with the probes that choose default_algorithm
     // again (started first if none are under way), while more(ns) says
@@ -248,9 +277,6 @@ private:
     bool needs_build() const { return !dec || updates_since_build != 0; }
     // Whether updates repaired (or cleared) the block tree since its build.
     bool tree_stale() const { return rectangles() && (!blocks.built() || blocks.repaired()); }
-    // Builds the block tree again from the decomposition, steering by its
-    // waypoints or not; may throw, then unchanged.
-    void rebuild_tree(bool steer);
     Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;
     // The views' halves of preprocess/set_option and update (lib/map/agents.cpp).

@@ -9,52 +9,6 @@ namespace rsr {
 
 namespace {
 
-// Adjacency lists by vertex (compressed rows): neighbours of v are
-// to[first[v]] .. to[first[v + 1] - 1].
-struct Adjacency {
-    std::vector<uint32_t> first, to;
-    void from_pairs(size_t vertices, std::vector<uint64_t> &pairs) {
-        std::sort(pairs.begin(), pairs.end());
-        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-        first.assign(vertices + 1, 0);
-        for (uint64_t p : pairs) ++first[size_t(p >> 32) + 1];
-        for (size_t v = 0; v < vertices; ++v) first[v + 1] += first[v];
-        to.resize(pairs.size());
-        for (size_t i = 0; i < pairs.size(); ++i) to[i] = uint32_t(pairs[i]);
-    }
-};
-
-// Both directions of every pair of rectangles a straight move joins, found
-// from the moves out of each rectangle's perimeter cells (a cell beside
-// another rectangle is on its perimeter, where its label is exact). The
-// diagonal moves add no edge that changes a block: a diagonal from p in A
-// to q in B passes two free cells, whose rectangles C and D differ (one
-// rectangle holding both would hold p and q) and each join A and B by
-// straight moves, so A, C, B, D is a cycle and A and B share a block
-// already.
-void rectangle_edges(const Grid &grid, const Decomposition &dec, std::vector<uint64_t> &pairs) {
-    for (size_t id = 0; id < dec.rects.size(); ++id) {
-        const Rect r = dec.rects[id];
-        if (!r.live()) continue;
-        auto cell = [&](int32_t x, int32_t y) {
-            const uint8_t out = moves_out<false>(grid, grid.index(x, y), x, y, r);
-            for (int m = 0; m < 4; ++m)
-                if ((out >> m) & 1) {
-                    const int32_t other = dec.owner(grid, x + kMoveDx[m], y + kMoveDy[m]);
-                    pairs.push_back(uint64_t(id) << 32 | uint32_t(other));
-                }
-        };
-        for (int32_t x = r.x0; x <= r.x1; ++x) {
-            cell(x, r.y0);
-            if (r.y1 != r.y0) cell(x, r.y1);
-        }
-        for (int32_t y = r.y0 + 1; y < r.y1; ++y) {
-            cell(r.x0, y);
-            if (r.x1 != r.x0) cell(r.x1, y);
-        }
-    }
-}
-
 } // namespace
 
 void BlockTree::clear() noexcept {
@@ -68,130 +22,391 @@ void BlockTree::clear() noexcept {
 
 void BlockTree::build(const Grid &grid, const Decomposition &dec) {
     clear();
-    const size_t n = dec.rects.size();
-    Adjacency graph;
-    {
-        std::vector<uint64_t> pairs;
-        rectangle_edges(grid, dec, pairs);
-        graph.from_pairs(n, pairs);
-    }
-    // Biconnected components (Tarjan), iteratively: each block's vertices
-    // in a row of `members`.
-    std::vector<uint32_t> disc(n, 0), low(n, 0), next(n, 0), parent(n, 0);
-    std::vector<uint32_t> call, stack, block_first{0}, members;
-    uint32_t timer = 0;
-    for (uint32_t root = 0; root < n; ++root) {
-        if (disc[root] || !dec.rects[root].live()) continue;
-        disc[root] = low[root] = ++timer;
-        next[root] = graph.first[root];
-        call.push_back(root);
-        stack.push_back(root);
-        bool children = false;
-        while (!call.empty()) {
-            const uint32_t v = call.back();
-            if (next[v] < graph.first[v + 1]) {
-                const uint32_t w = graph.to[next[v]++];
-                if (!disc[w]) {
-                    disc[w] = low[w] = ++timer;
-                    parent[w] = v;
-                    next[w] = graph.first[w];
-                    call.push_back(w);
-                    stack.push_back(w);
-                } else if (w != parent[v] || v == root) {
-                    low[v] = std::min(low[v], disc[w]);
-                }
-                continue;
+    BlockTreeBuild b;
+    size_t units = SIZE_MAX;
+    b.step(grid, dec, units);
+    *this = b.take();
+}
+
+size_t BlockTreeBuild::memory_bytes() const {
+    size_t b = sizeof *this + out_.memory_bytes();
+    for (const std::vector<uint32_t> *v :
+         {&mark_, &first_, &to_, &disc_, &low_, &next_, &parent_, &call_, &stack_, &block_first_,
+          &members_, &count_, &node_, &tfirst_, &tpos_, &tto_, &by_size_, &roots_, &order_, &up_,
+          &walk_, &cursor_})
+        b += v->capacity() * sizeof(uint32_t);
+    return b;
+}
+
+BlockTree BlockTreeBuild::take() {
+    BlockTree tree = std::move(out_);
+    out_ = BlockTree();
+    for (std::vector<uint32_t> *v :
+         {&mark_, &first_, &to_, &disc_, &low_, &next_, &parent_, &call_, &stack_, &block_first_,
+          &members_, &count_, &node_, &tfirst_, &tpos_, &tto_, &by_size_, &roots_, &order_, &up_,
+          &walk_, &cursor_})
+        std::vector<uint32_t>().swap(*v);
+    phase_ = 0;
+    return tree;
+}
+
+bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &units) {
+    enum {
+        kStart, kBound, kReserve, kGrow, kEdges, kTarjan, kCount, kNodes, kGrowTree, kDegree,
+        kPrefix, kGrowEdges, kFill, kSizes, kStarts, kPlace, kDfs, kUp, kGrowLabels, kLabels, kDone
+    };
+    constexpr uint32_t kNone = BlockTree::kNone, kCut = BlockTree::kCut;
+    // `count` indices from i_ on, f(i) each, while units last: true once
+    // i_ reached `end` (then back at 0).
+    auto each = [&](size_t end, auto &&f) {
+        const size_t stop = end - i_ > units ? i_ + units : end;
+        for (size_t i = i_; i < stop; ++i) f(i);
+        units -= stop - i_;
+        i_ = stop;
+        if (stop < end) return false;
+        i_ = 0;
+        return true;
+    };
+    const RectTable &rects = dec.rects;
+    while (units > 0) switch (phase_) {
+        case kStart:
+            n_ = rects.size();
+            i_ = pos_ = bound_ = 0;
+            timer_ = root_ = number_ = 0;
+            in_root_ = children_ = false;
+            --units;
+            for (std::vector<uint32_t> *v :
+                 {&mark_, &first_, &to_, &disc_, &low_, &next_, &parent_, &call_, &stack_,
+                  &block_first_, &members_, &count_, &node_, &tfirst_, &tpos_, &tto_, &by_size_,
+                  &roots_, &order_, &up_, &walk_, &cursor_})
+                v->clear();
+            out_ = BlockTree();
+            phase_ = kBound;
+            break;
+        case kBound:
+            // A rectangle w x h has at most 2 (w + h) neighbours: room for
+            // the graph's edges, reserved (not touched) at once.
+            if (each(n_, [&](size_t id) {
+                    const Rect r = rects[id];
+                    if (r.live()) bound_ += 2 * size_t(r.x1 - r.x0 + 1 + r.y1 - r.y0 + 1);
+                }))
+                phase_ = kReserve;
+            break;
+        case kReserve:
+            // Reserving touches no memory: one unit.
+            --units;
+            for (std::vector<uint32_t> *v :
+                 {&mark_, &disc_, &low_, &next_, &parent_, &call_, &stack_, &count_, &node_})
+                v->reserve(n_);
+            first_.reserve(n_ + 1);
+            block_first_.reserve(n_ + 2);
+            members_.reserve(2 * n_ + 1);
+            to_.reserve(bound_);
+            first_.push_back(0);
+            block_first_.push_back(0);
+            phase_ = kGrow;
+            break;
+        case kGrow:
+            if (each(n_, [&](size_t) {
+                    for (std::vector<uint32_t> *v : {&mark_, &disc_, &low_, &next_, &parent_, &count_})
+                        v->push_back(0);
+                }))
+                phase_ = kEdges;
+            break;
+        case kEdges: {
+            // Both directions of every pair of rectangles a straight move
+            // joins, from the moves out of each rectangle's perimeter cells
+            // (a cell beside another rectangle is on its perimeter, where
+            // its label is exact); each neighbour once, as first met. The
+            // diagonal moves add no edge that changes a block: a diagonal
+            // from p in A to q in B passes two free cells, whose rectangles
+            // C and D differ (one rectangle holding both would hold p and
+            // q) and each join A and B by straight moves, so A, C, B, D is
+            // a cycle and A and B share a block already.
+            if (i_ == n_) {
+                phase_ = kTarjan;
+                i_ = 0;
+                break;
             }
-            call.pop_back();
-            if (call.empty()) break;
-            const uint32_t u = call.back();
-            low[u] = std::min(low[u], low[v]);
-            if (low[v] >= disc[u]) { // u separates v's subtree: a block
-                if (u == root) children = true;
+            const Rect r = rects[i_];
+            const uint32_t id = uint32_t(i_);
+            if (r.live()) {
+                const size_t w = size_t(r.x1 - r.x0 + 1), h = size_t(r.y1 - r.y0 + 1);
+                const size_t rows = h > 1 ? 2 : 1, cols = w > 1 ? 2 : 1;
+                const size_t ends = w * rows, total = ends + (h > 2 ? (h - 2) * cols : 0);
+                for (; pos_ < total && units > 0; ++pos_, --units) {
+                    int32_t x, y;
+                    if (pos_ < ends) {
+                        x = r.x0 + int32_t(pos_ / rows);
+                        y = pos_ % rows == 0 ? r.y0 : r.y1;
+                    } else {
+                        const size_t q = pos_ - ends;
+                        y = r.y0 + 1 + int32_t(q / cols);
+                        x = q % cols == 0 ? r.x0 : r.x1;
+                    }
+                    const uint8_t out = moves_out<false>(grid, grid.index(x, y), x, y, r);
+                    for (int m = 0; m < 4; ++m)
+                        if ((out >> m) & 1) {
+                            const uint32_t other = uint32_t(dec.owner(grid, x + kMoveDx[m], y + kMoveDy[m]));
+                            if (mark_[other] == id + 1) continue;
+                            mark_[other] = id + 1;
+                            to_.push_back(other);
+                        }
+                }
+                if (pos_ < total) break;
+            } else {
+                --units;
+            }
+            first_.push_back(uint32_t(to_.size()));
+            pos_ = 0;
+            ++i_;
+            break;
+        }
+        case kTarjan: {
+            // Biconnected components (Tarjan), iteratively: each block's
+            // vertices in a row of members_.
+            if (call_.empty()) {
+                if (in_root_) {
+                    stack_.pop_back(); // the root
+                    if (!children_) { // alone: a block of its own
+                        members_.push_back(root_);
+                        block_first_.push_back(uint32_t(members_.size()));
+                    }
+                    in_root_ = false;
+                    ++root_;
+                    break;
+                }
+                if (root_ == n_) {
+                    root_ = 0;
+                    phase_ = kCount;
+                    break;
+                }
+                --units;
+                if (disc_[root_] || !rects[root_].live()) {
+                    ++root_;
+                    break;
+                }
+                disc_[root_] = low_[root_] = ++timer_;
+                next_[root_] = first_[root_];
+                call_.push_back(root_);
+                stack_.push_back(root_);
+                children_ = false;
+                in_root_ = true;
+                break;
+            }
+            --units;
+            const uint32_t v = call_.back();
+            if (next_[v] < first_[v + 1]) {
+                const uint32_t w = to_[next_[v]++];
+                if (!disc_[w]) {
+                    disc_[w] = low_[w] = ++timer_;
+                    parent_[w] = v;
+                    next_[w] = first_[w];
+                    call_.push_back(w);
+                    stack_.push_back(w);
+                } else if (w != parent_[v] || v == root_) {
+                    low_[v] = std::min(low_[v], disc_[w]);
+                }
+                break;
+            }
+            call_.pop_back();
+            if (call_.empty()) break;
+            const uint32_t u = call_.back();
+            low_[u] = std::min(low_[u], low_[v]);
+            if (low_[v] >= disc_[u]) { // u separates v's subtree: a block
+                if (u == root_) children_ = true;
                 uint32_t x;
                 do {
-                    x = stack.back();
-                    stack.pop_back();
-                    members.push_back(x);
+                    x = stack_.back();
+                    stack_.pop_back();
+                    members_.push_back(x);
                 } while (x != v);
-                members.push_back(u);
-                block_first.push_back(uint32_t(members.size()));
+                members_.push_back(u);
+                block_first_.push_back(uint32_t(members_.size()));
             }
+            break;
         }
-        stack.pop_back(); // the root
-        if (!children) { // alone: a block of its own
-            members.push_back(root);
-            block_first.push_back(uint32_t(members.size()));
-        }
-    }
-    const size_t blocks = block_first.size() - 1;
-    // A rectangle in two blocks or more is a cut: a node of its own,
-    // joined to each of its blocks. Nodes: the blocks, then the cuts.
-    std::vector<uint32_t> count(n, 0), node(n, UINT32_MAX);
-    for (uint32_t x : members) ++count[x];
-    size_t nodes = blocks;
-    for (size_t v = 0; v < n; ++v)
-        if (count[v] > 1) node[v] = uint32_t(nodes++);
-    if (nodes > kIndex) return; // beyond any map's limits: no tree, nothing pruned
-    std::vector<uint64_t> tree_pairs;
-    for (size_t b = 0; b < blocks; ++b)
-        for (uint32_t i = block_first[b]; i < block_first[b + 1]; ++i) {
-            const uint32_t x = members[i];
-            if (count[x] > 1) {
-                tree_pairs.push_back(uint64_t(b) << 32 | node[x]);
-                tree_pairs.push_back(uint64_t(node[x]) << 32 | b);
-            } else {
-                node[x] = uint32_t(b);
+        case kCount:
+            // A rectangle in two blocks or more is a cut: a node of its
+            // own, joined to each of its blocks. Nodes: the blocks, then
+            // the cuts.
+            if (each(members_.size(), [&](size_t i) { ++count_[members_[i]]; })) {
+                blocks_ = nodes_ = block_first_.size() - 1;
+                phase_ = kNodes;
             }
-        }
-    Adjacency tree;
-    tree.from_pairs(nodes, tree_pairs);
-    // Number the forest's nodes in preorder (each subtree a range), each
-    // tree from its largest block: usually the map's core, so that the
-    // walk from a query's rectangle up to the corridor's top is short.
-    std::vector<uint32_t> roots(blocks);
-    for (uint32_t b = 0; b < blocks; ++b) roots[b] = b;
-    std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) {
-        return block_first[a + 1] - block_first[a] > block_first[b + 1] - block_first[b];
-    });
-    std::vector<uint32_t> order(nodes, UINT32_MAX), up(nodes, 0);
-    up_.assign(nodes, 0);
-    end_.assign(nodes, 0);
-    uint32_t number = 0;
-    std::vector<uint32_t> walk, cursor; // the walk down, each node's next edge
-    for (uint32_t root : roots) {
-        if (order[root] != UINT32_MAX) continue;
-        order[root] = number++;
-        up[root] = root;
-        walk.push_back(root);
-        cursor.push_back(tree.first[root]);
-        while (!walk.empty()) {
-            const uint32_t v = walk.back();
-            uint32_t &at = cursor.back();
-            if (at < tree.first[v + 1]) {
-                const uint32_t w = tree.to[at++];
-                if (order[w] != UINT32_MAX) continue;
-                order[w] = number++;
-                up[w] = v;
-                walk.push_back(w);
-                cursor.push_back(tree.first[w]);
-                continue;
+            break;
+        case kNodes:
+            if (each(n_, [&](size_t v) {
+                    node_.push_back(count_[v] > 1 ? uint32_t(nodes_++) : UINT32_MAX);
+                })) {
+                if (nodes_ > BlockTree::kIndex) { // beyond any map's limits: no tree
+                    phase_ = kDone;
+                    break;
+                }
+                for (std::vector<uint32_t> *v : {&tpos_, &order_, &up_, &out_.up_, &out_.end_})
+                    v->reserve(nodes_);
+                tfirst_.reserve(nodes_ + 1);
+                tfirst_.push_back(0);
+                by_size_.reserve(members_.size() + 2);
+                roots_.reserve(blocks_);
+                max_size_ = 0;
+                phase_ = kGrowTree;
             }
-            end_[order[v]] = number;
-            walk.pop_back();
-            cursor.pop_back();
+            break;
+        case kGrowTree:
+            if (each(nodes_, [&](size_t v) {
+                    tfirst_.push_back(0);
+                    order_.push_back(UINT32_MAX);
+                    up_.push_back(0);
+                    out_.up_.push_back(0);
+                    out_.end_.push_back(0);
+                    if (v < blocks_)
+                        max_size_ = std::max<size_t>(max_size_, block_first_[v + 1] - block_first_[v]);
+                })) {
+                b_ = 0;
+                phase_ = kDegree;
+            }
+            break;
+        case kDegree:
+            // The forest's degrees (each cut once in each of its blocks).
+            if (each(members_.size(), [&](size_t i) {
+                    while (i >= block_first_[b_ + 1]) ++b_;
+                    const uint32_t x = members_[i];
+                    if (count_[x] > 1) ++tfirst_[b_ + 1], ++tfirst_[node_[x] + 1];
+                    else node_[x] = uint32_t(b_);
+                }))
+                phase_ = kPrefix;
+            break;
+        case kPrefix:
+            if (each(nodes_, [&](size_t v) {
+                    tfirst_[v + 1] += tfirst_[v];
+                    tpos_.push_back(tfirst_[v]);
+                })) {
+                tto_.reserve(tfirst_[nodes_]);
+                phase_ = kGrowEdges;
+            }
+            break;
+        case kGrowEdges:
+            if (each(tfirst_[nodes_], [&](size_t) { tto_.push_back(0); })) {
+                b_ = 0;
+                phase_ = kFill;
+            }
+            break;
+        case kFill:
+            if (each(members_.size(), [&](size_t i) {
+                    while (i >= block_first_[b_ + 1]) ++b_;
+                    const uint32_t x = members_[i];
+                    if (count_[x] <= 1) return;
+                    tto_[tpos_[b_]++] = node_[x];
+                    tto_[tpos_[node_[x]]++] = uint32_t(b_);
+                }))
+                phase_ = kSizes;
+            break;
+        case kSizes:
+            // Each tree numbered from its largest block (usually the map's
+            // core, so that the walk from a query's rectangle up to the
+            // corridor's top is short): the blocks by size, largest first,
+            // in block order among equals (a counting sort).
+            if (by_size_.size() < max_size_ + 2) {
+                const size_t stop = std::min(max_size_ + 2, by_size_.size() + units);
+                units -= stop - by_size_.size();
+                by_size_.resize(stop, 0);
+                break;
+            }
+            if (each(blocks_, [&](size_t b) { ++by_size_[block_first_[b + 1] - block_first_[b]]; })) {
+                at_ = 0;
+                phase_ = kStarts;
+            }
+            break;
+        case kStarts:
+            // Where each size starts: after every larger block.
+            if (each(max_size_ + 2, [&](size_t j) {
+                    const size_t k = max_size_ + 1 - j;
+                    const uint32_t here = by_size_[k];
+                    by_size_[k] = at_;
+                    at_ += here;
+                }))
+                phase_ = kPlace;
+            break;
+        case kPlace:
+            if (roots_.size() < blocks_) {
+                const size_t stop = std::min(blocks_, roots_.size() + units);
+                units -= stop - roots_.size();
+                roots_.resize(stop, 0);
+                break;
+            }
+            if (each(blocks_, [&](size_t b) {
+                    roots_[by_size_[block_first_[b + 1] - block_first_[b]]++] = uint32_t(b);
+                })) {
+                root_ = 0;
+                number_ = 0;
+                phase_ = kDfs;
+            }
+            break;
+        case kDfs: {
+            // Number the forest's nodes in preorder (each subtree a range).
+            if (walk_.empty()) {
+                if (root_ == blocks_) {
+                    phase_ = kUp;
+                    break;
+                }
+                --units;
+                const uint32_t root = roots_[root_++];
+                if (order_[root] != UINT32_MAX) break;
+                order_[root] = number_++;
+                up_[root] = root;
+                walk_.push_back(root);
+                cursor_.push_back(tfirst_[root]);
+                break;
+            }
+            --units;
+            const uint32_t v = walk_.back();
+            uint32_t &at = cursor_.back();
+            if (at < tfirst_[v + 1]) {
+                const uint32_t w = tto_[at++];
+                if (order_[w] != UINT32_MAX) break;
+                order_[w] = number_++;
+                up_[w] = v;
+                walk_.push_back(w);
+                cursor_.push_back(tfirst_[w]);
+                break;
+            }
+            out_.end_[order_[v]] = number_;
+            walk_.pop_back();
+            cursor_.pop_back();
+            break;
         }
-    }
-    for (uint32_t v = 0; v < nodes; ++v) up_[order[v]] = order[up[v]] | (v >= blocks ? uint32_t(kCut) : 0u);
-    node_of_.assign(n, UINT32_MAX);
-    cut_rect_.assign(nodes, kNone);
-    for (size_t v = 0; v < n; ++v)
-        if (node[v] != UINT32_MAX) {
-            node_of_[v] = order[node[v]];
-            if (count[v] > 1) cut_rect_[node_of_[v]] = uint32_t(v);
+        case kUp:
+            if (each(nodes_, [&](size_t v) {
+                    out_.up_[order_[v]] = order_[up_[v]] | (v >= blocks_ ? uint32_t(kCut) : 0u);
+                })) {
+                out_.node_of_.reserve(n_);
+                out_.cut_rect_.reserve(nodes_);
+                phase_ = kGrowLabels;
+            }
+            break;
+        case kGrowLabels:
+            if (each(std::max(n_, nodes_), [&](size_t v) {
+                    if (v < n_) out_.node_of_.push_back(UINT32_MAX);
+                    if (v < nodes_) out_.cut_rect_.push_back(kNone);
+                }))
+                phase_ = kLabels;
+            break;
+        case kLabels:
+            if (each(n_, [&](size_t v) {
+                    if (node_[v] == UINT32_MAX) return;
+                    out_.node_of_[v] = order_[node_[v]];
+                    if (count_[v] > 1) out_.cut_rect_[out_.node_of_[v]] = uint32_t(v);
+                })) {
+                out_.built_ = true;
+                out_.repaired_ = false;
+                phase_ = kDone;
+            }
+            break;
+        case kDone:
+            return true;
         }
-    built_ = true;
-    repaired_ = false;
+    return phase_ == kDone;
 }
 
 template <class Visit>

@@ -21,12 +21,22 @@
 
 namespace rsr {
 
+class BlockTreeBuild;
+
 class BlockTree {
+    friend class BlockTreeBuild;
+
 public:
     // From a decomposition current with grid: O(cells on the rectangles'
-    // perimeters + rectangles).
+    // perimeters + rectangles). A BlockTreeBuild run to its end.
     void build(const Grid &grid, const Decomposition &dec);
     bool built() const { return built_; }
+    // The same tree, node for node, its waypoints too when `waypoints`
+    // (what tests compare).
+    bool same_as(const BlockTree &o, bool waypoints = true) const {
+        return built_ == o.built_ && repaired_ == o.repaired_ && node_of_ == o.node_of_ &&
+               up_ == o.up_ && end_ == o.end_ && (!waypoints || cut_rect_ == o.cut_rect_);
+    }
     // Forgets the tree, memory and all.
     void clear() noexcept;
     size_t memory_bytes() const {
@@ -188,6 +198,40 @@ private:
     std::vector<uint32_t> cut_rect_;
     bool built_ = false; // a map without free cells has a tree of no node
     bool repaired_ = false;
+};
+
+// A block tree built a step at a time (rsr_map_maintain), from a
+// decomposition that stays as it is until the build is done (an update
+// calls restart()). Each step does a bounded amount of counted work: a
+// rectangle's perimeter cell, an edge or a node taken in turn, an element
+// of an array filled, each one unit; what it builds does not depend on
+// how the work is cut.
+class BlockTreeBuild {
+public:
+    // Goes on for about `units` of work (at most `units` plus a constant),
+    // taking what it did off `units`; true once the tree is built, then
+    // take() it. May throw std::bad_alloc (then restart()).
+    bool step(const Grid &grid, const Decomposition &dec, size_t &units);
+    // The tree built (after step returned true); the build's arrays freed.
+    BlockTree take();
+    // Back to the start, keeping the arrays' memory.
+    void restart() noexcept { phase_ = 0; }
+    bool started() const { return phase_ != 0; }
+    size_t memory_bytes() const;
+
+private:
+    int phase_ = 0;
+    size_t n_ = 0, i_ = 0, pos_ = 0, bound_ = 0, nodes_ = 0, blocks_ = 0, b_ = 0, max_size_ = 0;
+    uint32_t timer_ = 0, root_ = 0, number_ = 0, at_ = 0;
+    bool in_root_ = false, children_ = false;
+    // The rectangle graph (compressed rows, neighbours in the order the
+    // perimeters meet them) and Tarjan's state.
+    std::vector<uint32_t> mark_, first_, to_;
+    std::vector<uint32_t> disc_, low_, next_, parent_, call_, stack_, block_first_, members_;
+    // Blocks and cuts; the forest's adjacency; its roots by block size.
+    std::vector<uint32_t> count_, node_, tfirst_, tpos_, tto_, by_size_, roots_;
+    std::vector<uint32_t> order_, up_, walk_, cursor_;
+    BlockTree out_;
 };
 
 } // namespace rsr

@@ -2,19 +2,12 @@
 #include "structures/landmarks.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 namespace rsr {
 
 namespace {
 
 constexpr uint32_t kFar = UINT32_MAX; // not reached (a Dijkstra's own marker)
-
-uint64_t elapsed_ns(std::chrono::steady_clock::time_point since) {
-    return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                        std::chrono::steady_clock::now() - since)
-                        .count());
-}
 
 // The weights of a straight and a diagonal move, finest first. A unit then
 // stands for at least min(1 / straight, sqrt 2 / diagonal) of distance,
@@ -132,11 +125,9 @@ void Landmarks::build(const Grid &grid, const Components &components, int count)
     }
     const bool eight = grid.eight;
     auto run = [&](uint32_t source, std::vector<uint32_t> &dist) {
-        const auto t0 = std::chrono::steady_clock::now();
         dist.resize(grid.cells());
         if (eight) made.dial<true>(grid, source, dist.data(), 1, kFar - 1);
         else made.dial<false>(grid, source, dist.data(), 1, kFar - 1);
-        made.exact_ns_ = std::max(made.exact_ns_, elapsed_ns(t0));
     };
     // The first landmark on the rim of the largest component.
     const uint32_t first = rim(grid, components, largest);
@@ -275,6 +266,10 @@ bool Landmarks::lower(const Grid &grid, int l, size_t steps) noexcept {
 }
 
 void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) noexcept {
+    // A recompute under way read the cells as they were: it starts again
+    // (its slot, already dropped if its values were being written, stays
+    // so until then).
+    if (redo_.state) redo_.state->phase = 0, redo_.state->cursor = 0;
     bool freed = false, blocked = false;
     for (uint32_t c : changed) (grid.blocked[c] ? blocked : freed) = true;
     // Blocking only removes moves: the values stay bounds, lower than the
@@ -295,7 +290,62 @@ void Landmarks::update(const Grid &grid, const std::vector<uint32_t> &changed) n
     }
 }
 
-void Landmarks::recompute(const Grid &grid, const Components &components, int l) {
+template <bool kEight>
+bool Landmarks::dial_step(const Grid &grid, Redo &r, size_t &units) {
+    // dial()'s loop on slot r.slot, stopped and taken up again between
+    // entries of a bucket.
+    constexpr uint32_t cap = kCap;
+    const uint8_t *blocked = grid.blocked.data();
+    uint16_t *dist = dist_.data() + r.slot;
+    const size_t stride = size_t(stride_);
+    auto at = [&](uint32_t c) -> uint16_t & { return dist[size_t(c) * stride]; };
+    const int32_t s = grid.stride;
+    const uint32_t ws = straight_, wd = diagonal_;
+    bool first = true;
+    while (r.pending > 0) {
+        std::vector<uint32_t> &here = r.buckets[r.now & 31];
+        for (; r.next < here.size(); ++r.next) {
+            // A step given less than an entry's units still takes one.
+            if (units < kSettleUnits && !first) {
+                units = 0;
+                return false;
+            }
+            units -= std::min(units, kSettleUnits);
+            first = false;
+            const uint32_t u = here[r.next], now = r.now;
+            if (at(u) != std::min<uint32_t>(now, cap)) continue; // lowered since it was put here
+            auto relax = [&](uint32_t v, uint32_t d) {
+                if (d > cap) d = cap;
+                if (d < at(v)) {
+                    at(v) = uint16_t(d);
+                    r.buckets[d & 31].push_back(v);
+                    ++r.pending;
+                }
+            };
+            const uint32_t n = u - uint32_t(s), so = u + uint32_t(s);
+            relax(n, now + ws);
+            relax(so, now + ws);
+            relax(u - 1, now + ws);
+            relax(u + 1, now + ws);
+            if (!kEight) continue;
+            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1], fe = !blocked[u + 1];
+            if (fn && fw) relax(n - 1, now + wd);
+            if (fn && fe) relax(n + 1, now + wd);
+            if (fs && fw) relax(so - 1, now + wd);
+            if (fs && fe) relax(so + 1, now + wd);
+        }
+        if (units == 0) return false;
+        --units; // the step to the next bucket
+        r.pending -= here.size();
+        here.clear();
+        r.next = 0;
+        ++r.now;
+    }
+    return true;
+}
+
+bool Landmarks::recompute(const Grid &grid, const Components &components, int l, size_t &units,
+                          bool *was_in_use) {
     // Placed as rsr_preprocess would place it now: where updates moved the
     // walls, a landmark left where it was steers worse (on a 1-wide maze
     // after 1,000 random toggles, 1.4 times as slow as a fresh
@@ -303,30 +353,129 @@ void Landmarks::recompute(const Grid &grid, const Components &components, int l)
     // other the free cell farthest from the exact landmarks before it
     // (computed again first, in slot order), which read here as they would
     // have in the build. A map with no free cell: a landmark that reaches
-    // no cell.
-    const uint32_t largest = components.largest(grid);
-    uint32_t source = largest ? rim(grid, components, largest) : 0;
-    uint32_t far = 0;
-    const uint32_t pick = largest && l > 0 ? farthest(grid, l, far) : UINT32_MAX;
-    if (pick != UINT32_MAX) source = pick;
-    heaps_[l].reserve(room_); // the one allocation (a dropped landmark's heap)
-    const auto t0 = std::chrono::steady_clock::now();
+    // no cell. The same passes as build()'s, each one cut between cells.
+    enum { kStart, kFarthest, kRimSum, kRimFar, kInit, kDial, kFinish };
+    if (!redo_.state) redo_.state = std::make_unique<Redo>();
+    Redo &r = *redo_.state;
+    if (r.slot != l) {
+        r.slot = l;
+        r.phase = kStart;
+    }
+    const uint32_t cells = uint32_t(grid.cells());
+    // A pass over the cells from r.cursor, f(c) each, while units last;
+    // true once it reached the end (the cursor then back at 0).
+    auto pass = [&](auto &&f) {
+        const uint32_t end = uint32_t(std::min<uint64_t>(cells, uint64_t(r.cursor) + units));
+        for (uint32_t c = r.cursor; c < end; ++c) f(c);
+        units -= end - r.cursor;
+        r.cursor = end;
+        if (end < cells) return false;
+        r.cursor = 0;
+        return true;
+    };
+    auto finish = [&] {
+        cells_[size_t(l)] = r.source;
+        heaps_[l].clear();
+        live_ |= uint8_t(1u << l);
+        loose_ &= uint8_t(~(1u << l));
+        r.slot = -1;
+        r.phase = kStart;
+        return true;
+    };
     try {
-        if (!largest)
-            for (uint32_t c = 0; c < grid.cells(); ++c) slot(l, c) = kUnreached;
-        else if (grid.eight)
-            dial<true>(grid, source, dist_.data() + l, size_t(stride_), kCap);
-        else
-            dial<false>(grid, source, dist_.data() + l, size_t(stride_), kCap);
+        while (units > 0) switch (r.phase) {
+            case kStart:
+                for (std::vector<uint32_t> &b : r.buckets) b.clear();
+                r.cursor = 0, r.pick = UINT32_MAX, r.far = 0, r.source = 0;
+                r.sx = r.sy = r.n = 0, r.far_first = -1;
+                heaps_[l].reserve(room_); // a dropped landmark's heap
+                r.largest = components.largest(grid);
+                --units;
+                r.phase = !r.largest ? kInit : l > 0 ? kFarthest : kRimSum;
+                break;
+            case kFarthest: {
+                // farthest(): the last of the farthest free cells from the
+                // exact landmarks before l (blocked and unreached cells
+                // hold kUnreached).
+                int exact[kMost], k = 0;
+                for (int j = 0; j < l; ++j)
+                    if (!inexact(j)) exact[k++] = j;
+                const uint16_t *d = dist_.data();
+                const bool done = pass([&](uint32_t c) {
+                    uint32_t near = kUnreached;
+                    for (int i = 0; i < k; ++i)
+                        near = std::min<uint32_t>(near, d[size_t(c) * size_t(stride_) + size_t(exact[i])]);
+                    if (near != kUnreached && near >= r.far) r.far = near, r.pick = c;
+                });
+                if (done) {
+                    r.source = r.pick;
+                    r.phase = r.pick != UINT32_MAX ? kInit : kRimSum;
+                }
+                break;
+            }
+            case kRimSum:
+                // rim(): the component's centre, then its cell farthest from it.
+                if (pass([&](uint32_t c) {
+                        if (grid.blocked[c] || components.label(grid, c) != r.largest) return;
+                        r.sx += grid.x_of(c), r.sy += grid.y_of(c), ++r.n;
+                    })) {
+                    r.cx = int32_t(r.sx / r.n), r.cy = int32_t(r.sy / r.n);
+                    r.phase = kRimFar;
+                }
+                break;
+            case kRimFar:
+                if (pass([&](uint32_t c) {
+                        if (grid.blocked[c] || components.label(grid, c) != r.largest) return;
+                        const double d = grid_distance(grid.x_of(c) - r.cx, grid.y_of(c) - r.cy, grid.eight);
+                        if (d > r.far_first) r.far_first = d, r.source = c;
+                    }))
+                    r.phase = kInit;
+                break;
+            case kInit: {
+                // From here on the slot's values are being written: not
+                // trusted until done.
+                if (r.cursor == 0) {
+                    if (was_in_use && trusted(l)) *was_in_use = true;
+                    drop(l);
+                }
+                const uint8_t *blocked = grid.blocked.data();
+                uint16_t *out = dist_.data() + l;
+                const size_t stride = size_t(stride_);
+                const bool done = pass([&](uint32_t c) {
+                    out[size_t(c) * stride] = r.largest && blocked[c] ? 0 : kUnreached;
+                });
+                if (done) {
+                    if (!r.largest) return finish(); // nothing blocked to set back
+                    out[size_t(r.source) * stride] = 0;
+                    r.buckets[0].push_back(r.source);
+                    r.pending = 1, r.now = 0, r.next = 0;
+                    r.phase = kDial;
+                }
+                break;
+            }
+            case kDial:
+                if (grid.eight ? dial_step<true>(grid, r, units) : dial_step<false>(grid, r, units))
+                    r.phase = kFinish;
+                break;
+            case kFinish: {
+                // The blocked cells, 0 for the Dijkstra, back to unreached.
+                const uint8_t *blocked = grid.blocked.data();
+                uint16_t *out = dist_.data() + l;
+                const size_t stride = size_t(stride_);
+                if (pass([&](uint32_t c) {
+                        if (blocked[c]) out[size_t(c) * stride] = kUnreached;
+                    }))
+                    return finish();
+                break;
+            }
+            }
     } catch (...) { // half written: not used until computed again
         drop(l);
+        r.slot = -1;
+        r.phase = kStart;
         throw;
     }
-    exact_ns_ = elapsed_ns(t0);
-    cells_[size_t(l)] = source;
-    heaps_[l].clear();
-    live_ |= uint8_t(1u << l);
-    loose_ &= uint8_t(~(1u << l));
+    return false;
 }
 
 bool Landmarks::repair(const Grid &grid, size_t steps) noexcept {

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "structures/components.hpp"
@@ -95,14 +96,35 @@ public:
     // Slot l's landmark placed again as build() would place it now (on the
     // rim of the largest component, or farthest from the exact landmarks
     // of the slots before), its distances computed exact, and the landmark
-    // trusted (a dropped one too): one Dijkstra over the map, which takes
-    // about exact_ns(). May throw std::bad_alloc: then the landmark is
-    // dropped (untrusted) until computed again.
-    void recompute(const Grid &grid, const Components &components, int l);
-    uint64_t exact_ns() const { return exact_ns_; }
+    // trusted (a dropped one too): passes over the map's cells and one
+    // Dial's Dijkstra, spread over calls. Each call does about `units` of
+    // work (a cell read by a pass: 1; a cell taken from the Dijkstra's
+    // buckets: kSettleUnits), takes what it did off `units`, and returns
+    // true once the slot is exact. The work under way is slot l's until a
+    // call for another slot, an update (update()) or a copy of the
+    // landmarks starts it again; from the pass that writes the slot's
+    // values on, the slot is not trusted (and *was_in_use is set when it
+    // was). May throw std::bad_alloc: then the landmark is dropped
+    // (untrusted) and its work starts again at the next call.
+    bool recompute(const Grid &grid, const Components &components, int l, size_t &units,
+                   bool *was_in_use = nullptr);
+    // All of it at once.
+    void recompute(const Grid &grid, const Components &components, int l) {
+        size_t units = SIZE_MAX;
+        recompute(grid, components, l, units);
+    }
+    static constexpr size_t kSettleUnits = 8;
+    // The slot recompute() works on, -1 when none is under way.
+    int recomputing() const { return redo_.state ? redo_.state->slot : -1; }
+    // The first slot whose values are less than exact, -1 when none.
+    int first_inexact() const {
+        for (int l = 0; l < stride_; ++l)
+            if (inexact(l)) return l;
+        return -1;
+    }
     size_t memory_bytes() const {
         return dist_.capacity() * sizeof(uint16_t) +
-               room_ * sizeof(HeapEntry) * size_t(__builtin_popcount(live_));
+               room_ * sizeof(HeapEntry) * size_t(__builtin_popcount(live_)) + redo_.memory_bytes();
     }
     // The landmarks' cells (padded indices), dropped ones included.
     const std::vector<uint32_t> &cells() const { return cells_; }
@@ -159,10 +181,46 @@ private:
     uint16_t &slot(int l, uint32_t c) { return dist_[size_t(c) * size_t(stride_) + size_t(l)]; }
     void drop(int l) noexcept;
 
+    // A recompute() spread over calls: where it is. Not copied with its
+    // landmarks (a copy starts its own).
+    struct Redo {
+        int slot = -1;
+        int phase = 0;
+        uint32_t cursor = 0;            // the next cell of a pass
+        uint32_t largest = 0;           // the largest component's label
+        uint32_t source = 0, pick = UINT32_MAX, far = 0;
+        int64_t sx = 0, sy = 0, n = 0;  // the rim's centre, summed
+        int32_t cx = 0, cy = 0;
+        double far_first = -1;
+        uint32_t now = 0;               // the Dijkstra's bucket
+        size_t next = 0, pending = 0;   // its next entry there, entries left
+        std::vector<uint32_t> buckets[32];
+        size_t memory_bytes() const {
+            size_t b = sizeof *this;
+            for (const std::vector<uint32_t> &v : buckets) b += v.capacity() * sizeof(uint32_t);
+            return b;
+        }
+    };
+    struct RedoUnderWay {
+        std::unique_ptr<Redo> state;
+        RedoUnderWay() noexcept = default;
+        RedoUnderWay(const RedoUnderWay &) noexcept {}
+        RedoUnderWay &operator=(const RedoUnderWay &) noexcept {
+            state.reset();
+            return *this;
+        }
+        RedoUnderWay(RedoUnderWay &&) noexcept = default;
+        RedoUnderWay &operator=(RedoUnderWay &&) noexcept = default;
+        size_t memory_bytes() const { return state ? state->memory_bytes() : 0; }
+    };
+    // One step of recompute's Dijkstra: at most `units` of work.
+    template <bool kEight>
+    bool dial_step(const Grid &grid, Redo &r, size_t &units);
+
+    RedoUnderWay redo_;
     int stride_ = 0;              // slots a cell (the landmarks built)
     uint8_t live_ = 0;            // bit l: landmark l is built and not dropped
     uint8_t loose_ = 0;           // bit l: a cell blocked since l's values were exact
-    uint64_t exact_ns_ = 0;       // the last Dijkstra's time
     uint32_t straight_ = 1, diagonal_ = 1; // a move's weight in units
     double scale_ = 1;            // min(1 / straight_, sqrt 2 / diagonal_) (1 on 4-connected maps)
     std::vector<uint16_t> dist_;  // padded cell * stride_ + landmark

@@ -4,6 +4,7 @@ internal_tests = {
   'churn' : 'test-churn.cpp',
   'blocks' : 'test-blocks.cpp',
   'landmarks' : 'test-landmarks.cpp',
+  'maintain' : 'test-maintain.cpp',
 }
 foreach name, src : internal_tests
   exe = executable('test-internal-' + name, src,

@@ -300,8 +300,10 @@ START_TEST(maintenance_builds_the_tree_again) {
             rsr_find_path_begin(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS, jps_path);
         const uint64_t version = map->version, pruning_version = map->pruning_version;
         map->choice_stale = false; // the tree alone
-        ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS); // no time for it
+        map->maintain_units = 1; // a step of one unit: not done in one call
+        ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS);
         ck_assert(map->blocks.repaired());
+        map->maintain_units = rsr::kMaintainUnits;
         ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
         ck_assert(map->blocks.built() && !map->blocks.repaired());
         ck_assert_int_eq(map->blocks.steering(), steering);
