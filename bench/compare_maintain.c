@@ -10,7 +10,7 @@
  * for a frame budget of 1, 2 and 16 ms, on a copy of the churned map: one
  * rsr_map_maintain(copy, budget) a frame until it returns RSR_OK or 1,000
  * frames have passed, and after each call 8 AUTO queries timed (in the
- * first 250 frames of the backlog). Prints for each build and budget: the
+ * first 250 frames of the backlog, each on its second run). Prints for each build and budget: the
  * longest call, the frames to done, the calls' time in all, the backlog's
  * work (one rsr_map_maintain(copy, UINT64_MAX) on another copy), and the
  * mean query time during the backlog against the same queries on a fresh
@@ -36,10 +36,17 @@ typedef struct lib {
     int (*copy)(const void *, void **);
 } lib;
 
+/* A query's time on its second run (the first brings its cells into the
+ * caches: what is compared is the structures, not what the maintenance
+ * before it evicted). */
 static double query_us(lib *l, void *map, void *path, const int32_t *q) {
-    const double t0 = clock_us(CLOCK_MONOTONIC);
-    l->b.find_path_with(map, q[0], q[1], q[2], q[3], 0 /* RSR_ALGORITHM_AUTO */, path);
-    return clock_us(CLOCK_MONOTONIC) - t0;
+    double t = 0;
+    for (int run = 0; run < 2; ++run) {
+        const double t0 = clock_us(CLOCK_MONOTONIC);
+        l->b.find_path_with(map, q[0], q[1], q[2], q[3], 0 /* RSR_ALGORITHM_AUTO */, path);
+        t = clock_us(CLOCK_MONOTONIC) - t0;
+    }
+    return t;
 }
 
 int main(int argc, char **argv) {
@@ -90,33 +97,26 @@ int main(int argc, char **argv) {
         for (int i = 0; i < 2; ++i)
             if (libs[i].b.update(map[i], (int32_t)x, (int32_t)y, *cell) != 0) return 2;
     }
-    /* Query pairs between free cells (AUTO; a pair in two components is
-     * answered by the labels, cheaply, as a game's would be). */
+    /* Query pairs of free cells joined by a path (a pair in two components
+     * is answered by the labels alone, in either state). */
     int32_t pairs[kPairs][4];
     for (int p = 0; p < kPairs; ++p) {
         int32_t *q = pairs[p];
         do {
-            q[0] = (int32_t)rng_below(&rng, (uint32_t)w), q[1] = (int32_t)rng_below(&rng, (uint32_t)h);
-        } while (cells[(size_t)q[1] * (size_t)w + (size_t)q[0]]);
-        do {
-            q[2] = (int32_t)rng_below(&rng, (uint32_t)w), q[3] = (int32_t)rng_below(&rng, (uint32_t)h);
-        } while (cells[(size_t)q[3] * (size_t)w + (size_t)q[2]]);
+            do {
+                q[0] = (int32_t)rng_below(&rng, (uint32_t)w), q[1] = (int32_t)rng_below(&rng, (uint32_t)h);
+            } while (cells[(size_t)q[1] * (size_t)w + (size_t)q[0]]);
+            do {
+                q[2] = (int32_t)rng_below(&rng, (uint32_t)w), q[3] = (int32_t)rng_below(&rng, (uint32_t)h);
+            } while (cells[(size_t)q[3] * (size_t)w + (size_t)q[2]]);
+        } while (libs[0].b.find_path_with(map[0], q[0], q[1], q[2], q[3], 0, path[0]) != 0);
     }
-    /* Each build's fresh preprocess of the churned cells: every pair's time
-     * (the best of three). */
+    /* Each build's fresh preprocess of the churned cells: every pair's time. */
     static double fresh_us[2][kPairs];
     for (int i = 0; i < 2; ++i) {
         void *fresh;
         if (libs[i].b.create(w, h, cells, 8, &fresh) != 0 || libs[i].b.preprocess(fresh) != 0) return 2;
-        for (int p = 0; p < kPairs; ++p) query_us(&libs[i], fresh, path[i], pairs[p]); /* warm */
-        for (int p = 0; p < kPairs; ++p) {
-            double best = 1e300;
-            for (int r = 0; r < 3; ++r) {
-                const double t = query_us(&libs[i], fresh, path[i], pairs[p]);
-                if (t < best) best = t;
-            }
-            fresh_us[i][p] = best;
-        }
+        for (int p = 0; p < kPairs; ++p) fresh_us[i][p] = query_us(&libs[i], fresh, path[i], pairs[p]);
         libs[i].b.destroy(fresh);
     }
     printf("map %s x%d (%dx%d), %d toggles\n", argv[3], k, (int)w, (int)h, toggles);

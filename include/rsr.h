@@ -350,19 +350,28 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
  * bounds, weaker). Updates also repair the block tree
  * (RSR_ALGORITHM_JPS_PRUNED) coarser than a fresh one, so that it prunes
  * less. This computes every such landmark again, placed where
- * rsr_preprocess would place it now (one Dijkstra over the map each, 1-5
- * ms at 512x512; dropped ones come back), or where there is no time for
- * that, goes on with its repair; then builds the block tree again from the
- * rectangles (0.5-13 ms); last, once those are fresh, it lets
- * rsr_preprocess's probe queries choose the default search again on the
- * map as it is now, one query at a time (updates can change which is the
- * fastest, so RSR_MAP_STAT_DEFAULT_ALGORITHM may change). A step is taken
- * only while what is left of @p max_ns covers as long as its last run
- * took (a probe: the longest probe query yet, up to a few ms at 512x512),
- * so call it when there is time to spare (once a frame, say), or with
- * UINT64_MAX to finish (at 512x512 after 1,000 random toggles, 4-92 ms,
- * most of it the probes). An update starts the probes again. Answers stay
- * optimal either way; only their speed waits for it. Returns RSR_OK when
+ * rsr_preprocess would place it now (one Dial's Dijkstra over the map
+ * each; dropped ones come back), then builds the block tree again from
+ * the rectangles, aside, and swaps it in; last, once those are fresh, it
+ * lets rsr_preprocess's probe queries choose the default search again on
+ * the map as it is now, one query at a time (updates can change which is
+ * the fastest, so RSR_MAP_STAT_DEFAULT_ALGORITHM may change). The work is
+ * cut into steps of counted work (cells of the map, rectangles, edges of
+ * their graph) of some tens of microseconds each, kept in the map between
+ * calls: each call takes one step (whatever @p max_ns, 0 too), then more
+ * while @p max_ns lasts, and a probe query only where the call has taken
+ * no step yet or what is left of @p max_ns covers the longest one yet. So
+ * a call returns within @p max_ns and a step (or a probe query), and
+ * called once a frame the backlog is done in about its work over
+ * @p max_ns frames (at 512x512 after 1,000 random toggles, some 5-100 ms
+ * of work). What it builds depends on the map, never on @p max_ns: once
+ * it returns RSR_OK the landmarks and the tree are those one call with
+ * UINT64_MAX builds on the map as it is (a landmark finished before an
+ * update that only freed cells keeps its place, as it would). An update
+ * starts the step under way (a landmark's, the tree's, the probes') again.
+ * A landmark is not used from the step that begins to write its values to
+ * the one that ends them. Answers stay optimal either way; only their
+ * speed waits for it. Returns RSR_OK when
  * nothing is left, RSR_IN_PROGRESS when something is;
  * RSR_ERR_INVALID_ARGUMENT for a NULL map,
  * RSR_ERR_OUT_OF_MEMORY when the room for a step cannot be had (nothing

@@ -326,19 +326,8 @@ bool rsr_map::maintain(uint64_t max_ns) {
     for (rsr_map &view : agents.views) maps.push_back(&view);
     for (rsr_map *m : maps) m->landmarks.prepare_update();
     for (rsr_map *m : maps) {
-        // The landmarks first, in slot order: each one whose values are
-        // less than exact computed again (a long repair's lowering, a heap
-        // a cell at a time, took ten times as long as a Dial's Dijkstra on
-        // rooms maps), placed where rsr_preprocess would place it now.
-        for (int l; (l = m->landmarks.first_inexact()) >= 0;) {
-            if (!more()) return false;
-            size_t units = m->maintain_units;
-            bool in_use = false;
-            m->landmarks.recompute(m->grid, m->components, l, units, &in_use);
-            // A search under way steers by the old values.
-            if (in_use) m->pruning_version = next_version();
-        }
-        // Then the block tree, built aside and swapped in once done. It
+        // The block tree first (on mazes the default, pruned by it, waits
+        // most for it), built aside and swapped in once done. It
         // steers where the probes are to choose again (after any update),
         // and they decide again whether that pays, as after
         // rsr_preprocess; otherwise as they left it.
@@ -360,6 +349,18 @@ bool rsr_map::maintain(uint64_t max_ns) {
             m->blocks = std::move(fresh);
             // A search under way holds its corridor as the old tree's nodes.
             m->pruning_version = next_version();
+        }
+        // Then the landmarks, in slot order: each one whose values are
+        // less than exact computed again (a long repair's lowering, a heap
+        // a cell at a time, took ten times as long as a Dial's Dijkstra on
+        // rooms maps), placed where rsr_preprocess would place it now.
+        for (int l; (l = m->landmarks.first_inexact()) >= 0;) {
+            if (!more()) return false;
+            size_t units = m->maintain_units;
+            bool in_use = false;
+            m->landmarks.recompute(m->grid, m->components, l, units, &in_use);
+            // A search under way steers by the old values.
+            if (in_use) m->pruning_version = next_version();
         }
         // Last, on a map whose landmarks and tree are fresh again, the
         // probes choose the default search again, a query at a time:
