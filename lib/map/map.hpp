@@ -93,9 +93,9 @@ struct TreeBuildUnderWay {
 };
 
 // The work rsr_map_maintain does between two looks at the clock, in the
-// units of Landmarks::recompute and BlockTreeBuild::step (about 30 us on
-// a 2-core KVM machine of 2026: doc/dynamic.md).
-constexpr size_t kMaintainUnits = 8192;
+// units of Landmarks::recompute and BlockTreeBuild::step (at most 80 us
+// on the benchmark machine: doc/dynamic.md).
+constexpr size_t kMaintainUnits = 4096;
 
 } // namespace rsr
 

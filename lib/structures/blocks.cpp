@@ -56,6 +56,9 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
         kPrefix, kGrowEdges, kFill, kSizes, kStarts, kPlace, kDfs, kUp, kGrowLabels, kLabels, kDone
     };
     constexpr uint32_t kNone = BlockTree::kNone, kCut = BlockTree::kCut;
+    // A perimeter cell reads its moves and up to four labels; a step of
+    // Tarjan's or of the numbering's walk an edge and a few arrays.
+    constexpr size_t kCellUnits = 8, kStepUnits = 4;
     // `count` indices from i_ on, f(i) each, while units last: true once
     // i_ reached `end` (then back at 0).
     auto each = [&](size_t end, auto &&f) {
@@ -134,7 +137,7 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                 const size_t w = size_t(r.x1 - r.x0 + 1), h = size_t(r.y1 - r.y0 + 1);
                 const size_t rows = h > 1 ? 2 : 1, cols = w > 1 ? 2 : 1;
                 const size_t ends = w * rows, total = ends + (h > 2 ? (h - 2) * cols : 0);
-                for (; pos_ < total && units > 0; ++pos_, --units) {
+                for (; pos_ < total && units > 0; ++pos_, units -= std::min(units, kCellUnits)) {
                     int32_t x, y;
                     if (pos_ < ends) {
                         x = r.x0 + int32_t(pos_ / rows);
@@ -194,7 +197,7 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                 in_root_ = true;
                 break;
             }
-            --units;
+            units -= std::min(units, kStepUnits);
             const uint32_t v = call_.back();
             if (next_[v] < first_[v + 1]) {
                 const uint32_t w = to_[next_[v]++];
@@ -359,7 +362,7 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                 cursor_.push_back(tfirst_[root]);
                 break;
             }
-            --units;
+            units -= std::min(units, kStepUnits);
             const uint32_t v = walk_.back();
             uint32_t &at = cursor_.back();
             if (at < tfirst_[v + 1]) {

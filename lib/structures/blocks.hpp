@@ -203,9 +203,9 @@ private:
 // A block tree built a step at a time (rsr_map_maintain), from a
 // decomposition that stays as it is until the build is done (an update
 // calls restart()). Each step does a bounded amount of counted work: a
-// rectangle's perimeter cell, an edge or a node taken in turn, an element
-// of an array filled, each one unit; what it builds does not depend on
-// how the work is cut.
+// rectangle's perimeter cell 8 units, a step of Tarjan's walk or of the
+// numbering's 4, a rectangle, a node or an element of an array filled 1;
+// what it builds does not depend on how the work is cut.
 class BlockTreeBuild {
 public:
     // Goes on for about `units` of work (at most `units` plus a constant),
