@@ -363,8 +363,8 @@ rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
  * no step yet or what is left of @p max_ns covers the longest one yet. So
  * a call returns within @p max_ns and a step (or a probe query), and
  * called once a frame the backlog is done in about its work over
- * @p max_ns frames (at 512x512 after 1,000 random toggles, some 5-100 ms
- * of work). What it builds depends on the map, never on @p max_ns: once
+ * @p max_ns frames (at 512x512 after 1,000 random toggles, some 30-370 ms
+ * of work on a loaded 2-core machine, most of it the probes). What it builds depends on the map, never on @p max_ns: once
  * it returns RSR_OK the landmarks and the tree are those one call with
  * UINT64_MAX builds on the map as it is (a landmark finished before an
  * update that only freed cells keeps its place, as it would). An update

@@ -93,7 +93,7 @@ struct TreeBuildUnderWay {
 };
 
 // The work rsr_map_maintain does between two looks at the clock, in the
-// units of Landmarks::recompute and BlockTreeBuild::step (at most 80 us
+// units of Landmarks::recompute and BlockTreeBuild::step (0.02-0.15 ms
 // on the benchmark machine: doc/dynamic.md).
 constexpr size_t kMaintainUnits = 4096;
 
