@@ -310,7 +310,7 @@ bool Landmarks::dial_step(const Grid &grid, Redo &r, size_t &units) {
                 units = 0;
                 return false;
             }
-            units -= std::min(units, kSettleUnits);
+            units -= std::min<size_t>(units, kSettleUnits);
             first = false;
             const uint32_t u = here[r.next], now = r.now;
             if (at(u) != std::min<uint32_t>(now, cap)) continue; // lowered since it was put here

@@ -113,7 +113,8 @@ public:
         size_t units = SIZE_MAX;
         recompute(grid, components, l, units);
     }
-    static constexpr size_t kSettleUnits = 8;
+    // (An enum: a constant that never becomes an object, so never a symbol.)
+    enum : size_t { kSettleUnits = 8 };
     // The slot recompute() works on, -1 when none is under way.
     int recomputing() const { return redo_.state ? redo_.state->slot : -1; }
     // The first slot whose values are less than exact, -1 when none.
