@@ -43,7 +43,15 @@ executable('rsr-bench-compare-updates', 'rsr_bench_compare_updates.c',
   install : false)
 # The probes' cost model (lib/map/probes.cpp): times and counts the
 # candidates for the default on Moving AI maps and fits the weights of
-# kProbeCandidate (bench/calibrate-probes.cpp). Links the internals.
-executable('rsr-calibrate-probes', 'calibrate-probes.cpp',
+# kProbeCandidate (bench/rsr_bench_calibrate_probes.cpp). Links the internals.
+executable('rsr-bench-calibrate-probes', 'rsr_bench_calibrate_probes.cpp',
   dependencies : rsr_core_dep,
+  install : false)
+
+# rsr_map_maintain once a frame after churn, two builds in one process
+# (bench/rsr_bench_compare_maintain.c): the longest call, the frames to done, and the
+# queries during the backlog against a fresh preprocess.
+executable('rsr-bench-compare-maintain', 'rsr_bench_compare_maintain.c',
+  dependencies : [meson.get_compiler('c').find_library('dl', required : false),
+                  meson.get_compiler('c').find_library('m', required : false)],
   install : false)

@@ -29,10 +29,10 @@ constexpr uint64_t kAstarSlice = 256, kWaveSlice = 16;
 // first, a run step or hop, a jump point found; then the same a bit of the
 // map's size), fitted to the probes' thread-CPU times on the Moving AI
 // maps, on a 2-core x86-64 machine, by two runs of
-//   build/bench/rsr-calibrate-probes ../shared/data/movingai 3 7 > runN
+//   build/bench/rsr-bench-calibrate-probes ../shared/data/movingai 3 7 > runN
 // and then
-//   build/bench/rsr-calibrate-probes --fit run1 run2
-// (bench/calibrate-probes.cpp: every 3rd map of each set, both
+//   build/bench/rsr-bench-calibrate-probes --fit run1 run2
+// (bench/rsr_bench_calibrate_probes.cpp: every 3rd map of each set, both
 // neighbourhoods, the least of 7 rounds, per candidate and neighbourhood
 // the least squares of the relative error, every weight at least 0).
 // They are constants: the same counts give the same choice everywhere.

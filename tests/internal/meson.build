@@ -5,6 +5,7 @@ internal_tests = {
   'blocks' : 'test-blocks.cpp',
   'landmarks' : 'test-landmarks.cpp',
   'components' : 'test-components.cpp',
+  'maintain' : 'test-maintain.cpp',
 }
 foreach name, src : internal_tests
   exe = executable('test-internal-' + name, src,

@@ -9,8 +9,8 @@
 // maps. Prints the table to paste into lib/map/probes.cpp, and how often
 // the modelled choice picks what the timed one picks.
 //
-//   rsr-calibrate-probes MOVINGAI_DIR [EVERY [ROUNDS]]
-//   rsr-calibrate-probes --fit OUTPUT...
+//   rsr-bench-calibrate-probes MOVINGAI_DIR [EVERY [ROUNDS]]
+//   rsr-bench-calibrate-probes --fit OUTPUT...
 //
 // MOVINGAI_DIR holds the sets (dao, bg512, rooms, random, mazes), each
 // with maps/*.map; every EVERYth map of each set (default 3) is used, both
@@ -96,7 +96,7 @@ std::vector<double> fit(const std::vector<const Row *> &rows) {
 
 int main(int argc, char **argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: rsr-calibrate-probes MOVINGAI_DIR [EVERY [ROUNDS]]\n");
+        std::fprintf(stderr, "usage: rsr-bench-calibrate-probes MOVINGAI_DIR [EVERY [ROUNDS]]\n");
         return 2;
     }
     const bool fit_only = std::string(argv[1]) == "--fit";
