@@ -14,12 +14,12 @@
 namespace bench {
 
 struct BenchOptions {
-    std::string data;        // folder holding movingai/ and rsr2011/ (rsr_bench.cpp finds it)
-    std::string out;         // results folder ("" = none)
-    std::string scen_out;    // folder for each map's instances as .map + .scen ("" = none)
+    std::string data;              // folder holding movingai/ and rsr2011/ (rsr_bench.cpp finds it)
+    std::string out;               // results folder ("" = none)
+    std::string scen_out;          // folder for each map's instances as .map + .scen ("" = none)
     std::vector<std::string> sets; // --sets; empty: each mode's own list
-    int every = 20;          // Moving AI scenario rows: keep every Nth
-    int maps_every = 1;      // keep every Nth map of a set
+    int every = 20;                // Moving AI scenario rows: keep every Nth
+    int maps_every = 1;            // keep every Nth map of a set
     // 0 below means "the mode's default" (see with_defaults).
     int max_maps = 0;        // at most this many maps per set (0 = all)
     int instances = 0;       // generated instances per map
@@ -44,8 +44,8 @@ struct BenchOptions {
 enum class SetKind { MovingAi, Hog, Generated };
 
 struct BenchSet {
-    std::string name;  // as on the command line, e.g. "bgmaps:x3"
-    std::string base;  // "bgmaps"
+    std::string name; // as on the command line, e.g. "bgmaps:x3"
+    std::string base; // "bgmaps"
     int scale = 1;
     int maps_every = 1; // from "NAME/M", else --maps-every
     SetKind kind = SetKind::Generated;

@@ -36,13 +36,13 @@ static inline void open_build(build *b, const char *file, const char *program) {
         fprintf(stderr, "%s: %s\n", program, dlerror());
         exit(2);
     }
-#define SYM(field, name)                                                                     \
-    do {                                                                                     \
-        *(void **)&b->field = dlsym(b->so, name);                                            \
-        if (!b->field) {                                                                     \
-            fprintf(stderr, "%s: %s has no %s\n", program, file, name);                      \
-            exit(2);                                                                         \
-        }                                                                                    \
+#define SYM(field, name)                                                                           \
+    do {                                                                                           \
+        *(void **)&b->field = dlsym(b->so, name);                                                  \
+        if (!b->field) {                                                                           \
+            fprintf(stderr, "%s: %s has no %s\n", program, file, name);                            \
+            exit(2);                                                                               \
+        }                                                                                          \
     } while (0)
     SYM(load, "rsr_map_load");
     SYM(create, "rsr_map_create");

@@ -71,7 +71,8 @@ void end_block(uint64_t block_t0, std::vector<double *> &samples) {
     std::vector<double> values;
     for (const double *s : samples) values.push_back(*s);
     const double floor = median(values);
-    std::sort(samples.begin(), samples.end(), [](const double *a, const double *b) { return *a > *b; });
+    std::sort(samples.begin(), samples.end(),
+              [](const double *a, const double *b) { return *a > *b; });
     for (double *s : samples) {
         if (excess <= 0 || *s <= floor) break;
         const double take = std::min(excess, *s - floor);
@@ -80,11 +81,11 @@ void end_block(uint64_t block_t0, std::vector<double *> &samples) {
     }
 }
 
-uint64_t bench_build_now() { return read_clock(g_wall ? CLOCK_MONOTONIC : CLOCK_PROCESS_CPUTIME_ID); }
-
-double bench_build_us(uint64_t t0) {
-    return double(bench_build_now() - t0) / 1e3;
+uint64_t bench_build_now() {
+    return read_clock(g_wall ? CLOCK_MONOTONIC : CLOCK_PROCESS_CPUTIME_ID);
 }
+
+double bench_build_us(uint64_t t0) { return double(bench_build_now() - t0) / 1e3; }
 
 double mean(const std::vector<double> &values) {
     if (values.empty()) return 0.0;
@@ -138,8 +139,7 @@ bool time_queries(const rsr_map *map, const std::vector<Query> &qs, rsr_algorith
         us[i] = bench_us(t0);
         expanded += double(rsr_path_nodes_expanded(path));
         const double c = st == RSR_OK ? rsr_path_cost(path) : -1.0;
-        if (!check)
-            costs.push_back(c);
+        if (!check) costs.push_back(c);
         else if (st != RSR_OK || !same_cost(c, costs[i])) {
             wrong_answer(what, q, c, costs[i]);
             return false;

@@ -26,9 +26,10 @@ constexpr double kPublishedTolerance = 5e-3;
 constexpr double kPublishedRelative = 1e-5;
 
 // The paper's three sets appear twice in a full run: as published and x3.
-const std::vector<std::string> kDefaultSets = {
-    "dao",    "bg512",    "rooms",          "random",    "mazes",      "adaptive-depth",
-    "bgmaps", "rooms256", "adaptive-depth:x3", "bgmaps:x3", "rooms256:x3"};
+const std::vector<std::string> kDefaultSets = {"dao",       "bg512",      "rooms",
+                                               "random",    "mazes",      "adaptive-depth",
+                                               "bgmaps",    "rooms256",   "adaptive-depth:x3",
+                                               "bgmaps:x3", "rooms256:x3"};
 
 // Everything measured for one (set, neighbourhood).
 struct Tally {
@@ -130,9 +131,7 @@ Answer run_variant(size_t v, const Prepared &p, const Cells &cells, bool eight, 
     return a;
 }
 
-bool unsolvable_row(const Query &q) {
-    return q.optimum == 0.0 && (q.sx != q.gx || q.sy != q.gy);
-}
+bool unsolvable_row(const Query &q) { return q.optimum == 0.0 && (q.sx != q.gx || q.sy != q.gy); }
 
 // One untimed query per variant (the farthest pair, see farthest()) keeps
 // the one-off growth of each path's scratch out of the per-query times.
@@ -164,9 +163,9 @@ int wrong_answer(const Where &w, const Query &q, const std::string &who, double 
 // whatever it inherits (caches, branch predictors), it does not inherit
 // its own work.
 constexpr std::array<size_t, kNumVariants> run_order() {
-    constexpr const char *kOrder[] = {"err",    "jps",       "err_pr",   "jps_plus",
-                                      "err_op", "jps_pruned", "rsr",     "default",
-                                      "textbook", "landmarks", "astar",    "wavefront"};
+    constexpr const char *kOrder[] = {"err",      "jps",        "err_pr", "jps_plus",
+                                      "err_op",   "jps_pruned", "rsr",    "default",
+                                      "textbook", "landmarks",  "astar",  "wavefront"};
     static_assert(std::size(kOrder) == kNumVariants, "run_order() lists every variant");
     std::array<size_t, kNumVariants> order{};
     for (size_t n = 0; n < kNumVariants; ++n) order[n] = variant_index(kOrder[n]);
@@ -217,7 +216,8 @@ int record_query(const Where &w, const Query &q, const std::array<Answer, kNumVa
         // is no path, and the row is left out of the timings.
         if (!unsolvable_row(q)) return wrong_answer(w, q, "librsr A* (no path)", want, q.optimum);
         for (size_t v = 0; v < kNumVariants; ++v)
-            if (ans[v].cost >= 0) return wrong_answer(w, q, variant_label(v, w.eight), ans[v].cost, -1);
+            if (ans[v].cost >= 0)
+                return wrong_answer(w, q, variant_label(v, w.eight), ans[v].cost, -1);
         ++t.unsolvable;
         return kExitOk;
     }
@@ -254,7 +254,8 @@ void print_tally(const BenchSet &set, bool eight, const Tally &t) {
     const double m = double(t.maps);
     std::printf("\n== %s, %d-connected: %zu maps, %zu instances (%.1f%% start and goal in one "
                 "rectangle) ==\n",
-                set.name.c_str(), eight ? 8 : 4, t.maps, n, 100.0 * double(t.same_rect) / double(n));
+                set.name.c_str(), eight ? 8 : 4, t.maps, n,
+                100.0 * double(t.same_rect) / double(n));
     if (t.unsolvable)
         std::printf("(%zu published unsolvable rows: every variant agreed, left out)\n",
                     t.unsolvable);
@@ -289,14 +290,14 @@ void write_summary(FILE *f, const BenchSet &set, bool eight, const Tally &t) {
     const double base = mean(t.time[kBaseline]), base_excl = mean(t.time_excl[kBaseline]);
     for (size_t v = 0; v < kNumVariants; ++v) {
         const double avg = mean(t.time[v]), avg_excl = mean(t.time_excl[v]);
-        std::fprintf(f, "%s,%s,%d,%d,%s,%zu,%zu,%zu,%.3f,%.3f,%.3f,%.4f,%.4f,%.1f,%.4f,%.4f,%.1f,"
-                        "%.1f,%.1f,%.0f,%.0f,%.0f,%.0f\n",
+        std::fprintf(f,
+                     "%s,%s,%d,%d,%s,%zu,%zu,%zu,%.3f,%.3f,%.3f,%.4f,%.4f,%.1f,%.4f,%.4f,%.1f,"
+                     "%.1f,%.1f,%.0f,%.0f,%.0f,%.0f\n",
                      set.name.c_str(), set.base.c_str(), set.scale, eight ? 8 : 4, kVariants[v].key,
                      t.maps, n, t.same_rect, avg, median(t.time[v]), avg_excl, base / avg,
                      avg_excl > 0 ? base_excl / avg_excl : 0.0, t.expanded[v] / double(n),
-                     t.prep_ms / m, t.prep_max_ms, t.rects / m, t.retained / m,
-                     t.retained_nopr / m, t.memory / m, t.grid_memory / m, t.cells / m,
-                     t.free_cells / m);
+                     t.prep_ms / m, t.prep_max_ms, t.rects / m, t.retained / m, t.retained_nopr / m,
+                     t.memory / m, t.grid_memory / m, t.cells / m, t.free_cells / m);
     }
     std::fflush(f);
 }
@@ -400,7 +401,8 @@ bool write_instances(const std::string &dir, const BenchSet &set, const MapJob &
 } // namespace
 
 int bench_paper(const BenchOptions &options) {
-    const BenchOptions opts = with_defaults(options, options.quick ? 8 : 100, options.quick ? 1 : 0);
+    const BenchOptions opts =
+        with_defaults(options, options.quick ? 8 : 100, options.quick ? 1 : 0);
     std::vector<BenchSet> sets;
     std::vector<std::vector<MapJob>> jobs;
     std::string error;
@@ -436,8 +438,8 @@ int bench_paper(const BenchOptions &options) {
                 const auto answers =
                     answer_all(queries, p, cells, eight, paths, opts.interleave, mi);
                 for (size_t qi = 0; qi < queries.size(); ++qi)
-                    if (record_query(where, queries[qi], answers[qi], p, tally[e],
-                                     out.instances) != kExitOk)
+                    if (record_query(where, queries[qi], answers[qi], p, tally[e], out.instances) !=
+                        kExitOk)
                         return kExitMismatch;
                 if (eight && !opts.scen_out.empty() &&
                     !write_instances(opts.scen_out, set, job, cells, queries, answers, error))

@@ -71,8 +71,8 @@ std::vector<std::string> split_list(const std::string &s) {
     size_t start = 0;
     while (start <= s.size()) {
         const size_t comma = s.find(',', start);
-        const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos
-                                                                            : comma - start);
+        const std::string item =
+            s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         if (!item.empty()) out.push_back(item);
         if (comma == std::string::npos) break;
         start = comma + 1;
@@ -133,11 +133,11 @@ std::string find_data(const Args &args, std::string &data) {
 
 // Parses every option into `opts`; returns "" or the error to print.
 std::string parse_options(const Args &args, BenchOptions &opts) {
-    const std::string bad = args.unknown({"--scaling", "--updates", "--threads", "--data", "--sets",
-                                          "--scale", "--every", "--instances", "--maps-every",
-                                          "--max-maps", "--scales", "--4", "--8", "--seed",
-                                          "--quick", "--out", "--scen-out", "--toggles", "--clock",
-                                          "--interleave"});
+    const std::string bad =
+        args.unknown({"--scaling", "--updates",  "--threads",   "--data",       "--sets",
+                      "--scale",   "--every",    "--instances", "--maps-every", "--max-maps",
+                      "--scales",  "--4",        "--8",         "--seed",       "--quick",
+                      "--out",     "--scen-out", "--toggles",   "--clock",      "--interleave"});
     if (!bad.empty()) return "unknown option " + bad + " (see rsr-bench --help)";
     if (!args.positional().empty())
         return "unexpected argument '" + args.positional()[0] + "' (see rsr-bench --help)";

@@ -127,9 +127,9 @@ int main(int argc, char **argv) {
             }
             if (fabs(c[0] - c[1]) > 1e-9 || (!four && fabs(c[0] - rows[i].optimum) > 0.006)) {
                 if (wrong++ < 5)
-                    fprintf(stderr, "%s row (%d,%d)-(%d,%d): optimum %.2f, A %.6f, B %.6f\n",
-                            name, rows[i].sx, rows[i].sy, rows[i].gx, rows[i].gy,
-                            rows[i].optimum, c[0], c[1]);
+                    fprintf(stderr, "%s row (%d,%d)-(%d,%d): optimum %.2f, A %.6f, B %.6f\n", name,
+                            rows[i].sx, rows[i].sy, rows[i].gx, rows[i].gy, rows[i].optimum, c[0],
+                            c[1]);
             }
         }
         queries += (long)n * rounds;
@@ -140,7 +140,7 @@ int main(int argc, char **argv) {
     b[0].path_destroy(path[0]);
     b[1].path_destroy(path[1]);
     printf("algorithm %d: A %.2f us, B %.2f us, B/A %.3f (%ld queries each, %ld wrong)\n",
-           algorithm, total[0] / (double)queries, total[1] / (double)queries,
-           total[1] / total[0], queries, wrong);
+           algorithm, total[0] / (double)queries, total[1] / (double)queries, total[1] / total[0],
+           queries, wrong);
     return wrong ? 1 : 0;
 }

@@ -60,7 +60,8 @@ int main(int argc, char **argv) {
         *(void **)&libs[i].maintain = dlsym(libs[i].b.so, "rsr_map_maintain");
         *(void **)&libs[i].copy = dlsym(libs[i].b.so, "rsr_map_copy");
         if (!libs[i].maintain || !libs[i].copy) {
-            fprintf(stderr, "rsr-bench-compare-maintain: %s has no rsr_map_maintain\n", argv[1 + i]);
+            fprintf(stderr, "rsr-bench-compare-maintain: %s has no rsr_map_maintain\n",
+                    argv[1 + i]);
             return 2;
         }
     }
@@ -79,7 +80,8 @@ int main(int argc, char **argv) {
     if (!cells) return 2;
     for (int32_t y = 0; y < h; ++y)
         for (int32_t x = 0; x < w; ++x)
-            cells[(size_t)y * (size_t)w + (size_t)x] = (uint8_t)libs[0].b.is_blocked(small, x / k, y / k);
+            cells[(size_t)y * (size_t)w + (size_t)x] =
+                (uint8_t)libs[0].b.is_blocked(small, x / k, y / k);
     libs[0].b.destroy(small);
     void *map[2], *path[2];
     for (int i = 0; i < 2; ++i)
@@ -104,10 +106,12 @@ int main(int argc, char **argv) {
         int32_t *q = pairs[p];
         do {
             do {
-                q[0] = (int32_t)rng_below(&rng, (uint32_t)w), q[1] = (int32_t)rng_below(&rng, (uint32_t)h);
+                q[0] = (int32_t)rng_below(&rng, (uint32_t)w),
+                q[1] = (int32_t)rng_below(&rng, (uint32_t)h);
             } while (cells[(size_t)q[1] * (size_t)w + (size_t)q[0]]);
             do {
-                q[2] = (int32_t)rng_below(&rng, (uint32_t)w), q[3] = (int32_t)rng_below(&rng, (uint32_t)h);
+                q[2] = (int32_t)rng_below(&rng, (uint32_t)w),
+                q[3] = (int32_t)rng_below(&rng, (uint32_t)h);
             } while (cells[(size_t)q[3] * (size_t)w + (size_t)q[2]]);
         } while (libs[0].b.find_path_with(map[0], q[0], q[1], q[2], q[3], 0, path[0]) != 0);
     }
@@ -115,8 +119,10 @@ int main(int argc, char **argv) {
     static double fresh_us[2][kPairs];
     for (int i = 0; i < 2; ++i) {
         void *fresh;
-        if (libs[i].b.create(w, h, cells, 8, &fresh) != 0 || libs[i].b.preprocess(fresh) != 0) return 2;
-        for (int p = 0; p < kPairs; ++p) fresh_us[i][p] = query_us(&libs[i], fresh, path[i], pairs[p]);
+        if (libs[i].b.create(w, h, cells, 8, &fresh) != 0 || libs[i].b.preprocess(fresh) != 0)
+            return 2;
+        for (int p = 0; p < kPairs; ++p)
+            fresh_us[i][p] = query_us(&libs[i], fresh, path[i], pairs[p]);
         libs[i].b.destroy(fresh);
     }
     printf("map %s x%d (%dx%d), %d toggles\n", argv[3], k, (int)w, (int)h, toggles);
@@ -177,7 +183,9 @@ int main(int argc, char **argv) {
         if (a != b || (a == 0 && fabs(libs[0].b.cost(path[0]) - libs[1].b.cost(path[1])) > 1e-6))
             ++wrong;
     }
-    if (wrong) fprintf(stderr, "rsr-bench-compare-maintain: the builds answer %d queries differently\n", wrong);
+    if (wrong)
+        fprintf(stderr, "rsr-bench-compare-maintain: the builds answer %d queries differently\n",
+                wrong);
     for (int i = 0; i < 2; ++i) {
         libs[i].b.path_destroy(path[i]);
         libs[i].b.destroy(map[i]);

@@ -52,7 +52,8 @@ int main(int argc, char **argv) {
     if (!cells || !us[0] || !us[1]) return 2;
     for (int32_t y = 0; y < h; ++y)
         for (int32_t x = 0; x < w; ++x)
-            cells[(size_t)y * (size_t)w + (size_t)x] = (uint8_t)b[0].is_blocked(small, x / k, y / k);
+            cells[(size_t)y * (size_t)w + (size_t)x] =
+                (uint8_t)b[0].is_blocked(small, x / k, y / k);
     b[0].destroy(small);
     void *map[2];
     for (int i = 0; i < 2; ++i)
@@ -83,8 +84,10 @@ int main(int argc, char **argv) {
     if (b[0].path_create(&path[0]) != 0 || b[1].path_create(&path[1]) != 0) return 2;
     int wrong = 0;
     for (int q = 0; q < 20; ++q) {
-        const int32_t sx = (int32_t)rng_below(&rng, (uint32_t)w), sy = (int32_t)rng_below(&rng, (uint32_t)h);
-        const int32_t gx = (int32_t)rng_below(&rng, (uint32_t)w), gy = (int32_t)rng_below(&rng, (uint32_t)h);
+        const int32_t sx = (int32_t)rng_below(&rng, (uint32_t)w),
+                      sy = (int32_t)rng_below(&rng, (uint32_t)h);
+        const int32_t gx = (int32_t)rng_below(&rng, (uint32_t)w),
+                      gy = (int32_t)rng_below(&rng, (uint32_t)h);
         double c[2];
         for (int i = 0; i < 2; ++i)
             c[i] = b[i].find_path(map[i], sx, sy, gx, gy, path[i]) == 0 ? b[i].cost(path[i]) : -1;

@@ -73,7 +73,8 @@ int main(int argc, char **argv) {
     if (!base || !now || !update_us || !costs || !query_us || !pairs) return 2;
     for (int32_t y = 0; y < h; ++y)
         for (int32_t x = 0; x < w; ++x)
-            base[(size_t)y * (size_t)w + (size_t)x] = (uint8_t)rsr_map_is_blocked(small, x / k, y / k);
+            base[(size_t)y * (size_t)w + (size_t)x] =
+                (uint8_t)rsr_map_is_blocked(small, x / k, y / k);
     rsr_map_destroy(small);
     printf("%s x%d (%dx%d), %d toggles, %d queries after them\n", argv[1], k, w, h, toggles,
            queries);
@@ -102,7 +103,8 @@ int main(int argc, char **argv) {
             const uint32_t x = rng_below(&rng, (uint32_t)w), y = rng_below(&rng, (uint32_t)h);
             uint8_t *cell = &now[(size_t)y * (size_t)w + x];
             const double t0 = clock_us(CLOCK_MONOTONIC);
-            if (rsr_update_cell(map, (int32_t)x, (int32_t)y, !*cell) != RSR_OK) return fail("update");
+            if (rsr_update_cell(map, (int32_t)x, (int32_t)y, !*cell) != RSR_OK)
+                return fail("update");
             update_us[i] = clock_us(CLOCK_MONOTONIC) - t0;
             *cell = !*cell;
         }
@@ -110,8 +112,10 @@ int main(int argc, char **argv) {
         if (rsr_path_create(&path) != RSR_OK) return fail("path");
         for (int i = 0; i < queries; ++i) {
             do {
-                pairs[i][0] = rng_below(&rng, (uint32_t)w), pairs[i][1] = rng_below(&rng, (uint32_t)h);
-                pairs[i][2] = rng_below(&rng, (uint32_t)w), pairs[i][3] = rng_below(&rng, (uint32_t)h);
+                pairs[i][0] = rng_below(&rng, (uint32_t)w),
+                pairs[i][1] = rng_below(&rng, (uint32_t)h);
+                pairs[i][2] = rng_below(&rng, (uint32_t)w),
+                pairs[i][3] = rng_below(&rng, (uint32_t)h);
             } while (now[(size_t)pairs[i][1] * (size_t)w + pairs[i][0]] ||
                      now[(size_t)pairs[i][3] * (size_t)w + pairs[i][2]] ||
                      rsr_map_component(map, (int32_t)pairs[i][0], (int32_t)pairs[i][1]) !=
@@ -135,9 +139,9 @@ int main(int argc, char **argv) {
         double query_mean = 0;
         for (int i = 0; i < queries; ++i) query_mean += query_us[i] / queries;
         have_costs = 1;
-        printf("%-10s %9.2f %9.2f %9.2f %8.2f %5llu %9.2f %9.2f %10.1f\n", rectangles ? "on" : "off",
-               (c1 - c0) / 1e6, (p1 - p0) / 1e6, (q1 - q0) / 1e6, (double)bytes / (double)cells,
-               (unsigned long long)algorithm, update_us[toggles / 2],
+        printf("%-10s %9.2f %9.2f %9.2f %8.2f %5llu %9.2f %9.2f %10.1f\n",
+               rectangles ? "on" : "off", (c1 - c0) / 1e6, (p1 - p0) / 1e6, (q1 - q0) / 1e6,
+               (double)bytes / (double)cells, (unsigned long long)algorithm, update_us[toggles / 2],
                update_us[(size_t)((double)toggles * 0.99)], query_mean);
         fflush(stdout);
         rsr_path_destroy(path);

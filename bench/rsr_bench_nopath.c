@@ -31,15 +31,17 @@ int main(int argc, char **argv) {
             for (long q = 0; q < queries; ++q) {
                 s = next_seed(s);
                 const int sx = (int)((s >> 8) % (N / 2)), sy = (int)((s >> 4) % N);
-                const int gx = N / 2 + 1 + (int)((s >> 12) % (N / 2 - 1)), gy = (int)((s >> 16) % N);
+                const int gx = N / 2 + 1 + (int)((s >> 12) % (N / 2 - 1)),
+                          gy = (int)((s >> 16) % N);
                 if (b[sy * N + sx] || b[gy * N + gx]) continue;
                 nopath += rsr_find_path(map, sx, sy, gx, gy, path) == RSR_ERR_NO_PATH;
                 ++n;
-                if ((n & 255) == 0 && now_ns() - t0 > 5e9) break; /* the old flood fill: a few seconds is enough */
+                if ((n & 255) == 0 && now_ns() - t0 > 5e9)
+                    break; /* the old flood fill: a few seconds is enough */
             }
             const double dt = now_ns() - t0;
-            printf("%d-connected, %s: %ld no-path queries (%ld answered so), %.1f ns per query\n", nb,
-                   pre ? "preprocessed" : "plain", n, nopath, dt / (double)n);
+            printf("%d-connected, %s: %ld no-path queries (%ld answered so), %.1f ns per query\n",
+                   nb, pre ? "preprocessed" : "plain", n, nopath, dt / (double)n);
             rsr_path_destroy(path);
             rsr_map_destroy(map);
         }

@@ -29,8 +29,8 @@ int main(int argc, char **argv) {
         int bucket, w, h, sx, sy, gx, gy;
         char name[256];
         double opt;
-        if (sscanf(line, "%d %255s %d %d %d %d %d %d %lf", &bucket, name, &w, &h, &sx, &sy, &gx, &gy,
-                   &opt) == 9)
+        if (sscanf(line, "%d %255s %d %d %d %d %d %d %lf", &bucket, name, &w, &h, &sx, &sy, &gx,
+                   &gy, &opt) == 9)
             q[nq++] = (rsr_query){sx, sy, gx, gy};
     }
     fclose(f);
@@ -45,7 +45,8 @@ int main(int argc, char **argv) {
             for (int r = 0; r < rounds; ++r) {
                 double t0 = now_ns();
                 for (size_t i = 0; i < nq; ++i) {
-                    rsr_find_path_with(map, q[i].sx, q[i].sy, q[i].gx, q[i].gy, (rsr_algorithm)alg, path);
+                    rsr_find_path_with(map, q[i].sx, q[i].sy, q[i].gx, q[i].gy, (rsr_algorithm)alg,
+                                       path);
                     sum1 += rsr_path_cost(path);
                 }
                 double t1 = now_ns();
@@ -67,8 +68,9 @@ int main(int argc, char **argv) {
             printf("%d-connected %s: %zu queries x %d: one-shot %.2f ms, sliced by %llu %.2f ms "
                    "(%.1f steps per query), overhead %+.1f%%%s\n",
                    nb, alg == 1 ? "A*" : "RSR", nq, rounds, one / 1e6 / rounds,
-                   (unsigned long long)n, sliced / 1e6 / rounds, (double)steps / (double)(nq * rounds),
-                   100.0 * (sliced - one) / one, sum1 == sum2 ? "" : " COSTS DIFFER");
+                   (unsigned long long)n, sliced / 1e6 / rounds,
+                   (double)steps / (double)(nq * rounds), 100.0 * (sliced - one) / one,
+                   sum1 == sum2 ? "" : " COSTS DIFFER");
             rsr_path_destroy(path);
             rsr_map_destroy(map);
         }

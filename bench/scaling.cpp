@@ -110,8 +110,8 @@ int bench_scaling(const BenchOptions &options) {
                     cells, size_t(opts.instances), instance_seed(opts.seed, job.name, k));
                 for (int e = 0; e < 2 && rc == kExitOk; ++e) {
                     if (!opts.wants(e == 1)) continue;
-                    rc = scaling_row(sets[si].name, job.name, k, e == 1, cells, qs, path.get(),
-                                     csv);
+                    rc =
+                        scaling_row(sets[si].name, job.name, k, e == 1, cells, qs, path.get(), csv);
                     progress.add(double(k) * k);
                     progress.report("scaling " + sets[si].name + " " + job.name + " x" +
                                     std::to_string(k));

@@ -33,7 +33,8 @@ double run_batches(const std::vector<BatchMap> &maps, bool use_rsr, unsigned thr
     return double(now_ns() - t0) / 1e9;
 }
 
-bool same_costs(const std::vector<std::vector<double>> &a, const std::vector<std::vector<double>> &b) {
+bool same_costs(const std::vector<std::vector<double>> &a,
+                const std::vector<std::vector<double>> &b) {
     for (size_t i = 0; i < a.size(); ++i)
         for (size_t j = 0; j < a[i].size(); ++j)
             if (!same_cost(b[i][j], a[i][j])) return false;
@@ -81,8 +82,9 @@ int threads_rows(const std::string &set, int nb, const std::vector<BatchMap> &ma
         const double ts[2] = {run_batches(maps, alg == 1, 1, one, ok),
                               run_batches(maps, alg == 1, 2, two, ok)};
         if (!ok || !same_costs(one, two)) {
-            std::fprintf(stderr, "%s: %s: batch answers failed or differ between 1 and 2 "
-                                 "threads (a librsr bug)\n",
+            std::fprintf(stderr,
+                         "%s: %s: batch answers failed or differ between 1 and 2 "
+                         "threads (a librsr bug)\n",
                          kProgram, set.c_str());
             return kExitMismatch;
         }
@@ -106,8 +108,7 @@ int bench_threads(const BenchOptions &options) {
     std::vector<BenchSet> sets;
     std::vector<std::vector<MapJob>> jobs;
     std::string error;
-    if (!load_sets(opts, {"bg512", "rooms"}, sets, jobs, error))
-        return fail(kProgram, error);
+    if (!load_sets(opts, {"bg512", "rooms"}, sets, jobs, error)) return fail(kProgram, error);
     FILE *csv = open_result(opts, "threads.csv", error);
     if (!opts.out.empty() && !csv) return fail(kProgram, error);
     if (csv) std::fprintf(csv, "set,nb,algorithm,threads,queries,seconds,queries_per_s\n");
@@ -122,8 +123,7 @@ int bench_threads(const BenchOptions &options) {
             const rsr_neighborhood nb = e ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
             if (!batch_maps(opts, sets[si], jobs[si], nb, maps, n, error))
                 rc = fail(kProgram, error);
-            else
-                rc = threads_rows(sets[si].name, e ? 8 : 4, maps, n, csv);
+            else rc = threads_rows(sets[si].name, e ? 8 : 4, maps, n, csv);
             free_batch_maps(maps);
         }
     if (csv) std::fclose(csv);

@@ -157,22 +157,23 @@ char algorithm_letter(uint64_t a) {
 void print_update_row(const std::string &set, const std::string &map, int nb, const UpdateRow &r,
                       FILE *csv) {
     const double med = median(r.all_us), p99 = percentile(r.all_us, 99.0);
-    std::printf("%-8s %-22s %2d %9.2f %9.2f %9.2f %9.2f %10.3f %9.0fx %8llu %8llu %8.2f %8.2f "
-                "%7.3f %7.3f %7.3f %c/%c %8.3f\n",
-                set.c_str(), map.c_str(), nb, med, p99, median(r.block_us), median(r.free_us),
-                r.prep_ms, med > 0 ? r.prep_ms * 1e3 / med : 0.0,
-                (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
-                r.astar.avg_us / r.churned.avg_us, r.astar.avg_us / r.fresh.avg_us,
-                r.churned.avg_us / r.fresh.avg_us,
-                r.fresh.expanded > 0 ? r.churned.expanded / r.fresh.expanded : 0.0,
-                r.churned_default.avg_us / r.fresh_default.avg_us, algorithm_letter(r.default_churned),
-                algorithm_letter(r.default_fresh), r.maintain_ms);
+    std::printf(
+        "%-8s %-22s %2d %9.2f %9.2f %9.2f %9.2f %10.3f %9.0fx %8llu %8llu %8.2f %8.2f "
+        "%7.3f %7.3f %7.3f %c/%c %8.3f\n",
+        set.c_str(), map.c_str(), nb, med, p99, median(r.block_us), median(r.free_us), r.prep_ms,
+        med > 0 ? r.prep_ms * 1e3 / med : 0.0, (unsigned long long)r.retained_churned,
+        (unsigned long long)r.retained_fresh, r.astar.avg_us / r.churned.avg_us,
+        r.astar.avg_us / r.fresh.avg_us, r.churned.avg_us / r.fresh.avg_us,
+        r.fresh.expanded > 0 ? r.churned.expanded / r.fresh.expanded : 0.0,
+        r.churned_default.avg_us / r.fresh_default.avg_us, algorithm_letter(r.default_churned),
+        algorithm_letter(r.default_fresh), r.maintain_ms);
     std::fflush(stdout);
     if (!csv) return;
-    std::fprintf(csv, "%s,%s,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%llu,%llu,%llu,%llu,%.3f,%.3f,"
-                      "%.3f,%.3f,%.3f,%.3f\n",
-                 set.c_str(), map.c_str(), nb, r.all_us.size(), med, p99,
-                 median(r.block_us), median(r.free_us), mean(r.all_us), r.prep_ms,
+    std::fprintf(csv,
+                 "%s,%s,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%llu,%llu,%llu,%llu,%.3f,%.3f,"
+                 "%.3f,%.3f,%.3f,%.3f\n",
+                 set.c_str(), map.c_str(), nb, r.all_us.size(), med, p99, median(r.block_us),
+                 median(r.free_us), mean(r.all_us), r.prep_ms,
                  (unsigned long long)r.retained_churned, (unsigned long long)r.retained_fresh,
                  (unsigned long long)r.rects_churned, (unsigned long long)r.rects_fresh,
                  r.astar.avg_us, r.churned.avg_us, r.fresh.avg_us, r.churned_default.avg_us,
@@ -182,16 +183,14 @@ void print_update_row(const std::string &set, const std::string &map, int nb, co
 } // namespace
 
 int bench_updates(const BenchOptions &options) {
-    const BenchOptions opts =
-        with_defaults(options, options.quick ? 20 : 200, options.quick ? 1 : 3,
-                      options.quick ? 100 : 1000);
+    const BenchOptions opts = with_defaults(options, options.quick ? 20 : 200,
+                                            options.quick ? 1 : 3, options.quick ? 100 : 1000);
     std::vector<BenchSet> sets;
     std::vector<std::vector<MapJob>> jobs;
     std::string error;
     BenchOptions all_maps = opts;
     all_maps.max_maps = 0; // choose the maps nearest 512x512 below, not the first ones
-    if (!load_sets(all_maps, {"dao", "bg512", "rooms", "random", "mazes"}, sets,
-                   jobs, error))
+    if (!load_sets(all_maps, {"dao", "bg512", "rooms", "random", "mazes"}, sets, jobs, error))
         return fail(kProgram, error);
     FILE *csv = open_result(opts, "updates.csv", error);
     if (!opts.out.empty() && !csv) return fail(kProgram, error);

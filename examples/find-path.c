@@ -57,7 +57,8 @@ int main(int argc, char **argv) {
         printf("%s: (%d, %d) -> (%d, %d): cost %.4f, %zu cells, %llu nodes expanded\n", file,
                (int)sx, (int)sy, (int)gx, (int)gy, rsr_path_cost(path), rsr_path_size(path),
                (unsigned long long)rsr_path_nodes_expanded(path));
-        for (size_t i = 0; i < rsr_path_size(path); ++i) printf("%d %d\n", (int)p[i].x, (int)p[i].y);
+        for (size_t i = 0; i < rsr_path_size(path); ++i)
+            printf("%d %d\n", (int)p[i].x, (int)p[i].y);
     } else if (st == RSR_ERR_NO_PATH) {
         printf("%s: no path from (%d, %d) to (%d, %d)\n", file, (int)sx, (int)sy, (int)gx, (int)gy);
     } else {

@@ -59,8 +59,9 @@ static int is_free(const rsr_map *m, int32_t x, int32_t y) { return !rsr_map_is_
 static int step_ok(const rsr_map *m, rsr_point a, rsr_point b) {
     const int32_t dx = b.x - a.x, dy = b.y - a.y;
     if (dx < -1 || dx > 1 || dy < -1 || dy > 1 || !is_free(m, b.x, b.y)) return 0;
-    if (dx && dy) return rsr_map_neighborhood(m) == RSR_NEIGHBORHOOD_8 &&
-                         is_free(m, a.x + dx, a.y) && is_free(m, a.x, a.y + dy);
+    if (dx && dy)
+        return rsr_map_neighborhood(m) == RSR_NEIGHBORHOOD_8 && is_free(m, a.x + dx, a.y) &&
+               is_free(m, a.x, a.y + dy);
     return 1;
 }
 
@@ -151,7 +152,8 @@ static rsr_point random_free(const rsr_map *m, uint32_t *state) {
 /* A doorway at (x, y) along (dx, dy): three free cells, blocked cells just
  * before and after them, free cells on both sides of each. */
 static int doorway_at(const rsr_map *m, int32_t x, int32_t y, int32_t dx, int32_t dy) {
-    if (is_free(m, x - dx, y - dy) || is_free(m, x + DOOR_CELLS * dx, y + DOOR_CELLS * dy)) return 0;
+    if (is_free(m, x - dx, y - dy) || is_free(m, x + DOOR_CELLS * dx, y + DOOR_CELLS * dy))
+        return 0;
     for (int32_t i = 0; i < DOOR_CELLS; ++i) {
         const int32_t cx = x + i * dx, cy = y + i * dy;
         if (!is_free(m, cx, cy) || !is_free(m, cx - dy, cy - dx) || !is_free(m, cx + dy, cy + dx))
@@ -195,7 +197,8 @@ static int find_door(const rsr_map *m, rsr_path *path, door *d, agent *agents) {
         for (int32_t x = 1; x < rsr_map_width(m) - 1; ++x)
             for (int vertical = 0; vertical < 2; ++vertical) {
                 if (!doorway_at(m, x, y, !vertical, vertical)) continue;
-                d->x = x, d->y = y, d->w = vertical ? 1 : DOOR_CELLS, d->h = vertical ? DOOR_CELLS : 1;
+                d->x = x, d->y = y, d->w = vertical ? 1 : DOOR_CELLS,
+                d->h = vertical ? DOOR_CELLS : 1;
                 if (agents_through(m, path, d, agents, &rng)) return 1;
             }
     return 0;
@@ -233,8 +236,8 @@ static void print_plan(int tick, int i, const agent *a, const char *why) {
                tick, i, why, (int)a->goal.x, (int)a->goal.y, a->len - 1,
                (int)a->route[a->len - 1].x, (int)a->route[a->len - 1].y);
     else
-        printf("tick %4d: agent %d %s: %zu cells to go, %zu waypoints\n", tick, i, why,
-               a->len - 1, a->waypoints);
+        printf("tick %4d: agent %d %s: %zu cells to go, %zu waypoints\n", tick, i, why, a->len - 1,
+               a->waypoints);
 }
 
 /* Closes the door with one region update; re-plans the agents it cuts off. */
@@ -243,7 +246,8 @@ static rsr_status close_door(rsr_map *m, rsr_path *path, const door *d, agent *a
     const uint8_t solid[DOOR_CELLS] = {1, 1, 1};
     rsr_status st = rsr_update_region(m, d->x, d->y, d->w, d->h, solid);
     if (st != RSR_OK) return st;
-    printf("tick %4d: door closes (%d, %d) %dx%d\n", tick, (int)d->x, (int)d->y, (int)d->w, (int)d->h);
+    printf("tick %4d: door closes (%d, %d) %dx%d\n", tick, (int)d->x, (int)d->y, (int)d->w,
+           (int)d->h);
     for (int i = 0; i < AGENTS && st == RSR_OK; ++i) {
         agent *a = &agents[i];
         if (a->arrived || a->waiting || !route_blocked(m, a)) continue;
@@ -314,7 +318,8 @@ static int run(rsr_map *m, rsr_path *path, agent *agents, const door *d) {
         if (!walk(m, agents, tick, &arrived)) return 1;
     }
     printf("%d of %d agents arrived in %d ticks, %d re-plans, %ld planning frames of at most %d "
-           "expansions\n", arrived, AGENTS, tick - 1, replans, frames_planning, EXPANSIONS_PER_FRAME);
+           "expansions\n",
+           arrived, AGENTS, tick - 1, replans, frames_planning, EXPANSIONS_PER_FRAME);
     return 0;
 }
 

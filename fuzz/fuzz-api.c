@@ -4,8 +4,8 @@
  * option change, a cell or region update, an agent size enabled or
  * disabled, maintenance, a query (one-shot, sliced, nearest, sized, a
  * general request with a budget), a
- * batch, a copy, or a check of the invariants and the components. A mirror grid tracks what the map must hold; every
- * status is predicted, and every answer is compared with the test oracle's
+ * batch, a copy, or a check of the invariants and the components. A mirror grid tracks what the map
+ * must hold; every status is predicted, and every answer is compared with the test oracle's
  * Dijkstra and walked cell by cell. Coordinates are drawn mostly near the
  * map, sometimes far outside it (INT32_MIN and the like). */
 #include <stdint.h>
@@ -35,7 +35,7 @@ typedef struct mirror {
     int eight;
     uint8_t cells[MAX_SIDE * MAX_SIDE];
     int preprocessed;
-    int options[8]; /* by rsr_option; [0] unused */
+    int options[8];                    /* by rsr_option; [0] unused */
     int sizes[RSR_MAX_AGENT_SIZE + 1]; /* sizes[k]: agent size k enabled; [1] always */
 } mirror;
 
@@ -46,8 +46,8 @@ static int inside(const mirror *m, int64_t x, int64_t y) {
 /* Mostly a coordinate in [-1, side], else one of the values that break
  * careless arithmetic. */
 static int32_t coordinate(input *in, int32_t side) {
-    static const int32_t odd[] = {INT32_MIN, INT32_MAX, -2, -65536, 65535, 65536, INT32_MIN + 1,
-                                  INT32_MAX - 1};
+    static const int32_t odd[] = {INT32_MIN, INT32_MAX,     -2,           -65536, 65535,
+                                  65536,     INT32_MIN + 1, INT32_MAX - 1};
     const uint8_t b = take(in);
     if (b < 256 - 8 * 4) return (int32_t)(b % (uint8_t)(side + 2)) - 1;
     return odd[b % 8];
@@ -77,7 +77,8 @@ static unsigned early_errors(const mirror *m, const query_case *q) {
          !(m->preprocessed && m->options[RSR_OPTION_RECTANGLES])) ||
         (q->algorithm == RSR_ALGORITHM_JPS_PLUS &&
          !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS])) ||
-        ((q->algorithm == RSR_ALGORITHM_JPS_PRUNED || q->algorithm == RSR_ALGORITHM_JPS_LANDMARKS) &&
+        ((q->algorithm == RSR_ALGORITHM_JPS_PRUNED ||
+          q->algorithm == RSR_ALGORITHM_JPS_LANDMARKS) &&
          !(m->preprocessed && m->options[RSR_OPTION_RUN_ENDS] &&
            m->options[RSR_OPTION_RECTANGLES])))
         set |= 1u << -RSR_ERR_NOT_PREPROCESSED;
@@ -96,8 +97,9 @@ static void check_answer(const mirror *m, const query_case *q, rsr_status st, in
     }
     if (have_cost && st != RSR_OK) FUZZ_CHECK(cost == 0.0, "failed query has cost %g", cost);
     if (early) {
-        FUZZ_CHECK(st < 0 && (early >> -st & 1u), "(%d,%d)->(%d,%d) alg %d: status %d, expected one of 0x%x",
-                   (int)q->sx, (int)q->sy, (int)q->gx, (int)q->gy, q->algorithm, (int)st, early);
+        FUZZ_CHECK(st < 0 && (early >> -st & 1u),
+                   "(%d,%d)->(%d,%d) alg %d: status %d, expected one of 0x%x", (int)q->sx,
+                   (int)q->sy, (int)q->gx, (int)q->gy, q->algorithm, (int)st, early);
         return;
     }
     double dist[MAX_SIDE * MAX_SIDE];
@@ -116,8 +118,8 @@ static void check_answer(const mirror *m, const query_case *q, rsr_status st, in
         const char *fault =
             oracle_check_walk(m->cells, m->w, m->h, m->eight, q->sx, q->sy, q->gx, q->gy,
                               rsr_path_points(path), rsr_path_size(path), cost);
-        FUZZ_CHECK(fault == NULL, "(%d,%d)->(%d,%d) alg %d: %s", (int)q->sx, (int)q->sy,
-                   (int)q->gx, (int)q->gy, q->algorithm, fault);
+        FUZZ_CHECK(fault == NULL, "(%d,%d)->(%d,%d) alg %d: %s", (int)q->sx, (int)q->sy, (int)q->gx,
+                   (int)q->gy, q->algorithm, fault);
     }
     if (have_cost)
         FUZZ_CHECK(cost > best - 1e-6 && cost < best + 1e-6,
@@ -133,9 +135,15 @@ static query_case read_query(input *in, const mirror *m) {
     q.gy = coordinate(in, m->h);
     /* Mostly valid algorithms; otherwise any int, far outside the enum too
      * (lib/ reads enum arguments as plain integers). */
-    static const int bad[] = {RSR_ALGORITHM_JPS,       RSR_ALGORITHM_JPS_PLUS,
-                              RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_WAVEFRONT,
-                              RSR_ALGORITHM_JPS_LANDMARKS, -1, 99, INT32_MIN, INT32_MAX};
+    static const int bad[] = {RSR_ALGORITHM_JPS,
+                              RSR_ALGORITHM_JPS_PLUS,
+                              RSR_ALGORITHM_JPS_PRUNED,
+                              RSR_ALGORITHM_WAVEFRONT,
+                              RSR_ALGORITHM_JPS_LANDMARKS,
+                              -1,
+                              99,
+                              INT32_MIN,
+                              INT32_MAX};
     const uint8_t a = take(in) % 15;
     q.algorithm = a < 6 ? a % 3 : bad[a - 6];
     return q;
@@ -143,11 +151,12 @@ static query_case read_query(input *in, const mirror *m) {
 
 static void op_query(input *in, const mirror *m, const rsr_map *map, rsr_path *path) {
     const query_case q = read_query(in, m);
-    const rsr_status st = q.algorithm == RSR_ALGORITHM_AUTO && q.sx % 2 == 0
-                              ? rsr_find_path(map, q.sx, q.sy, q.gx, q.gy, path)
-                              : rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy,
-                                                   (rsr_algorithm)q.algorithm, path);
-    if (st != RSR_OK) FUZZ_CHECK(rsr_last_error()[0] != '\0', "status %d without a message", (int)st);
+    const rsr_status st =
+        q.algorithm == RSR_ALGORITHM_AUTO && q.sx % 2 == 0
+            ? rsr_find_path(map, q.sx, q.sy, q.gx, q.gy, path)
+            : rsr_find_path_with(map, q.sx, q.sy, q.gx, q.gy, (rsr_algorithm)q.algorithm, path);
+    if (st != RSR_OK)
+        FUZZ_CHECK(rsr_last_error()[0] != '\0', "status %d without a message", (int)st);
     check_answer(m, &q, st, 0, 0.0, path);
 }
 
@@ -169,8 +178,8 @@ static void op_batch(input *in, const mirror *m, const rsr_map *map) {
         if (take(in) & 1) FUZZ_CHECK(rsr_path_create(&paths[i]) == RSR_OK, "rsr_path_create");
     }
     const int with_paths = shape >> 6 & 1;
-    FUZZ_CHECK(rsr_find_paths(map, queries, n, with_paths ? paths : NULL,
-                              want_costs ? costs : NULL, statuses, threads) == RSR_OK,
+    FUZZ_CHECK(rsr_find_paths(map, queries, n, with_paths ? paths : NULL, want_costs ? costs : NULL,
+                              statuses, threads) == RSR_OK,
                "rsr_find_paths: %s", rsr_last_error());
     for (size_t i = 0; i < n; ++i) {
         check_answer(m, &cases[i], statuses[i], want_costs, want_costs ? costs[i] : 0.0,
@@ -262,8 +271,8 @@ static void op_agent_size(input *in, mirror *m, rsr_map *map) {
     const uint8_t b = take(in);
     const int size = (int)(b % 11) - 1; /* -1 .. 9 */
     const int enable = b >> 7;
-    const rsr_status st = enable ? rsr_map_enable_agent_size(map, size)
-                                 : rsr_map_disable_agent_size(map, size);
+    const rsr_status st =
+        enable ? rsr_map_enable_agent_size(map, size) : rsr_map_disable_agent_size(map, size);
     const int valid = size >= 1 && size <= RSR_MAX_AGENT_SIZE && (enable || size > 1);
     FUZZ_CHECK(st == (valid ? RSR_OK : RSR_ERR_INVALID_ARGUMENT), "%s agent size %d: status %d",
                enable ? "enable" : "disable", size, (int)st);
@@ -375,8 +384,8 @@ static void op_components(input *in, const mirror *m, const rsr_map *map) {
                    count == (uint64_t)n,
                "%llu components, the oracle %d", (unsigned long long)count, n);
     const query_case q = read_query(in, m);
-    const int want = inside(m, q.sx, q.sy) && inside(m, q.gx, q.gy) &&
-                     comp[q.sy * m->w + q.sx] && comp[q.sy * m->w + q.sx] == comp[q.gy * m->w + q.gx];
+    const int want = inside(m, q.sx, q.sy) && inside(m, q.gx, q.gy) && comp[q.sy * m->w + q.sx] &&
+                     comp[q.sy * m->w + q.sx] == comp[q.gy * m->w + q.gx];
     FUZZ_CHECK(rsr_map_connected(map, q.sx, q.sy, q.gx, q.gy) == want,
                "connected (%d,%d)-(%d,%d) is not %d", (int)q.sx, (int)q.sy, (int)q.gx, (int)q.gy,
                want);
@@ -395,7 +404,8 @@ static void op_maintain(input *in, mirror *m, rsr_map *map) {
     const uint64_t budget = take(in) % 2 ? UINT64_MAX : (uint64_t)take(in) * 1000u;
     const rsr_status st = rsr_map_maintain(map, budget);
     FUZZ_CHECK(st == RSR_OK || st == RSR_IN_PROGRESS, "rsr_map_maintain: status %d", (int)st);
-    FUZZ_CHECK(budget != UINT64_MAX || st == RSR_OK, "rsr_map_maintain without a limit: %d", (int)st);
+    FUZZ_CHECK(budget != UINT64_MAX || st == RSR_OK, "rsr_map_maintain without a limit: %d",
+               (int)st);
     (void)m;
 }
 
@@ -464,9 +474,9 @@ static void op_invariants(const mirror *m, const rsr_map *map) {
                    rsr_map_is_blocked(map, i % m->w, i / m->w), m->cells[i]);
         free_cells += !m->cells[i];
     }
-    FUZZ_CHECK(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, &stat) == RSR_OK && stat == free_cells,
-               "free cells %llu, mirror %llu", (unsigned long long)stat,
-               (unsigned long long)free_cells);
+    FUZZ_CHECK(
+        rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, &stat) == RSR_OK && stat == free_cells,
+        "free cells %llu, mirror %llu", (unsigned long long)stat, (unsigned long long)free_cells);
     FUZZ_CHECK(rsr_map_is_preprocessed(map) == m->preprocessed, "preprocessed flag %d",
                rsr_map_is_preprocessed(map));
     if (!m->preprocessed) return;
@@ -544,7 +554,8 @@ static void op_bad_create(input *in) {
     const int nb = b & 0x80 ? bad_nb[(b >> 5) & 3] : RSR_NEIGHBORHOOD_8;
     const int ok_side_w = w > 0 && w <= RSR_MAX_SIDE, ok_side_h = h > 0 && h <= RSR_MAX_SIDE;
     /* Only RSR_MAX_SIDE x RSR_MAX_SIDE is valid per side yet too many cells. */
-    FUZZ_CHECK(!(ok_side_w && ok_side_h) || (int64_t)w * h > RSR_MAX_CELLS, "table holds a valid size");
+    FUZZ_CHECK(!(ok_side_w && ok_side_h) || (int64_t)w * h > RSR_MAX_CELLS,
+               "table holds a valid size");
     rsr_map *map = (rsr_map *)&map;
     const rsr_status st = rsr_map_create(w, h, NULL, (rsr_neighborhood)nb, &map);
     FUZZ_CHECK(st == RSR_ERR_INVALID_ARGUMENT && map == NULL, "create(%d, %d, nb %d): status %d",
@@ -587,7 +598,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         case 1: op_option(&in, &m, map); break;
         case 2: op_update_cell(&in, &m, map); break;
         case 3: op_update_region(&in, &m, map); break;
-        case 4: case 5: case 6: op_query(&in, &m, map, path); break;
+        case 4:
+        case 5:
+        case 6: op_query(&in, &m, map, path); break;
         case 7: op_batch(&in, &m, map); break;
         case 8: op_copy(&in, &m, map, path); break;
         case 9: op_bad_create(&in); break;
@@ -597,7 +610,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         case 13: op_sized(&in, &m, map, path); break;
         case 14: op_nearest(&in, &m, map, path); break;
         case 15: op_sliced(&in, &m, map, path); break;
-        case 16: op_update_cell(&in, &m, map); op_components(&in, &m, map); break;
+        case 16:
+            op_update_cell(&in, &m, map);
+            op_components(&in, &m, map);
+            break;
         case 17: op_request(&in, &m, map, path); break;
         default: op_invariants(&m, map); break;
         }

@@ -90,7 +90,8 @@ static void check_queries(rsr_map *map) {
                            (int)st);
                 continue;
             }
-            FUZZ_CHECK(st == RSR_OK, "algorithm %d: status %d (%s)", alg, (int)st, rsr_last_error());
+            FUZZ_CHECK(st == RSR_OK, "algorithm %d: status %d (%s)", alg, (int)st,
+                       rsr_last_error());
             const double cost = rsr_path_cost(path);
             FUZZ_CHECK(cost > dist[last] - 1e-6 && cost < dist[last] + 1e-6,
                        "algorithm %d: cost %.6f, optimum %.6f", alg, cost, dist[last]);

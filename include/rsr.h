@@ -249,11 +249,11 @@ rsr_status rsr_map_get_option(const rsr_map *map, rsr_option key, int *value);
 
 /** Map statistics, read with rsr_map_get_stat. @since 0.1 */
 typedef enum rsr_map_stat {
-    RSR_MAP_STAT_FREE_CELLS = 1,   /**< free cells of the grid */
-    RSR_MAP_STAT_RECTANGLES = 2,   /**< rectangles of the decomposition (0 if not preprocessed) */
+    RSR_MAP_STAT_FREE_CELLS = 1, /**< free cells of the grid */
+    RSR_MAP_STAT_RECTANGLES = 2, /**< rectangles of the decomposition (0 if not preprocessed) */
     /** retained perimeter nodes (0 if not preprocessed); counted when asked, O(rectangles) */
     RSR_MAP_STAT_RETAINED = 3,
-    RSR_MAP_STAT_MEMORY_BYTES = 4, /**< bytes the map holds, grid and RSR structures */
+    RSR_MAP_STAT_MEMORY_BYTES = 4,  /**< bytes the map holds, grid and RSR structures */
     RSR_MAP_STAT_PREPROCESS_NS = 5, /**< wall time of the last full rsr_preprocess, in ns */
     /** rectangle ids in use or free: every id is below this (0 if not preprocessed) */
     RSR_MAP_STAT_RECTANGLE_SLOTS = 6,
@@ -312,8 +312,8 @@ int32_t rsr_map_rectangle_at(const rsr_map *map, int32_t x, int32_t y);
  * are below RSR_MAP_STAT_RECTANGLE_SLOTS and stable until the next update or
  * preprocess; after updates some ids in the range may be unused. @since 0.1
  */
-rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y,
-                             int32_t *width, int32_t *height);
+rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t *x, int32_t *y, int32_t *width,
+                             int32_t *height);
 
 /** 1 when (x, y) is a retained node of the reduced graph, else 0. @since 0.1 */
 int rsr_map_is_retained(const rsr_map *map, int32_t x, int32_t y);
@@ -346,8 +346,8 @@ rsr_status rsr_update_cell(rsr_map *map, int32_t x, int32_t y, int blocked);
  * positive), RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_OUT_OF_MEMORY. Exclusive access,
  * as rsr_update_cell. On failure the map is unchanged. @since 0.1
  */
-rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width,
-                             int32_t height, const uint8_t *blocked);
+rsr_status rsr_update_region(rsr_map *map, int32_t x, int32_t y, int32_t width, int32_t height,
+                             const uint8_t *blocked);
 
 /**
  * Brings back what updates left short of a fresh rsr_preprocess. An
@@ -610,14 +610,14 @@ typedef enum rsr_request_flag {
  * algorithm's AUTO being 0 too, and agent_size 0 meaning 1). @since 0.3
  */
 typedef struct rsr_request {
-    uint32_t size;           /**< sizeof(rsr_request) as the caller compiled it */
-    uint32_t flags;          /**< rsr_request_flag bits, 0 by default */
-    int32_t sx;              /**< start column (an anchor for agents above one cell) */
-    int32_t sy;              /**< start row */
-    int32_t gx;              /**< goal column */
-    int32_t gy;              /**< goal row */
-    int32_t algorithm;       /**< an rsr_algorithm, RSR_ALGORITHM_AUTO (0) by default */
-    int32_t agent_size;      /**< 1..RSR_MAX_AGENT_SIZE; 0 means 1; above 1 must be enabled */
+    uint32_t size;      /**< sizeof(rsr_request) as the caller compiled it */
+    uint32_t flags;     /**< rsr_request_flag bits, 0 by default */
+    int32_t sx;         /**< start column (an anchor for agents above one cell) */
+    int32_t sy;         /**< start row */
+    int32_t gx;         /**< goal column */
+    int32_t gy;         /**< goal row */
+    int32_t algorithm;  /**< an rsr_algorithm, RSR_ALGORITHM_AUTO (0) by default */
+    int32_t agent_size; /**< 1..RSR_MAX_AGENT_SIZE; 0 means 1; above 1 must be enabled */
     /**
      * The most expansions the search may make (nodes taken off the open
      * list, as rsr_path_nodes_expanded counts them; all the searches of a
@@ -680,8 +680,8 @@ rsr_status rsr_find_path(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
  * Also RSR_ERR_INVALID_ARGUMENT for an unknown algorithm and
  * RSR_ERR_NOT_PREPROCESSED for RSR on a map without structures. @since 0.1
  */
-rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                              int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                              rsr_algorithm algorithm, rsr_path *path);
 
 /**
  * Finds an optimal path from (sx, sy) towards (gx, gy), also when the goal
@@ -709,9 +709,8 @@ rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t sy, int32_
  * never RSR_ERR_NO_PATH. After a failure the path is empty and *partial 0.
  * Thread-safe on a shared map with one path per thread. @since 0.2
  */
-rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                                 int32_t gy, rsr_algorithm algorithm, rsr_path *path,
-                                 int *partial);
+rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                                 rsr_algorithm algorithm, rsr_path *path, int *partial);
 
 /**
  * As rsr_find_path for an agent of size @p agent_size, from anchor
@@ -725,8 +724,8 @@ rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int
  * blocked cell; rsr_last_error() says which), RSR_ERR_NO_PATH. Thread-safe
  * on a shared map with one path per thread. @since 0.2
  */
-rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                               int32_t gy, int agent_size, rsr_path *path);
+rsr_status rsr_find_path_sized(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                               int agent_size, rsr_path *path);
 
 /** @} */
 
@@ -804,8 +803,8 @@ size_t rsr_path_waypoints(const rsr_path *path, rsr_point *out, size_t capacity)
  * empty path, NULL path or NULL map. Shared (map), owner (path).
  * @since 0.2
  */
-size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *out,
-                         size_t capacity, double *length);
+size_t rsr_path_smoothed(const rsr_map *map, const rsr_path *path, rsr_point *out, size_t capacity,
+                         double *length);
 
 /** @} */
 
@@ -912,8 +911,8 @@ rsr_status rsr_find_path_begin_request(const rsr_map *map, const rsr_request *re
  * RSR_ERR_NO_PATH between components, and every error of
  * rsr_find_path_with. Does no expansion. @since 0.2
  */
-rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
-                               int32_t gy, rsr_algorithm algorithm, rsr_path *path);
+rsr_status rsr_find_path_begin(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                               rsr_algorithm algorithm, rsr_path *path);
 
 /**
  * As rsr_find_path_begin for an agent of size @p agent_size, from anchor

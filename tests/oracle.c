@@ -113,7 +113,9 @@ uint32_t oracle_next(oracle_rng *rng) {
     return (uint32_t)((x * 2685821657736338717ULL) >> 32);
 }
 
-int oracle_below(oracle_rng *rng, int n) { return n <= 1 ? 0 : (int)(oracle_next(rng) % (uint32_t)n); }
+int oracle_below(oracle_rng *rng, int n) {
+    return n <= 1 ? 0 : (int)(oracle_next(rng) % (uint32_t)n);
+}
 
 static void set(uint8_t *b, int w, int h, int x, int y, uint8_t v) {
     if (x >= 0 && y >= 0 && x < w && y < h) b[y * w + x] = v;
@@ -133,7 +135,8 @@ void oracle_fill(oracle_rng *rng, int kind, int w, int h, uint8_t *b) {
             for (int x = 0; x < w; ++x)
                 if (x % (room + 1) == room || y % (room + 1) == room) b[y * w + x] = 1;
         /* doors: open random wall cells */
-        for (int i = 0; i < (w * h) / 6 + 1; ++i) set(b, w, h, oracle_below(rng, w), oracle_below(rng, h), 0);
+        for (int i = 0; i < (w * h) / 6 + 1; ++i)
+            set(b, w, h, oracle_below(rng, w), oracle_below(rng, h), 0);
         break;
     }
     case ORACLE_DIAGONAL: {
@@ -149,7 +152,8 @@ void oracle_fill(oracle_rng *rng, int kind, int w, int h, uint8_t *b) {
     }
     case ORACLE_OPEN: {
         int blocks = oracle_below(rng, 3);
-        for (int i = 0; i < blocks; ++i) set(b, w, h, oracle_below(rng, w), oracle_below(rng, h), 1);
+        for (int i = 0; i < blocks; ++i)
+            set(b, w, h, oracle_below(rng, w), oracle_below(rng, h), 1);
         break;
     }
     case ORACLE_MAZE: {

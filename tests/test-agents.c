@@ -146,7 +146,8 @@ START_TEST(sizes_match_inflated_dijkstra) {
         snprintf(what, sizeof what, "kind %d, %dx%d, %s, %s, round %d", kind, wd.w, wd.h,
                  eight ? "8" : "4", preprocessed ? "RSR" : "A*", round);
 
-        rsr_map *map = must_create_map(wd.w, wd.h, wd.raw, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
+        rsr_map *map =
+            must_create_map(wd.w, wd.h, wd.raw, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
         /* Both orders: sizes enabled before preprocessing, and after. */
         const int early = round % 2;
         if (preprocessed && !early) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
@@ -196,7 +197,8 @@ START_TEST(options_carry_to_every_size) {
     wd.dist = malloc(n * sizeof(double));
     wd.path = must_create_path();
     fill_blocks(&rng, wd.w, wd.h, wd.raw);
-    rsr_map *map = must_create_map(wd.w, wd.h, wd.raw, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
+    rsr_map *map =
+        must_create_map(wd.w, wd.h, wd.raw, _i ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     for (int k = 2; k <= 4; ++k) ck_assert_int_eq(rsr_map_enable_agent_size(map, k), RSR_OK);
     const rsr_option keys[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_MERGE_RECTANGLES,

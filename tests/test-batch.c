@@ -32,8 +32,9 @@ START_TEST(per_query_statuses) {
     const rsr_query q[] = {
         {0, 0, 1, 2}, {0, 0, 3, 0}, {2, 0, 0, 0}, {0, 0, 9, 0}, {-1, 0, 0, 0}, {1, 1, 1, 1},
     };
-    const rsr_status want[] = {RSR_OK, RSR_ERR_NO_PATH, RSR_ERR_BLOCKED, RSR_ERR_OUT_OF_BOUNDS,
-                               RSR_ERR_OUT_OF_BOUNDS, RSR_OK};
+    const rsr_status want[] = {
+        RSR_OK, RSR_ERR_NO_PATH, RSR_ERR_BLOCKED, RSR_ERR_OUT_OF_BOUNDS, RSR_ERR_OUT_OF_BOUNDS,
+        RSR_OK};
     const size_t n = sizeof q / sizeof q[0];
     rsr_status st[sizeof q / sizeof q[0]];
     double costs[sizeof q / sizeof q[0]];
@@ -99,11 +100,12 @@ static void compare_with_single(int preprocess, int eight, uint64_t seed) {
                                             with_paths ? NULL : cost, st, thread_counts[t]),
                              RSR_OK);
             for (size_t i = 0; i < n; ++i) {
-                ck_assert_msg(st[i] == want_st[i], "threads %u query %zu: %d vs %d", thread_counts[t],
-                              i, st[i], want_st[i]);
+                ck_assert_msg(st[i] == want_st[i], "threads %u query %zu: %d vs %d",
+                              thread_counts[t], i, st[i], want_st[i]);
                 if (!with_paths) {
-                    ck_assert_msg(cost[i] == want_cost[i], "threads %u query %zu: cost %.9f vs %.9f",
-                                  thread_counts[t], i, cost[i], want_cost[i]);
+                    ck_assert_msg(cost[i] == want_cost[i],
+                                  "threads %u query %zu: cost %.9f vs %.9f", thread_counts[t], i,
+                                  cost[i], want_cost[i]);
                 } else if (paths[i]) {
                     ck_assert(rsr_path_cost(paths[i]) == want_cost[i]);
                     ck_assert_uint_eq(rsr_path_size(paths[i]), want_size[i]);

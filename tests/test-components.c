@@ -49,7 +49,8 @@ static void check_against_oracle(const rsr_map *map, const uint8_t *b, int eight
             RSR_REQUIRE(label_of[i] != label_of[j], "two components share label %u", label_of[i]);
             const int ax = reps[i] % W, ay = reps[i] / W, bx = reps[j] % W, by = reps[j] / W;
             RSR_REQUIRE(!rsr_map_connected(map, ax, ay, bx, by), "different components connected");
-            RSR_REQUIRE(rsr_find_path(map, ax, ay, bx, by, path) == RSR_ERR_NO_PATH, "no-path query");
+            RSR_REQUIRE(rsr_find_path(map, ax, ay, bx, by, path) == RSR_ERR_NO_PATH,
+                        "no-path query");
             RSR_REQUIRE(rsr_path_nodes_expanded(path) == 0, "a no-path query searched");
             RSR_REQUIRE(rsr_path_size(path) == 0, "a no-path query has cells");
         }
@@ -71,7 +72,8 @@ START_TEST(labels_match_oracle_under_updates) {
     for (int k = 0; k < maps; ++k) {
         uint8_t b[W * H];
         oracle_fill(&rng, k % ORACLE_KINDS, W, H, b);
-        rsr_map *map = must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
+        rsr_map *map =
+            must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
         check_against_oracle(map, b, eight, path);
         for (int round = 0; round < 30; ++round) {
             const int kind = oracle_below(&rng, 4);
@@ -110,7 +112,8 @@ END_TEST
 START_TEST(arguments_and_blocked_cells) {
     uint8_t b[W * H] = {0};
     b[5] = 1;
-    rsr_map *map = must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
+    rsr_map *map =
+        must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
     ck_assert_uint_eq(rsr_map_component(NULL, 0, 0), 0);
     ck_assert_uint_eq(rsr_map_component(map, -1, 0), 0);
     ck_assert_uint_eq(rsr_map_component(map, W, 0), 0);
@@ -173,7 +176,8 @@ static void *read_all(void *arg) {
  * answer. */
 START_TEST(concurrent_readers_recompute_once) {
     uint8_t b[W * H] = {0};
-    rsr_map *map = must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
+    rsr_map *map =
+        must_create_map(W, H, b, (_i & 1) ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, _i & 2);
     for (int round = 0; round < 2; ++round) {
         if (round == 1) {
             enum { RW = W - W / 2 };
@@ -261,7 +265,8 @@ START_TEST(labels_past_sixteen_bits) {
     ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w - 1, corridor), 0);
     ck_assert_int_eq(rsr_map_connected(map, 0, corridor, w / 2 - 1, corridor), 1);
     ck_assert_int_eq(rsr_map_connected(map, w / 2 + 1, corridor, w - 1, corridor), 1);
-    const uint32_t left = rsr_map_component(map, 0, corridor), right = rsr_map_component(map, w - 1, corridor);
+    const uint32_t left = rsr_map_component(map, 0, corridor),
+                   right = rsr_map_component(map, w - 1, corridor);
     ck_assert_uint_ne(left, right);
     ck_assert_uint_ne(left, 0);
     ck_assert_uint_ne(right, 0);
@@ -299,7 +304,8 @@ END_TEST
  * as a 4-connected flood fill does (with no corner cutting, that is the
  * components of either neighbourhood), and how many cells disagree. */
 static int wrong_labels(const rsr_map *map, const uint8_t *b, int w, int h) {
-    int *flood = malloc(sizeof(int) * (size_t)(w * h)), *stack = malloc(sizeof(int) * (size_t)(w * h));
+    int *flood = malloc(sizeof(int) * (size_t)(w * h)),
+        *stack = malloc(sizeof(int) * (size_t)(w * h));
     uint32_t *first = calloc((size_t)(w * h) + 1, sizeof *first); /* flood id -> label */
     int *owner = calloc((size_t)(w * h) + 1, sizeof *owner);      /* cells by label, via first */
     ck_assert(flood && stack && first && owner);
@@ -315,7 +321,8 @@ static int wrong_labels(const rsr_map *map, const uint8_t *b, int w, int h) {
             const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
             for (int k = 0; k < 4; ++k) {
                 const int u = ny[k] * w + nx[k];
-                if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w || ny[k] >= h || b[u] || flood[u]) continue;
+                if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w || ny[k] >= h || b[u] || flood[u])
+                    continue;
                 flood[u] = n;
                 stack[top++] = u;
             }

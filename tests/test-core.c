@@ -8,9 +8,16 @@
 #include "rsr.h"
 
 static const rsr_status known[] = {
-    RSR_OK,           RSR_ERR_INVALID_ARGUMENT, RSR_ERR_OUT_OF_MEMORY,    RSR_ERR_OUT_OF_BOUNDS,
-    RSR_ERR_BLOCKED,  RSR_ERR_NO_PATH,          RSR_ERR_PARSE,            RSR_ERR_IO,
-    RSR_ERR_NOT_PREPROCESSED, RSR_ERR_INTERNAL,
+    RSR_OK,
+    RSR_ERR_INVALID_ARGUMENT,
+    RSR_ERR_OUT_OF_MEMORY,
+    RSR_ERR_OUT_OF_BOUNDS,
+    RSR_ERR_BLOCKED,
+    RSR_ERR_NO_PATH,
+    RSR_ERR_PARSE,
+    RSR_ERR_IO,
+    RSR_ERR_NOT_PREPROCESSED,
+    RSR_ERR_INTERNAL,
 };
 #define NKNOWN (sizeof known / sizeof known[0])
 
@@ -66,7 +73,8 @@ END_TEST
 
 START_TEST(last_error_has_detail) {
     rsr_map *map = (rsr_map *)1;
-    ck_assert_int_eq(rsr_map_create(0, 5, NULL, RSR_NEIGHBORHOOD_8, &map), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_create(0, 5, NULL, RSR_NEIGHBORHOOD_8, &map),
+                     RSR_ERR_INVALID_ARGUMENT);
     ck_assert_ptr_null(map);
     const char *e = rsr_last_error();
     ck_assert_ptr_nonnull(e);
@@ -74,14 +82,15 @@ START_TEST(last_error_has_detail) {
 
     ck_assert_int_eq(rsr_map_load("/nonexistent/dir/x.map", RSR_NEIGHBORHOOD_8, &map), RSR_ERR_IO);
     e = rsr_last_error();
-    ck_assert_msg(strstr(e, "/nonexistent/dir/x.map") != NULL, "detail does not name the file: \"%s\"",
-                  e);
+    ck_assert_msg(strstr(e, "/nonexistent/dir/x.map") != NULL,
+                  "detail does not name the file: \"%s\"", e);
 }
 END_TEST
 
 START_TEST(last_error_survives_success) {
     rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(-1, 1, NULL, RSR_NEIGHBORHOOD_4, &map), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_create(-1, 1, NULL, RSR_NEIGHBORHOOD_4, &map),
+                     RSR_ERR_INVALID_ARGUMENT);
     char saved[512];
     snprintf(saved, sizeof saved, "%s", rsr_last_error());
     ck_assert(strlen(saved) > 0);
@@ -110,10 +119,12 @@ static void *fail_on_other_thread(void *arg) {
 
 START_TEST(last_error_is_per_thread) {
     rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(1, 1, NULL, (rsr_neighborhood)5, &map), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_create(1, 1, NULL, (rsr_neighborhood)5, &map),
+                     RSR_ERR_INVALID_ARGUMENT);
     char mine[512];
     snprintf(mine, sizeof mine, "%s", rsr_last_error());
-    ck_assert_msg(strstr(mine, "5") != NULL, "detail does not name the neighbourhood: \"%s\"", mine);
+    ck_assert_msg(strstr(mine, "5") != NULL, "detail does not name the neighbourhood: \"%s\"",
+                  mine);
     pthread_t t;
     thread_failure theirs = {RSR_OK, ""};
     ck_assert_int_eq(pthread_create(&t, NULL, fail_on_other_thread, &theirs), 0);

@@ -108,9 +108,8 @@ static rsr_map *generated(int kind, int w, int h, int eight, uint64_t seed, uint
     oracle_rng rng = {seed};
     oracle_fill(&rng, kind, w, h, cells);
     rsr_map *map = NULL;
-    ck_assert_int_eq(rsr_map_create(w, h, cells, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                    &map),
-                     RSR_OK);
+    ck_assert_int_eq(
+        rsr_map_create(w, h, cells, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map), RSR_OK);
     return map;
 }
 
@@ -145,8 +144,8 @@ static const char *movingai(char *buf, size_t size) {
 }
 
 static const char *const kMovingAiMaps[] = {
-    "dao/maps/arena2.map",       "dao/maps/lak505d.map",        "dao/maps/ost100d.map",
-    "dao/maps/brc202d.map",      "bg512/maps/AR0011SR.map",     "rooms/maps/16room_000.map",
+    "dao/maps/arena2.map",        "dao/maps/lak505d.map",           "dao/maps/ost100d.map",
+    "dao/maps/brc202d.map",       "bg512/maps/AR0011SR.map",        "rooms/maps/16room_000.map",
     "mazes/maps/maze512-4-0.map", "random/maps/random512-20-0.map",
 };
 
@@ -230,8 +229,7 @@ START_TEST(maintain_in_small_steps) {
     uint8_t *cells = malloc((size_t)w * h);
     ck_assert_ptr_nonnull(cells);
     for (int kind = 0; kind < ORACLE_KINDS; ++kind)
-        for (int eight = 0; eight <= 1; ++eight)
-        {
+        for (int eight = 0; eight <= 1; ++eight) {
             char what[96];
             snprintf(what, sizeof what, "maintained: kind %d, %d-connected", kind, eight ? 8 : 4);
             rsr_map *a = generated(kind, w, h, eight, 2000u + (uint64_t)kind, cells);

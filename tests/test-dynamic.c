@@ -105,8 +105,8 @@ static void check_components(const world *s, const char *after) {
         }
         RSR_REQUIRE(l != 0, "after %s: free (%d,%d) has no label", after, x, y);
         if (!label_of[comp[c]]) label_of[comp[c]] = l;
-        RSR_REQUIRE(label_of[comp[c]] == l, "after %s: (%d,%d) label %u, its component's %u",
-                    after, x, y, l, label_of[comp[c]]);
+        RSR_REQUIRE(label_of[comp[c]] == l, "after %s: (%d,%d) label %u, its component's %u", after,
+                    x, y, l, label_of[comp[c]]);
     }
     memset(flood_of_label, 0, sizeof flood_of_label);
     for (int k = 1; k <= n; ++k) {
@@ -163,9 +163,9 @@ static void check_answer(const world *s, const uint8_t *g, const double *dist, i
                 gx, gy, st, want);
     RSR_REQUIRE(fabs(rsr_path_cost(path) - want) < 1e-6, "%s (%d,%d)->(%d,%d): cost %.6f, not %.6f",
                 what, sx, sy, gx, gy, rsr_path_cost(path), want);
-    const char *fault = oracle_check_walk(g, s->w, s->h, s->eight, sx, sy, gx, gy,
-                                          rsr_path_points(path), rsr_path_size(path),
-                                          rsr_path_cost(path));
+    const char *fault =
+        oracle_check_walk(g, s->w, s->h, s->eight, sx, sy, gx, gy, rsr_path_points(path),
+                          rsr_path_size(path), rsr_path_cost(path));
     RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, sx, sy, gx, gy, fault);
 }
 
@@ -220,7 +220,8 @@ static void check_queries(world *s, rsr_path *path, const char *after) {
                 check_answer(s, s->b, dist, sx, sy, gx, gy, st, path, "one-shot");
             }
             /* Sliced, by a random algorithm the map answers. */
-            rsr_algorithm algo = (rsr_algorithm)oracle_below(&s->rng, RSR_ALGORITHM_JPS_LANDMARKS + 1);
+            rsr_algorithm algo =
+                (rsr_algorithm)oracle_below(&s->rng, RSR_ALGORITHM_JPS_LANDMARKS + 1);
             if (!answers(s->map, algo)) algo = RSR_ALGORITHM_AUTO;
             rsr_status st = rsr_find_path_begin(s->map, sx, sy, gx, gy, algo, path);
             check_answer(s, s->b, dist, sx, sy, gx, gy, run_sliced(s, st, path), path, "sliced");
@@ -295,7 +296,8 @@ static void check_sized_queries(world *s, rsr_path *path, const char *after) {
             }
             oracle_dijkstra(g, s->w, s->h, s->eight, sx, sy, dist);
             check_answer(s, g, dist, sx, sy, gx, gy, st, path, "sized");
-            rsr_algorithm algo = (rsr_algorithm)oracle_below(&s->rng, RSR_ALGORITHM_JPS_LANDMARKS + 1);
+            rsr_algorithm algo =
+                (rsr_algorithm)oracle_below(&s->rng, RSR_ALGORITHM_JPS_LANDMARKS + 1);
             if (!answers(s->map, algo)) algo = RSR_ALGORITHM_AUTO;
             st = rsr_find_path_begin_sized(s->map, sx, sy, gx, gy, k, algo, path);
             check_answer(s, g, dist, sx, sy, gx, gy, run_sliced(s, st, path), path, "sliced sized");
@@ -346,10 +348,13 @@ static const char *change(world *s) {
         return "rsr_map_enable_agent_size";
     }
     if (what < 80) {
-        static const rsr_option options[] = {
-            RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING, RSR_OPTION_MERGE_RECTANGLES,
-            RSR_OPTION_RUN_ENDS,            RSR_OPTION_PARALLEL_PREPROCESS, RSR_OPTION_RECTANGLES,
-            RSR_OPTION_LANDMARKS};
+        static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION,
+                                             RSR_OPTION_ONLINE_PRUNING,
+                                             RSR_OPTION_MERGE_RECTANGLES,
+                                             RSR_OPTION_RUN_ENDS,
+                                             RSR_OPTION_PARALLEL_PREPROCESS,
+                                             RSR_OPTION_RECTANGLES,
+                                             RSR_OPTION_LANDMARKS};
         const rsr_option o = options[oracle_below(r, 7)];
         ck_assert_int_eq(rsr_map_set_option(s->map, o, oracle_below(r, 2)), RSR_OK);
         return "rsr_map_set_option";
@@ -433,8 +438,8 @@ START_TEST(components_under_region_and_cell_updates) {
         s->w = 12 + oracle_below(&s->rng, MAX_SIDE - 11);
         s->h = 12 + oracle_below(&s->rng, MAX_SIDE - 11);
         fill_walled(&s->rng, s->w, s->h, s->b);
-        const rsr_status made = rsr_map_create(s->w, s->h, s->b,
-                                               s->eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &s->map);
+        const rsr_status made = rsr_map_create(
+            s->w, s->h, s->b, s->eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &s->map);
         ck_assert_msg(made == RSR_OK, "map %d: %s", m, rsr_last_error());
         for (int i = 0; i < 12; ++i) {
             /* Regions of every kind and cells, in turn at random. */

@@ -27,17 +27,18 @@ static void check_all_pairs(const uint8_t *b, int w, int h, const char *what) {
                 const rsr_status st =
                     rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
                 if (dist[t] < 0) {
-                    RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s %dx%d %d-conn (%d,%d)->(%d,%d): status %d",
-                                what, w, h, eight ? 8 : 4, s % w, s / w, t % w, t / w, st);
+                    RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                                "%s %dx%d %d-conn (%d,%d)->(%d,%d): status %d", what, w, h,
+                                eight ? 8 : 4, s % w, s / w, t % w, t / w, st);
                     continue;
                 }
                 RSR_REQUIRE(st == RSR_OK && fabs(rsr_path_cost(path) - dist[t]) < 1e-6,
                             "%s %dx%d %d-conn (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f",
                             what, w, h, eight ? 8 : 4, s % w, s / w, t % w, t / w, st,
                             rsr_path_cost(path), dist[t]);
-                const char *fault =
-                    oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
-                                      rsr_path_points(path), rsr_path_size(path), rsr_path_cost(path));
+                const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
+                                                      rsr_path_points(path), rsr_path_size(path),
+                                                      rsr_path_cost(path));
                 RSR_REQUIRE(fault == NULL, "%s %dx%d %d-conn (%d,%d)->(%d,%d): %s", what, w, h,
                             eight ? 8 : 4, s % w, s / w, t % w, t / w, fault);
             }
@@ -64,11 +65,7 @@ START_TEST(jps_hand_made) {
         "..........",
     };
     static const char *const hemmed_start[] = {
-        "@@@@@",
-        "@.@.@",
-        "@...@",
-        "@.@.@",
-        ".....",
+        "@@@@@", "@.@.@", "@...@", "@.@.@", ".....",
     };
     static const char *const corridors[] = {
         ".@...@...@",
@@ -77,11 +74,7 @@ START_TEST(jps_hand_made) {
         "...@...@..",
     };
     static const char *const forced_corners[] = {
-        "....@.....",
-        "..@...@...",
-        "....@...@.",
-        ".@.....@..",
-        "...@.@....",
+        "....@.....", "..@...@...", "....@...@.", ".@.....@..", "...@.@....",
     };
     const struct {
         const char *const *rows;

@@ -16,8 +16,8 @@
 static rsr_map *parse_ok(const char *text, rsr_neighborhood nb) {
     rsr_map *map = POISON;
     rsr_status st = rsr_map_parse(text, strlen(text), nb, &map);
-    ck_assert_msg(st == RSR_OK, "parse failed: %s (%s)\n%s", rsr_status_string(st), rsr_last_error(),
-                  text);
+    ck_assert_msg(st == RSR_OK, "parse failed: %s (%s)\n%s", rsr_status_string(st),
+                  rsr_last_error(), text);
     ck_assert_ptr_nonnull(map);
     ck_assert_ptr_ne(map, POISON);
     return map;
@@ -33,7 +33,8 @@ static void expect_parse_error_len(const char *text, size_t length, const char *
     ck_assert_ptr_null(map);
     const char *e = rsr_last_error();
     for (const char *const *f = fragments; *f; ++f)
-        ck_assert_msg(strstr(e, *f) != NULL, "detail \"%s\" lacks \"%s\" for:\n%.200s", e, *f, text);
+        ck_assert_msg(strstr(e, *f) != NULL, "detail \"%s\" lacks \"%s\" for:\n%.200s", e, *f,
+                      text);
 }
 
 #define expect_parse_error(text, ...)                                                              \
@@ -100,7 +101,8 @@ START_TEST(create_copies_the_bytes) {
 END_TEST
 
 START_TEST(create_errors) {
-    ck_assert_int_eq(rsr_map_create(2, 2, NULL, RSR_NEIGHBORHOOD_8, NULL), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_create(2, 2, NULL, RSR_NEIGHBORHOOD_8, NULL),
+                     RSR_ERR_INVALID_ARGUMENT);
     const int nbs[] = {0, 1, 3, 5, 9, -4, 100};
     for (size_t i = 0; i < sizeof nbs / sizeof nbs[0]; ++i) {
         rsr_map *map = POISON;
@@ -111,14 +113,15 @@ START_TEST(create_errors) {
     /* Absurd sizes fail before any allocation: with blocked NULL nothing
      * would stop a 16 GiB grid but the check itself. */
     const int32_t sizes[][2] = {
-        {0, 1},        {1, 0},          {0, 0},          {-1, 5},         {5, -1},
-        {INT32_MIN, 1}, {1, INT32_MIN}, {65537, 1},      {1, 65537},      {INT32_MAX, INT32_MAX},
+        {0, 1},         {1, 0},         {0, 0},        {-1, 5},    {5, -1},
+        {INT32_MIN, 1}, {1, INT32_MIN}, {65537, 1},    {1, 65537}, {INT32_MAX, INT32_MAX},
         {65536, 65536}, {16385, 16384}, {65536, 4097},
     };
     for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; ++i) {
         rsr_map *map = POISON;
         rsr_status st = rsr_map_create(sizes[i][0], sizes[i][1], NULL, RSR_NEIGHBORHOOD_8, &map);
-        ck_assert_msg(st == RSR_ERR_INVALID_ARGUMENT, "%dx%d: status %d", sizes[i][0], sizes[i][1], st);
+        ck_assert_msg(st == RSR_ERR_INVALID_ARGUMENT, "%dx%d: status %d", sizes[i][0], sizes[i][1],
+                      st);
         ck_assert_ptr_null(map);
         ck_assert_msg(strlen(rsr_last_error()) > 0, "%dx%d: no detail", sizes[i][0], sizes[i][1]);
     }
@@ -148,8 +151,8 @@ START_TEST(accessors_on_null_and_outside) {
 
     rsr_map *map = NULL;
     ck_assert_int_eq(rsr_map_create(3, 2, NULL, RSR_NEIGHBORHOOD_8, &map), RSR_OK);
-    const int32_t outside[][2] = {{-1, 0}, {0, -1}, {3, 0}, {0, 2}, {3, 2},
-                                  {INT32_MIN, 0}, {0, INT32_MAX}, {INT32_MAX, INT32_MIN}};
+    const int32_t outside[][2] = {{-1, 0}, {0, -1},        {3, 0},         {0, 2},
+                                  {3, 2},  {INT32_MIN, 0}, {0, INT32_MAX}, {INT32_MAX, INT32_MIN}};
     for (size_t i = 0; i < sizeof outside / sizeof outside[0]; ++i)
         ck_assert_int_eq(rsr_map_is_blocked(map, outside[i][0], outside[i][1]), 1);
     rsr_map_destroy(map);
@@ -169,13 +172,13 @@ END_TEST
 
 START_TEST(parse_line_ends_and_layout) {
     const char *accepted[] = {
-        "type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@.\r\n...\r\n",   /* CRLF */
-        "type octile\nheight 2\nwidth 3\nmap\n.@.\n...",                  /* no final newline */
-        "type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n\n\n",            /* trailing blank lines */
-        "type octile\r\nheight 2\nwidth 3\r\nmap\n.@.\r\n...",            /* mixed */
-        "width 3\nheight 2\ntype octile\nmap\n.@.\n...\n",                /* header in any order */
-        "\ntype octile\n\nheight 2\nwidth   3  \nmap\n.@.\n...\n",         /* blank lines, spaces */
-        "type\toctile\nheight\t2\nwidth\t3\nmap\n.@.\n...\n",             /* tabs */
+        "type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@.\r\n...\r\n", /* CRLF */
+        "type octile\nheight 2\nwidth 3\nmap\n.@.\n...",               /* no final newline */
+        "type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n\n\n",         /* trailing blank lines */
+        "type octile\r\nheight 2\nwidth 3\r\nmap\n.@.\r\n...",         /* mixed */
+        "width 3\nheight 2\ntype octile\nmap\n.@.\n...\n",             /* header in any order */
+        "\ntype octile\n\nheight 2\nwidth   3  \nmap\n.@.\n...\n",     /* blank lines, spaces */
+        "type\toctile\nheight\t2\nwidth\t3\nmap\n.@.\n...\n",          /* tabs */
     };
     for (size_t i = 0; i < sizeof accepted / sizeof accepted[0]; ++i) {
         rsr_map *map = parse_ok(accepted[i], RSR_NEIGHBORHOOD_4);
@@ -278,7 +281,8 @@ START_TEST(parse_row_errors) {
 END_TEST
 
 START_TEST(parse_bad_characters) {
-    expect_parse_error("type octile\nheight 2\nwidth 3\nmap\n...\n..x\n", "line 6", "column 3", "'x'");
+    expect_parse_error("type octile\nheight 2\nwidth 3\nmap\n...\n..x\n", "line 6", "column 3",
+                       "'x'");
     expect_parse_error("type octile\nheight 2\nwidth 3\nmap\n. .\n...\n", "line 5", "column 2");
     expect_parse_error("type octile\nheight 2\nwidth 3\nmap\n...\n\t..\n", "line 6", "column 1");
     expect_parse_error("type octile\nheight 1\nwidth 3\nmap\n.g.\n", "line 5", "'g'");

@@ -109,7 +109,8 @@ static uint8_t *cells_of(const rsr_map *map) {
     const int w = rsr_map_width(map), h = rsr_map_height(map);
     uint8_t *b = malloc((size_t)w * (size_t)h);
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) b[(size_t)y * (size_t)w + (size_t)x] = (uint8_t)rsr_map_is_blocked(map, x, y);
+        for (int x = 0; x < w; ++x)
+            b[(size_t)y * (size_t)w + (size_t)x] = (uint8_t)rsr_map_is_blocked(map, x, y);
     return b;
 }
 
@@ -151,16 +152,17 @@ static void check_row(const loaded *m, rsr_path *path, const scen_file *s, size_
      * length 0 (173 rows, all bucket 0): the answer there is "no path". */
     const int unreachable = r->optimum == 0 && (r->sx != r->gx || r->sy != r->gy);
     for (int k = 0; k < 5; ++k) {
-        rsr_status st = rsr_find_path_with(runs[k].map, r->sx, r->sy, r->gx, r->gy, runs[k].algorithm,
-                                           path);
+        rsr_status st =
+            rsr_find_path_with(runs[k].map, r->sx, r->sy, r->gx, r->gy, runs[k].algorithm, path);
         if (unreachable) {
-            ck_assert_msg(st == RSR_ERR_NO_PATH, "%s row %zu (%d,%d)->(%d,%d) %s: status %d for a "
-                          "row published as unreachable", s->path, i + 1, r->sx, r->sy, r->gx, r->gy,
-                          runs[k].name, st);
+            ck_assert_msg(st == RSR_ERR_NO_PATH,
+                          "%s row %zu (%d,%d)->(%d,%d) %s: status %d for a "
+                          "row published as unreachable",
+                          s->path, i + 1, r->sx, r->sy, r->gx, r->gy, runs[k].name, st);
             continue;
         }
-        ck_assert_msg(st == RSR_OK, "%s row %zu (%d,%d)->(%d,%d) %s: %s", s->path, i + 1, r->sx, r->sy,
-                      r->gx, r->gy, runs[k].name, rsr_last_error());
+        ck_assert_msg(st == RSR_OK, "%s row %zu (%d,%d)->(%d,%d) %s: %s", s->path, i + 1, r->sx,
+                      r->sy, r->gx, r->gy, runs[k].name, rsr_last_error());
         const double cost = rsr_path_cost(path);
         ck_assert_msg(fabs(cost - r->optimum) <= OPTIMUM_TOLERANCE,
                       "%s row %zu (%d,%d)->(%d,%d) %s: cost %.6f, published optimum %.6f", s->path,
@@ -205,26 +207,26 @@ static void check_random_queries(const char *map_path, rsr_neighborhood nb, int 
         const int sx = s % m.w, sy = s / m.w, gx = g % m.w, gy = g / m.w;
         rsr_status sa = rsr_find_path_with(m.plain, sx, sy, gx, gy, RSR_ALGORITHM_ASTAR, a);
         rsr_status sb = rsr_find_path_with(m.reduced, sx, sy, gx, gy, RSR_ALGORITHM_RSR, b);
-        ck_assert_msg(sa == sb, "%s %d-conn (%d,%d)->(%d,%d): A* status %d, RSR status %d", map_path,
-                      (int)nb, sx, sy, gx, gy, sa, sb);
+        ck_assert_msg(sa == sb, "%s %d-conn (%d,%d)->(%d,%d): A* status %d, RSR status %d",
+                      map_path, (int)nb, sx, sy, gx, gy, sa, sb);
         if (sa != RSR_OK) continue;
         ck_assert_msg(fabs(rsr_path_cost(a) - rsr_path_cost(b)) < 1e-6,
-                      "%s %d-conn (%d,%d)->(%d,%d): A* %.6f, RSR %.6f", map_path, (int)nb, sx, sy, gx,
-                      gy, rsr_path_cost(a), rsr_path_cost(b));
-        const char *fault = oracle_check_walk(m.cells, m.w, m.h, nb == RSR_NEIGHBORHOOD_8, sx, sy, gx,
-                                              gy, rsr_path_points(b), rsr_path_size(b),
-                                              rsr_path_cost(b));
-        ck_assert_msg(fault == NULL, "%s %d-conn (%d,%d)->(%d,%d) RSR: %s", map_path, (int)nb, sx, sy,
-                      gx, gy, fault);
+                      "%s %d-conn (%d,%d)->(%d,%d): A* %.6f, RSR %.6f", map_path, (int)nb, sx, sy,
+                      gx, gy, rsr_path_cost(a), rsr_path_cost(b));
+        const char *fault =
+            oracle_check_walk(m.cells, m.w, m.h, nb == RSR_NEIGHBORHOOD_8, sx, sy, gx, gy,
+                              rsr_path_points(b), rsr_path_size(b), rsr_path_cost(b));
+        ck_assert_msg(fault == NULL, "%s %d-conn (%d,%d)->(%d,%d) RSR: %s", map_path, (int)nb, sx,
+                      sy, gx, gy, fault);
         /* JPS on the plain map, in the same neighbourhood. */
         ck_assert_int_eq(rsr_find_path_with(m.plain, sx, sy, gx, gy, RSR_ALGORITHM_JPS, b), RSR_OK);
         ck_assert_msg(fabs(rsr_path_cost(a) - rsr_path_cost(b)) < 1e-6,
-                      "%s %d-conn (%d,%d)->(%d,%d): A* %.6f, JPS %.6f", map_path, (int)nb, sx, sy, gx,
-                      gy, rsr_path_cost(a), rsr_path_cost(b));
+                      "%s %d-conn (%d,%d)->(%d,%d): A* %.6f, JPS %.6f", map_path, (int)nb, sx, sy,
+                      gx, gy, rsr_path_cost(a), rsr_path_cost(b));
         fault = oracle_check_walk(m.cells, m.w, m.h, nb == RSR_NEIGHBORHOOD_8, sx, sy, gx, gy,
                                   rsr_path_points(b), rsr_path_size(b), rsr_path_cost(b));
-        ck_assert_msg(fault == NULL, "%s %d-conn (%d,%d)->(%d,%d) JPS: %s", map_path, (int)nb, sx, sy,
-                      gx, gy, fault);
+        ck_assert_msg(fault == NULL, "%s %d-conn (%d,%d)->(%d,%d) JPS: %s", map_path, (int)nb, sx,
+                      sy, gx, gy, fault);
     }
     rsr_path_destroy(a);
     rsr_path_destroy(b);
@@ -232,9 +234,9 @@ static void check_random_queries(const char *map_path, rsr_neighborhood nb, int 
 }
 
 /* What the suite found, set up before the tests run (forked tests inherit it). */
-static char *shipped_dir;     /* <source>/data, or NULL */
-static char *movingai_dir;    /* $RSR_SHARED_DATA/movingai, or NULL */
-static char **sets;           /* set names under movingai_dir */
+static char *shipped_dir;  /* <source>/data, or NULL */
+static char *movingai_dir; /* $RSR_SHARED_DATA/movingai, or NULL */
+static char **sets;        /* set names under movingai_dir */
 static size_t nsets;
 
 /* Shipped scenarios: every row at full scale (they are small). */
@@ -288,7 +290,8 @@ START_TEST(published_optima) {
         ++maps;
         free(p);
     }
-    printf("%s: %zu rows on %zu of %zu maps matched their published optima\n", sets[_i], rows, maps, n);
+    printf("%s: %zu rows on %zu of %zu maps matched their published optima\n", sets[_i], rows, maps,
+           n);
     free_list(files, n);
     free(scen_dir);
     free(maps_dir);
@@ -330,8 +333,8 @@ START_TEST(full_set_optima) {
         const int w = rsr_map_width(map), h = rsr_map_height(map);
         for (size_t i = f % row_stride; i < sc.n; i += row_stride, ++rows) {
             const scen_row *r = &sc.rows[i];
-            const rsr_status st = rsr_find_path_with(map, r->sx, r->sy, r->gx, r->gy,
-                                                     RSR_ALGORITHM_RSR, path);
+            const rsr_status st =
+                rsr_find_path_with(map, r->sx, r->sy, r->gx, r->gy, RSR_ALGORITHM_RSR, path);
             RSR_REQUIRE(st == RSR_OK, "%s row %zu: %s", p, i + 1, rsr_last_error());
             const double cost = rsr_path_cost(path);
             RSR_REQUIRE(fabs(cost - r->optimum) <= OPTIMUM_TOLERANCE,
@@ -420,7 +423,8 @@ static Suite *movingai_suite(void) {
         }
         TCase *full = tcase_create("full sets");
         tcase_set_timeout(full, 900);
-        tcase_add_loop_test(full, full_set_optima, 0, (int)(sizeof full_sets / sizeof full_sets[0]));
+        tcase_add_loop_test(full, full_set_optima, 0,
+                            (int)(sizeof full_sets / sizeof full_sets[0]));
         suite_add_tcase(s, full);
         return s;
     }

@@ -47,7 +47,8 @@ START_TEST(nearest_matches_oracle) {
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 10; ++q) {
                 int s, tries = 0;
-                do s = oracle_below(&rng, W * H); while (b[s] && ++tries < 1000);
+                do s = oracle_below(&rng, W * H);
+                while (b[s] && ++tries < 1000);
                 if (b[s]) break;
                 const int g = oracle_below(&rng, W * H); /* any cell, blocked too */
                 const int sx = s % W, sy = s / W, gx = g % W, gy = g / W;
@@ -59,10 +60,10 @@ START_TEST(nearest_matches_oracle) {
                 cut_off_goals += !b[g] && dist[g] < 0;
                 reachable_goals += reachable;
                 RSR_REQUIRE(want >= 0, "the oracle finds no cell (the start is one)");
-                const rsr_algorithm algs[8] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                               RSR_ALGORITHM_JPS, RSR_ALGORITHM_WAVEFRONT,
-                                               RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS,
-                                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
+                const rsr_algorithm algs[8] = {
+                    RSR_ALGORITHM_AUTO,       RSR_ALGORITHM_ASTAR,        RSR_ALGORITHM_JPS,
+                    RSR_ALGORITHM_WAVEFRONT,  RSR_ALGORITHM_RSR,          RSR_ALGORITHM_JPS_PLUS,
+                    RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
                 for (int a = 0; a < (pre ? 8 : 4); ++a) {
                     int partial = -1;
                     const rsr_status st =
@@ -125,7 +126,8 @@ START_TEST(ties_by_cost_then_row) {
     ck_assert_int_eq(p[n - 1].x, 2);
     ck_assert_int_eq(p[n - 1].y, 1);
     ck_assert_double_eq_tol(rsr_path_cost(path), 1 + sqrt(2.0), 1e-9);
-    ck_assert_int_eq(rsr_find_path_nearest(map, 0, 2, 2, 2, RSR_ALGORITHM_ASTAR, path, NULL), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_nearest(map, 0, 2, 2, 2, RSR_ALGORITHM_ASTAR, path, NULL),
+                     RSR_OK);
     p = rsr_path_points(path);
     n = rsr_path_size(path);
     ck_assert_uint_eq(n, 2);

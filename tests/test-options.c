@@ -11,9 +11,12 @@
 #include "oracle.h"
 #include "rsr.h"
 
-static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION, RSR_OPTION_ONLINE_PRUNING,
-                                     RSR_OPTION_MERGE_RECTANGLES, RSR_OPTION_RUN_ENDS,
-                                     RSR_OPTION_PARALLEL_PREPROCESS, RSR_OPTION_RECTANGLES,
+static const rsr_option options[] = {RSR_OPTION_PERIMETER_REDUCTION,
+                                     RSR_OPTION_ONLINE_PRUNING,
+                                     RSR_OPTION_MERGE_RECTANGLES,
+                                     RSR_OPTION_RUN_ENDS,
+                                     RSR_OPTION_PARALLEL_PREPROCESS,
+                                     RSR_OPTION_RECTANGLES,
                                      RSR_OPTION_LANDMARKS};
 #define NOPTIONS (sizeof options / sizeof options[0])
 
@@ -43,13 +46,16 @@ END_TEST
 START_TEST(option_errors) {
     rsr_map *map = must_create_map(5, 5, NULL, RSR_NEIGHBORHOOD_8, 0);
     int v = 7;
-    ck_assert_int_eq(rsr_map_set_option(NULL, RSR_OPTION_ONLINE_PRUNING, 1), RSR_ERR_INVALID_ARGUMENT);
-    ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_set_option(NULL, RSR_OPTION_ONLINE_PRUNING, 1),
+                     RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_get_option(NULL, RSR_OPTION_ONLINE_PRUNING, &v),
+                     RSR_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(rsr_map_get_option(map, RSR_OPTION_ONLINE_PRUNING, NULL),
                      RSR_ERR_INVALID_ARGUMENT);
     const int bad_keys[] = {0, RSR_OPTION_LANDMARKS + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
-        ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1), RSR_ERR_INVALID_ARGUMENT);
+        ck_assert_int_eq(rsr_map_set_option(map, (rsr_option)bad_keys[i], 1),
+                         RSR_ERR_INVALID_ARGUMENT);
         ck_assert_int_eq(rsr_map_get_option(map, (rsr_option)bad_keys[i], &v),
                          RSR_ERR_INVALID_ARGUMENT);
         ck_assert_int_eq(v, 7);
@@ -71,10 +77,12 @@ START_TEST(stat_errors) {
     rsr_map *map = must_create_map(5, 5, NULL, RSR_NEIGHBORHOOD_8, 0);
     uint64_t v = 99;
     ck_assert_int_eq(rsr_map_get_stat(NULL, RSR_MAP_STAT_FREE_CELLS, &v), RSR_ERR_INVALID_ARGUMENT);
-    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL), RSR_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_FREE_CELLS, NULL),
+                     RSR_ERR_INVALID_ARGUMENT);
     const int bad_keys[] = {0, RSR_MAP_STAT_LANDMARKS + 1, -1, 1000};
     for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; ++i) {
-        ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v), RSR_ERR_INVALID_ARGUMENT);
+        ck_assert_int_eq(rsr_map_get_stat(map, (rsr_map_stat)bad_keys[i], &v),
+                         RSR_ERR_INVALID_ARGUMENT);
         ck_assert_uint_eq(v, 99);
     }
     rsr_map_destroy(map);
@@ -117,7 +125,8 @@ START_TEST(run_ends_option) {
         ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_JPS_PLUS, path),
                          RSR_ERR_NOT_PREPROCESSED);
         ck_assert_ptr_nonnull(strstr(rsr_last_error(), "RSR_OPTION_RUN_ENDS"));
-        ck_assert_uint_ne(must_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM), RSR_ALGORITHM_JPS_PLUS);
+        ck_assert_uint_ne(must_get_stat(map, RSR_MAP_STAT_DEFAULT_ALGORITHM),
+                          RSR_ALGORITHM_JPS_PLUS);
         ck_assert_int_eq(rsr_find_path(map, 0, 8, 11, 8, path), RSR_OK);
         ck_assert_int_eq(rsr_find_path_with(map, 0, 8, 11, 8, RSR_ALGORITHM_ASTAR, check), RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), rsr_path_cost(check), 1e-9);
@@ -167,8 +176,9 @@ START_TEST(rectangles_option) {
     ck_assert_ptr_nonnull(strstr(rsr_last_error(), "RSR_OPTION_RECTANGLES"));
     rsr_path *path = must_create_path();
     double dist[W * H];
-    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS,
-                                        RSR_ALGORITHM_ASTAR, RSR_ALGORITHM_WAVEFRONT};
+    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_JPS,
+                                        RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_ASTAR,
+                                        RSR_ALGORITHM_WAVEFRONT};
     for (int round = 0; round < 4; ++round) {
         if (round) ck_assert_int_eq(oracle_toggle_cells(&rng, map, W, H, 6, blocked), RSR_OK);
         for (int s = 0; s < W * H; ++s) {
@@ -178,9 +188,9 @@ START_TEST(rectangles_option) {
             oracle_dijkstra(blocked, W, H, eight, s % W, s / W, dist);
             for (int t = 0; t < W * H; ++t) {
                 if (blocked[t]) continue;
-                ck_assert_int_eq(rsr_find_path_with(map, s % W, s / W, t % W, t / W,
-                                                    RSR_ALGORITHM_RSR, path),
-                                 RSR_ERR_NOT_PREPROCESSED);
+                ck_assert_int_eq(
+                    rsr_find_path_with(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_RSR, path),
+                    RSR_ERR_NOT_PREPROCESSED);
                 for (size_t a = 0; a < sizeof algorithms / sizeof algorithms[0]; ++a) {
                     const rsr_status st =
                         rsr_find_path_with(map, s % W, s / W, t % W, t / W, algorithms[a], path);
@@ -190,8 +200,8 @@ START_TEST(rectangles_option) {
                     }
                     ck_assert_int_eq(st, RSR_OK);
                     ck_assert_double_eq_tol(rsr_path_cost(path), dist[t], 1e-6);
-                    ck_assert_ptr_null(oracle_check_walk(blocked, W, H, eight, s % W, s / W,
-                                                         t % W, t / W, rsr_path_points(path),
+                    ck_assert_ptr_null(oracle_check_walk(blocked, W, H, eight, s % W, s / W, t % W,
+                                                         t / W, rsr_path_points(path),
                                                          rsr_path_size(path), rsr_path_cost(path)));
                 }
             }
@@ -203,8 +213,8 @@ START_TEST(rectangles_option) {
     for (int s = 0; s < W * H; ++s)
         if (!blocked[s]) {
             ck_assert_int_ge(rsr_map_rectangle_at(map, s % W, s / W), 0);
-            const rsr_status st = rsr_find_path_with(map, s % W, s / W, s % W, s / W,
-                                                     RSR_ALGORITHM_RSR, path);
+            const rsr_status st =
+                rsr_find_path_with(map, s % W, s / W, s % W, s / W, RSR_ALGORITHM_RSR, path);
             ck_assert_int_eq(st, RSR_OK);
         }
     rsr_path_destroy(path);
@@ -263,18 +273,19 @@ static void check_decomposition(const rsr_map *map, const uint8_t *b, int w, int
         }
         ++free_cells;
         ck_assert_int_ge(id, 0);
-        ck_assert_msg((uint64_t)id < slots, "cell (%d,%d): id %d, only %llu slots", c % w, c / w, id,
-                      (unsigned long long)slots);
+        ck_assert_msg((uint64_t)id < slots, "cell (%d,%d): id %d, only %llu slots", c % w, c / w,
+                      id, (unsigned long long)slots);
         int32_t x, y, rw, rh;
         ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &rw, &rh), RSR_OK);
         const int cx = c % w, cy = c / w;
         ck_assert_msg(cx >= x && cx < x + rw && cy >= y && cy < y + rh,
-                      "cell (%d,%d) labelled %d outside it (%d,%d %dx%d)", cx, cy, id, x, y, rw, rh);
+                      "cell (%d,%d) labelled %d outside it (%d,%d %dx%d)", cx, cy, id, x, y, rw,
+                      rh);
         if (rsr_map_is_retained(map, cx, cy)) {
             ++retained;
             ck_assert_msg(cx == x || cx == x + rw - 1 || cy == y || cy == y + rh - 1,
-                          "retained (%d,%d) inside rectangle %d (%d,%d %dx%d)", cx, cy, id, x, y, rw,
-                          rh);
+                          "retained (%d,%d) inside rectangle %d (%d,%d %dx%d)", cx, cy, id, x, y,
+                          rw, rh);
         }
     }
     ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_FREE_CELLS), free_cells);
@@ -311,13 +322,16 @@ START_TEST(decomposition_invariants) {
         const rsr_neighborhood nb = m % 2 ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4;
         rsr_map *map = must_create_map(w, h, b, nb, 0);
         ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, _i & 1), RSR_OK);
-        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (_i >> 1) & 1), RSR_OK);
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, (_i >> 1) & 1),
+                         RSR_OK);
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
         check_decomposition(map, b, w, h);
         /* Switching options on the preprocessed map rebuilds consistently. */
-        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, !((_i >> 1) & 1)), RSR_OK);
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, !((_i >> 1) & 1)),
+                         RSR_OK);
         check_decomposition(map, b, w, h);
-        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !(_i & 1)), RSR_OK);
+        ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !(_i & 1)),
+                         RSR_OK);
         check_decomposition(map, b, w, h);
         rsr_map_destroy(map);
         free(b);
@@ -331,11 +345,13 @@ START_TEST(perimeter_reduction_retains_fewer) {
     oracle_rng rng = {99};
     uint8_t b[60 * 60];
     oracle_fill(&rng, ORACLE_ROOMS, 60, 60, b);
-    rsr_map *all = must_create_map(60, 60, b, RSR_NEIGHBORHOOD_8, 0), *reduced = must_create_map(60, 60, b, RSR_NEIGHBORHOOD_8, 0);
+    rsr_map *all = must_create_map(60, 60, b, RSR_NEIGHBORHOOD_8, 0),
+            *reduced = must_create_map(60, 60, b, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_map_set_option(all, RSR_OPTION_PERIMETER_REDUCTION, 0), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(all), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(reduced), RSR_OK);
-    ck_assert_uint_le(must_get_stat(reduced, RSR_MAP_STAT_RETAINED), must_get_stat(all, RSR_MAP_STAT_RETAINED));
+    ck_assert_uint_le(must_get_stat(reduced, RSR_MAP_STAT_RETAINED),
+                      must_get_stat(all, RSR_MAP_STAT_RETAINED));
     ck_assert_uint_gt(must_get_stat(reduced, RSR_MAP_STAT_RECTANGLES), 0);
     rsr_map_destroy(all);
     rsr_map_destroy(reduced);
@@ -349,7 +365,8 @@ START_TEST(preprocess_is_idempotent) {
     rsr_map *map = must_create_map(50, 30, b, RSR_NEIGHBORHOOD_8, 0);
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     ck_assert_int_eq(rsr_map_is_preprocessed(map), 1);
-    const uint64_t rects = must_get_stat(map, RSR_MAP_STAT_RECTANGLES), kept = must_get_stat(map, RSR_MAP_STAT_RETAINED);
+    const uint64_t rects = must_get_stat(map, RSR_MAP_STAT_RECTANGLES),
+                   kept = must_get_stat(map, RSR_MAP_STAT_RETAINED);
     const uint64_t mem = must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES);
     int32_t *ids = malloc(sizeof(int32_t) * 50 * 30);
     for (int c = 0; c < 50 * 30; ++c) ids[c] = rsr_map_rectangle_at(map, c % 50, c / 50);
@@ -357,7 +374,8 @@ START_TEST(preprocess_is_idempotent) {
     ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), rects);
     ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RETAINED), kept);
     ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_MEMORY_BYTES), mem);
-    for (int c = 0; c < 50 * 30; ++c) ck_assert_int_eq(rsr_map_rectangle_at(map, c % 50, c / 50), ids[c]);
+    for (int c = 0; c < 50 * 30; ++c)
+        ck_assert_int_eq(rsr_map_rectangle_at(map, c % 50, c / 50), ids[c]);
     free(ids);
     check_decomposition(map, b, 50, 30);
     rsr_map_destroy(map);
@@ -413,11 +431,14 @@ START_TEST(parallel_preprocess_option) {
     ck_assert_int_eq(rsr_map_set_option(one, RSR_OPTION_PARALLEL_PREPROCESS, 0), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(two), RSR_OK);
     ck_assert_int_eq(rsr_preprocess(one), RSR_OK);
-    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RECTANGLES), must_get_stat(one, RSR_MAP_STAT_RECTANGLES));
-    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RETAINED), must_get_stat(one, RSR_MAP_STAT_RETAINED));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RECTANGLES),
+                      must_get_stat(one, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RETAINED),
+                      must_get_stat(one, RSR_MAP_STAT_RETAINED));
     ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_MEMORY_BYTES),
                       must_get_stat(one, RSR_MAP_STAT_MEMORY_BYTES));
-    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_COMPONENTS), must_get_stat(one, RSR_MAP_STAT_COMPONENTS));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_COMPONENTS),
+                      must_get_stat(one, RSR_MAP_STAT_COMPONENTS));
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             ck_assert_int_eq(rsr_map_rectangle_at(two, x, y), rsr_map_rectangle_at(one, x, y));
@@ -425,12 +446,14 @@ START_TEST(parallel_preprocess_option) {
         }
     /* The option changes no structure: nothing rebuilt, nothing different. */
     ck_assert_int_eq(rsr_map_set_option(two, RSR_OPTION_PARALLEL_PREPROCESS, 0), RSR_OK);
-    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RECTANGLES), must_get_stat(one, RSR_MAP_STAT_RECTANGLES));
+    ck_assert_uint_eq(must_get_stat(two, RSR_MAP_STAT_RECTANGLES),
+                      must_get_stat(one, RSR_MAP_STAT_RECTANGLES));
     ck_assert_int_eq(rsr_map_set_option(two, RSR_OPTION_PARALLEL_PREPROCESS, 1), RSR_OK);
     rsr_path *a, *b;
     a = must_create_path();
     b = must_create_path();
-    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_RSR};
+    const rsr_algorithm algorithms[] = {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS,
+                                        RSR_ALGORITHM_RSR};
     for (int q = 0; q < 40; ++q) {
         int sx, sy, gx, gy;
         do {
@@ -470,7 +493,8 @@ static Suite *options_suite(void) {
     tcase_add_test(tc, preprocess_is_idempotent);
     tcase_add_test(tc, stats_of_a_preprocessed_map);
     tcase_add_loop_test(tc, parallel_preprocess_option, 0, 2);
-    tcase_add_loop_test(tc, rectangles_option, 0, 2 * ORACLE_KINDS); /* every pair: slow under ASan */
+    tcase_add_loop_test(tc, rectangles_option, 0,
+                        2 * ORACLE_KINDS); /* every pair: slow under ASan */
     suite_add_tcase(s, tc);
     return s;
 }

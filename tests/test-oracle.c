@@ -47,8 +47,8 @@ static void check_all_pairs(const uint8_t *b, int w, int h, int eight, const cha
         ck_assert_int_eq(
             rsr_map_set_option(maps[v], RSR_OPTION_ONLINE_PRUNING, variants[v].online_pruning),
             RSR_OK);
-        ck_assert_int_eq(rsr_map_set_option(maps[v], RSR_OPTION_MERGE_RECTANGLES, variants[v].merge),
-                         RSR_OK);
+        ck_assert_int_eq(
+            rsr_map_set_option(maps[v], RSR_OPTION_MERGE_RECTANGLES, variants[v].merge), RSR_OK);
         if (variants[v].preprocess) ck_assert_int_eq(rsr_preprocess(maps[v]), RSR_OK);
     }
     rsr_path *path = must_create_path();
@@ -65,22 +65,23 @@ static void check_all_pairs(const uint8_t *b, int w, int h, int eight, const cha
                     rsr_find_path_with(maps[v], sx, sy, gx, gy, variants[v].algorithm, path);
                 if (dist[g] < 0) {
                     RSR_REQUIRE(st == RSR_ERR_NO_PATH,
-                                  "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d, expected NO_PATH",
-                                  what, variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, st);
+                                "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d, expected NO_PATH",
+                                what, variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, st);
                     RSR_REQUIRE(rsr_path_size(path) == 0, "%s: failed query left a path", what);
                     continue;
                 }
                 RSR_REQUIRE(st == RSR_OK, "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): status %d (%s)",
-                              what, variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, st,
-                              rsr_last_error());
+                            what, variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, st,
+                            rsr_last_error());
                 double cost = rsr_path_cost(path);
                 RSR_REQUIRE(fabs(cost - dist[g]) < 1e-6,
-                              "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what,
-                              variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, cost, dist[g]);
-                const char *fault = oracle_check_walk(b, w, h, eight, sx, sy, gx, gy,
-                                                      rsr_path_points(path), rsr_path_size(path), cost);
+                            "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what,
+                            variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, cost, dist[g]);
+                const char *fault =
+                    oracle_check_walk(b, w, h, eight, sx, sy, gx, gy, rsr_path_points(path),
+                                      rsr_path_size(path), cost);
                 RSR_REQUIRE(fault == NULL, "%s %s %dx%d %d-conn (%d,%d)->(%d,%d): %s", what,
-                              variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, fault);
+                            variants[v].name, w, h, eight ? 8 : 4, sx, sy, gx, gy, fault);
             }
         }
     }
@@ -98,15 +99,28 @@ static void print_map(const uint8_t *b, int w, int h) {
 
 /* Each loop index is one batch of random maps with its own seed. */
 static void run_batch(int batch, int kind, int maps) {
-    oracle_rng rng = {0x9e3779b97f4a7c15ULL ^ ((uint64_t)(batch + 1) * 0x100000001b3ULL) ^ (uint64_t)kind};
+    oracle_rng rng = {0x9e3779b97f4a7c15ULL ^ ((uint64_t)(batch + 1) * 0x100000001b3ULL) ^
+                      (uint64_t)kind};
     uint8_t b[16 * 16];
     for (int m = 0; m < maps; ++m) {
         int w, h;
         switch (oracle_below(&rng, 10)) {
-        case 0: w = 1; h = 1 + oracle_below(&rng, 16); break;
-        case 1: h = 1; w = 1 + oracle_below(&rng, 16); break;
-        case 2: w = 2 + oracle_below(&rng, 2); h = 2 + oracle_below(&rng, 14); break;
-        default: w = 2 + oracle_below(&rng, 13); h = 2 + oracle_below(&rng, 13); break;
+        case 0:
+            w = 1;
+            h = 1 + oracle_below(&rng, 16);
+            break;
+        case 1:
+            h = 1;
+            w = 1 + oracle_below(&rng, 16);
+            break;
+        case 2:
+            w = 2 + oracle_below(&rng, 2);
+            h = 2 + oracle_below(&rng, 14);
+            break;
+        default:
+            w = 2 + oracle_below(&rng, 13);
+            h = 2 + oracle_below(&rng, 13);
+            break;
         }
         oracle_fill(&rng, kind, w, h, b);
         char what[64];

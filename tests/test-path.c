@@ -10,9 +10,9 @@
 #include "oracle.h"
 #include "rsr.h"
 
-static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO,     RSR_ALGORITHM_ASTAR,
-                                           RSR_ALGORITHM_RSR,      RSR_ALGORITHM_JPS,
-                                           RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED,
+static const rsr_algorithm algorithms[] = {RSR_ALGORITHM_AUTO,      RSR_ALGORITHM_ASTAR,
+                                           RSR_ALGORITHM_RSR,       RSR_ALGORITHM_JPS,
+                                           RSR_ALGORITHM_JPS_PLUS,  RSR_ALGORITHM_JPS_PRUNED,
                                            RSR_ALGORITHM_WAVEFRONT, RSR_ALGORITHM_JPS_LANDMARKS};
 #define NALGORITHMS (sizeof algorithms / sizeof algorithms[0])
 
@@ -67,9 +67,12 @@ END_TEST
 
 START_TEST(out_of_bounds) {
     const int32_t bad[][4] = {
-        {-1, 0, 1, 1}, {0, -1, 1, 1}, {5, 0, 1, 1},  {0, 3, 1, 1},  {1, 1, -1, 0},
-        {1, 1, 0, -1}, {1, 1, 5, 0},  {1, 1, 0, 3},  {INT32_MIN, 0, 0, 0},
-        {0, 0, INT32_MAX, INT32_MAX}, {-1, -1, 5, 3},
+        {-1, 0, 1, 1},        {0, -1, 1, 1},
+        {5, 0, 1, 1},         {0, 3, 1, 1},
+        {1, 1, -1, 0},        {1, 1, 0, -1},
+        {1, 1, 5, 0},         {1, 1, 0, 3},
+        {INT32_MIN, 0, 0, 0}, {0, 0, INT32_MAX, INT32_MAX},
+        {-1, -1, 5, 3},
     };
     for (int pre = 0; pre < 2; ++pre) {
         rsr_map *map = must_create_map(5, 3, NULL, RSR_NEIGHBORHOOD_8, pre);
@@ -96,14 +99,17 @@ START_TEST(blocked_ends) {
         rsr_path *path = must_create_path();
         for (size_t a = 0; a < NALGORITHMS; ++a) {
             fill(path);
-            ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 0, 0, algorithms[a], path), RSR_ERR_BLOCKED);
+            ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 0, 0, algorithms[a], path),
+                             RSR_ERR_BLOCKED);
             assert_empty(path);
             ck_assert_ptr_nonnull(strstr(rsr_last_error(), "start"));
             fill(path);
-            ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 1, 1, algorithms[a], path), RSR_ERR_BLOCKED);
+            ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 1, 1, algorithms[a], path),
+                             RSR_ERR_BLOCKED);
             assert_empty(path);
             ck_assert_ptr_nonnull(strstr(rsr_last_error(), "goal"));
-            ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 1, 1, algorithms[a], path), RSR_ERR_BLOCKED);
+            ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 1, 1, algorithms[a], path),
+                             RSR_ERR_BLOCKED);
         }
         rsr_path_destroy(path);
         rsr_map_destroy(map);
@@ -112,7 +118,8 @@ START_TEST(blocked_ends) {
 END_TEST
 
 START_TEST(unknown_algorithm) {
-    const int bad[] = {-1, 8, 9, 100, INT32_MIN}; /* 3 to 7: the JPS searches and the wavefront of 0.2 */
+    const int bad[] = {-1, 8, 9, 100,
+                       INT32_MIN}; /* 3 to 7: the JPS searches and the wavefront of 0.2 */
     rsr_map *map = must_create_map(3, 3, NULL, RSR_NEIGHBORHOOD_8, 1);
     rsr_path *path = must_create_path();
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -269,7 +276,8 @@ static int check_query(const rsr_map *map, const uint8_t *b, int w, int h, int e
         assert_empty(path);
         return 0;
     }
-    ck_assert_msg(st == RSR_OK, "%dx%d (%d,%d)->(%d,%d): %s", w, h, sx, sy, gx, gy, rsr_last_error());
+    ck_assert_msg(st == RSR_OK, "%dx%d (%d,%d)->(%d,%d): %s", w, h, sx, sy, gx, gy,
+                  rsr_last_error());
     ck_assert_double_eq_tol(rsr_path_cost(path), want, 1e-6);
     const char *fault = oracle_check_walk(b, w, h, eight, sx, sy, gx, gy, rsr_path_points(path),
                                           rsr_path_size(path), rsr_path_cost(path));
@@ -280,7 +288,8 @@ static int check_query(const rsr_map *map, const uint8_t *b, int w, int h, int e
 START_TEST(scratch_reuse_across_sizes) {
     /* One path object serves big, small, odd-shaped and big again: scratch
      * sized for one map must not leak into answers on another. */
-    const int sizes[][2] = {{120, 90}, {7, 5}, {1, 64}, {64, 1}, {200, 3}, {33, 77}, {120, 90}, {2, 2}};
+    const int sizes[][2] = {{120, 90}, {7, 5},   {1, 64},   {64, 1},
+                            {200, 3},  {33, 77}, {120, 90}, {2, 2}};
     oracle_rng rng = {7};
     rsr_path *path = must_create_path();
     int found = 0;
@@ -291,12 +300,14 @@ START_TEST(scratch_reuse_across_sizes) {
             uint8_t *b = malloc((size_t)(w * h));
             double *dist = malloc(sizeof(double) * (size_t)(w * h));
             oracle_fill(&rng, (int)s % ORACLE_KINDS, w, h, b);
-            rsr_map *map = must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, round);
+            rsr_map *map =
+                must_create_map(w, h, b, eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, round);
             for (int q = 0; q < 10; ++q) {
                 int sc = oracle_below(&rng, w * h), gc = oracle_below(&rng, w * h);
                 if (b[sc] || b[gc]) continue;
                 oracle_dijkstra(b, w, h, eight, sc % w, sc / w, dist);
-                found += check_query(map, b, w, h, eight, path, sc % w, sc / w, gc % w, gc / w, dist);
+                found +=
+                    check_query(map, b, w, h, eight, path, sc % w, sc / w, gc % w, gc / w, dist);
             }
             rsr_map_destroy(map);
             free(dist);

@@ -31,8 +31,8 @@ static rsr_status finish_steps(const rsr_map *map, rsr_path *path, rsr_status st
 }
 
 static rsr_map *random_map(oracle_rng *rng, int variant, uint8_t *b) {
-    rsr_map *map = oracle_random_map(rng, oracle_below(rng, ORACLE_KINDS), W, H, variant & 1,
-                                     variant & 2, b);
+    rsr_map *map =
+        oracle_random_map(rng, oracle_below(rng, ORACLE_KINDS), W, H, variant & 1, variant & 2, b);
     ck_assert_ptr_nonnull(map);
     for (int k = 2; k <= MAX_SIZE; ++k) ck_assert_int_eq(rsr_map_enable_agent_size(map, k), RSR_OK);
     return map;
@@ -148,8 +148,8 @@ START_TEST(combinations_without_shorthand) {
                         best / W);
             RSR_REQUIRE(rsr_path_partial(a) == (best != g), "size %d partial %d", size,
                         rsr_path_partial(a));
-            RSR_REQUIRE(fabs(rsr_path_cost(a) - dist[best]) < 1e-6, "size %d nearest cost %.6f, not %.6f",
-                        size, rsr_path_cost(a), dist[best]);
+            RSR_REQUIRE(fabs(rsr_path_cost(a) - dist[best]) < 1e-6,
+                        "size %d nearest cost %.6f, not %.6f", size, rsr_path_cost(a), dist[best]);
             const char *fault = oracle_check_walk(anchors, W, H, _i & 1, sx, sy, best % W, best / W,
                                                   rsr_path_points(a), n, rsr_path_cost(a));
             RSR_REQUIRE(!fault, "size %d nearest: %s", size, fault);

@@ -53,18 +53,21 @@ START_TEST(sliced_equals_one_shot) {
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 12; ++q) {
                 int s, g;
-                do s = oracle_below(&rng, W * H); while (b[s]);
-                do g = oracle_below(&rng, W * H); while (b[g]);
+                do s = oracle_below(&rng, W * H);
+                while (b[s]);
+                do g = oracle_below(&rng, W * H);
+                while (b[g]);
                 oracle_dijkstra(b, W, H, eight, s % W, s / W, dist);
                 /* RSR needs the decomposition; AUTO runs what the map
                  * resolves it to (RSR_MAP_STAT_DEFAULT_ALGORITHM). */
-                const rsr_algorithm algs[8] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                               RSR_ALGORITHM_JPS, RSR_ALGORITHM_WAVEFRONT,
-                                               RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS,
-                                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
+                const rsr_algorithm algs[8] = {
+                    RSR_ALGORITHM_AUTO,       RSR_ALGORITHM_ASTAR,        RSR_ALGORITHM_JPS,
+                    RSR_ALGORITHM_WAVEFRONT,  RSR_ALGORITHM_RSR,          RSR_ALGORITHM_JPS_PLUS,
+                    RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
                 for (int a = 0; a < (pre ? 8 : 4); ++a) {
                     const rsr_algorithm alg = algs[a];
-                    const rsr_status st1 = rsr_find_path_with(map, s % W, s / W, g % W, g / W, alg, one);
+                    const rsr_status st1 =
+                        rsr_find_path_with(map, s % W, s / W, g % W, g / W, alg, one);
                     RSR_REQUIRE(st1 == (dist[g] < 0 ? RSR_ERR_NO_PATH : RSR_OK), "one-shot status");
                     if (st1 == RSR_OK)
                         RSR_REQUIRE(fabs(rsr_path_cost(one) - dist[g]) < 1e-6, "one-shot cost");
@@ -197,8 +200,13 @@ START_TEST(timed_steps_equal_one_shot) {
     rsr_path *one = must_create_path(), *sl = must_create_path();
     const struct {
         uint64_t expansions, ns;
-    } budgets[] = {{1000, 0}, {5, 0}, {UINT64_MAX, 0}, {40, 20000}, {UINT64_MAX, 1000000000u},
-                   {UINT64_MAX, UINT64_MAX}, {3, UINT64_MAX}};
+    } budgets[] = {{1000, 0},
+                   {5, 0},
+                   {UINT64_MAX, 0},
+                   {40, 20000},
+                   {UINT64_MAX, 1000000000u},
+                   {UINT64_MAX, UINT64_MAX},
+                   {3, UINT64_MAX}};
     const int nb = sizeof budgets / sizeof budgets[0];
     const int maps = (int)(6 * test_scale()) + 1;
     int multi_step = 0;
@@ -208,14 +216,16 @@ START_TEST(timed_steps_equal_one_shot) {
         for (int phase = 0; phase < 2; ++phase) {
             for (int q = 0; q < 8; ++q) {
                 int s, g, tries = 0;
-                do s = oracle_below(&rng, SW * SH); while (b[s]);
+                do s = oracle_below(&rng, SW * SH);
+                while (b[s]);
                 /* Mostly a goal that needs a search (joined to the start). */
                 do g = oracle_below(&rng, SW * SH);
-                while (b[g] || (++tries < 200 && !rsr_map_connected(map, s % SW, s / SW, g % SW, g / SW)));
-                const rsr_algorithm algs[8] = {RSR_ALGORITHM_AUTO, RSR_ALGORITHM_ASTAR,
-                                               RSR_ALGORITHM_JPS, RSR_ALGORITHM_WAVEFRONT,
-                                               RSR_ALGORITHM_RSR, RSR_ALGORITHM_JPS_PLUS,
-                                               RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
+                while (b[g] ||
+                       (++tries < 200 && !rsr_map_connected(map, s % SW, s / SW, g % SW, g / SW)));
+                const rsr_algorithm algs[8] = {
+                    RSR_ALGORITHM_AUTO,       RSR_ALGORITHM_ASTAR,        RSR_ALGORITHM_JPS,
+                    RSR_ALGORITHM_WAVEFRONT,  RSR_ALGORITHM_RSR,          RSR_ALGORITHM_JPS_PLUS,
+                    RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS};
                 for (int a = 0; a < (pre ? 8 : 4); ++a) {
                     rsr_algorithm alg = algs[a];
                     if (alg == RSR_ALGORITHM_AUTO) {
@@ -320,7 +330,8 @@ START_TEST(sized_sliced_and_batch_equal_sized) {
                         if (rsr_map_agent_fits(map, g % SW, g / SW, k)) break;
                     }
                     qs[i] = (rsr_query){s % SW, s / SW, g % SW, g / SW};
-                    want[i] = rsr_find_path_sized(map, qs[i].sx, qs[i].sy, qs[i].gx, qs[i].gy, k, one);
+                    want[i] =
+                        rsr_find_path_sized(map, qs[i].sx, qs[i].sy, qs[i].gx, qs[i].gy, k, one);
                     want_cost[i] = rsr_path_cost(one);
                     found += want[i] == RSR_OK;
                     /* AUTO: the search rsr_find_path_sized runs on the view. */
@@ -333,7 +344,8 @@ START_TEST(sized_sliced_and_batch_equal_sized) {
                 }
                 ck_assert_int_eq(rsr_find_paths_sized(map, qs, Q, k, bp, costs, got, 2), RSR_OK);
                 for (int i = 0; i < Q; ++i) {
-                    RSR_REQUIRE(got[i] == want[i], "batch size %d: %d, single %d", k, got[i], want[i]);
+                    RSR_REQUIRE(got[i] == want[i], "batch size %d: %d, single %d", k, got[i],
+                                want[i]);
                     RSR_REQUIRE(costs[i] == (want[i] == RSR_OK ? want_cost[i] : 0.0), "batch cost");
                     rsr_find_path_sized(map, qs[i].sx, qs[i].sy, qs[i].gx, qs[i].gy, k, one);
                     if (want[i] == RSR_OK) require_same_path(bp[i], one);
@@ -384,9 +396,9 @@ START_TEST(sized_errors_and_changes) {
     ck_assert_int_eq(st, RSR_OK);
     /* Disabling the size between steps, or rebuilding its view, is a change. */
     for (int again = 0; again < 2; ++again) {
-        ck_assert_int_eq(rsr_find_path_begin_sized(map, 0, 0, SW - 3, SH - 3, 3, RSR_ALGORITHM_ASTAR,
-                                                   path),
-                         RSR_IN_PROGRESS);
+        ck_assert_int_eq(
+            rsr_find_path_begin_sized(map, 0, 0, SW - 3, SH - 3, 3, RSR_ALGORITHM_ASTAR, path),
+            RSR_IN_PROGRESS);
         ck_assert_int_eq(rsr_find_path_step(map, path, 2), RSR_IN_PROGRESS);
         ck_assert_int_eq(rsr_map_disable_agent_size(map, 3), RSR_OK);
         if (again) ck_assert_int_eq(rsr_map_enable_agent_size(map, 3), RSR_OK);
@@ -396,8 +408,9 @@ START_TEST(sized_errors_and_changes) {
     }
     /* An update of the map is a change for a sized search too. (A*: on
      * this open map the default walks straight there, with no search.) */
-    ck_assert_int_eq(rsr_find_path_begin_sized(map, 0, 0, SW - 3, SH - 3, 3, RSR_ALGORITHM_ASTAR, path),
-                     RSR_IN_PROGRESS);
+    ck_assert_int_eq(
+        rsr_find_path_begin_sized(map, 0, 0, SW - 3, SH - 3, 3, RSR_ALGORITHM_ASTAR, path),
+        RSR_IN_PROGRESS);
     ck_assert_int_eq(rsr_update_cell(map, 10, 10, 1), RSR_OK);
     ck_assert_int_eq(rsr_find_path_step(map, path, 2), RSR_ERR_MAP_CHANGED);
     rsr_path_destroy(path);

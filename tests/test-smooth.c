@@ -189,7 +189,7 @@ START_TEST(corner_rules) {
     grid_w = grid_h = 4;
     for (int both = 0; both < 2; ++both) {
         memset(b, 0, sizeof b);
-        b[1 * 4 + 1] = 1;        /* (1, 1) */
+        b[1 * 4 + 1] = 1;           /* (1, 1) */
         if (both) b[2 * 4 + 2] = 1; /* (2, 2): with (1, 1) they pinch the corner (2, 2) */
         map = must_create_map(4, 4, b, RSR_NEIGHBORHOOD_4, 0);
         ck_assert_int_eq(rsr_find_path(map, 0, 3, 3, 0, path), RSR_OK);

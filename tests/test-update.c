@@ -52,7 +52,8 @@ START_TEST(cell_errors_leave_map_unchanged) {
     snapshot s;
     take(map, &s);
     ck_assert_int_eq(rsr_update_cell(NULL, 0, 0, 1), RSR_ERR_INVALID_ARGUMENT);
-    const int32_t bad[][2] = {{-1, 0}, {0, -1}, {W, 0}, {0, H}, {W, H}, {INT32_MIN, 0}, {0, INT32_MAX}};
+    const int32_t bad[][2] = {{-1, 0}, {0, -1},        {W, 0},        {0, H},
+                              {W, H},  {INT32_MIN, 0}, {0, INT32_MAX}};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i)
         for (int v = 0; v < 2; ++v) {
             ck_assert_int_eq(rsr_update_cell(map, bad[i][0], bad[i][1], v), RSR_ERR_OUT_OF_BOUNDS);
@@ -78,8 +79,8 @@ START_TEST(region_errors_leave_map_unchanged) {
                          RSR_ERR_INVALID_ARGUMENT);
     /* Partly or wholly outside: the part inside must not be applied either. */
     const int32_t outside[][4] = {
-        {-1, 0, 2, 2},      {0, -1, 2, 2},        {W - 1, 0, 2, 1}, {0, H - 1, 1, 2},
-        {0, 0, W + 1, 1},   {0, 0, 1, H + 1},     {W, H, 1, 1},     {1, 1, INT32_MAX, 1},
+        {-1, 0, 2, 2},        {0, -1, 2, 2},        {W - 1, 0, 2, 1},       {0, H - 1, 1, 2},
+        {0, 0, W + 1, 1},     {0, 0, 1, H + 1},     {W, H, 1, 1},           {1, 1, INT32_MAX, 1},
         {INT32_MAX, 0, 1, 1}, {0, 1, 1, INT32_MAX}, {-5, -5, W * 2, H * 2},
     };
     for (size_t i = 0; i < sizeof outside / sizeof outside[0]; ++i)
@@ -182,7 +183,8 @@ START_TEST(preprocessed_update_keeps_answers) {
         const int s = oracle_below(&rng, W * H), g = oracle_below(&rng, W * H);
         if (b[s] || b[g]) continue;
         oracle_dijkstra(b, W, H, 1, s % W, s / W, dist);
-        rsr_status st = rsr_find_path_with(map, s % W, s / W, g % W, g / W, RSR_ALGORITHM_RSR, path);
+        rsr_status st =
+            rsr_find_path_with(map, s % W, s / W, g % W, g / W, RSR_ALGORITHM_RSR, path);
         if (dist[g] < 0) {
             ck_assert_int_eq(st, RSR_ERR_NO_PATH);
             continue;
@@ -212,7 +214,8 @@ START_TEST(rectangle_ids_past_sixteen_bits) {
         ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 1), RSR_OK);
         ck_assert_uint_eq(must_get_stat(map, RSR_MAP_STAT_RECTANGLES), (uint64_t)isolated + 2);
         int32_t x, y, rw, rh;
-        const int32_t left = rsr_map_rectangle_at(map, 0, corridor), right = rsr_map_rectangle_at(map, w - 1, corridor);
+        const int32_t left = rsr_map_rectangle_at(map, 0, corridor),
+                      right = rsr_map_rectangle_at(map, w - 1, corridor);
         ck_assert_int_ge(left, 0);
         ck_assert_int_ge(right, 0);
         ck_assert_int_ne(left, right);
@@ -227,12 +230,17 @@ START_TEST(rectangle_ids_past_sixteen_bits) {
             ck_assert_int_eq(rsr_map_rectangle(map, id, &x, &y, &rw, &rh), RSR_OK);
             ck_assert(x == cx && y == cy && rw == 1 && rh == 1);
         }
-        ck_assert_int_eq(rsr_find_path_with(map, 0, corridor, w / 2 - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_OK);
+        ck_assert_int_eq(
+            rsr_find_path_with(map, 0, corridor, w / 2 - 1, corridor, RSR_ALGORITHM_RSR, path),
+            RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), w / 2 - 1, 1e-9);
-        ck_assert_int_eq(rsr_find_path_with(map, 0, corridor, w - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_ERR_NO_PATH);
+        ck_assert_int_eq(
+            rsr_find_path_with(map, 0, corridor, w - 1, corridor, RSR_ALGORITHM_RSR, path),
+            RSR_ERR_NO_PATH);
         /* And joined again. */
         ck_assert_int_eq(rsr_update_cell(map, w / 2, corridor, 0), RSR_OK);
-        ck_assert_int_eq(rsr_find_path_with(map, 0, corridor, w - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_OK);
+        ck_assert_int_eq(
+            rsr_find_path_with(map, 0, corridor, w - 1, corridor, RSR_ALGORITHM_RSR, path), RSR_OK);
         ck_assert_double_eq_tol(rsr_path_cost(path), w - 1, 1e-9);
         const int32_t whole = rsr_map_rectangle_at(map, 0, corridor);
         ck_assert_int_eq(rsr_map_rectangle_at(map, w - 1, corridor), whole);

@@ -47,8 +47,8 @@ int cmd_path(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad =
-        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--wavefront", "--no-pr", "--no-op",
-                      "--nearest", "--repeat"});
+        args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--wavefront",
+                      "--no-pr", "--no-op", "--nearest", "--repeat"});
     if (!bad.empty()) return fail("rsr path", "unknown option " + bad + " (see rsr path --help)");
     const auto &pos = args.positional();
     if (pos.size() != 5) return fail("rsr path", "expected MAP SX SY GX GY (see rsr path --help)");
@@ -69,7 +69,8 @@ int cmd_path(int argc, char **argv) {
     rsr_path *path = nullptr;
     int rc = kExitOk;
     const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
-    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("rsr path", "cannot load map", true);
+    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK)
+        return fail("rsr path", "cannot load map", true);
     if (needs_preprocess(alg) &&
         (rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, !args.has("--no-pr")) ||
          rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, !args.has("--no-op")) ||
@@ -102,14 +103,13 @@ int cmd_path(int argc, char **argv) {
         } else if (st != RSR_OK) {
             rc = fail("rsr path", "query failed", true);
         } else {
-            std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\n",
-                        label, rsr_path_cost(path), rsr_path_size(path),
+            std::printf("algorithm %s\ncost %.6f\nlength %zu\nexpanded %llu\ntime_us %.1f\n", label,
+                        rsr_path_cost(path), rsr_path_size(path),
                         (unsigned long long)rsr_path_nodes_expanded(path), us);
             if (nearest) std::printf("partial %d\n", partial);
             if (warm.empty())
                 std::printf("timed the first query (cold: it allocates the search's memory)\n");
-            else
-                std::printf("timed median of %zu warm queries after the first\n", warm.size());
+            else std::printf("timed median of %zu warm queries after the first\n", warm.size());
             std::printf("path\n");
             const rsr_point *p = rsr_path_points(path);
             for (size_t i = 0; i < rsr_path_size(path); ++i) std::printf("%d %d\n", p[i].x, p[i].y);

@@ -67,8 +67,8 @@ MapRun run_map(const rsr_map *map, const MapQueries &mq, rsr_algorithm alg, bool
             want = cs == RSR_OK ? rsr_path_cost(check) : -1.0;
         }
         const double got = st == RSR_OK ? rsr_path_cost(path) : -1.0;
-        const bool right = want < 0 ? st == RSR_ERR_NO_PATH
-                                    : st == RSR_OK && std::fabs(got - want) <= kTolerance;
+        const bool right =
+            want < 0 ? st == RSR_ERR_NO_PATH : st == RSR_OK && std::fabs(got - want) <= kTolerance;
         if (!right) {
             ++r.wrong;
             std::fprintf(stderr, "WRONG %s (%d, %d) -> (%d, %d): got %.6f (%s), expected %.6f\n",
@@ -86,9 +86,11 @@ int cmd_scen(int argc, char **argv) {
         std::fputs(kScenHelp, stdout);
         return kExitOk;
     }
-    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned", "--wavefront", "--maps", "--every"});
+    const std::string bad = args.unknown({"--4", "--astar", "--jps", "--jps-plus", "--jps-pruned",
+                                          "--wavefront", "--maps", "--every"});
     if (!bad.empty()) return fail("rsr scen", "unknown option " + bad + " (see rsr scen --help)");
-    if (args.positional().empty()) return fail("rsr scen", "no scenario file (see rsr scen --help)");
+    if (args.positional().empty())
+        return fail("rsr scen", "no scenario file (see rsr scen --help)");
     bool ok = true;
     const long every = args.get_long("--every", 1, ok);
     if (!ok || every < 1) return fail("rsr scen", "--every needs a positive integer");

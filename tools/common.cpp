@@ -14,10 +14,8 @@ namespace tools {
 
 int fail(const char *program, const std::string &message, bool with_library_error) {
     const char *detail = with_library_error ? rsr_last_error() : "";
-    if (detail[0])
-        std::fprintf(stderr, "%s: %s: %s\n", program, message.c_str(), detail);
-    else
-        std::fprintf(stderr, "%s: %s\n", program, message.c_str());
+    if (detail[0]) std::fprintf(stderr, "%s: %s: %s\n", program, message.c_str(), detail);
+    else std::fprintf(stderr, "%s: %s\n", program, message.c_str());
     return kExitUsage;
 }
 
@@ -210,12 +208,10 @@ bool algorithm_flag(const Args &args, rsr_algorithm &out, std::string &error) {
     const struct {
         const char *flag;
         rsr_algorithm algorithm;
-    } flags[] = {{"--astar", RSR_ALGORITHM_ASTAR},
-                 {"--jps", RSR_ALGORITHM_JPS},
-                 {"--jps-plus", RSR_ALGORITHM_JPS_PLUS},
-                 {"--jps-pruned", RSR_ALGORITHM_JPS_PRUNED},
-                 {"--wavefront", RSR_ALGORITHM_WAVEFRONT},
-                 {"--landmarks", RSR_ALGORITHM_JPS_LANDMARKS}};
+    } flags[] = {
+        {"--astar", RSR_ALGORITHM_ASTAR},         {"--jps", RSR_ALGORITHM_JPS},
+        {"--jps-plus", RSR_ALGORITHM_JPS_PLUS},   {"--jps-pruned", RSR_ALGORITHM_JPS_PRUNED},
+        {"--wavefront", RSR_ALGORITHM_WAVEFRONT}, {"--landmarks", RSR_ALGORITHM_JPS_LANDMARKS}};
     const char *seen = nullptr;
     out = RSR_ALGORITHM_RSR;
     for (const auto &f : flags) {

@@ -71,7 +71,9 @@ struct Cells {
     int32_t width = 0;
     int32_t height = 0;
     std::vector<uint8_t> blocked;
-    uint8_t at(int32_t x, int32_t y) const { return blocked[size_t(y) * size_t(width) + size_t(x)]; }
+    uint8_t at(int32_t x, int32_t y) const {
+        return blocked[size_t(y) * size_t(width) + size_t(x)];
+    }
 };
 
 Cells read_cells(const rsr_map *map);
@@ -83,7 +85,7 @@ struct Query {
 
 // One map's queries from a scenario file.
 struct MapQueries {
-    std::string map;   // map file name as the scenario names it (folders stripped)
+    std::string map; // map file name as the scenario names it (folders stripped)
     std::vector<Query> queries;
 };
 

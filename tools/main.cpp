@@ -20,14 +20,16 @@ struct Command {
 const Command kCommands[] = {
     {"path", tools::cmd_path, "find one optimal path on a map"},
     {"scen", tools::cmd_scen, "run Moving AI scenario files and check the published optima"},
-    {"render", tools::cmd_render, "draw a map's RSR rectangles, retained nodes and a path (SVG, PNG)"},
+    {"render", tools::cmd_render,
+     "draw a map's RSR rectangles, retained nodes and a path (SVG, PNG)"},
 };
 
 void usage(FILE *out) {
     std::fprintf(out, "usage: rsr COMMAND [ARGS...]   (rsr COMMAND --help for details)\n\n");
     for (const Command &c : kCommands) std::fprintf(out, "  %-8s %s\n", c.name, c.summary);
-    std::fprintf(out, "\nThe benchmarks are a separate program, rsr-bench, built in the source tree\n"
-                      "and not installed (bench/ in the sources).\n");
+    std::fprintf(out,
+                 "\nThe benchmarks are a separate program, rsr-bench, built in the source tree\n"
+                 "and not installed (bench/ in the sources).\n");
     std::fprintf(out, "\nlibrsr %s\n", rsr_version());
 }
 

@@ -133,13 +133,14 @@ bool write_svg(const Scene &s, int scale, const std::string &out) {
                  w * scale, int(h * scale + 18), w, h + 18.0 / scale);
     const std::string name = xml_escape(s.name);
     std::fprintf(f, "<title>%s: RSR decomposition</title>\n", name.c_str());
-    std::fprintf(f, "<rect width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", w, h, hex(kBlocked).c_str());
+    std::fprintf(f, "<rect width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", w, h,
+                 hex(kBlocked).c_str());
     std::fprintf(f, "<g stroke=\"%s\" stroke-width=\"%.4f\">\n", hex(kOutline).c_str(),
                  scale >= 4 ? 1.0 / scale : 0.0);
     for (const auto &kv : s.rects) {
         const Rect &r = kv.second;
-        std::fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", r.x, r.y,
-                     r.w, r.h, hex(rect_colour(kv.first)).c_str());
+        std::fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", r.x,
+                     r.y, r.w, r.h, hex(rect_colour(kv.first)).c_str());
     }
     std::fprintf(f, "</g>\n");
     // One path element for every dot keeps the file small on big maps.
@@ -147,8 +148,9 @@ bool write_svg(const Scene &s, int scale, const std::string &out) {
     for (const rsr_point &p : s.retained) std::fprintf(f, "M%d.3 %d.3h.4v.4h-.4z", p.x, p.y);
     std::fprintf(f, "\"/>\n");
     if (!s.path.empty()) {
-        std::fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"%.3f\" "
-                        "stroke-linejoin=\"round\" shape-rendering=\"auto\" points=\"",
+        std::fprintf(f,
+                     "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"%.3f\" "
+                     "stroke-linejoin=\"round\" shape-rendering=\"auto\" points=\"",
                      hex(kPath).c_str(), scale >= 4 ? 0.3 : 1.2);
         for (const rsr_point &p : s.path) std::fprintf(f, "%d.5,%d.5 ", p.x, p.y);
         std::fprintf(f, "\"/>\n");
@@ -177,7 +179,8 @@ bool write_svg(const Scene &s, int scale, const std::string &out) {
 struct Canvas {
     int32_t w, h; // pixels
     std::vector<uint8_t> rgb;
-    Canvas(int32_t width, int32_t height) : w(width), h(height), rgb(size_t(width) * size_t(height) * 3) {}
+    Canvas(int32_t width, int32_t height)
+        : w(width), h(height), rgb(size_t(width) * size_t(height) * 3) {}
     void put(int32_t x, int32_t y, Rgb c) {
         if (x < 0 || y < 0 || x >= w || y >= h) return;
         uint8_t *p = &rgb[(size_t(y) * size_t(w) + size_t(x)) * 3];
@@ -212,7 +215,8 @@ Canvas rasterize(const Scene &s, int scale) {
     }
     const int dot = scale >= 3 ? scale / 2 : 1;
     for (const rsr_point &p : s.retained)
-        cv.box(p.x * scale + (scale - dot) / 2, p.y * scale + (scale - dot) / 2, dot, dot, kRetained);
+        cv.box(p.x * scale + (scale - dot) / 2, p.y * scale + (scale - dot) / 2, dot, dot,
+               kRetained);
     const int pen = scale >= 4 ? scale / 4 + 1 : 2; // 1 px disappears among the dots
     for (size_t i = 1; i < s.path.size(); ++i) segment(cv, scale, pen, s.path[i - 1], s.path[i]);
     if (s.has_query) {
@@ -295,9 +299,9 @@ int draw(const rsr_map *map, Scene &s, int scale, const std::string &out) {
                 s.cells.width, s.cells.height, scale, s.rects.size(), s.retained.size());
     if (s.has_query) {
         if (no_path)
-            std::printf(", no path from (%d, %d) to (%d, %d)", s.start.x, s.start.y, s.goal.x, s.goal.y);
-        else
-            std::printf(", path cost %.6f over %zu cells", s.cost, s.path.size());
+            std::printf(", no path from (%d, %d) to (%d, %d)", s.start.x, s.start.y, s.goal.x,
+                        s.goal.y);
+        else std::printf(", path cost %.6f over %zu cells", s.cost, s.path.size());
     }
     std::printf("\n");
     return no_path ? kExitMismatch : kExitOk;
@@ -312,16 +316,18 @@ int cmd_render(int argc, char **argv) {
         return kExitOk;
     }
     const std::string bad = args.unknown({"--path", "--out", "--4", "--scale"});
-    if (!bad.empty()) return fail("rsr render", "unknown option " + bad + " (see rsr render --help)");
+    if (!bad.empty())
+        return fail("rsr render", "unknown option " + bad + " (see rsr render --help)");
     const auto &pos = args.positional();
     Scene s;
     s.has_query = args.has("--path");
     if (pos.size() != (s.has_query ? 5u : 1u))
         return fail("rsr render", s.has_query ? "--path needs SX SY GX GY after MAP"
-                                          : "expected MAP (see rsr render --help)");
+                                              : "expected MAP (see rsr render --help)");
     int32_t c[4] = {0, 0, 0, 0};
     for (size_t i = 1; i < pos.size(); ++i)
-        if (!parse_int(pos[i], c[i - 1])) return fail("rsr render", "'" + pos[i] + "' is not a coordinate");
+        if (!parse_int(pos[i], c[i - 1]))
+            return fail("rsr render", "'" + pos[i] + "' is not a coordinate");
     s.start = {c[0], c[1]};
     s.goal = {c[2], c[3]};
     const std::string out = args.get("--out", default_out(pos[0]));
@@ -334,19 +340,21 @@ int cmd_render(int argc, char **argv) {
 
     const rsr_neighborhood nb = args.has("--4") ? RSR_NEIGHBORHOOD_4 : RSR_NEIGHBORHOOD_8;
     rsr_map *map = nullptr;
-    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK) return fail("rsr render", "cannot load map", true);
+    if (rsr_map_load(pos[0].c_str(), nb, &map) != RSR_OK)
+        return fail("rsr render", "cannot load map", true);
     int rc;
     if (rsr_preprocess(map) != RSR_OK) {
         rc = fail("rsr render", "cannot preprocess the map", true);
     } else {
         const int32_t side = std::max(rsr_map_width(map), rsr_map_height(map));
-        const int scale = scale_arg ? int(scale_arg) : int(std::min<int32_t>(16, std::max<int32_t>(1, 1024 / side)));
+        const int scale = scale_arg ? int(scale_arg)
+                                    : int(std::min<int32_t>(16, std::max<int32_t>(1, 1024 / side)));
         s.name = base_name(pos[0]);
         if (int64_t(side) * scale > kMaxPixelsAcross)
-            rc = fail("rsr render", "the picture would be over " + std::to_string(kMaxPixelsAcross) +
-                                    " pixels across: use a smaller --scale");
-        else
-            rc = draw(map, s, scale, out);
+            rc =
+                fail("rsr render", "the picture would be over " + std::to_string(kMaxPixelsAcross) +
+                                       " pixels across: use a smaller --scale");
+        else rc = draw(map, s, scale, out);
     }
     rsr_map_destroy(map);
     return rc;

@@ -72,14 +72,17 @@ static void check(lua_State *L, rsr_status st) {
 static int32_t int32_arg(lua_State *L, int idx, const char *what, int range_status) {
     int exact = 0;
     if (lua_type(L, idx) != LUA_TNUMBER)
-        raisef(L, RSR_ERR_INVALID_ARGUMENT, "%s must be an integer, not %s", what, luaL_typename(L, idx));
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "%s must be an integer, not %s", what,
+               luaL_typename(L, idx));
     const lua_Number v = lua_tonumber(L, idx);
     lua_Integer i = lua_tointegerx(L, idx, &exact);
     if (!exact) {
-        if (v != floor(v)) raisef(L, RSR_ERR_INVALID_ARGUMENT, "%s must be an integer, not %f", what, v);
+        if (v != floor(v))
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "%s must be an integer, not %f", what, v);
         raisef(L, range_status, "%s %f does not fit in 32 bits", what, v);
     }
-    if (i < INT32_MIN || i > INT32_MAX) raisef(L, range_status, "%s %I does not fit in 32 bits", what, i);
+    if (i < INT32_MIN || i > INT32_MAX)
+        raisef(L, range_status, "%s %I does not fit in 32 bits", what, i);
     return (int32_t)i;
 }
 
@@ -141,9 +144,11 @@ static const uint8_t *cells_arg(lua_State *L, int idx, int32_t *w, int32_t *h) {
     lua_pop(L, 1);
     if (nested) {
         if (*w && cols != *w)
-            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells rows have %d cells, expected %d", (int)cols, (int)*w);
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells rows have %d cells, expected %d", (int)cols,
+                   (int)*w);
         if (*h && rows != *h)
-            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells has %d rows, expected %d", (int)rows, (int)*h);
+            raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells has %d rows, expected %d", (int)rows,
+                   (int)*h);
         *w = (int32_t)cols, *h = (int32_t)rows;
     } else if (*w && *h && rows != (lua_Integer)*w * *h) {
         raisef(L, RSR_ERR_INVALID_ARGUMENT, "cells has %d values, expected %d x %d", (int)rows,
@@ -152,7 +157,8 @@ static const uint8_t *cells_arg(lua_State *L, int idx, int32_t *w, int32_t *h) {
     const size_t n = nested ? (size_t)rows * (size_t)cols : (size_t)rows;
     uint8_t *buf = lua_newuserdatauv(L, n ? n : 1, 0);
     for (lua_Integer r = 0; r < (nested ? rows : 1); ++r) {
-        if (nested && (lua_rawgeti(L, idx, r + 1) != LUA_TTABLE || (lua_Integer)lua_rawlen(L, -1) != cols))
+        if (nested &&
+            (lua_rawgeti(L, idx, r + 1) != LUA_TTABLE || (lua_Integer)lua_rawlen(L, -1) != cols))
             raise(L, RSR_ERR_INVALID_ARGUMENT, "cells rows must all have the same length");
         const int t = nested ? lua_gettop(L) : idx;
         for (lua_Integer c = 0; c < cols; ++c) {
@@ -252,7 +258,8 @@ static int m_tostring(lua_State *L) {
     lmap *m = luaL_checkudata(L, 1, MAP_META);
     if (!m->map) lua_pushliteral(L, "rsr.Map(closed)");
     else
-        lua_pushfstring(L, "rsr.Map(%dx%d)", (int)rsr_map_width(m->map), (int)rsr_map_height(m->map));
+        lua_pushfstring(L, "rsr.Map(%dx%d)", (int)rsr_map_width(m->map),
+                        (int)rsr_map_height(m->map));
     return 1;
 }
 
@@ -283,7 +290,8 @@ static int m_blocked(lua_State *L) {
     const int32_t x = coord_arg(L, 2, "x"), y = coord_arg(L, 3, "y");
     const int32_t w = rsr_map_width(map), h = rsr_map_height(map);
     if (x < 0 || y < 0 || x >= w || y >= h)
-        raisef(L, RSR_ERR_OUT_OF_BOUNDS, "(%d, %d) is outside the %dx%d map", (int)x, (int)y, (int)w, (int)h);
+        raisef(L, RSR_ERR_OUT_OF_BOUNDS, "(%d, %d) is outside the %dx%d map", (int)x, (int)y,
+               (int)w, (int)h);
     lua_pushboolean(L, rsr_map_is_blocked(map, x, y));
     return 1;
 }
@@ -292,7 +300,8 @@ static int m_set(lua_State *L) {
     rsr_map *map = check_map(L, 1)->map;
     const int32_t x = coord_arg(L, 2, "x"), y = coord_arg(L, 3, "y");
     if (lua_type(L, 4) != LUA_TBOOLEAN)
-        raisef(L, RSR_ERR_INVALID_ARGUMENT, "blocked must be true or false, not %s", luaL_typename(L, 4));
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "blocked must be true or false, not %s",
+               luaL_typename(L, 4));
     check(L, rsr_update_cell(map, x, y, lua_toboolean(L, 4)));
     return 0;
 }
@@ -338,9 +347,11 @@ static int m_maintain(lua_State *L) {
 
 /* The enum value named at @idx in @names, @dflt when absent (not
  * luaL_checkoption: its errors are plain strings, not error objects). */
-static int name_arg(lua_State *L, int idx, const rsr_lua_name *names, const char *what, const char *dflt) {
-    const char *name = lua_isnoneornil(L, idx) ? dflt
-                       : lua_type(L, idx) == LUA_TSTRING ? lua_tostring(L, idx) : NULL;
+static int name_arg(lua_State *L, int idx, const rsr_lua_name *names, const char *what,
+                    const char *dflt) {
+    const char *name = lua_isnoneornil(L, idx)           ? dflt
+                       : lua_type(L, idx) == LUA_TSTRING ? lua_tostring(L, idx)
+                                                         : NULL;
     for (int i = 0; name && names[i].name; ++i)
         if (!strcmp(names[i].name, name)) return names[i].value;
     return raisef(L, RSR_ERR_INVALID_ARGUMENT, "unknown %s %s", what,
@@ -350,7 +361,8 @@ static int name_arg(lua_State *L, int idx, const rsr_lua_name *names, const char
 static int m_get_option(lua_State *L) {
     const rsr_map *map = check_map(L, 1)->map;
     int value = 0;
-    check(L, rsr_map_get_option(map, (rsr_option)name_arg(L, 2, rsr_option_names, "option", NULL), &value));
+    check(L, rsr_map_get_option(map, (rsr_option)name_arg(L, 2, rsr_option_names, "option", NULL),
+                                &value));
     lua_pushboolean(L, value);
     return 1;
 }
@@ -398,7 +410,8 @@ static int m_rectangle_at(lua_State *L) {
 static int m_rectangle(lua_State *L) {
     const rsr_map *map = check_map(L, 1)->map;
     int32_t box[4];
-    check(L, rsr_map_rectangle(map, coord_arg(L, 2, "rectangle id"), &box[0], &box[1], &box[2], &box[3]));
+    check(L, rsr_map_rectangle(map, coord_arg(L, 2, "rectangle id"), &box[0], &box[1], &box[2],
+                               &box[3]));
     for (int i = 0; i < 4; ++i) lua_pushinteger(L, box[i]);
     return 4;
 }
@@ -467,7 +480,8 @@ static int m_find_path_smoothed(lua_State *L);
 
 /* The options of a request, as in rsr.lua: algorithm, agent_size, nearest,
  * max_expansions (0 or math.huge: no limit). */
-static const char *const request_keys[] = {"algorithm", "agent_size", "nearest", "max_expansions", NULL};
+static const char *const request_keys[] = {"algorithm", "agent_size", "nearest", "max_expansions",
+                                           NULL};
 
 /* True when the table at @idx has a named (string) key. */
 static int has_options(lua_State *L, int idx) {
@@ -488,7 +502,8 @@ static uint64_t budget_arg(lua_State *L, int idx) {
     if (lua_isnil(L, idx)) return 0;
     if (lua_isinteger(L, idx)) {
         const lua_Integer v = lua_tointeger(L, idx);
-        if (v < 0) raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be a whole number not below 0");
+        if (v < 0)
+            raise(L, RSR_ERR_INVALID_ARGUMENT, "max_expansions must be a whole number not below 0");
         return (uint64_t)v;
     }
     const lua_Number v = lua_type(L, idx) == LUA_TNUMBER ? lua_tonumber(L, idx) : -1;
@@ -517,7 +532,8 @@ static void request_arg(lua_State *L, int opts, int32_t sx, int32_t sy, int32_t 
     r->sx = sx, r->sy = sy, r->gx = gx, r->gy = gy;
     lua_getfield(L, opts, "nearest");
     if (!lua_isnil(L, -1) && lua_type(L, -1) != LUA_TBOOLEAN)
-        raisef(L, RSR_ERR_INVALID_ARGUMENT, "nearest must be true or false, not %s", luaL_typename(L, -1));
+        raisef(L, RSR_ERR_INVALID_ARGUMENT, "nearest must be true or false, not %s",
+               luaL_typename(L, -1));
     r->flags = lua_toboolean(L, -1) ? RSR_REQUEST_NEAREST : 0u;
     lua_getfield(L, opts, "max_expansions");
     r->max_expansions = budget_arg(L, -1);
@@ -540,12 +556,11 @@ static int m_find_path(lua_State *L) {
         push_path(L, m->scratch);
         return 1;
     }
-    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    const rsr_algorithm alg =
+        (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
     if (!m->scratch) check(L, rsr_path_create(&m->scratch));
-    if (alg == RSR_ALGORITHM_AUTO)
-        check(L, rsr_find_path(m->map, sx, sy, gx, gy, m->scratch));
-    else
-        check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
+    if (alg == RSR_ALGORITHM_AUTO) check(L, rsr_find_path(m->map, sx, sy, gx, gy, m->scratch));
+    else check(L, rsr_find_path_with(m->map, sx, sy, gx, gy, alg, m->scratch));
     push_path(L, m->scratch);
     return 1;
 }
@@ -556,7 +571,8 @@ static int m_find_path_nearest(lua_State *L) {
     lmap *m = check_map(L, 1);
     const int32_t sx = coord_arg(L, 2, "sx"), sy = coord_arg(L, 3, "sy");
     const int32_t gx = coord_arg(L, 4, "gx"), gy = coord_arg(L, 5, "gy");
-    const rsr_algorithm alg = (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
+    const rsr_algorithm alg =
+        (rsr_algorithm)name_arg(L, 6, rsr_algorithm_names, "algorithm", "auto");
     if (!m->scratch) check(L, rsr_path_create(&m->scratch));
     int partial = 0;
     check(L, rsr_find_path_nearest(m->map, sx, sy, gx, gy, alg, m->scratch, &partial));
@@ -608,7 +624,8 @@ static int m_begin_search(lua_State *L) {
     rsr_request r;
     const int requested = lua_type(L, 6) == LUA_TTABLE; /* librsr 0.3: request options */
     if (requested) {
-        if (!lua_isnoneornil(L, 7)) raise(L, RSR_ERR_INVALID_ARGUMENT, "agent_size goes in the options table");
+        if (!lua_isnoneornil(L, 7))
+            raise(L, RSR_ERR_INVALID_ARGUMENT, "agent_size goes in the options table");
         request_arg(L, 6, sx, sy, gx, gy, 1, &r);
     }
     const rsr_algorithm alg =
@@ -627,8 +644,7 @@ static int m_begin_search(lua_State *L) {
         requested   ? rsr_find_path_begin_request(m->map, &r, s->path)
         : size == 1 ? rsr_find_path_begin(m->map, sx, sy, gx, gy, alg, s->path)
                     : rsr_find_path_begin_sized(m->map, sx, sy, gx, gy, size, alg, s->path);
-    if (search_result(L, s, begun))
-        lua_pop(L, 1); /* answered at once: step() will return it */
+    if (search_result(L, s, begun)) lua_pop(L, 1); /* answered at once: step() will return it */
     lua_settop(L, top);
     return 1;
 }
@@ -759,9 +775,10 @@ static void push_batch(lua_State *L, size_t n, const double *costs, const rsr_st
 
 /* librsr 0.3: a batch of requests, each query {sx, sy, gx, gy, options...};
  * a nearest query's result also says partial. */
-static int find_paths_request(lua_State *L, const rsr_map *map, size_t n, unsigned threads, int size) {
-    const size_t bytes = n * (sizeof(rsr_request) + sizeof(rsr_path *) + sizeof(double) +
-                              sizeof(rsr_status) + 1);
+static int find_paths_request(lua_State *L, const rsr_map *map, size_t n, unsigned threads,
+                              int size) {
+    const size_t bytes =
+        n * (sizeof(rsr_request) + sizeof(rsr_path *) + sizeof(double) + sizeof(rsr_status) + 1);
     unsigned char *buf = lua_newuserdatauv(L, bytes ? bytes : 1, 0);
     rsr_request *rs = (rsr_request *)buf;
     rsr_path **paths = (rsr_path **)(buf + n * sizeof(rsr_request));
@@ -823,7 +840,8 @@ static int m_find_paths(lua_State *L) {
     rsr_status *statuses = (rsr_status *)(buf + n * (sizeof(rsr_query) + sizeof(double)));
     for (size_t i = 0; i < n; ++i) query_arg(L, (lua_Integer)i + 1, &qs[i]);
     check(L, size == 1 ? rsr_find_paths(map, qs, n, NULL, costs, statuses, (unsigned)threads)
-                       : rsr_find_paths_sized(map, qs, n, size, NULL, costs, statuses, (unsigned)threads));
+                       : rsr_find_paths_sized(map, qs, n, size, NULL, costs, statuses,
+                                              (unsigned)threads));
     push_batch(L, n, costs, statuses, NULL);
     return 1;
 }

@@ -221,9 +221,7 @@ RSR_EXPORT rsr_status rsr_map_get_stat(const rsr_map *map, rsr_map_stat key_arg,
     case RSR_MAP_STAT_FREE_CELLS: *value = map->free_cells; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLES: *value = dec ? dec->live_rects : 0; return RSR_OK;
     case RSR_MAP_STAT_RETAINED: *value = dec ? dec->count_retained(map->bits) : 0; return RSR_OK;
-    case RSR_MAP_STAT_MEMORY_BYTES:
-        *value = map->memory_bytes();
-        return RSR_OK;
+    case RSR_MAP_STAT_MEMORY_BYTES: *value = map->memory_bytes(); return RSR_OK;
     case RSR_MAP_STAT_PREPROCESS_NS: *value = map->preprocess_ns; return RSR_OK;
     case RSR_MAP_STAT_RECTANGLE_SLOTS: *value = dec ? dec->rects.size() : 0; return RSR_OK;
     case RSR_MAP_STAT_DEFAULT_ALGORITHM:
@@ -250,9 +248,10 @@ RSR_EXPORT rsr_status rsr_map_rectangle(const rsr_map *map, int32_t id, int32_t 
     if (!map || !x || !y || !width || !height)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_map_rectangle: NULL argument");
     if (!map->rectangles())
-        return fail(RSR_ERR_NOT_PREPROCESSED, map->dec ? "rsr_map_rectangle: the map has no "
-                                                         "rectangles (RSR_OPTION_RECTANGLES is off)"
-                                                       : "rsr_map_rectangle: map is not preprocessed");
+        return fail(RSR_ERR_NOT_PREPROCESSED, map->dec
+                                                  ? "rsr_map_rectangle: the map has no "
+                                                    "rectangles (RSR_OPTION_RECTANGLES is off)"
+                                                  : "rsr_map_rectangle: map is not preprocessed");
     if (id < 0 || size_t(id) >= map->dec->rects.size() || !map->dec->rects[size_t(id)].live())
         return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_map_rectangle: no rectangle has id %d", int(id));
     const rsr::Rect r = map->dec->rects[size_t(id)];
@@ -320,10 +319,6 @@ RSR_EXPORT rsr_status rsr_path_create(rsr_path **out) {
 }
 
 RSR_EXPORT void rsr_path_destroy(rsr_path *path) { delete path; }
-
-
-
-
 
 RSR_EXPORT size_t rsr_path_size(const rsr_path *path) {
     return path ? path->result.points.size() : 0;
@@ -442,7 +437,6 @@ RSR_EXPORT int rsr_map_agent_fits(const rsr_map *map, int32_t x, int32_t y, int 
     return rsr::agent_fits(*map, x, y, size) ? 1 : 0;
 }
 
-
 } // extern "C"
 
 // ---- queries, batches and time-sliced queries (lib/query/) ----
@@ -510,8 +504,7 @@ rsr_status begin(const char *fn, const rsr_map *map, const rsr::Query &q, rsr_pa
 rsr_status step(const char *fn, const rsr_map *map, rsr_path *path, uint64_t max_expansions,
                 uint64_t max_ns) {
     if (!map || !path) return null_map_or_path(fn, map);
-    if (max_expansions == 0)
-        return fail(RSR_ERR_INVALID_ARGUMENT, "%s: max_expansions is 0", fn);
+    if (max_expansions == 0) return fail(RSR_ERR_INVALID_ARGUMENT, "%s: max_expansions is 0", fn);
     // UINT64_MAX ns is no deadline at all, as in rsr::step_search.
     return rsr::step_query(*map, *path, max_expansions, max_ns);
 }
@@ -562,9 +555,9 @@ RSR_EXPORT rsr_status rsr_find_path_with(const rsr_map *map, int32_t sx, int32_t
     return one_shot("rsr_find_path", map, plain_query(sx, sy, gx, gy, as_int(algorithm)), path);
 }
 
-RSR_EXPORT rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy,
-                                            int32_t gx, int32_t gy, rsr_algorithm algorithm,
-                                            rsr_path *path, int *partial) {
+RSR_EXPORT rsr_status rsr_find_path_nearest(const rsr_map *map, int32_t sx, int32_t sy, int32_t gx,
+                                            int32_t gy, rsr_algorithm algorithm, rsr_path *path,
+                                            int *partial) {
     rsr::Query q = plain_query(sx, sy, gx, gy, as_int(algorithm));
     q.nearest = true;
     const rsr_status st = one_shot("rsr_find_path_nearest", map, q, path);
@@ -598,9 +591,8 @@ RSR_EXPORT rsr_status rsr_find_paths_request(const rsr_map *map, const rsr_reque
         for (size_t i = 0; i < n; ++i) {
             const rsr_request *r = reinterpret_cast<const rsr_request *>(at + i * stride);
             if (r->size != stride)
-                return fail(RSR_ERR_INVALID_ARGUMENT,
-                            "%s: request %zu has size %u, the first %zu", fn, i, unsigned(r->size),
-                            stride);
+                return fail(RSR_ERR_INVALID_ARGUMENT, "%s: request %zu has size %u, the first %zu",
+                            fn, i, unsigned(r->size), stride);
             if (rsr_status st = read_request(r, fn, qs[i])) return st;
         }
         return rsr::run_batch(*map, qs.data(), n, paths, costs, statuses, threads);
@@ -613,11 +605,11 @@ RSR_EXPORT rsr_status rsr_find_paths(const rsr_map *map, const rsr_query *querie
     return query_batch("rsr_find_paths", map, queries, n, 1, paths, costs, statuses, threads);
 }
 
-RSR_EXPORT rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries,
-                                           size_t n, int agent_size, rsr_path *const *paths,
-                                           double *costs, rsr_status *statuses, unsigned threads) {
-    return query_batch("rsr_find_paths_sized", map, queries, n, agent_size, paths, costs,
-                       statuses, threads);
+RSR_EXPORT rsr_status rsr_find_paths_sized(const rsr_map *map, const rsr_query *queries, size_t n,
+                                           int agent_size, rsr_path *const *paths, double *costs,
+                                           rsr_status *statuses, unsigned threads) {
+    return query_batch("rsr_find_paths_sized", map, queries, n, agent_size, paths, costs, statuses,
+                       threads);
 }
 
 RSR_EXPORT rsr_status rsr_find_path_begin_request(const rsr_map *map, const rsr_request *request,

@@ -49,17 +49,17 @@ public:
     void prefetch(const Grid &grid, uint32_t c) const noexcept {
         const size_t px = c % uint32_t(grid.stride), py = c / uint32_t(grid.stride);
         for (size_t k = 0; k < 3; ++k) {
-            __builtin_prefetch(rows_.data() + ((py + k - 1) * row_blocks_ + px / 64) * JumpLines::kWords, 1);
-            __builtin_prefetch(cols_.data() + ((px + k - 1) * col_blocks_ + py / 64) * JumpLines::kWords, 1);
+            __builtin_prefetch(
+                rows_.data() + ((py + k - 1) * row_blocks_ + px / 64) * JumpLines::kWords, 1);
+            __builtin_prefetch(
+                cols_.data() + ((px + k - 1) * col_blocks_ + py / 64) * JumpLines::kWords, 1);
         }
     }
     JumpLines rows() const { return {rows_.data(), row_blocks_}; }
     JumpLines cols() const { return {cols_.data(), col_blocks_}; }
     // Both copies equal (the churn test compares with a fresh build).
     bool same_as(const BitGrid &o) const { return rows_ == o.rows_ && cols_ == o.cols_; }
-    size_t memory_bytes() const {
-        return (rows_.capacity() + cols_.capacity()) * sizeof(uint64_t);
-    }
+    size_t memory_bytes() const { return (rows_.capacity() + cols_.capacity()) * sizeof(uint64_t); }
 
 private:
     std::vector<uint64_t> rows_, cols_;

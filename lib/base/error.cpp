@@ -10,7 +10,7 @@ namespace {
 // Fixed-size so that recording an error never allocates (it is also used to
 // report allocation failures).
 thread_local char last_message[512] = "";
-}
+} // namespace
 
 rsr_status fail(rsr_status status, const char *format, ...) {
     va_list args;

@@ -30,9 +30,8 @@ constexpr double kMoveCost[8] = {1.0, 1.0, 1.0, 1.0, kSqrt2, kSqrt2, kSqrt2, kSq
 
 // The move to the neighbour at offset (dx, dy), each in -1..1, by
 // [dy + 1][dx + 1]; the centre (no move) maps to bit 8, which no mask has.
-constexpr int kMoveOf[3][3] = {{kNorthWest, kNorth, kNorthEast},
-                               {kWest, 8, kEast},
-                               {kSouthWest, kSouth, kSouthEast}};
+constexpr int kMoveOf[3][3] = {
+    {kNorthWest, kNorth, kNorthEast}, {kWest, 8, kEast}, {kSouthWest, kSouth, kSouthEast}};
 
 // Exact distance between two cells on an empty grid: octile on 8-connected
 // maps, Manhattan on 4-connected ones. Also the A* heuristic. (A free
@@ -73,14 +72,10 @@ struct Grid {
     uint32_t index(int32_t x, int32_t y) const {
         return uint32_t(y + 1) * uint32_t(stride) + uint32_t(x + 1);
     }
-    uint32_t row_of(uint32_t c) const {
-        return uint32_t((unsigned __int128)c * row_magic >> 64);
-    }
+    uint32_t row_of(uint32_t c) const { return uint32_t((unsigned __int128)c * row_magic >> 64); }
     int32_t x_of(uint32_t c) const { return int32_t(c - row_of(c) * uint32_t(stride)) - 1; }
     int32_t y_of(uint32_t c) const { return int32_t(row_of(c)) - 1; }
-    bool inside(int32_t x, int32_t y) const {
-        return x >= 0 && y >= 0 && x < width && y < height;
-    }
+    bool inside(int32_t x, int32_t y) const { return x >= 0 && y >= 0 && x < width && y < height; }
     bool free_at(int32_t x, int32_t y) const { return !blocked[index(x, y)]; }
     size_t cells() const { return blocked.size(); }
     Rect bounds() const { return Rect{0, 0, width - 1, height - 1}; }

@@ -33,10 +33,8 @@ void *allocate_scratch(size_t bytes) {
 // The same size test as allocate_scratch picks the matching delete.
 void release_scratch(void *p, size_t bytes) noexcept {
     if (!p) return;
-    if (bytes < 2 * kHugePage)
-        ::operator delete(p);
-    else
-        ::operator delete(p, std::align_val_t(kHugePage));
+    if (bytes < 2 * kHugePage) ::operator delete(p);
+    else ::operator delete(p, std::align_val_t(kHugePage));
 }
 
 } // namespace rsr

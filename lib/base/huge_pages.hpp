@@ -27,7 +27,8 @@ void release_scratch(void *p, size_t bytes) noexcept;
 
 // v.assign(n, value), on fresh storage advised before its first touch when
 // the array is large and v cannot hold it already.
-template <class T> void assign_cells(std::vector<T> &v, size_t n, const T &value) {
+template <class T>
+void assign_cells(std::vector<T> &v, size_t n, const T &value) {
     if (n * sizeof(T) >= kHugeArrayBytes && v.capacity() < n) {
         std::vector<T>().swap(v);
         v.reserve(n);
@@ -40,7 +41,8 @@ template <class T> void assign_cells(std::vector<T> &v, size_t n, const T &value
 // assign_cells' (a per-cell array changing width: without the advice, a
 // large map's narrowed labels sat in 4 KiB pages, and every update's rows
 // were a TLB miss each).
-template <class T, class U, class F> std::vector<T> converted_cells(const std::vector<U> &from, F f) {
+template <class T, class U, class F>
+std::vector<T> converted_cells(const std::vector<U> &from, F f) {
     std::vector<T> v;
     assign_cells(v, from.size(), T{});
     for (size_t i = 0; i < from.size(); ++i) v[i] = f(from[i]);

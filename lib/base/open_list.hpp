@@ -111,7 +111,8 @@ template <class Positions>
 }
 
 template <class Positions>
-[[gnu::always_inline]] inline void OpenList::push(Positions &pos, bool was_open, double f, double g, uint32_t node) {
+[[gnu::always_inline]] inline void OpenList::push(Positions &pos, bool was_open, double f, double g,
+                                                  uint32_t node) {
     const Entry e{f, float(g), node};
     if (was_open) {
         // A lower g means a lower f (h is fixed): the entry can only rise.

@@ -86,8 +86,13 @@ bool blank(const char *line, size_t len) {
 // Terrain byte to blocked flag; -1 for a character that is not terrain.
 int terrain(char c) {
     switch (c) {
-    case '.': case 'G': case 'S': return 0;
-    case '@': case 'O': case 'T': case 'W': return 1;
+    case '.':
+    case 'G':
+    case 'S': return 0;
+    case '@':
+    case 'O':
+    case 'T':
+    case 'W': return 1;
     default: return -1;
     }
 }
@@ -123,28 +128,33 @@ rsr_status parse_map(const char *text, size_t length, Grid *grid) {
             break;
         }
         if (key == "type") {
-            if (vlen == 0) return fail(RSR_ERR_PARSE, "line %d: 'type' needs a value", lines.number());
+            if (vlen == 0)
+                return fail(RSR_ERR_PARSE, "line %d: 'type' needs a value", lines.number());
             have_type = true;
             continue;
         }
         if (key == "height" || key == "width") {
             long long v;
             if (!parse_int(value, vlen, &v))
-                return fail(RSR_ERR_PARSE, "line %d: %s is not a number", lines.number(), key.c_str());
+                return fail(RSR_ERR_PARSE, "line %d: %s is not a number", lines.number(),
+                            key.c_str());
             if (v <= 0)
                 return fail(RSR_ERR_PARSE, "line %d: %s %lld must be positive", lines.number(),
                             key.c_str(), v);
             if (v > RSR_MAX_SIDE)
-                return fail(RSR_ERR_PARSE, "line %d: %s %lld exceeds the maximum %d", lines.number(),
-                            key.c_str(), v, RSR_MAX_SIDE);
+                return fail(RSR_ERR_PARSE, "line %d: %s %lld exceeds the maximum %d",
+                            lines.number(), key.c_str(), v, RSR_MAX_SIDE);
             (key == "height" ? height : width) = v;
             continue;
         }
         return fail(RSR_ERR_PARSE, "line %d: unknown header '%.40s'", lines.number(), key.c_str());
     }
-    if (!have_type) return fail(RSR_ERR_PARSE, "line %d: header has no 'type' line", lines.number());
-    if (height < 0) return fail(RSR_ERR_PARSE, "line %d: header has no 'height' line", lines.number());
-    if (width < 0) return fail(RSR_ERR_PARSE, "line %d: header has no 'width' line", lines.number());
+    if (!have_type)
+        return fail(RSR_ERR_PARSE, "line %d: header has no 'type' line", lines.number());
+    if (height < 0)
+        return fail(RSR_ERR_PARSE, "line %d: header has no 'height' line", lines.number());
+    if (width < 0)
+        return fail(RSR_ERR_PARSE, "line %d: header has no 'width' line", lines.number());
     if (const char *why = check_dimensions(width, height))
         return fail(RSR_ERR_PARSE, "line %d: map %lldx%lld %s", lines.number(), width, height, why);
     // Reject a huge header on a short text before allocating for it.
@@ -158,8 +168,8 @@ rsr_status parse_map(const char *text, size_t length, Grid *grid) {
             return fail(RSR_ERR_PARSE, "line %d: map has %d rows, expected %lld",
                         lines.number() + 1, y, height);
         if (len != size_t(width))
-            return fail(RSR_ERR_PARSE, "line %d: row has %zu cells, expected %lld",
-                        lines.number(), len, width);
+            return fail(RSR_ERR_PARSE, "line %d: row has %zu cells, expected %lld", lines.number(),
+                        len, width);
         uint8_t *row = &g.blocked[g.index(0, y)];
         for (int32_t x = 0; x < g.width; ++x) {
             int t = terrain(line[x]);
@@ -171,8 +181,8 @@ rsr_status parse_map(const char *text, size_t length, Grid *grid) {
     }
     while (lines.next(&line, &len))
         if (!blank(line, len))
-            return fail(RSR_ERR_PARSE, "line %d: text after the last of %lld rows",
-                        lines.number(), height);
+            return fail(RSR_ERR_PARSE, "line %d: text after the last of %lld rows", lines.number(),
+                        height);
     *grid = std::move(g);
     return RSR_OK;
 }

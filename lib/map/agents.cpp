@@ -69,8 +69,8 @@ bool agent_fits(const rsr_map &map, int32_t x, int32_t y, int k) {
     return true;
 }
 
-rsr_status agent_view_for(const rsr_map &map, int k, int32_t sx, int32_t sy, int32_t gx,
-                          int32_t gy, const rsr_map **view) {
+rsr_status agent_view_for(const rsr_map &map, int k, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                          const rsr_map **view) {
     *view = &map;
     if (k < 1 || k > RSR_MAX_AGENT_SIZE)
         return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_sized: agent size %d is not in 1..%d",
@@ -116,8 +116,8 @@ void rsr_map::enable_agent_size(int k) {
     Grid inflated(grid.width, grid.height);
     inflated.eight = grid.eight;
     std::vector<uint8_t> bytes;
-    inflate(grid, k, grid.bounds(), [&](int32_t x, int32_t y) { return !grid.free_at(x, y); },
-            bytes);
+    inflate(
+        grid, k, grid.bounds(), [&](int32_t x, int32_t y) { return !grid.free_at(x, y); }, bytes);
     for (int32_t y = 0; y < grid.height; ++y)
         std::copy_n(&bytes[size_t(y) * size_t(grid.width)], grid.width,
                     &inflated.blocked[inflated.index(0, y)]);
@@ -145,8 +145,8 @@ const rsr_map *rsr_map::agent_view(int k) const {
     return i < 0 ? nullptr : &agents.views[size_t(i)];
 }
 
-std::vector<std::optional<rsr_map::Fresh>>
-rsr_map::build_agent_views(rsr::BuildOptions opts, bool all) const {
+std::vector<std::optional<rsr_map::Fresh>> rsr_map::build_agent_views(rsr::BuildOptions opts,
+                                                                      bool all) const {
     std::vector<std::optional<Fresh>> fresh(agents.views.size());
     for (size_t i = 0; i < fresh.size(); ++i)
         if (all || agents.views[i].needs_build()) fresh[i] = agents.views[i].build_aside(opts);

@@ -29,7 +29,7 @@ bool agent_fits(const rsr_map &map, int32_t x, int32_t y, int k);
 // that size, recording why in rsr_last_error() when they fail, and points
 // *view at the map that answers it (map itself for k = 1, whose end points
 // the caller checks).
-rsr_status agent_view_for(const rsr_map &map, int k, int32_t sx, int32_t sy, int32_t gx,
-                          int32_t gy, const rsr_map **view);
+rsr_status agent_view_for(const rsr_map &map, int k, int32_t sx, int32_t sy, int32_t gx, int32_t gy,
+                          const rsr_map **view);
 
 } // namespace rsr

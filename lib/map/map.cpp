@@ -64,15 +64,21 @@ rsr_map::Fresh rsr_map::build_aside(rsr::BuildOptions opts) const {
     if (opts.landmarks && opts.run_ends && opts.rectangles) {
         // As many as the map's bytes a cell leave room for.
         const uint64_t room = rsr::kMapBytesPerCell * uint64_t(grid.width) * uint64_t(grid.height);
-        const uint64_t used = bytes_with(fresh.run_ends, &fresh.dec, fresh.blocks, rsr::Landmarks{});
+        const uint64_t used =
+            bytes_with(fresh.run_ends, &fresh.dec, fresh.blocks, rsr::Landmarks{});
         int count = 0;
         while (count < rsr::Landmarks::kMost &&
                used + rsr::Landmarks::bytes_for(grid.cells(), count + 1) <= room)
             ++count;
         fresh.landmarks.build(grid, components, landmarks_wanted >= 0 ? landmarks_wanted : count);
     }
-    const rsr::SearchView view{grid, bits, &fresh.dec, fresh.run_ends, fresh.blocks,
-                               fresh.landmarks, options.online_pruning};
+    const rsr::SearchView view{grid,
+                               bits,
+                               &fresh.dec,
+                               fresh.run_ends,
+                               fresh.blocks,
+                               fresh.landmarks,
+                               options.online_pruning};
     fresh.algorithm = rsr::fastest_algorithm(view, components, fresh.blocks, &fresh.probe_ns);
     fresh.ns = elapsed_ns(t0);
     return fresh;
@@ -182,7 +188,8 @@ bool rsr_map::plan_update(int32_t x, int32_t y, int32_t width, int32_t height,
                 const int32_t id = d->owner(grid, xx, yy); // then on past its rectangle
                 if (id < 0) continue;
                 const Rect r = d->rects[size_t(id)];
-                const bool kept = core && r.cells() > window.cells() && !intersection(r, *core).live();
+                const bool kept =
+                    core && r.cells() > window.cells() && !intersection(r, *core).live();
                 if (!kept && xx == std::max(r.x0, window.x0) && yy == std::max(r.y0, window.y0)) {
                     doomed.push_back(id);
                     plan.box = hull(plan.box, r);
@@ -325,7 +332,8 @@ void rsr_map::update(int32_t x, int32_t y, int32_t width, int32_t height, const 
     apply_agent_updates(views);
     // Room for a block of more cells than this is not kept.
     constexpr size_t kKeptCells = 4096;
-    if (mine.box.cells() > kKeptCells || mine.changed.capacity() > kKeptCells) kept_plan.plan.reset();
+    if (mine.box.cells() > kKeptCells || mine.changed.capacity() > kKeptCells)
+        kept_plan.plan.reset();
 }
 
 bool rsr_map::choose_again(const std::function<bool(uint64_t)> &more) {

@@ -31,10 +31,10 @@ struct MapOptions {
     bool perimeter_reduction = true;
     bool online_pruning = true;
     bool merge = true;
-    bool run_ends = true; // RSR_OPTION_RUN_ENDS: rsr_preprocess builds them (JPS+)
+    bool run_ends = true;            // RSR_OPTION_RUN_ENDS: rsr_preprocess builds them (JPS+)
     bool parallel_preprocess = true; // RSR_OPTION_PARALLEL_PREPROCESS
-    bool rectangles = true; // RSR_OPTION_RECTANGLES: rsr_preprocess decomposes (RSR)
-    bool landmarks = true; // RSR_OPTION_LANDMARKS: rsr_preprocess places landmarks
+    bool rectangles = true;          // RSR_OPTION_RECTANGLES: rsr_preprocess decomposes (RSR)
+    bool landmarks = true;           // RSR_OPTION_LANDMARKS: rsr_preprocess places landmarks
 };
 
 // What rsr_preprocess builds: the decomposition or not, the run ends or not.
@@ -55,8 +55,8 @@ constexpr uint64_t kMapBytesPerCell = 16;
 // size 1 is the map itself. Value members only, so that copying the map
 // copies them.
 struct AgentViews {
-    std::vector<int> sizes;      // enabled sizes, in 2..RSR_MAX_AGENT_SIZE
-    std::vector<rsr_map> views;  // views[i] serves sizes[i]
+    std::vector<int> sizes;     // enabled sizes, in 2..RSR_MAX_AGENT_SIZE
+    std::vector<rsr_map> views; // views[i] serves sizes[i]
 
     // The index of size k in sizes, or -1.
     int slot(int k) const;
@@ -101,7 +101,7 @@ constexpr size_t kMaintainUnits = 4096;
 } // namespace rsr
 
 struct rsr_map {
-    rsr::Grid grid; // with its neighbourhood
+    rsr::Grid grid;    // with its neighbourhood
     rsr::BitGrid bits; // the grid as bit lines, for jump point search; kept by update()
     // How each straight run ends (lib/structures/run_ends.hpp), for RSR_ALGORITHM_JPS_PLUS:
     // empty until rsr_preprocess, then kept by update().
@@ -157,8 +157,8 @@ struct rsr_map {
     const rsr::Decomposition *rectangles() const { return dec && dec->built() ? &*dec : nullptr; }
     // What the searches read of this map (lib/search/view.hpp).
     rsr::SearchView search_view() const {
-        return {grid, bits, dec ? &*dec : nullptr, run_ends, blocks, landmarks,
-                options.online_pruning};
+        return {grid,   bits,      dec ? &*dec : nullptr, run_ends,
+                blocks, landmarks, options.online_pruning};
     }
     // What RSR_ALGORITHM_AUTO runs: jump point search until rsr_preprocess,
     // then whichever of JPS, JPS+, JPS pruned (with landmarks or without),
@@ -284,8 +284,11 @@ struct rsr_map {
 
 private:
     rsr::BuildOptions build_options() const {
-        return {{options.perimeter_reduction, options.merge}, options.run_ends,
-                options.parallel_preprocess, options.rectangles, options.landmarks};
+        return {{options.perimeter_reduction, options.merge},
+                options.run_ends,
+                options.parallel_preprocess,
+                options.rectangles,
+                options.landmarks};
     }
     // Bytes held with these structures in place of the map's own, agent
     // views left out.
@@ -297,10 +300,9 @@ private:
     Fresh build_aside(rsr::BuildOptions opts) const;
     void install(Fresh &&fresh) noexcept;
     // The views' halves of preprocess/set_option and update (lib/map/agents.cpp).
-    std::vector<std::optional<Fresh>> build_agent_views(rsr::BuildOptions opts,
-                                                        bool all) const;
+    std::vector<std::optional<Fresh>> build_agent_views(rsr::BuildOptions opts, bool all) const;
     void install_agent_views(std::vector<std::optional<Fresh>> &fresh) noexcept;
-    std::vector<UpdatePlan> plan_agent_updates(int32_t x, int32_t y, int32_t width,
-                                               int32_t height, const uint8_t *blocked);
+    std::vector<UpdatePlan> plan_agent_updates(int32_t x, int32_t y, int32_t width, int32_t height,
+                                               const uint8_t *blocked);
     void apply_agent_updates(std::vector<UpdatePlan> &plans) noexcept;
 };

@@ -19,8 +19,8 @@ namespace {
 // queries balance themselves. A query's answer goes to its rsr_path when
 // the caller gave one, else to the worker's own result. Neither find_path
 // nor answer_query throws, so neither does a worker.
-void work(const rsr_map *map, const Query *queries, size_t n, rsr_path *const *paths,
-          double *costs, rsr_status *statuses, std::atomic<size_t> *next) noexcept {
+void work(const rsr_map *map, const Query *queries, size_t n, rsr_path *const *paths, double *costs,
+          rsr_status *statuses, std::atomic<size_t> *next) noexcept {
     rsr_path own;
     for (size_t i; (i = next->fetch_add(1, std::memory_order_relaxed)) < n;) {
         const Query &q = queries[i];

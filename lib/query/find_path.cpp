@@ -7,8 +7,7 @@
 
 namespace rsr {
 
-rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&view,
-                       int &algorithm) {
+rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&view, int &algorithm) {
     algorithm = q.algorithm;
     // The search asked for, none for AUTO (the table, lib/search/searches.hpp).
     const Search *asked = find_search(algorithm);
@@ -30,8 +29,9 @@ rsr_status check_query(const rsr_map &whole, const Query &q, const rsr_map *&vie
         const int32_t x = end ? q.gx : q.sx, y = end ? q.gy : q.sy;
         const char *what = end ? "goal" : "start";
         if (!g.inside(x, y))
-            return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_find_path: %s (%d, %d) is outside the %dx%d map",
-                        what, int(x), int(y), int(g.width), int(g.height));
+            return fail(RSR_ERR_OUT_OF_BOUNDS,
+                        "rsr_find_path: %s (%d, %d) is outside the %dx%d map", what, int(x), int(y),
+                        int(g.width), int(g.height));
         if (!g.free_at(x, y))
             return fail(RSR_ERR_BLOCKED, "rsr_find_path: %s (%d, %d) is blocked", what, int(x),
                         int(y));

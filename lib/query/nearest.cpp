@@ -52,8 +52,9 @@ rsr_status plan_nearest(const rsr_map &map, const Query &q, NearestRun &run, boo
     if (rsr_status st = check_query(map, to_start, view, algorithm)) return st;
     const Grid &g = view->grid;
     if (!g.inside(q.gx, q.gy))
-        return fail(RSR_ERR_OUT_OF_BOUNDS, "rsr_find_path_nearest: goal (%d, %d) is outside the %dx%d map",
-                    int(q.gx), int(q.gy), int(g.width), int(g.height));
+        return fail(RSR_ERR_OUT_OF_BOUNDS,
+                    "rsr_find_path_nearest: goal (%d, %d) is outside the %dx%d map", int(q.gx),
+                    int(q.gy), int(g.width), int(g.height));
     const Components &components = view->components;
     const uint32_t component = components.label(g, g.index(q.sx, q.sy));
     if (g.free_at(q.gx, q.gy) && components.label(g, g.index(q.gx, q.gy)) == component) {
@@ -76,8 +77,10 @@ rsr_status plan_nearest(const rsr_map &map, const Query &q, NearestRun &run, boo
         tied.push_back({int32_t(x), int32_t(y)});
     };
     for (int64_t r = 0; r <= max_r && r * r <= best; ++r) {
-        const int64_t x0 = std::max<int64_t>(0, gx - r), x1 = std::min<int64_t>(g.width - 1, gx + r);
-        const int64_t y0 = std::max<int64_t>(0, gy - r), y1 = std::min<int64_t>(g.height - 1, gy + r);
+        const int64_t x0 = std::max<int64_t>(0, gx - r),
+                      x1 = std::min<int64_t>(g.width - 1, gx + r);
+        const int64_t y0 = std::max<int64_t>(0, gy - r),
+                      y1 = std::min<int64_t>(g.height - 1, gy + r);
         for (int64_t x = x0; x <= x1; ++x) {
             if (gy - r >= 0) consider(x, gy - r);
             if (r > 0 && gy + r < g.height) consider(x, gy + r);
@@ -98,7 +101,8 @@ rsr_status plan_nearest(const rsr_map &map, const Query &q, NearestRun &run, boo
     for (const rsr_point &c : tied) {
         const int64_t dx = std::llabs(int64_t(c.x) - q.sx), dy = std::llabs(int64_t(c.y) - q.sy);
         MoveCounts bound;
-        if (g.eight) bound.diagonal = std::min(dx, dy), bound.straight = std::max(dx, dy) - bound.diagonal;
+        if (g.eight)
+            bound.diagonal = std::min(dx, dy), bound.straight = std::max(dx, dy) - bound.diagonal;
         else bound.straight = dx + dy;
         run.order.push_back({c, bound});
     }

@@ -15,8 +15,8 @@ namespace rsr {
 // A query as rsr_request describes it, read at the C boundary.
 struct Query {
     int32_t sx, sy, gx, gy;
-    int algorithm; // an rsr_algorithm value, not yet checked
-    int agent_size = 1; // the agent's side in cells (lib/map/agents.hpp), not yet checked
+    int algorithm;               // an rsr_algorithm value, not yet checked
+    int agent_size = 1;          // the agent's side in cells (lib/map/agents.hpp), not yet checked
     bool nearest = false;        // RSR_REQUEST_NEAREST
     uint64_t max_expansions = 0; // the whole query's expansions at most; 0: no limit
 };
@@ -24,10 +24,10 @@ struct Query {
 // What an rsr_path remembers of the search under way.
 struct Slice {
     bool active = false;
-    int algorithm = 0;    // resolved (never AUTO)
-    uint64_t version = 0; // rsr_map::version when it began
-    int agent_size = 1;   // the search runs on that size's view (lib/map/agents.hpp)
-    uint64_t view_version = 0; // the view's version when it began
+    int algorithm = 0;            // resolved (never AUTO)
+    uint64_t version = 0;         // rsr_map::version when it began
+    int agent_size = 1;           // the search runs on that size's view (lib/map/agents.hpp)
+    uint64_t view_version = 0;    // the view's version when it began
     uint64_t pruning_version = 0; // the view's rsr_map::pruning_version when it began
 };
 
@@ -64,9 +64,9 @@ struct NearestRun {
 // nearest goal, all within the query's expansion budget.
 struct QueryRun {
     Query q;
-    uint64_t spent = 0;      // expansions of its searches already ended
-    bool nearest = false;    // searching nearest's candidates in turn
-    uint64_t version = 0;    // rsr_map::version when the candidates were found
+    uint64_t spent = 0;   // expansions of its searches already ended
+    bool nearest = false; // searching nearest's candidates in turn
+    uint64_t version = 0; // rsr_map::version when the candidates were found
     NearestRun candidates;
 };
 
@@ -75,6 +75,6 @@ struct QueryRun {
 struct rsr_path {
     rsr::SearchScratch scratch;
     rsr::SearchResult result;
-    rsr::Slice slice; // the search under way (lib/query/slicing.hpp)
+    rsr::Slice slice;  // the search under way (lib/query/slicing.hpp)
     rsr::QueryRun run; // the query it belongs to
 };

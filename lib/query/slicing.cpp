@@ -47,8 +47,8 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
         const rsr_status begun = find_search(algorithm)->begin(view->search_view(), start, goal,
                                                                path.scratch, path.result);
         if (begun == RSR_IN_PROGRESS)
-            path.slice = Slice{true, algorithm, map.version, q.agent_size, view->version,
-                               view->pruning_version};
+            path.slice = Slice{true,         algorithm,     map.version,
+                               q.agent_size, view->version, view->pruning_version};
         return begun;
     });
     return finish(path, st);
@@ -57,7 +57,8 @@ rsr_status begin_search(const rsr_map &map, const Query &q, rsr_path &path) noex
 rsr_status step_search(const rsr_map &whole, rsr_path &path, uint64_t budget,
                        uint64_t max_ns) noexcept {
     if (!path.slice.active)
-        return fail(RSR_ERR_INVALID_ARGUMENT, "rsr_find_path_step: no search under way on this path");
+        return fail(RSR_ERR_INVALID_ARGUMENT,
+                    "rsr_find_path_step: no search under way on this path");
     // The view the search began on: the map itself for size 1, else a view
     // with a version of its own (a size disabled and enabled again is a
     // new view, whose decomposition the search's records do not know).

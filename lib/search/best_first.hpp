@@ -107,22 +107,22 @@ rsr_status best_first_loop(const Grid &grid, SearchScratch &scratch, SearchResul
 
 // Runs the search begun in scratch (same Records) for at most budget more
 // expansions (and, when scratch.deadline_ns is set and budget is not
-// kUnlimited, until the clock passes it, read every kClockEvery): pops the best open cell, stops at the goal (filling result),
-// and otherwise calls expand(u, ux, uy, g, parent, relax), which generates
-// successors through relax(v, vx, vy, g_v). The heuristic is computed only
-// for a move that improves on what is known: most do not. All the loop's
-// state lives in scratch (its SearchSpace attaches without advancing the
-// stamps), so a later call resumes exactly where this one stopped, and a
-// one-shot search is one call with kUnlimited. links says how to unpack
-// the parent links into the path. Returns RSR_OK, RSR_ERR_NO_PATH, or
-// RSR_IN_PROGRESS when the budget ran out first.
+// kUnlimited, until the clock passes it, read every kClockEvery): pops the best open cell, stops at
+// the goal (filling result), and otherwise calls expand(u, ux, uy, g, parent, relax), which
+// generates successors through relax(v, vx, vy, g_v). The heuristic is computed only for a move
+// that improves on what is known: most do not. All the loop's state lives in scratch (its
+// SearchSpace attaches without advancing the stamps), so a later call resumes exactly where this
+// one stopped, and a one-shot search is one call with kUnlimited. links says how to unpack the
+// parent links into the path. Returns RSR_OK, RSR_ERR_NO_PATH, or RSR_IN_PROGRESS when the budget
+// ran out first.
 template <bool kEight, class Records, class Expand>
 rsr_status best_first_resume(const Grid &grid, SearchScratch &scratch, SearchResult &result,
                              uint64_t budget, Expand &&expand,
                              PathLinks links = PathLinks::kInsideRectangle) {
-    return budget == kUnlimited
-               ? best_first_loop<kEight, Records, false>(grid, scratch, result, budget, expand, links)
-               : best_first_loop<kEight, Records, true>(grid, scratch, result, budget, expand, links);
+    return budget == kUnlimited ? best_first_loop<kEight, Records, false>(grid, scratch, result,
+                                                                          budget, expand, links)
+                                : best_first_loop<kEight, Records, true>(grid, scratch, result,
+                                                                         budget, expand, links);
 }
 
 // A whole search at once: begin, then resume without a budget. Searches

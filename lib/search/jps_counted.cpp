@@ -20,8 +20,8 @@ rsr_status jps_resume_counted(const Grid &grid, const BitGrid &bits, const RunEn
         if (prune->landmarks && scratch.landmarks.n > 0)
             return waypoints ? jps_resume_with<true, true, true, true, K>(grid, bits, ends, scratch,
                                                                           result, budget, prune)
-                             : jps_resume_with<true, true, false, true, K>(grid, bits, ends, scratch,
-                                                                           result, budget, prune);
+                             : jps_resume_with<true, true, false, true, K>(
+                                   grid, bits, ends, scratch, result, budget, prune);
         return waypoints ? jps_resume_with<true, true, true, false, K>(grid, bits, ends, scratch,
                                                                        result, budget, prune)
                          : jps_resume_with<true, true, false, false, K>(grid, bits, ends, scratch,

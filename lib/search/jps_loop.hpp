@@ -23,7 +23,6 @@ rsr_status jps_resume_counted(const Grid &grid, const BitGrid &bits, const RunEn
 namespace jump {
 namespace {
 
-
 // The first position after `from` along `line`, in direction kDir, whose
 // bit in word kWord of its block (JumpLines) is set, and that block in
 // `at`. One word per 64 cells; the grid's blocked border guarantees a set
@@ -116,7 +115,6 @@ private:
 
 inline int32_t sign(int32_t v) { return (v > 0) - (v < 0); }
 
-
 // kEnds: run_ends holds the run ends of lib/structures/run_ends.hpp: a straight jump
 // whose run is known to die (with no goal ahead on its line) is not
 // scanned, and a diagonal run hops from stop to stop instead of reading
@@ -147,171 +145,177 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
     const int32_t stride = grid.stride;
     WorkCounts work;
     const rsr_status status = by_neighbourhood(grid, [&](auto neighbourhood) {
-      constexpr bool eight = decltype(neighbourhood)::value;
-      // Jump points are few and far apart: hashed records.
-      return best_first_resume<eight, HashedRecords>(
-        grid, scratch, result, budget,
-        [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
-            const int32_t x = ux + 1, y = uy + 1; // padded
-            const uint8_t *here = blocked + u;
-            // A straight jump from (sx, sy), reached at cost g0: its jump
-            // point or the goal relaxed.
-            auto scan = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
-                int32_t jx, jy;
-                const bool found = jump.straight(sx, sy, dx, dy, jx, jy);
-                if constexpr (kCount) {
-                    const int32_t first = dy == 0 ? sx + dx : sy + dy, stop = dy == 0 ? jx : jy;
-                    ++work.scans;
-                    work.words += uint64_t(std::abs((stop >> 6) - (first >> 6)));
-                    work.points += found;
-                }
-                if (!found) return;
-                const uint32_t v = uint32_t(jy * stride + jx);
-                const double gv = g0 + double(std::abs(jx - sx) + std::abs(jy - sy));
-                if constexpr (kBound) {
-                    if (v != goal) {
-                        const int32_t seg = prune->tree->segment(bound, prune->dec->rect_of[v], hint);
-                        if (seg < 0) return;
-                        relax(v, jx - 1, jy - 1, gv, [&] {
-                            const double h = bound.from(size_t(seg), jx - 1, jy - 1, eight);
-                            return kLandmarks ? std::max(h, marks.from(v)) : h;
-                        });
-                        return;
+        constexpr bool eight = decltype(neighbourhood)::value;
+        // Jump points are few and far apart: hashed records.
+        return best_first_resume<eight, HashedRecords>(
+            grid, scratch, result, budget,
+            [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
+                const int32_t x = ux + 1, y = uy + 1; // padded
+                const uint8_t *here = blocked + u;
+                // A straight jump from (sx, sy), reached at cost g0: its jump
+                // point or the goal relaxed.
+                auto scan = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
+                    int32_t jx, jy;
+                    const bool found = jump.straight(sx, sy, dx, dy, jx, jy);
+                    if constexpr (kCount) {
+                        const int32_t first = dy == 0 ? sx + dx : sy + dy, stop = dy == 0 ? jx : jy;
+                        ++work.scans;
+                        work.words += uint64_t(std::abs((stop >> 6) - (first >> 6)));
+                        work.points += found;
                     }
-                } else if constexpr (kPrune) {
-                    if (v != goal && !prune->tree->allowed(bound.ends, prune->dec->rect_of[v]))
-                        return;
-                    if constexpr (kLandmarks) {
-                        relax(v, jx - 1, jy - 1, gv, [&] {
-                            const double h = grid_distance(jx - jump.goal_x(), jy - jump.goal_y(), eight);
-                            return std::max(h, marks.from(v));
-                        });
-                        return;
+                    if (!found) return;
+                    const uint32_t v = uint32_t(jy * stride + jx);
+                    const double gv = g0 + double(std::abs(jx - sx) + std::abs(jy - sy));
+                    if constexpr (kBound) {
+                        if (v != goal) {
+                            const int32_t seg =
+                                prune->tree->segment(bound, prune->dec->rect_of[v], hint);
+                            if (seg < 0) return;
+                            relax(v, jx - 1, jy - 1, gv, [&] {
+                                const double h = bound.from(size_t(seg), jx - 1, jy - 1, eight);
+                                return kLandmarks ? std::max(h, marks.from(v)) : h;
+                            });
+                            return;
+                        }
+                    } else if constexpr (kPrune) {
+                        if (v != goal && !prune->tree->allowed(bound.ends, prune->dec->rect_of[v]))
+                            return;
+                        if constexpr (kLandmarks) {
+                            relax(v, jx - 1, jy - 1, gv, [&] {
+                                const double h =
+                                    grid_distance(jx - jump.goal_x(), jy - jump.goal_y(), eight);
+                                return std::max(h, marks.from(v));
+                            });
+                            return;
+                        }
                     }
-                }
-                relax(v, jx - 1, jy - 1, gv);
-            };
-            // The same, skipped when the run is known to die short of the goal.
-            auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
-                if constexpr (kEnds) {
-                    const bool lives = eight ? run_ends->live(sx, sy, dx, dy)
-                                             : (ends[sy * stride + sx] & RunEnds::bit(dx, dy)) != 0;
-                    if (!lives && !jump.goal_ahead(sx, sy, dx, dy)) return;
-                }
-                scan(sx, sy, dx, dy, g0);
-            };
-            // 8-connected: a diagonal run from u, both straight jumps from
-            // each of its cells; no corner cutting.
-            auto diagonal = [&](int32_t dx, int32_t dy) {
-                const int32_t dv = dy * stride;
-                int32_t cx = x, cy = y;
-                if constexpr (kEnds) {
-                    // Hops from stop to stop (RunEnds::next_stop): the
-                    // cells between are quiet, no scan from them finds
-                    // anything and the run steps on. The goal's row and
-                    // column are stops too: a scan from there may find it
-                    // (and the cells before the next stop are quiet).
-                    const int32_t k_row = (jump.goal_y() - y) * dy, k_col = (jump.goal_x() - x) * dx;
-                    if (!run_ends->legal(x, y, dx, dy)) return;
-                    for (int32_t k = 0;;) {
+                    relax(v, jx - 1, jy - 1, gv);
+                };
+                // The same, skipped when the run is known to die short of the goal.
+                auto straight = [&](int32_t sx, int32_t sy, int32_t dx, int32_t dy, double g0) {
+                    if constexpr (kEnds) {
+                        const bool lives =
+                            eight ? run_ends->live(sx, sy, dx, dy)
+                                  : (ends[sy * stride + sx] & RunEnds::bit(dx, dy)) != 0;
+                        if (!lives && !jump.goal_ahead(sx, sy, dx, dy)) return;
+                    }
+                    scan(sx, sy, dx, dy, g0);
+                };
+                // 8-connected: a diagonal run from u, both straight jumps from
+                // each of its cells; no corner cutting.
+                auto diagonal = [&](int32_t dx, int32_t dy) {
+                    const int32_t dv = dy * stride;
+                    int32_t cx = x, cy = y;
+                    if constexpr (kEnds) {
+                        // Hops from stop to stop (RunEnds::next_stop): the
+                        // cells between are quiet, no scan from them finds
+                        // anything and the run steps on. The goal's row and
+                        // column are stops too: a scan from there may find it
+                        // (and the cells before the next stop are quiet).
+                        const int32_t k_row = (jump.goal_y() - y) * dy,
+                                      k_col = (jump.goal_x() - x) * dx;
+                        if (!run_ends->legal(x, y, dx, dy)) return;
+                        for (int32_t k = 0;;) {
+                            if constexpr (kCount) ++work.steps;
+                            RunEnds::Stop stop = run_ends->next_stop(cx, cy, dx, dy);
+                            int32_t next = k + stop.steps;
+                            if (k_row > k && k_row < next) next = k_row, stop.what = 0;
+                            if (k_col > k && k_col < next) next = k_col, stop.what = 0;
+                            k = next;
+                            cx = x + k * dx;
+                            cy = y + k * dy;
+                            const uint32_t c = uint32_t(cy * stride + cx);
+                            const double gk = g + double(k) * kSqrt2;
+                            if (c == goal) {
+                                relax(goal, cx - 1, cy - 1, gk);
+                                return;
+                            }
+                            if ((stop.what & RunEnds::kAlongX) || k == k_row)
+                                scan(cx, cy, dx, 0, gk);
+                            if ((stop.what & RunEnds::kAlongY) || k == k_col)
+                                scan(cx, cy, 0, dy, gk);
+                            if (stop.what & RunEnds::kEnd) return;
+                        }
+                    }
+                    const uint8_t *c = here;
+                    for (int32_t k = 1;; ++k) {
                         if constexpr (kCount) ++work.steps;
-                        RunEnds::Stop stop = run_ends->next_stop(cx, cy, dx, dy);
-                        int32_t next = k + stop.steps;
-                        if (k_row > k && k_row < next) next = k_row, stop.what = 0;
-                        if (k_col > k && k_col < next) next = k_col, stop.what = 0;
-                        k = next;
-                        cx = x + k * dx;
-                        cy = y + k * dy;
-                        const uint32_t c = uint32_t(cy * stride + cx);
+                        if (c[dx] | c[dv] | c[dv + dx]) return;
+                        c += dv + dx;
+                        cx += dx;
+                        cy += dy;
                         const double gk = g + double(k) * kSqrt2;
-                        if (c == goal) {
+                        if (c == blocked + goal) {
                             relax(goal, cx - 1, cy - 1, gk);
                             return;
                         }
-                        if ((stop.what & RunEnds::kAlongX) || k == k_row) scan(cx, cy, dx, 0, gk);
-                        if ((stop.what & RunEnds::kAlongY) || k == k_col) scan(cx, cy, 0, dy, gk);
-                        if (stop.what & RunEnds::kEnd) return;
+                        // A scan whose first cell is blocked finds nothing;
+                        // either one blocked also ends the run.
+                        const bool along_x = !c[dx], along_y = !c[dv];
+                        if (along_x) scan(cx, cy, dx, 0, gk);
+                        if (along_y) scan(cx, cy, 0, dy, gk);
+                        if (!(along_x && along_y)) return;
                     }
-                }
-                const uint8_t *c = here;
-                for (int32_t k = 1;; ++k) {
-                    if constexpr (kCount) ++work.steps;
-                    if (c[dx] | c[dv] | c[dv + dx]) return;
-                    c += dv + dx;
-                    cx += dx;
-                    cy += dy;
-                    const double gk = g + double(k) * kSqrt2;
-                    if (c == blocked + goal) {
-                        relax(goal, cx - 1, cy - 1, gk);
-                        return;
+                };
+                // 4-connected: a horizontal run from u, both vertical jumps from
+                // each of its cells.
+                auto horizontal = [&](int32_t dx) {
+                    const uint8_t *c = here;
+                    int32_t cx = x;
+                    for (int32_t k = 1;; ++k) {
+                        if constexpr (kCount) ++work.steps;
+                        if (c[dx]) return;
+                        c += dx;
+                        cx += dx;
+                        const double gk = g + double(k);
+                        if (c == blocked + goal) {
+                            relax(goal, cx - 1, uy, gk);
+                            return;
+                        }
+                        if (!c[-stride]) straight(cx, y, 0, -1, gk);
+                        if (!c[stride]) straight(cx, y, 0, 1, gk);
                     }
-                    // A scan whose first cell is blocked finds nothing;
-                    // either one blocked also ends the run.
-                    const bool along_x = !c[dx], along_y = !c[dv];
-                    if (along_x) scan(cx, cy, dx, 0, gk);
-                    if (along_y) scan(cx, cy, 0, dy, gk);
-                    if (!(along_x && along_y)) return;
-                }
-            };
-            // 4-connected: a horizontal run from u, both vertical jumps from
-            // each of its cells.
-            auto horizontal = [&](int32_t dx) {
-                const uint8_t *c = here;
-                int32_t cx = x;
-                for (int32_t k = 1;; ++k) {
-                    if constexpr (kCount) ++work.steps;
-                    if (c[dx]) return;
-                    c += dx;
-                    cx += dx;
-                    const double gk = g + double(k);
-                    if (c == blocked + goal) {
-                        relax(goal, cx - 1, uy, gk);
-                        return;
+                };
+                if (u == start) {
+                    for (int32_t d = -1; d <= 1; d += 2) {
+                        straight(x, y, 0, d, g);
+                        if (eight) {
+                            straight(x, y, d, 0, g);
+                            diagonal(d, -1);
+                            diagonal(d, 1);
+                        } else {
+                            horizontal(d);
+                        }
                     }
-                    if (!c[-stride]) straight(cx, y, 0, -1, gk);
-                    if (!c[stride]) straight(cx, y, 0, 1, gk);
+                    return;
                 }
-            };
-            if (u == start) {
-                for (int32_t d = -1; d <= 1; d += 2) {
-                    straight(x, y, 0, d, g);
-                    if (eight) {
-                        straight(x, y, d, 0, g);
-                        diagonal(d, -1);
-                        diagonal(d, 1);
-                    } else {
-                        horizontal(d);
-                    }
+                // Every node but the start and the goal was reached by a
+                // straight move: 8-connected, along the longer axis of its
+                // parent link; 4-connected, vertically (a link's last part).
+                const int32_t ddx = ux - grid.x_of(parent), ddy = uy - grid.y_of(parent);
+                if (eight && std::abs(ddx) > std::abs(ddy)) {
+                    const int32_t dx = sign(ddx);
+                    straight(x, y, dx, 0, g);
+                    for (int32_t s = -1; s <= 1; s += 2)
+                        if (here[s * stride - dx] && !here[s * stride]) {
+                            straight(x, y, 0, s, g);
+                            diagonal(dx, s);
+                        }
+                    return;
                 }
-                return;
-            }
-            // Every node but the start and the goal was reached by a
-            // straight move: 8-connected, along the longer axis of its
-            // parent link; 4-connected, vertically (a link's last part).
-            const int32_t ddx = ux - grid.x_of(parent), ddy = uy - grid.y_of(parent);
-            if (eight && std::abs(ddx) > std::abs(ddy)) {
-                const int32_t dx = sign(ddx);
-                straight(x, y, dx, 0, g);
+                const int32_t dy = sign(ddy);
+                straight(x, y, 0, dy, g);
                 for (int32_t s = -1; s <= 1; s += 2)
-                    if (here[s * stride - dx] && !here[s * stride]) {
-                        straight(x, y, 0, s, g);
-                        diagonal(dx, s);
+                    if (here[s - dy * stride] && !here[s]) {
+                        if (eight) {
+                            straight(x, y, s, 0, g);
+                            diagonal(s, dy);
+                        } else {
+                            horizontal(s);
+                        }
                     }
-                return;
-            }
-            const int32_t dy = sign(ddy);
-            straight(x, y, 0, dy, g);
-            for (int32_t s = -1; s <= 1; s += 2)
-                if (here[s - dy * stride] && !here[s]) {
-                    if (eight) {
-                        straight(x, y, s, 0, g);
-                        diagonal(s, dy);
-                    } else {
-                        horizontal(s);
-                    }
-                }
-        },
-        PathLinks::kJump);
+            },
+            PathLinks::kJump);
     });
     if constexpr (kCount) {
         WorkCounts &w = scratch.work;

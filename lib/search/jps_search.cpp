@@ -94,7 +94,7 @@ rsr_status jps_begin(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     by_neighbourhood(grid, [&](auto eight) {
         best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
-                                                               scratch, h0);
+                                                                scratch, h0);
     });
     return RSR_IN_PROGRESS;
 }
@@ -114,8 +114,8 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends
         if (prune->landmarks && scratch.landmarks.n > 0)
             return waypoints ? jps_resume_with<true, true, true, true, K>(grid, bits, ends, scratch,
                                                                           result, budget, prune)
-                             : jps_resume_with<true, true, false, true, K>(grid, bits, ends, scratch,
-                                                                           result, budget, prune);
+                             : jps_resume_with<true, true, false, true, K>(
+                                   grid, bits, ends, scratch, result, budget, prune);
         return waypoints ? jps_resume_with<true, true, true, false, K>(grid, bits, ends, scratch,
                                                                        result, budget, prune)
                          : jps_resume_with<true, true, false, false, K>(grid, bits, ends, scratch,

@@ -64,7 +64,8 @@ void straight_path(const Grid &grid, uint32_t start, uint32_t goal, SearchResult
     rsr_point *end = shape == PathLinks::kJump ? write_jump_link(grid, goal, start, last)
                                                : write_walk(grid, goal, start, last);
     *--end = {grid.x_of(start), grid.y_of(start)};
-    result.cost = grid.distance(grid.x_of(goal) - grid.x_of(start), grid.y_of(goal) - grid.y_of(start));
+    result.cost =
+        grid.distance(grid.x_of(goal) - grid.x_of(start), grid.y_of(goal) - grid.y_of(start));
     result.expanded = 0;
     result.generated = 0;
 }

@@ -21,7 +21,8 @@ enum class PathLinks { kInsideRectangle, kJump };
 
 // The grid steps of a link from a to b: a straight-line-optimal walk's.
 inline size_t link_steps(const Grid &grid, uint32_t a, uint32_t b) {
-    const int32_t ax = std::abs(grid.x_of(a) - grid.x_of(b)), ay = std::abs(grid.y_of(a) - grid.y_of(b));
+    const int32_t ax = std::abs(grid.x_of(a) - grid.x_of(b)),
+                  ay = std::abs(grid.y_of(a) - grid.y_of(b));
     return size_t(grid.eight ? std::max(ax, ay) : ax + ay);
 }
 

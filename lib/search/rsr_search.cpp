@@ -59,8 +59,8 @@ uint32_t moves_past_parent(uint32_t moves, const Rect &pr, uint32_t parent_moves
         const int bit = __builtin_ctz(m);
         const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
         const int32_t ex = vx - px, ey = vy - py;
-        if (pr.contains(vx, vy) ||
-            (std::abs(ex) <= 1 && std::abs(ey) <= 1 && (parent_moves >> kMoveOf[ey + 1][ex + 1] & 1u)))
+        if (pr.contains(vx, vy) || (std::abs(ex) <= 1 && std::abs(ey) <= 1 &&
+                                    (parent_moves >> kMoveOf[ey + 1][ex + 1] & 1u)))
             moves &= ~(1u << bit);
     }
     return moves;
@@ -98,65 +98,67 @@ rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t
     const int64_t max_step = int64_t(grid.width) + int64_t(grid.height);
     by_neighbourhood(grid, [&](auto eight) {
         best_first_begin<decltype(eight)::value, HashedRecords>(grid, start, goal, max_step,
-                                                               scratch);
+                                                                scratch);
     });
     return RSR_IN_PROGRESS;
 }
 
 rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomposition &dec,
-                             RsrSearchOptions options, SearchScratch &scratch,
-                             SearchResult &result, uint64_t budget) {
+                             RsrSearchOptions options, SearchScratch &scratch, SearchResult &result,
+                             uint64_t budget) {
     const uint32_t start = scratch.start, goal = scratch.goal;
     const int32_t goal_rect = dec.owner(grid, grid.x_of(goal), grid.y_of(goal));
     const int32_t gx = grid.x_of(goal), gy = grid.y_of(goal);
     const RectLabels &rect_of = dec.rect_of;
     return by_neighbourhood(grid, [&](auto neighbourhood) {
-      constexpr bool eight = decltype(neighbourhood)::value;
-      // Retained nodes lie scattered over the map: the hashed table.
-      return best_first_resume<eight, HashedRecords>(
-        grid, scratch, result, budget,
-        [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
-            // Exact on the perimeter; the start may be inside.
-            int32_t id = rect_of[u];
-            if (!dec.rects[size_t(id)].contains(ux, uy)) id = dec.owner(grid, ux, uy);
-            const Rect r = dec.rects[size_t(id)];
-            const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
-            // Entered from another rectangle (or the start): all of E(u).
-            const bool entrance = u == start || !r.contains(px, py);
-            const bool pruning = options.online_pruning && u != start;
+        constexpr bool eight = decltype(neighbourhood)::value;
+        // Retained nodes lie scattered over the map: the hashed table.
+        return best_first_resume<eight, HashedRecords>(
+            grid, scratch, result, budget,
+            [&](uint32_t u, int32_t ux, int32_t uy, double g, uint32_t parent, auto &relax) {
+                // Exact on the perimeter; the start may be inside.
+                int32_t id = rect_of[u];
+                if (!dec.rects[size_t(id)].contains(ux, uy)) id = dec.owner(grid, ux, uy);
+                const Rect r = dec.rects[size_t(id)];
+                const int32_t px = grid.x_of(parent), py = grid.y_of(parent);
+                // Entered from another rectangle (or the start): all of E(u).
+                const bool entrance = u == start || !r.contains(px, py);
+                const bool pruning = options.online_pruning && u != start;
 
-            uint32_t moves = moves_out<eight>(grid, u, ux, uy, r);
-            Rect keep = r;
-            bool macro = true;
-            if (pruning && !entrance) {
-                keep = quadrant_ahead(keep, px, py, ux, uy);
-                macro = !(eight && narrow_wedge_is_empty(r, px, py, ux, uy));
-                moves = drop_diagonals_back(moves, px, py, ux, uy);
-            } else if (pruning) {
-                const Rect pr = dec.rects[size_t(dec.owner(grid, px, py))];
-                const uint32_t parent_moves = moves_out<eight>(grid, parent, px, py, pr);
-                moves = moves_past_parent(moves, pr, parent_moves, px, py, ux, uy);
-                if (eight)
-                    keep = leave_to_neighbouring_entrances(keep, r, parent_moves, px, py, ux, uy);
-            }
+                uint32_t moves = moves_out<eight>(grid, u, ux, uy, r);
+                Rect keep = r;
+                bool macro = true;
+                if (pruning && !entrance) {
+                    keep = quadrant_ahead(keep, px, py, ux, uy);
+                    macro = !(eight && narrow_wedge_is_empty(r, px, py, ux, uy));
+                    moves = drop_diagonals_back(moves, px, py, ux, uy);
+                } else if (pruning) {
+                    const Rect pr = dec.rects[size_t(dec.owner(grid, px, py))];
+                    const uint32_t parent_moves = moves_out<eight>(grid, parent, px, py, pr);
+                    moves = moves_past_parent(moves, pr, parent_moves, px, py, ux, uy);
+                    if (eight)
+                        keep =
+                            leave_to_neighbouring_entrances(keep, r, parent_moves, px, py, ux, uy);
+                }
 
-            // Grid moves into other rectangles.
-            for (; moves != 0; moves &= moves - 1) {
-                const int bit = __builtin_ctz(moves);
-                const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
-                relax(grid.index(vx, vy), vx, vy, g + kMoveCost[bit]);
-            }
-            // The goal, from every node of its rectangle; never pruned.
-            if (id == goal_rect) relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight));
-            // Macro edges; P1, primary edges only: a node entered from
-            // inside its rectangle generates no secondary ones.
-            if (macro)
-                for_each_macro_edge(dec, bits, r, keep, ux, uy, /*primary_only=*/pruning && !entrance,
-                                    [&](int32_t x, int32_t y, bool) {
-                                        relax(grid.index(x, y), x, y,
-                                              g + grid_distance(x - ux, y - uy, eight));
-                                    });
-        });
+                // Grid moves into other rectangles.
+                for (; moves != 0; moves &= moves - 1) {
+                    const int bit = __builtin_ctz(moves);
+                    const int32_t vx = ux + kMoveDx[bit], vy = uy + kMoveDy[bit];
+                    relax(grid.index(vx, vy), vx, vy, g + kMoveCost[bit]);
+                }
+                // The goal, from every node of its rectangle; never pruned.
+                if (id == goal_rect)
+                    relax(goal, gx, gy, g + grid_distance(gx - ux, gy - uy, eight));
+                // Macro edges; P1, primary edges only: a node entered from
+                // inside its rectangle generates no secondary ones.
+                if (macro)
+                    for_each_macro_edge(
+                        dec, bits, r, keep, ux, uy, /*primary_only=*/pruning && !entrance,
+                        [&](int32_t x, int32_t y, bool) {
+                            relax(grid.index(x, y), x, y, g + grid_distance(x - ux, y - uy, eight));
+                        });
+            });
     });
 }
 

@@ -34,7 +34,7 @@ rsr_status rsr_search(const Grid &grid, const BitGrid &bits, const Decomposition
 rsr_status rsr_search_begin(const Grid &grid, const Decomposition &dec, uint32_t start,
                             uint32_t goal, SearchScratch &scratch, SearchResult &result);
 rsr_status rsr_search_resume(const Grid &grid, const BitGrid &bits, const Decomposition &dec,
-                             RsrSearchOptions options, SearchScratch &scratch,
-                             SearchResult &result, uint64_t budget);
+                             RsrSearchOptions options, SearchScratch &scratch, SearchResult &result,
+                             uint64_t budget);
 
 } // namespace rsr

@@ -216,7 +216,8 @@ public:
     // puts the cell on the open list with priority g + h: the heap, or the
     // buckets when f is an integer (4-connected maps).
     template <bool kIntegerF>
-    [[gnu::always_inline]] void update(NodeRecord &r, uint32_t cell, double g, double h, uint32_t parent) {
+    [[gnu::always_inline]] void update(NodeRecord &r, uint32_t cell, double g, double h,
+                                       uint32_t parent) {
         const bool was_open = r.stamp == s_.stamps.open;
         r.g = g;
         r.parent = parent;

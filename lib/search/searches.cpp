@@ -110,8 +110,8 @@ constexpr unsigned kPruning = kRunEnds | kRectangles | kBlockTree;
 // with no landmarks in use the landmarks' search is JPS pruned. The
 // wavefront needs integer f, so a 4-connected map.
 constexpr Search kSearches[] = {
-    {RSR_ALGORITHM_ASTAR, "A*", kBoth, 0, 0, 0, RSR_ALGORITHM_AUTO, true, false, false,
-     astar_find, astar_start, astar_step},
+    {RSR_ALGORITHM_ASTAR, "A*", kBoth, 0, 0, 0, RSR_ALGORITHM_AUTO, true, false, false, astar_find,
+     astar_start, astar_step},
     {RSR_ALGORITHM_RSR, "RSR", kBoth, kRectangles, kRectangles, 0, RSR_ALGORITHM_AUTO, true, false,
      false, rsr_find, rsr_start, rsr_step},
     {RSR_ALGORITHM_JPS, "JPS", kBoth, 0, 0, 0, RSR_ALGORITHM_AUTO, true, false, false,
@@ -119,10 +119,10 @@ constexpr Search kSearches[] = {
     {RSR_ALGORITHM_JPS_PLUS, "JPS+", kBoth, kRunEnds, kRunEnds, 0, RSR_ALGORITHM_AUTO, true, false,
      false, jps_find<Jump::kPlus>, jps_start<Jump::kPlus>, jps_step<Jump::kPlus>},
     {RSR_ALGORITHM_JPS_PRUNED, "JPS pruned", kBoth, kPruning, kRunEnds | kRectangles, kBlockTree,
-     RSR_ALGORITHM_JPS_PLUS, true, false, false, jps_find<Jump::kPruned>,
-     jps_start<Jump::kPruned>, jps_step<Jump::kPruned>},
-    {RSR_ALGORITHM_WAVEFRONT, "wavefront", kFourConnected, 0, 0, 0, RSR_ALGORITHM_JPS, true,
-     false, false, wave_find, wave_start, wave_step},
+     RSR_ALGORITHM_JPS_PLUS, true, false, false, jps_find<Jump::kPruned>, jps_start<Jump::kPruned>,
+     jps_step<Jump::kPruned>},
+    {RSR_ALGORITHM_WAVEFRONT, "wavefront", kFourConnected, 0, 0, 0, RSR_ALGORITHM_JPS, true, false,
+     false, wave_find, wave_start, wave_step},
     {RSR_ALGORITHM_JPS_LANDMARKS, "JPS with landmarks", kBoth, kPruning | kLandmarks,
      kRunEnds | kRectangles, kLandmarks, RSR_ALGORITHM_JPS_PRUNED, true, false, false,
      jps_find<Jump::kLandmarks>, jps_start<Jump::kLandmarks>, jps_step<Jump::kLandmarks>},
@@ -172,7 +172,10 @@ rsr_status check_required(const Search &search, const SearchView &view) {
     return fail(RSR_ERR_NOT_PREPROCESSED,
                 "rsr_find_path: %s requested but the map has no %s (rsr_preprocess builds them "
                 "while RSR_OPTION_%s is on)",
-                search.name, marks ? "landmarks" : view.rectangles() ? "block tree" : "rectangles",
+                search.name,
+                marks               ? "landmarks"
+                : view.rectangles() ? "block tree"
+                                    : "rectangles",
                 marks ? "LANDMARKS" : "RECTANGLES");
 }
 

@@ -36,7 +36,7 @@ struct Search {
     // without (RSR_ERR_NOT_PREPROCESSED), and what it answers as fallback
     // without (so does a map of a neighbourhood it does not run on).
     unsigned reads, required, wanted;
-    int fallback; // an rsr_algorithm in the table, or RSR_ALGORITHM_AUTO for none
+    int fallback;     // an rsr_algorithm in the table, or RSR_ALGORITHM_AUTO for none
     bool agent_sizes; // a larger agent's view may run it
     // Properties later searches bring: terrain costs, many goals at once.
     bool weighted_costs = false;

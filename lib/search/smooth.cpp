@@ -68,8 +68,8 @@ size_t waypoints(const PointList &points, rsr_point *out, size_t capacity) {
     return n;
 }
 
-size_t smoothed(const Grid &grid, const PointList &points, rsr_point *out,
-                size_t capacity, double *length) {
+size_t smoothed(const Grid &grid, const PointList &points, rsr_point *out, size_t capacity,
+                double *length) {
     double total = 0.0;
     size_t n = 0;
     if (!points.empty()) {

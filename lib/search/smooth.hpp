@@ -29,7 +29,7 @@ size_t waypoints(const PointList &points, rsr_point *out, size_t capacity);
 // the map the path was found on). Writes up to capacity points, returns
 // how many there are, and sets *length (if not null) to the Euclidean
 // length of the polyline, at most the grid path's cost.
-size_t smoothed(const Grid &grid, const PointList &points, rsr_point *out,
-                size_t capacity, double *length);
+size_t smoothed(const Grid &grid, const PointList &points, rsr_point *out, size_t capacity,
+                double *length);
 
 } // namespace rsr

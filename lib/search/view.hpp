@@ -17,12 +17,12 @@ namespace rsr {
 // (lib/search/searches.hpp says which).
 struct SearchView {
     const Grid &grid;
-    const BitGrid &bits;         // current with grid
-    const Decomposition *dec;    // nullptr until rsr_preprocess
+    const BitGrid &bits;      // current with grid
+    const Decomposition *dec; // nullptr until rsr_preprocess
     const RunEnds &run_ends;
-    const BlockTree &blocks;     // dec's block tree
+    const BlockTree &blocks; // dec's block tree
     const Landmarks &landmarks;
-    bool online_pruning = true;  // RSR_OPTION_ONLINE_PRUNING, read by RSR
+    bool online_pruning = true; // RSR_OPTION_ONLINE_PRUNING, read by RSR
     // Whether a search pruned by the block tree steers by the corridor's
     // bound where the tree steers (the probes try it without).
     bool steer = true;

@@ -28,16 +28,16 @@ struct WaveScratch {
     std::vector<uint64_t> cells;
     Seeds seeds[2];
     std::vector<uint64_t> carry; // each pass part's flood from the row before, by word
-    int32_t words = 0, rows = 0;  // per row (the bit grid's blocks), rows
+    int32_t words = 0, rows = 0; // per row (the bit grid's blocks), rows
 
     // The search under way.
     uint32_t start = 0, goal = 0;
-    int32_t gx = 0, gy = 0;       // the goal, padded
-    uint32_t layer = 0;           // the layer to compute next
-    int current = 0;              // seeds[current] seed it
+    int32_t gx = 0, gy = 0;                    // the goal, padded
+    uint32_t layer = 0;                        // the layer to compute next
+    int current = 0;                           // seeds[current] seed it
     int32_t reached_min = 0, reached_max = -1; // rows holding reached cells
-    uint64_t generated = 0;       // cells reached
-    uint64_t swept_rows = 0, swept_words = 0; // the passes' rows and words (the probes' work)
+    uint64_t generated = 0;                    // cells reached
+    uint64_t swept_rows = 0, swept_words = 0;  // the passes' rows and words (the probes' work)
 
     size_t memory_bytes() const {
         size_t n = (cells.capacity() + carry.capacity()) * sizeof(uint64_t);

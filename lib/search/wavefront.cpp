@@ -155,8 +155,7 @@ private:
     // open, unreached cell one step away from the goal beside one of them
     // seeds the next layer. What went to this row, the row north and the
     // row south is or-ed into same, north and south.
-    void reach(int32_t y, int32_t w, uint64_t r, uint64_t &same, uint64_t &north,
-               uint64_t &south) {
+    void reach(int32_t y, int32_t w, uint64_t r, uint64_t &same, uint64_t &north, uint64_t &south) {
         const size_t i = size_t(y) * size_t(words_) + size_t(w);
         uint64_t *c = &s_.cells[i * 3];
         c[0] |= r;
@@ -253,7 +252,7 @@ private:
         // Each part's flood from the row before, by word.
         uint64_t *east = s_.carry.data(), *west = east + words_;
         int32_t elo = kNoWord, ehi = -1, wlo = kNoWord, whi = -1;
-        int32_t first = INT32_MAX, last = -1; // rows reached
+        int32_t first = INT32_MAX, last = -1;     // rows reached
         uint64_t swept_rows = 0, swept_words = 0; // the probes' work, kept out of memory
         for (;;) {
             const int32_t lo = sd.lo[size_t(y)], hi = sd.hi[size_t(y)];
@@ -323,7 +322,8 @@ unsigned layer_of(const WaveScratch &s, int32_t x, int32_t y) {
 uint64_t count_reached(const WaveScratch &s) {
     uint64_t n = 0;
     if (s.reached_max < 0) return 0;
-    const size_t from = size_t(s.reached_min) * size_t(s.words), to = size_t(s.reached_max + 1) * size_t(s.words);
+    const size_t from = size_t(s.reached_min) * size_t(s.words),
+                 to = size_t(s.reached_max + 1) * size_t(s.words);
     for (size_t i = from; i < to; ++i) n += bits_set(s.cells[i * 3]);
     return n;
 }
@@ -391,7 +391,8 @@ void wavefront_begin(const Grid &grid, const BitGrid &bits, uint32_t start, uint
         // (a sliced search may have stopped anywhere).
         if (s.reached_max >= 0)
             std::memset(&s.cells[size_t(s.reached_min) * size_t(words) * 3], 0,
-                        sizeof(uint64_t) * 3 * size_t(words) * size_t(s.reached_max - s.reached_min + 1));
+                        sizeof(uint64_t) * 3 * size_t(words) *
+                            size_t(s.reached_max - s.reached_min + 1));
         for (WaveScratch::Seeds &sd : s.seeds) clear_seeds(sd, words);
     }
     s.reached_min = INT32_MAX;

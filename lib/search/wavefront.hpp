@@ -31,7 +31,6 @@
 
 namespace rsr {
 
-
 // Assumes a 4-connected grid, validated, free, distinct start and goal
 // cells (padded indices) and bits current with grid; returns RSR_OK or
 // RSR_ERR_NO_PATH (or throws std::bad_alloc at a first query that cannot

@@ -7,9 +7,7 @@
 
 namespace rsr {
 
-namespace {
-
-} // namespace
+namespace {} // namespace
 
 void BlockTree::clear() noexcept {
     // The memory too: a stale tree is of no use until the next build.
@@ -31,9 +29,9 @@ void BlockTree::build(const Grid &grid, const Decomposition &dec) {
 size_t BlockTreeBuild::memory_bytes() const {
     size_t b = sizeof *this + out_.memory_bytes();
     for (const std::vector<uint32_t> *v :
-         {&mark_, &first_, &to_, &disc_, &low_, &next_, &parent_, &call_, &stack_, &block_first_,
-          &members_, &count_, &node_, &tfirst_, &tpos_, &tto_, &by_size_, &roots_, &order_, &up_,
-          &walk_, &cursor_})
+         {&mark_,    &first_,       &to_,      &disc_,  &low_,  &next_,   &parent_, &call_,
+          &stack_,   &block_first_, &members_, &count_, &node_, &tfirst_, &tpos_,   &tto_,
+          &by_size_, &roots_,       &order_,   &up_,    &walk_, &cursor_})
         b += v->capacity() * sizeof(uint32_t);
     return b;
 }
@@ -42,9 +40,9 @@ BlockTree BlockTreeBuild::take() {
     BlockTree tree = std::move(out_);
     out_ = BlockTree();
     for (std::vector<uint32_t> *v :
-         {&mark_, &first_, &to_, &disc_, &low_, &next_, &parent_, &call_, &stack_, &block_first_,
-          &members_, &count_, &node_, &tfirst_, &tpos_, &tto_, &by_size_, &roots_, &order_, &up_,
-          &walk_, &cursor_})
+         {&mark_,    &first_,       &to_,      &disc_,  &low_,  &next_,   &parent_, &call_,
+          &stack_,   &block_first_, &members_, &count_, &node_, &tfirst_, &tpos_,   &tto_,
+          &by_size_, &roots_,       &order_,   &up_,    &walk_, &cursor_})
         std::vector<uint32_t>().swap(*v);
     phase_ = 0;
     return tree;
@@ -52,8 +50,27 @@ BlockTree BlockTreeBuild::take() {
 
 bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &units) {
     enum {
-        kStart, kBound, kReserve, kGrow, kEdges, kTarjan, kCount, kNodes, kGrowTree, kDegree,
-        kPrefix, kGrowEdges, kFill, kSizes, kStarts, kPlace, kDfs, kUp, kGrowLabels, kLabels, kDone
+        kStart,
+        kBound,
+        kReserve,
+        kGrow,
+        kEdges,
+        kTarjan,
+        kCount,
+        kNodes,
+        kGrowTree,
+        kDegree,
+        kPrefix,
+        kGrowEdges,
+        kFill,
+        kSizes,
+        kStarts,
+        kPlace,
+        kDfs,
+        kUp,
+        kGrowLabels,
+        kLabels,
+        kDone
     };
     constexpr uint32_t kNone = BlockTree::kNone, kCut = BlockTree::kCut;
     // A perimeter cell reads its moves and up to four labels; a step of
@@ -79,9 +96,9 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
             in_root_ = children_ = false;
             --units;
             for (std::vector<uint32_t> *v :
-                 {&mark_, &first_, &to_, &disc_, &low_, &next_, &parent_, &call_, &stack_,
-                  &block_first_, &members_, &count_, &node_, &tfirst_, &tpos_, &tto_, &by_size_,
-                  &roots_, &order_, &up_, &walk_, &cursor_})
+                 {&mark_,    &first_,       &to_,      &disc_,  &low_,  &next_,   &parent_, &call_,
+                  &stack_,   &block_first_, &members_, &count_, &node_, &tfirst_, &tpos_,   &tto_,
+                  &by_size_, &roots_,       &order_,   &up_,    &walk_, &cursor_})
                 v->clear();
             out_ = BlockTree();
             phase_ = kBound;
@@ -111,7 +128,8 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
             break;
         case kGrow:
             if (each(n_, [&](size_t) {
-                    for (std::vector<uint32_t> *v : {&mark_, &disc_, &low_, &next_, &parent_, &count_})
+                    for (std::vector<uint32_t> *v :
+                         {&mark_, &disc_, &low_, &next_, &parent_, &count_})
                         v->push_back(0);
                 }))
                 phase_ = kEdges;
@@ -150,7 +168,8 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                     const uint8_t out = moves_out<false>(grid, grid.index(x, y), x, y, r);
                     for (int m = 0; m < 4; ++m)
                         if ((out >> m) & 1) {
-                            const uint32_t other = uint32_t(dec.owner(grid, x + kMoveDx[m], y + kMoveDy[m]));
+                            const uint32_t other =
+                                uint32_t(dec.owner(grid, x + kMoveDx[m], y + kMoveDy[m]));
                             if (mark_[other] == id + 1) continue;
                             mark_[other] = id + 1;
                             to_.push_back(other);
@@ -171,7 +190,7 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
             if (call_.empty()) {
                 if (in_root_) {
                     stack_.pop_back(); // the root
-                    if (!children_) { // alone: a block of its own
+                    if (!children_) {  // alone: a block of its own
                         members_.push_back(root_);
                         block_first_.push_back(uint32_t(members_.size()));
                     }
@@ -264,7 +283,8 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                     out_.up_.push_back(0);
                     out_.end_.push_back(0);
                     if (v < blocks_)
-                        max_size_ = std::max<size_t>(max_size_, block_first_[v + 1] - block_first_[v]);
+                        max_size_ =
+                            std::max<size_t>(max_size_, block_first_[v + 1] - block_first_[v]);
                 })) {
                 b_ = 0;
                 phase_ = kDegree;
@@ -316,7 +336,8 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                 by_size_.resize(stop, 0);
                 break;
             }
-            if (each(blocks_, [&](size_t b) { ++by_size_[block_first_[b + 1] - block_first_[b]]; })) {
+            if (each(blocks_,
+                     [&](size_t b) { ++by_size_[block_first_[b + 1] - block_first_[b]]; })) {
                 at_ = 0;
                 phase_ = kStarts;
             }
@@ -406,8 +427,7 @@ bool BlockTreeBuild::step(const Grid &grid, const Decomposition &dec, size_t &un
                 phase_ = kDone;
             }
             break;
-        case kDone:
-            return true;
+        case kDone: return true;
         }
     return phase_ == kDone;
 }
@@ -435,8 +455,8 @@ Corridor BlockTree::corridor(int32_t from_rect, int32_t to_rect) const {
     return walk_up(from_rect, to_rect, [](uint32_t) {});
 }
 
-void BlockTree::waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec,
-                          int32_t gx, int32_t gy, CorridorBound &b, bool steer) const {
+void BlockTree::waypoints(int32_t from_rect, int32_t to_rect, const Decomposition &dec, int32_t gx,
+                          int32_t gy, CorridorBound &b, bool steer) const {
     b.nodes.clear();
     b.rects.clear();
     b.near = 0;
@@ -574,8 +594,7 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
         bool seen = false; // the id's first change only
         if (scan)
             for (size_t j = 0; j < i && !seen; ++j) seen = changes[j].id == id;
-        else
-            seen = i > 0 && changes[i - 1].id == id;
+        else seen = i > 0 && changes[i - 1].id == id;
         if (seen) continue;
         // An id's first change tells what it held before the update: a
         // rectangle (reshaped or retired), or nothing (created).
@@ -583,7 +602,8 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
             before.push_back(changes[i]);
             before.back().node = node_of_[size_t(id)];
         }
-        if (dec.rects[size_t(id)].live()) now.push_back(Change{id, 0, dec.rects[size_t(id)], kNone});
+        if (dec.rects[size_t(id)].live())
+            now.push_back(Change{id, 0, dec.rects[size_t(id)], kNone});
     }
     // A rectangle covered again exactly as before (a re-cover rebuilds
     // every rectangle near the change, most of them unchanged) keeps its
@@ -593,12 +613,15 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
         return uint64_t(uint16_t(r.x0)) << 48 | uint64_t(uint16_t(r.y0)) << 32 |
                uint64_t(uint16_t(r.x1)) << 16 | uint64_t(uint16_t(r.y1));
     };
-    auto by_bounds = [&](const Change &a, const Change &b) { return bounds(a.was) < bounds(b.was); };
+    auto by_bounds = [&](const Change &a, const Change &b) {
+        return bounds(a.was) < bounds(b.was);
+    };
     if (!scan) std::sort(before.begin(), before.end(), by_bounds);
     constexpr uint32_t kTaken = UINT32_MAX;
     for (Change &r : now) {
         const uint64_t key = bounds(r.was);
-        auto it = scan ? before.begin() : std::lower_bound(before.begin(), before.end(), r, by_bounds);
+        auto it =
+            scan ? before.begin() : std::lower_bound(before.begin(), before.end(), r, by_bounds);
         for (; it != before.end(); ++it) {
             if (bounds(it->was) == key && it->order != kTaken) break;
             if (!scan && bounds(it->was) != key) {
@@ -636,7 +659,8 @@ void BlockTree::repair(const Decomposition &dec, ChangeLog &log) noexcept {
             now[i].order = 0;
         } else {
             for (size_t j = 0; j < i; ++j)
-                if (touch(now[i].was, now[j].was)) now[group(uint32_t(i))].order = group(uint32_t(j));
+                if (touch(now[i].was, now[j].was))
+                    now[group(uint32_t(i))].order = group(uint32_t(j));
         }
     // Each group's label: the tree's path between the blocks of every
     // rectangle the update left as it was and that now touches the group,

@@ -110,7 +110,8 @@ public:
         if (ancestor(at, c.u))
             hint = partition_from(b.nodes, 0, b.near, hint, [at](uint32_t v) { return v >= at; });
         else
-            hint = partition_from(b.nodes, b.near, b.count, hint, [at](uint32_t v) { return v <= at; });
+            hint = partition_from(b.nodes, b.near, b.count, hint,
+                                  [at](uint32_t v) { return v <= at; });
         return int32_t(hint);
     }
 

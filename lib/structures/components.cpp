@@ -8,7 +8,8 @@ namespace rsr {
 
 void CellLabels::widen() {
     if (wide_) return;
-    std::vector<uint32_t> wide = converted_cells<uint32_t>(narrow_, [](uint16_t l) { return uint32_t(l); });
+    std::vector<uint32_t> wide =
+        converted_cells<uint32_t>(narrow_, [](uint16_t l) { return uint32_t(l); });
     wide_cells_.swap(wide);
     std::vector<uint16_t>().swap(narrow_);
     wide_ = true;

@@ -52,7 +52,8 @@ public:
     bool fits(uint32_t l) const { return wide_ || l <= UINT16_MAX; }
     void prefetch(size_t c) const {
         __builtin_prefetch(wide_ ? static_cast<const void *>(wide_cells_.data() + c)
-                                 : static_cast<const void *>(narrow_.data() + c), 1);
+                                 : static_cast<const void *>(narrow_.data() + c),
+                           1);
     }
     // 32 bits a cell from now on. May throw std::bad_alloc (then unchanged).
     void widen();
@@ -176,11 +177,11 @@ private:
         bool dry = false, retired = false;
         std::vector<uint32_t> cells; // every cell it labelled
     };
-    std::vector<Flood> floods_;   // a split's floods (their cells' room kept)
-    std::vector<int> flood_at_;   // by label: the flood holding it, or -1
-    std::vector<uint32_t> ring_, ring_parent_;               // a block's surroundings
-    std::vector<std::pair<uint32_t, uint32_t>> seeds_;      // (label, cell) a piece
-    mutable uint64_t live_ = 0;            // labels in use
+    std::vector<Flood> floods_;                        // a split's floods (their cells' room kept)
+    std::vector<int> flood_at_;                        // by label: the flood holding it, or -1
+    std::vector<uint32_t> ring_, ring_parent_;         // a block's surroundings
+    std::vector<std::pair<uint32_t, uint32_t>> seeds_; // (label, cell) a piece
+    mutable uint64_t live_ = 0;                        // labels in use
     mutable std::atomic<bool> stale_{true};
     mutable std::mutex mutex_;
 };

@@ -448,8 +448,6 @@ uint64_t Decomposition::count_retained(const BitGrid &bits) const {
     return n;
 }
 
-size_t Decomposition::memory_bytes() const {
-    return rect_of.memory_bytes() + rects.memory_bytes();
-}
+size_t Decomposition::memory_bytes() const { return rect_of.memory_bytes() + rects.memory_bytes(); }
 
 } // namespace rsr

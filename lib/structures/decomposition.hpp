@@ -16,8 +16,8 @@
 namespace rsr {
 
 struct DecompositionOptions {
-    bool perimeter_reduction = true;  // retain entrances only, not the whole perimeter
-    bool merge = true;                // merge rectangles sharing a whole side
+    bool perimeter_reduction = true; // retain entrances only, not the whole perimeter
+    bool merge = true;               // merge rectangles sharing a whole side
 };
 
 // Working memory for covering a box with rectangles, allocated before the
@@ -165,17 +165,19 @@ private:
 // default on dao and bg512 moved by under 1.5%).
 class RectLabels {
 public:
-    int32_t operator[](size_t c) const {
-        return wide_ ? wide_cells_[c] : int32_t(narrow_[c]) - 1;
-    }
+    int32_t operator[](size_t c) const { return wide_ ? wide_cells_[c] : int32_t(narrow_[c]) - 1; }
     void set(size_t c, int32_t id) {
         if (wide_) wide_cells_[c] = id;
         else narrow_[c] = uint16_t(id + 1);
     }
     // Cells from..to - 1 (padded, in a row), all `id`.
     void fill(size_t from, size_t to, int32_t id) {
-        if (wide_) std::fill(wide_cells_.begin() + ptrdiff_t(from), wide_cells_.begin() + ptrdiff_t(to), id);
-        else std::fill(narrow_.begin() + ptrdiff_t(from), narrow_.begin() + ptrdiff_t(to), uint16_t(id + 1));
+        if (wide_)
+            std::fill(wide_cells_.begin() + ptrdiff_t(from), wide_cells_.begin() + ptrdiff_t(to),
+                      id);
+        else
+            std::fill(narrow_.begin() + ptrdiff_t(from), narrow_.begin() + ptrdiff_t(to),
+                      uint16_t(id + 1));
     }
     // The first cell of the stretch of cells labelled `id` that ends at
     // padded cell c (whose label is id), going back no further than lo:

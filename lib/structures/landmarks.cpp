@@ -65,7 +65,8 @@ void Landmarks::dial(const Grid &grid, uint32_t source, T *dist, size_t stride, 
             relax(u + 1, now + ws);
             if (!kEight) continue;
             // No corner cutting: a diagonal passes two free cells.
-            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1], fe = !blocked[u + 1];
+            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1],
+                       fe = !blocked[u + 1];
             if (fn && fw) relax(n - 1, now + wd);
             if (fn && fe) relax(n + 1, now + wd);
             if (fs && fw) relax(so - 1, now + wd);
@@ -328,7 +329,8 @@ bool Landmarks::dial_step(const Grid &grid, Redo &r, size_t &units) {
             relax(u - 1, now + ws);
             relax(u + 1, now + ws);
             if (!kEight) continue;
-            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1], fe = !blocked[u + 1];
+            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1],
+                       fe = !blocked[u + 1];
             if (fn && fw) relax(n - 1, now + wd);
             if (fn && fe) relax(n + 1, now + wd);
             if (fs && fw) relax(so - 1, now + wd);
@@ -404,7 +406,8 @@ bool Landmarks::recompute(const Grid &grid, const Components &components, int l,
                 const bool done = pass([&](uint32_t c) {
                     uint32_t near = kUnreached;
                     for (int i = 0; i < k; ++i)
-                        near = std::min<uint32_t>(near, d[size_t(c) * size_t(stride_) + size_t(exact[i])]);
+                        near = std::min<uint32_t>(
+                            near, d[size_t(c) * size_t(stride_) + size_t(exact[i])]);
                     if (near != kUnreached && near >= r.far) r.far = near, r.pick = c;
                 });
                 if (done) {
@@ -426,7 +429,8 @@ bool Landmarks::recompute(const Grid &grid, const Components &components, int l,
             case kRimFar:
                 if (pass([&](uint32_t c) {
                         if (grid.blocked[c] || components.label(grid, c) != r.largest) return;
-                        const double d = grid_distance(grid.x_of(c) - r.cx, grid.y_of(c) - r.cy, grid.eight);
+                        const double d =
+                            grid_distance(grid.x_of(c) - r.cx, grid.y_of(c) - r.cy, grid.eight);
                         if (d > r.far_first) r.far_first = d, r.source = c;
                     }))
                     r.phase = kInit;

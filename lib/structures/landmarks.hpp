@@ -133,14 +133,16 @@ public:
     // value at padded cell c, and a move's weight (lib/base/grid.hpp's Move).
     int slots() const { return stride_; }
     bool trusted(int l) const { return ((live_ >> l) & 1) && heaps_[l].empty(); }
-    uint16_t value(int l, uint32_t c) const { return dist_[size_t(c) * size_t(stride_) + size_t(l)]; }
+    uint16_t value(int l, uint32_t c) const {
+        return dist_[size_t(c) * size_t(stride_) + size_t(l)];
+    }
     uint32_t weight(int move) const { return move < 4 ? straight_ : diagonal_; }
 
     // What a search towards one goal reads, by value (see CorridorBound::View).
     struct Goal {
         const uint16_t *dist = nullptr;
         size_t stride = 0;
-        int n = 0;        // landmarks that reach the goal (none: no bound)
+        int n = 0; // landmarks that reach the goal (none: no bound)
         uint8_t slot[kMost] = {};
         int32_t at_goal[kMost] = {};
         double scale = 0; // distance a unit stands for at least
@@ -187,14 +189,14 @@ private:
     struct Redo {
         int slot = -1;
         int phase = 0;
-        uint32_t cursor = 0;            // the next cell of a pass
-        uint32_t largest = 0;           // the largest component's label
+        uint32_t cursor = 0;  // the next cell of a pass
+        uint32_t largest = 0; // the largest component's label
         uint32_t source = 0, pick = UINT32_MAX, far = 0;
-        int64_t sx = 0, sy = 0, n = 0;  // the rim's centre, summed
+        int64_t sx = 0, sy = 0, n = 0; // the rim's centre, summed
         int32_t cx = 0, cy = 0;
         double far_first = -1;
-        uint32_t now = 0;               // the Dijkstra's bucket
-        size_t next = 0, pending = 0;   // its next entry there, entries left
+        uint32_t now = 0;             // the Dijkstra's bucket
+        size_t next = 0, pending = 0; // its next entry there, entries left
         std::vector<uint32_t> buckets[32];
         size_t memory_bytes() const {
             size_t b = sizeof *this;
@@ -219,14 +221,14 @@ private:
     bool dial_step(const Grid &grid, Redo &r, size_t &units);
 
     RedoUnderWay redo_;
-    int stride_ = 0;              // slots a cell (the landmarks built)
-    uint8_t live_ = 0;            // bit l: landmark l is built and not dropped
-    uint8_t loose_ = 0;           // bit l: a cell blocked since l's values were exact
+    int stride_ = 0;                       // slots a cell (the landmarks built)
+    uint8_t live_ = 0;                     // bit l: landmark l is built and not dropped
+    uint8_t loose_ = 0;                    // bit l: a cell blocked since l's values were exact
     uint32_t straight_ = 1, diagonal_ = 1; // a move's weight in units
-    double scale_ = 1;            // min(1 / straight_, sqrt 2 / diagonal_) (1 on 4-connected maps)
-    std::vector<uint16_t> dist_;  // padded cell * stride_ + landmark
+    double scale_ = 1;           // min(1 / straight_, sqrt 2 / diagonal_) (1 on 4-connected maps)
+    std::vector<uint16_t> dist_; // padded cell * stride_ + landmark
     std::vector<uint32_t> cells_;
-    size_t room_ = 0;             // repair_room of the map
+    size_t room_ = 0; // repair_room of the map
     // Each landmark's repair under way (empty: none), room_ reserved.
     std::vector<HeapEntry> heaps_[kMost];
 };

@@ -63,10 +63,12 @@ void for_each_macro_edge(const Decomposition &dec, const BitGrid &bits, const Re
         const int32_t fixed = s == kTop ? r.y0 : s == kBottom ? r.y1 : s == kLeft ? r.x0 : r.x1;
         const int32_t lo = horizontal ? r.x0 : r.y0, hi = horizontal ? r.x1 : r.y1;
         // The part of the side inside `keep`: where the scans look.
-        if (horizontal ? (fixed < keep.y0 || fixed > keep.y1) : (fixed < keep.x0 || fixed > keep.x1))
+        if (horizontal ? (fixed < keep.y0 || fixed > keep.y1)
+                       : (fixed < keep.x0 || fixed > keep.x1))
             continue;
         const SideBits side(bits, reduce, r, s);
-        const int32_t keep_lo = horizontal ? keep.x0 : keep.y0, keep_hi = horizontal ? keep.x1 : keep.y1;
+        const int32_t keep_lo = horizontal ? keep.x0 : keep.y0,
+                      keep_hi = horizontal ? keep.x1 : keep.y1;
         const int32_t p = horizontal ? mx : my;
         const int32_t D = horizontal ? std::abs(my - fixed) : std::abs(mx - fixed);
         const bool m_opposite = on[s ^ 1];
@@ -77,20 +79,17 @@ void for_each_macro_edge(const Decomposition &dec, const BitGrid &bits, const Re
         };
         // The first retained cell at offset >= j from p in direction dir.
         auto first_from = [&](int32_t dir, int32_t j) {
-            const int32_t v =
-                dir > 0 ? side.next(p + j, keep_hi) : side.prev(p - j, keep_lo);
+            const int32_t v = dir > 0 ? side.next(p + j, keep_hi) : side.prev(p - j, keep_lo);
             if (v >= 0) put(v);
         };
         // Every retained cell at offsets j0..j1 from p in direction dir.
         auto all_in = [&](int32_t dir, int32_t j0, int32_t j1) {
             if (dir > 0) {
                 const int32_t end = std::min(p + j1, keep_hi);
-                for (int32_t v = side.next(p + j0, end); v >= 0; v = side.next(v + 1, end))
-                    put(v);
+                for (int32_t v = side.next(p + j0, end); v >= 0; v = side.next(v + 1, end)) put(v);
             } else {
                 const int32_t end = std::max(p - j1, keep_lo);
-                for (int32_t v = side.prev(p - j0, end); v >= 0; v = side.prev(v - 1, end))
-                    put(v);
+                for (int32_t v = side.prev(p - j0, end); v >= 0; v = side.prev(v - 1, end)) put(v);
             }
         };
 

@@ -20,11 +20,11 @@ enum Side { kTop = 0, kBottom = 1, kLeft = 2, kRight = 3 };
 // another one: the grid moves of an RSR node.
 template <bool kEight>
 [[gnu::always_inline]] inline uint8_t moves_out(const Grid &grid, uint32_t c, int32_t x, int32_t y,
-                                               const Rect &r) {
+                                                const Rect &r) {
     const bool n = y == r.y0, s = y == r.y1, w = x == r.x0, e = x == r.x1;
     if (!(n | s | w | e)) return 0; // inside: every move stays in r
-    uint32_t out = uint32_t(n) << kNorth | uint32_t(s) << kSouth | uint32_t(w) << kWest |
-                   uint32_t(e) << kEast;
+    uint32_t out =
+        uint32_t(n) << kNorth | uint32_t(s) << kSouth | uint32_t(w) << kWest | uint32_t(e) << kEast;
     if (kEight)
         out |= uint32_t(n | w) << kNorthWest | uint32_t(n | e) << kNorthEast |
                uint32_t(s | w) << kSouthWest | uint32_t(s | e) << kSouthEast;
@@ -152,7 +152,8 @@ inline bool is_retained(const Grid &grid, bool reduce, const Rect &r, int32_t x,
     if (!r.contains(x, y) || !r.on_perimeter(x, y)) return false;
     if (!reduce) return true;
     const uint32_t c = grid.index(x, y);
-    return (grid.eight ? moves_out<true>(grid, c, x, y, r) : moves_out<false>(grid, c, x, y, r)) != 0;
+    return (grid.eight ? moves_out<true>(grid, c, x, y, r) : moves_out<false>(grid, c, x, y, r)) !=
+           0;
 }
 
 } // namespace rsr

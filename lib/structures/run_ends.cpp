@@ -79,10 +79,10 @@ const std::array<uint16_t, 256> kEventBits = [] {
     for (int b = 0; b < 256; ++b)
         for (int k = 0; k < 4; ++k) {
             const int32_t dx = kFamilies[k][0], dy = kFamilies[k][1];
-            t[size_t(b)] |= uint16_t((((b & RunEnds::bit(dx, 0)) != 0) |
-                                      ((b & RunEnds::bit(0, dy)) != 0) << 1 |
-                                      ((b & RunEnds::diagonal_bit(dx, dy)) == 0) << 2)
-                                     << (3 * k));
+            t[size_t(b)] |=
+                uint16_t((((b & RunEnds::bit(dx, 0)) != 0) | ((b & RunEnds::bit(0, dy)) != 0) << 1 |
+                          ((b & RunEnds::diagonal_bit(dx, dy)) == 0) << 2)
+                         << (3 * k));
         }
     return t;
 }();
@@ -197,12 +197,17 @@ void RunEnds::refresh_line(const JumpLines &lines, int32_t l, int32_t from, bool
             // loop on the small maps, where it cost 2% of an update.)
             auto visit = [&](auto ask) -> bool { // true: the rest is settled
                 for (size_t i = lo; i < hi; ++i, anti += anti_step, main += main_step,
-                            mask = !along ? mask : ahead ? mask >> 1 : mask << 1,
-                            main_mask = !along ? main_mask : ahead ? main_mask >> 1 : main_mask << 1) {
+                            mask = !along           ? mask
+                                            : ahead ? mask >> 1
+                                                    : mask << 1,
+                            main_mask = !along      ? main_mask
+                                            : ahead ? main_mask >> 1
+                                                    : main_mask << 1) {
                     if constexpr (decltype(ask)::value)
                         for (ptrdiff_t at : {anti + kAhead * anti_step, main + kAhead * main_step})
-                            __builtin_prefetch(
-                                reinterpret_cast<const void *>(base + uintptr_t(at) * sizeof(uint64_t)), 1);
+                            __builtin_prefetch(reinterpret_cast<const void *>(
+                                                   base + uintptr_t(at) * sizeof(uint64_t)),
+                                               1);
                     if ((walls >> i) & 1) continue; // blocked cells hold nothing
                     uint64_t &first = events_[size_t(anti)];
                     if (((first & mask) != 0) == bool((live >> i) & 1)) {
@@ -412,7 +417,8 @@ void RunEnds::update(const Grid &grid, const BitGrid &lines, int32_t x0, int32_t
             const uint32_t c = at(x, y);
             const uint8_t legal = diagonal_bits(blocked, c, stride);
             for (const auto &d : kFamilies) {
-                set_event(x, y, d[0], d[1], kEnd, !blocked[c] && !(legal & diagonal_bit(d[0], d[1])));
+                set_event(x, y, d[0], d[1], kEnd,
+                          !blocked[c] && !(legal & diagonal_bit(d[0], d[1])));
                 if (!blocked[c]) continue; // a blocked cell holds nothing
                 set_event(x, y, d[0], d[1], kAlongX, false);
                 set_event(x, y, d[0], d[1], kAlongY, false);

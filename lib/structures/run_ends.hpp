@@ -52,7 +52,8 @@ public:
         if (events_.empty()) {
             if (!bytes_.empty())
                 for (int32_t k = -1; k <= 1; ++k)
-                    __builtin_prefetch(bytes_.data() + size_t(y + k) * size_t(stride_) + size_t(x), 1);
+                    __builtin_prefetch(bytes_.data() + size_t(y + k) * size_t(stride_) + size_t(x),
+                                       1);
             return;
         }
         for (int32_t dx = -1; dx <= 1; dx += 2)
@@ -134,7 +135,9 @@ private:
     // repair down a column writes bits a few to a cache line, not a byte a
     // row (a cache miss each: most of an update on a large open map).
     static constexpr size_t kKinds = 3; // words of a group: along x, along y, end
-    static size_t kind_index(uint32_t kind) { return kind == kAlongX ? 0 : kind == kAlongY ? 1 : 2; }
+    static size_t kind_index(uint32_t kind) {
+        return kind == kAlongX ? 0 : kind == kAlongY ? 1 : 2;
+    }
     static int family(int32_t dx, int32_t dy) { return (dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0); }
     // x + y constant along the line (north-east, south-west) or x - y.
     static bool anti(int32_t dx, int32_t dy) { return dx == -dy; }
@@ -237,7 +240,7 @@ private:
     std::vector<uint8_t> bytes_;   // 4-connected maps only
     std::vector<uint64_t> events_; // 8-connected maps only
     int32_t stride_ = 0, rows_ = 0;
-    bool by_y_ = false; // positions along a line are rows, not columns
+    bool by_y_ = false;            // positions along a line are rows, not columns
     size_t groups_ = 0, span_ = 0; // groups of 64 positions; lines a group
     int32_t reach_ = 0;            // the last r of a group: min(63, positions - 1)
     bool large_ = false;           // a map of kLargeMapCells or more: prefetch (update)

@@ -54,8 +54,7 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
         if (b[s]) continue;
         for (int t = 0; t < W * H; ++t) {
             if (b[t] || t == s || dist[size_t(s)][size_t(t)] < 0) continue;
-            const rsr::Corridor corridor =
-                map->blocks.corridor(rect[size_t(s)], rect[size_t(t)]);
+            const rsr::Corridor corridor = map->blocks.corridor(rect[size_t(s)], rect[size_t(t)]);
             RSR_REQUIRE(!corridor.all, "%s: (%d,%d) and (%d,%d) in different trees", what, s % W,
                         s / W, t % W, t / W);
             const double d = dist[size_t(s)][size_t(t)];
@@ -66,7 +65,8 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
             if (check_bound) {
                 map->blocks.waypoints(rect[size_t(s)], rect[size_t(t)], dec, t % W, t / W, bound);
                 RSR_REQUIRE(bound.ends.u == corridor.u && bound.ends.w == corridor.w &&
-                                bound.ends.lca == corridor.lca && bound.ends.above == corridor.above,
+                                bound.ends.lca == corridor.lca &&
+                                bound.ends.above == corridor.above,
                             "%s: the waypoints' corridor differs", what);
                 std::fill(h.begin(), h.end(), -1.0);
             }
@@ -77,8 +77,8 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
                 pruned += !allowed;
                 if (check_bound) {
                     const int32_t seg = map->blocks.segment(view, rect[size_t(c)], hint);
-                    RSR_REQUIRE((seg >= 0) == allowed, "%s: (%d,%d) segment %d, allowed %d",
-                                what, c % W, c / W, int(seg), int(allowed));
+                    RSR_REQUIRE((seg >= 0) == allowed, "%s: (%d,%d) segment %d, allowed %d", what,
+                                c % W, c / W, int(seg), int(allowed));
                 }
                 if (allowed && check_bound) {
                     const int32_t seg = map->blocks.segment(view, rect[size_t(c)], hint);
@@ -108,19 +108,21 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
             for (int c = 0; c < W * H; ++c) {
                 if (h[size_t(c)] < 0) continue;
                 const int x = c % W, y = c / W;
-                constexpr std::array<std::array<int, 2>, 4> kMoves{{{1, 0}, {0, 1}, {1, 1}, {-1, 1}}};
+                constexpr std::array<std::array<int, 2>, 4> kMoves{
+                    {{1, 0}, {0, 1}, {1, 1}, {-1, 1}}};
                 for (const std::array<int, 2> &m : kMoves) {
                     const int nx = x + m[0], ny = y + m[1];
                     if (nx < 0 || nx >= W || ny >= H || (m[0] && m[1] && !eight)) continue;
                     const int n = ny * W + nx;
                     if (h[size_t(n)] < 0) continue;
-                    if (m[0] && m[1] && (b[y * W + nx] || b[ny * W + x])) continue; // no corner cutting
+                    if (m[0] && m[1] && (b[y * W + nx] || b[ny * W + x]))
+                        continue; // no corner cutting
                     const double cost = m[0] && m[1] ? std::sqrt(2.0) : 1.0;
                     RSR_REQUIRE(std::fabs(h[size_t(c)] - h[size_t(n)]) <= cost + 1e-9,
                                 "%s, %d-connected: the bound to (%d,%d) drops %.3f -> %.3f from "
                                 "(%d,%d) to (%d,%d)",
-                                what, eight ? 8 : 4, t % W, t / W, h[size_t(c)], h[size_t(n)], x,
-                                y, nx, ny);
+                                what, eight ? 8 : 4, t % W, t / W, h[size_t(c)], h[size_t(n)], x, y,
+                                nx, ny);
                 }
             }
         }
@@ -139,8 +141,8 @@ void check_promise(rsr_map *map, const uint8_t *b, int eight, const char *what, 
                         t / W, int(st));
             const double cost = rsr_path_cost(path), want = dist[size_t(s)][size_t(t)];
             RSR_REQUIRE(std::fabs(cost - want) < 1e-6,
-                        "%s, %d-connected: JPS pruned (%d,%d)-(%d,%d) costs %.4f, optimum %.4f", what,
-                        eight ? 8 : 4, s % W, s / W, t % W, t / W, cost, want);
+                        "%s, %d-connected: JPS pruned (%d,%d)-(%d,%d) costs %.4f, optimum %.4f",
+                        what, eight ? 8 : 4, s % W, s / W, t % W, t / W, cost, want);
             const char *fault = oracle_check_walk(b, W, H, eight, s % W, s / W, t % W, t / W,
                                                   rsr_path_points(path), rsr_path_size(path), cost);
             RSR_REQUIRE(!fault, "%s: JPS pruned (%d,%d)-(%d,%d): %s", what, s % W, s / W, t % W,
@@ -258,9 +260,9 @@ START_TEST(an_update_keeps_the_tree) {
     int s = 0, t = W * H - 1;
     while (b[s]) ++s;
     while (b[t]) --t;
-    ck_assert_int_eq(rsr_find_path_with(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS_PRUNED,
-                                        path),
-                     RSR_ERR_NOT_PREPROCESSED);
+    ck_assert_int_eq(
+        rsr_find_path_with(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS_PRUNED, path),
+        RSR_ERR_NOT_PREPROCESSED);
     rsr_path_destroy(path);
     rsr_map_destroy(map);
 }
@@ -300,7 +302,7 @@ START_TEST(maintenance_builds_the_tree_again) {
             rsr_find_path_begin(map, s % W, s / W, t % W, t / W, RSR_ALGORITHM_JPS, jps_path);
         const uint64_t version = map->version, pruning_version = map->pruning_version;
         map->choice_stale = false; // the tree alone
-        map->maintain_units = 1; // a step of one unit: not done in one call
+        map->maintain_units = 1;   // a step of one unit: not done in one call
         ck_assert_int_eq(rsr_map_maintain(map, 0), RSR_IN_PROGRESS);
         ck_assert(map->blocks.repaired());
         map->maintain_units = rsr::kMaintainUnits;

@@ -35,7 +35,8 @@ void check_run_ends(const rsr_map *map, const char *what) {
     if (!e.built()) return;
     auto stored_live = [&](int32_t x, int32_t y, int32_t dx, int32_t dy) {
         if (g.eight) return e.live(x, y, dx, dy);
-        return (e.bytes()[size_t(y) * size_t(g.stride) + size_t(x)] & rsr::RunEnds::bit(dx, dy)) != 0;
+        return (e.bytes()[size_t(y) * size_t(g.stride) + size_t(x)] & rsr::RunEnds::bit(dx, dy)) !=
+               0;
     };
     auto blocked = [&](int32_t x, int32_t y) { // padded coordinates
         return g.blocked[size_t(y) * size_t(g.stride) + size_t(x)] != 0;
@@ -57,10 +58,10 @@ void check_run_ends(const rsr_map *map, const char *what) {
         for (int32_t x = 1; x <= g.width; ++x) {
             if (blocked(x, y)) continue;
             for (int32_t d = -1; d <= 1; d += 2) {
-                RSR_REQUIRE(stored_live(x, y, d, 0) == live(x, y, d, 0),
-                            "%s: (%d,%d) run %+d,0", what, x - 1, y - 1, d);
-                RSR_REQUIRE(stored_live(x, y, 0, d) == live(x, y, 0, d),
-                            "%s: (%d,%d) run 0,%+d", what, x - 1, y - 1, d);
+                RSR_REQUIRE(stored_live(x, y, d, 0) == live(x, y, d, 0), "%s: (%d,%d) run %+d,0",
+                            what, x - 1, y - 1, d);
+                RSR_REQUIRE(stored_live(x, y, 0, d) == live(x, y, 0, d), "%s: (%d,%d) run 0,%+d",
+                            what, x - 1, y - 1, d);
             }
             if (!g.eight) continue;
             for (int32_t dy = -1; dy <= 1; dy += 2)
@@ -106,13 +107,14 @@ void check_retained(const rsr::Grid &g, const rsr::BitGrid &bits, const rsr::Dec
         const rsr::Rect r = d.rects[id];
         if (!r.live()) continue;
         for (int32_t y = r.y0; y <= r.y1; ++y)
-            for (int32_t x = r.x0; x <= r.x1; ++x)
-                count += defined(r, x, y);
+            for (int32_t x = r.x0; x <= r.x1; ++x) count += defined(r, x, y);
         for (int s = 0; s < 4; ++s) {
             const rsr::SideBits side(bits, reduce, r, s);
             const bool horizontal = s == rsr::kTop || s == rsr::kBottom;
-            const int32_t fixed = s == rsr::kTop ? r.y0 : s == rsr::kBottom ? r.y1
-                                : s == rsr::kLeft ? r.x0 : r.x1;
+            const int32_t fixed = s == rsr::kTop      ? r.y0
+                                  : s == rsr::kBottom ? r.y1
+                                  : s == rsr::kLeft   ? r.x0
+                                                      : r.x1;
             const int32_t lo = horizontal ? r.x0 : r.y0, hi = horizontal ? r.x1 : r.y1;
             std::vector<int> want(size_t(hi - lo + 1));
             uint32_t on = 0;
@@ -144,8 +146,8 @@ void check_retained(const rsr::Grid &g, const rsr::BitGrid &bits, const rsr::Dec
 }
 
 // Every free cell in exactly one live rectangle, every live rectangle free
-// and found from its cells (its perimeter labelled exactly), the bit grid and run ends equal to a fresh build, and the
-// retained cells as defined.
+// and found from its cells (its perimeter labelled exactly), the bit grid and run ends equal to a
+// fresh build, and the retained cells as defined.
 void check_invariants(const rsr_map *map, const char *what) {
     const rsr::Grid &g = map->grid;
     const rsr::Decomposition &d = *map->dec;
@@ -156,23 +158,24 @@ void check_invariants(const rsr_map *map, const char *what) {
         ++live;
         for (int32_t y = r.y0; y <= r.y1; ++y)
             for (int32_t x = r.x0; x <= r.x1; ++x) {
-                RSR_REQUIRE(g.free_at(x, y), "%s: rectangle %zu covers blocked (%d,%d)", what, id, x, y);
+                RSR_REQUIRE(g.free_at(x, y), "%s: rectangle %zu covers blocked (%d,%d)", what, id,
+                            x, y);
                 RSR_REQUIRE(d.owner(g, x, y) == int32_t(id),
                             "%s: (%d,%d) in rectangle %zu is found in %d", what, x, y, id,
                             d.owner(g, x, y));
                 // A perimeter cell's label is exact (an interior one may be older).
                 RSR_REQUIRE(!r.on_perimeter(x, y) || d.rect_of[g.index(x, y)] == int32_t(id),
-                            "%s: (%d,%d) on rectangle %zu's perimeter is labelled %d", what, x,
-                            y, id, d.rect_of[g.index(x, y)]);
+                            "%s: (%d,%d) on rectangle %zu's perimeter is labelled %d", what, x, y,
+                            id, d.rect_of[g.index(x, y)]);
             }
     }
     RSR_REQUIRE(live == d.live_rects, "%s: %llu live rectangles, counted %llu", what,
-                  (unsigned long long)live, (unsigned long long)d.live_rects);
+                (unsigned long long)live, (unsigned long long)d.live_rects);
     for (int32_t y = 0; y < g.height; ++y)
         for (int32_t x = 0; x < g.width; ++x) {
             int32_t id = d.rect_of[g.index(x, y)];
             RSR_REQUIRE(g.free_at(x, y) == (id >= 0), "%s: (%d,%d) free=%d but rectangle %d", what,
-                          x, y, int(g.free_at(x, y)), id);
+                        x, y, int(g.free_at(x, y)), id);
         }
     rsr::BitGrid bits;
     bits.build(g);
@@ -184,13 +187,15 @@ void check_invariants(const rsr_map *map, const char *what) {
     check_retained(g, map->bits, d, what);
 }
 
-void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight, const char *what) {
+void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight,
+                   const char *what) {
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     std::vector<double> dist(size_t(w * h));
     // RSR itself on a preprocessed map (the default may pick JPS there),
     // and JPS, the default on a plain one, as well below.
-    const rsr_algorithm first = rsr_map_is_preprocessed(map) ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_AUTO;
+    const rsr_algorithm first =
+        rsr_map_is_preprocessed(map) ? RSR_ALGORITHM_RSR : RSR_ALGORITHM_AUTO;
     for (int s = 0; s < w * h; ++s) {
         if (b[s]) continue;
         oracle_dijkstra(b, w, h, eight, s % w, s / w, dist.data());
@@ -198,14 +203,16 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
             if (b[t]) continue;
             rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, first, path);
             if (dist[size_t(t)] < 0) {
-                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
-                              what, s % w, s / w, t % w, t / w, st);
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                            "%s (%d,%d)->(%d,%d): status %d, expected no path", what, s % w, s / w,
+                            t % w, t / w, st);
                 st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS, path);
-                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): JPS status %d, expected no path",
-                            what, s % w, s / w, t % w, t / w, st);
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                            "%s (%d,%d)->(%d,%d): JPS status %d, expected no path", what, s % w,
+                            s / w, t % w, t / w, st);
                 if (rsr_map_is_preprocessed(map)) {
-                    st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
-                                            RSR_ALGORITHM_JPS_PLUS, path);
+                    st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_JPS_PLUS,
+                                            path);
                     RSR_REQUIRE(st == RSR_ERR_NO_PATH,
                                 "%s (%d,%d)->(%d,%d): JPS+ status %d, expected no path", what,
                                 s % w, s / w, t % w, t / w, st);
@@ -213,20 +220,19 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
                 continue;
             }
             RSR_REQUIRE(st == RSR_OK, "%s (%d,%d)->(%d,%d): status %d", what, s % w, s / w, t % w,
-                          t / w, st);
+                        t / w, st);
             RSR_REQUIRE(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
-                          "%s (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what, s % w, s / w, t % w,
-                          t / w, rsr_path_cost(path), dist[size_t(t)]);
-            const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
-                                                  rsr_path_points(path), rsr_path_size(path),
-                                                  rsr_path_cost(path));
+                        "%s (%d,%d)->(%d,%d): cost %.6f, optimum %.6f", what, s % w, s / w, t % w,
+                        t / w, rsr_path_cost(path), dist[size_t(t)]);
+            const char *fault =
+                oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w, rsr_path_points(path),
+                                  rsr_path_size(path), rsr_path_cost(path));
             RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
             // Jump point search reads the bit grid the updates keep current,
             // JPS+ the run ends too, and JPS pruned the block tree (stale
             // since an update, when it answers as JPS+).
-            for (rsr_algorithm jps :
-                 {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS, RSR_ALGORITHM_JPS_PRUNED,
-                  RSR_ALGORITHM_JPS_LANDMARKS}) {
+            for (rsr_algorithm jps : {RSR_ALGORITHM_JPS, RSR_ALGORITHM_JPS_PLUS,
+                                      RSR_ALGORITHM_JPS_PRUNED, RSR_ALGORITHM_JPS_LANDMARKS}) {
                 if (jps != RSR_ALGORITHM_JPS && !rsr_map_is_preprocessed(map)) continue;
                 const char *name = jps == RSR_ALGORITHM_JPS          ? "JPS"
                                    : jps == RSR_ALGORITHM_JPS_PLUS   ? "JPS+"
@@ -280,8 +286,9 @@ void churn(int seed, int maps, bool local = false) {
         std::vector<uint8_t> b(size_t(w * h));
         oracle_fill(&rng, oracle_below(&rng, ORACLE_KINDS), w, h, b.data());
         rsr_map *map;
-        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
+        ck_assert_int_eq(
+            rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+            RSR_OK);
         const int options = oracle_below(&rng, 8);
         rsr_map_set_option(map, RSR_OPTION_PERIMETER_REDUCTION, options & 1);
         rsr_map_set_option(map, RSR_OPTION_ONLINE_PRUNING, (options >> 1) & 1);
@@ -300,7 +307,8 @@ void churn(int seed, int maps, bool local = false) {
                     for (auto &p : patch) p = oracle_below(&rng, 100) < density;
                     ck_assert_int_eq(rsr_update_region(map, x, y, rw, rh, patch.data()), RSR_OK);
                     for (int j = 0; j < rh; ++j)
-                        for (int i = 0; i < rw; ++i) b[size_t((y + j) * w + x + i)] = patch[size_t(j * rw + i)];
+                        for (int i = 0; i < rw; ++i)
+                            b[size_t((y + j) * w + x + i)] = patch[size_t(j * rw + i)];
                     break;
                 }
                 case 1: // out of range: an error, nothing changes
@@ -329,7 +337,7 @@ void churn(int seed, int maps, bool local = false) {
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x)
                     RSR_REQUIRE(rsr_map_is_blocked(map, x, y) == b[size_t(y * w + x)],
-                                  "%s: map and mirror disagree at (%d,%d)", what, x, y);
+                                "%s: map and mirror disagree at (%d,%d)", what, x, y);
             check_invariants(map, what);
             check_queries(map, b.data(), w, h, eight, what);
             if (batch % 3 == 2) { // the landmarks' repairs finished, the tree built again
@@ -343,7 +351,8 @@ void churn(int seed, int maps, bool local = false) {
         // Built again from scratch on the churned grid: the block tree is
         // current, and JPS pruned prunes.
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
-        RSR_REQUIRE(map->blocks.built(), "seed %d map %d: no block tree after rsr_preprocess", seed, m);
+        RSR_REQUIRE(map->blocks.built(), "seed %d map %d: no block tree after rsr_preprocess", seed,
+                    m);
         check_queries(map, b.data(), w, h, eight, "after the churn, preprocessed again");
         rsr_map_destroy(map);
     }
@@ -362,8 +371,9 @@ START_TEST(churn_start_goal) {
     std::vector<uint8_t> b(size_t(w * h), 0);
     for (int eight = 0; eight < 2; ++eight) {
         rsr_map *map;
-        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
-                         RSR_OK);
+        ck_assert_int_eq(
+            rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+            RSR_OK);
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
         rsr_path *path;
         ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
@@ -406,7 +416,8 @@ START_TEST(churn_split_merge) {
                 std::vector<uint8_t> b(size_t(c.w * c.h), 0);
                 rsr_map *map;
                 ck_assert_int_eq(rsr_map_create(c.w, c.h, b.data(),
-                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                                                &map),
                                  RSR_OK);
                 rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
                 map->recover_cells = 0; // these maps are small: force split and merge
@@ -442,7 +453,8 @@ START_TEST(churn_block_every_cell) {
                 std::vector<uint8_t> b(size_t(w * h), 0);
                 rsr_map *map;
                 ck_assert_int_eq(rsr_map_create(w, h, b.data(),
-                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+                                                eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
+                                                &map),
                                  RSR_OK);
                 rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, merge);
                 map->recover_cells = 0; // force the split, however small the room
@@ -457,8 +469,9 @@ START_TEST(churn_block_every_cell) {
                         ck_assert_int_eq(rsr_update_cell(map, step[0] % w, step[0] / w, step[1]),
                                          RSR_OK);
                         char what[96];
-                        std::snprintf(what, sizeof what, "%dx%d %d-conn merge %d: (%d,%d) set %d", w,
-                                      h, eight ? 8 : 4, merge, step[0] % w, step[0] / w, step[1]);
+                        std::snprintf(what, sizeof what, "%dx%d %d-conn merge %d: (%d,%d) set %d",
+                                      w, h, eight ? 8 : 4, merge, step[0] % w, step[0] / w,
+                                      step[1]);
                         check_invariants(map, what);
                         check_queries(map, b.data(), w, h, eight, what);
                     }
@@ -473,8 +486,8 @@ END_TEST
 // re-cover keeps the larger rectangle's id and refreshes only its seams.
 // From `sources` random cells (the free ones), to `targets` random cells
 // each: every search in algs against Dijkstra on b, every path walked.
-void check_sampled_queries(const rsr_map *map, rsr_path *path, const std::vector<uint8_t> &b,
-                           int w, int h, int eight, oracle_rng *rng, int sources, int targets,
+void check_sampled_queries(const rsr_map *map, rsr_path *path, const std::vector<uint8_t> &b, int w,
+                           int h, int eight, oracle_rng *rng, int sources, int targets,
                            std::initializer_list<rsr_algorithm> algs, const char *what) {
     std::vector<double> dist(size_t(w * h));
     for (int k = 0; k < sources; ++k) {
@@ -485,7 +498,8 @@ void check_sampled_queries(const rsr_map *map, rsr_path *path, const std::vector
             const int t = oracle_below(rng, w * h);
             if (b[size_t(t)]) continue;
             for (rsr_algorithm alg : algs) {
-                const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, alg, path);
+                const rsr_status st =
+                    rsr_find_path_with(map, s % w, s / w, t % w, t / w, alg, path);
                 if (dist[size_t(t)] < 0) {
                     RSR_REQUIRE(st == RSR_ERR_NO_PATH,
                                 "%s (%d,%d)->(%d,%d) alg %d: status %d, no path", what, s % w,
@@ -515,9 +529,9 @@ START_TEST(churn_recover_beside_rooms) {
     std::vector<uint8_t> b(size_t(w * h), 0);
     for (int y = 0; y < h; ++y) b[size_t(y * w + 20)] = y != 5 && y != 17; // a wall, two doors
     rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                    &map),
-                     RSR_OK);
+    ck_assert_int_eq(
+        rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+        RSR_OK);
     rsr_map_set_option(map, RSR_OPTION_MERGE_RECTANGLES, 1);
     map->recover_cells = UINT64_MAX; // every single-cell update re-covers and merges
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
@@ -557,9 +571,9 @@ START_TEST(churn_large_rooms) {
             b[size_t(y * w + x)] = wall || oracle_below(&rng, 200) == 0;
         }
     rsr_map *map;
-    ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                    &map),
-                     RSR_OK);
+    ck_assert_int_eq(
+        rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+        RSR_OK);
     map->recover_cells = 0; // split and merge, however small the room
     ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     rsr_path *path;
@@ -611,19 +625,20 @@ void check_fresh(const uint8_t *b, int w, int h, int eight, int merge, oracle_rn
         for (int q = 0; q < 50; ++q) {
             const int t = free_cell();
             if (t < 0) break;
-            const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w,
-                                                     RSR_ALGORITHM_RSR, path);
+            const rsr_status st =
+                rsr_find_path_with(map, s % w, s / w, t % w, t / w, RSR_ALGORITHM_RSR, path);
             if (dist[size_t(t)] < 0) {
-                RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): status %d, expected no path",
-                            what, s % w, s / w, t % w, t / w, st);
+                RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                            "%s (%d,%d)->(%d,%d): status %d, expected no path", what, s % w, s / w,
+                            t % w, t / w, st);
                 continue;
             }
             RSR_REQUIRE(st == RSR_OK && std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6,
-                        "%s (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f", what, s % w, s / w,
-                        t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
-            const char *fault = oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w,
-                                                  rsr_path_points(path), rsr_path_size(path),
-                                                  rsr_path_cost(path));
+                        "%s (%d,%d)->(%d,%d): status %d cost %.6f, optimum %.6f", what, s % w,
+                        s / w, t % w, t / w, st, rsr_path_cost(path), dist[size_t(t)]);
+            const char *fault =
+                oracle_check_walk(b, w, h, eight, s % w, s / w, t % w, t / w, rsr_path_points(path),
+                                  rsr_path_size(path), rsr_path_cost(path));
             RSR_REQUIRE(!fault, "%s (%d,%d)->(%d,%d): %s", what, s % w, s / w, t % w, t / w, fault);
         }
     }

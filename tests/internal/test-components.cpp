@@ -29,9 +29,9 @@ struct World {
 
     World(int w_, int h_, bool eight_, bool preprocess, std::vector<uint8_t> cells)
         : w(w_), h(h_), eight(eight_), b(std::move(cells)) {
-        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                        &map),
-                         RSR_OK);
+        ck_assert_int_eq(
+            rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+            RSR_OK);
         if (preprocess) ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
     }
     ~World() { rsr_map_destroy(map); }
@@ -91,8 +91,8 @@ int check_labels(const World &s, const char *what) {
                     l, mine);
         if (comp_of_label.size() <= l) comp_of_label.resize(l + 1, -1);
         if (comp_of_label[l] < 0) comp_of_label[l] = comp[size_t(c)];
-        RSR_REQUIRE(comp_of_label[l] == comp[size_t(c)], "%s: label %u names two components",
-                    what, l);
+        RSR_REQUIRE(comp_of_label[l] == comp[size_t(c)], "%s: label %u names two components", what,
+                    l);
     }
     uint64_t stat = 0;
     ck_assert_int_eq(rsr_map_get_stat(s.map, RSR_MAP_STAT_COMPONENTS, &stat), RSR_OK);
@@ -166,7 +166,9 @@ START_TEST(random_regions_against_the_flood) {
             std::vector<uint8_t> cells(size_t(rw * rh));
             const int fill = int(oracle_below(&rng, 4));
             for (auto &c : cells)
-                c = uint8_t(fill < 2 ? fill : fill == 2 ? oracle_below(&rng, 2) : oracle_below(&rng, 5) != 0);
+                c = uint8_t(fill < 2    ? fill
+                            : fill == 2 ? oracle_below(&rng, 2)
+                                        : oracle_below(&rng, 5) != 0);
             ++regions;
             const bool fresh = s.region(x, y, rw, rh, cells);
             local += fresh;

@@ -49,8 +49,9 @@ void check_values(const rsr_map *map, bool fresh, const char *what) {
         each_move(g, [&](uint32_t u, uint32_t v, int m) {
             const int32_t a = lm.value(l, u), b = lm.value(l, v);
             const bool ua = a == rsr::Landmarks::kUnreached, ub = b == rsr::Landmarks::kUnreached;
-            RSR_REQUIRE(ua == ub, "%s: landmark %d reaches one of (%d,%d) (%d) and (%d,%d) (%d) only",
-                        what, l, g.x_of(u), g.y_of(u), a, g.x_of(v), g.y_of(v), b);
+            RSR_REQUIRE(ua == ub,
+                        "%s: landmark %d reaches one of (%d,%d) (%d) and (%d,%d) (%d) only", what,
+                        l, g.x_of(u), g.y_of(u), a, g.x_of(v), g.y_of(v), b);
             RSR_REQUIRE(ua || std::abs(a - b) <= int32_t(lm.weight(m)),
                         "%s: landmark %d: (%d,%d) %d and (%d,%d) %d, a move of weight %u", what, l,
                         g.x_of(u), g.y_of(u), a, g.x_of(v), g.y_of(v), b, lm.weight(m));
@@ -77,8 +78,9 @@ void check_values(const rsr_map *map, bool fresh, const char *what) {
         }
         for (uint32_t c = 0; c < g.cells(); ++c) {
             if (g.blocked[c]) continue;
-            const uint32_t want = d[c] == UINT32_MAX ? rsr::Landmarks::kUnreached
-                                                     : std::min<uint32_t>(d[c], rsr::Landmarks::kCap);
+            const uint32_t want = d[c] == UINT32_MAX
+                                      ? rsr::Landmarks::kUnreached
+                                      : std::min<uint32_t>(d[c], rsr::Landmarks::kCap);
             RSR_REQUIRE(lm.value(l, c) == want, "%s: landmark %d at (%d,%d): %u, Dijkstra %u", what,
                         l, g.x_of(c), g.y_of(c), lm.value(l, c), want);
         }
@@ -87,7 +89,8 @@ void check_values(const rsr_map *map, bool fresh, const char *what) {
 
 // (b) and (c): the bound towards every goal never above the distance, and
 // JPS with landmarks (and the default) at the optimum with a legal walk.
-void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight, const char *what) {
+void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight,
+                   const char *what) {
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     const rsr::Grid &g = map->grid;
@@ -109,7 +112,8 @@ void check_queries(const rsr_map *map, const uint8_t *b, int w, int h, int eight
             for (rsr_algorithm a : {RSR_ALGORITHM_JPS_LANDMARKS, RSR_ALGORITHM_AUTO}) {
                 const rsr_status st = rsr_find_path_with(map, s % w, s / w, t % w, t / w, a, path);
                 if (dist[size_t(s)] < 0) {
-                    RSR_REQUIRE(st == RSR_ERR_NO_PATH, "%s (%d,%d)->(%d,%d): algorithm %d status %d, expected no path",
+                    RSR_REQUIRE(st == RSR_ERR_NO_PATH,
+                                "%s (%d,%d)->(%d,%d): algorithm %d status %d, expected no path",
                                 what, s % w, s / w, t % w, t / w, int(a), st);
                     continue;
                 }
@@ -159,13 +163,13 @@ START_TEST(fresh_landmarks_all_pairs) {
         const std::vector<uint8_t> &b = c.b;
         rsr_map *map = c.map;
         char what[96];
-        std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks)", int(_i), m,
-                      w, h, eight ? 8 : 4, count);
+        std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks)", int(_i),
+                      m, w, h, eight ? 8 : 4, count);
         // Placed wherever two free cells are joined.
         int joined = 0;
         for (int c = 0; c + 1 < w * h && !joined; ++c)
-            joined = !b[size_t(c)] && ((c % w + 1 < w && !b[size_t(c + 1)]) ||
-                                       (c + w < w * h && !b[size_t(c + w)]));
+            joined = !b[size_t(c)] &&
+                     ((c % w + 1 < w && !b[size_t(c + 1)]) || (c + w < w * h && !b[size_t(c + w)]));
         RSR_REQUIRE(!joined || map->landmarks.count() >= 1, "%s: no landmark placed", what);
         check_values(map, true, what);
         check_queries(map, b.data(), w, h, eight, what);
@@ -186,7 +190,8 @@ START_TEST(landmarks_through_updates) {
             for (int u = 0; u < updates; ++u) {
                 const int x = oracle_below(&rng, w), y = oracle_below(&rng, h);
                 if (oracle_below(&rng, 5) == 0) { // a region
-                    const int rw = 1 + oracle_below(&rng, w - x), rh = 1 + oracle_below(&rng, h - y);
+                    const int rw = 1 + oracle_below(&rng, w - x),
+                              rh = 1 + oracle_below(&rng, h - y);
                     std::vector<uint8_t> patch(size_t(rw * rh));
                     const int density = oracle_below(&rng, 100);
                     for (auto &p : patch) p = oracle_below(&rng, 100) < density;
@@ -204,8 +209,9 @@ START_TEST(landmarks_through_updates) {
             // (the repairs left, and what blocking loosened).
             const bool maintained = oracle_below(&rng, 2);
             char what[112];
-            std::snprintf(what, sizeof what, "seed %d map %d (%dx%d, %d-conn, %d landmarks) batch %d",
-                          int(_i), m, w, h, eight ? 8 : 4, count, batch);
+            std::snprintf(what, sizeof what,
+                          "seed %d map %d (%dx%d, %d-conn, %d landmarks) batch %d", int(_i), m, w,
+                          h, eight ? 8 : 4, count, batch);
             if (maintained) {
                 bool all_inexact = true;
                 for (int l = 0; l < map->landmarks.slots(); ++l)
@@ -218,7 +224,8 @@ START_TEST(landmarks_through_updates) {
                 fresh.build(map->grid, map->components, map->landmarks.slots());
                 for (size_t l = 0; all_inexact && l < fresh.cells().size(); ++l) {
                     const uint32_t got = map->landmarks.cells()[l], want = fresh.cells()[l];
-                    RSR_REQUIRE(got == want, "%s: landmark %d maintained at (%d,%d), a fresh build's at (%d,%d)",
+                    RSR_REQUIRE(got == want,
+                                "%s: landmark %d maintained at (%d,%d), a fresh build's at (%d,%d)",
                                 what, int(l), map->grid.x_of(got), map->grid.y_of(got),
                                 map->grid.x_of(want), map->grid.y_of(want));
                 }
@@ -237,7 +244,8 @@ START_TEST(budget_and_option) {
     std::vector<uint8_t> b(size_t(w * h), 0);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            if ((x % 32 == 0 && y % 16 != 8) || (y % 32 == 0 && x % 16 != 8)) b[size_t(y * w + x)] = 1;
+            if ((x % 32 == 0 && y % 16 != 8) || (y % 32 == 0 && x % 16 != 8))
+                b[size_t(y * w + x)] = 1;
     rsr_map *map;
     ck_assert_int_eq(rsr_map_create(w, h, b.data(), RSR_NEIGHBORHOOD_8, &map), RSR_OK);
     uint64_t n = 9, bytes = 0;
@@ -261,12 +269,14 @@ START_TEST(budget_and_option) {
     ck_assert_uint_lt(fewer, bytes);
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 250, 250, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 250, 250, RSR_ALGORITHM_JPS_LANDMARKS, path),
+                     RSR_OK);
     const double cost = rsr_path_cost(path);
     ck_assert_int_eq(rsr_map_set_option(map, RSR_OPTION_LANDMARKS, 1), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_ge(n, 1);
-    ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 250, 250, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 1, 1, 250, 250, RSR_ALGORITHM_JPS_LANDMARKS, path),
+                     RSR_OK);
     ck_assert(std::fabs(rsr_path_cost(path) - cost) < 1e-9);
     // Not preprocessed, it needs what JPS pruned needs.
     rsr_map *plain;
@@ -327,7 +337,8 @@ START_TEST(a_long_repair_waits_for_maintain) {
         for (int t = 0; t < w * h; t += 97) {
             if (b[size_t(t)]) continue;
             ck_assert_int_eq(
-                rsr_find_path_with(m, 0, 0, t % w, t / w, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+                rsr_find_path_with(m, 0, 0, t % w, t / w, RSR_ALGORITHM_JPS_LANDMARKS, path),
+                RSR_OK);
             ck_assert(std::fabs(rsr_path_cost(path) - dist[size_t(t)]) < 1e-6);
         }
     };
@@ -375,13 +386,15 @@ START_TEST(a_repair_too_large_drops_a_landmark) {
     ck_assert_uint_eq(n, 0);
     rsr_path *path;
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
-    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path),
+                     RSR_OK);
     ck_assert(std::fabs(rsr_path_cost(path) - 99 * std::sqrt(2.0)) < 1e-6);
     ck_assert_int_eq(rsr_map_maintain(map, UINT64_MAX), RSR_OK);
     ck_assert_int_eq(rsr_map_get_stat(map, RSR_MAP_STAT_LANDMARKS, &n), RSR_OK);
     ck_assert_uint_eq(n, 2);
     check_values(map, true, "maintained");
-    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path), RSR_OK);
+    ck_assert_int_eq(rsr_find_path_with(map, 0, 0, 99, 99, RSR_ALGORITHM_JPS_LANDMARKS, path),
+                     RSR_OK);
     ck_assert(std::fabs(rsr_path_cost(path) - 99 * std::sqrt(2.0)) < 1e-6);
     // rsr_preprocess after updates rebuilds: both again, as fresh.
     rsr_map *maintained = map;
@@ -402,12 +415,12 @@ START_TEST(a_component_smaller_than_the_landmarks) {
     const int w = 12, h = 12;
     for (int eight = 0; eight < 2; ++eight) {
         std::vector<uint8_t> b(size_t(w * h), 1);
-        b[0] = b[1] = 0;         // the largest component: two cells
+        b[0] = b[1] = 0;          // the largest component: two cells
         b[size_t(5 * w + 5)] = 0; // and one alone
         rsr_map *map;
-        ck_assert_int_eq(rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4,
-                                        &map),
-                         RSR_OK);
+        ck_assert_int_eq(
+            rsr_map_create(w, h, b.data(), eight ? RSR_NEIGHBORHOOD_8 : RSR_NEIGHBORHOOD_4, &map),
+            RSR_OK);
         map->landmarks_wanted = 4;
         ck_assert_int_eq(rsr_preprocess(map), RSR_OK);
         ck_assert_int_eq(map->landmarks.slots(), 2);

@@ -134,27 +134,27 @@ void check_rectangles(bool eight, int rounds) {
                     f.dec, f.bits, f.r, mx, my, false, [&](int32_t x, int32_t y, bool primary) {
                         Cell n{x, y};
                         RSR_REQUIRE(retained(f, x, y),
-                                      "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
-                                      my, x, y);
+                                    "%dx%d m=(%d,%d): emitted (%d,%d) is not retained", w, h, mx,
+                                    my, x, y);
                         RSR_REQUIRE(!(n == m), "%dx%d m=(%d,%d): emitted m itself", w, h, mx, my);
                         RSR_REQUIRE(primary == !secondary(f.r, m, n),
-                                      "%dx%d m=(%d,%d) n=(%d,%d): primary flag %d is wrong", w, h,
-                                      mx, my, x, y, int(primary));
+                                    "%dx%d m=(%d,%d) n=(%d,%d): primary flag %d is wrong", w, h, mx,
+                                    my, x, y, int(primary));
                         got.insert(n);
                         ++edges;
                     });
                 // primary_only: every primary member of E(m) still comes.
                 std::set<Cell> got_primary;
-                rsr::for_each_macro_edge(f.dec, f.bits, f.r, mx, my, true,
-                                         [&](int32_t x, int32_t y, bool primary) {
-                                             RSR_REQUIRE(primary, "primary_only emitted a secondary edge");
-                                             got_primary.insert(Cell{x, y});
-                                         });
+                rsr::for_each_macro_edge(
+                    f.dec, f.bits, f.r, mx, my, true, [&](int32_t x, int32_t y, bool primary) {
+                        RSR_REQUIRE(primary, "primary_only emitted a secondary edge");
+                        got_primary.insert(Cell{x, y});
+                    });
                 for (Cell n : want)
                     if (!secondary(f.r, m, n))
-                        RSR_REQUIRE(got_primary.count(n),
-                                      "%s %dx%d m=(%d,%d): primary_only misses (%d,%d)",
-                                      eight ? "8-conn" : "4-conn", w, h, mx - 1, my - 1, n.x - 1, n.y - 1);
+                        RSR_REQUIRE(
+                            got_primary.count(n), "%s %dx%d m=(%d,%d): primary_only misses (%d,%d)",
+                            eight ? "8-conn" : "4-conn", w, h, mx - 1, my - 1, n.x - 1, n.y - 1);
                 // A clip box around m (as directional pruning makes them):
                 // exactly the unclipped candidates inside it, both modes.
                 for (int k = 0; k < 4; ++k) {
@@ -172,7 +172,8 @@ void check_rectangles(bool eight, int rounds) {
                         std::multiset<Cell> full, clipped;
                         rsr::for_each_macro_edge(f.dec, f.bits, f.r, mx, my, primary_only,
                                                  [&](int32_t x, int32_t y, bool) {
-                                                     if (inside(Cell{x, y})) full.insert(Cell{x, y});
+                                                     if (inside(Cell{x, y}))
+                                                         full.insert(Cell{x, y});
                                                  });
                         rsr::for_each_macro_edge(f.dec, f.bits, f.r, keep, mx, my, primary_only,
                                                  [&](int32_t x, int32_t y, bool) {
@@ -188,13 +189,15 @@ void check_rectangles(bool eight, int rounds) {
                 }
                 needed += long(want.size());
                 for (Cell n : want)
-                    RSR_REQUIRE(got.count(n), "%s %dx%d density %d m=(%d,%d): misses edge to (%d,%d)",
-                                  eight ? "8-conn" : "4-conn", w, h, density, mx - 1, my - 1,
-                                  n.x - 1, n.y - 1);
+                    RSR_REQUIRE(got.count(n),
+                                "%s %dx%d density %d m=(%d,%d): misses edge to (%d,%d)",
+                                eight ? "8-conn" : "4-conn", w, h, density, mx - 1, my - 1, n.x - 1,
+                                n.y - 1);
             }
     }
     std::printf("%d-connected: %ld edges generated for %ld in E(m) (%.1f%% excess)\n",
-                eight ? 8 : 4, edges, needed, needed ? 100.0 * double(edges - needed) / double(needed) : 0.0);
+                eight ? 8 : 4, edges, needed,
+                needed ? 100.0 * double(edges - needed) / double(needed) : 0.0);
 }
 
 START_TEST(macro_edges_eight) { check_rectangles(true, int(10000 * test_scale())); }

@@ -68,8 +68,8 @@ void check_same(const rsr_map *a, const rsr_map *c, const uint8_t *b, const char
         RSR_REQUIRE(la.cells()[size_t(l)] == lc.cells()[size_t(l)], "%s: landmark %d placed apart",
                     what, l);
         for (uint32_t x = 0; x < a->grid.cells(); ++x)
-            RSR_REQUIRE(la.value(l, x) == lc.value(l, x), "%s: landmark %d differs at cell %u", what,
-                        l, x);
+            RSR_REQUIRE(la.value(l, x) == lc.value(l, x), "%s: landmark %d differs at cell %u",
+                        what, l, x);
     }
     ck_assert(!a->choice_stale && !c->choice_stale);
     // The probes choose from counted work, so however the calls were cut

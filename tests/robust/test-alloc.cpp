@@ -40,11 +40,11 @@ namespace {
 enum class FailMode { once, from };
 
 // Counters are atomic: rsr_find_paths allocates on worker threads.
-std::atomic<long> calls{0};       // operator new calls while armed
-std::atomic<long> fail_at{0};     // 0: disarmed
-std::atomic<long> injected{0};    // failures injected while armed
-std::atomic<long> live{0};        // blocks allocated and not yet freed
-std::atomic<size_t> largest{0};   // largest request since reset_largest()
+std::atomic<long> calls{0};        // operator new calls while armed
+std::atomic<long> fail_at{0};      // 0: disarmed
+std::atomic<long> injected{0};     // failures injected while armed
+std::atomic<long> live{0};         // blocks allocated and not yet freed
+std::atomic<size_t> largest{0};    // largest request since reset_largest()
 std::atomic<size_t> cap{SIZE_MAX}; // larger requests fail (a small machine)
 FailMode mode = FailMode::once;
 
@@ -278,8 +278,8 @@ void run_with_failures(const Scenario &sc) {
             if (st != RSR_OK)
                 ck_assert_msg(hit > 0, "%s: status %d without an injected failure", sc.name, st);
             const std::string fault = sc.verify(st);
-            ck_assert_msg(fault.empty(), "%s, allocation %ld fails (%s), status %d: %s", sc.name,
-                          n, mname, st, fault.c_str());
+            ck_assert_msg(fault.empty(), "%s, allocation %ld fails (%s), status %d: %s", sc.name, n,
+                          mname, st, fault.c_str());
             sc.teardown();
             ck_assert_msg(live == live_before, "%s, allocation %ld fails (%s): %ld blocks leaked",
                           sc.name, n, mname, long(live - live_before));
@@ -298,33 +298,32 @@ struct MapFixture {
 Scenario on_map(const char *name, MapFixture &f, std::function<rsr_map *()> make,
                 std::function<rsr_status(rsr_map *)> call,
                 std::function<std::string(rsr_map *)> check_success) {
-    return Scenario{
-        name,
-        [&f, make] {
-            f.map = make();
-            f.before = snapshot(f.map);
-        },
-        [&f, call] { return call(f.map); },
-        [&f, check_success](rsr_status st) -> std::string {
-            std::string fault;
-            if (st != RSR_OK) {
-                const std::string d = snapshot(f.map).diff(f.before);
-                if (!d.empty()) fault = "failed call changed the map (" + d + "); ";
-            } else if (std::string why = check_success(f.map); !why.empty()) {
-                return why;
-            }
-            // Queries after a fault too: the report says whether the map
-            // is merely different or also broken.
-            const std::string wrong = check_answers(f.map);
-            if (!wrong.empty()) fault += "map answers wrongly afterwards: " + wrong;
-            else if (!fault.empty()) fault += "its answers are still right";
-            return fault;
-        },
-        [&f] {
-            rsr_map_destroy(f.map);
-            f.map = nullptr;
-            f.before = Snapshot(); // its memory counts as live too
-        }};
+    return Scenario{name,
+                    [&f, make] {
+                        f.map = make();
+                        f.before = snapshot(f.map);
+                    },
+                    [&f, call] { return call(f.map); },
+                    [&f, check_success](rsr_status st) -> std::string {
+                        std::string fault;
+                        if (st != RSR_OK) {
+                            const std::string d = snapshot(f.map).diff(f.before);
+                            if (!d.empty()) fault = "failed call changed the map (" + d + "); ";
+                        } else if (std::string why = check_success(f.map); !why.empty()) {
+                            return why;
+                        }
+                        // Queries after a fault too: the report says whether the map
+                        // is merely different or also broken.
+                        const std::string wrong = check_answers(f.map);
+                        if (!wrong.empty()) fault += "map answers wrongly afterwards: " + wrong;
+                        else if (!fault.empty()) fault += "its answers are still right";
+                        return fault;
+                    },
+                    [&f] {
+                        rsr_map_destroy(f.map);
+                        f.map = nullptr;
+                        f.before = Snapshot(); // its memory counts as live too
+                    }};
 }
 
 std::string expect_cells(rsr_map *map, int32_t x, int32_t y, int32_t w, int32_t h,
@@ -386,11 +385,10 @@ START_TEST(create_and_parse) {
     run_with_failures({"rsr_map_create", poison,
                        [&] { return rsr_map_create(kW, kH, b.data(), RSR_NEIGHBORHOOD_8, &out); },
                        verify, teardown});
-    run_with_failures({"rsr_map_parse", poison,
-                       [&] {
-                           return rsr_map_parse(text.data(), text.size(), RSR_NEIGHBORHOOD_8, &out);
-                       },
-                       verify, teardown});
+    run_with_failures(
+        {"rsr_map_parse", poison,
+         [&] { return rsr_map_parse(text.data(), text.size(), RSR_NEIGHBORHOOD_8, &out); }, verify,
+         teardown});
     run_with_failures({"rsr_map_load", poison,
                        [&] { return rsr_map_load(file, RSR_NEIGHBORHOOD_8, &out); }, verify,
                        teardown});
@@ -469,8 +467,8 @@ START_TEST(update_cell) {
     for (int nb = 8; nb >= 4; nb -= 4)
         for (const CellChange &c : changes) {
             char name[96];
-            std::snprintf(name, sizeof name, "rsr_update_cell(%d, %d, %d) %d-connected", c.x,
-                          c.y, c.blocked, nb);
+            std::snprintf(name, sizeof name, "rsr_update_cell(%d, %d, %d) %d-connected", c.x, c.y,
+                          c.blocked, nb);
             run_with_failures(on_map(
                 name, f, [nb] { return make_map(true, rsr_neighborhood(nb)); },
                 [c](rsr_map *m) { return rsr_update_cell(m, c.x, c.y, c.blocked); },
@@ -548,8 +546,8 @@ rsr_map *make_sized_map(bool preprocess) {
 
 // on_map, with size 2 checked too (disarmed), after failures as after
 // successes: enabled before the call (had2) or made so by its success.
-Scenario on_sized_map(const char *name, MapFixture &f, bool had2,
-                      std::function<rsr_map *()> make, std::function<rsr_status(rsr_map *)> call) {
+Scenario on_sized_map(const char *name, MapFixture &f, bool had2, std::function<rsr_map *()> make,
+                      std::function<rsr_status(rsr_map *)> call) {
     Scenario sc = on_map(name, f, make, call, [](rsr_map *) { return std::string(); });
     sc.verify = [&f, had2, plain = sc.verify](rsr_status st) {
         std::string fault = plain(st);
@@ -570,12 +568,12 @@ START_TEST(agent_sizes) {
             false, [pre] { return make_map(pre); },
             [](rsr_map *m) { return rsr_map_enable_agent_size(m, 2); }));
         run_with_failures(on_sized_map(
-            pre ? "rsr_update_region, size 2 (preprocessed)" : "rsr_update_region, size 2", f,
-            true, [pre] { return make_sized_map(pre); },
+            pre ? "rsr_update_region, size 2 (preprocessed)" : "rsr_update_region, size 2", f, true,
+            [pre] { return make_sized_map(pre); },
             [](rsr_map *m) { return rsr_update_region(m, 5, 4, 3, 2, block); }));
     }
-    run_with_failures(on_sized_map("rsr_preprocess, size 2", f, true,
-                                   [] { return make_sized_map(false); }, rsr_preprocess));
+    run_with_failures(on_sized_map(
+        "rsr_preprocess, size 2", f, true, [] { return make_sized_map(false); }, rsr_preprocess));
     run_with_failures(on_sized_map(
         "rsr_map_set_option(merge, 0), size 2", f, true, [] { return make_sized_map(true); },
         [](rsr_map *m) { return rsr_map_set_option(m, RSR_OPTION_MERGE_RECTANGLES, 0); }));
@@ -618,10 +616,9 @@ START_TEST(find_path) {
                          if (st != RSR_OK) return "path unusable after the failure";
                      }
                      if (std::fabs(rsr_path_cost(path) - dist[g]) > 1e-6) return "wrong cost";
-                     const char *why =
-                         oracle_check_walk(b.data(), kW, kH, 1, s % kW, s / kW, g % kW, g / kW,
-                                           rsr_path_points(path), rsr_path_size(path),
-                                           rsr_path_cost(path));
+                     const char *why = oracle_check_walk(b.data(), kW, kH, 1, s % kW, s / kW,
+                                                         g % kW, g / kW, rsr_path_points(path),
+                                                         rsr_path_size(path), rsr_path_cost(path));
                      return why ? why : "";
                  },
                  [&] {
@@ -645,40 +642,40 @@ START_TEST(find_paths) {
         std::vector<rsr_path *> paths(q.size(), nullptr);
         std::vector<double> costs(q.size());
         std::vector<rsr_status> statuses(q.size());
-        run_with_failures(
-            {threads == 1 ? "rsr_find_paths, 1 thread" : "rsr_find_paths, 3 threads",
-             [&] {
-                 for (size_t i = 0; i < q.size(); i += 2)
-                     ck_assert_int_eq(rsr_path_create(&paths[i]), RSR_OK);
-             },
-             [&] {
-                 return rsr_find_paths(map, q.data(), q.size(), paths.data(), costs.data(),
-                                       statuses.data(), threads);
-             },
-             [&](rsr_status st) -> std::string {
-                 if (st != RSR_OK) return "";
-                 std::vector<double> dist(size_t(kW * kH));
-                 for (size_t i = 0; i < q.size(); ++i) {
-                     if (statuses[i] == RSR_ERR_OUT_OF_MEMORY) {
-                         if (costs[i] != 0.0) return "failed query has a cost";
-                         continue;
-                     }
-                     oracle_dijkstra(b.data(), kW, kH, 1, q[i].sx, q[i].sy, dist.data());
-                     const double best = dist[size_t(q[i].gy * kW + q[i].gx)];
-                     if (statuses[i] != (best < 0 ? RSR_ERR_NO_PATH : RSR_OK))
-                         return "query " + std::to_string(i) + ": status " +
-                                std::to_string(statuses[i]);
-                     if (best >= 0 && std::fabs(costs[i] - best) > 1e-6)
-                         return "query " + std::to_string(i) + ": wrong cost";
-                 }
-                 return "";
-             },
-             [&] {
-                 for (rsr_path *&p : paths) {
-                     rsr_path_destroy(p);
-                     p = nullptr;
-                 }
-             }});
+        run_with_failures({threads == 1 ? "rsr_find_paths, 1 thread" : "rsr_find_paths, 3 threads",
+                           [&] {
+                               for (size_t i = 0; i < q.size(); i += 2)
+                                   ck_assert_int_eq(rsr_path_create(&paths[i]), RSR_OK);
+                           },
+                           [&] {
+                               return rsr_find_paths(map, q.data(), q.size(), paths.data(),
+                                                     costs.data(), statuses.data(), threads);
+                           },
+                           [&](rsr_status st) -> std::string {
+                               if (st != RSR_OK) return "";
+                               std::vector<double> dist(size_t(kW * kH));
+                               for (size_t i = 0; i < q.size(); ++i) {
+                                   if (statuses[i] == RSR_ERR_OUT_OF_MEMORY) {
+                                       if (costs[i] != 0.0) return "failed query has a cost";
+                                       continue;
+                                   }
+                                   oracle_dijkstra(b.data(), kW, kH, 1, q[i].sx, q[i].sy,
+                                                   dist.data());
+                                   const double best = dist[size_t(q[i].gy * kW + q[i].gx)];
+                                   if (statuses[i] != (best < 0 ? RSR_ERR_NO_PATH : RSR_OK))
+                                       return "query " + std::to_string(i) + ": status " +
+                                              std::to_string(statuses[i]);
+                                   if (best >= 0 && std::fabs(costs[i] - best) > 1e-6)
+                                       return "query " + std::to_string(i) + ": wrong cost";
+                               }
+                               return "";
+                           },
+                           [&] {
+                               for (rsr_path *&p : paths) {
+                                   rsr_path_destroy(p);
+                                   p = nullptr;
+                               }
+                           }});
     }
     rsr_map_destroy(map);
 }
@@ -747,11 +744,10 @@ START_TEST(size_limits) {
     }
     // A valid header on a short text: refused before the grid is allocated.
     const std::string short_text = "type octile\nheight 4096\nwidth 65536\nmap\n....\n";
-    refused_without_allocating("rsr_map_parse(65536x4096, 4 cells given)", RSR_ERR_PARSE,
-                               [&](rsr_map **out) {
-                                   return rsr_map_parse(short_text.data(), short_text.size(),
-                                                        RSR_NEIGHBORHOOD_8, out);
-                               });
+    refused_without_allocating(
+        "rsr_map_parse(65536x4096, 4 cells given)", RSR_ERR_PARSE, [&](rsr_map **out) {
+            return rsr_map_parse(short_text.data(), short_text.size(), RSR_NEIGHBORHOOD_8, out);
+        });
     // The largest legal maps are accepted: with memory capped at 64 MiB the
     // 2^28-cell one fails cleanly as out of memory, the long thin ones work.
     cap = size_t(64) << 20;

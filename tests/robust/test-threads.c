@@ -101,7 +101,8 @@ static void build_reference(workload *wl, answer *storage) {
     ck_assert_int_eq(rsr_path_create(&path), RSR_OK);
     for (int a = 0; a < NALG; ++a) {
         answer *ref = storage + (size_t)a * wl->n;
-        for (size_t i = 0; i < wl->n; ++i) record(wl->map, &wl->queries[i], (rsr_algorithm)a, path, &ref[i]);
+        for (size_t i = 0; i < wl->n; ++i)
+            record(wl->map, &wl->queries[i], (rsr_algorithm)a, path, &ref[i]);
         wl->ref[a] = ref;
     }
     rsr_path_destroy(path);
@@ -131,8 +132,8 @@ static void check_reference_sample(const workload *wl, size_t samples) {
         ck_assert_int_eq(r->status, best < 0 ? RSR_ERR_NO_PATH : RSR_OK);
         if (best < 0) continue;
         ck_assert_double_eq_tol(r->cost, best, 1e-6);
-        const char *fault = oracle_check_walk(b, w, h, eight, q->sx, q->sy, q->gx, q->gy,
-                                              r->points, r->size, r->cost);
+        const char *fault = oracle_check_walk(b, w, h, eight, q->sx, q->sy, q->gx, q->gy, r->points,
+                                              r->size, r->cost);
         ck_assert_msg(fault == NULL, "query %zu: %s", i, fault);
     }
     free(dist);
@@ -173,8 +174,8 @@ static void *query_thread(void *arg) {
         rsr_status st = rsr_find_path_with(map, q->sx, q->sy, q->gx, q->gy, (rsr_algorithm)a, path);
         const char *why = differs(&wl->ref[a][i], st, path);
         if (why && wk->mismatches++ == 0)
-            snprintf(wk->first, sizeof wk->first, "thread %u, query %zu, algorithm %d: %s",
-                     wk->id, i, a, why);
+            snprintf(wk->first, sizeof wk->first, "thread %u, query %zu, algorithm %d: %s", wk->id,
+                     i, a, why);
     }
     rsr_path_destroy(path);
     rsr_map_destroy(copy);
@@ -253,7 +254,8 @@ typedef struct batcher {
 
 static void *batch_thread(void *arg) {
     batcher *b = arg;
-    b->result = rsr_find_paths(b->wl->map, b->wl->queries, b->wl->n, NULL, b->costs, b->statuses, 3);
+    b->result =
+        rsr_find_paths(b->wl->map, b->wl->queries, b->wl->n, NULL, b->costs, b->statuses, 3);
     return NULL;
 }
 
@@ -261,7 +263,8 @@ static void *batch_thread(void *arg) {
 static void run_concurrent_batches(const workload *wl) {
     batcher b[3];
     for (int k = 0; k < 3; ++k) {
-        b[k] = (batcher){.wl = wl, .statuses = malloc(wl->n * sizeof(rsr_status)),
+        b[k] = (batcher){.wl = wl,
+                         .statuses = malloc(wl->n * sizeof(rsr_status)),
                          .costs = malloc(wl->n * sizeof(double))};
         ck_assert(b[k].statuses && b[k].costs);
         ck_assert_int_eq(pthread_create(&b[k].thread, NULL, batch_thread, &b[k]), 0);
