@@ -6,31 +6,10 @@
 
 namespace rsr {
 
-using jump::jps_resume_with;
-
 rsr_status jps_resume_counted(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
                               SearchScratch &scratch, SearchResult &result, uint64_t budget,
                               const BlockPruning *prune) {
-    constexpr bool K = true;
-    if (ends && prune) {
-        // Without waypoints the bound is the grid distance: the plain
-        // heuristic, without the lookups; likewise without landmarks that
-        // reach the goal.
-        const bool waypoints = scratch.corridor.waypoints() != 0;
-        if (prune->landmarks && scratch.landmarks.n > 0)
-            return waypoints ? jps_resume_with<true, true, true, true, K>(grid, bits, ends, scratch,
-                                                                          result, budget, prune)
-                             : jps_resume_with<true, true, false, true, K>(
-                                   grid, bits, ends, scratch, result, budget, prune);
-        return waypoints ? jps_resume_with<true, true, true, false, K>(grid, bits, ends, scratch,
-                                                                       result, budget, prune)
-                         : jps_resume_with<true, true, false, false, K>(grid, bits, ends, scratch,
-                                                                        result, budget, prune);
-    }
-    return ends ? jps_resume_with<true, false, false, false, K>(grid, bits, ends, scratch, result,
-                                                                budget)
-                : jps_resume_with<false, false, false, false, K>(grid, bits, nullptr, scratch,
-                                                                 result, budget);
+    return jump::jps_resume_dispatch<true>(grid, bits, ends, scratch, result, budget, prune);
 }
 
 } // namespace rsr

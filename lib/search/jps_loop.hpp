@@ -325,6 +325,33 @@ rsr_status jps_resume_with(const Grid &grid, const BitGrid &bits, const RunEnds 
     return status;
 }
 
+// The instance of jps_resume_with for what a query reads: the run ends,
+// the block tree's pruning, the corridor's waypoints and the landmarks.
+// Without waypoints the bound is the grid distance: the plain heuristic,
+// without the lookups; likewise without landmarks that reach the goal.
+template <bool kCount>
+rsr_status jps_resume_dispatch(const Grid &grid, const BitGrid &bits, const RunEnds *ends,
+                               SearchScratch &scratch, SearchResult &result, uint64_t budget,
+                               const BlockPruning *prune) {
+    constexpr bool K = kCount;
+    if (ends && prune) {
+        const bool waypoints = scratch.corridor.waypoints() != 0;
+        if (prune->landmarks && scratch.landmarks.n > 0)
+            return waypoints ? jps_resume_with<true, true, true, true, K>(grid, bits, ends, scratch,
+                                                                          result, budget, prune)
+                             : jps_resume_with<true, true, false, true, K>(
+                                   grid, bits, ends, scratch, result, budget, prune);
+        return waypoints ? jps_resume_with<true, true, true, false, K>(grid, bits, ends, scratch,
+                                                                       result, budget, prune)
+                         : jps_resume_with<true, true, false, false, K>(grid, bits, ends, scratch,
+                                                                        result, budget, prune);
+    }
+    return ends ? jps_resume_with<true, false, false, false, K>(grid, bits, ends, scratch, result,
+                                                                budget)
+                : jps_resume_with<false, false, false, false, K>(grid, bits, nullptr, scratch,
+                                                                 result, budget);
+}
+
 } // namespace
 } // namespace jump
 

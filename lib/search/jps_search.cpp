@@ -104,27 +104,7 @@ rsr_status jps_resume(const Grid &grid, const BitGrid &bits, const RunEnds *ends
                       const BlockPruning *prune) {
     if (scratch.count_work)
         return jps_resume_counted(grid, bits, ends, scratch, result, budget, prune);
-    using jump::jps_resume_with;
-    constexpr bool K = false;
-    if (ends && prune) {
-        // Without waypoints the bound is the grid distance: the plain
-        // heuristic, without the lookups; likewise without landmarks that
-        // reach the goal.
-        const bool waypoints = scratch.corridor.waypoints() != 0;
-        if (prune->landmarks && scratch.landmarks.n > 0)
-            return waypoints ? jps_resume_with<true, true, true, true, K>(grid, bits, ends, scratch,
-                                                                          result, budget, prune)
-                             : jps_resume_with<true, true, false, true, K>(
-                                   grid, bits, ends, scratch, result, budget, prune);
-        return waypoints ? jps_resume_with<true, true, true, false, K>(grid, bits, ends, scratch,
-                                                                       result, budget, prune)
-                         : jps_resume_with<true, true, false, false, K>(grid, bits, ends, scratch,
-                                                                        result, budget, prune);
-    }
-    return ends ? jps_resume_with<true, false, false, false, K>(grid, bits, ends, scratch, result,
-                                                                budget)
-                : jps_resume_with<false, false, false, false, K>(grid, bits, nullptr, scratch,
-                                                                 result, budget);
+    return jump::jps_resume_dispatch<false>(grid, bits, ends, scratch, result, budget, prune);
 }
 
 rsr_status jps_search(const Grid &grid, const BitGrid &bits, const RunEnds *ends, uint32_t start,
