@@ -19,6 +19,26 @@ struct Weights {
 };
 constexpr Weights kEightWeights[] = {{12, 17}, {5, 7}, {2, 3}, {1, 1}};
 
+// Offers every legal move from padded cell u, settled at distance now, to
+// relax(v, distance) with the straight and diagonal weights: the one step
+// of both Dial's Dijkstras (the whole map at once, and in steps).
+template <bool kEight, class Relax>
+void relax_moves(const uint8_t *blocked, uint32_t u, uint32_t stride, uint32_t now, uint32_t ws,
+                 uint32_t wd, Relax &&relax) {
+    const uint32_t n = u - stride, so = u + stride;
+    relax(n, now + ws);
+    relax(so, now + ws);
+    relax(u - 1, now + ws);
+    relax(u + 1, now + ws);
+    if (!kEight) return;
+    // No corner cutting: a diagonal passes two free cells.
+    const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1], fe = !blocked[u + 1];
+    if (fn && fw) relax(n - 1, now + wd);
+    if (fn && fe) relax(n + 1, now + wd);
+    if (fs && fw) relax(so - 1, now + wd);
+    if (fs && fe) relax(so + 1, now + wd);
+}
+
 } // namespace
 
 int Landmarks::count() const {
@@ -58,19 +78,7 @@ void Landmarks::dial(const Grid &grid, uint32_t source, T *dist, size_t stride, 
                     ++pending;
                 }
             };
-            const uint32_t n = u - uint32_t(s), so = u + uint32_t(s);
-            relax(n, now + ws);
-            relax(so, now + ws);
-            relax(u - 1, now + ws);
-            relax(u + 1, now + ws);
-            if (!kEight) continue;
-            // No corner cutting: a diagonal passes two free cells.
-            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1],
-                       fe = !blocked[u + 1];
-            if (fn && fw) relax(n - 1, now + wd);
-            if (fn && fe) relax(n + 1, now + wd);
-            if (fs && fw) relax(so - 1, now + wd);
-            if (fs && fe) relax(so + 1, now + wd);
+            relax_moves<kEight>(blocked, u, uint32_t(s), now, ws, wd, relax);
         }
         pending -= here.size();
         here.clear();
@@ -323,18 +331,7 @@ bool Landmarks::dial_step(const Grid &grid, Redo &r, size_t &units) {
                     ++r.pending;
                 }
             };
-            const uint32_t n = u - uint32_t(s), so = u + uint32_t(s);
-            relax(n, now + ws);
-            relax(so, now + ws);
-            relax(u - 1, now + ws);
-            relax(u + 1, now + ws);
-            if (!kEight) continue;
-            const bool fn = !blocked[n], fs = !blocked[so], fw = !blocked[u - 1],
-                       fe = !blocked[u + 1];
-            if (fn && fw) relax(n - 1, now + wd);
-            if (fn && fe) relax(n + 1, now + wd);
-            if (fs && fw) relax(so - 1, now + wd);
-            if (fs && fe) relax(so + 1, now + wd);
+            relax_moves<kEight>(blocked, u, uint32_t(s), now, ws, wd, relax);
         }
         if (units == 0) return false;
         --units; // the step to the next bucket
